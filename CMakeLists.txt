@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(gyropanel VERSION 0.1.0 DESCRIPTION "Flight replay on animated aircraft instruments" LANGUAGES CXX)
+
+option(GYROPANEL_BUILD_APP "Build the SDL2 / Dear ImGui cockpit and the render command" ON)
+option(GYROPANEL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(GYROPANEL_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(GYROPANEL_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GYROPANEL_BUILD_FUZZ "Build the libFuzzer target for the table reader (needs clang)" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(GYROPANEL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+find_package(CLI11 CONFIG QUIET)
+if(NOT CLI11_FOUND)
+  # Debian's libcli11-dev is header-only; its CMake config may be absent on old versions.
+  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
+endif()
+
+# Bundled flights and the default aircraft, compiled in so the program works from any directory.
+include(cmake/EmbedFiles.cmake)
+gyropanel_embed_files(
+  OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp
+  FILES flights/flight1.csv flights/flight2.csv flights/flight3.csv
+        flights/standard-rate-360.csv flights/climb-3000m.csv
+        assets/aircraft/default.toml)
+
+add_subdirectory(src/core)
+add_subdirectory(src/cli)
+if(GYROPANEL_BUILD_APP)
+  add_subdirectory(src/gauges)
+  add_subdirectory(src/app)
+endif()
+add_subdirectory(src/main)
+
+if(GYROPANEL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GYROPANEL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

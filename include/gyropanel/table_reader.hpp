@@ -1,0 +1,25 @@
+#pragma once
+// Reads a maneuver table (flights/*.csv) into a FlightPlan; every problem found becomes a
+// Diagnostic with file, line and column. See docs/file-format.md for the format.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gyropanel/diagnostic.hpp"
+#include "gyropanel/flight_plan.hpp"
+
+namespace gyropanel {
+
+struct TableReadResult {
+  std::optional<FlightPlan> plan;        // set iff there are no errors
+  std::vector<Diagnostic> diagnostics;   // errors and warnings, in file order
+};
+
+// Parses text already in memory; file_name is used in the diagnostics only.
+TableReadResult read_table_text(std::string_view text, const std::string& file_name);
+
+// Reads and parses a file; an unreadable file is an error diagnostic, never an exception.
+TableReadResult read_table_file(const std::string& path);
+
+}  // namespace gyropanel

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs gyropanel's build and test dependencies from Debian 12's own packages.
+# Does nothing (no apt-get at all) when every package is already installed.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libsdl2-dev libimgui-dev libeigen3-dev libcli11-dev libtomlplusplus-dev libstb-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev
+  fonts-dejavu-core
+  xvfb xauth
+)
+# Extra tools for the documentation images and benchmarks; only with --extras.
+if [[ "${1:-}" == "--extras" ]]; then
+  packages+=(imagemagick python3-numpy)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program per source folder; tests/<folder>/*_test.cpp mirror src/<folder>/.
+function(gyropanel_test_program name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    GYROPANEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    GYROPANEL_EXE="$<TARGET_FILE:gyropanel>")
+  add_dependencies(${name} gyropanel)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${folder} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+gyropanel_test_program(core_tests core gyropanel_core)
+gyropanel_test_program(cli_tests cli gyropanel_cli)
+if(GYROPANEL_BUILD_APP)
+  gyropanel_test_program(gauges_tests gauges gyropanel_gauges)
+  gyropanel_test_program(app_tests app gyropanel_app)
+endif()
+
+if(GYROPANEL_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
