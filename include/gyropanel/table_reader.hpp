@@ -1,6 +1,7 @@
 #pragma once
 // Reads a maneuver table (flights/*.csv) into a FlightPlan; every problem found becomes a
 // Diagnostic with file, line and column. See docs/file-format.md for the format.
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -10,6 +11,11 @@
 #include "gyropanel/flight_plan.hpp"
 
 namespace gyropanel {
+
+// At most this many diagnostics are returned; one more line then says how many there were.
+inline constexpr int kMaxDiagnostics = 100;
+// read_table_file refuses bigger files (a 100 000-row table is about 5 MB).
+inline constexpr std::size_t kMaxTableFileBytes = std::size_t(64) << 20;
 
 struct TableReadResult {
   std::optional<FlightPlan> plan;        // set iff there are no errors

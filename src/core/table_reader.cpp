@@ -1,0 +1,612 @@
+// Maneuver table (flights/*.csv) -> FlightPlan. The contract is docs/file-format.md; the
+// CSV syntax itself is csv.cpp's job. Every problem is collected, none thrown.
+#include "gyropanel/table_reader.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <memory>
+
+#include "gyropanel/csv.hpp"
+#include "gyropanel/units.hpp"
+
+namespace gyropanel {
+namespace {
+
+// ---------------------------------------------------------------- text helpers
+
+bool is_blank(char c) { return c == ' ' || c == '\t'; }
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+char ascii_lower(char c) { return (c >= 'A' && c <= 'Z') ? char(c - 'A' + 'a') : c; }
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = ascii_lower(c);
+  return out;
+}
+
+std::string hex_byte(unsigned char b) {
+  char buf[4];
+  std::snprintf(buf, sizeof buf, "%02X", b);
+  return buf;
+}
+
+// Length of the valid UTF-8 sequence starting at s[i], or 0 if it is not one
+// (overlong forms, surrogates and code points above U+10FFFF are invalid).
+std::size_t utf8_length(std::string_view s, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  if (c < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c == 0xE0) n = 3, lo = 0xA0;
+  else if (c >= 0xE1 && c <= 0xEC) n = 3;
+  else if (c == 0xED) n = 3, hi = 0x9F;
+  else if (c >= 0xEE && c <= 0xEF) n = 3;
+  else if (c == 0xF0) n = 4, lo = 0x90;
+  else if (c >= 0xF1 && c <= 0xF3) n = 4;
+  else if (c == 0xF4) n = 4, hi = 0x8F;
+  else return 0;
+  if (i + n > s.size()) return 0;
+  if (b(i + 1) < lo || b(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k)
+    if (b(i + k) < 0x80 || b(i + k) > 0xBF) return 0;
+  return n;
+}
+
+// A cell's text as it appears inside a message: quoted, control characters and invalid
+// bytes escaped, long text cut, so a junk file cannot garble the terminal.
+std::string quoted(std::string_view s) {
+  constexpr std::size_t kMaxShown = 40;
+  std::string out = "\"";
+  std::size_t shown = 0;
+  for (std::size_t i = 0; i < s.size();) {
+    if (shown == kMaxShown) {
+      out += "...";
+      break;
+    }
+    const auto c = static_cast<unsigned char>(s[i]);
+    const std::size_t n = utf8_length(s, i);
+    if (c == '\t') out += "\\t";
+    else if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c < 0x20 || c == 0x7F || n == 0) out += "\\x" + hex_byte(c);
+    else out.append(s.substr(i, n));
+    i += n == 0 ? 1 : n;
+    ++shown;
+  }
+  return out + "\"";
+}
+
+// ---------------------------------------------------------------- numbers
+
+enum class NumberError { None, Empty, Junk, Hex, NotFinite, TooLarge, TooSmall };
+
+struct Number {
+  double value = 0.0;
+  NumberError error = NumberError::None;
+};
+
+// True when the decimal text (already known to be out of range) is tiny rather than huge.
+bool underflows(std::string_view s) {
+  if (!s.empty() && s.front() == '-') s.remove_prefix(1);
+  long long magnitude = 0;  // decimal exponent of the first significant digit, saturating
+  bool found = false;
+  long long int_digits = 0, frac_zeros = 0;
+  std::size_t i = 0;
+  for (; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i)
+    if (found || s[i] != '0') found = true, ++int_digits;
+  if (i < s.size() && s[i] == '.') {
+    for (++i; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i) {
+      if (!found && s[i] == '0') ++frac_zeros;
+      else found = true;
+    }
+  }
+  magnitude = int_digits > 0 ? int_digits - 1 : -(frac_zeros + 1);
+  long long exponent = 0;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    bool negative = false;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) negative = s[i++] == '-';
+    for (; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i)
+      exponent = std::min<long long>(exponent * 10 + (s[i] - '0'), 1'000'000'000);
+    if (negative) exponent = -exponent;
+  }
+  return magnitude + exponent < 0;
+}
+
+// Strict decimal or scientific number; spaces around it are allowed, a leading '+' too.
+Number parse_number(std::string_view field) {
+  std::string_view s = trim(field);
+  if (s.empty()) return {0.0, NumberError::Empty};
+  std::string_view body = s;
+  if (body.front() == '+') {
+    body.remove_prefix(1);
+    if (body.empty() || body.front() == '-' || body.front() == '+') return {0.0, NumberError::Junk};
+  }
+  const std::string_view digits = body.front() == '-' ? body.substr(1) : body;
+  if (digits.size() >= 2 && digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X'))
+    return {0.0, NumberError::Hex};
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(body.data(), body.data() + body.size(), value,
+                                         std::chars_format::general);
+  if (ec == std::errc::invalid_argument || end != body.data() + body.size())
+    return {0.0, NumberError::Junk};
+  if (ec == std::errc::result_out_of_range)
+    return {0.0, underflows(body) ? NumberError::TooSmall : NumberError::TooLarge};
+  if (!std::isfinite(value)) return {0.0, NumberError::NotFinite};
+  return {value, NumberError::None};
+}
+
+// What a bad cell holds, for "got ...": numbers as typed, anything else quoted.
+std::string got(std::string_view field) {
+  const std::string_view s = trim(field);
+  if (s.empty()) return "an empty cell";
+  return parse_number(s).error == NumberError::None ? std::string(s) : quoted(s);
+}
+
+std::string number_error_message(std::string_view column, std::string_view field,
+                                 NumberError error) {
+  const std::string name(column);
+  const std::string text = quoted(trim(field));
+  switch (error) {
+    case NumberError::Empty: return name + " must be a number, got an empty cell";
+    case NumberError::Junk: return name + " must be a number, got " + text;
+    case NumberError::Hex:
+      return name + " must be a decimal number, got " + text + " (hexadecimal is not accepted)";
+    case NumberError::NotFinite: return name + " must be a finite number, got " + text;
+    case NumberError::TooLarge: return name + " must be a finite number, got " + text + " (too large)";
+    case NumberError::TooSmall:
+      return name + " must be a number, got " + text + " (too close to zero; write 0)";
+    case NumberError::None: break;
+  }
+  return name + " is fine";  // not reached
+}
+
+// ---------------------------------------------------------------- columns
+
+enum Column { kManeuver, kVHor, kVVert, kHeading, kDuration, kRoll, kPitch, kNote, kColumnCount };
+
+struct ColumnSpec {
+  std::string_view name;
+  bool required;
+  std::string_view unit;  // for the suggestion when only the unit suffix differs
+};
+
+constexpr std::array<ColumnSpec, kColumnCount> kColumns{{
+    {"maneuver", false, ""},
+    {"v_hor_kmh", true, "km/h"},
+    {"v_vert_kmh", true, "km/h"},
+    {"heading_deg", true, "degrees"},
+    {"duration_min", true, "minutes"},
+    {"roll_deg", false, "degrees"},
+    {"pitch_deg", false, "degrees"},
+    {"note", false, ""},
+}};
+
+std::string column_list() {
+  std::string out;
+  for (const auto& c : kColumns) out += (out.empty() ? "" : ", ") + std::string(c.name);
+  return out;
+}
+
+// Optimal string alignment distance (Levenshtein plus adjacent transpositions).
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> prev2(b.size() + 1), prev(b.size() + 1), row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      row[j] = std::min({prev[j] + 1, row[j - 1] + 1, prev[j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        row[j] = std::min(row[j], prev2[j - 2] + 1);
+    }
+    prev2.swap(prev);
+    prev.swap(row);
+  }
+  return prev[b.size()];
+}
+
+std::string_view stem(std::string_view name) {
+  const auto cut = name.rfind('_');
+  return cut == std::string_view::npos ? name : name.substr(0, cut);
+}
+
+std::string unknown_column_message(std::string_view name) {
+  const std::string message = "unknown column " + quoted(name);
+  constexpr std::size_t kMaxNameForDistance = 64;  // keeps the suggestion cheap on junk
+  const std::string low = lower(name.substr(0, kMaxNameForDistance));
+  for (const auto& c : kColumns)
+    if (low == c.name)
+      return message + "; did you mean \"" + std::string(c.name) +
+             "\"? (column names are case-sensitive)";
+  for (const auto& c : kColumns) {
+    const bool unit_missing = c.name.starts_with(low + "_");
+    const bool unit_differs = !c.unit.empty() && low.find('_') != std::string::npos &&
+                              stem(low) == stem(c.name);
+    if (unit_missing || unit_differs)
+      return message + "; did you mean \"" + std::string(c.name) + "\"? (in " +
+             std::string(c.unit) + ")";
+  }
+  const ColumnSpec* best = nullptr;
+  std::size_t best_distance = low.size() <= 4 ? 1 : 2;  // the furthest still called a typo
+  for (const auto& c : kColumns) {
+    const std::size_t d = edit_distance(low, c.name);
+    if (d <= best_distance && (!best || d < best_distance)) best = &c, best_distance = d;
+  }
+  if (best) return message + "; did you mean \"" + std::string(best->name) + "\"?";
+  return message + "; the known columns are " + column_list();
+}
+
+// ---------------------------------------------------------------- the reader
+
+std::string format_clock(double t_s) {  // m:ss, minutes not wrapped into hours
+  if (!(t_s < 1e9)) return std::to_string(t_s) + " s";
+  const long long total = std::llround(t_s);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%lld:%02lld", total / 60, total % 60);
+  return buf;
+}
+
+std::string format_metres(double z_m) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, std::fabs(z_m) < 10.0 ? "%.1f" : "%.0f", z_m);
+  return buf;
+}
+
+class Reader {
+ public:
+  Reader(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+
+  TableReadResult run() {
+    if (check_encoding()) {
+      const csv::Document doc = csv::parse(text_);
+      syntax_error_count_ = doc.problem_count;
+      // Kept apart from the reader's own findings: each list is in file order, so the first
+      // kMaxDiagnostics of their merge are right as long as each keeps that many.
+      for (const auto& p : doc.problems) {
+        if (syntax_.size() > std::size_t(kMaxDiagnostics)) break;
+        syntax_.push_back({file_, p.at.line, p.at.column, Severity::Error, p.message});
+      }
+      read_table(doc);
+    }
+    return finish();
+  }
+
+ private:
+  struct Cell {  // one row's value of a column, when the column exists
+    double value = 0.0;
+    bool ok = false;
+  };
+
+  void add(int line, int column, Severity severity, std::string message) {
+    if (severity == Severity::Error) ++error_count_;
+    if (diagnostics_.size() > std::size_t(kMaxDiagnostics)) return;  // enough to merge and cut
+    diagnostics_.push_back({file_, line, column, severity, std::move(message)});
+  }
+  void error(int line, int column, std::string message) {
+    add(line, column, Severity::Error, std::move(message));
+  }
+  void error_at(const csv::Field& f, std::string message) {
+    error(f.start.line, f.start.column, std::move(message));
+  }
+
+  // File-level problems that make the text unreadable as a table; false = stop here.
+  bool check_encoding() {
+    const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text_[i]); };
+    const std::string_view body =
+        text_.starts_with("\xEF\xBB\xBF") ? text_.substr(3) : text_;
+    if (body.empty()) {
+      error(0, 0, "file is empty");
+      return false;
+    }
+    if (text_.size() >= 4 && (text_.starts_with(std::string_view("\xFF\xFE\0\0", 4)) ||
+                              text_.starts_with(std::string_view("\0\0\xFE\xFF", 4)))) {
+      error(0, 0, "file looks like UTF-32 (byte-order mark " + hex_byte(byte(0)) + " " +
+                      hex_byte(byte(1)) + " " + hex_byte(byte(2)) + " " + hex_byte(byte(3)) +
+                      "); save it as UTF-8");
+      return false;
+    }
+    if (text_.starts_with("\xFF\xFE") || text_.starts_with("\xFE\xFF")) {
+      error(0, 0, "file looks like UTF-16 (byte-order mark " + hex_byte(byte(0)) + " " +
+                      hex_byte(byte(1)) + "); save it as UTF-8");
+      return false;
+    }
+    const std::size_t nul = text_.find('\0');
+    if (nul != std::string_view::npos) {
+      // ASCII text in UTF-16 without a byte-order mark: NUL in every other byte.
+      const bool le = text_.size() >= 4 && byte(0) && !byte(1) && byte(2) && !byte(3);
+      const bool be = text_.size() >= 4 && !byte(0) && byte(1) && !byte(2) && byte(3);
+      if (le || be) {
+        error(0, 0, "file looks like UTF-16 (every other byte is NUL); save it as UTF-8");
+      } else {
+        const csv::Position at = csv::position_of(text_, nul);
+        error(at.line, at.column,
+              "file is binary (NUL byte at line " + std::to_string(at.line) + ")");
+      }
+      return false;
+    }
+    for (std::size_t i = 0; i < text_.size();) {
+      const std::size_t n = utf8_length(text_, i);
+      if (n == 0) {
+        const csv::Position at = csv::position_of(text_, i);
+        error(at.line, at.column,
+              "invalid UTF-8 (byte " + hex_byte(byte(i)) +
+                  "); save the file as UTF-8 (it may be Latin-1 or Windows-1252)");
+        break;  // one is enough: the whole file has the same encoding
+      }
+      i += n;
+    }
+    return true;
+  }
+
+  void read_table(const csv::Document& doc) {
+    if (doc.records.empty()) {
+      error(0, 0, "file has no table, only comments and blank lines");
+      return;
+    }
+    const csv::Record& header = doc.records.front();
+    if (!read_header(header)) return;
+
+    std::vector<const csv::Record*> rows;
+    for (std::size_t i = 1; i < doc.records.size(); ++i)
+      if (!is_empty_row(doc.records[i])) rows.push_back(&doc.records[i]);
+    if (rows.empty()) {
+      error(header.line, 0, "the table has a header but no rows");
+      return;
+    }
+    if (rows.size() == 1)
+      error(rows[0]->line, 0, "the table has only the initial state (row 0); add at least "
+                              "one maneuver row after it");
+
+    plan_.name = file_;
+    plan_.has_roll = index_[kRoll] >= 0;
+    plan_.has_pitch = index_[kPitch] >= 0;
+    plan_.maneuvers.reserve(rows.size());
+    double expected_number = 0;
+    for (std::size_t k = 0; k < rows.size(); ++k) read_row(*rows[k], k, expected_number);
+  }
+
+  // Spreadsheets export empty rows as ",,,,"; they are skipped like blank lines.
+  static bool is_empty_row(const csv::Record& r) {
+    return std::all_of(r.fields.begin(), r.fields.end(), [](const csv::Field& f) {
+      return !f.quoted && trim(f.text).empty();
+    });
+  }
+
+  // Maps known column names to field indexes; false when no row can be read at all.
+  bool read_header(const csv::Record& header) {
+    header_size_ = header.fields.size();
+    index_.fill(-1);
+    const bool all_numbers = std::all_of(
+        header.fields.begin(), header.fields.end(),
+        [](const csv::Field& f) { return parse_number(f.text).error == NumberError::None; });
+    if (all_numbers) {
+      error(header.line, 1, "the first row must be the header naming the columns (e.g. "
+                            "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min), "
+                            "got a row of numbers");
+      return false;
+    }
+    for (std::size_t i = 0; i < header.fields.size(); ++i) {
+      const csv::Field& f = header.fields[i];
+      const std::string_view name = trim(f.text);
+      if (name.empty()) {
+        error_at(f, "column " + std::to_string(i + 1) + " of the header has no name");
+        continue;
+      }
+      const auto known = std::find_if(kColumns.begin(), kColumns.end(),
+                                      [&](const ColumnSpec& c) { return c.name == name; });
+      if (known == kColumns.end()) {
+        error_at(f, unknown_column_message(name));
+        continue;
+      }
+      int& slot = index_[std::size_t(known - kColumns.begin())];
+      if (slot >= 0) {
+        error_at(f, "duplicate column " + quoted(name) + " (first at column " +
+                        std::to_string(slot + 1) + ")");
+        continue;
+      }
+      slot = int(i);
+    }
+    for (std::size_t c = 0; c < kColumns.size(); ++c)
+      if (kColumns[c].required && index_[c] < 0)
+        error(header.line, 0, "missing required column \"" + std::string(kColumns[c].name) + "\"");
+    return true;
+  }
+
+  // Parses one numeric cell of column c; reports and returns !ok on any problem.
+  Cell number(const csv::Record& row, Column c) {
+    if (index_[c] < 0) return {};
+    const csv::Field& f = row.fields[std::size_t(index_[c])];
+    const Number n = parse_number(f.text);
+    if (n.error != NumberError::None) {
+      error_at(f, number_error_message(kColumns[c].name, f.text, n.error));
+      return {};
+    }
+    return {n.value, true};
+  }
+
+  const csv::Field& field(const csv::Record& row, Column c) const {
+    return row.fields[std::size_t(index_[c])];
+  }
+
+  void read_row(const csv::Record& row, std::size_t k, double& expected_number) {
+    const double expected = expected_number;
+    expected_number += 1;
+    if (row.fields.size() != header_size_) {
+      const std::string message = "row has " + std::to_string(row.fields.size()) +
+                                  " fields, header has " + std::to_string(header_size_);
+      if (row.fields.size() > header_size_) error_at(row.fields[header_size_], message);
+      else error(row.line, 0, message);
+      return;  // the cells are probably shifted; checking them would only add noise
+    }
+    const int errors_before = error_count_;
+
+    if (index_[kManeuver] >= 0) {
+      const csv::Field& f = field(row, kManeuver);
+      const Number n = parse_number(f.text);
+      if (n.error != NumberError::None || n.value != expected) {
+        error_at(f, "maneuver must be " + std::to_string(static_cast<long long>(expected)) +
+                        " (rows are numbered in order), got " + got(f.text));
+        // Renumber from here so one gap is one error, not one per later row.
+        if (n.error == NumberError::None && n.value == std::floor(n.value) &&
+            std::fabs(n.value) < 1e9)
+          expected_number = n.value + 1;
+      }
+    }
+
+    const Cell v_hor = number(row, kVHor);
+    if (v_hor.ok && v_hor.value < 0)
+      error_at(field(row, kVHor), "v_hor_kmh must be >= 0, got " + got(field(row, kVHor).text));
+    const Cell v_vert = number(row, kVVert);
+    const Cell heading = number(row, kHeading);
+    const Cell duration = number(row, kDuration);
+    if (duration.ok) {
+      const std::string text = got(field(row, kDuration).text);
+      if (k == 0 && duration.value != 0)
+        error_at(field(row, kDuration),
+                 "the first row is the initial state and must have duration_min 0, got " + text);
+      else if (k > 0 && !(duration.value > 0))
+        error_at(field(row, kDuration), "duration_min must be > 0, got " + text);
+    }
+    const Cell roll = number(row, kRoll);
+    const Cell pitch = number(row, kPitch);
+    if (pitch.ok && !(pitch.value >= -90 && pitch.value <= 90))
+      error_at(field(row, kPitch),
+               "pitch_deg must be between -90 and 90, got " + got(field(row, kPitch).text));
+
+    if (error_count_ != errors_before) return;
+    Maneuver m;
+    m.v_hor_mps = units::kmh_to_mps(v_hor.value);
+    m.v_vert_mps = units::kmh_to_mps(v_vert.value);
+    m.heading_deg = heading.value;
+    m.duration_s = units::min_to_s(duration.value);
+    if (roll.ok) m.roll_deg = roll.value;
+    if (pitch.ok) m.pitch_deg = pitch.value;
+    if (index_[kNote] >= 0) {
+      const csv::Field& f = field(row, kNote);
+      m.note = f.quoted ? f.text : std::string(trim(f.text));
+    }
+    m.source_line = row.line;
+    // Finite km/h or minutes can still overflow when converted (e.g. 1e308 min).
+    const std::pair<Column, double> converted[] = {
+        {kVHor, m.v_hor_mps}, {kVVert, m.v_vert_mps}, {kDuration, m.duration_s}};
+    for (const auto& [c, value] : converted)
+      if (index_[c] >= 0 && !std::isfinite(value))
+        error_at(field(row, c), std::string(kColumns[c].name) + " is too large, got " +
+                                    got(field(row, c).text));
+    plan_.maneuvers.push_back(std::move(m));
+  }
+
+  // Altitude is the integral of a vertical speed that is linear within each maneuver, so
+  // z is a parabola there; its minimum is at an end or where the speed crosses zero upward.
+  void check_altitude() {
+    constexpr double kToleranceM = 0.05;  // below this the rounding of the table shows
+    double z = 0.0, t = 0.0;
+    double lowest_z = -kToleranceM, lowest_t = 0.0;
+    int lowest_n = 0;
+    const auto& ms = plan_.maneuvers;
+    for (std::size_t n = 1; n < ms.size(); ++n) {
+      const double a = ms[n - 1].v_vert_mps, b = ms[n].v_vert_mps, T = ms[n].duration_s;
+      const auto consider = [&](double z_m, double t_s) {
+        if (z_m < lowest_z) lowest_z = z_m, lowest_t = t_s, lowest_n = int(n);
+      };
+      if (a < 0 && b > 0) {
+        const double t_turn = T * a / (a - b);
+        consider(z + 0.5 * a * t_turn, t + t_turn);
+      }
+      z += 0.5 * (a + b) * T;
+      t += T;
+      consider(z, t);
+    }
+    if (lowest_n > 0)
+      add(ms[std::size_t(lowest_n)].source_line, 0, Severity::Warning,
+          "flight descends below the departure level: altitude " + format_metres(lowest_z) +
+              " m at t = " + format_clock(lowest_t) + " (maneuver " + std::to_string(lowest_n) +
+              ")");
+  }
+
+  TableReadResult finish() {
+    TableReadResult result;
+    if (error_count_ + syntax_error_count_ == 0 && !plan_.maneuvers.empty()) {
+      check_altitude();
+      result.plan = std::move(plan_);
+    }
+    // By line only: on one line, syntax problems (which explain the rest) come first, then
+    // the reader's findings in the order it made them (header cells left to right, then
+    // what is missing).
+    diagnostics_.insert(diagnostics_.begin(), syntax_.begin(), syntax_.end());
+    std::stable_sort(diagnostics_.begin(), diagnostics_.end(),
+                     [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
+    const int total = error_count_ + syntax_error_count_;
+    if (total > kMaxDiagnostics) {
+      diagnostics_.resize(std::size_t(kMaxDiagnostics));
+      diagnostics_.push_back({file_, 0, 0, Severity::Error,
+                              "too many errors; showing the first " +
+                                  std::to_string(kMaxDiagnostics) + " of " +
+                                  std::to_string(total)});
+    }
+    result.diagnostics = std::move(diagnostics_);
+    return result;
+  }
+
+  std::string_view text_;
+  const std::string& file_;
+  std::vector<Diagnostic> diagnostics_;
+  int error_count_ = 0;
+  std::vector<Diagnostic> syntax_;  // the tokenizer's problems
+  int syntax_error_count_ = 0;
+  std::size_t header_size_ = 0;
+  std::array<int, kColumnCount> index_{};  // field index of each known column, or -1
+  FlightPlan plan_;
+};
+
+}  // namespace
+
+TableReadResult read_table_text(std::string_view text, const std::string& file_name) {
+  return Reader(text, file_name).run();
+}
+
+TableReadResult read_table_file(const std::string& path) {
+  const auto fail = [&](int err) {
+    TableReadResult r;
+    r.diagnostics.push_back({path, 0, 0, Severity::Error,
+                             std::string("cannot read file: ") + std::strerror(err)});
+    return r;
+  };
+  errno = 0;
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
+                                                             &std::fclose);
+  if (!file) return fail(errno ? errno : EIO);
+  std::string bytes;
+  char buf[1 << 16];
+  for (;;) {
+    const std::size_t n = std::fread(buf, 1, sizeof buf, file.get());
+    bytes.append(buf, n);
+    if (bytes.size() > kMaxTableFileBytes) {
+      TableReadResult r;
+      r.diagnostics.push_back({path, 0, 0, Severity::Error,
+                               "file is too large for a maneuver table (more than " +
+                                   std::to_string(kMaxTableFileBytes >> 20) + " MiB)"});
+      return r;
+    }
+    if (n < sizeof buf) break;
+  }
+  if (std::ferror(file.get())) return fail(errno ? errno : EIO);
+  return read_table_text(bytes, path);
+}
+
+}  // namespace gyropanel
