@@ -218,7 +218,7 @@ void read_airspeed(ProfileParser& p, const toml::table& root, AircraftProfile& o
   const toml::node* arcs = t->get("arc");
   if (!arcs) return;  // arcs are the one optional part of a profile
   const toml::array* list = arcs->as_array();
-  if (!list || !list->is_array_of_tables()) {
+  if (!list || (!list->empty() && !list->is_array_of_tables())) {
     p.error_at(arcs, "airspeed.arc must be an array of tables ([[airspeed.arc]]), got " + describe(*arcs));
     return;
   }
@@ -294,7 +294,7 @@ void read_tanks(ProfileParser& p, const toml::table& fuel, AircraftProfile& out)
   const toml::node* n = p.require(fuel, "tank", "fuel", "1 to 4 [[fuel.tank]] tables");
   if (!n) return;
   const toml::array* list = n->as_array();
-  if (!list || !list->is_array_of_tables()) {
+  if (!list || (!list->empty() && !list->is_array_of_tables())) {
     p.error_at(n, "fuel.tank must be an array of tables ([[fuel.tank]]), got " + describe(*n));
     return;
   }
