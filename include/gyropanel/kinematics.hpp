@@ -38,6 +38,10 @@ struct FinalPosition {
 // Fast path: final position and path length only, no samples stored.
 FinalPosition integrate_final(const FlightPlan& plan, const SimOptions& options);
 
+// The same result computed the plain way, one step at a time with a sin and cos per step:
+// the reference the fast path is tested and benchmarked against.
+FinalPosition integrate_final_direct(const FlightPlan& plan, const SimOptions& options);
+
 // The table's linear profiles evaluated at time t (clamped to the flight).
 struct ProfilePoint {
   int maneuver = 0;            // maneuver in progress: 0 at t = 0, then 1 ... N

@@ -61,6 +61,13 @@ struct FlightState {
   double mach = 0.0;
 };
 
+// The summary alone, without storing samples (any n_p, constant memory).
+FlightSummary summarize_flight(const FlightPlan& plan, const AircraftProfile& profile,
+                               const SimOptions& options);
+
+// A stored trajectory holds maneuvers x n_p + 1 samples; commands refuse more than this.
+inline constexpr long long kMaxStoredSamples = 20'000'000;
+
 class Trajectory {
  public:
   Trajectory(FlightPlan plan, AircraftProfile profile, SimOptions options);

@@ -3,4 +3,4 @@ add_library(gyropanel_core STATIC ${core_sources} ${CMAKE_BINARY_DIR}/generated/
 target_include_directories(gyropanel_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(gyropanel_core PRIVATE PkgConfig::TOMLPP PUBLIC Threads::Threads)
 # The step kernels are written for the auto-vectoriser.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/kinematics.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/kinematics.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fopenmp-simd;-fno-math-errno")

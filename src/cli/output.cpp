@@ -1,0 +1,48 @@
+#include "output.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace gyropanel::cli {
+
+std::string json_string(std::string_view text) {
+  std::string out = "\"";
+  for (const unsigned char c : text) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (c < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          out += buf;
+        } else {
+          out += char(c);
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string json_number(double value) {
+  if (!std::isfinite(value)) return "null";
+  char buf[32];
+  const auto result = std::to_chars(buf, buf + sizeof buf, value);
+  return std::string(buf, result.ptr);
+}
+
+std::string clock_text(double t_s) {
+  const long long tenths = std::llround(t_s * 10.0);
+  const long long s = tenths / 10, h = s / 3600, m = (s / 60) % 60;
+  char buf[32];
+  if (h > 0)
+    std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", h, m, s % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%02lld:%02lld.%lld", m, s % 60, tenths % 10);
+  return buf;
+}
+
+}  // namespace gyropanel::cli

@@ -1,0 +1,86 @@
+// gyropanel simulate: the seed's Table 2 line for one flight.
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "gyropanel/trajectory.hpp"
+#include "output.hpp"
+
+namespace gyropanel::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string flight;
+  SimulationFlags sim;
+  bool json = false;
+};
+
+struct Run {
+  const LoadedInputs& in;
+  SimOptions options;
+  FlightSummary summary;
+};
+
+void print_text(const std::string& flight, const Run& t) {
+  const FlightSummary& s = t.summary;
+  const Extents& e = s.extents;
+  std::printf("%s: %s, n_p = %d (%lld steps), duration %.1f s (%s)\n", flight.c_str(),
+              integrator_name(s.integrator), t.options.steps_per_maneuver, s.steps, s.duration_s,
+              clock_text(s.duration_s).c_str());
+  std::printf("final position   x %12.3f m   y %12.3f m   z %12.3f m\n", s.final_position.x_m,
+              s.final_position.y_m, s.final_position.z_m);
+  std::printf("path length      %12.3f m\n", s.path_length_m);
+  std::printf("extents          x [%.3f, %.3f] m   y [%.3f, %.3f] m   z [%.3f, %.3f] m\n", e.x_min_m,
+              e.x_max_m, e.y_min_m, e.y_max_m, e.z_min_m, e.z_max_m);
+  std::printf("max altitude     %12.3f m\n", e.z_max_m);
+  std::printf("fuel used        %12.3f kg of %.1f kg\n", s.fuel_used_kg, t.in.profile.total_initial_fuel_kg());
+}
+
+void print_json(const std::string& flight, const Run& t) {
+  const FlightSummary& s = t.summary;
+  const Extents& e = s.extents;
+  std::string out = "{";
+  out += "\"file\": " + json_string(flight);
+  out += ", \"integrator\": " + json_string(integrator_name(s.integrator));
+  out += ", \"steps\": " + std::to_string(t.options.steps_per_maneuver);
+  out += ", \"total_steps\": " + std::to_string(s.steps);
+  out += ", \"maneuvers\": " + std::to_string(t.in.plan.maneuver_count());
+  out += ", \"duration_s\": " + json_number(s.duration_s);
+  out += ", \"final\": {\"x_m\": " + json_number(s.final_position.x_m) +
+         ", \"y_m\": " + json_number(s.final_position.y_m) +
+         ", \"z_m\": " + json_number(s.final_position.z_m) + "}";
+  out += ", \"path_length_m\": " + json_number(s.path_length_m);
+  out += ", \"extents\": {\"x_min_m\": " + json_number(e.x_min_m) + ", \"x_max_m\": " + json_number(e.x_max_m) +
+         ", \"y_min_m\": " + json_number(e.y_min_m) + ", \"y_max_m\": " + json_number(e.y_max_m) +
+         ", \"z_min_m\": " + json_number(e.z_min_m) + ", \"z_max_m\": " + json_number(e.z_max_m) + "}";
+  out += ", \"max_altitude_m\": " + json_number(e.z_max_m);
+  out += ", \"fuel_used_kg\": " + json_number(s.fuel_used_kg);
+  out += ", \"aircraft\": " + json_string(t.in.profile.name);
+  out += "}";
+  std::printf("%s\n", out.c_str());
+}
+
+}  // namespace
+
+CommandRegistrar simulate_command() {
+  return {"simulate", [](CLI::App& app, int& exit_status) {
+            auto args = std::make_shared<SimulateArgs>();
+            CLI::App* cmd = app.add_subcommand("simulate", "Integrate a flight and print the seed's Table 2 line "
+                                                           "(final x, y, z, path length, extents, fuel)");
+            cmd->add_option("FLIGHT", args->flight, "Maneuver table (CSV)")->required();
+            args->sim.add_to(*cmd);
+            cmd->add_flag("--json", args->json, "Print one JSON object");
+            cmd->callback([args, &exit_status] {
+              auto inputs = load_inputs(args->flight, args->sim.aircraft_path);
+              if (!inputs) {
+                exit_status = kExitBadInput;
+                return;
+              }
+              const SimOptions options = args->sim.options();
+              const Run run{*inputs, options, summarize_flight(inputs->plan, inputs->profile, options)};
+              args->json ? print_json(args->flight, run) : print_text(args->flight, run);
+            });
+          }};
+}
+
+}  // namespace gyropanel::cli

@@ -1,0 +1,84 @@
+// gyropanel trace: the state and the instrument readings as CSV at a fixed interval.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "gyropanel/instruments.hpp"
+#include "gyropanel/trajectory.hpp"
+#include "gyropanel/units.hpp"
+
+namespace gyropanel::cli {
+namespace {
+
+struct TraceArgs {
+  std::string flight;
+  SimulationFlags sim;
+  double every_s = 10.0;
+};
+
+void print_row(const FlightState& s, const Readings& r) {
+  double fuel_kg = 0.0;
+  for (int i = 0; i < r.tank_count; ++i) fuel_kg += r.fuel_kg[std::size_t(i)];
+  std::printf("%.3f,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.3f,%.6f,%.4f,%.4f,%.6f\n",
+              s.t_s, s.maneuver, s.position.x_m, s.position.y_m, s.position.z_m,
+              units::mps_to_kmh(s.v_hor_mps), units::mps_to_kmh(s.v_vert_mps), s.heading_deg,
+              r.compass.heading_deg, r.attitude.pitch_deg, r.attitude.roll_deg, s.turn_rate_dps,
+              r.turn_slip.ball, r.rpm, r.airspeed_kt, r.vsi_fpm, r.altimeter.altitude_ft, r.mach,
+              r.oat_c, r.pressure_hpa, fuel_kg);
+}
+
+}  // namespace
+
+CommandRegistrar trace_command() {
+  return {"trace", [](CLI::App& app, int& exit_status) {
+            auto args = std::make_shared<TraceArgs>();
+            CLI::App* cmd = app.add_subcommand("trace", "CSV of the state and the instrument readings over time");
+            cmd->add_option("FLIGHT", args->flight, "Maneuver table (CSV)")->required();
+            cmd->add_option("--every", args->every_s, "Seconds between rows (plus a row at the end)")
+                ->check(CLI::PositiveNumber)
+                ->capture_default_str();
+            args->sim.add_to(*cmd);
+            cmd->callback([args, &exit_status] {
+              auto inputs = load_inputs(args->flight, args->sim.aircraft_path);
+              if (!inputs) {
+                exit_status = kExitBadInput;
+                return;
+              }
+              const SimOptions options = args->sim.options();
+              const long long samples = (long long)inputs->plan.maneuver_count() * options.steps_per_maneuver;
+              if (samples > kMaxStoredSamples) {
+                std::fprintf(stderr,
+                             "gyropanel trace: %d maneuvers x %d steps = %lld samples is more than the %lld a "
+                             "trace keeps in memory; use fewer --steps\n",
+                             inputs->plan.maneuver_count(), options.steps_per_maneuver, samples, kMaxStoredSamples);
+                exit_status = kExitUsage;
+                return;
+              }
+              const Trajectory t(std::move(inputs->plan), std::move(inputs->profile), options);
+              const double end_s = t.duration_s();
+              const long long rows = (long long)std::floor(end_s / args->every_s + 1e-9);
+              if (rows > 10'000'000) {
+                std::fprintf(stderr, "gyropanel trace: --every %g gives %lld rows; use a larger interval\n",
+                             args->every_s, rows);
+                exit_status = kExitUsage;
+                return;
+              }
+              std::printf("t_s,maneuver,x_m,y_m,z_m,v_hor_kmh,v_vert_kmh,heading_deg,compass_deg,pitch_deg,"
+                          "roll_deg,turn_rate_dps,slip_ball,rpm,airspeed_kt,vsi_fpm,altitude_ft,mach,oat_c,"
+                          "pressure_hpa,fuel_kg\n");
+              for (long long i = 0; i <= rows; ++i) {
+                const double t_s = double(i) * args->every_s;  // multiply, never accumulate
+                if (t_s > end_s) break;
+                const FlightState s = t.state_at(t_s);
+                print_row(s, read_instruments(s, t.profile()));
+              }
+              if (double(rows) * args->every_s < end_s - 1e-9) {
+                const FlightState s = t.state_at(end_s);
+                print_row(s, read_instruments(s, t.profile()));
+              }
+            });
+          }};
+}
+
+}  // namespace gyropanel::cli
