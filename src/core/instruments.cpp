@@ -64,7 +64,7 @@ TurnSlipReading read_turn_slip(double turn_rate_dps, double lateral_accel_mps2,
   // The ball sits where apparent gravity (minus the specific force) pushes it: opposite the
   // lateral specific force. Positive ball = right of centre.
   if (normal_accel_mps2 > 0.0) {
-    r.ball = std::clamp(-(lateral_accel_mps2 / normal_accel_mps2) * kBallGain, -1.0, 1.0);
+    r.ball = std::clamp(-(lateral_accel_mps2 / normal_accel_mps2) * kBallGain, -1.0, 1.0) + 0.0;  // no -0
   } else if (lateral_accel_mps2 != 0.0) {
     // No floor load (zero g or inverted): nothing holds the ball, it runs to the stop.
     r.ball = lateral_accel_mps2 > 0.0 ? -1.0 : 1.0;

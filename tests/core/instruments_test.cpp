@@ -152,6 +152,7 @@ TEST(InstrumentsTest, TurnNeedleAtStandardRate) {
   const TurnSlipReading straight = read_turn_slip(0.0, 0.0, kG);
   EXPECT_DOUBLE_EQ(straight.needle_deg, 0.0);
   EXPECT_DOUBLE_EQ(straight.ball, 0.0);
+  EXPECT_FALSE(std::signbit(straight.ball));  // prints as 0, not -0
 }
 
 TEST(InstrumentsTest, TurnNeedleStopsAtTwoAndAHalfStandardRate) {
