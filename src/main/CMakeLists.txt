@@ -5,3 +5,5 @@ if(GYROPANEL_BUILD_APP)
   target_compile_definitions(gyropanel PRIVATE GYROPANEL_HAVE_APP=1)
 endif()
 install(TARGETS gyropanel RUNTIME DESTINATION bin)
+# build/gyropanel, where README.md says it is.
+set_target_properties(gyropanel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,46 @@
+#pragma once
+// Runs the gyropanel executable as a user would and captures what it prints.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "test_support.hpp"
+
+namespace gyropanel::test {
+
+struct ProcessResult {
+  int exit_status = -1;
+  std::string out;
+  std::string err;
+};
+
+inline std::string read_all(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// args is appended to the executable path as written (the caller quotes what needs it).
+inline ProcessResult run_gyropanel(const std::string& args) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("gyropanel-cli-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
+  std::filesystem::create_directories(dir);
+  const std::string cmd = "'" + exe_path() + "' " + args + " </dev/null >'" + (dir / "out").string() +
+                          "' 2>'" + (dir / "err").string() + "'";
+  const int status = std::system(cmd.c_str());
+  ProcessResult r;
+  r.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = read_all(dir / "out");
+  r.err = read_all(dir / "err");
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+inline std::string quoted(const std::string& path) { return "'" + path + "'"; }
+
+}  // namespace gyropanel::test
