@@ -118,9 +118,9 @@ class Parser {
     return true;
   }
 
-  // Reads up to ',' or a line break; a quote here is reported once and kept literally.
-  void read_unquoted_rest(std::string& text) {
-    bool reported = false;
+  // Reads up to ',' or a line break; a quote here is kept literally and reported once,
+  // unless the caller already reported this field.
+  void read_unquoted_rest(std::string& text, bool reported = false) {
     const std::size_t from = cursor_.pos;
     while (!at_end() && cur() != ',' && !is_break(cur())) {
       if (cur() == '"' && !reported) {
@@ -157,14 +157,15 @@ class Parser {
     if (!at_end() && cur() != ',' && !is_break(cur())) {
       problem(here(), "text after the closing quote of a quoted field (a quote inside a "
                       "quoted field is written as \"\")");
-      read_unquoted_rest(field.text);
+      read_unquoted_rest(field.text, /*reported=*/true);
     }
     return true;
   }
 
   // No closing quote before the end: report it, then read the field as if unquoted from
-  // just after the quote to the end of its line, so later lines are still checked. That
-  // rescan is allowed once, which keeps the whole parse linear.
+  // just after the quote to the end of its line, so later lines are still checked. The
+  // quotes after it all came in "" pairs, so this cannot happen twice; the guard keeps the
+  // parse linear even if that reasoning were wrong.
   bool recover_unterminated(Field& field, const State& open) {
     problem(open.at, "unterminated quoted field (quote opened at " + pos_text(open.at) + ")");
     if (rescued_) return false;

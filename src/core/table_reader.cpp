@@ -448,7 +448,8 @@ class Reader {
     expected_number += 1;
     if (row.fields.size() != header_size_) {
       const std::string message = "row has " + std::to_string(row.fields.size()) +
-                                  " fields, header has " + std::to_string(header_size_);
+                                  (row.fields.size() == 1 ? " field" : " fields") +
+                                  ", header has " + std::to_string(header_size_);
       if (row.fields.size() > header_size_) error_at(row.fields[header_size_], message);
       else error(row.line, 0, message);
       return;  // the cells are probably shifted; checking them would only add noise
