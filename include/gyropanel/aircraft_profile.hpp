@@ -40,7 +40,7 @@ struct AircraftProfile {
 
   // Fuel burn grows with the square of true airspeed (the seed's section 6(e)):
   // burn = idle + (cruise - idle) * (TAS / cruise_speed)^2, drawn from all tanks in
-  // proportion to their capacity.
+  // proportion to the fuel each held at the start, so they run dry together.
   double burn_idle_kg_per_h = 8.0;
   double burn_cruise_kg_per_h = 30.0;
   double cruise_speed_kmh = 200.0;

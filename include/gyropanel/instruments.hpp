@@ -26,7 +26,8 @@ struct AttitudeReading {
 
 // Eqs 6-10: the horizon line's end points in a dial of the given radius, dial frame with
 // x right and y UP, origin at the centre. The line is a chord: offset by r*sin(pitch) below
-// the centre for nose up, rotated by -roll (the horizon rises on the right in a right bank).
+// the centre for nose up, turned counter-clockwise by +roll (the horizon rises on the right
+// in a right bank, roll > 0).
 struct HorizonLine {
   double x1, y1, x2, y2;  // (x1,y1) is the right-hand end in level flight
 };
