@@ -92,6 +92,7 @@ class Parser {
   bool read_record() {
     Record record;
     record.line = here().line;
+    record.fields.reserve(last_width_);  // tables are rectangular; saves regrowing
     for (;;) {
       Field field;
       if (!read_field(field)) return false;
@@ -104,6 +105,7 @@ class Parser {
       consume_break();  // read_field stops only at ',', a line break or the end
       break;
     }
+    last_width_ = record.fields.size();
     doc_.records.push_back(std::move(record));
     return true;
   }
@@ -182,6 +184,7 @@ class Parser {
   Document doc_;
   bool seen_break_ = false;
   bool rescued_ = false;
+  std::size_t last_width_ = 1;
 };
 
 }  // namespace
