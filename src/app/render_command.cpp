@@ -1,0 +1,155 @@
+// gyropanel render: the panel (or one instrument) at a time, or a PNG sequence, drawn by the
+// same code as the window through SDL's software renderer. No display needed.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include "app_entry.hpp"
+#include "commands.hpp"
+#include "flight_session.hpp"
+#include "panel_painter.hpp"
+#include "render_command.hpp"
+
+namespace gyropanel::app {
+
+namespace {
+
+struct RenderArgs {
+  std::string flight;
+  std::string at;
+  std::string out;
+  std::string size = "1280x800";
+  std::string instrument;
+  std::string frames;
+  std::string units = "aviation";
+  cli::SimulationFlags sim;
+};
+
+int usage_error(const std::string& message) {
+  std::fprintf(stderr, "gyropanel render: %s\n", message.c_str());
+  return cli::kExitUsage;
+}
+
+int run_render(const RenderArgs& a) {
+  // Check every option before the (possibly long) simulation.
+  const auto size = parse_size(a.size);
+  if (!size) return usage_error("--size '" + a.size + "' is not WxH (e.g. 1280x800, 16 to 16384 each)");
+  std::optional<gauges::InstrumentId> instrument;
+  if (!a.instrument.empty()) {
+    instrument = gauges::parse_instrument(a.instrument);
+    if (!instrument) {
+      std::string names;
+      for (const auto& n : gauges::instrument_names()) names += (names.empty() ? "" : ", ") + n;
+      return usage_error("--instrument '" + a.instrument + "' is not one of: " + names);
+    }
+  }
+  std::optional<double> at;
+  std::optional<FrameRange> frames;
+  if (!a.frames.empty()) {
+    if (!a.at.empty()) return usage_error("give either --at or --frames, not both");
+    frames = parse_frames(a.frames);
+    if (!frames)
+      return usage_error("--frames '" + a.frames + "' is not FROM:TO:STEP in seconds (e.g. 0:600:2)");
+  } else {
+    if (a.at.empty()) return usage_error("--at SECONDS|MM:SS (or --frames FROM:TO:STEP) is required");
+    at = parse_time(a.at);
+    if (!at) return usage_error("--at '" + a.at + "' is not a time: use SECONDS (90, 12.5) or MM:SS (1:30)");
+  }
+  const gauges::UnitSystem units = a.units == "si" ? gauges::UnitSystem::Si : gauges::UnitSystem::Aviation;
+
+  auto inputs = cli::load_inputs(a.flight, a.sim.aircraft_path);
+  if (!inputs) return cli::kExitBadInput;
+  std::string error;
+  auto session = make_session(std::move(inputs->plan), std::move(inputs->profile), a.sim.options(),
+                              a.flight, &error);
+  if (!session) return usage_error(error);
+  const double duration = session->duration_s();
+  const auto past_end = [&](double t) {
+    return t > duration + 1e-9;
+  };
+  if (at && past_end(*at))
+    return usage_error("--at " + a.at + " is past the end of the flight (" +
+                       gauges::format_clock(duration) + " = " + std::to_string(duration) + " s)");
+  if (frames && past_end(frames->from_s))
+    return usage_error("--frames starts past the end of the flight (" + std::to_string(duration) + " s)");
+
+  const auto [w, h] = *size;
+  std::unique_ptr<OffscreenRenderer> renderer;
+  try {
+    renderer = std::make_unique<OffscreenRenderer>(w, h);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gyropanel render: %s\n", e.what());
+    return cli::kExitBadInput;
+  }
+  const int tanks = int(session->profile().tanks.size());
+  const ImVec2 lo(0, 0), hi{float(w), float(h)};
+  const gauges::PanelLayout layout =
+      instrument ? gauges::layout_single(*instrument, lo, hi, tanks) : gauges::layout_panel(lo, hi, tanks);
+
+  const auto render_one = [&](double t, const std::string& path) {
+    renderer->render(layout, session->data_at(t), units, &session->profile());
+    std::string err;
+    if (!renderer->write_png(path, &err)) {
+      std::fprintf(stderr, "gyropanel render: cannot write %s: %s\n", path.c_str(), err.c_str());
+      return false;
+    }
+    return true;
+  };
+
+  if (at) {
+    if (!render_one(*at, a.out)) return cli::kExitBadInput;
+    std::printf("%s: %dx%d at %s (t = %.3f s)\n", a.out.c_str(), w, h,
+                gauges::format_clock(*at).c_str(), *at);
+    return cli::kExitOk;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(a.out, ec);
+  if (ec) {
+    std::fprintf(stderr, "gyropanel render: cannot create directory %s: %s\n", a.out.c_str(),
+                 ec.message().c_str());
+    return cli::kExitBadInput;
+  }
+  const double to = std::min(frames->to_s, duration);
+  const long long count = (long long)std::floor((to - frames->from_s) / frames->step_s + 1e-9) + 1;
+  for (long long i = 0; i < count; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05lld.png", i);
+    const std::string path = (std::filesystem::path(a.out) / name).string();
+    if (!render_one(frames->from_s + double(i) * frames->step_s, path)) return cli::kExitBadInput;
+  }
+  std::printf("%s: %lld frames %dx%d from %.3f s to %.3f s every %.3f s "
+              "(ffmpeg -framerate 30 -i %s/frame_%%05d.png out.mp4)\n",
+              a.out.c_str(), count, w, h, frames->from_s, frames->from_s + double(count - 1) * frames->step_s,
+              frames->step_s, a.out.c_str());
+  return cli::kExitOk;
+}
+
+}  // namespace
+
+cli::CommandRegistrar render_command() {
+  return {"render", [](CLI::App& app, int& exit_status) {
+            auto args = std::make_shared<RenderArgs>();
+            CLI::App* cmd = app.add_subcommand(
+                "render", "Draw the panel (or one instrument) at a time into a PNG, headless");
+            cmd->add_option("FLIGHT", args->flight, "Maneuver table (CSV)")->required();
+            cmd->add_option("--at", args->at, "Flight time: SECONDS or MM:SS");
+            cmd->add_option("--out", args->out, "Output PNG (with --frames: a directory)")->required();
+            cmd->add_option("--size", args->size, "Image size WxH")->capture_default_str();
+            cmd->add_option("--instrument", args->instrument,
+                            "Draw one instrument: compass, attitude, turn-slip, rpm, altimeter, vsi, "
+                            "airspeed, mach, fuel, temperature, pressure, clock");
+            cmd->add_option("--frames", args->frames,
+                            "FROM:TO:STEP in seconds: a numbered PNG sequence in the --out directory");
+            cmd->add_option("--units", args->units, "aviation (kt, ft, fpm) or si (km/h, m, m/s)")
+                ->check(CLI::IsMember({"aviation", "si"}))
+                ->capture_default_str();
+            args->sim.add_to(*cmd);
+            cmd->callback([args, &exit_status] { exit_status = run_render(*args); });
+          }};
+}
+
+std::vector<cli::CommandRegistrar> headless_commands() { return {render_command()}; }
+
+}  // namespace gyropanel::app

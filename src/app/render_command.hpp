@@ -1,0 +1,6 @@
+#pragma once
+#include "cli.hpp"
+
+namespace gyropanel::app {
+cli::CommandRegistrar render_command();
+}

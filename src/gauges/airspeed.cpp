@@ -1,0 +1,76 @@
+// Airspeed indicator: knots (km/h in SI) with the aircraft profile's coloured arcs.
+#include <cmath>
+#include <cstdio>
+
+#include "gauges.hpp"
+
+namespace gyropanel::gauges {
+
+namespace {
+constexpr float kA0 = 20.0f, kA1 = 340.0f;
+constexpr double kKmhPerKt = 1.852;
+
+double dial_max(const GaugeStyle& style) {
+  const double kt = style.dial().airspeed_max_kt;
+  return style.units == UnitSystem::Si ? kt * kKmhPerKt : kt;
+}
+double to_dial(const GaugeStyle& style, double kt) {
+  return style.units == UnitSystem::Si ? kt * kKmhPerKt : kt;
+}
+ImU32 arc_colour(SpeedArc::Colour c) {
+  switch (c) {
+    case SpeedArc::Colour::White: return colour::kArcWhite;
+    case SpeedArc::Colour::Green: return colour::kArcGreen;
+    case SpeedArc::Colour::Yellow: return colour::kArcYellow;
+    case SpeedArc::Colour::Red: return colour::kArcRed;
+  }
+  return colour::kArcGreen;
+}
+}  // namespace
+
+void draw_airspeed_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
+  dial_case(dl, c, r);
+  const double max = dial_max(style);
+  const float fr = face_radius(r);
+  // Arcs first, so the graduations are drawn over them. The white (flap) arc sits inside.
+  for (const SpeedArc& arc : style.dial().airspeed_arcs) {
+    const float a0 = value_angle(to_dial(style, arc.from_kt), 0, max, kA0, kA1);
+    const float a1 = value_angle(to_dial(style, arc.to_kt), 0, max, kA0, kA1);
+    if (arc.colour == SpeedArc::Colour::White)
+      arc_band(dl, c, fr - 0.16f * r, fr - 0.11f * r, a0, a1, arc_colour(arc.colour));
+    else if (arc.colour == SpeedArc::Colour::Red && arc.to_kt - arc.from_kt < 0.03 * style.dial().airspeed_max_kt)
+      tick(dl, c, fr - 0.16f * r, fr, a0, colour::kArcRed, line_width(r) * 2.0f);
+    else
+      arc_band(dl, c, fr - 0.07f * r, fr, a0, a1, arc_colour(arc.colour));
+  }
+  RoundScale s;
+  s.v0 = 0.0;
+  s.v1 = max;
+  s.a0 = kA0;
+  s.a1 = kA1;
+  s.major = nice_step(max, 9);
+  s.minor = s.major / 4.0;
+  s.skip_first_label = true;
+  draw_round_scale(dl, c, r, s, style);
+  text_centred(dl, style, r * 0.11f, ImVec2(c.x, c.y - r * 0.30f), colour::kMark, "AIRSPEED");
+  text_centred(dl, style, r * 0.10f, ImVec2(c.x, c.y - r * 0.17f), colour::kMarkDim,
+               style.units == UnitSystem::Si ? "KM/H" : "KNOTS");
+}
+
+void draw_airspeed_indicators(ImDrawList* dl, ImVec2 c, float r, double airspeed_kt,
+                              const GaugeStyle& style) {
+  const double v = to_dial(style, airspeed_kt);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f %s", v, style.units == UnitSystem::Si ? "km/h" : "kt");
+  readout(dl, style, r * 0.12f, ImVec2(c.x, c.y + r * 0.42f), buf);
+  pointer(dl, c, r * 0.80f, r * 0.12f, std::max(1.5f, r * 0.035f),
+          value_angle(v, 0.0, dial_max(style), kA0, kA1), colour::kNeedle);
+  hub(dl, c, r * 0.07f);
+}
+
+void draw_airspeed(ImDrawList* dl, ImVec2 c, float r, double airspeed_kt, const GaugeStyle& style) {
+  draw_airspeed_face(dl, c, r, style);
+  draw_airspeed_indicators(dl, c, r, airspeed_kt, style);
+}
+
+}  // namespace gyropanel::gauges

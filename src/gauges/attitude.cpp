@@ -1,0 +1,120 @@
+// Attitude indicator (the seed's section 3, Eqs 4-10). The sphere is drawn in the dial frame
+// (x right, y up, origin at the centre) and flipped to screen coordinates at the end.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "gauges.hpp"
+
+namespace gyropanel::gauges {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+ImVec2 to_screen(ImVec2 c, double x, double y) { return ImVec2(float(c.x + x), float(c.y - y)); }
+
+// Arc of the sphere from angle a0 (radians, counter-clockwise from +x in the dial frame)
+// spanning span radians; counter-clockwise in the dial frame is clockwise on screen, the
+// winding ImGui's anti-aliased fill wants. A circle segment is convex.
+void fill_segment(ImDrawList* dl, ImVec2 c, double radius, double a0, double span, ImU32 col) {
+  if (span <= 1e-6) return;
+  const int n = std::max(3, int(span / (2.0 * kPi) * 128.0) + 2);
+  std::vector<ImVec2> pts;
+  pts.reserve(std::size_t(n) + 1);
+  for (int i = 0; i <= n; ++i) {
+    const double a = a0 + span * double(i) / double(n);
+    pts.push_back(to_screen(c, radius * std::cos(a), radius * std::sin(a)));
+  }
+  dl->AddConvexPolyFilled(pts.data(), int(pts.size()), col);
+}
+
+}  // namespace
+
+void draw_attitude_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
+  dial_case(dl, c, r);
+  const float fr = face_radius(r);
+  const float lw = line_width(r);
+  // Roll scale on the fixed ring: 0 on the horizontal axis, 90 on the vertical one, the 4
+  // principal divisions at 45 and 5 secondary subdivisions in each 45-degree sector.
+  for (int i = 0; i < 40; ++i) {
+    const float a = float(i) * 9.0f;
+    const bool main = i % 5 == 0;
+    tick(dl, c, main ? fr - 0.09f * r : fr - 0.05f * r, fr, a,
+         main ? colour::kMark : colour::kMarkDim, main ? lw * 1.4f : lw * 0.8f);
+  }
+  for (int i = 0; i < 8; ++i) {
+    const int dial_angle = i * 45;
+    const int bank = 90 - std::abs(((dial_angle + 90) % 180) - 90);  // 90 top/bottom, 0 at sides
+    const char* label = bank == 90 ? "90" : bank == 45 ? "45" : "0";
+    text_centred(dl, style, r * 0.10f, polar(c, r * 0.775f, float(dial_angle)), colour::kMark,
+                 label);
+  }
+}
+
+void draw_attitude_indicators(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& reading,
+                              const GaugeStyle& style) {
+  const double rs = attitude_sphere_radius(r);
+  const double pitch = std::clamp(reading.pitch_deg, -90.0, 90.0) * kDeg;
+  const double roll = std::fmod(reading.roll_deg, 360.0) * kDeg;  // any roll: no tumbling
+
+  // Eqs 6-10: the horizon chord, offset by r sin(pitch) and turned by the roll.
+  const HorizonLine h = horizon_endpoints(reading.roll_deg, reading.pitch_deg, rs);
+  // The sky is the arc from the chord's right-hand end counter-clockwise to its left-hand
+  // end: it starts at angle roll - pitch and spans 180 + 2 pitch degrees.
+  const double sky_from = roll - pitch;
+  const double sky_span = kPi + 2.0 * pitch;
+  fill_segment(dl, c, rs, sky_from, sky_span, colour::kSky);
+  fill_segment(dl, c, rs, sky_from + sky_span, 2.0 * kPi - sky_span, colour::kGround);
+
+  const float lw = line_width(r);
+  if (std::fabs(reading.pitch_deg) < 89.9)
+    dl->AddLine(to_screen(c, h.x1, h.y1), to_screen(c, h.x2, h.y2), colour::kHorizon, lw * 1.2f);
+
+  // Pitch ladder: the line for pitch angle a sits at rs sin(a - pitch) along the sky normal
+  // (the same projection as the horizon's Eq 10), parallel to the horizon.
+  const double nx = -std::sin(roll), ny = std::cos(roll);  // towards the sky
+  const double tx = std::cos(roll), ty = std::sin(roll);   // along the horizon, to the right
+  for (int a = -90; a <= 90; a += 5) {
+    if (a == 0) continue;
+    const double rel = double(a) * kDeg - pitch;
+    if (std::fabs(rel) >= kPi / 2.0) continue;
+    const double s = rs * std::sin(rel);
+    if (std::fabs(s) > rs * 0.72) continue;
+    if (a % 10 != 0 && std::fabs(rel) > 25.0 * kDeg) continue;
+    const bool labelled = a % 10 == 0;
+    const double chord = std::sqrt(std::max(0.0, rs * rs - s * s)) * 0.85;
+    const double half = std::min(chord, rs * (labelled ? (a % 30 == 0 ? 0.32 : 0.22) : 0.11));
+    const double mx = nx * s, my = ny * s;
+    const ImU32 col = colour::kHorizon;
+    dl->AddLine(to_screen(c, mx + tx * half, my + ty * half),
+                to_screen(c, mx - tx * half, my - ty * half), col, labelled ? lw : lw * 0.7f);
+    if (labelled && half > rs * 0.2) {
+      const std::string label = std::to_string(std::abs(a));
+      const double off = half + rs * 0.12;
+      text_centred(dl, style, r * 0.085f, to_screen(c, mx + tx * off, my + ty * off), col, label);
+      text_centred(dl, style, r * 0.085f, to_screen(c, mx - tx * off, my - ty * off), col, label);
+    }
+  }
+
+  // The fixed aircraft: wings, the nose dot, and a thin ring around the sphere.
+  dl->AddCircle(c, float(rs), colour::kBezelEdge, 96, lw);
+  const float wing_in = float(rs) * 0.18f, wing_out = float(rs) * 0.60f;
+  const float wt = std::max(2.0f, r * 0.035f);
+  dl->AddLine(ImVec2(c.x - wing_out, c.y), ImVec2(c.x - wing_in, c.y), colour::kSymbol, wt);
+  dl->AddLine(ImVec2(c.x - wing_in, c.y), ImVec2(c.x - wing_in * 0.6f, c.y + wing_in * 0.5f),
+              colour::kSymbol, wt);
+  dl->AddLine(ImVec2(c.x + wing_out, c.y), ImVec2(c.x + wing_in, c.y), colour::kSymbol, wt);
+  dl->AddLine(ImVec2(c.x + wing_in, c.y), ImVec2(c.x + wing_in * 0.6f, c.y + wing_in * 0.5f),
+              colour::kSymbol, wt);
+  dl->AddCircleFilled(c, std::max(2.0f, r * 0.03f), colour::kSymbol, 16);
+}
+
+void draw_attitude(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& reading,
+                   const GaugeStyle& style) {
+  draw_attitude_face(dl, c, r, style);
+  draw_attitude_indicators(dl, c, r, reading, style);
+}
+
+}  // namespace gyropanel::gauges

@@ -1,0 +1,41 @@
+// Mach meter.
+#include <cstdio>
+
+#include "gauges.hpp"
+
+namespace gyropanel::gauges {
+
+namespace {
+constexpr float kA0 = -135.0f, kA1 = 135.0f;
+}
+
+void draw_mach_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
+  dial_case(dl, c, r);
+  const double max = style.dial().mach_max;
+  RoundScale s;
+  s.v0 = 0.0;
+  s.v1 = max;
+  s.a0 = kA0;
+  s.a1 = kA1;
+  s.major = nice_step(max, 5);
+  s.minor = s.major / 5.0;
+  s.label_decimals = s.major < 0.1 ? 2 : 1;
+  draw_round_scale(dl, c, r, s, style);
+  text_centred(dl, style, r * 0.14f, ImVec2(c.x, c.y - r * 0.30f), colour::kMark, "MACH");
+}
+
+void draw_mach_indicators(ImDrawList* dl, ImVec2 c, float r, double mach, const GaugeStyle& style) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "M %.3f", mach);
+  readout(dl, style, r * 0.12f, ImVec2(c.x, c.y + r * 0.42f), buf);
+  pointer(dl, c, r * 0.80f, r * 0.12f, std::max(1.5f, r * 0.035f),
+          value_angle(mach, 0.0, style.dial().mach_max, kA0, kA1), colour::kNeedle);
+  hub(dl, c, r * 0.07f);
+}
+
+void draw_mach(ImDrawList* dl, ImVec2 c, float r, double mach, const GaugeStyle& style) {
+  draw_mach_face(dl, c, r, style);
+  draw_mach_indicators(dl, c, r, mach, style);
+}
+
+}  // namespace gyropanel::gauges

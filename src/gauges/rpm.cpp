@@ -1,0 +1,48 @@
+// RPM indicator (the seed's section 5): 5 main divisions with 5 subdivisions each.
+#include <cmath>
+
+#include "gauges.hpp"
+
+namespace gyropanel::gauges {
+
+namespace {
+constexpr float kA0 = -135.0f, kA1 = 135.0f;
+}
+
+void draw_rpm_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
+  dial_case(dl, c, r);
+  const double max = style.dial().rpm_max_dial;
+  RoundScale s;
+  s.v0 = 0.0;
+  s.v1 = max;
+  s.a0 = kA0;
+  s.a1 = kA1;
+  s.major = max / 5.0;
+  s.minor = max / 25.0;
+  s.label_divisor = 100.0;
+  draw_round_scale(dl, c, r, s, style);
+  // The engine's normal band, idle to maximum.
+  const float fr = face_radius(r);
+  const AircraftProfile& p = style.dial();
+  arc_band(dl, c, fr - 0.035f * r, fr, value_angle(p.rpm_idle, 0, max, kA0, kA1),
+           value_angle(p.rpm_max, 0, max, kA0, kA1), colour::kArcGreen);
+  tick(dl, c, fr - 0.14f * r, fr, value_angle(p.rpm_max, 0, max, kA0, kA1), colour::kArcRed,
+       line_width(r) * 1.6f);
+  text_centred(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.24f), colour::kMark, "RPM");
+  text_centred(dl, style, r * 0.09f, ImVec2(c.x, c.y + r * 0.36f), colour::kMarkDim, "x100");
+}
+
+void draw_rpm_indicators(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& style) {
+  const double max = style.dial().rpm_max_dial;
+  readout(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.56f), format_number(std::round(rpm), 0));
+  pointer(dl, c, r * 0.78f, r * 0.12f, std::max(1.5f, r * 0.035f),
+          value_angle(rpm, 0.0, max, kA0, kA1), colour::kNeedle);
+  hub(dl, c, r * 0.07f);
+}
+
+void draw_rpm(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& style) {
+  draw_rpm_face(dl, c, r, style);
+  draw_rpm_indicators(dl, c, r, rpm, style);
+}
+
+}  // namespace gyropanel::gauges

@@ -1,0 +1,74 @@
+// Vertical speed indicator: 0 at 9 o'clock, climb clockwise (up), descent anticlockwise.
+#include <cmath>
+#include <cstdio>
+
+#include "gauges.hpp"
+
+namespace gyropanel::gauges {
+
+namespace {
+constexpr float kZero = 270.0f, kSweep = 170.0f;
+
+struct VsiRange {
+  double max;        // full scale, in the dial's unit
+  double major, minor;
+  double divisor;    // labels are value / divisor
+  const char* unit;
+};
+VsiRange range(const GaugeStyle& style) {
+  const double fpm = style.dial().vsi_max_fpm;
+  if (style.units == UnitSystem::Si) {
+    const double mps = std::max(1.0, std::round(fpm * 0.00508));
+    const double major = nice_step(mps, 5);
+    return {mps, major, major / 5.0, 1.0, "M/S"};
+  }
+  const double major = nice_step(fpm, 4);
+  return {fpm, major, major / 5.0, 100.0, "100 FT/MIN"};
+}
+}  // namespace
+
+void draw_vsi_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
+  dial_case(dl, c, r);
+  const VsiRange v = range(style);
+  RoundScale s;
+  s.v0 = -v.max;
+  s.v1 = v.max;
+  s.a0 = kZero - kSweep;
+  s.a1 = kZero + kSweep;
+  s.major = v.major;
+  s.minor = v.minor;
+  s.label_divisor = v.divisor;
+  s.absolute_labels = true;
+  draw_round_scale(dl, c, r, s, style);
+  text_centred(dl, style, r * 0.11f, ImVec2(c.x - r * 0.42f, c.y - r * 0.22f), colour::kMark, "UP");
+  text_centred(dl, style, r * 0.11f, ImVec2(c.x - r * 0.42f, c.y + r * 0.22f), colour::kMark, "DN");
+  text_centred(dl, style, r * 0.10f, ImVec2(c.x + r * 0.22f, c.y - r * 0.10f), colour::kMark,
+               "VERTICAL");
+  text_centred(dl, style, r * 0.10f, ImVec2(c.x + r * 0.22f, c.y + r * 0.02f), colour::kMark, "SPEED");
+  text_centred(dl, style, r * 0.08f, ImVec2(c.x + r * 0.22f, c.y + r * 0.14f), colour::kMarkDim,
+               v.unit);
+}
+
+void draw_vsi_indicators(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm,
+                         double vertical_speed_mps, const GaugeStyle& style) {
+  const VsiRange v = range(style);
+  const bool si = style.units == UnitSystem::Si;
+  const double value = si ? vertical_speed_mps : vsi_fpm;
+  char buf[32];
+  if (si)
+    std::snprintf(buf, sizeof buf, "%+.1f", vertical_speed_mps);
+  else
+    std::snprintf(buf, sizeof buf, "%+.0f", vsi_fpm);
+  readout(dl, style, r * 0.12f, ImVec2(c.x + r * 0.22f, c.y + r * 0.45f), buf);
+  pointer(dl, c, r * 0.80f, r * 0.12f, std::max(1.5f, r * 0.035f),
+          value_angle(value, -v.max, v.max, kZero - kSweep, kZero + kSweep), colour::kNeedle);
+  hub(dl, c, r * 0.07f);
+}
+
+void draw_vsi(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm, double vertical_speed_mps,
+              const GaugeStyle& style) {
+  draw_vsi_face(dl, c, r, style);
+  draw_vsi_indicators(dl, c, r, vsi_fpm, vertical_speed_mps, style);
+}
+
+}  // namespace gyropanel::gauges
