@@ -198,7 +198,10 @@ constexpr std::array<ColumnSpec, kColumnCount> kColumns{{
 
 std::string column_list() {
   std::string out;
-  for (const auto& c : kColumns) out += (out.empty() ? "" : ", ") + std::string(c.name);
+  for (const auto& c : kColumns) {
+    if (!out.empty()) out += ", ";
+    out += c.name;
+  }
   return out;
 }
 

@@ -191,7 +191,10 @@ TEST(CsvEscape, WrittenRecordsParseBackIdentically) {
       {"#first", " padded ", "q\"uote", ""}, {"multi\r\nline", "a,b", "plain", "\t"}};
   std::string text;
   for (const auto& row : rows) {
-    for (std::size_t i = 0; i < row.size(); ++i) text += (i ? "," : "") + escape_field(row[i]);
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (i > 0) text += ',';
+      text += escape_field(row[i]);
+    }
     text += "\r\n";
   }
   const Document doc = parse(text);

@@ -558,9 +558,12 @@ TEST(TableReaderDiagnostics, HasErrorsIgnoresWarnings) {
 void check_invariants(const TableReadResult& r, const std::string& name) {
   EXPECT_EQ(r.plan.has_value(), !has_errors(r.diagnostics)) << name;
   EXPECT_LE(r.diagnostics.size(), std::size_t(kMaxDiagnostics) + 1) << name;
-  for (std::size_t i = 1; i < r.diagnostics.size(); ++i)
-    if (r.diagnostics[i].line != 0 || i + 1 != r.diagnostics.size())  // the final cap note
+  for (std::size_t i = 1; i < r.diagnostics.size(); ++i) {
+    const bool cap_note = i + 1 == r.diagnostics.size() && r.diagnostics[i].line == 0;
+    if (!cap_note) {
       EXPECT_LE(r.diagnostics[i - 1].line, r.diagnostics[i].line) << name;
+    }
+  }
   if (r.plan) {
     EXPECT_GE(r.plan->maneuvers.size(), 2u) << name;
     EXPECT_EQ(r.plan->maneuvers[0].duration_s, 0.0) << name;

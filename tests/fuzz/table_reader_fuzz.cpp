@@ -51,8 +51,10 @@ void check_round_trip(std::string_view text) {
       written += "\"\"\n";  // an empty line would be a blank line
       continue;
     }
-    for (std::size_t i = 0; i < record.fields.size(); ++i)
-      written += (i ? "," : "") + csv::escape_field(record.fields[i].text);
+    for (std::size_t i = 0; i < record.fields.size(); ++i) {
+      if (i > 0) written += ',';
+      written += csv::escape_field(record.fields[i].text);
+    }
     written += '\n';
   }
   const csv::Document again = csv::parse(written);
