@@ -42,10 +42,15 @@ void euler_segment(const Segment& s, int n, FinalPosition& out) {
   const double dw = (s.v_vert1_mps - s.v_vert0_mps) / n;
   const double dh = (s.heading1_rad - s.heading0_rad) / n;
   const int table_size = std::min(kBlock, n);
+  // The table by repeated rotation: one sincos per maneuver, not 64 (short maneuvers of a
+  // sweep are dominated by it); 63 rotations cost about 1e-14 of accuracy.
   alignas(64) double cos_j[kBlock], sin_j[kBlock];
-  for (int j = 0; j < table_size; ++j) {
-    cos_j[j] = std::cos(j * dh);
-    sin_j[j] = std::sin(j * dh);
+  const double cos_dh = std::cos(dh), sin_dh = std::sin(dh);
+  cos_j[0] = 1.0;
+  sin_j[0] = 0.0;
+  for (int j = 1; j < table_size; ++j) {
+    cos_j[j] = cos_j[j - 1] * cos_dh - sin_j[j - 1] * sin_dh;
+    sin_j[j] = sin_j[j - 1] * cos_dh + cos_j[j - 1] * sin_dh;
   }
   double x = 0.0, y = 0.0, z = 0.0, path = 0.0;
   for (int k0 = 1; k0 <= n; k0 += kBlock) {
