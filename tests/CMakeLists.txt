@@ -21,6 +21,7 @@ gyropanel_test_program(core_tests core gyropanel_core)
 gyropanel_test_program(cli_tests cli gyropanel_cli)
 if(GYROPANEL_BUILD_APP)
   gyropanel_test_program(gauges_tests gauges gyropanel_gauges)
+  gyropanel_test_program(views_tests views gyropanel_views)
   gyropanel_test_program(app_tests app gyropanel_app)
 endif()
 
