@@ -1,0 +1,355 @@
+// gyropanel [FLIGHT.csv]: the cockpit window. SDL2 window and renderer, Dear ImGui on top, the
+// panel drawn by the same code as `gyropanel render`. Replay is paced against the wall clock.
+#include "cockpit.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+
+#include <SDL.h>
+#include <imgui.h>
+#include <imgui_impl_sdl.h>
+#include <imgui_impl_sdlrenderer.h>
+
+#include "app_entry.hpp"
+#include "commands.hpp"
+#include "gyropanel/diagnostic.hpp"
+
+namespace gyropanel::app {
+
+namespace {
+
+// Taken during static initialisation, i.e. just before main(): the start of "time to first frame".
+const auto kProcessStart = std::chrono::steady_clock::now();
+
+double ms_since_start() {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - kProcessStart).count();
+}
+
+float display_scale(SDL_Window* window) {
+  if (const char* env = std::getenv("GYROPANEL_UI_SCALE"); env && *env) {
+    const float s = float(std::atof(env));
+    if (s >= 0.5f && s <= 4.0f) return s;
+  }
+  float ddpi = 0;
+  const int display = window ? SDL_GetWindowDisplayIndex(window) : 0;
+  if (SDL_GetDisplayDPI(display < 0 ? 0 : display, &ddpi, nullptr, nullptr) == 0 && ddpi > 0)
+    return std::clamp(ddpi / 96.0f, 1.0f, 3.0f);
+  return 1.0f;
+}
+
+std::vector<double> sample_times(const Trajectory& t) {
+  std::vector<double> v;
+  v.reserve(t.samples().size());
+  for (const auto& s : t.samples()) v.push_back(s.t_s);
+  return v;
+}
+
+std::string base_name(const std::string& path) {
+  const auto slash = path.rfind('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+}  // namespace
+
+bool Cockpit::open_flight(const std::string& path, bool remember) {
+  std::vector<Diagnostic> diags;
+  auto plan = read_flight(path, &diags);
+  std::vector<std::string> lines;
+  for (const auto& d : diags) {
+    lines.push_back(format_diagnostic(d));
+    std::fprintf(stderr, "%s\n", lines.back().c_str());
+  }
+  std::optional<AircraftProfile> profile;
+  if (aircraft_path.empty()) {
+    profile = default_aircraft_profile();
+  } else {
+    auto r = read_aircraft_profile_file(aircraft_path);
+    for (const auto& d : r.diagnostics) lines.push_back(format_diagnostic(d));
+    if (r.ok) profile = std::move(r.profile);
+  }
+  std::string error;
+  std::optional<FlightSession> s;
+  if (plan && profile) s = make_session(std::move(*plan), std::move(*profile), sim, path, &error);
+  if (!s) {
+    if (!error.empty()) lines.push_back(error);
+    error_title = "Cannot open " + path;
+    error_lines = std::move(lines);
+    error_requested = true;
+    return false;
+  }
+  session = std::move(s);
+  clock.reset(session->duration_s(), sample_times(*session->trajectory));
+  clock.play();
+  if (window) SDL_SetWindowTitle(window, ("gyropanel - " + base_name(path)).c_str());
+  if (remember && path != kBuiltinFlight) {
+    add_recent_file(settings, path);
+  }
+  return true;
+}
+
+void Cockpit::set_units(gauges::UnitSystem u) {
+  if (u == units) return;
+  units = u;
+  settings.units = gauges::unit_system_name(u);
+  if (painter) painter->cache().clear();  // the faces carry the units
+}
+
+void Cockpit::toggle_fullscreen() {
+  fullscreen = !fullscreen;
+  SDL_SetWindowFullscreen(window, fullscreen ? SDL_WINDOW_FULLSCREEN_DESKTOP : 0);
+}
+
+void Cockpit::apply(KeyAction a) {
+  switch (a.action) {
+    case Action::None: break;
+    case Action::TogglePlay: clock.toggle(); break;
+    case Action::StepBack: clock.step(-1); break;
+    case Action::StepForward: clock.step(1); break;
+    case Action::Back10s: clock.seek_relative(-10.0); break;
+    case Action::Forward10s: clock.seek_relative(10.0); break;
+    case Action::Home: clock.seek(0.0); break;
+    case Action::End: clock.seek(clock.duration()); break;
+    case Action::Faster: clock.faster(); break;
+    case Action::Slower: clock.slower(); break;
+    case Action::JumpManeuver:
+      if (session && a.maneuver >= 1 && a.maneuver <= session->plan().maneuver_count())
+        clock.seek(session->maneuver_start_s(a.maneuver));
+      break;
+    case Action::Fullscreen: toggle_fullscreen(); break;
+    case Action::Quit:
+      if (show_help) show_help = false;
+      else quit = true;
+      break;
+    case Action::Help: show_help = !show_help; break;
+    case Action::ToggleLoop: clock.set_loop(!clock.loop()); break;
+    case Action::ToggleUnits:
+      set_units(units == gauges::UnitSystem::Aviation ? gauges::UnitSystem::Si : gauges::UnitSystem::Aviation);
+      break;
+    case Action::Open: open_dialog_requested = true; break;
+  }
+}
+
+namespace {
+
+int cockpit_main(Cockpit& app, const std::string& flight) {
+  // Load before touching the display: a bad table is reported the same way everywhere.
+  if (!app.open_flight(flight.empty() ? kBuiltinFlight : flight, !flight.empty())) {
+    return cli::kExitBadInput;  // the diagnostics are on stderr
+  }
+  SDL_SetHint(SDL_HINT_VIDEO_X11_NET_WM_BYPASS_COMPOSITOR, "0");
+  const auto no_display = [](const std::string& why) {
+    std::fprintf(stderr,
+                 "gyropanel: no display available (%s); use the headless commands: "
+                 "gyropanel simulate|converge|trace|check|render --help\n",
+                 why.c_str());
+    return cli::kExitUsage;
+  };
+  // SDL 2.26 quietly falls back to its invisible "offscreen" driver when there is no display;
+  // a window nobody can see is no use, so that counts as no display unless asked for.
+  const char* requested = std::getenv("SDL_VIDEODRIVER");
+  const bool explicit_driver = requested && *requested;
+  const auto env_set = [](const char* name) {
+    const char* v = std::getenv(name);
+    return v && *v;
+  };
+  if (!explicit_driver && !env_set("DISPLAY") && !env_set("WAYLAND_DISPLAY"))
+    return no_display("DISPLAY and WAYLAND_DISPLAY are not set");
+  if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0) return no_display(SDL_GetError());
+  if (const char* driver = SDL_GetCurrentVideoDriver();
+      !explicit_driver && driver && (std::strcmp(driver, "offscreen") == 0 || std::strcmp(driver, "dummy") == 0)) {
+    SDL_Quit();
+    return no_display(std::string("only SDL's ") + driver + " video driver works here");
+  }
+  // No SDL_WINDOW_ALLOW_HIGHDPI: one pixel per point, labels scaled by the display's DPI instead.
+  Uint32 flags = SDL_WINDOW_RESIZABLE;
+  if (app.settings.maximized) flags |= SDL_WINDOW_MAXIMIZED;
+  app.window = SDL_CreateWindow("gyropanel", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
+                                app.settings.window_width, app.settings.window_height, flags);
+  if (!app.window) {
+    std::fprintf(stderr,
+                 "gyropanel: no display available (cannot open a window: %s); use the headless "
+                 "commands: gyropanel simulate|converge|trace|check|render --help\n",
+                 SDL_GetError());
+    SDL_Quit();
+    return cli::kExitUsage;
+  }
+  SDL_SetWindowMinimumSize(app.window, 480, 320);
+  app.renderer = SDL_CreateRenderer(app.window, -1, SDL_RENDERER_ACCELERATED | SDL_RENDERER_PRESENTVSYNC);
+  if (!app.renderer) app.renderer = SDL_CreateRenderer(app.window, -1, SDL_RENDERER_SOFTWARE);
+  if (!app.renderer) {
+    std::fprintf(stderr, "gyropanel: cannot create a renderer: %s\n", SDL_GetError());
+    SDL_DestroyWindow(app.window);
+    SDL_Quit();
+    return cli::kExitBadInput;
+  }
+  SDL_RendererInfo info{};
+  SDL_GetRendererInfo(app.renderer, &info);
+  const bool vsync = info.flags & SDL_RENDERER_PRESENTVSYNC;
+  SDL_SetWindowTitle(app.window, ("gyropanel - " + base_name(app.session->source)).c_str());
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is ours; nothing written to the working directory
+  io.LogFilename = nullptr;
+  ImGui::StyleColorsDark();
+  ImGui_ImplSDL2_InitForSDLRenderer(app.window);
+  ImGui_ImplSDLRenderer_Init(app.renderer);
+  app.painter = std::make_unique<PanelPainter>(app.renderer);
+  app.ui_scale = display_scale(app.window);
+  ImGui::GetStyle().ScaleAllSizes(app.ui_scale);
+
+  const bool trace_startup = std::getenv("GYROPANEL_TRACE_STARTUP") != nullptr;
+  const double frame_period = 1.0 / 60.0;
+  Uint64 last = SDL_GetPerformanceCounter();
+  const double freq = double(SDL_GetPerformanceFrequency());
+  double next_frame = double(last) / freq;
+  bool minimized = false;
+  bool first_frame = true;
+  int last_w = 0, last_h = 0;
+
+  while (!app.quit) {
+    SDL_Event e;
+    while (SDL_PollEvent(&e)) {
+      ImGui_ImplSDL2_ProcessEvent(&e);
+      switch (e.type) {
+        case SDL_QUIT: app.quit = true; break;
+        case SDL_WINDOWEVENT:
+          if (e.window.event == SDL_WINDOWEVENT_CLOSE) app.quit = true;
+          if (e.window.event == SDL_WINDOWEVENT_MINIMIZED) minimized = true;
+          if (e.window.event == SDL_WINDOWEVENT_RESTORED || e.window.event == SDL_WINDOWEVENT_SHOWN ||
+              e.window.event == SDL_WINDOWEVENT_EXPOSED || e.window.event == SDL_WINDOWEVENT_MAXIMIZED)
+            minimized = false;
+          if (e.window.event == SDL_WINDOWEVENT_DISPLAY_CHANGED) {
+            const float s = display_scale(app.window);
+            if (s != app.ui_scale) {
+              ImGui::GetStyle().ScaleAllSizes(s / app.ui_scale);
+              app.ui_scale = s;  // the fonts are rebuilt below, which drops the faces
+            }
+          }
+          break;
+        case SDL_DROPFILE:
+          if (e.drop.file) {
+            app.open_flight(e.drop.file);
+            SDL_free(e.drop.file);
+          }
+          break;
+        case SDL_KEYDOWN:
+          if (!io.WantTextInput && !ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId))
+            app.apply(key_action(e.key.keysym.sym, e.key.keysym.mod));
+          else if (e.key.keysym.sym == SDLK_ESCAPE && app.show_help)
+            app.show_help = false;
+          break;
+        default: break;
+      }
+    }
+    const Uint64 now = SDL_GetPerformanceCounter();
+    const double dt = double(now - last) / freq;
+    last = now;
+    app.clock.advance(dt);
+    if (minimized || (SDL_GetWindowFlags(app.window) & SDL_WINDOW_MINIMIZED)) {
+      SDL_WaitEventTimeout(nullptr, 100);  // nothing to draw: sleep until something happens
+      continue;
+    }
+
+    int w = 0, h = 0;
+    SDL_GetRendererOutputSize(app.renderer, &w, &h);
+    int ww = 0, wh = 0;
+    SDL_GetWindowSize(app.window, &ww, &wh);
+    io.FontGlobalScale = 1.0f;
+    if (w != last_w || h != last_h) {
+      app.painter->cache().clear();  // new size: the faces are drawn again, once
+      last_w = w;
+      last_h = h;
+    }
+    const float top = app.menu_height(), bottom = app.controls_height();
+    const gauges::PanelLayout layout = gauges::layout_panel(
+        ImVec2(0, top), ImVec2(float(ww), std::max(top + 10.0f, float(wh) - bottom)),
+        int(app.session->profile().tanks.size()));
+    app.painter->prepare(layout, app.ui_px(), true);
+
+    ImGui_ImplSDLRenderer_NewFrame();
+    ImGui_ImplSDL2_NewFrame();
+    ImGui::NewFrame();
+    app.draw_ui();
+    app.painter->paint(ImGui::GetBackgroundDrawList(), layout, app.session->data_at(app.clock.time()),
+                       app.units, &app.session->profile());
+    ImGui::Render();
+    const ImU32 bg = gauges::colour::kPanel;
+    SDL_SetRenderDrawColor(app.renderer, bg & 0xFF, (bg >> 8) & 0xFF, (bg >> 16) & 0xFF, 255);
+    SDL_RenderClear(app.renderer);
+    ImGui_ImplSDLRenderer_RenderDrawData(ImGui::GetDrawData());
+    SDL_RenderPresent(app.renderer);
+    if (first_frame) {
+      first_frame = false;
+      if (trace_startup)
+        std::fprintf(stderr, "gyropanel: first frame after %.1f ms (renderer %s%s)\n", ms_since_start(),
+                     info.name, vsync ? ", vsync" : "");
+    }
+    // Pace at 60 frames per second when the renderer does not wait for vsync itself.
+    if (!vsync && !app.clock.as_fast_as_possible()) {
+      next_frame += frame_period;
+      const double t = double(SDL_GetPerformanceCounter()) / freq;
+      if (next_frame > t) SDL_Delay(Uint32((next_frame - t) * 1000.0));
+      else if (t - next_frame > frame_period) next_frame = t;  // behind: don't try to catch up
+    }
+  }
+
+  // Remember the window and the layout.
+  const Uint32 wf = SDL_GetWindowFlags(app.window);
+  app.settings.maximized = wf & SDL_WINDOW_MAXIMIZED;
+  if (!app.fullscreen && !app.settings.maximized)
+    SDL_GetWindowSize(app.window, &app.settings.window_width, &app.settings.window_height);
+  app.settings.loop = app.clock.loop();
+  if (!app.clock.as_fast_as_possible()) app.settings.speed = app.clock.speed();
+  std::string error;
+  if (!save_settings(app.settings_file, app.settings, &error))
+    std::fprintf(stderr, "gyropanel: settings not saved: %s\n", error.c_str());
+
+  app.painter.reset();
+  ImGui_ImplSDLRenderer_Shutdown();
+  ImGui_ImplSDL2_Shutdown();
+  ImGui::DestroyContext();
+  SDL_DestroyRenderer(app.renderer);
+  SDL_DestroyWindow(app.window);
+  SDL_Quit();
+  return cli::kExitOk;
+}
+
+}  // namespace
+
+int run_cockpit(int argc, char** argv) {
+  CLI::App cli_app{"gyropanel: the cockpit window. gyropanel [FLIGHT.csv] [--aircraft FILE]", "gyropanel"};
+  std::string flight;
+  std::string units;
+  cli::SimulationFlags sim;
+  cli_app.add_option("FLIGHT", flight, "Maneuver table (CSV); default: the built-in flight 1");
+  sim.add_to(cli_app);
+  cli_app.add_option("--units", units, "aviation or si (default: as last time)")
+      ->check(CLI::IsMember({"aviation", "si"}));
+  try {
+    cli_app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli_app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "gyropanel: %s\nRun 'gyropanel --help' for usage.\n", e.what());
+    return cli::kExitUsage;
+  }
+  Cockpit app;
+  app.settings_file = settings_path();
+  app.settings = load_settings(app.settings_file);
+  app.aircraft_path = sim.aircraft_path;
+  app.sim = sim.options();
+  app.units = (units.empty() ? app.settings.units : units) == "si" ? gauges::UnitSystem::Si
+                                                                   : gauges::UnitSystem::Aviation;
+  app.settings.units = gauges::unit_system_name(app.units);
+  app.clock.set_loop(app.settings.loop);
+  app.clock.set_speed(app.settings.speed);
+  return cockpit_main(app, flight);
+}
+
+}  // namespace gyropanel::app

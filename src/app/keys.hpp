@@ -1,0 +1,28 @@
+#pragma once
+// The cockpit's keyboard: one table from key to action, shared by the event loop, the help
+// overlay and the tests.
+#include <cstdint>
+#include <vector>
+
+namespace gyropanel::app {
+
+enum class Action {
+  None, TogglePlay, StepBack, StepForward, Back10s, Forward10s, Home, End, Faster, Slower,
+  JumpManeuver, Fullscreen, Quit, Help, ToggleLoop, ToggleUnits, Open,
+};
+
+struct KeyAction {
+  Action action = Action::None;
+  int maneuver = 0;  // for JumpManeuver: 1 ... 9
+};
+
+// key is an SDL_Keycode, mod an SDL_Keymod mask.
+KeyAction key_action(std::int32_t key, std::uint16_t mod);
+
+struct ShortcutHelp {
+  const char* keys;
+  const char* what;
+};
+const std::vector<ShortcutHelp>& shortcut_help();
+
+}  // namespace gyropanel::app

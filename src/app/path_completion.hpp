@@ -1,0 +1,17 @@
+#pragma once
+// Tab completion of a typed file path, for the File > Open box.
+#include <string>
+#include <vector>
+
+namespace gyropanel::app {
+
+struct Completion {
+  std::string completed;                // the text extended by the longest common prefix
+  std::vector<std::string> candidates;  // every match (file names, directories end in '/')
+};
+
+// Completes the last path component of typed against the directory's entries. Directories
+// and *.csv files are offered; "~/" means $HOME.
+Completion complete_path(const std::string& typed);
+
+}  // namespace gyropanel::app

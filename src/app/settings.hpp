@@ -1,0 +1,38 @@
+#pragma once
+// What the cockpit remembers between runs, in $XDG_CONFIG_HOME/gyropanel/settings.ini
+// (~/.config when XDG_CONFIG_HOME is unset or not absolute), never the working directory.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gyropanel::app {
+
+struct Settings {
+  int window_width = 1280;
+  int window_height = 800;
+  bool maximized = false;
+  std::string units = "aviation";  // "aviation" | "si"
+  bool show_controls = true;       // the replay bar under the panel (layout)
+  bool loop = false;
+  double speed = 1.0;
+  std::vector<std::string> recent_files;  // most recent first, absolute paths
+};
+inline constexpr std::size_t kMaxRecentFiles = 10;
+
+// The directory (not created), or empty when neither XDG_CONFIG_HOME nor HOME is usable.
+std::string config_dir();
+std::string settings_path();  // config_dir() + "/settings.ini", or empty
+
+std::string settings_to_text(const Settings& s);
+Settings settings_from_text(std::string_view text);  // unknown keys and bad values are skipped
+
+Settings load_settings(const std::string& path);  // defaults when missing or unreadable
+// Writes atomically: a temporary file in the same directory, fsync, rename, fsync of the
+// directory. Creates the directory. On failure returns false and sets *error.
+bool save_settings(const std::string& path, const Settings& s, std::string* error = nullptr);
+
+// Puts path (made absolute) first in the recent list, without duplicates, at most kMaxRecentFiles.
+void add_recent_file(Settings& s, const std::string& path);
+
+}  // namespace gyropanel::app
