@@ -10,6 +10,25 @@ namespace gyropanel::app {
 
 SdlFaceCache::~SdlFaceCache() { clear(); }
 
+namespace {
+void blit_callback(const ImDrawList*, const ImDrawCmd* cmd) {
+  const auto* blit = static_cast<const SdlFaceCache::Blit*>(cmd->UserCallbackData);
+  // The clip rectangle in force where the face was queued (the backend sets one per command).
+  const SDL_Rect clip{int(cmd->ClipRect.x), int(cmd->ClipRect.y), int(cmd->ClipRect.z - cmd->ClipRect.x),
+                      int(cmd->ClipRect.w - cmd->ClipRect.y)};
+  SDL_RenderSetClipRect(blit->renderer, &clip);
+  const SDL_Rect dst{blit->x, blit->y, blit->w, blit->h};
+  SDL_RenderCopy(blit->renderer, blit->texture, nullptr, &dst);
+}
+}  // namespace
+
+void SdlFaceCache::queue_blit(ImDrawList* dl, SDL_Texture* tex, const gauges::Slot& slot) {
+  blits_.push_back(Blit{renderer_, tex, int(std::lround(slot.box_min.x)), int(std::lround(slot.box_min.y)),
+                        int(std::lround(slot.box_max.x - slot.box_min.x)),
+                        int(std::lround(slot.box_max.y - slot.box_min.y))});
+  dl->AddCallback(blit_callback, &blits_.back());
+}
+
 void SdlFaceCache::clear() {
   for (auto& [key, face] : faces_)
     if (face.texture) SDL_DestroyTexture(face.texture);
@@ -36,7 +55,7 @@ void SdlFaceCache::draw_face(ImDrawList* dl, const gauges::Slot& slot, const std
   }
   if (auto it = faces_.find(key); it != faces_.end()) {
     it->second.used = true;
-    dl->AddImage((ImTextureID)it->second.texture, slot.box_min, slot.box_max);
+    queue_blit(dl, it->second.texture, slot);
     return;
   }
   const int w = int(std::lround(slot.box_max.x - slot.box_min.x));
@@ -76,7 +95,7 @@ void SdlFaceCache::draw_face(ImDrawList* dl, const gauges::Slot& slot, const std
   SDL_SetTextureBlendMode(tex, SDL_BLENDMODE_NONE);
   ++renders_;
   faces_[key] = Face{tex, true};
-  dl->AddImage((ImTextureID)tex, slot.box_min, slot.box_max);
+  queue_blit(dl, tex, slot);
 }
 
 }  // namespace gyropanel::app

@@ -16,6 +16,7 @@ void PanelPainter::prepare(const gauges::PanelLayout& layout, float ui_px, bool 
   float lo = 0, hi = 0;
   label_size_range(layout, lo, hi);
   if (fonts_.ensure(ui_px, lo, hi, backend_ready)) cache_.clear();
+  cache_.begin_frame();
 }
 
 void PanelPainter::paint(ImDrawList* dl, const gauges::PanelLayout& layout,
@@ -25,7 +26,7 @@ void PanelPainter::paint(ImDrawList* dl, const gauges::PanelLayout& layout,
   style.fonts = &fonts_.labels();
   style.profile = profile;
   style.units = units;
-  gauges::draw_panel(dl, layout, data, style, &cache_, background);
+  gauges::draw_panel(dl, layout, data, style, cache_.enabled ? &cache_ : nullptr, background);
 }
 
 Image::Rgb Image::at(int x, int y) const {

@@ -24,7 +24,7 @@ class PanelPainter {
   void prepare(const gauges::PanelLayout& layout, float ui_px, bool backend_ready);
   // Inside a frame: faces (cached) and indicators into dl.
   void paint(ImDrawList* dl, const gauges::PanelLayout& layout, const gauges::PanelData& data,
-             gauges::UnitSystem units, const AircraftProfile* profile, bool background = true);
+             gauges::UnitSystem units, const AircraftProfile* profile, bool background = false);
 
   SdlFaceCache& cache() { return cache_; }
   FontManager& fonts() { return fonts_; }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include <imgui_internal.h>  // ImDrawListSharedData::TexUvWhitePixel for raw triangles
+
 #include "gauges.hpp"
 
 namespace gyropanel::gauges {
@@ -16,18 +18,37 @@ constexpr double kDeg = kPi / 180.0;
 ImVec2 to_screen(ImVec2 c, double x, double y) { return ImVec2(float(c.x + x), float(c.y - y)); }
 
 // Arc of the sphere from angle a0 (radians, counter-clockwise from +x in the dial frame)
-// spanning span radians; counter-clockwise in the dial frame is clockwise on screen, the
-// winding ImGui's anti-aliased fill wants. A circle segment is convex.
+// spanning span radians, closed by its chord. Triangulated as a strip that zig-zags between
+// the two ends of the arc, not as a fan: each triangle then covers a thin slice, which is what
+// a software rasteriser that scans every triangle's bounding box wants. No anti-aliased
+// fringe is needed: the horizon line and the sphere's rim are drawn over the edges.
 void fill_segment(ImDrawList* dl, ImVec2 c, double radius, double a0, double span, ImU32 col) {
   if (span <= 1e-6) return;
   const int n = std::max(3, int(span / (2.0 * kPi) * 128.0) + 2);
-  std::vector<ImVec2> pts;
-  pts.reserve(std::size_t(n) + 1);
+  const int m = n + 1;  // vertices
+  const ImVec2 uv = dl->_Data->TexUvWhitePixel;
+  dl->PrimReserve(3 * (m - 2), m);
+  const auto base = ImDrawIdx(dl->_VtxCurrentIdx);
   for (int i = 0; i <= n; ++i) {
     const double a = a0 + span * double(i) / double(n);
-    pts.push_back(to_screen(c, radius * std::cos(a), radius * std::sin(a)));
+    dl->PrimWriteVtx(to_screen(c, radius * std::cos(a), radius * std::sin(a)), uv, col);
   }
-  dl->AddConvexPolyFilled(pts.data(), int(pts.size()), col);
+  int i = 0, j = m - 1;
+  bool front = true;
+  while (j - i >= 2) {
+    if (front) {
+      dl->PrimWriteIdx(ImDrawIdx(base + i));
+      dl->PrimWriteIdx(ImDrawIdx(base + i + 1));
+      dl->PrimWriteIdx(ImDrawIdx(base + j));
+      ++i;
+    } else {
+      dl->PrimWriteIdx(ImDrawIdx(base + i));
+      dl->PrimWriteIdx(ImDrawIdx(base + j - 1));
+      dl->PrimWriteIdx(ImDrawIdx(base + j));
+      --j;
+    }
+    front = !front;
+  }
 }
 
 }  // namespace
