@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 
 #include <SDL.h>
@@ -39,6 +40,32 @@ float display_scale(SDL_Window* window) {
   if (SDL_GetDisplayDPI(display < 0 ? 0 : display, &ddpi, nullptr, nullptr) == 0 && ddpi > 0)
     return std::clamp(ddpi / 96.0f, 1.0f, 3.0f);
   return 1.0f;
+}
+
+// A GPU the kernel knows about. Without one, OpenGL is a software rasteriser (llvmpipe) that
+// takes a few hundred milliseconds to start and draws no faster than SDL's own software
+// renderer, so that one is used instead (with no hidden GL context behind its window surface).
+bool has_gpu() {
+  std::error_code ec;
+  if (std::filesystem::exists("/dev/nvidiactl", ec)) return true;
+  for (const auto& e : std::filesystem::directory_iterator("/dev/dri", ec)) {
+    (void)e;
+    return true;
+  }
+  return false;
+}
+
+SDL_Renderer* create_renderer(SDL_Window* window) {
+  const char* choice = std::getenv("GYROPANEL_RENDERER");  // "software" or "accelerated"
+  const bool software = choice && *choice ? std::strcmp(choice, "software") == 0
+                                          : (!has_gpu() && !std::getenv("SDL_RENDER_DRIVER"));
+  if (software) {
+    SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
+    if (SDL_Renderer* r = SDL_CreateRenderer(window, -1, SDL_RENDERER_SOFTWARE)) return r;
+  }
+  if (SDL_Renderer* r = SDL_CreateRenderer(window, -1, SDL_RENDERER_ACCELERATED | SDL_RENDERER_PRESENTVSYNC))
+    return r;
+  return SDL_CreateRenderer(window, -1, SDL_RENDERER_SOFTWARE);
 }
 
 std::vector<double> sample_times(const Trajectory& t) {
@@ -136,10 +163,15 @@ void Cockpit::apply(KeyAction a) {
 namespace {
 
 int cockpit_main(Cockpit& app, const std::string& flight) {
+  const bool trace_startup = std::getenv("GYROPANEL_TRACE_STARTUP") != nullptr;
+  const auto mark = [&](const char* what) {
+    if (trace_startup) std::fprintf(stderr, "gyropanel: %7.1f ms  %s\n", ms_since_start(), what);
+  };
   // Load before touching the display: a bad table is reported the same way everywhere.
   if (!app.open_flight(flight.empty() ? kBuiltinFlight : flight, !flight.empty())) {
     return cli::kExitBadInput;  // the diagnostics are on stderr
   }
+  mark("flight loaded and simulated");
   SDL_SetHint(SDL_HINT_VIDEO_X11_NET_WM_BYPASS_COMPOSITOR, "0");
   const auto no_display = [](const std::string& why) {
     std::fprintf(stderr,
@@ -159,6 +191,7 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
   if (!explicit_driver && !env_set("DISPLAY") && !env_set("WAYLAND_DISPLAY"))
     return no_display("DISPLAY and WAYLAND_DISPLAY are not set");
   if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0) return no_display(SDL_GetError());
+  mark("SDL video initialised");
   if (const char* driver = SDL_GetCurrentVideoDriver();
       !explicit_driver && driver && (std::strcmp(driver, "offscreen") == 0 || std::strcmp(driver, "dummy") == 0)) {
     SDL_Quit();
@@ -178,17 +211,19 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
     return cli::kExitUsage;
   }
   SDL_SetWindowMinimumSize(app.window, 480, 320);
-  app.renderer = SDL_CreateRenderer(app.window, -1, SDL_RENDERER_ACCELERATED | SDL_RENDERER_PRESENTVSYNC);
-  if (!app.renderer) app.renderer = SDL_CreateRenderer(app.window, -1, SDL_RENDERER_SOFTWARE);
+  mark("window created");
+  app.renderer = create_renderer(app.window);
   if (!app.renderer) {
     std::fprintf(stderr, "gyropanel: cannot create a renderer: %s\n", SDL_GetError());
     SDL_DestroyWindow(app.window);
     SDL_Quit();
     return cli::kExitBadInput;
   }
+  mark("renderer created");
   SDL_RendererInfo info{};
   SDL_GetRendererInfo(app.renderer, &info);
-  const bool vsync = info.flags & SDL_RENDERER_PRESENTVSYNC;
+  // The software renderer may report vsync without waiting for it.
+  const bool vsync = (info.flags & SDL_RENDERER_PRESENTVSYNC) && !(info.flags & SDL_RENDERER_SOFTWARE);
   SDL_SetWindowTitle(app.window, ("gyropanel - " + base_name(app.session->source)).c_str());
 
   IMGUI_CHECKVERSION();
@@ -203,7 +238,6 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
   app.ui_scale = display_scale(app.window);
   ImGui::GetStyle().ScaleAllSizes(app.ui_scale);
 
-  const bool trace_startup = std::getenv("GYROPANEL_TRACE_STARTUP") != nullptr;
   const double frame_period = 1.0 / 60.0;
   Uint64 last = SDL_GetPerformanceCounter();
   const double freq = double(SDL_GetPerformanceFrequency());
@@ -211,6 +245,8 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
   bool minimized = false;
   bool first_frame = true;
   int last_w = 0, last_h = 0;
+  long long frames = 0;
+  const double loop_start = double(SDL_GetPerformanceCounter()) / freq;
 
   while (!app.quit) {
     SDL_Event e;
@@ -271,6 +307,7 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
         ImVec2(0, top), ImVec2(float(ww), std::max(top + 10.0f, float(wh) - bottom)),
         int(app.session->profile().tanks.size()));
     app.painter->prepare(layout, app.ui_px(), true);
+    if (first_frame) mark("fonts baked");
 
     ImGui_ImplSDLRenderer_NewFrame();
     ImGui_ImplSDL2_NewFrame();
@@ -284,14 +321,15 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
     SDL_RenderClear(app.renderer);
     ImGui_ImplSDLRenderer_RenderDrawData(ImGui::GetDrawData());
     SDL_RenderPresent(app.renderer);
+    ++frames;
     if (first_frame) {
       first_frame = false;
       if (trace_startup)
         std::fprintf(stderr, "gyropanel: first frame after %.1f ms (renderer %s%s)\n", ms_since_start(),
                      info.name, vsync ? ", vsync" : "");
     }
-    // Pace at 60 frames per second when the renderer does not wait for vsync itself.
-    if (!vsync && !app.clock.as_fast_as_possible()) {
+    // Pace at 60 frames per second (a no-op when vsync already holds us back).
+    if (!app.clock.as_fast_as_possible()) {
       next_frame += frame_period;
       const double t = double(SDL_GetPerformanceCounter()) / freq;
       if (next_frame > t) SDL_Delay(Uint32((next_frame - t) * 1000.0));
@@ -299,6 +337,11 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
     }
   }
 
+  if (trace_startup) {
+    const double secs = double(SDL_GetPerformanceCounter()) / freq - loop_start;
+    std::fprintf(stderr, "gyropanel: %lld frames in %.2f s (%.1f per second)\n", frames, secs,
+                 secs > 0 ? double(frames) / secs : 0.0);
+  }
   // Remember the window and the layout.
   const Uint32 wf = SDL_GetWindowFlags(app.window);
   app.settings.maximized = wf & SDL_WINDOW_MAXIMIZED;

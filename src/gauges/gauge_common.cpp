@@ -29,7 +29,7 @@ ImFont* FontSet::pick(float size_px) const {
 
 std::vector<float> FontSet::sizes_to_bake(float min_px, float max_px) {
   std::vector<float> sizes;
-  for (float s = min_px; s <= max_px * 1.001f; s *= 1.15f) sizes.push_back(std::round(s));
+  for (float s = min_px; s <= max_px * 1.001f; s *= 1.2f) sizes.push_back(std::round(s));
   return sizes;
 }
 
