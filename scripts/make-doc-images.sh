@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Remakes docs/images/*.png with `gyropanel render` (headless: no display, no GPU).
+# Usage: scripts/make-doc-images.sh [path/to/gyropanel]   (default: build/gyropanel)
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+exe="${1:-$root/build/gyropanel}"
+if [[ ! -x "$exe" ]]; then
+  echo "make-doc-images: $exe is not an executable; build first (cmake --build build) or pass its path" >&2
+  exit 2
+fi
+out="$root/docs/images"
+mkdir -p "$out"
+flights="$root/flights"
+
+render() { "$exe" render "$@" >/dev/null; }
+
+# The seed's Figure 10: flight 1 at the start, and in two later conditions.
+render "$flights/flight1.csv" --at 0      --out "$out/panel-flight1-start.png"
+render "$flights/flight1.csv" --at 6:00   --out "$out/panel-flight1-06m00.png"
+render "$flights/flight1.csv" --at 30:00  --out "$out/panel-flight1-30m00.png"
+render "$flights/flight2.csv" --at 9:40   --out "$out/panel-flight2-09m40.png"
+render "$flights/flight1.csv" --at 30:00  --units si --out "$out/panel-flight1-30m00-si.png"
+render "$flights/standard-rate-360.csv" --at 5:45 --out "$out/panel-standard-rate-turn.png"
+
+# One instrument each, from the teaching flights where they show something.
+size=320x320
+render "$flights/standard-rate-360.csv" --at 5:45 --instrument turn-slip --size $size --out "$out/turn-slip.png"
+render "$flights/standard-rate-360.csv" --at 5:45 --instrument attitude  --size $size --out "$out/attitude.png"
+render "$flights/flight1.csv"  --at 6:00  --instrument compass   --size $size --out "$out/compass.png"
+render "$flights/flight1.csv"  --at 30:00 --instrument altimeter --size $size --out "$out/altimeter.png"
+render "$flights/flight1.csv"  --at 30:00 --instrument airspeed  --size $size --out "$out/airspeed.png"
+render "$flights/flight1.csv"  --at 5:00  --instrument vsi       --size $size --out "$out/vsi.png"
+render "$flights/flight1.csv"  --at 30:00 --instrument rpm       --size $size --out "$out/rpm.png"
+render "$flights/flight1.csv"  --at 30:00 --instrument mach      --size $size --out "$out/mach.png"
+render "$flights/flight1.csv"  --at 30:00 --instrument fuel      --size 960x320 --out "$out/fuel.png"
+render "$flights/climb-3000m.csv" --at 5:00 --instrument temperature --size 960x200 --out "$out/temperature.png"
+render "$flights/climb-3000m.csv" --at 5:00 --instrument pressure    --size 960x200 --out "$out/pressure.png"
+
+echo "make-doc-images: wrote $(ls "$out"/*.png | wc -l) images to $out"
