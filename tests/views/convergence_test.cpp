@@ -1,0 +1,250 @@
+// The background convergence study and its view (Figures 15-17).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "convergence_view.hpp"
+#include "core/plan_builders.hpp"
+#include "testing/draw_probe.hpp"
+
+namespace gyropanel::views {
+namespace {
+
+using testing::bounds;
+using testing::ImGuiHarness;
+using testing::vertices_with;
+using Clock = std::chrono::steady_clock;
+
+void expect_same_study(const ConvergenceStudy& a, const ConvergenceStudy& b) {
+  EXPECT_EQ(a.integrator, b.integrator);
+  EXPECT_EQ(a.exact.position.x_m, b.exact.position.x_m);
+  EXPECT_EQ(a.exact.position.y_m, b.exact.position.y_m);
+  EXPECT_EQ(a.exact.position.z_m, b.exact.position.z_m);
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  for (std::size_t i = 0; i < a.rows.size(); ++i) {
+    const ConvergenceRow &r = a.rows[i], &s = b.rows[i];
+    ASSERT_EQ(r.steps, s.steps) << i;
+    EXPECT_EQ(r.result.position.x_m, s.result.position.x_m) << i;
+    EXPECT_EQ(r.result.position.y_m, s.result.position.y_m) << i;
+    EXPECT_EQ(r.result.position.z_m, s.result.position.z_m) << i;
+    EXPECT_EQ(r.result.path_length_m, s.result.path_length_m) << i;
+    EXPECT_EQ(r.error_m, s.error_m) << i;
+    EXPECT_EQ(r.order.has_value(), s.order.has_value()) << i;
+    if (r.order && s.order) {
+      EXPECT_EQ(*r.order, *s.order) << i;
+    }
+  }
+  ASSERT_EQ(a.observed_order.has_value(), b.observed_order.has_value());
+  if (a.observed_order) {
+    EXPECT_EQ(*a.observed_order, *b.observed_order);
+  }
+}
+
+// A list heavy enough to run for a while: each n_p costs n_p steps a maneuver.
+std::vector<int> heavy_steps() { return std::vector<int>(12, 8'000'000); }
+
+TEST(ConvergenceJob, FinishedStudyEqualsRunConvergence) {
+  const FlightPlan plan = test::bundled_flight("flight1.csv");
+  for (Integrator integrator : {Integrator::Euler, Integrator::Rk4, Integrator::Exact}) {
+    for (unsigned threads : {1u, 2u}) {
+      std::vector<int> steps;
+      for (int n = 1; n <= 300; n += 7) steps.push_back(n);
+      steps.push_back(50);  // out of order and repeated, as a user's list may be
+      steps.push_back(3000);
+      ConvergenceJob job;
+      job.start(plan, integrator, steps, threads);
+      job.wait();
+      const auto st = job.poll();
+      EXPECT_EQ(st.state, ConvergenceJob::State::Done);
+      EXPECT_EQ(st.progress, 1.0);
+      EXPECT_EQ(st.rows_done, steps.size());
+      expect_same_study(*job.snapshot(), run_convergence(plan, integrator, steps, 1));
+    }
+  }
+}
+
+TEST(ConvergenceJob, EulerIsFirstOrder) {
+  ConvergenceJob job;
+  job.start(test::bundled_flight("flight2.csv"), Integrator::Euler, {1000, 2000, 4000});
+  job.wait();
+  ASSERT_TRUE(job.snapshot()->observed_order);
+  EXPECT_NEAR(*job.snapshot()->observed_order, 1.0, 0.02);
+}
+
+TEST(ConvergenceJob, StartReturnsAtOnceAndPollNeverWaits) {
+  ConvergenceJob job;
+  const auto t0 = Clock::now();
+  job.start(test::bundled_flight("flight3.csv"), Integrator::Euler, heavy_steps());
+  const auto started = Clock::now() - t0;
+  EXPECT_LT(std::chrono::duration<double>(started).count(), 0.05);
+  // Poll like a 60 Hz frame loop: progress only goes up, every poll is quick.
+  double last = -1.0, slowest_s = 0.0;
+  int polls = 0;
+  for (;;) {
+    const auto p0 = Clock::now();
+    const auto s = job.poll();
+    auto snap = job.snapshot();
+    slowest_s = std::max(slowest_s, std::chrono::duration<double>(Clock::now() - p0).count());
+    ASSERT_TRUE(snap);
+    EXPECT_GE(s.progress, last);
+    EXPECT_LE(snap->rows.size(), s.rows_total);
+    last = s.progress;
+    ++polls;
+    if (!s.running()) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(16));
+  }
+  EXPECT_GT(polls, 3);  // it really ran in the background
+  EXPECT_LT(slowest_s, 0.01);
+  EXPECT_EQ(job.poll().state, ConvergenceJob::State::Done);
+  EXPECT_EQ(job.poll().progress, 1.0);
+  EXPECT_EQ(job.snapshot()->rows.size(), heavy_steps().size());
+}
+
+TEST(ConvergenceJob, CancelStopsAfterTheCurrentRun) {
+  ConvergenceJob job;
+  job.start(test::bundled_flight("flight1.csv"), Integrator::Euler, heavy_steps());
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const auto t0 = Clock::now();
+  job.cancel();
+  job.wait();
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 2.0);
+  const auto s = job.poll();
+  EXPECT_EQ(s.state, ConvergenceJob::State::Cancelled);
+  EXPECT_LT(s.rows_done, heavy_steps().size());
+  EXPECT_LT(s.progress, 1.0);
+  // What was finished is right; the orders of an incomplete study are not given.
+  const auto snap = job.snapshot();
+  EXPECT_EQ(snap->rows.size(), s.rows_done);
+  EXPECT_FALSE(snap->observed_order);
+  const FinalPosition want = integrate_final(test::bundled_flight("flight1.csv"), SimOptions{8'000'000, Integrator::Euler});
+  for (const ConvergenceRow& r : snap->rows) EXPECT_EQ(r.result.position.x_m, want.position.x_m);
+}
+
+TEST(ConvergenceJob, RestartAndDestroyWhileRunning) {
+  const FlightPlan plan = test::bundled_flight("flight2.csv");
+  {
+    ConvergenceJob job;
+    job.start(plan, Integrator::Euler, heavy_steps());
+    job.start(plan, Integrator::Rk4, {10, 100});  // the first is cancelled
+    job.wait();
+    expect_same_study(*job.snapshot(), run_convergence(plan, Integrator::Rk4, {10, 100}, 1));
+    job.start(plan, Integrator::Euler, heavy_steps());
+  }  // destroyed while running: cancels and joins, no crash, no leak
+  ConvergenceJob idle;
+  EXPECT_EQ(idle.poll().state, ConvergenceJob::State::Idle);
+  EXPECT_FALSE(idle.snapshot());
+  idle.cancel();
+  idle.wait();  // nothing to wait for
+}
+
+TEST(ConvergenceSeries, SortedByStepsWithoutRepeats) {
+  const FlightPlan plan = test::bundled_flight("flight1.csv");
+  const ConvergenceStudy s = run_convergence(plan, Integrator::Euler, {100, 10, 1000, 10});
+  const ConvergenceSeries cs = make_convergence_series(s);
+  EXPECT_EQ(*cs.n_p, (std::vector<double>{10, 100, 1000}));
+  EXPECT_EQ(cs.x_m.y()[2], s.rows[2].result.position.x_m);
+  EXPECT_EQ(cs.z_m.y()[0], s.rows[1].result.position.z_m);
+  EXPECT_EQ(seed_step_sweep().size(), 3000u);
+  EXPECT_EQ(seed_step_sweep().back(), 3000);
+}
+
+TEST(ConvergenceView, ExactLineLogAxisAndOrder) {
+  ImGuiHarness h;
+  const FlightPlan plan = test::bundled_flight("flight1.csv");
+  ConvergenceViewInput in;
+  in.study = std::make_shared<ConvergenceStudy>(run_convergence(plan, Integrator::Euler, seed_step_sweep()));
+  in.flight_name = "flight1.csv";
+  ConvergenceViewState st;
+  ImDrawList* dl = h.fresh_list();
+  const ImVec2 min(0, 0), max(1280, 900);
+  draw_convergence_view(dl, min, max, in, st);
+  EXPECT_EQ(order_text(in), "observed order 1.00");
+  const auto layouts = layout_convergence_plots(min, max, in, st);
+  ASSERT_EQ(layouts.size(), 3u);
+  EXPECT_EQ(layouts[0].area_min.x, layouts[2].area_min.x);  // the n_p axes line up
+  const auto ref = vertices_with(*dl, colour::kReference);
+  const double exact[3] = {in.study->exact.position.x_m, in.study->exact.position.y_m, in.study->exact.position.z_m};
+  const ImU32 colours[3] = {colour::kNorth, colour::kEast, colour::kUp};
+  for (int i = 0; i < 3; ++i) {
+    const PlotLayout& l = layouts[std::size_t(i)];
+    EXPECT_EQ(l.x.scale(), AxisScale::Log10);
+    EXPECT_LE(l.x.v0(), 1.0);
+    EXPECT_GE(l.x.v1(), 3000.0);
+    // Decade labels on the n_p axis.
+    std::vector<std::string> labels;
+    for (const Tick& t : l.x_ticks.major) labels.push_back(t.label);
+    EXPECT_EQ(labels, (std::vector<std::string>{"1", "10", "100", "1000"}));
+    // The dashed exact line at y = px(exact), across the plot's area (left of the legend).
+    const float y = std::round(l.y.px(exact[i])) + 0.5f;
+    int on = 0;
+    for (const ImVec2& p : ref)
+      if (p.x < l.area_max.x - 250.0f && p.y > l.area_min.y && p.y < l.area_max.y) {
+        EXPECT_NEAR(p.y, y, 1.5f);
+        ++on;
+      }
+    EXPECT_GT(on, 40) << i;
+    // The curve converges onto it: at n_p = 3000 the series is within a pixel or two.
+    const auto curve = vertices_with(*dl, colours[i]);
+    const float x3000 = l.x.px(3000.0);
+    bool near_end = false;
+    for (const ImVec2& p : curve) near_end |= std::fabs(p.x - x3000) < 2.0f && std::fabs(p.y - y) < 4.0f;
+    EXPECT_TRUE(near_end) << i;
+  }
+  EXPECT_TRUE(vertices_with(*dl, colour::kProgress).empty());  // no job: no progress bar
+}
+
+TEST(ConvergenceView, ProgressBarWhileRunningAndPartialRows) {
+  ImGuiHarness h;
+  ConvergenceJob job;
+  job.start(test::bundled_flight("flight2.csv"), Integrator::Euler, heavy_steps());
+  ConvergenceViewInput in;
+  in.study = job.snapshot();
+  in.status = job.poll();
+  in.status->progress = 0.25;  // pin it for the geometry
+  ConvergenceViewState st;
+  ImDrawList* dl = h.fresh_list();
+  draw_convergence_view(dl, ImVec2(0, 0), ImVec2(1000, 700), in, st);
+  EXPECT_EQ(order_text(in), "observed order: computing");
+  const ConvergenceLayout cl = layout_convergence_view(ImVec2(0, 0), ImVec2(1000, 700));
+  const auto bar = vertices_with(*dl, colour::kProgress);
+  ASSERT_FALSE(bar.empty());
+  EXPECT_NEAR(bounds(bar).min.x, cl.bar_min.x, 1.0f);
+  EXPECT_NEAR(bounds(bar).max.x - bounds(bar).min.x, 0.25f * (cl.bar_max.x - cl.bar_min.x), 1.5f);
+  job.cancel();
+  job.wait();
+  // A cancelled study still draws, with what it has.
+  in.study = job.snapshot();
+  in.status = job.poll();
+  dl = h.fresh_list();
+  draw_convergence_view(dl, ImVec2(0, 0), ImVec2(1000, 700), in, st);
+  EXPECT_EQ(st.cached_study, in.study);
+}
+
+TEST(ConvergencePixels, SeedFlightsFigures15To17) {
+  ImGuiHarness h;
+  int figure = 15;
+  for (const char* name : test::kSeedFlights) {
+    ConvergenceViewInput in;
+    in.study = std::make_shared<ConvergenceStudy>(
+        run_convergence(test::bundled_flight(name), Integrator::Euler, seed_step_sweep()));
+    in.flight_name = name;
+    ConvergenceViewState st;
+    ImDrawList* dl = h.fresh_list();
+    draw_convergence_view(dl, ImVec2(0, 0), ImVec2(1280, 800), in, st);
+    const auto img = testing::rasterize(*dl, h);
+    testing::keep_png(img, "convergence-figure" + std::to_string(figure++));
+    const ConvergenceLayout cl = layout_convergence_view(ImVec2(0, 0), ImVec2(1280, 800));
+    const ImU32 colours[3] = {colour::kNorth, colour::kEast, colour::kUp};
+    for (int i = 0; i < 3; ++i) {
+      const int x0 = int(cl.plot_min[i].x), y0 = int(cl.plot_min[i].y), x1 = int(cl.plot_max[i].x),
+                y1 = int(cl.plot_max[i].y);
+      EXPECT_GT(img.count(x0, y0, x1, y1, colours[i], 30), 200) << name << " " << i;
+      EXPECT_GT(img.count(x0, y0, x1, y1, colour::kReference, 30), 200) << name << " " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gyropanel::views
