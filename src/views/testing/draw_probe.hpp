@@ -51,10 +51,16 @@ class ImGuiHarness {
     list_->PushClipRect(ImVec2(0, 0), display_);
     return list_.get();
   }
-  // Ends the current frame and starts the next (for widget tests driving the mouse).
-  void next_frame() {
+  // Ends the current frame and starts the next (for widget tests driving the mouse). The
+  // input goes in between: EndFrame clears the wheel, NewFrame reads the mouse.
+  template <typename Input>
+  void next_frame(Input&& input) {
     ImGui::Render();
+    input(ImGui::GetIO());
     ImGui::NewFrame();
+  }
+  void next_frame() {
+    next_frame([](ImGuiIO&) {});
   }
   ImVec2 display() const { return display_; }
   const std::vector<unsigned char>& atlas() const { return atlas_; }
