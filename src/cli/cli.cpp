@@ -1,7 +1,8 @@
 #include "cli.hpp"
 
+#include <algorithm>
 #include <cstdio>
-#include <iostream>
+#include <filesystem>
 
 #include "commands.hpp"
 #include "gyropanel/table_reader.hpp"
@@ -29,6 +30,43 @@ bool is_headless_invocation(int argc, char** argv, const std::vector<CommandRegi
   for (const CommandRegistrar& c : all_commands(extra))
     if (first == c.name) return true;
   return false;
+}
+
+std::optional<std::string> unknown_command_message(int argc, char** argv,
+                                                   const std::vector<CommandRegistrar>& extra) {
+  if (argc < 2) return std::nullopt;
+  const std::string word = argv[1];
+  std::error_code ec;
+  if (word.empty() || word[0] == '-' || word.find_first_of("/.") != std::string::npos ||
+      std::filesystem::exists(word, ec))
+    return std::nullopt;
+  // Suggest the command with the smallest edit distance, if it is close.
+  auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diagonal = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t above = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+        diagonal = above;
+      }
+    }
+    return row[b.size()];
+  };
+  std::string names, best;
+  std::size_t best_distance = 3;
+  for (const CommandRegistrar& c : all_commands(extra)) {
+    names += (names.empty() ? "" : ", ") + c.name;
+    if (const std::size_t d = distance(word, c.name); d < best_distance) {
+      best_distance = d;
+      best = c.name;
+    }
+  }
+  std::string message = "gyropanel: unknown command \"" + word + "\"";
+  if (!best.empty()) message += "; did you mean \"" + best + "\"?";
+  return message + " (commands: " + names + "; or give a flight file to open the cockpit)";
 }
 
 int run_headless(int argc, char** argv, const std::vector<CommandRegistrar>& extra) {

@@ -30,6 +30,11 @@ bool is_headless_invocation(int argc, char** argv, const std::vector<CommandRegi
 
 int run_headless(int argc, char** argv, const std::vector<CommandRegistrar>& extra);
 
+// When argv[1] looks like a mistyped command rather than a flight file (no such file, and no
+// '/' or '.' in it), the one-line usage error to print; the GUI is then not started.
+std::optional<std::string> unknown_command_message(int argc, char** argv,
+                                                   const std::vector<CommandRegistrar>& extra);
+
 struct LoadedInputs {
   FlightPlan plan;
   AircraftProfile profile;

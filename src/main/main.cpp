@@ -14,6 +14,10 @@ int main(int argc, char** argv) {
 #endif
   if (gyropanel::cli::is_headless_invocation(argc, argv, extra))
     return gyropanel::cli::run_headless(argc, argv, extra);
+  if (const auto message = gyropanel::cli::unknown_command_message(argc, argv, extra)) {
+    std::fprintf(stderr, "%s\n", message->c_str());
+    return gyropanel::cli::kExitUsage;
+  }
 #ifdef GYROPANEL_HAVE_APP
   return gyropanel::app::run_cockpit(argc, argv);
 #else

@@ -93,6 +93,12 @@ TEST(CliSimulate, UsageErrorsExitTwo) {
   EXPECT_EQ(run_gyropanel("frobnicate").exit_status, 2);
 }
 
+TEST(CliSimulate, MistypedCommandSuggestsTheRightOne) {
+  const ProcessResult r = run_gyropanel("simulat " + flight("flight1.csv"));
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_THAT(r.err, HasSubstr("unknown command \"simulat\"; did you mean \"simulate\"?"));
+}
+
 TEST(CliSimulate, AircraftOptionPicksAnotherProfile) {
   const ProcessResult def = run_gyropanel("simulate " + flight("flight1.csv") + " --json");
   const ProcessResult other = run_gyropanel("simulate " + flight("flight1.csv") + " --json --aircraft " +
