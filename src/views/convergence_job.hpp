@@ -33,7 +33,8 @@ class ConvergenceJob {
   ConvergenceJob& operator=(const ConvergenceJob&) = delete;
 
   // Starts the study of plan with integrator over steps on `threads` background threads
-  // (1 leaves the other core to the replay). A running job is cancelled first.
+  // (1 leaves the other core to the replay). A running job is cancelled first, which waits
+  // for the n_p it is computing (milliseconds for the seed's sweep).
   void start(FlightPlan plan, Integrator integrator, std::vector<int> steps, unsigned threads = 1);
   // Asks the job to stop and returns at once; it stops after the n_p it is computing.
   void cancel();
