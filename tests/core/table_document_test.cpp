@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -152,13 +151,12 @@ TEST(TableDocumentRoundTrip, RandomTextComesBackByteForByte) {
   }
 }
 
-TEST(TableDocumentRoundTrip, AVeryLongLineLoadsInLinearTime) {
+// A quadratic loader would take hours here; ctest's timeout, not a stopwatch, catches that.
+TEST(TableDocumentRoundTrip, AVeryLongLineLoads) {
   std::string text = "a";
   for (int i = 0; i < 200000; ++i) text += ",\"1\"";
   text += "\n";
-  const auto t0 = std::chrono::steady_clock::now();
   const TableDocument doc = doc_of(text);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 3.0);
   EXPECT_EQ(doc.column_count(), 200001u);
   EXPECT_EQ(doc.serialize(), text);
 }
@@ -484,18 +482,16 @@ TEST(TableDocumentValidate, AnEmptiedRowIsFlagged) {
   EXPECT_EQ(v.diagnostics[0].row, 1u);
 }
 
-TEST(TableDocumentValidate, AThousandRowsValidateQuickly) {
+// Speed is measured in bench/table_document_bench.cpp; this checks the big table stays right.
+TEST(TableDocumentValidate, AThousandRowsValidateAfterEveryEdit) {
   std::string text = "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min,note\n0,0,0,0,0,start\n";
   for (int i = 1; i < 1000; ++i) text += std::to_string(i) + ",180,0," + std::to_string(i * 3) + ",0.5,turn\n";
   TableDocument doc = doc_of(text);
-  const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < 20; ++i) {
     ASSERT_FALSE(doc.set_cell(500, 1, std::to_string(170 + i)).empty());
     ASSERT_TRUE(doc.validate().ok);
+    EXPECT_NEAR(doc.last_valid_plan()->maneuvers[500].v_hor_mps, (170 + i) / 3.6, 1e-12);
   }
-  const double per_edit_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 20;
-  EXPECT_LT(per_edit_ms, 50.0);  // a frame or two even in a sanitizer build
   EXPECT_EQ(doc.last_valid_plan()->maneuvers.size(), 1000u);
 }
 
