@@ -11,6 +11,11 @@ KeyAction key_action(std::int32_t key, std::uint16_t mod) {
   if (ctrl) {
     if (key == SDLK_q) return {Action::Quit};
     if (key == SDLK_o) return {Action::Open};
+    if (key == SDLK_z) return {shift ? Action::Redo : Action::Undo};
+    if (key == SDLK_y) return {Action::Redo};
+    if (key == SDLK_s) return {shift ? Action::SaveAs : Action::Save};
+    if (key == SDLK_n) return {Action::NewFlight};
+    if (key == SDLK_e) return {Action::TogglePane};
     return {};
   }
   if (alt) return {};
@@ -32,11 +37,18 @@ KeyAction key_action(std::int32_t key, std::uint16_t mod) {
     case SDLK_SLASH: return shift ? KeyAction{Action::Help} : KeyAction{};
     case SDLK_l: return {Action::ToggleLoop};
     case SDLK_u: return {Action::ToggleUnits};
+    case SDLK_e: return {Action::TogglePane};
     default: break;
   }
   if (key >= SDLK_1 && key <= SDLK_9) return {Action::JumpManeuver, int(key - SDLK_1) + 1};
   if (key >= SDLK_KP_1 && key <= SDLK_KP_9) return {Action::JumpManeuver, int(key - SDLK_KP_1) + 1};
   return {};
+}
+
+bool acts_while_typing(std::int32_t key, std::uint16_t mod) {
+  if (!(mod & KMOD_CTRL) || (mod & KMOD_ALT)) return false;
+  const Action a = key_action(key, mod).action;
+  return a == Action::Save || a == Action::SaveAs || a == Action::Quit;
 }
 
 const std::vector<ShortcutHelp>& shortcut_help() {
@@ -51,6 +63,11 @@ const std::vector<ShortcutHelp>& shortcut_help() {
       {"U", "units: aviation / SI"},
       {"F", "fullscreen"},
       {"Ctrl+O", "open a flight table"},
+      {"E or Ctrl+E", "the table editor and analysis pane"},
+      {"Ctrl+Z", "undo an edit of the table"},
+      {"Ctrl+Shift+Z or Ctrl+Y", "redo"},
+      {"Ctrl+S / Ctrl+Shift+S", "save / save as"},
+      {"Ctrl+N", "new flight from a template"},
       {"F1 or ?", "this help"},
       {"Esc or Ctrl+Q", "quit (Esc closes this help first)"},
   };

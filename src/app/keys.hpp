@@ -9,6 +9,8 @@ namespace gyropanel::app {
 enum class Action {
   None, TogglePlay, StepBack, StepForward, Back10s, Forward10s, Home, End, Faster, Slower,
   JumpManeuver, Fullscreen, Quit, Help, ToggleLoop, ToggleUnits, Open,
+  // The table editor.
+  Undo, Redo, Save, SaveAs, NewFlight, TogglePane,
 };
 
 struct KeyAction {
@@ -18,6 +20,9 @@ struct KeyAction {
 
 // key is an SDL_Keycode, mod an SDL_Keymod mask.
 KeyAction key_action(std::int32_t key, std::uint16_t mod);
+// While a text field has the keyboard (a table cell, a path box) only these still act:
+// Ctrl+S, Ctrl+Shift+S and Ctrl+Q; every other key goes to the text (Ctrl+Z undoes typing).
+bool acts_while_typing(std::int32_t key, std::uint16_t mod);
 
 struct ShortcutHelp {
   const char* keys;

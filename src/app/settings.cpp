@@ -37,6 +37,9 @@ std::string settings_to_text(const Settings& s) {
   out << "maximized=" << (s.maximized ? 1 : 0) << "\n";
   out << "units=" << s.units << "\n";
   out << "show_controls=" << (s.show_controls ? 1 : 0) << "\n";
+  out << "side_pane=" << (s.show_side_pane ? 1 : 0) << "\n";
+  out << "side_pane_width=" << s.side_pane_width << "\n";
+  out << "side_pane_tab=" << s.side_pane_tab << "\n";
   out << "loop=" << (s.loop ? 1 : 0) << "\n";
   out << "speed=" << s.speed << "\n";
   for (const auto& f : s.recent_files) out << "recent=" << f << "\n";
@@ -74,6 +77,9 @@ Settings settings_from_text(std::string_view text) {
     else if (key == "maximized") s.maximized = value == "1";
     else if (key == "units" && (value == "aviation" || value == "si")) s.units = std::string(value);
     else if (key == "show_controls") s.show_controls = value != "0";
+    else if (key == "side_pane") s.show_side_pane = value == "1";
+    else if (key == "side_pane_width" && parse_value(value, i) && i >= 200 && i <= 16384) s.side_pane_width = i;
+    else if (key == "side_pane_tab" && !value.empty() && value.size() < 32) s.side_pane_tab = std::string(value);
     else if (key == "loop") s.loop = value == "1";
     else if (key == "speed" && parse_value(value, d) && d >= 0.1 && d <= 64) s.speed = d;
     else if (key == "recent" && !value.empty() && s.recent_files.size() < kMaxRecentFiles)

@@ -14,6 +14,9 @@ struct Settings {
   bool maximized = false;
   std::string units = "aviation";  // "aviation" | "si"
   bool show_controls = true;       // the replay bar under the panel (layout)
+  bool show_side_pane = false;     // the editor and analysis pane right of the panel
+  int side_pane_width = 560;       // its width in pixels (the splitter)
+  std::string side_pane_tab = "Table";
   bool loop = false;
   double speed = 1.0;
   std::vector<std::string> recent_files;  // most recent first, absolute paths

@@ -43,6 +43,39 @@ TEST(Keys, TheIssueShortcuts) {
   EXPECT_FALSE(shortcut_help().empty());
 }
 
+TEST(Keys, EditorShortcutsAndWhatActsWhileTyping) {
+  EXPECT_EQ(key_action(SDLK_z, KMOD_LCTRL).action, Action::Undo);
+  EXPECT_EQ(key_action(SDLK_z, KMOD_LCTRL | KMOD_LSHIFT).action, Action::Redo);
+  EXPECT_EQ(key_action(SDLK_y, KMOD_RCTRL).action, Action::Redo);
+  EXPECT_EQ(key_action(SDLK_s, KMOD_LCTRL).action, Action::Save);
+  EXPECT_EQ(key_action(SDLK_s, KMOD_LCTRL | KMOD_RSHIFT).action, Action::SaveAs);
+  EXPECT_EQ(key_action(SDLK_n, KMOD_LCTRL).action, Action::NewFlight);
+  EXPECT_EQ(key_action(SDLK_e, KMOD_LCTRL).action, Action::TogglePane);
+  EXPECT_EQ(key_action(SDLK_e, 0).action, Action::TogglePane);
+  EXPECT_EQ(key_action(SDLK_z, 0).action, Action::None);
+  EXPECT_EQ(key_action(SDLK_s, 0).action, Action::None);
+  // In a cell, letters, digits, Space, Esc and Ctrl+Z belong to the text.
+  EXPECT_TRUE(acts_while_typing(SDLK_s, KMOD_LCTRL));
+  EXPECT_TRUE(acts_while_typing(SDLK_s, KMOD_LCTRL | KMOD_LSHIFT));
+  EXPECT_TRUE(acts_while_typing(SDLK_q, KMOD_LCTRL));
+  for (int key : {int(SDLK_e), int(SDLK_u), int(SDLK_1), int(SDLK_SPACE), int(SDLK_ESCAPE), int(SDLK_LEFT)})
+    EXPECT_FALSE(acts_while_typing(key, 0)) << key;
+  EXPECT_FALSE(acts_while_typing(SDLK_z, KMOD_LCTRL));
+  EXPECT_FALSE(acts_while_typing(SDLK_e, KMOD_LCTRL));
+}
+
+TEST(SettingsText, SidePaneIsRemembered) {
+  Settings s;
+  s.show_side_pane = true;
+  s.side_pane_width = 640;
+  s.side_pane_tab = "Path";
+  const Settings back = settings_from_text(settings_to_text(s));
+  EXPECT_TRUE(back.show_side_pane);
+  EXPECT_EQ(back.side_pane_width, 640);
+  EXPECT_EQ(back.side_pane_tab, "Path");
+  EXPECT_FALSE(settings_from_text("").show_side_pane);
+}
+
 class TempDir : public ::testing::Test {
  protected:
   void SetUp() override {
