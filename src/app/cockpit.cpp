@@ -68,55 +68,7 @@ SDL_Renderer* create_renderer(SDL_Window* window) {
   return SDL_CreateRenderer(window, -1, SDL_RENDERER_SOFTWARE);
 }
 
-std::vector<double> sample_times(const Trajectory& t) {
-  std::vector<double> v;
-  v.reserve(t.samples().size());
-  for (const auto& s : t.samples()) v.push_back(s.t_s);
-  return v;
-}
-
-std::string base_name(const std::string& path) {
-  const auto slash = path.rfind('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 }  // namespace
-
-bool Cockpit::open_flight(const std::string& path, bool remember) {
-  std::vector<Diagnostic> diags;
-  auto plan = read_flight(path, &diags);
-  std::vector<std::string> lines;
-  for (const auto& d : diags) {
-    lines.push_back(format_diagnostic(d));
-    std::fprintf(stderr, "%s\n", lines.back().c_str());
-  }
-  std::optional<AircraftProfile> profile;
-  if (aircraft_path.empty()) {
-    profile = default_aircraft_profile();
-  } else {
-    auto r = read_aircraft_profile_file(aircraft_path);
-    for (const auto& d : r.diagnostics) lines.push_back(format_diagnostic(d));
-    if (r.ok) profile = std::move(r.profile);
-  }
-  std::string error;
-  std::optional<FlightSession> s;
-  if (plan && profile) s = make_session(std::move(*plan), std::move(*profile), sim, path, &error);
-  if (!s) {
-    if (!error.empty()) lines.push_back(error);
-    error_title = "Cannot open " + path;
-    error_lines = std::move(lines);
-    error_requested = true;
-    return false;
-  }
-  session = std::move(s);
-  clock.reset(session->duration_s(), sample_times(*session->trajectory));
-  clock.play();
-  if (window) SDL_SetWindowTitle(window, ("gyropanel - " + base_name(path)).c_str());
-  if (remember && path != kBuiltinFlight) {
-    add_recent_file(settings, path);
-  }
-  return true;
-}
 
 void Cockpit::set_units(gauges::UnitSystem u) {
   if (u == units) return;
@@ -149,7 +101,7 @@ void Cockpit::apply(KeyAction a) {
     case Action::Fullscreen: toggle_fullscreen(); break;
     case Action::Quit:
       if (show_help) show_help = false;
-      else quit = true;
+      else request_quit();
       break;
     case Action::Help: show_help = !show_help; break;
     case Action::ToggleLoop: clock.set_loop(!clock.loop()); break;
@@ -157,6 +109,15 @@ void Cockpit::apply(KeyAction a) {
       set_units(units == gauges::UnitSystem::Aviation ? gauges::UnitSystem::Si : gauges::UnitSystem::Aviation);
       break;
     case Action::Open: open_dialog_requested = true; break;
+    case Action::Undo: undo(); break;
+    case Action::Redo: redo(); break;
+    case Action::Save: save(); break;
+    case Action::SaveAs:
+      after_save_as = {};
+      save_as_requested = true;
+      break;
+    case Action::NewFlight: guarded({Step::New}); break;
+    case Action::TogglePane: settings.show_side_pane = !settings.show_side_pane; break;
   }
 }
 
@@ -168,11 +129,40 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
     if (trace_startup) std::fprintf(stderr, "gyropanel: %7.1f ms  %s\n", ms_since_start(), what);
   };
   // Load before touching the display: a bad table is reported the same way everywhere.
-  if (!app.open_flight(flight.empty() ? kBuiltinFlight : flight, !flight.empty())) {
-    return cli::kExitBadInput;  // the diagnostics are on stderr
+  std::optional<AircraftProfile> profile;
+  if (app.aircraft_path.empty()) {
+    profile = default_aircraft_profile();
+  } else {
+    auto r = read_aircraft_profile_file(app.aircraft_path);
+    for (const auto& d : r.diagnostics) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
+    if (!r.ok) return cli::kExitBadInput;
+    profile = std::move(r.profile);
   }
+  EditorSession::Config config;
+  config.profile = std::move(*profile);
+  config.sim = app.sim;
+  app.editor = std::make_unique<EditorSession>(std::move(config));
+  const bool opened = flight.empty() ? app.open_flight(kBuiltinFlight, false, true) : app.open_flight(flight, true);
+  if (!opened) {
+    for (const auto& l : app.error_lines) std::fprintf(stderr, "gyropanel: %s\n", l.c_str());
+    return cli::kExitBadInput;
+  }
+  for (const auto& d : app.editor->validation().diagnostics)
+    std::fprintf(stderr, "%s\n", format_diagnostic(d.diagnostic).c_str());
+  if (!app.editor->has_valid_plan()) return cli::kExitBadInput;  // the diagnostics are on stderr
+  std::optional<SimResult> first;
+  if (app.editor->wait_for_simulation(std::chrono::minutes(5))) first = app.editor->take_result();
+  if (!first) {
+    std::fprintf(stderr, "gyropanel: the flight could not be simulated\n");
+    return cli::kExitBadInput;
+  }
+  app.adopt(std::move(*first));
+  app.error_requested = false;
+  app.status.clear();
   mark("flight loaded and simulated");
   SDL_SetHint(SDL_HINT_VIDEO_X11_NET_WM_BYPASS_COMPOSITOR, "0");
+  // Closing the window asks about unsaved edits first; SDL_QUIT then only means a signal.
+  SDL_SetHint(SDL_HINT_QUIT_ON_LAST_WINDOW_CLOSE, "0");
   const auto no_display = [](const std::string& why) {
     std::fprintf(stderr,
                  "gyropanel: no display available (%s); use the headless commands: "
@@ -224,7 +214,10 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
   SDL_GetRendererInfo(app.renderer, &info);
   // The software renderer may report vsync without waiting for it.
   const bool vsync = (info.flags & SDL_RENDERER_PRESENTVSYNC) && !(info.flags & SDL_RENDERER_SOFTWARE);
-  SDL_SetWindowTitle(app.window, ("gyropanel - " + base_name(app.session->source)).c_str());
+  app.shown_title = app.editor->window_title();
+  SDL_SetWindowTitle(app.window, app.shown_title.c_str());
+  app.recovery_offers = app.editor->recoverable();  // a crashed session's unsaved edits
+  app.pane_tab_request = app.settings.side_pane_tab;
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -253,9 +246,13 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
     while (SDL_PollEvent(&e)) {
       ImGui_ImplSDL2_ProcessEvent(&e);
       switch (e.type) {
-        case SDL_QUIT: app.quit = true; break;
+        case SDL_QUIT:  // SIGTERM, SIGINT: quit at once; unsaved edits go to the recovery file
+          app.signalled = true;
+          app.editor->write_recovery_now();
+          app.quit = true;
+          break;
         case SDL_WINDOWEVENT:
-          if (e.window.event == SDL_WINDOWEVENT_CLOSE) app.quit = true;
+          if (e.window.event == SDL_WINDOWEVENT_CLOSE) app.request_quit();
           if (e.window.event == SDL_WINDOWEVENT_MINIMIZED) minimized = true;
           if (e.window.event == SDL_WINDOWEVENT_RESTORED || e.window.event == SDL_WINDOWEVENT_SHOWN ||
               e.window.event == SDL_WINDOWEVENT_EXPOSED || e.window.event == SDL_WINDOWEVENT_MAXIMIZED)
@@ -270,15 +267,18 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
           break;
         case SDL_DROPFILE:
           if (e.drop.file) {
-            app.open_flight(e.drop.file);
+            app.guarded({Cockpit::Step::Open, e.drop.file});
             SDL_free(e.drop.file);
           }
           break;
         case SDL_KEYDOWN:
-          if (!io.WantTextInput && !ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId))
+          if (ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) {  // the dialog has the keys
+            if (e.key.keysym.sym == SDLK_ESCAPE) app.key_escape = true;
+            if (e.key.keysym.sym == SDLK_RETURN || e.key.keysym.sym == SDLK_KP_ENTER) app.key_enter = true;
+            break;
+          }
+          if (!io.WantTextInput || acts_while_typing(e.key.keysym.sym, e.key.keysym.mod))
             app.apply(key_action(e.key.keysym.sym, e.key.keysym.mod));
-          else if (e.key.keysym.sym == SDLK_ESCAPE && app.show_help)
-            app.show_help = false;
           break;
         default: break;
       }
@@ -286,6 +286,7 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
     const Uint64 now = SDL_GetPerformanceCounter();
     const double dt = double(now - last) / freq;
     last = now;
+    app.update_editor();  // recovery file, the file on disk, new trajectories, the title
     app.clock.advance(dt);
     if (minimized || (SDL_GetWindowFlags(app.window) & SDL_WINDOW_MINIMIZED)) {
       SDL_WaitEventTimeout(nullptr, 100);  // nothing to draw: sleep until something happens
@@ -303,8 +304,9 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
       last_h = h;
     }
     const float top = app.menu_height(), bottom = app.controls_height();
+    const float pane = app.side_pane_width(float(ww));
     const gauges::PanelLayout layout = gauges::layout_panel(
-        ImVec2(0, top), ImVec2(float(ww), std::max(top + 10.0f, float(wh) - bottom)),
+        ImVec2(0, top), ImVec2(std::max(40.0f, float(ww) - pane), std::max(top + 10.0f, float(wh) - bottom)),
         int(app.session->profile().tanks.size()));
     app.painter->prepare(layout, app.ui_px(), true);
     if (first_frame) mark("fonts baked");
@@ -313,6 +315,7 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
     ImGui_ImplSDL2_NewFrame();
     ImGui::NewFrame();
     app.draw_ui();
+    app.key_escape = app.key_enter = false;
     app.painter->paint(ImGui::GetBackgroundDrawList(), layout, app.session->data_at(app.clock.time()),
                        app.units, &app.session->profile());
     ImGui::Render();
@@ -352,6 +355,8 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
   std::string error;
   if (!save_settings(app.settings_file, app.settings, &error))
     std::fprintf(stderr, "gyropanel: settings not saved: %s\n", error.c_str());
+
+  if (!app.signalled) app.editor->close_cleanly();  // quit normally: no recovery file left
 
   app.painter.reset();
   ImGui_ImplSDLRenderer_Shutdown();

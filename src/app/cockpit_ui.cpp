@@ -144,17 +144,37 @@ void menu_bar(Cockpit& app) {
       ImGui::Separator();
       if (ImGui::MenuItem("Clear the list")) app.settings.recent_files.clear();
       ImGui::EndMenu();
-      if (!chosen.empty()) app.open_flight(chosen);
+      if (!chosen.empty()) app.guarded({Cockpit::Step::Open, chosen});
     }
     if (ImGui::BeginMenu("Built-in flights")) {
       for (std::string_view name : embedded_file_names())
         if (name.size() > 4 && name.substr(name.size() - 4) == ".csv" &&
             ImGui::MenuItem(std::string(name).c_str()))
-          app.open_flight(std::string(name), false);
+          app.guarded({Cockpit::Step::OpenBuiltin, std::string(name), false});
       ImGui::EndMenu();
     }
+    if (ImGui::MenuItem("New flight from a template", "Ctrl+N")) app.guarded({Cockpit::Step::New});
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) app.quit = true;
+    if (ImGui::MenuItem("Save", "Ctrl+S")) app.save();
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) {
+      app.after_save_as = {};
+      app.save_as_requested = true;
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) app.request_quit();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    const EditHistory& h = app.editor->history();
+    const std::string undo = h.can_undo() ? "Undo " + h.undo_label() : std::string("Undo");
+    const std::string redo = h.can_redo() ? "Redo " + h.redo_label() : std::string("Redo");
+    if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, h.can_undo())) app.undo();
+    if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, h.can_redo())) app.redo();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Edit the table", "E", app.settings.show_side_pane && app.settings.side_pane_tab == "Table")) {
+      app.settings.show_side_pane = true;
+      app.pane_tab_request = "Table";
+    }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -164,6 +184,7 @@ void menu_bar(Cockpit& app) {
       app.set_units(gauges::UnitSystem::Si);
     ImGui::Separator();
     ImGui::MenuItem("Replay bar", nullptr, &app.settings.show_controls);
+    ImGui::MenuItem("Editor and analysis pane", "E, Ctrl+E", &app.settings.show_side_pane);
     if (ImGui::MenuItem("Fullscreen", "F", app.fullscreen)) app.toggle_fullscreen();
     ImGui::EndMenu();
   }
@@ -171,7 +192,8 @@ void menu_bar(Cockpit& app) {
     if (ImGui::MenuItem("Keyboard shortcuts", "F1")) app.show_help = true;
     ImGui::EndMenu();
   }
-  const std::string title = app.session->plan().name.empty() ? app.session->source : app.session->plan().name;
+  // The table being edited, with a mark while it has unsaved changes (ASCII: the UI font).
+  const std::string title = app.editor->name() + (app.editor->dirty() ? " *" : "");
   ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 20);
   ImGui::TextDisabled("%s", title.c_str());
   ImGui::EndMainMenuBar();
@@ -252,12 +274,12 @@ void open_dialog(Cockpit& app) {
   ImGui::Separator();
   if (ImGui::Button("Open") ) go = true;
   ImGui::SameLine();
-  const bool cancel = ImGui::Button("Cancel") || ImGui::IsKeyPressed(SDL_SCANCODE_ESCAPE);
+  const bool cancel = ImGui::Button("Cancel") || app.escape_pressed();
   if (go && buf[0]) {
     app.open_path = buf;
     ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
-    app.open_flight(app.open_path);
+    app.guarded({Cockpit::Step::Open, app.open_path});
     return;
   }
   if (cancel) ImGui::CloseCurrentPopup();
@@ -265,7 +287,7 @@ void open_dialog(Cockpit& app) {
 }
 
 void error_dialog(Cockpit& app) {
-  if (app.error_requested) {
+  if (app.error_requested && !ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) {
     app.error_requested = false;
     ImGui::OpenPopup(kErrorPopup);
   }
@@ -273,7 +295,7 @@ void error_dialog(Cockpit& app) {
   ImGui::TextUnformatted(app.error_title.c_str());
   ImGui::Separator();
   for (const auto& l : app.error_lines) ImGui::TextUnformatted(l.c_str());
-  if (ImGui::Button("OK") || ImGui::IsKeyPressed(SDL_SCANCODE_ESCAPE) || ImGui::IsKeyPressed(SDL_SCANCODE_RETURN))
+  if (ImGui::Button("OK") || app.escape_pressed() || app.enter_pressed())
     ImGui::CloseCurrentPopup();
   ImGui::EndPopup();
 }
@@ -291,8 +313,17 @@ float Cockpit::controls_height() const {
 void Cockpit::draw_ui() {
   menu_bar(*this);
   if (settings.show_controls) replay_bar(*this);
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  if (const float pane = side_pane_width(vp->Size.x); pane > 0) {
+    const float splitter = std::round(8.0f * ui_scale);
+    const float top = vp->Pos.y + menu_height(), bottom = vp->Pos.y + vp->Size.y - controls_height();
+    const float x0 = vp->Pos.x + vp->Size.x - pane;
+    draw_pane_splitter(*this, ImVec2(x0, top), ImVec2(x0 + splitter, bottom));
+    draw_side_pane(*this, ImVec2(x0 + splitter, top), ImVec2(vp->Pos.x + vp->Size.x, bottom));
+  }
   help_overlay(*this);
   open_dialog(*this);
+  draw_editor_dialogs(*this);
   error_dialog(*this);
 }
 
