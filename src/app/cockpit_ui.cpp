@@ -50,8 +50,11 @@ void timeline(Cockpit& app, float height) {
   // A tick and a label for each maneuver.
   const int n = s.plan().maneuver_count();
   const float label_y = p.y + 1.0f;
+  float last_tick_x = -1e9f;
   for (int m = 1; m <= n; ++m) {
     const float x = x_of(s.maneuver_start_s(m));
+    if (x - last_tick_x < 6.0f) continue;  // a thousand maneuvers: not a solid bar of ticks
+    last_tick_x = x;
     dl->AddLine(ImVec2(x, track_y - height * 0.25f), ImVec2(x, track_y + 5), IM_COL32(220, 220, 220, 255), 1.5f);
     char label[16];
     std::snprintf(label, sizeof label, "%d", m);
@@ -113,7 +116,7 @@ void replay_bar(Cockpit& app) {
   ImGui::SameLine();
   const FlightSession& s = *app.session;
   const int cur = s.trajectory->state_at(c.time()).maneuver;
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.0f);
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * (s.plan().maneuver_count() >= 100 ? 11.0f : 9.0f));
   char preview[48];
   std::snprintf(preview, sizeof preview, "Maneuver %d / %d", cur, s.plan().maneuver_count());
   if (ImGui::BeginCombo("##maneuver", preview)) {

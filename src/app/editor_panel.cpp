@@ -236,7 +236,9 @@ void cell_input(Cockpit& app, Deferred& act, std::size_t r, std::size_t c, RowId
   }
   std::string text = ed.doc().cell_text(r, c);
   ImGui::SetNextItemWidth(-FLT_MIN);
-  if (ui.focus_pending && ui.focus_row == id && ui.focus_column == c) {
+  // A clipped item cannot take the focus: wait until the scroll brought it into view.
+  if (ui.focus_pending && ui.focus_row == id && ui.focus_column == c &&
+      ImGui::IsRectVisible(ImVec2(ImGui::GetContentRegionAvail().x, ImGui::GetFrameHeight()))) {
     ImGui::SetKeyboardFocusHere();
     ui.focus_pending = false;
   }
@@ -422,8 +424,10 @@ void table_tab(Cockpit& app) {
       const float em = ImGui::GetFontSize();
       ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed | ImGuiTableColumnFlags_NoResize, em * 2.6f);
       for (std::size_t c = 0; c < columns; ++c) {
+        // As wide as the name (numbers fit in that), notes wider.
         const ColumnKind k = doc.column_kind(c);
-        const float w = k == ColumnKind::Note ? em * 12.0f : k == ColumnKind::Maneuver ? em * 4.5f : em * 6.2f;
+        const float name_w = ImGui::CalcTextSize(header_label(doc, c).c_str()).x + em * 0.8f;
+        const float w = k == ColumnKind::Note ? std::max(name_w, em * 12.0f) : std::max(name_w, em * 4.0f);
         ImGui::TableSetupColumn(header_label(doc, c).c_str(), ImGuiTableColumnFlags_WidthFixed, w);
       }
       // The names, then the units.
@@ -451,9 +455,15 @@ void table_tab(Cockpit& app) {
         scroll_to = doc.row_index(ui.focus_row);
         ui.scroll_pending = false;
       }
+      if (scroll_to) {  // the row a message is about, 40 % down the rows on view
+        const ImGuiStyle& st = ImGui::GetStyle();
+        const float row_h = ImGui::GetFrameHeight() + 2.0f * st.CellPadding.y;
+        const float frozen_h = 2.0f * (ImGui::GetTextLineHeight() + 2.0f * st.CellPadding.y);
+        const float view_h = ImGui::GetWindowHeight() - frozen_h;
+        ImGui::SetScrollY(std::max(0.0f, float(*scroll_to) * row_h - 0.4f * view_h));
+      }
       ImGuiListClipper clipper;
       clipper.Begin(int(rows));
-      if (scroll_to) clipper.ForceDisplayRangeByIndices(int(*scroll_to), int(*scroll_to) + 1);
       while (clipper.Step()) {
         for (int ri = clipper.DisplayStart; ri < clipper.DisplayEnd; ++ri) {
           const std::size_t r = std::size_t(ri);
@@ -477,7 +487,6 @@ void table_tab(Cockpit& app) {
             ImGui::SetTooltip("%s%s", r == 0 ? "Row 0: the initial state\n" : "",
                               problem ? problem->c_str() : "Right-click: insert, duplicate, delete, move");
           row_menu(app, act, r);
-          if (scroll_to && *scroll_to == r) ImGui::SetScrollHereY(0.4f);
           for (std::size_t c = 0; c < columns; ++c) {
             ImGui::TableSetColumnIndex(int(c) + 1);
             cell_input(app, act, r, c, id);
