@@ -426,7 +426,8 @@ TEST_F(EditorSessionTest, ANewTablesPreviewRestartsTheReplayAndItsFullResultKeep
   EXPECT_EQ(full.steps_per_maneuver, 6666);
 }
 
-TEST_F(EditorSessionTest, AThousandManeuverTableFollowsAnEditQuickly) {
+// Behaviour only; the times are in bench/editor_bench.
+TEST_F(EditorSessionTest, AThousandManeuverTableGetsACoarseTrajectoryFirstThenTheFullOne) {
   std::string text = "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min,note\n0,0,0,0,0,start\n";
   for (int i = 1; i <= 1000; ++i)
     text += std::to_string(i) + ",180," + (i % 2 ? "3" : "-3") + "," + std::to_string(i * 3) + ",0.5,turn\n";
@@ -438,15 +439,10 @@ TEST_F(EditorSessionTest, AThousandManeuverTableFollowsAnEditQuickly) {
   ASSERT_TRUE(ed.open(big).ok);
   EXPECT_EQ(ed.steps_used(), 1999);
   (void)next_result(ed);
-  using ms = std::chrono::duration<double, std::milli>;
-  const auto t0 = std::chrono::steady_clock::now();
-  ASSERT_TRUE(ed.set_cell(500, 1, "170"));  // includes validating the 1000 rows
-  const double edit_ms = ms(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(ed.set_cell(500, 1, "170"));
   // First a coarse trajectory (what the panel shows within a frame or two) ...
   std::optional<SimResult> preview;
-  while (!(preview = ed.take_result()) && ms(std::chrono::steady_clock::now() - t0).count() < 5000)
-    std::this_thread::sleep_for(1ms);
-  const double preview_ms = ms(std::chrono::steady_clock::now() - t0).count();
+  for (int i = 0; i < 20000 && !(preview = ed.take_result()); ++i) std::this_thread::sleep_for(1ms);
   ASSERT_TRUE(preview);
   EXPECT_TRUE(preview->preview);
   EXPECT_EQ(preview->tag, EditorSession::kEdit);
@@ -454,17 +450,12 @@ TEST_F(EditorSessionTest, AThousandManeuverTableFollowsAnEditQuickly) {
   EXPECT_DOUBLE_EQ(preview->trajectory->plan().maneuvers[500].v_hor_mps, 170.0 / 3.6);
   // ... then the full one.
   SimResult r = next_result(ed);
-  const double total_ms = ms(std::chrono::steady_clock::now() - t0).count();
   EXPECT_FALSE(r.preview);
   EXPECT_EQ(r.tag, EditorSession::kEdit);
   EXPECT_EQ(r.steps_per_maneuver, 1999);
   EXPECT_EQ(r.trajectory->samples().size(), 1000u * 1999u + 1u);
   EXPECT_EQ(r.sample_times.size(), r.trajectory->samples().size());
-  std::printf("1000 maneuvers: edit + validate %.1f ms on the UI thread; coarse trajectory (n_p %d) after "
-              "%.1f ms; full one (n_p %d) after %.1f ms (built in %.1f ms)\n",
-              edit_ms, preview->steps_per_maneuver, preview_ms, r.steps_per_maneuver, total_ms, r.build_ms);
-  EXPECT_LT(preview_ms, 1000.0);  // generous: sanitizer builds on a loaded machine
-  EXPECT_LT(total_ms, 5000.0);  // generous: sanitizer builds on a loaded machine
+  EXPECT_DOUBLE_EQ(r.trajectory->plan().maneuvers[500].v_hor_mps, 170.0 / 3.6);
 }
 
 }  // namespace
