@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include <SDL.h>
 #include <imgui.h>
@@ -214,6 +215,7 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
   SDL_GetRendererInfo(app.renderer, &info);
   // The software renderer may report vsync without waiting for it.
   const bool vsync = (info.flags & SDL_RENDERER_PRESENTVSYNC) && !(info.flags & SDL_RENDERER_SOFTWARE);
+  app.software_renderer = (info.flags & SDL_RENDERER_SOFTWARE) != 0;
   app.shown_title = app.editor->window_title();
   SDL_SetWindowTitle(app.window, app.shown_title.c_str());
   app.recovery_offers = app.editor->recoverable();  // a crashed session's unsaved edits
@@ -241,10 +243,23 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
   long long frames = 0;
   const double loop_start = double(SDL_GetPerformanceCounter()) / freq;
 
+  // The pointer as the motion events give it. ImGui's SDL backend reads SDL's global mouse
+  // state, which SDL 2.26 on X11 refreshes from XInput2 raw events only: pointer motion
+  // injected with XTest (VNC, xdotool) is not seen until the next button press, so a click
+  // right after a move lands where the pointer was before (a tab that does not switch).
+  // So the last motion event's position is used until the backend's own value moves on.
+  std::optional<ImVec2> motion_pos;        // the newest motion event's position
+  bool motion_this_frame = false;
+  ImVec2 backend_pos_at_motion(0, 0);      // what the backend said when that event came
   while (!app.quit) {
     SDL_Event e;
+    motion_this_frame = false;
     while (SDL_PollEvent(&e)) {
       ImGui_ImplSDL2_ProcessEvent(&e);
+      if (e.type == SDL_MOUSEMOTION && e.motion.windowID == SDL_GetWindowID(app.window)) {
+        motion_pos = ImVec2(float(e.motion.x), float(e.motion.y));
+        motion_this_frame = true;
+      }
       switch (e.type) {
         case SDL_QUIT:  // SIGTERM, SIGINT: quit at once; unsaved edits go to the recovery file
           app.signalled = true;
@@ -313,6 +328,11 @@ int cockpit_main(Cockpit& app, const std::string& flight) {
 
     ImGui_ImplSDLRenderer_NewFrame();
     ImGui_ImplSDL2_NewFrame();
+    if (motion_this_frame) backend_pos_at_motion = io.MousePos;
+    if (motion_pos && io.MousePos.x == backend_pos_at_motion.x && io.MousePos.y == backend_pos_at_motion.y)
+      io.MousePos = *motion_pos;  // the backend has not caught up with the pointer
+    else
+      motion_pos.reset();         // it has: trust it (also outside the window)
     ImGui::NewFrame();
     app.draw_ui();
     app.key_escape = app.key_enter = false;
