@@ -37,7 +37,7 @@ file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(gyropanel_app STATIC ${app_sources} ${backend_sources})
 target_include_directories(gyropanel_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${IMGUI_BACKENDS_INCLUDE}
                                          PRIVATE ${STB_IMAGE_WRITE_DIR})
-target_link_libraries(gyropanel_app PUBLIC gyropanel_gauges gyropanel_cli PkgConfig::SDL2 PkgConfig::IMGUI)
+target_link_libraries(gyropanel_app PUBLIC gyropanel_gauges gyropanel_views gyropanel_cli PkgConfig::SDL2 PkgConfig::IMGUI)
 target_compile_definitions(gyropanel_app PRIVATE
   GYROPANEL_DEJAVU_DIR="/usr/share/fonts/truetype/dejavu"
   GYROPANEL_VERSION="${PROJECT_VERSION}")

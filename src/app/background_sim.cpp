@@ -11,6 +11,10 @@ int steps_within_budget(int maneuvers, int requested, long long max_samples) {
   return int(std::clamp<long long>(fit, 1, requested));
 }
 
+ViewData make_view_data(const Trajectory& trajectory) {
+  return ViewData{views::make_flight_series(trajectory), views::make_path_data(trajectory)};
+}
+
 BackgroundSimulator::BackgroundSimulator() : worker_([this] { work(); }) {}
 
 BackgroundSimulator::~BackgroundSimulator() {
@@ -78,6 +82,11 @@ SimResult BackgroundSimulator::run(const SimJob& job, int steps_per_maneuver) {
   r.sample_times.reserve(t->samples().size());
   for (const Sample& s : t->samples()) r.sample_times.push_back(s.t_s);
   r.trajectory = std::move(t);
+  if (job.with_views) {
+    const auto v0 = std::chrono::steady_clock::now();
+    r.views = std::make_shared<const ViewData>(make_view_data(*r.trajectory));
+    r.views_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - v0).count();
+  }
   r.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

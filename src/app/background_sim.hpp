@@ -15,6 +15,8 @@
 #include "gyropanel/flight_plan.hpp"
 #include "gyropanel/kinematics.hpp"
 #include "gyropanel/trajectory.hpp"
+#include "path_view.hpp"
+#include "trajectory_series.hpp"
 
 namespace gyropanel::app {
 
@@ -30,12 +32,20 @@ inline constexpr long long kPreviewMaxSamples = 50'000;
 // maneuvers x n_p + 1 <= max_samples (at least 1).
 int steps_within_budget(int maneuvers, int requested, long long max_samples = kEditorMaxSamples);
 
+// What the analysis views draw, built once per trajectory (off the UI thread).
+struct ViewData {
+  views::FlightSeries series;  // speed and displacement over time
+  views::PathData path;        // the thinned path
+};
+ViewData make_view_data(const Trajectory& trajectory);
+
 struct SimJob {
   FlightPlan plan;
   AircraftProfile profile;
   SimOptions options;  // steps_per_maneuver already within the budget
   int steps_requested = 0;  // what the user asked for (--steps), for the read-out
   int preview_steps = 0;    // > 0 and < options' n_p: a coarse result first, at this n_p
+  bool with_views = false;  // build the analysis views' data too
   int tag = 0;              // the caller's: why it was asked (passed back in the result)
 };
 
@@ -44,10 +54,12 @@ struct SimResult {
   int tag = 0;
   std::shared_ptr<const Trajectory> trajectory;
   std::vector<double> sample_times;  // the step grid, for ReplayClock::reset
+  std::shared_ptr<const ViewData> views;  // when the job asked for them
   int steps_per_maneuver = 0;        // n_p used
   int steps_requested = 0;
   bool preview = false;              // the coarse first pass; the full result follows
-  double build_ms = 0.0;             // time on the worker
+  double build_ms = 0.0;             // time on the worker (views_ms of it for the views)
+  double views_ms = 0.0;
   double latency_ms = 0.0;           // from request() to the result being ready
 };
 

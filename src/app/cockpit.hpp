@@ -37,6 +37,8 @@ struct Cockpit {
   std::unique_ptr<EditorSession> editor;  // the open table
   TablePanelState table_ui;
   std::string pane_tab_request;  // a tab of the side pane to bring to the front
+  AnalysisPaneState analysis;    // the view tabs' zoom, camera, convergence study
+  bool software_renderer = true; // SDL's software renderer: views drawn with crisp lines
   gauges::UnitSystem units = gauges::UnitSystem::Aviation;
 
   float ui_scale = 1.0f;

@@ -504,6 +504,90 @@ void table_tab(Cockpit& app) {
 
 }  // namespace
 
+void draw_analysis_tab(Cockpit& app, AnalysisView view) {
+  app.editor->want_view_data();  // from now on every simulation builds the views' data
+  if (!app.session || !app.session->views) {
+    ImGui::TextDisabled("Preparing the view...");
+    return;
+  }
+  const FlightSession& s = *app.session;
+  const ViewData& data = *s.views;
+  AnalysisPaneState& a = app.analysis;
+  ImFont* font = app.painter ? app.painter->fonts().ui() : nullptr;
+  const views::ViewStyle style{font, font ? font->FontSize : ImGui::GetFontSize()};
+  const double t = app.clock.time();
+  std::optional<double> seek;
+
+  switch (view) {
+    case AnalysisView::Speed:
+    case AnalysisView::Displacement: {
+      const bool speed = view == AnalysisView::Speed;
+      bool& stacked = speed ? a.speed_stacked : a.displacement_stacked;
+      ImGui::Checkbox("One plot per axis", &stacked);
+      ImGui::SameLine();
+      ImGui::TextDisabled("click: seek, wheel: zoom, double-click: the whole flight");
+      views::TimePlotInput in;
+      in.series = &data.series;
+      in.kind = speed ? views::TimePlotKind::Speed : views::TimePlotKind::Displacement;
+      in.arrangement = stacked ? views::TimePlotArrangement::Stacked : views::TimePlotArrangement::Combined;
+      in.replay_t_s = t;
+      const CrispLines crisp(ImGui::GetWindowDrawList(), app.software_renderer);
+      seek = views::time_plot_widget(speed ? "##speed" : "##displacement", ImGui::GetContentRegionAvail(), in,
+                                     speed ? a.speed : a.displacement, style);
+      break;
+    }
+    case AnalysisView::Path: {
+      ImGui::Checkbox("3D only", &a.path_3d_only);
+      ImGui::SameLine();
+      ImGui::TextDisabled("3D: drag to orbit, wheel to zoom, double-click resets; click the path to seek");
+      views::PathViewInput in;
+      in.data = &data.path;
+      in.aircraft = views::aircraft_at(*s.trajectory, t);
+      in.panels = a.path_3d_only ? views::k3dPanel : views::kAllPanels;
+      const CrispLines crisp(ImGui::GetWindowDrawList(), app.software_renderer);
+      seek = views::path_view_widget("##path", ImGui::GetContentRegionAvail(), in, a.path, style);
+      break;
+    }
+    case AnalysisView::Convergence: {
+      // The study of the flight shown, restarted when it changes (not for a coarse first pass).
+      int scheme = a.integrator >= 0 ? a.integrator : int(app.sim.integrator);
+      ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
+      if (ImGui::BeginCombo("scheme", integrator_name(Integrator(scheme)))) {
+        for (Integrator i : {Integrator::Euler, Integrator::Rk4, Integrator::Exact})
+          if (ImGui::Selectable(integrator_name(i), int(i) == scheme)) a.integrator = scheme = int(i);
+        ImGui::EndCombo();
+      }
+      const bool stale = a.job_for.lock() != s.trajectory || a.job_integrator != scheme;
+      if (stale && !s.preview) {
+        a.job.start(s.plan(), Integrator(scheme), convergence_steps_for(s.plan()), 1);
+        a.job_for = s.trajectory;
+        a.job_integrator = scheme;
+      }
+      const views::ConvergenceJob::Status st = a.job.poll();
+      ImGui::SameLine();
+      if (st.running()) {
+        if (ImGui::Button("Stop")) a.job.cancel();
+      } else if (ImGui::Button("Run again")) {
+        a.job_for.reset();
+      }
+      ImGui::SameLine();
+      ImGui::TextDisabled("%zu of %zu n_p, one background thread", st.rows_done, st.rows_total);
+      views::ConvergenceViewInput in;
+      in.study = a.job.snapshot();
+      in.status = st;
+      in.flight_name = views::flight_title(s.plan());
+      if (!in.study) {
+        ImGui::TextDisabled("Starting the study...");
+        break;
+      }
+      const CrispLines crisp(ImGui::GetWindowDrawList(), app.software_renderer);
+      views::convergence_view_widget("##convergence", ImGui::GetContentRegionAvail(), in, a.convergence, style);
+      break;
+    }
+  }
+  if (seek) app.clock.seek(*seek);
+}
+
 void draw_pane_splitter(Cockpit& app, ImVec2 min, ImVec2 max) {
   ImGui::SetNextWindowPos(min);
   ImGui::SetNextWindowSize(ImVec2(max.x - min.x, max.y - min.y));
@@ -548,6 +632,11 @@ void draw_side_pane(Cockpit& app, ImVec2 min, ImVec2 max) {
       table_tab(app);
       ImGui::EndTabItem();
     }
+    for (AnalysisView v : analysis_views())
+      if (tab(analysis_view_tab(v))) {
+        draw_analysis_tab(app, v);
+        ImGui::EndTabItem();
+      }
     ImGui::EndTabBar();
   }
   ImGui::End();

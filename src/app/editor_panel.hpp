@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 
+#include "analysis_views.hpp"
 #include "gyropanel/table_document.hpp"
 
 namespace gyropanel::app {
@@ -41,6 +42,8 @@ struct TablePanelState {
 void draw_side_pane(Cockpit& app, ImVec2 min, ImVec2 max);
 // The splitter on the pane's left edge: dragging it changes the pane's width.
 void draw_pane_splitter(Cockpit& app, ImVec2 min, ImVec2 max);
+// A tab of analysis views (Path, Speed, Displacement, Convergence) for the flight flown.
+void draw_analysis_tab(Cockpit& app, AnalysisView view);
 // The modal questions of the editor; call once per frame after the other windows.
 void draw_editor_dialogs(Cockpit& app);
 

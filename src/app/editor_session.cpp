@@ -252,9 +252,19 @@ void EditorSession::resimulate(int reason) {
   const long long full_samples = (long long)job.plan.maneuver_count() * job.options.steps_per_maneuver + 1;
   if (full_samples > 2 * config_.preview_samples && preview < job.options.steps_per_maneuver)
     job.preview_steps = int(preview);
+  job.with_views = views_wanted_;
   job.tag = fresh_table_ ? kNewTable : reason;
   steps_used_ = job.options.steps_per_maneuver;
   sim_.request(std::move(job));
+}
+
+void EditorSession::want_view_data() {
+  if (views_wanted_) return;
+  views_wanted_ = true;
+  if (!last_.views) {  // simulate the table again (keeping the replay's time) for them
+    simulated_revision_ = ~std::uint64_t(0);
+    resimulate(kEdit);
+  }
 }
 
 std::optional<SimResult> EditorSession::take_result() {
@@ -289,6 +299,8 @@ void adopt_result(SimResult&& result, std::optional<FlightSession>& session, Rep
   if (!session) session.emplace();
   session->source = source;
   session->trajectory = std::move(result.trajectory);
+  session->views = std::move(result.views);
+  session->preview = result.preview;
   clock.reset(session->duration_s(), std::move(result.sample_times));
   if (keep_time) clock.seek(std::min(t, clock.duration()));
 }

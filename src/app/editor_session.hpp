@@ -141,6 +141,10 @@ class EditorSession {
   // The newest result taken (its sample_times moved out): n_p, timings, the trajectory.
   const SimResult* last_result() const { return last_.trajectory ? &last_ : nullptr; }
   const AircraftProfile& profile() const { return config_.profile; }
+  // From now on every simulation also builds the analysis views' data (the pane shows a
+  // view); the current table is simulated again for it when its result has none.
+  void want_view_data();
+  bool view_data_wanted() const { return views_wanted_; }
 
   // ------------------------------------------------------------ ending
   // A normal quit (saved, or the instructor chose not to): the recovery file is removed.
@@ -168,6 +172,7 @@ class EditorSession {
   int steps_used_ = 0;
   SimResult last_;
   std::uint64_t taken_generation_ = 0;
+  bool views_wanted_ = false;
   DiskNotice notice_ = DiskNotice::None;
   bool reloaded_ = false;
   std::optional<Clock::time_point> last_poll_;

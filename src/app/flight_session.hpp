@@ -16,9 +16,13 @@ namespace gyropanel::app {
 
 inline constexpr const char* kBuiltinFlight = "flights/flight1.csv";
 
+struct ViewData;  // background_sim.hpp
+
 struct FlightSession {
   std::string source;  // the path as given, or the built-in name
   std::shared_ptr<const Trajectory> trajectory;
+  std::shared_ptr<const ViewData> views;  // the analysis views' data, once asked for
+  bool preview = false;                   // a coarse trajectory; the full one follows
 
   const FlightPlan& plan() const { return trajectory->plan(); }
   const AircraftProfile& profile() const { return trajectory->profile(); }

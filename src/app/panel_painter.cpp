@@ -84,6 +84,25 @@ void OffscreenRenderer::render(const gauges::PanelLayout& layout, const gauges::
   ImGui::SetCurrentContext(previous);
 }
 
+void OffscreenRenderer::render_with(float ui_px, const std::function<void(ImDrawList*, ImFont*)>& draw) {
+  ImGuiContext* previous = ImGui::GetCurrentContext();
+  ImGui::SetCurrentContext(context_);
+  painter_->fonts().ensure(ui_px, ui_px, ui_px, true);
+  ImGui_ImplSDLRenderer_NewFrame();
+  ImGui::NewFrame();
+  ImFont* font = painter_->fonts().ui();
+  if (font) ImGui::PushFont(font);
+  draw(ImGui::GetBackgroundDrawList(), font);
+  if (font) ImGui::PopFont();
+  ImGui::Render();
+  const ImU32 bg = gauges::colour::kPanel;
+  SDL_SetRenderDrawColor(renderer_, bg & 0xFF, (bg >> 8) & 0xFF, (bg >> 16) & 0xFF, 255);
+  SDL_RenderClear(renderer_);
+  ImGui_ImplSDLRenderer_RenderDrawData(ImGui::GetDrawData());
+  SDL_RenderFlush(renderer_);
+  ImGui::SetCurrentContext(previous);
+}
+
 Image OffscreenRenderer::read() const {
   Image img;
   img.width = width_;

@@ -2,6 +2,7 @@
 // Everything needed to put the panel on an SDL_Renderer, shared by the window and the
 // headless render command so that a PNG shows exactly what the window shows.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,9 @@ class OffscreenRenderer {
   // Renders one frame of layout (in this image's pixels) and keeps it for read() / write_png().
   void render(const gauges::PanelLayout& layout, const gauges::PanelData& data,
               gauges::UnitSystem units, const AircraftProfile* profile);
+  // Renders one frame of something else drawn with the same fonts (the analysis views):
+  // `draw` gets the background draw list and the UI font baked at ui_px.
+  void render_with(float ui_px, const std::function<void(ImDrawList*, ImFont*)>& draw);
   Image read() const;
   bool write_png(const std::string& path, std::string* error = nullptr) const;
 

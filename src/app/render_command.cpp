@@ -1,13 +1,16 @@
-// gyropanel render: the panel (or one instrument) at a time, or a PNG sequence, drawn by the
-// same code as the window through SDL's software renderer. No display needed.
+// gyropanel render: the panel (or one instrument) at a time, or a PNG sequence, or one analysis
+// view (--view), drawn by the same code as the window through SDL's software renderer. No
+// display needed.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
 
+#include "analysis_views.hpp"
 #include "app_entry.hpp"
 #include "commands.hpp"
+#include "gyropanel/convergence.hpp"
 #include "flight_session.hpp"
 #include "panel_painter.hpp"
 #include "render_command.hpp"
@@ -24,6 +27,8 @@ struct RenderArgs {
   std::string instrument;
   std::string frames;
   std::string units = "aviation";
+  std::string view;
+  std::string steps_list;
   cli::SimulationFlags sim;
 };
 
@@ -45,9 +50,25 @@ int run_render(const RenderArgs& a) {
       return usage_error("--instrument '" + a.instrument + "' is not one of: " + names);
     }
   }
+  std::optional<AnalysisView> view;
+  std::optional<std::vector<int>> steps_list;
+  if (!a.view.empty()) {
+    view = parse_analysis_view(a.view);
+    if (!view) return usage_error("--view '" + a.view + "' is not one of: path, speed, displacement, convergence");
+    if (!a.instrument.empty() || !a.frames.empty())
+      return usage_error("--view draws one analysis view: give it without --instrument and --frames");
+  }
+  if (!a.steps_list.empty()) {
+    if (view != AnalysisView::Convergence) return usage_error("--steps-list goes with --view convergence");
+    std::string error;
+    steps_list = parse_step_list(a.steps_list, error);
+    if (!steps_list) return usage_error("--steps-list: " + error);
+  }
   std::optional<double> at;
   std::optional<FrameRange> frames;
-  if (!a.frames.empty()) {
+  if (view && a.at.empty()) {
+    // a view needs no time: without --at it has no replay cursor
+  } else if (!a.frames.empty()) {
     if (!a.at.empty()) return usage_error("give either --at or --frames, not both");
     frames = parse_frames(a.frames);
     if (!frames)
@@ -76,6 +97,36 @@ int run_render(const RenderArgs& a) {
     return usage_error("--frames starts past the end of the flight (" + std::to_string(duration) + " s)");
 
   const auto [w, h] = *size;
+  if (view) {
+    // The view's data and the study are made before the renderer: a bad case costs nothing.
+    const ViewData data = make_view_data(*session->trajectory);
+    std::optional<ConvergenceStudy> study;
+    if (*view == AnalysisView::Convergence)
+      study = run_convergence(session->plan(), a.sim.options().integrator,
+                              steps_list ? *steps_list : convergence_steps_for(session->plan()));
+    std::unique_ptr<OffscreenRenderer> r;
+    try {
+      r = std::make_unique<OffscreenRenderer>(w, h);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "gyropanel render: %s\n", e.what());
+      return cli::kExitBadInput;
+    }
+    r->render_with(view_font_px(w, h), [&](ImDrawList* dl, ImFont* font) {
+      const views::ViewStyle style{font, font ? font->FontSize : 13.0f};
+      const CrispLines crisp(dl);  // the software renderer: see analysis_views.hpp
+      draw_analysis_view(dl, ImVec2(0, 0), ImVec2(float(w), float(h)), *view, *session->trajectory, data, at,
+                         study ? &*study : nullptr, style);
+    });
+    std::string err;
+    if (!r->write_png(a.out, &err)) {
+      std::fprintf(stderr, "gyropanel render: cannot write %s: %s\n", a.out.c_str(), err.c_str());
+      return cli::kExitBadInput;
+    }
+    const bool timed = at && *view != AnalysisView::Convergence;
+    std::printf("%s: %dx%d, the %s view%s\n", a.out.c_str(), w, h, analysis_view_name(*view),
+                timed ? (" at " + gauges::format_clock(*at)).c_str() : "");
+    return cli::kExitOk;
+  }
   std::unique_ptr<OffscreenRenderer> renderer;
   try {
     renderer = std::make_unique<OffscreenRenderer>(w, h);
@@ -142,6 +193,13 @@ cli::CommandRegistrar render_command() {
                             "airspeed, mach, fuel, temperature, pressure, clock");
             cmd->add_option("--frames", args->frames,
                             "FROM:TO:STEP in seconds: a numbered PNG sequence in the --out directory");
+            cmd->add_option("--view", args->view,
+                            "Draw an analysis view instead of the panel: path (Figure 13), speed (Figure 11), "
+                            "displacement (Figure 12) or convergence (Figures 15-17); --at puts the replay "
+                            "cursor and the aircraft there");
+            cmd->add_option("--steps-list", args->steps_list,
+                            "With --view convergence: the n_p to run, \"10,100,1000\", \"A:B:K\" (log-spaced) "
+                            "or \"A..B\"; default 1..3000 (fewer, log-spaced, for big tables)");
             cmd->add_option("--units", args->units, "aviation (kt, ft, fpm) or si (km/h, m, m/s)")
                 ->check(CLI::IsMember({"aviation", "si"}))
                 ->capture_default_str();
