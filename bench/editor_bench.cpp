@@ -32,12 +32,13 @@ struct Fixture {
     for (int i = 1; i <= 1000; ++i) f << i << ",180," << (i % 2 ? 3 : -3) << "," << i * 3 << ",0.5,leg\n";
   }
   ~Fixture() { std::filesystem::remove_all(dir); }
-  std::unique_ptr<EditorSession> session() const {
+  std::unique_ptr<EditorSession> session(bool views = false) const {
     EditorSession::Config c;
     c.profile = default_aircraft_profile();
     c.sim.steps_per_maneuver = 10000;  // the default n_p; lowered to 1999 (full) and 49 (coarse)
     c.recovery_dir = (dir / "recovery").string();
     auto ed = std::make_unique<EditorSession>(std::move(c));
+    if (views) ed->want_view_data();
     ed->open(table);
     ed->wait_for_simulation(60s);
     ed->take_result();
@@ -91,6 +92,36 @@ void BM_EditToFullTrajectory(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EditToFullTrajectory)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+
+// The same with the analysis views' data (a view tab is open): series and thinned path too.
+void BM_EditToFullTrajectoryWithViews(benchmark::State& state) {
+  auto ed = fixture().session(true);
+  int i = 0;
+  for (auto _ : state) {
+    ed->set_cell(500, 1, std::to_string(170 + (i++ % 20)));
+    ed->wait_for_simulation(60s);
+    std::optional<SimResult> r = ed->take_result();
+    state.counters["views_ms"] = r ? r->views_ms : 0;
+  }
+}
+BENCHMARK(BM_EditToFullTrajectoryWithViews)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+
+// From the edit to the coarse trajectory with its views' data.
+void BM_EditToFirstTrajectoryWithViews(benchmark::State& state) {
+  auto ed = fixture().session(true);
+  int i = 0;
+  for (auto _ : state) {
+    ed->set_cell(500, 1, std::to_string(170 + (i++ % 20)));
+    std::optional<SimResult> r;
+    while (!(r = ed->take_result())) std::this_thread::sleep_for(100us);
+    state.counters["views_ms"] = r->views_ms;
+    state.PauseTiming();
+    ed->wait_for_simulation(60s);
+    ed->take_result();
+    state.ResumeTiming();
+  }
+}
+BENCHMARK(BM_EditToFirstTrajectoryWithViews)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Swapping a full trajectory into the replay (and dropping the one it replaces) on the UI thread.
 void BM_AdoptFullTrajectory(benchmark::State& state) {

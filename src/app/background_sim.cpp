@@ -82,11 +82,7 @@ SimResult BackgroundSimulator::run(const SimJob& job, int steps_per_maneuver) {
   r.sample_times.reserve(t->samples().size());
   for (const Sample& s : t->samples()) r.sample_times.push_back(s.t_s);
   r.trajectory = std::move(t);
-  if (job.with_views) {
-    const auto v0 = std::chrono::steady_clock::now();
-    r.views = std::make_shared<const ViewData>(make_view_data(*r.trajectory));
-    r.views_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - v0).count();
-  }
+  r.views_pending = job.with_views;
   r.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
@@ -112,10 +108,38 @@ void BackgroundSimulator::work() {
         ++dropped_;
         break;
       }
+      // The trajectory first (the instruments follow at once), then its views' data.
+      const std::shared_ptr<const Trajectory> trajectory = r.trajectory;
+      SimResult with_views;
+      if (job.with_views) {
+        with_views = r;  // the same result, without the sample grid (it goes with the first)
+        with_views.sample_times = {};
+      }
       ready_ = std::move(r);
-      if (pass == 1) finished_ = g;
+      if (pass == 1 && !job.with_views) finished_ = g;
       cv_.notify_all();
-      if (queued_ || stop_) break;  // no full pass for a table already edited again
+      if (queued_ || stop_) break;  // no more for a table already edited again
+      if (job.with_views) {
+        lock.unlock();
+        const auto v0 = std::chrono::steady_clock::now();
+        with_views.views = std::make_shared<const ViewData>(make_view_data(*trajectory));
+        with_views.views_pending = false;
+        const auto v1 = std::chrono::steady_clock::now();
+        with_views.views_ms = std::chrono::duration<double, std::milli>(v1 - v0).count();
+        with_views.latency_ms = std::chrono::duration<double, std::milli>(v1 - asked).count();
+        lock.lock();
+        if (g != requested_) {
+          ++dropped_;
+          break;
+        }
+        // Not taken yet: one result with both.
+        if (ready_ && ready_->generation == g && ready_->trajectory == trajectory)
+          with_views.sample_times = std::move(ready_->sample_times);
+        ready_ = std::move(with_views);
+        if (pass == 1) finished_ = g;
+        cv_.notify_all();
+        if (queued_ || stop_) break;
+      }
     }
     running_ = false;
     cv_.notify_all();

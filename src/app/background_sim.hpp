@@ -54,7 +54,10 @@ struct SimResult {
   int tag = 0;
   std::shared_ptr<const Trajectory> trajectory;
   std::vector<double> sample_times;  // the step grid, for ReplayClock::reset
-  std::shared_ptr<const ViewData> views;  // when the job asked for them
+  // When the job asked for them: the trajectory comes first with views_pending set, then
+  // the same trajectory again with its views (and no sample grid when the first was taken).
+  std::shared_ptr<const ViewData> views;
+  bool views_pending = false;
   int steps_per_maneuver = 0;        // n_p used
   int steps_requested = 0;
   bool preview = false;              // the coarse first pass; the full result follows

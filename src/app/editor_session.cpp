@@ -294,12 +294,17 @@ bool EditorSession::write_recovery_now() {
 
 void adopt_result(SimResult&& result, std::optional<FlightSession>& session, ReplayClock& clock,
                   const std::string& source) {
+  if (session && session->trajectory == result.trajectory) {  // its views' data, later
+    if (result.views) session->views = std::move(result.views);
+    return;
+  }
   const bool keep_time = session && result.tag == EditorSession::kEdit;
   const double t = clock.time();
   if (!session) session.emplace();
   session->source = source;
   session->trajectory = std::move(result.trajectory);
-  session->views = std::move(result.views);
+  // Views coming for this trajectory: the previous ones stay on screen until they arrive.
+  if (result.views || !result.views_pending) session->views = std::move(result.views);
   session->preview = result.preview;
   clock.reset(session->duration_s(), std::move(result.sample_times));
   if (keep_time) clock.seek(std::min(t, clock.duration()));

@@ -180,7 +180,7 @@ class EditorSession {
 
 // Puts a new trajectory into the cockpit's session. A new table starts the replay at 0; an
 // edit or a reload keeps the replay's time (clamped to the new flight's end) and whether it
-// plays.
+// plays. A result for the trajectory already there only brings its views' data.
 void adopt_result(SimResult&& result, std::optional<FlightSession>& session, ReplayClock& clock,
                   const std::string& source);
 

@@ -114,6 +114,23 @@ TEST_F(EditorSessionTest, EditResimulatesInTheBackgroundAndTheReplayKeepsItsTime
   EXPECT_DOUBLE_EQ(clock.time(), session->duration_s());
 }
 
+TEST_F(EditorSessionTest, TheViewsDataComesWithTheTrajectoryOnceAskedFor) {
+  EditorSession ed(config());
+  ASSERT_TRUE(ed.open(flight_).ok);
+  SimResult plain = next_result(ed);
+  EXPECT_FALSE(plain.views);  // nobody looks at a view yet: not built
+  ed.want_view_data();        // a view tab is shown: the table is simulated again for it
+  SimResult with = next_result(ed);
+  ASSERT_TRUE(with.views);
+  EXPECT_EQ(with.tag, EditorSession::kEdit);  // the replay keeps its time
+  EXPECT_EQ(with.views->series.t_min->size(), with.trajectory->samples().size());
+  EXPECT_EQ(with.views->path.markers.size(), 7u);
+  ASSERT_TRUE(ed.set_cell(1, 1, "150"));  // and from now on with every edit
+  SimResult edited = next_result(ed);
+  ASSERT_TRUE(edited.views);
+  EXPECT_EQ(edited.views->series.flight_name, "flight1.csv");
+}
+
 TEST_F(EditorSessionTest, OnlyTheNewestEditsResultArrives) {
   EditorSession ed(config());
   ASSERT_TRUE(ed.open(flight_).ok);
