@@ -193,23 +193,29 @@ TEST_F(AtomicFile, KilledAtRandomMomentsLeavesTheOldOrTheNewFileWhole) {
   const auto max_delay_us = std::max<long long>(200, std::chrono::duration_cast<std::chrono::microseconds>(per_save * 2).count());
 
   std::mt19937 rng(42);
-  const auto deadline = std::chrono::steady_clock::now() + 4s;  // 200 rounds, or as many as fit
+  // 200 rounds, or as many as fit; the deadline only guards a very slow disk.
+  const auto deadline = std::chrono::steady_clock::now() + 30s;
   int rounds = 0, seen_a = 0, seen_b = 0, mid_save = 0;
   for (; rounds < 200 && std::chrono::steady_clock::now() < deadline; ++rounds) {
-    int started[2];
-    ASSERT_EQ(::pipe(started), 0);
+    int saved[2];
+    ASSERT_EQ(::pipe(saved), 0);
     Child child;
     child.pid = ::fork();
     ASSERT_GE(child.pid, 0);
     if (child.pid == 0) {
-      [[maybe_unused]] const ssize_t n = ::write(started[1], "s", 1);
-      for (unsigned k = unsigned(rounds);; ++k) save_file_atomically(path_, k % 2 ? b : a);
+      // Round r saves (r odd ? b : a) first, then alternates; a byte after each whole save.
+      for (unsigned k = unsigned(rounds);; ++k) {
+        save_file_atomically(path_, k % 2 ? b : a);
+        [[maybe_unused]] const ssize_t n = ::write(saved[1], "s", 1);
+      }
     }
-    // The delay counts from the first save, not from fork (slow with sanitizers).
+    // The delay counts from the end of the child's first save, so every round can end
+    // with either table whatever the speed of the disk or of fork (slow with sanitizers):
+    // odd rounds hold b, even rounds a, until the next rename lands.
     char s = 0;
-    EXPECT_EQ(::read(started[0], &s, 1), 1);
-    ::close(started[0]);
-    ::close(started[1]);
+    EXPECT_EQ(::read(saved[0], &s, 1), 1);
+    ::close(saved[0]);
+    ::close(saved[1]);
     std::this_thread::sleep_for(std::chrono::microseconds(rng() % max_delay_us));
     child.stop();
 
