@@ -25,6 +25,11 @@ struct TableReadResult {
 // Parses text already in memory; file_name is used in the diagnostics only.
 TableReadResult read_table_text(std::string_view text, const std::string& file_name);
 
+// Why `text` cannot be a table's text at all: UTF-16 or UTF-32, or binary (a NUL byte). A
+// whole-file error (the editor refuses to open such a file); nothing when it is text, which
+// says nothing yet about its table.
+std::optional<Diagnostic> find_not_text(std::string_view text, const std::string& file_name);
+
 // Reads and parses a file; an unreadable file is an error diagnostic, never an exception.
 TableReadResult read_table_file(const std::string& path);
 

@@ -170,6 +170,7 @@ constexpr const char* kSaveAsPopup = "Save the table as";
 constexpr const char* kRecoveryPopup = "Restore unsaved edits?";
 constexpr const char* kDiskPopup = "The file changed on disk";
 constexpr const char* kRemovedPopup = "The file is gone";
+constexpr const char* kNotTextPopup = "The file is no longer text";
 
 bool any_popup() { return ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId); }
 
@@ -345,6 +346,7 @@ void disk_dialogs(Cockpit& app) {
   const EditorSession::DiskNotice n = ed.disk_notice();
   const char* id = n == EditorSession::DiskNotice::ChangedWhileDirty ? kDiskPopup
                    : n == EditorSession::DiskNotice::Removed         ? kRemovedPopup
+                   : n == EditorSession::DiskNotice::NotText         ? kNotTextPopup
                                                                      : nullptr;
   if (id && !ImGui::IsPopupOpen(id) && !any_popup()) ImGui::OpenPopup(id);
   centre_next();
@@ -368,6 +370,17 @@ void disk_dialogs(Cockpit& app) {
   if (ImGui::BeginPopupModal(kRemovedPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("%s was deleted or renamed.", ed.doc().file_path().c_str());
     ImGui::TextUnformatted("The table stays in the editor; Save writes the file again.");
+    if (ImGui::Button("OK") || app.escape_pressed() || app.enter_pressed()) {
+      ed.dismiss_notice();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  centre_next();
+  if (ImGui::BeginPopupModal(kNotTextPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s was changed on disk, and it is no longer a text table:", ed.doc().file_path().c_str());
+    ImGui::TextUnformatted(ed.disk_problem().c_str());
+    ImGui::TextUnformatted("The table stays in the editor; Save writes it back as UTF-8 text.");
     if (ImGui::Button("OK") || app.escape_pressed() || app.enter_pressed()) {
       ed.dismiss_notice();
       ImGui::CloseCurrentPopup();

@@ -37,6 +37,8 @@ EditorSession::OpenResult EditorSession::open(const std::string& path) {
   }
   ReadResult r = read_whole_file(path, kMaxTableFileBytes);
   if (!r.ok) return {false, r.message};
+  // Not text: its "cells" would be garbage, and saving them would ruin the file.
+  if (const std::optional<Diagnostic> d = find_not_text(r.bytes, path)) return {false, format_diagnostic(*d)};
   loaded(TableDocument::from_text(r.bytes, path), {}, true, true);
   watch_.watch(path);
   return {true, {}};
@@ -218,6 +220,13 @@ bool EditorSession::reload_from_disk() {
   ReadResult r = read_whole_file(path, kMaxTableFileBytes);
   if (!r.ok) {
     notice_ = DiskNotice::Removed;
+    return false;
+  }
+  if (const std::optional<Diagnostic> d = find_not_text(r.bytes, path)) {
+    disk_problem_ = format_diagnostic(*d);
+    notice_ = DiskNotice::NotText;
+    watch_.acknowledge_disk();  // told once; a later change is looked at again
+    history_.mark_unsaved();    // the file no longer holds this table: Save writes it again
     return false;
   }
   loaded(TableDocument::from_text(r.bytes, path), {}, true, false);  // the replay keeps its time

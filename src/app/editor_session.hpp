@@ -61,7 +61,8 @@ class EditorSession {
   };
   // A file: read_whole_file -> TableDocument::from_text -> history.clear -> watch. A path that
   // is no file but a bundled name ("flights/flight1.csv") opens the built-in table, which has
-  // no file (saving it is Save As). A table with errors opens too (see validation()).
+  // no file (saving it is Save As). A table with errors opens too (see validation()); a file
+  // that is not text (binary, UTF-16) does not, and the message says why.
   OpenResult open(const std::string& path);
   // A bundled table ("flights/flight1.csv") whatever the working directory holds.
   bool open_builtin(const std::string& name);
@@ -119,9 +120,14 @@ class EditorSession {
     None,
     ChangedWhileDirty,  // ask: reload (dropping the edits) or keep them
     Removed,            // tell: the table stays and Save writes it again
+    NotText,            // tell why (disk_problem()): the table stays and Save writes it again
   };
   DiskNotice disk_notice() const { return notice_; }
-  bool reload_from_disk();  // the instructor chose to reload
+  // With NotText: the file, the line and the problem ("flight.csv: error: file looks like UTF-16 …").
+  const std::string& disk_problem() const { return disk_problem_; }
+  // The instructor chose to reload (or tick() did, with no unsaved edits). A file that is no
+  // longer text (saved as UTF-16 from a spreadsheet) is not loaded: NotText says why.
+  bool reload_from_disk();
   void keep_edits();        // the instructor chose to keep the edits
   void dismiss_notice() { notice_ = DiskNotice::None; }
   // Set when tick() reloaded a changed file by itself (no unsaved edits); cleared on read.
@@ -174,6 +180,7 @@ class EditorSession {
   std::uint64_t taken_generation_ = 0;
   bool views_wanted_ = false;
   DiskNotice notice_ = DiskNotice::None;
+  std::string disk_problem_;  // why the file on disk is not text (NotText)
   bool reloaded_ = false;
   std::optional<Clock::time_point> last_poll_;
 };

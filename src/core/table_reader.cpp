@@ -270,6 +270,35 @@ std::string format_metres(double z_m) {
   return buf;
 }
 
+}  // namespace
+
+std::optional<Diagnostic> find_not_text(std::string_view text, const std::string& file_name) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  const auto problem = [&](int line, int column, std::string message) {
+    return Diagnostic{file_name, line, column, Severity::Error, std::move(message)};
+  };
+  if (text.size() >= 4 && (text.starts_with(std::string_view("\xFF\xFE\0\0", 4)) ||
+                           text.starts_with(std::string_view("\0\0\xFE\xFF", 4)))) {
+    return problem(0, 0, "file looks like UTF-32 (byte-order mark " + hex_byte(byte(0)) + " " +
+                             hex_byte(byte(1)) + " " + hex_byte(byte(2)) + " " + hex_byte(byte(3)) +
+                             "); save it as UTF-8");
+  }
+  if (text.starts_with("\xFF\xFE") || text.starts_with("\xFE\xFF")) {
+    return problem(0, 0, "file looks like UTF-16 (byte-order mark " + hex_byte(byte(0)) + " " +
+                             hex_byte(byte(1)) + "); save it as UTF-8");
+  }
+  const std::size_t nul = text.find('\0');
+  if (nul == std::string_view::npos) return std::nullopt;
+  // ASCII text in UTF-16 without a byte-order mark: NUL in every other byte.
+  const bool le = text.size() >= 4 && byte(0) && !byte(1) && byte(2) && !byte(3);
+  const bool be = text.size() >= 4 && !byte(0) && byte(1) && !byte(2) && byte(3);
+  if (le || be) return problem(0, 0, "file looks like UTF-16 (every other byte is NUL); save it as UTF-8");
+  const csv::Position at = csv::position_of(text, nul);
+  return problem(at.line, at.column, "file is binary (NUL byte at line " + std::to_string(at.line) + ")");
+}
+
+namespace {
+
 class Reader {
  public:
   Reader(std::string_view text, const std::string& file) : text_(text), file_(file) {}
@@ -316,30 +345,8 @@ class Reader {
       error(0, 0, "file is empty");
       return false;
     }
-    if (text_.size() >= 4 && (text_.starts_with(std::string_view("\xFF\xFE\0\0", 4)) ||
-                              text_.starts_with(std::string_view("\0\0\xFE\xFF", 4)))) {
-      error(0, 0, "file looks like UTF-32 (byte-order mark " + hex_byte(byte(0)) + " " +
-                      hex_byte(byte(1)) + " " + hex_byte(byte(2)) + " " + hex_byte(byte(3)) +
-                      "); save it as UTF-8");
-      return false;
-    }
-    if (text_.starts_with("\xFF\xFE") || text_.starts_with("\xFE\xFF")) {
-      error(0, 0, "file looks like UTF-16 (byte-order mark " + hex_byte(byte(0)) + " " +
-                      hex_byte(byte(1)) + "); save it as UTF-8");
-      return false;
-    }
-    const std::size_t nul = text_.find('\0');
-    if (nul != std::string_view::npos) {
-      // ASCII text in UTF-16 without a byte-order mark: NUL in every other byte.
-      const bool le = text_.size() >= 4 && byte(0) && !byte(1) && byte(2) && !byte(3);
-      const bool be = text_.size() >= 4 && !byte(0) && byte(1) && !byte(2) && byte(3);
-      if (le || be) {
-        error(0, 0, "file looks like UTF-16 (every other byte is NUL); save it as UTF-8");
-      } else {
-        const csv::Position at = csv::position_of(text_, nul);
-        error(at.line, at.column,
-              "file is binary (NUL byte at line " + std::to_string(at.line) + ")");
-      }
+    if (std::optional<Diagnostic> d = find_not_text(text_, file_)) {
+      error(d->line, d->column, std::move(d->message));
       return false;
     }
     for (std::size_t i = 0; i < text_.size();) {

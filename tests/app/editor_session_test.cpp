@@ -341,6 +341,46 @@ TEST_F(EditorSessionTest, ADeletedFileIsToldAndSaveWritesItAgain) {
   EXPECT_EQ(ed.disk_notice(), EditorSession::DiskNotice::None);
 }
 
+// What Excel's "Unicode Text" writes: UTF-16 little-endian with a byte-order mark.
+std::string as_utf16le(const std::string& ascii) {
+  std::string out = "\xFF\xFE";
+  for (char c : ascii) out += std::string{c, '\0'};
+  return out;
+}
+
+TEST_F(EditorSessionTest, AFileThatIsNotTextIsNotOpenedAndTheMessageSaysWhy) {
+  EditorSession ed(config());
+  ASSERT_TRUE(ed.open(flight_).ok);
+  const std::string utf16 = (dir_ / "unicode.csv").string();
+  write_bytes(utf16, as_utf16le(read_bytes(flight_)));
+  const EditorSession::OpenResult r = ed.open(utf16);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.message, utf16 + ": error: file looks like UTF-16 (byte-order mark FF FE); save it as UTF-8");
+  const std::string png = (dir_ / "picture.png").string();
+  write_bytes(png, std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16));
+  // "\r\n" and "\x1a\n" end lines 1 and 2.
+  EXPECT_EQ(ed.open(png).message, png + ":3:1: error: file is binary (NUL byte at line 3)");
+  EXPECT_EQ(ed.doc().file_path(), flight_);  // the table open before stays
+  EXPECT_FALSE(ed.dirty());
+}
+
+TEST_F(EditorSessionTest, AFileSavedOnDiskAsUtf16IsNotLoadedAndSaveWritesTheTableBack) {
+  EditorSession ed(config());
+  ASSERT_TRUE(ed.open(flight_).ok);
+  const std::string before = read_bytes(flight_);
+  write_bytes(flight_, as_utf16le(before));  // the spreadsheet saved it as "Unicode Text"
+  for (int i = 0; i < 3 && ed.disk_notice() == EditorSession::DiskNotice::None; ++i) ed.poll_disk_now();
+  ASSERT_EQ(ed.disk_notice(), EditorSession::DiskNotice::NotText);
+  EXPECT_EQ(ed.disk_problem(), flight_ + ": error: file looks like UTF-16 (byte-order mark FF FE); save it as UTF-8");
+  EXPECT_EQ(ed.doc().cell_text(2, 1), "120");  // the table stays
+  EXPECT_TRUE(ed.dirty());                     // and differs from the file now
+  ed.dismiss_notice();
+  ed.poll_disk_now();
+  EXPECT_EQ(ed.disk_notice(), EditorSession::DiskNotice::None);  // told once
+  ASSERT_TRUE(ed.save().ok);
+  EXPECT_EQ(read_bytes(flight_), before);
+}
+
 TEST_F(EditorSessionTest, TickWritesTheRecoveryFileWhileThereAreUnsavedEdits) {
   EditorSession ed(config());
   ASSERT_TRUE(ed.open(flight_).ok);

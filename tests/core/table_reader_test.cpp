@@ -416,6 +416,21 @@ TEST(TableReaderFile, BinaryFileNamesTheLineOfTheNul) {
   EXPECT_EQ(d.column, 3);
 }
 
+TEST(TableReaderFile, NotTextIsWhatStopsTheReaderAndNothingElse) {
+  using namespace std::string_literals;
+  const std::optional<Diagnostic> utf16 = find_not_text("\xFF\xFEv\0_\0"s, "u.csv");
+  ASSERT_TRUE(utf16);
+  EXPECT_EQ(format_diagnostic(*utf16), "u.csv: error: file looks like UTF-16 (byte-order mark FF FE); save it as UTF-8");
+  const std::optional<Diagnostic> binary = find_not_text("a,b\r\n1,2\nxy\0z\n"s, "b.bin");
+  ASSERT_TRUE(binary);
+  EXPECT_EQ(format_diagnostic(*binary), "b.bin:3:3: error: file is binary (NUL byte at line 3)");
+  // Text, even when its table is wrong: the editor opens it and marks the problems.
+  EXPECT_FALSE(find_not_text("", "e.csv"));
+  EXPECT_FALSE(find_not_text("\xEF\xBB\xBFv_hor_kmh\n", "bom.csv"));
+  EXPECT_FALSE(find_not_text("note\ncaf\xE9\n", "latin1.csv"));  // invalid UTF-8 is still text
+  EXPECT_FALSE(find_not_text("not,a,table\n1\n", "t.csv"));
+}
+
 TEST(TableReaderFile, InvalidUtf8IsReportedOnceWithItsPosition) {
   const TableReadResult r = read(std::string("v_hor_kmh,v_vert_kmh,heading_deg,duration_min,note\n") +
                                  "0,0,0,0,caf\xC3\xA9 \xE9t\xE9\n100,0,0,1,\xC0\xAF\n");
