@@ -150,8 +150,10 @@ class TableDocument {
   // The file this is saved to; "" for a new flight. Set it on Save As.
   const std::string& file_path() const { return file_path_; }
   void set_file_path(std::string path);
-  // The file path, or "untitled.csv": what the messages and the title show.
+  // The file path; without one, the name given to set_unsaved_name() (a built-in flight's
+  // "flights/flight1.csv"), or "untitled.csv". What the messages show.
   std::string display_name() const;
+  void set_unsaved_name(std::string name);
 
   // The file's bytes; without edits, exactly the text it was made from.
   std::string serialize() const;
@@ -220,6 +222,7 @@ class TableDocument {
   friend struct DocumentLayout;
 
   std::string file_path_;
+  std::string unsaved_name_;  // the name of a table with no file, when it has one
   bool has_bom_ = false;
   bool crlf_ = false;
   bool trailing_newline_ = true;  // the last record ends with a line break

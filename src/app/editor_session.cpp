@@ -61,6 +61,7 @@ void EditorSession::loaded(TableDocument doc, std::string builtin_name, bool sav
   doc_ = std::move(doc);
   history_.clear(saved);
   builtin_name_ = std::move(builtin_name);
+  doc_.set_unsaved_name(builtin_name_);  // a built-in flight's messages say which one
   ++epoch_;
   notice_ = DiskNotice::None;
   last_poll_.reset();

@@ -83,7 +83,13 @@ void TableDocument::set_file_path(std::string path) {
 }
 
 std::string TableDocument::display_name() const {
-  return file_path_.empty() ? std::string("untitled.csv") : file_path_;
+  if (!file_path_.empty()) return file_path_;
+  return unsaved_name_.empty() ? std::string("untitled.csv") : unsaved_name_;
+}
+
+void TableDocument::set_unsaved_name(std::string name) {
+  unsaved_name_ = std::move(name);
+  if (file_path_.empty()) validated_revision_ = ~std::uint64_t(0);  // the messages name it
 }
 
 std::string TableDocument::column_name(std::size_t column) const {

@@ -348,6 +348,15 @@ std::string as_utf16le(const std::string& ascii) {
   return out;
 }
 
+TEST_F(EditorSessionTest, TheBuiltInFlightsMessagesNameIt) {
+  EditorSession ed(config());
+  ASSERT_TRUE(ed.open_builtin("flights/flight1.csv"));
+  ASSERT_TRUE(ed.set_cell(2, 4, "-2"));
+  ASSERT_FALSE(ed.validation().ok);
+  EXPECT_EQ(format_diagnostic(ed.validation().diagnostics.front().diagnostic),
+            "flights/flight1.csv:6:16: error: duration_min must be > 0, got -2");
+}
+
 TEST_F(EditorSessionTest, AFileThatIsNotTextIsNotOpenedAndTheMessageSaysWhy) {
   EditorSession ed(config());
   ASSERT_TRUE(ed.open(flight_).ok);

@@ -389,6 +389,17 @@ TEST(TableDocumentColumns, RenameFixesAMisspeltHeader) {
   EXPECT_TRUE(doc.validate().ok);
 }
 
+TEST(TableDocumentNames, MessagesNameTheFileOrTheUnsavedTablesName) {
+  TableDocument doc = TableDocument::from_text("v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n100,0,0,-1\n");
+  ASSERT_FALSE(doc.validate().ok);
+  EXPECT_EQ(doc.validate().diagnostics.front().diagnostic.file, "untitled.csv");
+  doc.set_unsaved_name("flights/flight1.csv");
+  EXPECT_EQ(doc.display_name(), "flights/flight1.csv");
+  EXPECT_EQ(doc.validate().diagnostics.front().diagnostic.file, "flights/flight1.csv");
+  doc.set_file_path("/tmp/mine.csv");  // Save As: the file it now has wins
+  EXPECT_EQ(doc.validate().diagnostics.front().diagnostic.file, "/tmp/mine.csv");
+}
+
 // ---------------------------------------------------------------- template
 
 TEST(TableDocumentTemplate, NewFlightIsValidAndUnsaved) {
