@@ -55,7 +55,10 @@ class RecoveryStore {
 
   // Files left by sessions no longer running whose edits are not on disk already: the
   // file they belong to is older than them, missing, or was never saved. Newest first.
+  // What dead sessions left of no use goes: recovery files of edits that are on disk
+  // already, and lock files with no recovery file (older than kStartingLockAge).
   std::vector<RecoveryEntry> find_recoverable() const;
+  static constexpr std::chrono::seconds kStartingLockAge{60};
   // Deletes a recovery file once restored (after this session wrote its own) or declined.
   static bool remove(const RecoveryEntry& entry);
 

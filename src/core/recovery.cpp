@@ -158,25 +158,44 @@ void RecoveryStore::discard() {
 
 std::vector<RecoveryEntry> RecoveryStore::find_recoverable() const {
   std::vector<RecoveryEntry> found;
+  std::vector<fs::path> locks;
   std::error_code ec;
   for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec)) {
     const fs::path& p = it->path();
+    if (p.extension() == ".lock" && p.stem() != session_) locks.push_back(p);
     if (p.extension() != kSuffix || p.stem() == session_) continue;
-    if (session_running(dir_ + "/" + p.stem().string() + ".lock")) continue;
+    const std::string lock = dir_ + "/" + p.stem().string() + ".lock";
+    if (session_running(lock)) continue;
     const ReadResult r = read_whole_file(p.string(), kMaxRecoveryBytes);
     if (!r.ok) continue;
     std::optional<RecoveryEntry> e = decode(r.bytes);
-    if (!e) continue;  // not ours, or damaged
+    if (!e) continue;  // not ours, or damaged: left for a person to look at
     e->recovery_file = p.string();
+    bool stale = false;
     if (!e->document_path.empty()) {
       const FileStamp disk = stamp_of(e->document_path);
-      if (disk.exists && disk.mtime_ns > e->written_unix_ns) continue;  // saved since
-      if (disk.exists) {
+      stale = disk.exists && disk.mtime_ns > e->written_unix_ns;  // saved since
+      if (disk.exists && !stale) {
         const ReadResult now = read_whole_file(e->document_path, kMaxRecoveryBytes);
-        if (now.ok && now.bytes == e->text) continue;  // nothing to recover
+        stale = now.ok && now.bytes == e->text;  // nothing to recover
       }
     }
+    if (stale) {  // a dead session's edits that are on disk already: of no use to anyone
+      ::unlink(p.c_str());
+      ::unlink(lock.c_str());
+      continue;
+    }
     found.push_back(std::move(*e));
+  }
+  // Locks of sessions that died with nothing to recover. A young lock may be a starting
+  // session's, between creating its lock file and taking the lock: left alone.
+  const auto now = fs::file_time_type::clock::now();
+  for (const fs::path& lock : locks) {
+    fs::path recovery = lock;
+    recovery.replace_extension(kSuffix);
+    if (fs::exists(recovery, ec) || session_running(lock.string())) continue;
+    const auto written = fs::last_write_time(lock, ec);
+    if (!ec && now - written > kStartingLockAge) ::unlink(lock.c_str());
   }
   std::sort(found.begin(), found.end(), [](const RecoveryEntry& a, const RecoveryEntry& b) {
     return a.written_unix_ns > b.written_unix_ns;

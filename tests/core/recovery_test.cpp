@@ -14,6 +14,7 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "gyropanel/atomic_file.hpp"
 
@@ -138,6 +139,8 @@ TEST_F(Recovery, EditsOlderThanTheFileOnDiskAreNotOffered) {
   ASSERT_TRUE(save_file_atomically(flight_, "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n2,0,0,1\n").ok);
   const RecoveryStore later(dir_);
   EXPECT_TRUE(later.find_recoverable().empty());  // saved (e.g. from a spreadsheet) since
+  for (const auto& e : fs::directory_iterator(dir_))  // and of no use: removed
+    EXPECT_NE(e.path().extension(), ".recovery") << e.path();
 }
 
 TEST_F(Recovery, IdenticalToTheFileOnDiskIsNotOffered) {
@@ -145,6 +148,47 @@ TEST_F(Recovery, IdenticalToTheFileOnDiskIsNotOffered) {
   { RecoveryStore gone(dir_); ASSERT_TRUE(gone.write_now(TableDocument::from_text(disk.bytes, flight_))); }
   const RecoveryStore next(dir_);
   EXPECT_TRUE(next.find_recoverable().empty());
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_NE(e.path().extension(), ".recovery") << e.path();
+}
+
+TEST_F(Recovery, LocksOfDeadSessionsWithNothingToRecoverAreRemoved) {
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    RecoveryStore store(dir_);  // no edits: only its lock file
+    for (;;) ::pause();
+  }
+  std::vector<fs::path> dead;
+  for (int i = 0; i < 500 && dead.empty(); ++i) {  // until the child has made its lock
+    std::this_thread::sleep_for(2ms);
+    std::error_code ec;
+    for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec)) dead.push_back(it->path());
+  }
+  ::kill(pid, SIGKILL);  // the crash: the lock file stays, its flock goes
+  ::waitpid(pid, nullptr, 0);
+  ASSERT_EQ(dead.size(), 1u);
+  ASSERT_EQ(dead[0].extension(), ".lock");
+
+  const fs::path starting = fs::path(dir_) / "12345-6.lock";  // created, not yet locked
+  std::ofstream(starting.string()) << "";
+  RecoveryStore running(dir_);  // ours, held
+  {
+    const RecoveryStore next(dir_);
+    (void)next.find_recoverable();
+  }
+  EXPECT_TRUE(fs::exists(dead[0]));  // young: it could be a session starting
+  fs::last_write_time(dead[0], fs::last_write_time(dead[0]) - std::chrono::minutes(2));
+  fs::last_write_time(starting, fs::last_write_time(starting) - std::chrono::seconds(10));
+  {
+    const RecoveryStore next(dir_);
+    EXPECT_TRUE(next.find_recoverable().empty());
+  }
+  EXPECT_FALSE(fs::exists(dead[0]));
+  EXPECT_TRUE(fs::exists(starting));
+  int running_locks = 0;
+  for (const auto& e : fs::directory_iterator(dir_)) running_locks += e.path() != starting;
+  EXPECT_EQ(running_locks, 1);  // the running session's lock stays
 }
 
 TEST_F(Recovery, ANewFlightNeverSavedIsOffered) {
