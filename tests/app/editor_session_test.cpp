@@ -26,18 +26,9 @@ namespace gyropanel::app {
 namespace {
 
 namespace fs = std::filesystem;
+using test::read_bytes;
+using test::write_bytes;
 using namespace std::chrono_literals;
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-void write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
-}
 
 class EditorSessionTest : public testing::Test {
  protected:

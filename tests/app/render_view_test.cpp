@@ -15,37 +15,16 @@
 #include "gyropanel/convergence.hpp"
 #include "gyropanel/table_reader.hpp"
 #include "panel_painter.hpp"
+#include "run_process.hpp"
 #include "test_support.hpp"
 
 namespace gyropanel::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int status = -1;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  Result r;
-  FILE* p = popen((test::exe_path() + " " + args + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), int(buf.size()), p)) r.output += buf.data();
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-std::pair<int, int> png_size(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  unsigned char h[24] = {};
-  f.read(reinterpret_cast<char*>(h), 24);
-  if (!f || h[1] != 'P' || h[2] != 'N' || h[3] != 'G') return {0, 0};
-  const auto be = [&](int i) { return (h[i] << 24) | (h[i + 1] << 16) | (h[i + 2] << 8) | h[i + 3]; };
-  return {be(16), be(20)};
-}
+using test::png_size;
+using test::ProcessResult;
+using test::run_gyropanel;
 
 class RenderView : public ::testing::Test {
  protected:
@@ -65,50 +44,50 @@ class RenderView : public ::testing::Test {
 TEST_F(RenderView, EveryViewWritesAPngOfTheAskedSize) {
   for (const char* view : {"path", "speed", "displacement", "convergence"}) {
     const std::string out = dir_ + "/" + view + ".png";
-    const Result r = run("render " + flight1() + " --view " + view + " --at 20:00 --size 800x500 --out " + out +
+    const ProcessResult r = run_gyropanel("render " + flight1() + " --view " + view + " --at 20:00 --size 800x500 --out " + out +
                          (std::string(view) == "convergence" ? " --steps-list 1:3000:40" : ""));
-    ASSERT_EQ(r.status, 0) << view << ": " << r.output;
+    ASSERT_EQ(r.exit_status, 0) << view << ": " << r.all();
     EXPECT_EQ(png_size(out), std::make_pair(800, 500)) << view;
-    EXPECT_NE(r.output.find(view), std::string::npos) << r.output;
+    EXPECT_NE(r.all().find(view), std::string::npos) << r.all();
   }
   // Without --at: no cursor, still a picture.
-  const Result r = run("render " + flight1() + " --view speed --out " + dir_ + "/nocursor.png --size 320x200");
-  ASSERT_EQ(r.status, 0) << r.output;
+  const ProcessResult r = run_gyropanel("render " + flight1() + " --view speed --out " + dir_ + "/nocursor.png --size 320x200");
+  ASSERT_EQ(r.exit_status, 0) << r.all();
   EXPECT_EQ(png_size(dir_ + "/nocursor.png"), std::make_pair(320, 200));
 }
 
 TEST_F(RenderView, UsageErrorsExit2AndWriteNothing) {
   const std::string out = dir_ + "/x.png";
-  Result r = run("render " + flight1() + " --view radar --out " + out);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("path, speed, displacement, convergence"), std::string::npos) << r.output;
-  r = run("render " + flight1() + " --view path --instrument compass --at 10 --out " + out);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("--instrument"), std::string::npos) << r.output;
-  r = run("render " + flight1() + " --view speed --frames 0:10:5 --out " + out);
-  EXPECT_EQ(r.status, 2);
-  r = run("render " + flight1() + " --view speed --at 99:00 --out " + out);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("past the end"), std::string::npos) << r.output;
-  r = run("render " + flight1() + " --view speed --steps-list 1:10:3 --out " + out);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("--steps-list"), std::string::npos) << r.output;
-  r = run("render " + flight1() + " --view convergence --steps-list banana --out " + out);
-  EXPECT_EQ(r.status, 2);
-  r = run("render " + flight1() + " --view path --size 10x10 --out " + out);
-  EXPECT_EQ(r.status, 2);
+  ProcessResult r = run_gyropanel("render " + flight1() + " --view radar --out " + out);
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.all().find("path, speed, displacement, convergence"), std::string::npos) << r.all();
+  r = run_gyropanel("render " + flight1() + " --view path --instrument compass --at 10 --out " + out);
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.all().find("--instrument"), std::string::npos) << r.all();
+  r = run_gyropanel("render " + flight1() + " --view speed --frames 0:10:5 --out " + out);
+  EXPECT_EQ(r.exit_status, 2);
+  r = run_gyropanel("render " + flight1() + " --view speed --at 99:00 --out " + out);
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.all().find("past the end"), std::string::npos) << r.all();
+  r = run_gyropanel("render " + flight1() + " --view speed --steps-list 1:10:3 --out " + out);
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.all().find("--steps-list"), std::string::npos) << r.all();
+  r = run_gyropanel("render " + flight1() + " --view convergence --steps-list banana --out " + out);
+  EXPECT_EQ(r.exit_status, 2);
+  r = run_gyropanel("render " + flight1() + " --view path --size 10x10 --out " + out);
+  EXPECT_EQ(r.exit_status, 2);
   EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(RenderView, ABadTableOrAnUnwritableFileExit1) {
   const std::string table = dir_ + "/bad.csv";
   std::ofstream(table) << "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0,0\n1,abc,0,0,1\n";
-  Result r = run("render " + table + " --view path --out " + dir_ + "/x.png");
-  EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.output.find("bad.csv:3"), std::string::npos) << r.output;
-  r = run("render " + flight1() + " --view path --out " + dir_ + "/no/such/dir/x.png");
-  EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.output.find("cannot write"), std::string::npos) << r.output;
+  ProcessResult r = run_gyropanel("render " + table + " --view path --out " + dir_ + "/x.png");
+  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_NE(r.all().find("bad.csv:3"), std::string::npos) << r.all();
+  r = run_gyropanel("render " + flight1() + " --view path --out " + dir_ + "/no/such/dir/x.png");
+  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_NE(r.all().find("cannot write"), std::string::npos) << r.all();
 }
 
 // ---------------------------------------------------------------- pixels, in-process

@@ -25,24 +25,15 @@
 #include <vector>
 
 #include "gyropanel/table_reader.hpp"
+#include "test_support.hpp"
 
 namespace gyropanel {
 namespace {
 
 namespace fs = std::filesystem;
+using test::read_bytes;
+using test::write_bytes;
 using namespace std::chrono_literals;
-
-std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_bytes(const fs::path& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << bytes;
-}
 
 std::string table(int rows, const std::string& note) {
   std::string text = "# " + note + "\nmaneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min,note\n0,0,0,0,0,start\n";

@@ -21,13 +21,7 @@ namespace gyropanel {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read_bytes;
 
 std::vector<fs::path> files_in(const std::string& folder) {
   std::vector<fs::path> out;

@@ -18,6 +18,7 @@ namespace gyropanel {
 namespace {
 
 namespace fs = std::filesystem;
+using test::read_bytes;
 using test::flight_path;
 using test::source_path;
 
@@ -39,13 +40,6 @@ Diagnostic only_error(const std::string& text) {
   if (r.diagnostics.empty()) return {};
   EXPECT_EQ(r.diagnostics[0].severity, Severity::Error);
   return r.diagnostics[0];
-}
-
-std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // ---------------------------------------------------------------- good tables

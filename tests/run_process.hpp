@@ -4,8 +4,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "test_support.hpp"
@@ -16,14 +14,8 @@ struct ProcessResult {
   int exit_status = -1;
   std::string out;
   std::string err;
+  std::string all() const { return out + err; }  // for messages that may go to either
 };
-
-inline std::string read_all(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // args is appended to the executable path as written (the caller quotes what needs it).
 inline ProcessResult run_gyropanel(const std::string& args) {
@@ -35,8 +27,8 @@ inline ProcessResult run_gyropanel(const std::string& args) {
   const int status = std::system(cmd.c_str());
   ProcessResult r;
   r.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = read_all(dir / "out");
-  r.err = read_all(dir / "err");
+  r.out = read_bytes(dir / "out");
+  r.err = read_bytes(dir / "err");
   std::filesystem::remove_all(dir);
   return r;
 }
