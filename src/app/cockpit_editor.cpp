@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "cockpit.hpp"
+#include "path_box.hpp"
 
 namespace gyropanel::app {
 
@@ -220,16 +221,6 @@ void unsaved_dialog(Cockpit& app) {
   ImGui::EndPopup();
 }
 
-int complete_callback(ImGuiInputTextCallbackData* data) {
-  auto* app = static_cast<Cockpit*>(data->UserData);
-  if (data->EventFlag == ImGuiInputTextFlags_CallbackCompletion) {
-    app->completion = complete_path(std::string(data->Buf, std::size_t(data->BufTextLen)));
-    data->DeleteChars(0, data->BufTextLen);
-    data->InsertChars(0, app->completion.completed.c_str());
-  }
-  return 0;
-}
-
 std::string default_save_path(const EditorSession& ed) {
   if (ed.has_file()) return ed.doc().file_path();
   std::error_code ec;
@@ -250,22 +241,7 @@ void save_as_dialog(Cockpit& app) {
   centre_next(0.35f);
   if (!ImGui::BeginPopupModal(kSaveAsPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ImGui::TextUnformatted("Save the table to (Tab completes):");
-  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 36.0f);
-  bool go = ImGui::InputText("##path", &app.save_as_path,
-                             ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackCompletion,
-                             complete_callback, &app);
-  if (app.completion.candidates.size() > 1) {
-    ImGui::TextDisabled("%zu matches:", app.completion.candidates.size());
-    std::size_t shown = 0;
-    for (const auto& c : app.completion.candidates) {
-      if (++shown > 8) {
-        ImGui::TextDisabled("...");
-        break;
-      }
-      ImGui::BulletText("%s", c.c_str());
-    }
-  }
+  bool go = path_box(app.save_as_path, app.completion, 8);
   std::error_code ec;
   const bool exists = !app.save_as_path.empty() && std::filesystem::exists(app.save_as_path, ec) &&
                       app.save_as_path != app.editor->doc().file_path();

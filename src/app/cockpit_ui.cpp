@@ -9,6 +9,7 @@
 
 #include "cockpit.hpp"
 #include "gyropanel/embedded.hpp"
+#include "path_box.hpp"
 
 namespace gyropanel::app {
 
@@ -224,16 +225,6 @@ void help_overlay(Cockpit& app) {
   ImGui::End();
 }
 
-int complete_callback(ImGuiInputTextCallbackData* data) {
-  auto* app = static_cast<Cockpit*>(data->UserData);
-  if (data->EventFlag == ImGuiInputTextFlags_CallbackCompletion) {
-    app->completion = complete_path(std::string(data->Buf, std::size_t(data->BufTextLen)));
-    data->DeleteChars(0, data->BufTextLen);
-    data->InsertChars(0, app->completion.completed.c_str());
-  }
-  return 0;
-}
-
 void open_dialog(Cockpit& app) {
   if (app.open_dialog_requested) {
     app.open_dialog_requested = false;
@@ -245,32 +236,13 @@ void open_dialog(Cockpit& app) {
                           ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (!ImGui::BeginPopupModal(kOpenPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ImGui::TextUnformatted("Path of a maneuver table (Tab completes):");
-  static char buf[4096];
-  if (ImGui::IsWindowAppearing()) {
-    std::snprintf(buf, sizeof buf, "%s", app.open_path.c_str());
-    ImGui::SetKeyboardFocusHere();
-  }
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 36.0f);
-  bool go = ImGui::InputText("##path", buf, sizeof buf,
-                             ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackCompletion,
-                             complete_callback, &app);
-  if (app.completion.candidates.size() > 1) {
-    ImGui::TextDisabled("%zu matches:", app.completion.candidates.size());
-    std::size_t shown = 0;
-    for (const auto& c : app.completion.candidates) {
-      if (++shown > 12) {
-        ImGui::TextDisabled("...");
-        break;
-      }
-      ImGui::BulletText("%s", c.c_str());
-    }
-  }
+  bool go = path_box(app.open_path, app.completion, 12);
   if (!app.settings.recent_files.empty()) {
     ImGui::Separator();
     ImGui::TextUnformatted("Recent files:");
     for (const auto& f : app.settings.recent_files)
       if (ImGui::Selectable(f.c_str())) {
-        std::snprintf(buf, sizeof buf, "%s", f.c_str());
+        app.open_path = f;
         go = true;
       }
   }
@@ -278,8 +250,7 @@ void open_dialog(Cockpit& app) {
   if (ImGui::Button("Open") ) go = true;
   ImGui::SameLine();
   const bool cancel = ImGui::Button("Cancel") || app.escape_pressed();
-  if (go && buf[0]) {
-    app.open_path = buf;
+  if (go && !app.open_path.empty()) {
     ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
     app.guarded({Cockpit::Step::Open, app.open_path});

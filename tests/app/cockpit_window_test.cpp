@@ -106,6 +106,28 @@ class CockpitWindow : public testing::Test {
     ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
   }
 
+  void key(SDL_Keycode sym, Uint16 mod = KMOD_NONE) {
+    for (Uint32 type : {Uint32(SDL_KEYDOWN), Uint32(SDL_KEYUP)}) {
+      SDL_Event e{};
+      e.type = type;
+      e.key.windowID = SDL_GetWindowID(app_.window);
+      e.key.state = type == SDL_KEYDOWN ? SDL_PRESSED : SDL_RELEASED;
+      e.key.keysym.sym = sym;
+      e.key.keysym.scancode = SDL_GetScancodeFromKey(sym);
+      e.key.keysym.mod = mod;
+      ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
+      frames(2);  // ImGui 1.86 sees a key only when it is down across a frame
+    }
+  }
+  void type(const std::string& text) {
+    SDL_Event e{};
+    e.type = SDL_TEXTINPUT;
+    e.text.windowID = SDL_GetWindowID(app_.window);
+    SDL_strlcpy(e.text.text, text.c_str(), sizeof e.text.text);
+    ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
+    frames(2);
+  }
+
   bool flying(const std::string& name) const { return app_.session && app_.session->source == name; }
   std::string title() const { return SDL_GetWindowTitle(app_.window); }
   std::string path(const char* name) const { return (dir_ / name).string(); }
@@ -178,6 +200,21 @@ TEST_F(CockpitWindow, DroppingOverUnsavedEditsAsksFirstAndKeepsThem) {
   EXPECT_EQ(app_.unsaved_pending.step, Cockpit::Step::Open);
   EXPECT_EQ(app_.unsaved_pending.path, path("flight2.csv"));
   EXPECT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));  // the question is up
+}
+
+TEST_F(CockpitWindow, TheOpenBoxCompletesWithTabAndOpensWithEnter) {
+  open();
+  frames(2);
+  key(SDLK_o, KMOD_LCTRL);
+  ASSERT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
+  type((dir_ / "fli").string());
+  key(SDLK_TAB);
+  EXPECT_EQ(app_.open_path, (dir_ / "flight").string());  // the common part of flight1/flight2
+  EXPECT_EQ(app_.completion.candidates.size(), 2u);
+  type("2.csv");
+  key(SDLK_RETURN);
+  ASSERT_TRUE(frames_until([&] { return flying("flight2.csv"); }));
+  EXPECT_FALSE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
 }
 
 TEST_F(CockpitWindow, ADisplayChangeWithANewDpiRedrawsTheFacesOnceAtTheNewScale) {
