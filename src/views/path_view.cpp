@@ -26,10 +26,15 @@ void draw_screen_path(ImDrawList* dl, const std::vector<ImVec2>& pts, ImU32 col,
   draw_polyline(dl, merged.data(), int(merged.size()), col, thickness);
 }
 
-void draw_marker(ImDrawList* dl, const ViewStyle& style, ImVec2 p, int maneuver) {
+bool draw_marker(ImDrawList* dl, const ViewStyle& style, MarkerPlacer& placer, ImVec2 p, int maneuver) {
+  if (!placer.place_dot(p)) return false;
   dl->AddCircleFilled(p, 4.0f, colour::kMarker);
   dl->AddCircle(p, 4.0f, colour::kBackground, 0, 1.0f);
-  draw_text(dl, style, ImVec2(p.x + 5.0f, p.y - 3.0f), colour::kMarker, std::to_string(maneuver), 0.0f, 1.0f);
+  const std::string number = std::to_string(maneuver);
+  const ImVec2 size = measure_text(style, number), at(p.x + 5.0f, p.y - 3.0f);  // the text's bottom left
+  if (placer.place_label(Rect{ImVec2(at.x, at.y - size.y), ImVec2(at.x + size.x, at.y)}))
+    draw_text(dl, style, at, colour::kMarker, number, 0.0f, 1.0f);
+  return true;
 }
 
 void draw_aircraft_arrow(ImDrawList* dl, ImVec2 p, ImVec2 dir, float size) {
@@ -93,7 +98,8 @@ void draw_2d_contents(ImDrawList* dl, const PlotLayout& l, const PathViewInput& 
     for (std::size_t i = flown; i < d.points.size(); ++i) pts.push_back(to_screen(d.points[i]));
     draw_screen_path(dl, pts, with_alpha(colour::kPath, 80), style.line_px);
   }
-  for (const PathMarker& m : d.markers) draw_marker(dl, style, to_screen(m.position), m.maneuver);
+  MarkerPlacer placer(Rect{l.area_min, l.area_max});
+  for (const PathMarker& m : d.markers) draw_marker(dl, style, placer, to_screen(m.position), m.maneuver);
   if (in.aircraft) {
     const ImVec2 p = to_screen(in.aircraft->position);
     const double h = units::deg_to_rad(in.aircraft->heading_deg);

@@ -95,12 +95,14 @@ void draw_3d_view(ImDrawList* dl, const Rect& r, const PathViewInput& in, const 
     polyline_3d(dl, proj, pts, with_alpha(colour::kPath, 80), style.line_px);
   }
 
-  // Maneuver starts, dropped to the ground.
+  // Maneuver starts, dropped to the ground (those with room for their dot).
+  MarkerPlacer placer(r);
   for (const PathMarker& m : d.markers) {
     const Vector3d top = to_scene(m.position, vs), foot(top.x(), top.y(), 0.0);
+    const std::optional<ImVec2> p = proj.project(top);
+    if (!p || !detail::draw_marker(dl, style, placer, *p, m.maneuver)) continue;
     ImVec2 a, b;
     if (proj.project_segment(top, foot, a, b)) draw_dashed_line(dl, a, b, with_alpha(colour::kMarker, 150), 1.0f, 4.0f, 3.0f);
-    if (auto p = proj.project(top)) detail::draw_marker(dl, style, *p, m.maneuver);
   }
 
   // The aircraft: a drop line, and an arrow along its heading in the horizontal plane.
@@ -114,7 +116,8 @@ void draw_3d_view(ImDrawList* dl, const Rect& r, const PathViewInput& in, const 
     else if (p) dl->AddCircleFilled(*p, 5.0f, colour::kAircraft);
   }
 
-  draw_text(dl, style, ImVec2(r.min.x + 6.0f, r.min.y + 4.0f), colour::kText, "3D view (drag: orbit, wheel: zoom)");
+  draw_text(dl, style, ImVec2(r.min.x + 6.0f, r.min.y + 4.0f), colour::kText,
+            fit_text(style, "3D view (drag: orbit, wheel: zoom)", r.max.x - r.min.x - 12.0f));
   std::string scale = "grid " + format_fixed(g.step_m / per, decimals) + " " + unit_symbol(d.horizontal_unit);
   if (vs > 1.0001) scale.append(", altitude x").append(format_fixed(vs, 1));
   draw_text(dl, style, ImVec2(r.min.x + 6.0f, r.max.y - 4.0f), colour::kTextDim, scale, 0.0f, 1.0f);

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "marker_placer.hpp"
 #include "path_view.hpp"
 
 namespace gyropanel::views::detail {
@@ -18,7 +19,8 @@ Grid ground_grid(const Extents& e);
 // Points [0, n) of the path are behind the aircraft (all of them without one).
 std::size_t flown_count(const PathData& d, const std::optional<AircraftMark>& a);
 void draw_screen_path(ImDrawList* dl, const std::vector<ImVec2>& pts, ImU32 col, float thickness);
-void draw_marker(ImDrawList* dl, const ViewStyle& style, ImVec2 p, int maneuver);
+// A maneuver's dot and number at p, each only where the placer finds room (false: no dot).
+bool draw_marker(ImDrawList* dl, const ViewStyle& style, MarkerPlacer& placer, ImVec2 p, int maneuver);
 // A filled arrowhead at p pointing along dir (screen), size pixels from centre to tip.
 void draw_aircraft_arrow(ImDrawList* dl, ImVec2 p, ImVec2 dir, float size);
 std::vector<std::string> point_readout(const PathData& d, std::size_t i);

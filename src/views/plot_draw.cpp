@@ -71,11 +71,13 @@ void draw_plot_frame(ImDrawList* dl, const PlotLayout& l, const PlotSpec& spec, 
   const std::string ylabel = spec.y.label();
   draw_text(dl, style, ImVec2(l.frame_min.x + 4.0f, l.area_min.y - 4.0f), colour::kTextDim, ylabel, 0.0f, 1.0f);
   if (!spec.title.empty()) {
-    const float tw = measure_text(style, spec.title).x, yw = measure_text(style, ylabel).x;
-    const float cx = 0.5f * (l.area_min.x + l.area_max.x);
-    // Centred unless it would run into the y-axis label; then right-aligned.
-    const bool centred = cx - 0.5f * tw > l.frame_min.x + yw + fp;
-    draw_text(dl, style, ImVec2(centred ? cx : l.area_max.x, l.area_min.y - 4.0f), colour::kText, spec.title,
+    const float yw = measure_text(style, ylabel).x, room_left = l.frame_min.x + yw + fp;
+    // Centred unless it would run into the y-axis label; then right-aligned, and cut short
+    // ("...") when even that does not leave the label clear.
+    const std::string title = fit_text(style, spec.title, l.area_max.x - room_left);
+    const float tw = measure_text(style, title).x, cx = 0.5f * (l.area_min.x + l.area_max.x);
+    const bool centred = cx - 0.5f * tw > room_left;
+    draw_text(dl, style, ImVec2(centred ? cx : l.area_max.x, l.area_min.y - 4.0f), colour::kText, title,
               centred ? 0.5f : 1.0f, 1.0f);
   }
 }

@@ -23,6 +23,18 @@ ImVec2 measure_text(const ViewStyle& style, std::string_view text) {
   return font->CalcTextSizeA(font_px(style), 1e30f, 0.0f, text.data(), text.data() + text.size());
 }
 
+std::string fit_text(const ViewStyle& style, std::string_view text, float max_width) {
+  if (measure_text(style, text).x <= max_width) return std::string(text);
+  std::size_t n = text.size();
+  while (n > 0) {
+    --n;
+    while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;  // a character's start
+    std::string cut = std::string(text.substr(0, n)) + "...";
+    if (measure_text(style, cut).x <= max_width) return cut;
+  }
+  return {};
+}
+
 void draw_text(ImDrawList* dl, const ViewStyle& style, ImVec2 pos, ImU32 col, std::string_view text,
                float align_x, float align_y) {
   ImFont* font = view_font(style);

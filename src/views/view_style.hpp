@@ -49,6 +49,9 @@ float font_px(const ViewStyle& style);
 void draw_text(ImDrawList* dl, const ViewStyle& style, ImVec2 pos, ImU32 col, std::string_view text,
                float align_x = 0.0f, float align_y = 0.0f);
 ImVec2 measure_text(const ViewStyle& style, std::string_view text);
+// text, or as much of its start as fits in max_width followed by "...", or "" when not even
+// that fits. Cuts between UTF-8 characters.
+std::string fit_text(const ViewStyle& style, std::string_view text, float max_width);
 
 // A dashed straight line (reference lines).
 void draw_dashed_line(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 col, float thickness,
