@@ -6,6 +6,9 @@ option(GYROPANEL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GYROPANEL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(GYROPANEL_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GYROPANEL_BUILD_FUZZ "Build the libFuzzer target for the table reader (needs clang)" OFF)
+# The Euler kernel is compiled twice (AVX2 and baseline) and picked at load time by an ifunc;
+# ThreadSanitizer's runtime is not up yet when that resolver runs, so TSan builds turn it off.
+option(GYROPANEL_MULTIVERSION "Compile the Euler kernel for AVX2 as well, chosen at load time" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -35,7 +35,9 @@ constexpr int kBlock = 64;
 // block of 64 steps cos/sin(h_b + j dh) = rotate(cos/sin h_b) by a per-maneuver table of
 // cos/sin(j dh): one sincos per block instead of per step, and the inner loop is a plain
 // vectorisable reduction. |dr| = dt * sqrt(v_hor^2 + v_vert^2) exactly, since cos^2+sin^2 = 1.
+#ifndef GYROPANEL_NO_MULTIVERSION
 __attribute__((target_clones("avx2", "default")))
+#endif
 void euler_segment(const Segment& s, int n, FinalPosition& out) {
   const double dt = s.duration_s / n;
   const double dv = (s.v_hor1_mps - s.v_hor0_mps) / n;

@@ -43,15 +43,11 @@ void draw_airspeed_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& sty
     else
       arc_band(dl, c, fr - 0.07f * r, fr, a0, a1, arc_colour(arc.colour));
   }
-  RoundScale s;
-  s.v0 = 0.0;
-  s.v1 = max;
-  s.a0 = kA0;
-  s.a1 = kA1;
-  s.major = nice_step(max, 9);
-  s.minor = s.major / 4.0;
-  s.skip_first_label = true;
-  draw_round_scale(dl, c, r, s, style);
+  const double major = nice_step(max, 9);
+  draw_round_scale(dl, c, r,
+                   {.v0 = 0.0, .v1 = max, .a0 = kA0, .a1 = kA1, .major = major, .minor = major / 4.0,
+                    .skip_first_label = true},
+                   style);
   text_centred(dl, style, r * 0.11f, ImVec2(c.x, c.y - r * 0.30f), colour::kMark, "AIRSPEED");
   text_centred(dl, style, r * 0.10f, ImVec2(c.x, c.y - r * 0.17f), colour::kMarkDim,
                style.units == UnitSystem::Si ? "KM/H" : "KNOTS");

@@ -12,15 +12,11 @@ constexpr float kA0 = -135.0f, kA1 = 135.0f;
 void draw_mach_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
   dial_case(dl, c, r);
   const double max = style.dial().mach_max;
-  RoundScale s;
-  s.v0 = 0.0;
-  s.v1 = max;
-  s.a0 = kA0;
-  s.a1 = kA1;
-  s.major = nice_step(max, 5);
-  s.minor = s.major / 5.0;
-  s.label_decimals = s.major < 0.1 ? 2 : 1;
-  draw_round_scale(dl, c, r, s, style);
+  const double major = nice_step(max, 5);
+  draw_round_scale(dl, c, r,
+                   {.v0 = 0.0, .v1 = max, .a0 = kA0, .a1 = kA1, .major = major, .minor = major / 5.0,
+                    .label_decimals = major < 0.1 ? 2 : 1},
+                   style);
   text_centred(dl, style, r * 0.14f, ImVec2(c.x, c.y - r * 0.30f), colour::kMark, "MACH");
 }
 

@@ -12,15 +12,10 @@ constexpr float kA0 = -135.0f, kA1 = 135.0f;
 void draw_rpm_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
   dial_case(dl, c, r);
   const double max = style.dial().rpm_max_dial;
-  RoundScale s;
-  s.v0 = 0.0;
-  s.v1 = max;
-  s.a0 = kA0;
-  s.a1 = kA1;
-  s.major = max / 5.0;
-  s.minor = max / 25.0;
-  s.label_divisor = 100.0;
-  draw_round_scale(dl, c, r, s, style);
+  draw_round_scale(dl, c, r,
+                   {.v0 = 0.0, .v1 = max, .a0 = kA0, .a1 = kA1, .major = max / 5.0, .minor = max / 25.0,
+                    .label_divisor = 100.0},
+                   style);
   // The engine's normal band, idle to maximum.
   const float fr = face_radius(r);
   const AircraftProfile& p = style.dial();

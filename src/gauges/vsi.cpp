@@ -30,16 +30,10 @@ VsiRange range(const GaugeStyle& style) {
 void draw_vsi_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
   dial_case(dl, c, r);
   const VsiRange v = range(style);
-  RoundScale s;
-  s.v0 = -v.max;
-  s.v1 = v.max;
-  s.a0 = kZero - kSweep;
-  s.a1 = kZero + kSweep;
-  s.major = v.major;
-  s.minor = v.minor;
-  s.label_divisor = v.divisor;
-  s.absolute_labels = true;
-  draw_round_scale(dl, c, r, s, style);
+  draw_round_scale(dl, c, r,
+                   {.v0 = -v.max, .v1 = v.max, .a0 = kZero - kSweep, .a1 = kZero + kSweep, .major = v.major,
+                    .minor = v.minor, .label_divisor = v.divisor, .absolute_labels = true},
+                   style);
   text_centred(dl, style, r * 0.11f, ImVec2(c.x - r * 0.42f, c.y - r * 0.22f), colour::kMark, "UP");
   text_centred(dl, style, r * 0.11f, ImVec2(c.x - r * 0.42f, c.y + r * 0.22f), colour::kMark, "DN");
   text_centred(dl, style, r * 0.10f, ImVec2(c.x + r * 0.22f, c.y - r * 0.10f), colour::kMark,
