@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   fonts-dejavu-core
-  xvfb xauth
+  xvfb xauth xdotool python3-xlib  # the live drag-and-drop test (tests/live/)
 )
 # Extra tools for the documentation images and benchmarks; only with --extras.
 if [[ "${1:-}" == "--extras" ]]; then
