@@ -11,7 +11,7 @@ packages=(
   fonts-dejavu-core
   xvfb xauth xdotool python3-xlib  # the live drag-and-drop test (tests/live/)
 )
-# Extra tools for the documentation images and benchmarks; only with --extras.
+# Extra tools for the documentation images (the editor screenshot) and benchmarks; only with --extras.
 if [[ "${1:-}" == "--extras" ]]; then
   packages+=(imagemagick python3-numpy)
 fi
