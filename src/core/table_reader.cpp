@@ -5,254 +5,36 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <limits>
 #include <memory>
 
 #include "gyropanel/csv.hpp"
 #include "gyropanel/units.hpp"
+#include "table_columns.hpp"
+#include "table_number.hpp"
+#include "text_util.hpp"
 
 namespace gyropanel {
 namespace {
 
-// ---------------------------------------------------------------- text helpers
-
-bool is_blank(char c) { return c == ' ' || c == '\t'; }
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
-  return s;
-}
-
-char ascii_lower(char c) { return (c >= 'A' && c <= 'Z') ? char(c - 'A' + 'a') : c; }
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = ascii_lower(c);
-  return out;
-}
-
-std::string hex_byte(unsigned char b) {
-  char buf[4];
-  std::snprintf(buf, sizeof buf, "%02X", b);
-  return buf;
-}
-
-// Length of the valid UTF-8 sequence starting at s[i], or 0 if it is not one
-// (overlong forms, surrogates and code points above U+10FFFF are invalid).
-std::size_t utf8_length(std::string_view s, std::size_t i) {
-  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char c = b(i);
-  if (c < 0x80) return 1;
-  std::size_t n = 0;
-  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
-  if (c >= 0xC2 && c <= 0xDF) n = 2;
-  else if (c == 0xE0) n = 3, lo = 0xA0;
-  else if (c >= 0xE1 && c <= 0xEC) n = 3;
-  else if (c == 0xED) n = 3, hi = 0x9F;
-  else if (c >= 0xEE && c <= 0xEF) n = 3;
-  else if (c == 0xF0) n = 4, lo = 0x90;
-  else if (c >= 0xF1 && c <= 0xF3) n = 4;
-  else if (c == 0xF4) n = 4, hi = 0x8F;
-  else return 0;
-  if (i + n > s.size()) return 0;
-  if (b(i + 1) < lo || b(i + 1) > hi) return 0;
-  for (std::size_t k = 2; k < n; ++k)
-    if (b(i + k) < 0x80 || b(i + k) > 0xBF) return 0;
-  return n;
-}
-
-// A cell's text as it appears inside a message: quoted, control characters and invalid
-// bytes escaped, long text cut, so a junk file cannot garble the terminal.
-std::string quoted(std::string_view s) {
-  constexpr std::size_t kMaxShown = 40;
-  std::string out = "\"";
-  std::size_t shown = 0;
-  for (std::size_t i = 0; i < s.size();) {
-    if (shown == kMaxShown) {
-      out += "...";
-      break;
-    }
-    const auto c = static_cast<unsigned char>(s[i]);
-    const std::size_t n = utf8_length(s, i);
-    if (c == '\t') out += "\\t";
-    else if (c == '\n') out += "\\n";
-    else if (c == '\r') out += "\\r";
-    else if (c < 0x20 || c == 0x7F || n == 0) out += "\\x" + hex_byte(c);
-    else out.append(s.substr(i, n));
-    i += n == 0 ? 1 : n;
-    ++shown;
-  }
-  return out + "\"";
-}
-
-// ---------------------------------------------------------------- numbers
-
-enum class NumberError { None, Empty, Junk, Hex, NotFinite, TooLarge, TooSmall };
-
-struct Number {
-  double value = 0.0;
-  NumberError error = NumberError::None;
-};
-
-// True when the decimal text (already known to be out of range) is tiny rather than huge.
-bool underflows(std::string_view s) {
-  if (!s.empty() && s.front() == '-') s.remove_prefix(1);
-  long long magnitude = 0;  // decimal exponent of the first significant digit, saturating
-  bool found = false;
-  long long int_digits = 0, frac_zeros = 0;
-  std::size_t i = 0;
-  for (; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i)
-    if (found || s[i] != '0') found = true, ++int_digits;
-  if (i < s.size() && s[i] == '.') {
-    for (++i; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i) {
-      if (!found && s[i] == '0') ++frac_zeros;
-      else found = true;
-    }
-  }
-  magnitude = int_digits > 0 ? int_digits - 1 : -(frac_zeros + 1);
-  long long exponent = 0;
-  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
-    bool negative = false;
-    if (i < s.size() && (s[i] == '+' || s[i] == '-')) negative = s[i++] == '-';
-    for (; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i)
-      exponent = std::min<long long>(exponent * 10 + (s[i] - '0'), 1'000'000'000);
-    if (negative) exponent = -exponent;
-  }
-  return magnitude + exponent < 0;
-}
-
-// Strict decimal or scientific number; spaces around it are allowed, a leading '+' too.
-Number parse_number(std::string_view field) {
-  std::string_view s = trim(field);
-  if (s.empty()) return {0.0, NumberError::Empty};
-  std::string_view body = s;
-  if (body.front() == '+') {
-    body.remove_prefix(1);
-    if (body.empty() || body.front() == '-' || body.front() == '+') return {0.0, NumberError::Junk};
-  }
-  const std::string_view digits = body.front() == '-' ? body.substr(1) : body;
-  if (digits.size() >= 2 && digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X'))
-    return {0.0, NumberError::Hex};
-  double value = 0.0;
-  const auto [end, ec] = std::from_chars(body.data(), body.data() + body.size(), value,
-                                         std::chars_format::general);
-  if (ec == std::errc::invalid_argument || end != body.data() + body.size())
-    return {0.0, NumberError::Junk};
-  if (ec == std::errc::result_out_of_range)
-    return {0.0, underflows(body) ? NumberError::TooSmall : NumberError::TooLarge};
-  if (!std::isfinite(value)) return {0.0, NumberError::NotFinite};
-  return {value, NumberError::None};
-}
-
-// What a bad cell holds, for "got ...": numbers as typed, anything else quoted.
-std::string got(std::string_view field) {
-  const std::string_view s = trim(field);
-  if (s.empty()) return "an empty cell";
-  return parse_number(s).error == NumberError::None ? std::string(s) : quoted(s);
-}
-
-std::string number_error_message(std::string_view column, std::string_view field,
-                                 NumberError error) {
-  const std::string name(column);
-  const std::string text = quoted(trim(field));
-  switch (error) {
-    case NumberError::Empty: return name + " must be a number, got an empty cell";
-    case NumberError::Junk: return name + " must be a number, got " + text;
-    case NumberError::Hex:
-      return name + " must be a decimal number, got " + text + " (hexadecimal is not accepted)";
-    case NumberError::NotFinite: return name + " must be a finite number, got " + text;
-    case NumberError::TooLarge: return name + " must be a finite number, got " + text + " (too large)";
-    case NumberError::TooSmall:
-      return name + " must be a number, got " + text + " (too close to zero; write 0)";
-    case NumberError::None: break;
-  }
-  return name + " is fine";  // not reached
-}
-
-// ---------------------------------------------------------------- columns
-
-enum Column { kManeuver, kVHor, kVVert, kHeading, kDuration, kRoll, kPitch, kNote, kColumnCount };
-
-struct ColumnSpec {
-  std::string_view name;
-  bool required;
-  std::string_view unit;  // for the suggestion when only the unit suffix differs
-};
-
-constexpr std::array<ColumnSpec, kColumnCount> kColumns{{
-    {"maneuver", false, ""},
-    {"v_hor_kmh", true, "km/h"},
-    {"v_vert_kmh", true, "km/h"},
-    {"heading_deg", true, "degrees"},
-    {"duration_min", true, "minutes"},
-    {"roll_deg", false, "degrees"},
-    {"pitch_deg", false, "degrees"},
-    {"note", false, ""},
-}};
-
-std::string column_list() {
-  std::string out;
-  for (const auto& c : kColumns) {
-    if (!out.empty()) out += ", ";
-    out += c.name;
-  }
-  return out;
-}
-
-// Optimal string alignment distance (Levenshtein plus adjacent transpositions).
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> prev2(b.size() + 1), prev(b.size() + 1), row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      row[j] = std::min({prev[j] + 1, row[j - 1] + 1, prev[j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        row[j] = std::min(row[j], prev2[j - 2] + 1);
-    }
-    prev2.swap(prev);
-    prev.swap(row);
-  }
-  return prev[b.size()];
-}
-
-std::string_view stem(std::string_view name) {
-  const auto cut = name.rfind('_');
-  return cut == std::string_view::npos ? name : name.substr(0, cut);
-}
-
-std::string unknown_column_message(std::string_view name) {
-  const std::string message = "unknown column " + quoted(name);
-  constexpr std::size_t kMaxNameForDistance = 64;  // keeps the suggestion cheap on junk
-  const std::string low = lower(name.substr(0, kMaxNameForDistance));
-  for (const auto& c : kColumns)
-    if (low == c.name)
-      return message + "; did you mean \"" + std::string(c.name) +
-             "\"? (column names are case-sensitive)";
-  for (const auto& c : kColumns) {
-    const bool unit_missing = c.name.starts_with(low + "_");
-    const bool unit_differs = !c.unit.empty() && low.find('_') != std::string::npos &&
-                              stem(low) == stem(c.name);
-    if (unit_missing || unit_differs)
-      return message + "; did you mean \"" + std::string(c.name) + "\"? (in " +
-             std::string(c.unit) + ")";
-  }
-  const ColumnSpec* best = nullptr;
-  std::size_t best_distance = low.size() <= 4 ? 1 : 2;  // the furthest still called a typo
-  for (const auto& c : kColumns) {
-    const std::size_t d = edit_distance(low, c.name);
-    if (d <= best_distance && (!best || d < best_distance)) best = &c, best_distance = d;
-  }
-  if (best) return message + "; did you mean \"" + std::string(best->name) + "\"?";
-  return message + "; the known columns are " + column_list();
-}
+// The text, number and column helpers are in text_util, table_number and table_columns.
+using detail::got;
+using detail::hex_byte;
+using detail::number_error_message;
+using detail::parse_number;
+using detail::quoted;
+using detail::trim;
+using detail::unknown_column_message;
+using detail::utf8_length;
+using detail::Column;
+using detail::ColumnSpec;
+using detail::kColumnCount;
+using detail::kColumns;
+using detail::Number;
+using detail::NumberError;
+using enum detail::Column;
 
 // ---------------------------------------------------------------- the reader
 

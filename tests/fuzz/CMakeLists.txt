@@ -11,7 +11,10 @@ add_executable(table_reader_fuzz
   table_reader_fuzz.cpp
   ${CMAKE_SOURCE_DIR}/src/core/csv.cpp
   ${CMAKE_SOURCE_DIR}/src/core/diagnostic.cpp
-  ${CMAKE_SOURCE_DIR}/src/core/table_reader.cpp)
+  ${CMAKE_SOURCE_DIR}/src/core/table_columns.cpp
+  ${CMAKE_SOURCE_DIR}/src/core/table_number.cpp
+  ${CMAKE_SOURCE_DIR}/src/core/table_reader.cpp
+  ${CMAKE_SOURCE_DIR}/src/core/text_util.cpp)
 target_include_directories(table_reader_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/include)
 target_compile_options(table_reader_fuzz PRIVATE ${fuzz_flags} -g -fno-omit-frame-pointer)
 target_link_options(table_reader_fuzz PRIVATE ${fuzz_flags})
