@@ -3,14 +3,17 @@
 
 #include <string>
 
+#include "text_util.hpp"
+
 namespace gyropanel::csv {
 namespace {
 
 constexpr std::string_view kBom = "\xEF\xBB\xBF";
 
-bool is_blank(char c) { return c == ' ' || c == '\t'; }
+using detail::is_blank;
+using detail::is_continuation;
+
 bool is_break(char c) { return c == '\n' || c == '\r'; }
-bool is_continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
 
 std::string pos_text(Position p) {
   return "line " + std::to_string(p.line) + " col " + std::to_string(p.column);

@@ -8,6 +8,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "text_util.hpp"
+
 namespace gyropanel {
 namespace {
 
@@ -24,11 +26,7 @@ constexpr std::array<ColumnInfo, 9> kColumnInfo{{
     {ColumnKind::Unknown, "", "", false, false},
 }};
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
+using detail::trim;
 
 const std::string kEmpty;
 

@@ -7,21 +7,18 @@
 
 #include "gyropanel/csv.hpp"
 #include "table_layout.hpp"
+#include "text_util.hpp"
 
 namespace gyropanel {
 namespace {
 
 constexpr std::string_view kBom = "\xEF\xBB\xBF";
 
-bool is_blank(char c) { return c == ' ' || c == '\t'; }
-bool is_break(char c) { return c == '\n' || c == '\r'; }
-bool is_continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
+using detail::is_blank;
+using detail::is_continuation;
+using detail::trim;
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
-  return s;
-}
+bool is_break(char c) { return c == '\n' || c == '\r'; }
 
 // Byte offsets of the line starts, counted the way csv::parse counts (LF, CR LF, lone CR).
 std::vector<std::size_t> line_starts(std::string_view text, std::size_t from) {
