@@ -66,4 +66,7 @@ std::string escape_field(std::string_view text);
 // Where byte `offset` of `text` is, counted the way parse() counts (BOM skipped).
 Position position_of(std::string_view text, std::size_t offset);
 
+// position_of of each offset, in one pass over the text; the offsets must be ascending.
+std::vector<Position> positions_of(std::string_view text, const std::vector<std::size_t>& offsets);
+
 }  // namespace gyropanel::csv

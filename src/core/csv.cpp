@@ -210,18 +210,27 @@ std::string escape_field(std::string_view text) {
 }
 
 Position position_of(std::string_view text, std::size_t offset) {
+  return positions_of(text, {offset}).front();
+}
+
+std::vector<Position> positions_of(std::string_view text, const std::vector<std::size_t>& offsets) {
+  std::vector<Position> out;
+  out.reserve(offsets.size());
   Position p;
   std::size_t i = text.starts_with(kBom) ? kBom.size() : 0;
-  for (; i < offset && i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '\n' || (c == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n'))) {
-      ++p.line;
-      p.column = 1;
-    } else if (c != '\r' && !is_continuation(c)) {
-      ++p.column;
+  for (const std::size_t offset : offsets) {
+    for (; i < offset && i < text.size(); ++i) {
+      const char c = text[i];
+      if (c == '\n' || (c == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n'))) {
+        ++p.line;
+        p.column = 1;
+      } else if (c != '\r' && !is_continuation(c)) {
+        ++p.column;
+      }
     }
+    out.push_back(p);
   }
-  return p;
+  return out;
 }
 
 }  // namespace gyropanel::csv

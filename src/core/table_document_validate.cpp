@@ -11,29 +11,6 @@
 namespace gyropanel {
 namespace {
 
-bool is_continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
-
-// Positions of ascending byte offsets, in one pass, counted as csv::position_of counts.
-std::vector<csv::Position> positions_of(std::string_view text, const std::vector<std::size_t>& offsets) {
-  std::vector<csv::Position> out;
-  out.reserve(offsets.size());
-  csv::Position p;
-  std::size_t i = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
-  for (const std::size_t offset : offsets) {
-    for (; i < offset && i < text.size(); ++i) {
-      const char c = text[i];
-      if (c == '\n' || (c == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n'))) {
-        ++p.line;
-        p.column = 1;
-      } else if (c != '\r' && !is_continuation(c)) {
-        ++p.column;
-      }
-    }
-    out.push_back(p);
-  }
-  return out;
-}
-
 bool before_or_at(csv::Position a, csv::Position b) {
   return a.line < b.line || (a.line == b.line && a.column <= b.column);
 }
@@ -66,7 +43,7 @@ const Validation& TableDocument::validate() const {
     offsets.insert(offsets.end(), s.field_starts.begin(), s.field_starts.end());
     offsets.push_back(s.end);
   }
-  const std::vector<csv::Position> at = positions_of(text, offsets);
+  const std::vector<csv::Position> at = csv::positions_of(text, offsets);
   std::vector<PlacedRecord> placed(spans.size());
   std::size_t k = 0;
   for (std::size_t r = 0; r < spans.size(); ++r) {

@@ -220,5 +220,26 @@ TEST(CsvPosition, MatchesTheParser) {
   EXPECT_EQ(y.column, 1);
 }
 
+TEST(CsvPosition, ManyOffsetsInOnePassMatchOneAtATime) {
+  // BOM, CR LF, lone CR, LF, two-, three- and four-byte characters, a break at the end.
+  const std::string text = "\xEF\xBB\xBF" "a,b\r\n\xC3\xA9,\xE2\x82\xAC\rz\n\xF0\x9F\x98\x80y\r\n\r";
+  std::vector<std::size_t> offsets;
+  for (std::size_t i = 0; i <= text.size() + 2; ++i) offsets.push_back(i);  // and past the end
+  offsets.push_back(text.size() + 2);  // a repeated offset
+  const std::vector<Position> all = positions_of(text, offsets);
+  ASSERT_EQ(all.size(), offsets.size());
+  for (std::size_t k = 0; k < offsets.size(); ++k) {
+    const Position one = position_of(text, offsets[k]);
+    EXPECT_EQ(all[k].line, one.line) << "offset " << offsets[k];
+    EXPECT_EQ(all[k].column, one.column) << "offset " << offsets[k];
+  }
+  EXPECT_EQ(all.back().line, 6);  // CR LF, CR, LF, CR LF and the last CR each broke a line
+  EXPECT_EQ(all.back().column, 1);
+  const Position y = all[text.find('y')];
+  EXPECT_EQ(y.line, 4);
+  EXPECT_EQ(y.column, 2);  // after one four-byte character
+  EXPECT_TRUE(positions_of(text, {}).empty());
+}
+
 }  // namespace
 }  // namespace gyropanel::csv
