@@ -8,12 +8,10 @@
 namespace gyropanel::csv {
 namespace {
 
-constexpr std::string_view kBom = "\xEF\xBB\xBF";
-
 using detail::is_blank;
+using detail::is_break;
 using detail::is_continuation;
-
-bool is_break(char c) { return c == '\n' || c == '\r'; }
+using detail::kUtf8Bom;
 
 std::string pos_text(Position p) {
   return "line " + std::to_string(p.line) + " col " + std::to_string(p.column);
@@ -22,9 +20,9 @@ std::string pos_text(Position p) {
 class Parser {
  public:
   explicit Parser(std::string_view text) : text_(text) {
-    if (text_.starts_with(kBom)) {
+    if (text_.starts_with(kUtf8Bom)) {
       doc_.has_bom = true;
-      cursor_.pos = kBom.size();
+      cursor_.pos = kUtf8Bom.size();
     }
   }
 
@@ -198,7 +196,7 @@ std::string escape_field(std::string_view text) {
   const bool needs_quotes =
       text.find_first_of(",\"\r\n") != std::string_view::npos ||
       (!text.empty() && (text.front() == '#' || is_blank(text.front()) || is_blank(text.back()))) ||
-      text.starts_with(kBom);
+      text.starts_with(kUtf8Bom);
   if (!needs_quotes) return std::string(text);
   std::string out = "\"";
   for (const char c : text) {
@@ -217,7 +215,7 @@ std::vector<Position> positions_of(std::string_view text, const std::vector<std:
   std::vector<Position> out;
   out.reserve(offsets.size());
   Position p;
-  std::size_t i = text.starts_with(kBom) ? kBom.size() : 0;
+  std::size_t i = text.starts_with(kUtf8Bom) ? kUtf8Bom.size() : 0;
   for (const std::size_t offset : offsets) {
     for (; i < offset && i < text.size(); ++i) {
       const char c = text[i];

@@ -12,13 +12,11 @@
 namespace gyropanel {
 namespace {
 
-constexpr std::string_view kBom = "\xEF\xBB\xBF";
-
 using detail::is_blank;
+using detail::is_break;
 using detail::is_continuation;
+using detail::kUtf8Bom;
 using detail::trim;
-
-bool is_break(char c) { return c == '\n' || c == '\r'; }
 
 // Byte offsets of the line starts, counted the way csv::parse counts (LF, CR LF, lone CR).
 std::vector<std::size_t> line_starts(std::string_view text, std::size_t from) {
@@ -112,9 +110,9 @@ TableDocument DocumentLayout::load(std::string_view text, std::string file_path)
   TableDocument doc;
   doc.file_path_ = std::move(file_path);
   std::size_t cursor = 0;
-  if (text.starts_with(kBom)) {
+  if (text.starts_with(kUtf8Bom)) {
     doc.has_bom_ = true;
-    cursor = kBom.size();
+    cursor = kUtf8Bom.size();
   }
   const csv::Document parsed = csv::parse(text);
   doc.crlf_ = parsed.crlf;
@@ -200,7 +198,7 @@ TableDocument DocumentLayout::load(std::string_view text, std::string file_path)
     verbatim.file_path_ = doc.file_path_;
     verbatim.crlf_ = doc.crlf_;
     verbatim.has_bom_ = doc.has_bom_;
-    verbatim.trailer_ = std::string(text.substr(doc.has_bom_ ? kBom.size() : 0));
+    verbatim.trailer_ = std::string(text.substr(doc.has_bom_ ? kUtf8Bom.size() : 0));
     return verbatim;
   }
   return doc;
@@ -208,7 +206,7 @@ TableDocument DocumentLayout::load(std::string_view text, std::string file_path)
 
 std::string DocumentLayout::write(const TableDocument& doc, std::vector<RecordSpan>* spans) {
   std::string out;
-  if (doc.has_bom_) out.append(kBom);
+  if (doc.has_bom_) out.append(kUtf8Bom);
   const std::string_view eol = doc.crlf_ ? "\r\n" : "\n";
   const auto emit = [&](const TableRecord& r, bool last) {
     out += r.leading;

@@ -22,6 +22,7 @@ namespace {
 // The text, number and column helpers are in text_util, table_number and table_columns.
 using detail::got;
 using detail::hex_byte;
+using detail::kUtf8Bom;
 using detail::number_error_message;
 using detail::parse_number;
 using detail::quoted;
@@ -122,7 +123,7 @@ class Reader {
   bool check_encoding() {
     const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text_[i]); };
     const std::string_view body =
-        text_.starts_with("\xEF\xBB\xBF") ? text_.substr(3) : text_;
+        text_.starts_with(kUtf8Bom) ? text_.substr(kUtf8Bom.size()) : text_;
     if (body.empty()) {
       error(0, 0, "file is empty");
       return false;

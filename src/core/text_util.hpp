@@ -7,8 +7,12 @@
 
 namespace gyropanel::detail {
 
+// The UTF-8 byte-order mark spreadsheets write at the start of a CSV file.
+inline constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+
 // Inline: the tokenizer and the encoding check call these once a byte.
 inline bool is_blank(char c) { return c == ' ' || c == '\t'; }
+inline bool is_break(char c) { return c == '\n' || c == '\r'; }  // CR, LF and CRLF all end a line
 inline bool is_continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
 
 inline std::string_view trim(std::string_view s) {
