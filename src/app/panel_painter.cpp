@@ -75,13 +75,17 @@ void OffscreenRenderer::render(const gauges::PanelLayout& layout, const gauges::
   ImGui_ImplSDLRenderer_NewFrame();
   ImGui::NewFrame();
   painter_->paint(ImGui::GetBackgroundDrawList(), layout, data, units, profile);
+  finish_frame();
+  ImGui::SetCurrentContext(previous);
+}
+
+void OffscreenRenderer::finish_frame() {
   ImGui::Render();
   const ImU32 bg = gauges::colour::kPanel;
   SDL_SetRenderDrawColor(renderer_, bg & 0xFF, (bg >> 8) & 0xFF, (bg >> 16) & 0xFF, 255);
   SDL_RenderClear(renderer_);
   ImGui_ImplSDLRenderer_RenderDrawData(ImGui::GetDrawData());
   SDL_RenderFlush(renderer_);
-  ImGui::SetCurrentContext(previous);
 }
 
 void OffscreenRenderer::render_with(float ui_px, const std::function<void(ImDrawList*, ImFont*)>& draw) {
@@ -94,12 +98,7 @@ void OffscreenRenderer::render_with(float ui_px, const std::function<void(ImDraw
   if (font) ImGui::PushFont(font);
   draw(ImGui::GetBackgroundDrawList(), font);
   if (font) ImGui::PopFont();
-  ImGui::Render();
-  const ImU32 bg = gauges::colour::kPanel;
-  SDL_SetRenderDrawColor(renderer_, bg & 0xFF, (bg >> 8) & 0xFF, (bg >> 16) & 0xFF, 255);
-  SDL_RenderClear(renderer_);
-  ImGui_ImplSDLRenderer_RenderDrawData(ImGui::GetDrawData());
-  SDL_RenderFlush(renderer_);
+  finish_frame();
   ImGui::SetCurrentContext(previous);
 }
 

@@ -67,6 +67,7 @@ class OffscreenRenderer {
   PanelPainter& painter() { return *painter_; }
 
  private:
+  void finish_frame();  // ImGui's draw data onto the cleared panel colour, flushed
   int width_, height_;
   SDL_Surface* surface_ = nullptr;
   SDL_Renderer* renderer_ = nullptr;

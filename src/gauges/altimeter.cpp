@@ -21,12 +21,7 @@ AltimeterReading pointers(double altitude) {
 void draw_altimeter_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
   dial_case(dl, c, r);
   const float fr = face_radius(r);
-  const float lw = line_width(r);
-  for (int i = 0; i < 50; ++i) {
-    const bool main = i % 5 == 0;
-    tick(dl, c, fr - (main ? 0.13f : 0.06f) * r, fr, float(i) * 7.2f,
-         main ? colour::kMark : colour::kMarkDim, main ? lw * 1.3f : lw * 0.7f);
-  }
+  ring_of_ticks(dl, c, r, 50, 5, 0.13f, 0.06f);
   for (int i = 0; i < 10; ++i)
     text_centred(dl, style, r * 0.17f, polar(c, fr - 0.26f * r, float(i) * 36.0f), colour::kMark,
                  std::to_string(i));

@@ -20,12 +20,7 @@ std::string format_clock(double t_s) {
 void draw_clock_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
   dial_case(dl, c, r);
   const float fr = face_radius(r);
-  const float lw = line_width(r);
-  for (int i = 0; i < 60; ++i) {
-    const bool main = i % 5 == 0;
-    tick(dl, c, fr - (main ? 0.12f : 0.05f) * r, fr, float(i) * 6.0f,
-         main ? colour::kMark : colour::kMarkDim, main ? lw * 1.3f : lw * 0.7f);
-  }
+  ring_of_ticks(dl, c, r, 60, 5, 0.12f, 0.05f);
   for (int i = 0; i < 12; ++i)
     text_centred(dl, style, r * 0.14f, polar(c, fr - 0.24f * r, float(i) * 30.0f), colour::kMark,
                  std::to_string(i == 0 ? 60 : i * 5));

@@ -63,6 +63,16 @@ void tick(ImDrawList* dl, ImVec2 c, float r_in, float r_out, float angle_deg, Im
   dl->AddLine(polar(c, r_in, angle_deg), polar(c, r_out, angle_deg), col, thickness);
 }
 
+void ring_of_ticks(ImDrawList* dl, ImVec2 c, float r, int count, int main_every, float main_len,
+                   float minor_len) {
+  const float fr = face_radius(r), lw = line_width(r);
+  for (int i = 0; i < count; ++i) {
+    const bool main = i % main_every == 0;
+    tick(dl, c, fr - (main ? main_len : minor_len) * r, fr, float(i) * 360.0f / float(count),
+         main ? colour::kMark : colour::kMarkDim, main ? lw * 1.3f : lw * 0.7f);
+  }
+}
+
 ImVec2 text_size(const GaugeStyle& style, float size_px, std::string_view text) {
   ImFont* font = style.fonts ? style.fonts->pick(size_px) : ImGui::GetFont();
   if (!font) return ImVec2(0, 0);

@@ -74,6 +74,11 @@ float value_angle(double value, double v0, double v1, float a0, float a1);
 void tick(ImDrawList* dl, ImVec2 c, float r_in, float r_out, float angle_deg, ImU32 col,
           float thickness);
 
+// count ticks evenly round the whole dial from 12 o'clock, every main_every-th one a main
+// tick: main ticks main_len * r long and bright, the others minor_len * r and dim.
+void ring_of_ticks(ImDrawList* dl, ImVec2 c, float r, int count, int main_every, float main_len,
+                   float minor_len);
+
 // Text centred on pos at (about) size_px pixels.
 void text_centred(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos,
                   ImU32 col, std::string_view text);
