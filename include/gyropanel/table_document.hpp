@@ -22,24 +22,13 @@
 
 #include "gyropanel/diagnostic.hpp"
 #include "gyropanel/flight_plan.hpp"
+#include "gyropanel/table_columns.hpp"
 
 namespace gyropanel {
 
 // ---------------------------------------------------------------- columns
 
-enum class ColumnKind { Maneuver, VHorKmh, VVertKmh, HeadingDeg, DurationMin, RollDeg, PitchDeg, Note, Unknown };
-
-struct ColumnInfo {
-  ColumnKind kind = ColumnKind::Unknown;
-  std::string_view name;  // as written in the header
-  std::string_view unit;  // for the editor's column header; "" when none
-  bool numeric = false;
-  bool required = false;
-};
-
-const ColumnInfo& column_info(ColumnKind kind);
-// Spaces around the name are ignored, case is not (the reader's rule).
-ColumnKind column_kind_of(std::string_view header_text);
+// ColumnKind, ColumnInfo, column_info, column_kind_of: gyropanel/table_columns.hpp
 
 // ---------------------------------------------------------------- records
 

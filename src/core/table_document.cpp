@@ -13,19 +13,6 @@
 namespace gyropanel {
 namespace {
 
-// The reader's columns (docs/file-format.md), in their usual order.
-constexpr std::array<ColumnInfo, 9> kColumnInfo{{
-    {ColumnKind::Maneuver, "maneuver", "", true, false},
-    {ColumnKind::VHorKmh, "v_hor_kmh", "km/h", true, true},
-    {ColumnKind::VVertKmh, "v_vert_kmh", "km/h", true, true},
-    {ColumnKind::HeadingDeg, "heading_deg", "deg", true, true},
-    {ColumnKind::DurationMin, "duration_min", "min", true, true},
-    {ColumnKind::RollDeg, "roll_deg", "deg", true, false},
-    {ColumnKind::PitchDeg, "pitch_deg", "deg", true, false},
-    {ColumnKind::Note, "note", "", false, false},
-    {ColumnKind::Unknown, "", "", false, false},
-}};
-
 using detail::trim;
 
 const std::string kEmpty;
@@ -38,17 +25,6 @@ std::size_t record_bytes(const TableRecord& r) {
 }
 
 }  // namespace
-
-const ColumnInfo& column_info(ColumnKind kind) {
-  return kColumnInfo[static_cast<std::size_t>(kind)];
-}
-
-ColumnKind column_kind_of(std::string_view header_text) {
-  const std::string_view name = trim(header_text);
-  for (const ColumnInfo& c : kColumnInfo)
-    if (c.kind != ColumnKind::Unknown && c.name == name) return c.kind;
-  return ColumnKind::Unknown;
-}
 
 std::size_t Change::memory_bytes() const {
   std::size_t n = sizeof(Change) + label.capacity();

@@ -11,15 +11,16 @@
 #include <memory>
 
 #include "gyropanel/csv.hpp"
+#include "gyropanel/table_columns.hpp"
 #include "gyropanel/units.hpp"
-#include "table_columns.hpp"
+#include "column_suggestions.hpp"
 #include "table_number.hpp"
 #include "text_util.hpp"
 
 namespace gyropanel {
 namespace {
 
-// The text, number and column helpers are in text_util, table_number and table_columns.
+// The text, number and column helpers are in text_util, table_number and column_suggestions.
 using detail::got;
 using detail::hex_byte;
 using detail::kUtf8Bom;
@@ -29,13 +30,15 @@ using detail::quoted;
 using detail::trim;
 using detail::unknown_column_message;
 using detail::utf8_length;
-using detail::Column;
-using detail::ColumnSpec;
-using detail::kColumnCount;
-using detail::kColumns;
 using detail::Number;
 using detail::NumberError;
-using enum detail::Column;
+
+// The reader's index of each known column; the same order as ColumnKind.
+enum Column { kManeuver, kVHor, kVVert, kHeading, kDuration, kRoll, kPitch, kNote, kColumnCount };
+static_assert(kColumnCount == kKnownColumns.size());
+static_assert(int(ColumnKind::DurationMin) == kDuration && int(ColumnKind::Note) == kNote);
+
+std::string_view column_name(Column c) { return kKnownColumns[c].name; }
 
 // ---------------------------------------------------------------- the reader
 
@@ -200,13 +203,13 @@ class Reader {
         error_at(f, "column " + std::to_string(i + 1) + " of the header has no name");
         continue;
       }
-      const auto known = std::find_if(kColumns.begin(), kColumns.end(),
-                                      [&](const ColumnSpec& c) { return c.name == name; });
-      if (known == kColumns.end()) {
+      const auto known = std::find_if(kKnownColumns.begin(), kKnownColumns.end(),
+                                      [&](const ColumnInfo& c) { return c.name == name; });
+      if (known == kKnownColumns.end()) {
         error_at(f, unknown_column_message(name));
         continue;
       }
-      int& slot = index_[std::size_t(known - kColumns.begin())];
+      int& slot = index_[std::size_t(known - kKnownColumns.begin())];
       if (slot >= 0) {
         error_at(f, "duplicate column " + quoted(name) + " (first at column " +
                         std::to_string(slot + 1) + ")");
@@ -214,9 +217,9 @@ class Reader {
       }
       slot = int(i);
     }
-    for (std::size_t c = 0; c < kColumns.size(); ++c)
-      if (kColumns[c].required && index_[c] < 0)
-        error(header.line, 0, "missing required column \"" + std::string(kColumns[c].name) + "\"");
+    for (std::size_t c = 0; c < kKnownColumns.size(); ++c)
+      if (kKnownColumns[c].required && index_[c] < 0)
+        error(header.line, 0, "missing required column \"" + std::string(kKnownColumns[c].name) + "\"");
     return true;
   }
 
@@ -226,7 +229,7 @@ class Reader {
     const csv::Field& f = row.fields[std::size_t(index_[c])];
     const Number n = parse_number(f.text);
     if (n.error != NumberError::None) {
-      error_at(f, number_error_message(kColumns[c].name, f.text, n.error));
+      error_at(f, number_error_message(column_name(c), f.text, n.error));
       return {};
     }
     return {n.value, true};
@@ -300,7 +303,7 @@ class Reader {
         {kVHor, m.v_hor_mps}, {kVVert, m.v_vert_mps}, {kDuration, m.duration_s}};
     for (const auto& [c, value] : converted)
       if (index_[c] >= 0 && !std::isfinite(value))
-        error_at(field(row, c), std::string(kColumns[c].name) + " is too large, got " +
+        error_at(field(row, c), std::string(column_name(c)) + " is too large, got " +
                                     got(field(row, c).text));
     plan_.maneuvers.push_back(std::move(m));
   }

@@ -11,7 +11,7 @@ add_executable(table_reader_fuzz
   table_reader_fuzz.cpp
   ${CMAKE_SOURCE_DIR}/src/core/csv.cpp
   ${CMAKE_SOURCE_DIR}/src/core/diagnostic.cpp
-  ${CMAKE_SOURCE_DIR}/src/core/table_columns.cpp
+  ${CMAKE_SOURCE_DIR}/src/core/column_suggestions.cpp
   ${CMAKE_SOURCE_DIR}/src/core/table_number.cpp
   ${CMAKE_SOURCE_DIR}/src/core/table_reader.cpp
   ${CMAKE_SOURCE_DIR}/src/core/text_util.cpp)
