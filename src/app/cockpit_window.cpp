@@ -235,9 +235,19 @@ void handle_event(Cockpit& app, FrameLoop& loop, const SDL_Event& e) {
 }
 
 void run_frame(Cockpit& app, FrameLoop& loop) {
-  SDL_Event e;
   loop.motion_this_frame = false;
+  std::vector<SDL_Event> releases;
+  releases.swap(loop.deferred_releases);
+  for (const SDL_Event& r : releases) handle_event(app, loop, r);
+  std::vector<SDL_Scancode> pressed;  // pressed in this frame
+  SDL_Event e;
   while (SDL_PollEvent(&e)) {
+    if (e.type == SDL_KEYUP &&
+        std::find(pressed.begin(), pressed.end(), e.key.keysym.scancode) != pressed.end()) {
+      loop.deferred_releases.push_back(e);
+      continue;
+    }
+    if (e.type == SDL_KEYDOWN) pressed.push_back(e.key.keysym.scancode);
     handle_event(app, loop, e);
     if (e.type == SDL_DROPFILE) SDL_free(e.drop.file);
   }

@@ -4,6 +4,7 @@
 // video driver (no display): a dropped file, a DPI change, a resize.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <SDL.h>
 #include <imgui.h>
@@ -33,6 +34,10 @@ struct FrameLoop {
   std::optional<ImVec2> motion_pos;   // the newest motion event's position
   bool motion_this_frame = false;
   ImVec2 backend_pos_at_motion{0, 0};  // what the backend said when that event came
+  // Key releases held back for the next frame: ImGui 1.86 reads keys as down or up once a
+  // frame, so a key pressed and released between two frames (a quick tap, xdotool, a slow
+  // frame) would never be seen down: no Enter in a text box, no Tab completion.
+  std::vector<SDL_Event> deferred_releases;
 };
 
 // The UI scale of the window's display: GYROPANEL_UI_SCALE when set (0.5 … 4), else its DPI
@@ -52,7 +57,8 @@ int open_window(Cockpit& app, FrameLoop& loop);
 void handle_event(Cockpit& app, FrameLoop& loop, const SDL_Event& e);
 
 // Every pending event, then one frame drawn and paced to 60 per second (or, while the window
-// is minimised, a short sleep instead).
+// is minimised, a short sleep instead). A key released in the same frame it was pressed is
+// released at the start of the next one.
 void run_frame(Cockpit& app, FrameLoop& loop);
 
 // Saves the settings (window size, layout, units, replay) and shuts ImGui and SDL down.

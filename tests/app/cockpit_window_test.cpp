@@ -119,13 +119,31 @@ class CockpitWindow : public testing::Test {
       frames(2);  // ImGui 1.86 sees a key only when it is down across a frame
     }
   }
-  void type(const std::string& text) {
+  // Pressed and released between two frames, as a quick tap or xdotool does it.
+  void tap(SDL_Keycode sym, Uint16 mod = KMOD_NONE) {
+    for (Uint32 type : {Uint32(SDL_KEYDOWN), Uint32(SDL_KEYUP)}) {
+      SDL_Event e{};
+      e.type = type;
+      e.key.windowID = SDL_GetWindowID(app_.window);
+      e.key.state = type == SDL_KEYDOWN ? SDL_PRESSED : SDL_RELEASED;
+      e.key.keysym.sym = sym;
+      e.key.keysym.scancode = SDL_GetScancodeFromKey(sym);
+      e.key.keysym.mod = mod;
+      ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
+    }
+    frames(3);
+  }
+  // Text as the keyboard's SDL_TEXTINPUT events bring it, in pieces that fit one event.
+  void type(const std::string& text, bool then_a_frame = true) {
     SDL_Event e{};
-    e.type = SDL_TEXTINPUT;
-    e.text.windowID = SDL_GetWindowID(app_.window);
-    SDL_strlcpy(e.text.text, text.c_str(), sizeof e.text.text);
-    ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
-    frames(2);
+    constexpr std::size_t kPiece = sizeof e.text.text - 1;  // ASCII here: never half a character
+    for (std::size_t at = 0; at < text.size(); at += kPiece) {
+      e.type = SDL_TEXTINPUT;
+      e.text.windowID = SDL_GetWindowID(app_.window);
+      SDL_strlcpy(e.text.text, text.substr(at, kPiece).c_str(), sizeof e.text.text);
+      ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
+    }
+    if (then_a_frame) frames(2);
   }
 
   bool flying(const std::string& name) const { return app_.session && app_.session->source == name; }
@@ -215,6 +233,30 @@ TEST_F(CockpitWindow, TheOpenBoxCompletesWithTabAndOpensWithEnter) {
   key(SDLK_RETURN);
   ASSERT_TRUE(frames_until([&] { return flying("flight2.csv"); }));
   EXPECT_FALSE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
+}
+
+TEST_F(CockpitWindow, QuickTapsReachTheOpenBoxAsWell) {
+  open();
+  frames(2);
+  tap(SDLK_o, KMOD_LCTRL);
+  ASSERT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
+  type((dir_ / "fli").string());
+  tap(SDLK_TAB);
+  EXPECT_EQ(app_.open_path, (dir_ / "flight").string());
+  type("2.csv");
+  tap(SDLK_RETURN);
+  ASSERT_TRUE(frames_until([&] { return flying("flight2.csv"); }));
+}
+
+TEST_F(CockpitWindow, TheLastLetterAndEnterInOneFrameOpenTheWholePath) {
+  open();
+  frames(2);
+  tap(SDLK_o, KMOD_LCTRL);
+  type((dir_ / "flight2.cs").string());
+  type("v", false);  // typed fast: the letter and Enter reach the same frame
+  tap(SDLK_RETURN);
+  EXPECT_EQ(app_.open_path, (dir_ / "flight2.csv").string());
+  EXPECT_TRUE(frames_until([&] { return flying("flight2.csv"); }));
 }
 
 TEST_F(CockpitWindow, ADisplayChangeWithANewDpiRedrawsTheFacesOnceAtTheNewScale) {
