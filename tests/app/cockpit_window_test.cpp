@@ -106,31 +106,27 @@ class CockpitWindow : public testing::Test {
     ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
   }
 
+  void push_key(Uint32 type, SDL_Keycode sym, Uint16 mod) {
+    SDL_Event e{};
+    e.type = type;
+    e.key.windowID = SDL_GetWindowID(app_.window);
+    e.key.state = type == SDL_KEYDOWN ? SDL_PRESSED : SDL_RELEASED;
+    e.key.keysym.sym = sym;
+    e.key.keysym.scancode = SDL_GetScancodeFromKey(sym);
+    e.key.keysym.mod = mod;
+    ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
+  }
+  // Held down across frames, as a person presses a key.
   void key(SDL_Keycode sym, Uint16 mod = KMOD_NONE) {
-    for (Uint32 type : {Uint32(SDL_KEYDOWN), Uint32(SDL_KEYUP)}) {
-      SDL_Event e{};
-      e.type = type;
-      e.key.windowID = SDL_GetWindowID(app_.window);
-      e.key.state = type == SDL_KEYDOWN ? SDL_PRESSED : SDL_RELEASED;
-      e.key.keysym.sym = sym;
-      e.key.keysym.scancode = SDL_GetScancodeFromKey(sym);
-      e.key.keysym.mod = mod;
-      ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
-      frames(2);  // ImGui 1.86 sees a key only when it is down across a frame
-    }
+    push_key(SDL_KEYDOWN, sym, mod);
+    frames(2);
+    push_key(SDL_KEYUP, sym, mod);
+    frames(2);
   }
   // Pressed and released between two frames, as a quick tap or xdotool does it.
   void tap(SDL_Keycode sym, Uint16 mod = KMOD_NONE) {
-    for (Uint32 type : {Uint32(SDL_KEYDOWN), Uint32(SDL_KEYUP)}) {
-      SDL_Event e{};
-      e.type = type;
-      e.key.windowID = SDL_GetWindowID(app_.window);
-      e.key.state = type == SDL_KEYDOWN ? SDL_PRESSED : SDL_RELEASED;
-      e.key.keysym.sym = sym;
-      e.key.keysym.scancode = SDL_GetScancodeFromKey(sym);
-      e.key.keysym.mod = mod;
-      ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
-    }
+    push_key(SDL_KEYDOWN, sym, mod);
+    push_key(SDL_KEYUP, sym, mod);
     frames(3);
   }
   // Text as the keyboard's SDL_TEXTINPUT events bring it, in pieces that fit one event.
