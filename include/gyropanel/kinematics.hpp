@@ -44,7 +44,8 @@ FinalPosition integrate_final_direct(const FlightPlan& plan, const SimOptions& o
 
 // The table's linear profiles evaluated at time t (clamped to the flight).
 struct ProfilePoint {
-  int maneuver = 0;            // maneuver in progress: 0 at t = 0, then 1 ... N
+  int maneuver = 0;            // maneuver in progress: 0 at t = 0, then 1 ... N; n from its
+                               // first instant on (the last one to the end of the flight)
   double v_hor_mps = 0.0;
   double v_vert_mps = 0.0;
   double heading_deg = 0.0;    // unwrapped, as in the table

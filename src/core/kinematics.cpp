@@ -140,7 +140,9 @@ ProfilePoint profile_at(const FlightPlan& plan, double t_s) {
   if (t_s > 0.0) {
     int n = 1;
     const int last = plan.maneuver_count();
-    while (n < last && t_s > start_s + rows[std::size_t(n)].duration_s) {
+    // Half-open [start, end): at the instant one maneuver ends the next is in progress
+    // (its rates, its number), so a jump to maneuver n shows maneuver n.
+    while (n < last && t_s >= start_s + rows[std::size_t(n)].duration_s) {
       start_s += rows[std::size_t(n)].duration_s;
       ++n;
     }

@@ -255,6 +255,18 @@ TEST_F(CockpitWindow, TheLastLetterAndEnterInOneFrameOpenTheWholePath) {
   EXPECT_TRUE(frames_until([&] { return flying("flight2.csv"); }));
 }
 
+TEST_F(CockpitWindow, AJumpToAManeuverShowsThatManeuver) {
+  open();
+  frames(2);
+  key(SDLK_SPACE);  // paused: the time stays where the jump put it
+  ASSERT_FALSE(app_.clock.playing());
+  for (int n : {4, 2, 7}) {
+    key(SDLK_0 + n);
+    EXPECT_DOUBLE_EQ(app_.clock.time(), app_.session->maneuver_start_s(n)) << n;
+    EXPECT_EQ(app_.session->data_at(app_.clock.time()).clock.maneuver, n);
+  }
+}
+
 TEST_F(CockpitWindow, ADisplayChangeWithANewDpiRedrawsTheFacesOnceAtTheNewScale) {
   open();
   frames(3);

@@ -155,7 +155,15 @@ TEST(Kinematics, ProfileAtInterpolatesWithinTheManeuver) {
   EXPECT_NEAR(units::mps_to_kmh(mid.v_hor_mps), 110, 1e-9);
   EXPECT_NEAR(mid.heading_deg, -25, 1e-9);
   EXPECT_NEAR(mid.heading_rate_dps, -40.0 / 141, 1e-12);
-  EXPECT_EQ(profile_at(plan, 150).maneuver, 1);  // a boundary belongs to the maneuver it ends
+  // The instant maneuver 1 ends, maneuver 2 is in progress: its number and its rates (a
+  // jump to maneuver 2 shows maneuver 2); the speeds and the heading are the same either way.
+  const ProfilePoint boundary = profile_at(plan, 150);
+  EXPECT_EQ(boundary.maneuver, 2);
+  EXPECT_NEAR(boundary.heading_rate_dps, -40.0 / 141, 1e-12);
+  EXPECT_NEAR(units::mps_to_kmh(boundary.v_hor_mps), 100, 1e-9);
+  EXPECT_NEAR(boundary.heading_deg, -5, 1e-12);
+  EXPECT_EQ(profile_at(plan, std::nextafter(150.0, 0.0)).maneuver, 1);
+  EXPECT_EQ(profile_at(plan, 291).maneuver, 2);  // the last one runs to the end of the flight
   EXPECT_EQ(profile_at(plan, 1e9).maneuver, 2);  // clamped to the end
   EXPECT_NEAR(profile_at(plan, 1e9).heading_deg, -45, 1e-12);
 }
