@@ -94,6 +94,22 @@ void draw_plot_frame(ImDrawList* dl, const PlotLayout& layout, const PlotSpec& s
 void draw_plot_series(ImDrawList* dl, const PlotLayout& layout, const PlotSpec& spec, const ViewStyle& style);
 void draw_plot_overlays(ImDrawList* dl, const PlotLayout& layout, const PlotSpec& spec, const ViewStyle& style);
 
+// The legend: the named series, then the labelled reference lines, in a box in the area's
+// top-right corner (no entries, no box). The hover read-out keeps clear of it.
+struct Legend {
+  struct Entry {
+    const std::string* text;
+    ImU32 col;
+    bool dashed;  // a reference line
+  };
+  struct Box {
+    ImVec2 min, max;
+  };
+  std::vector<Entry> entries;
+  Box box;
+};
+Legend layout_legend(const PlotLayout& layout, const PlotSpec& spec, const ViewStyle& style);
+
 // One series drawn into the area: raw samples when there are few per pixel, otherwise a
 // min/max bar per pixel column joined by the columns' first and last values.
 void draw_series(ImDrawList* dl, const PlotLayout& layout, const SampledSeries& s, ImU32 col,
@@ -108,6 +124,9 @@ struct HoverSample {
 std::vector<HoverSample> hover_samples(const PlotSpec& spec, double x);
 void draw_hover(ImDrawList* dl, const PlotLayout& layout, const PlotSpec& spec, const ViewStyle& style,
                 double x);
+// Where the read-out box of that size goes for the hover line at screen x = px: beside the
+// line, inside the area, no higher than top, and clear of the legend.
+ImVec2 hover_box_corner(const PlotLayout& layout, const Legend& legend, float px, ImVec2 size, float top);
 
 // The x value under a screen point, or nothing outside the data area.
 std::optional<double> plot_x_at(const PlotLayout& layout, ImVec2 p);

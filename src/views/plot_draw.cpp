@@ -138,6 +138,24 @@ void draw_plot_series(ImDrawList* dl, const PlotLayout& l, const PlotSpec& spec,
   dl->PopClipRect();
 }
 
+Legend layout_legend(const PlotLayout& l, const PlotSpec& spec, const ViewStyle& style) {
+  Legend legend;
+  if (spec.legend) {
+    for (const PlotSeries& s : spec.series)
+      if (!s.name.empty()) legend.entries.push_back({&s.name, s.colour, false});
+    for (const ReferenceLine& r : spec.references)
+      if (!r.label.empty()) legend.entries.push_back({&r.label, r.colour, true});
+  }
+  if (legend.entries.empty()) return legend;
+  const float fp = font_px(style);
+  float tw = 0.0f;
+  for (const Legend::Entry& e : legend.entries) tw = std::max(tw, measure_text(style, *e.text).x);
+  const float row = std::round(fp * 1.3f), swatch = std::round(fp * 1.6f), pad = 5.0f;
+  legend.box.max = ImVec2(l.area_max.x - 6.0f, l.area_min.y + 6.0f + 2 * pad + row * float(legend.entries.size()));
+  legend.box.min = ImVec2(legend.box.max.x - (tw + swatch + 3 * pad), l.area_min.y + 6.0f);
+  return legend;
+}
+
 void draw_plot_overlays(ImDrawList* dl, const PlotLayout& l, const PlotSpec& spec, const ViewStyle& style) {
   if (!l.valid()) return;
   const float fp = font_px(style);
@@ -161,33 +179,18 @@ void draw_plot_overlays(ImDrawList* dl, const PlotLayout& l, const PlotSpec& spe
     }
   }
 
-  // Legend: series, then labelled reference lines, in the area's top-right corner.
-  struct Entry {
-    const std::string* text;
-    ImU32 col;
-    bool dashed;
-  };
-  std::vector<Entry> entries;
-  if (spec.legend) {
-    for (const PlotSeries& s : spec.series)
-      if (!s.name.empty()) entries.push_back({&s.name, s.colour, false});
-    for (const ReferenceLine& r : spec.references)
-      if (!r.label.empty()) entries.push_back({&r.label, r.colour, true});
-  }
-  if (!entries.empty()) {
-    float tw = 0.0f;
-    for (const Entry& e : entries) tw = std::max(tw, measure_text(style, *e.text).x);
+  const Legend legend = layout_legend(l, spec, style);
+  if (!legend.entries.empty()) {
     const float row = std::round(fp * 1.3f), swatch = std::round(fp * 1.6f), pad = 5.0f;
-    const ImVec2 box_max(l.area_max.x - 6.0f, l.area_min.y + 6.0f + 2 * pad + row * float(entries.size()));
-    const ImVec2 box_min(box_max.x - (tw + swatch + 3 * pad), l.area_min.y + 6.0f);
-    dl->AddRectFilled(box_min, box_max, colour::kTooltip);
-    dl->AddRect(box_min, box_max, colour::kGrid);
-    for (std::size_t i = 0; i < entries.size(); ++i) {
-      const float y = box_min.y + pad + row * (float(i) + 0.5f);
-      const ImVec2 a(box_min.x + pad, y), b(box_min.x + pad + swatch, y);
-      if (entries[i].dashed) draw_dashed_line(dl, a, b, entries[i].col, 1.5f, 4.0f, 3.0f);
-      else dl->AddLine(a, b, entries[i].col, 2.0f);
-      draw_text(dl, style, ImVec2(b.x + pad, y), colour::kText, *entries[i].text, 0.0f, 0.5f);
+    dl->AddRectFilled(legend.box.min, legend.box.max, colour::kTooltip);
+    dl->AddRect(legend.box.min, legend.box.max, colour::kGrid);
+    for (std::size_t i = 0; i < legend.entries.size(); ++i) {
+      const Legend::Entry& e = legend.entries[i];
+      const float y = legend.box.min.y + pad + row * (float(i) + 0.5f);
+      const ImVec2 a(legend.box.min.x + pad, y), b(legend.box.min.x + pad + swatch, y);
+      if (e.dashed) draw_dashed_line(dl, a, b, e.col, 1.5f, 4.0f, 3.0f);
+      else dl->AddLine(a, b, e.col, 2.0f);
+      draw_text(dl, style, ImVec2(b.x + pad, y), colour::kText, *e.text, 0.0f, 0.5f);
     }
   }
   dl->PopClipRect();
@@ -201,6 +204,18 @@ std::vector<HoverSample> hover_samples(const PlotSpec& spec, double x) {
     if (auto i = s->nearest_index(x)) out.push_back({k, *i, s->x()[*i], s->y()[*i]});
   }
   return out;
+}
+
+ImVec2 hover_box_corner(const PlotLayout& l, const Legend& legend, float px, ImVec2 size, float top) {
+  // Right of the line, or left of it when that would leave the area.
+  float bx = px + 10.0f;
+  if (bx + size.x > l.area_max.x) bx = px - 10.0f - size.x;
+  bx = std::max(bx, l.frame_min.x);
+  // At the top, or under the legend when it would cover it.
+  float by = top;
+  if (!legend.entries.empty() && bx < legend.box.max.x && bx + size.x > legend.box.min.x)
+    by = legend.box.max.y + 4.0f;
+  return ImVec2(bx, by);
 }
 
 void draw_hover(ImDrawList* dl, const PlotLayout& l, const PlotSpec& spec, const ViewStyle& style, double x) {
@@ -226,11 +241,10 @@ void draw_hover(ImDrawList* dl, const PlotLayout& l, const PlotSpec& spec, const
   for (const auto& [text, col] : lines) tw = std::max(tw, measure_text(style, text).x);
   const float row = std::round(fp * 1.3f), pad = 5.0f;
   const ImVec2 size(tw + 2 * pad, row * float(lines.size()) + 2 * pad);
-  // Right of the line, or left of it when that would leave the area.
-  float bx = px + 10.0f;
-  if (bx + size.x > l.area_max.x) bx = px - 10.0f - size.x;
-  bx = std::max(bx, l.frame_min.x);
-  const ImVec2 bmin(bx, l.area_min.y + 4.0f), bmax(bx + size.x, l.area_min.y + 4.0f + size.y);
+  // Under the row of maneuver numbers, which it would hide.
+  const float top = l.area_min.y + 4.0f + (spec.markers.empty() ? 0.0f : row);
+  const ImVec2 bmin = hover_box_corner(l, layout_legend(l, spec, style), px, size, top);
+  const ImVec2 bmax(bmin.x + size.x, bmin.y + size.y);
   dl->AddRectFilled(bmin, bmax, colour::kTooltip);
   dl->AddRect(bmin, bmax, colour::kGrid);
   for (std::size_t i = 0; i < lines.size(); ++i)

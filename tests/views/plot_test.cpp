@@ -194,6 +194,34 @@ TEST(PlotHover, NearestSampleOfEverySeriesAndItsDot) {
   EXPECT_FALSE(plot_x_at(l, ImVec2(l.area_min.x - 5.0f, l.area_min.y + 5.0f)));
 }
 
+TEST(PlotHover, TheReadOutKeepsClearOfTheLegend) {
+  ImGuiHarness h;
+  const SampledSeries a = sine(100), b = sine(100, 50.0);
+  PlotSpec spec = spec_with(a);
+  spec.series.push_back({"b", &b, kSeriesB});
+  spec.legend = true;
+  const PlotLayout l = layout_plot(spec, ImVec2(0, 0), ImVec2(800, 400), ViewStyle{});
+  const Legend legend = layout_legend(l, spec, ViewStyle{});
+  ASSERT_EQ(legend.entries.size(), 2u);
+  EXPECT_NEAR(legend.box.max.x, l.area_max.x - 6.0f, 0.5f);  // top right
+  const ImVec2 size(150, 60);
+  const auto overlaps = [&](ImVec2 m) {
+    return m.x < legend.box.max.x && m.x + size.x > legend.box.min.x && m.y < legend.box.max.y &&
+           m.y + size.y > legend.box.min.y;
+  };
+  // Near the right edge the box goes left of the line, where the legend is: it moves under it.
+  const ImVec2 right = hover_box_corner(l, legend, l.area_max.x - 20.0f, size, l.area_min.y + 4.0f);
+  EXPECT_FALSE(overlaps(right));
+  EXPECT_GE(right.y, legend.box.max.y);
+  EXPECT_LT(right.x + size.x, l.area_max.x - 20.0f);  // still left of the line
+  // Far from the legend it stays at the top.
+  const ImVec2 left = hover_box_corner(l, legend, l.area_min.x + 30.0f, size, l.area_min.y + 4.0f);
+  EXPECT_FALSE(overlaps(left));
+  EXPECT_NEAR(left.y, l.area_min.y + 4.0f, 0.01f);
+  // Without a legend nothing moves down.
+  EXPECT_NEAR(hover_box_corner(l, Legend{}, l.area_max.x - 20.0f, size, l.area_min.y + 4.0f).y, l.area_min.y + 4.0f, 0.01f);
+}
+
 TEST(PlotPixels, RasterisedPlotShowsSeriesReferenceAndLabels) {
   ImGuiHarness h;
   const SampledSeries s = sine(20000);
