@@ -94,6 +94,18 @@ void draw_plot_frame(ImDrawList* dl, const PlotLayout& layout, const PlotSpec& s
 void draw_plot_series(ImDrawList* dl, const PlotLayout& layout, const PlotSpec& spec, const ViewStyle& style);
 void draw_plot_overlays(ImDrawList* dl, const PlotLayout& layout, const PlotSpec& spec, const ViewStyle& style);
 
+// The x markers that are drawn, and which of them with their label. Markers come in x order
+// (maneuvers in time order); however many there are they stay legible: a line closer than
+// kMarkerGapPx to the last one drawn is left out, and so is a label that would run into
+// the last label drawn.
+inline constexpr float kMarkerGapPx = 6.0f;
+struct PlacedMarker {
+  std::size_t index = 0;  // into spec.markers
+  float x_px = 0.0f;
+  bool labelled = false;
+};
+std::vector<PlacedMarker> place_x_markers(const PlotLayout& layout, const PlotSpec& spec, const ViewStyle& style);
+
 // The legend: the named series, then the labelled reference lines, in a box in the area's
 // top-right corner (no entries, no box). The hover read-out keeps clear of it.
 struct Legend {

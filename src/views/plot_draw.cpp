@@ -138,6 +138,21 @@ void draw_plot_series(ImDrawList* dl, const PlotLayout& l, const PlotSpec& spec,
   dl->PopClipRect();
 }
 
+std::vector<PlacedMarker> place_x_markers(const PlotLayout& l, const PlotSpec& spec, const ViewStyle& style) {
+  std::vector<PlacedMarker> out;
+  float last_line = -1e30f, label_free_from = -1e30f;
+  for (std::size_t i = 0; i < spec.markers.size(); ++i) {
+    const XMarker& m = spec.markers[i];
+    const float x = std::round(l.x.px(m.x));
+    if (x < l.area_min.x || x > l.area_max.x || std::fabs(x - last_line) < kMarkerGapPx) continue;
+    last_line = x;
+    const bool labelled = x + 3.0f >= label_free_from;
+    if (labelled) label_free_from = x + 3.0f + measure_text(style, m.label).x + 4.0f;
+    out.push_back({i, x, labelled});
+  }
+  return out;
+}
+
 Legend layout_legend(const PlotLayout& l, const PlotSpec& spec, const ViewStyle& style) {
   Legend legend;
   if (spec.legend) {
@@ -160,11 +175,10 @@ void draw_plot_overlays(ImDrawList* dl, const PlotLayout& l, const PlotSpec& spe
   if (!l.valid()) return;
   const float fp = font_px(style);
   dl->PushClipRect(l.area_min, l.area_max, true);
-  for (const XMarker& m : spec.markers) {
-    const float x = std::round(l.x.px(m.x));
-    if (x < l.area_min.x || x > l.area_max.x) continue;
-    vertical_dotted(dl, x, l.area_min.y, l.area_max.y, with_alpha(colour::kMarker, 110));
-    draw_text(dl, style, ImVec2(x + 3.0f, l.area_min.y + 2.0f), colour::kMarker, m.label);
+  for (const PlacedMarker& p : place_x_markers(l, spec, style)) {
+    vertical_dotted(dl, p.x_px, l.area_min.y, l.area_max.y, with_alpha(colour::kMarker, 110));
+    if (p.labelled)
+      draw_text(dl, style, ImVec2(p.x_px + 3.0f, l.area_min.y + 2.0f), colour::kMarker, spec.markers[p.index].label);
   }
   for (const ReferenceLine& r : spec.references) {
     const float y = std::round(l.y.px(r.y));

@@ -222,6 +222,34 @@ TEST(PlotHover, TheReadOutKeepsClearOfTheLegend) {
   EXPECT_NEAR(hover_box_corner(l, Legend{}, l.area_max.x - 20.0f, size, l.area_min.y + 4.0f).y, l.area_min.y + 4.0f, 0.01f);
 }
 
+TEST(PlotDraw, ManyManeuverMarkersAreThinnedToLegibleLinesAndLabels) {
+  ImGuiHarness h;
+  const SampledSeries a = sine(1000);
+  PlotSpec spec = spec_with(a);
+  for (int i = 0; i < 7; ++i) spec.markers.push_back({5.0 + 8.0 * i, std::to_string(i + 1)});
+  const PlotLayout l = layout_plot(spec, ImVec2(0, 0), ImVec2(800, 400), ViewStyle{});
+  std::vector<PlacedMarker> placed = place_x_markers(l, spec, ViewStyle{});
+  ASSERT_EQ(placed.size(), 7u);  // a few well apart: every one, every label
+  for (const PlacedMarker& p : placed) EXPECT_TRUE(p.labelled);
+
+  spec.markers.clear();
+  for (int i = 0; i < 1000; ++i) spec.markers.push_back({0.06 * i, std::to_string(i + 1)});
+  placed = place_x_markers(l, spec, ViewStyle{});
+  const float width = l.area_max.x - l.area_min.x;
+  EXPECT_LE(float(placed.size()), width / kMarkerGapPx + 1.0f);
+  EXPECT_GT(placed.size(), 50u);
+  EXPECT_EQ(placed.front().index, 0u);  // the first maneuver always shows
+  float label_end = -1e30f;
+  for (std::size_t k = 0; k < placed.size(); ++k) {
+    if (k > 0) {
+      EXPECT_GE(placed[k].x_px - placed[k - 1].x_px, kMarkerGapPx) << k;
+    }
+    if (!placed[k].labelled) continue;
+    EXPECT_GE(placed[k].x_px + 3.0f, label_end) << k;  // no label runs into the next
+    label_end = placed[k].x_px + 3.0f + measure_text(ViewStyle{}, spec.markers[placed[k].index].label).x;
+  }
+}
+
 TEST(PlotPixels, RasterisedPlotShowsSeriesReferenceAndLabels) {
   ImGuiHarness h;
   const SampledSeries s = sine(20000);
