@@ -1,7 +1,12 @@
 #pragma once
 // Shared helpers for the test programs.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -23,6 +28,34 @@ inline std::string read_bytes(const std::filesystem::path& path) {
 }
 inline void write_bytes(const std::filesystem::path& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+// A crash with no chance to clean up. `work` runs in a child process and calls
+// crash_here(byte) at the moment of the crash: the byte goes to the parent and the child
+// waits there, everything it made still alive; `while_alive` runs in the parent meanwhile;
+// then the child is killed with SIGKILL. Returns the byte, 0 when none came.
+using CrashHere = std::function<void(char)>;
+inline char run_in_child_then_kill(const std::function<void(const CrashHere&)>& work,
+                                   const std::function<void()>& while_alive = {}) {
+  int ready[2];
+  if (::pipe(ready) != 0) return 0;
+  const pid_t pid = ::fork();
+  if (pid < 0) return 0;
+  if (pid == 0) {
+    work([&](char c) {
+      [[maybe_unused]] const ssize_t n = ::write(ready[1], &c, 1);
+      for (;;) ::pause();
+    });
+    ::_exit(0);  // never crashed: the parent reads nothing
+  }
+  ::close(ready[1]);
+  char c = 0;
+  if (::read(ready[0], &c, 1) != 1) c = 0;
+  ::close(ready[0]);
+  if (while_alive) while_alive();
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  return c;
 }
 
 // Width and height from a PNG's IHDR chunk; {0, 0} when it is no PNG.

@@ -3,9 +3,7 @@
 // on disk; recovery after a crash; a 1000-maneuver table.
 #include "editor_session.hpp"
 
-#include <signal.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -394,26 +392,12 @@ TEST_F(EditorSessionTest, TickWritesTheRecoveryFileWhileThereAreUnsavedEdits) {
 }
 
 TEST_F(EditorSessionTest, RecoveryIsOfferedAfterACrash) {
-  int ready[2];
-  ASSERT_EQ(::pipe(ready), 0);
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
+  const char c = test::run_in_child_then_kill([&](const test::CrashHere& crash_here) {
     EditorSession ed(config());
-    char c = 'f';
-    if (ed.open(flight_).ok && ed.set_cell(1, 1, "155") && ed.set_note(3, "crashed here")) {
-      ed.tick(EditorSession::Clock::now());
-      if (fs::exists(ed.recovery().session_file())) c = 'w';
-    }
-    [[maybe_unused]] const ssize_t n = ::write(ready[1], &c, 1);
-    for (;;) ::pause();  // the crash: killed with no chance to clean up
-  }
-  ::close(ready[1]);
-  char c = 0;
-  ASSERT_EQ(::read(ready[0], &c, 1), 1);
-  ::close(ready[0]);
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
+    if (!ed.open(flight_).ok || !ed.set_cell(1, 1, "155") || !ed.set_note(3, "crashed here")) crash_here('f');
+    ed.tick(EditorSession::Clock::now());
+    crash_here(fs::exists(ed.recovery().session_file()) ? 'w' : 'f');
+  });
   ASSERT_EQ(c, 'w');
 
   EditorSession next(config());  // the next start

@@ -2,8 +2,6 @@
 // the exact text; running sessions, saved and stale files are not offered; throttling.
 #include "gyropanel/recovery.hpp"
 
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -17,6 +15,7 @@
 #include <vector>
 
 #include "gyropanel/atomic_file.hpp"
+#include "test_support.hpp"
 
 namespace gyropanel {
 namespace {
@@ -52,27 +51,15 @@ class Recovery : public testing::Test {
 };
 
 TEST_F(Recovery, KilledSessionIsFoundWithTheExactText) {
-  int ready[2];
-  ASSERT_EQ(::pipe(ready), 0);
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    RecoveryStore store(dir_);
-    const bool wrote = store.maybe_write(Clock::now(), edited(), true);
-    const char c = wrote ? 'w' : 'f';
-    [[maybe_unused]] const ssize_t n = ::write(ready[1], &c, 1);
-    for (;;) ::pause();  // the crash: killed with no chance to clean up
-  }
-  ::close(ready[1]);
-  char c = 0;
-  ASSERT_EQ(::read(ready[0], &c, 1), 1);
-  ::close(ready[0]);
-  {
-    const RecoveryStore other(dir_);  // a second instance while that one runs: not offered
-    EXPECT_TRUE(other.find_recoverable().empty());
-  }
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
+  const char c = test::run_in_child_then_kill(
+      [&](const test::CrashHere& crash_here) {
+        RecoveryStore store(dir_);
+        crash_here(store.maybe_write(Clock::now(), edited(), true) ? 'w' : 'f');
+      },
+      [&] {
+        const RecoveryStore other(dir_);  // a second instance while that one runs: not offered
+        EXPECT_TRUE(other.find_recoverable().empty());
+      });
   ASSERT_EQ(c, 'w');
 
   const RecoveryStore next(dir_);  // the next start
@@ -153,20 +140,13 @@ TEST_F(Recovery, IdenticalToTheFileOnDiskIsNotOffered) {
 }
 
 TEST_F(Recovery, LocksOfDeadSessionsWithNothingToRecoverAreRemoved) {
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    RecoveryStore store(dir_);  // no edits: only its lock file
-    for (;;) ::pause();
-  }
+  const char c = test::run_in_child_then_kill([&](const test::CrashHere& crash_here) {
+    RecoveryStore store(dir_);  // no edits: only its lock file, which the crash leaves
+    crash_here('s');
+  });
+  ASSERT_EQ(c, 's');
   std::vector<fs::path> dead;
-  for (int i = 0; i < 500 && dead.empty(); ++i) {  // until the child has made its lock
-    std::this_thread::sleep_for(2ms);
-    std::error_code ec;
-    for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec)) dead.push_back(it->path());
-  }
-  ::kill(pid, SIGKILL);  // the crash: the lock file stays, its flock goes
-  ::waitpid(pid, nullptr, 0);
+  for (const auto& e : fs::directory_iterator(dir_)) dead.push_back(e.path());
   ASSERT_EQ(dead.size(), 1u);
   ASSERT_EQ(dead[0].extension(), ".lock");
 
