@@ -279,7 +279,7 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
       ImVec2(0, top), ImVec2(std::max(40.0f, float(ww) - pane), std::max(top + 10.0f, float(wh) - bottom)),
       int(app.session->profile().tanks.size()));
   app.painter->prepare(layout, app.ui_px(), true);
-  if (loop.first_frame) mark("fonts baked");
+  if (loop.frames == 0) mark("fonts baked");
 
   ImGui_ImplSDLRenderer_NewFrame();
   ImGui_ImplSDL2_NewFrame();
@@ -300,13 +300,9 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
   SDL_RenderClear(app.renderer);
   ImGui_ImplSDLRenderer_RenderDrawData(ImGui::GetDrawData());
   SDL_RenderPresent(app.renderer);
-  ++loop.frames;
-  if (loop.first_frame) {
-    loop.first_frame = false;
-    if (loop.trace_startup)
-      std::fprintf(stderr, "gyropanel: first frame after %.1f ms (renderer %s%s)\n", ms_since_start(),
-                   loop.renderer_name.c_str(), loop.vsync ? ", vsync" : "");
-  }
+  if (++loop.frames == 1 && loop.trace_startup)
+    std::fprintf(stderr, "gyropanel: first frame after %.1f ms (renderer %s%s)\n", ms_since_start(),
+                 loop.renderer_name.c_str(), loop.vsync ? ", vsync" : "");
   // Pace at 60 frames per second (a no-op when vsync already holds us back).
   if (!app.clock.as_fast_as_possible()) {
     constexpr double kFramePeriod = 1.0 / 60.0;

@@ -20,12 +20,11 @@ struct FrameLoop {
   double next_frame = 0.0;  // when the next frame is due (seconds of the counter)
   double loop_start = 0.0;
   bool minimized = false;
-  bool first_frame = true;
   bool vsync = false;
   bool trace_startup = false;
   std::string renderer_name;
   int last_w = 0, last_h = 0;  // the renderer's output size the faces were drawn for
-  long long frames = 0;
+  long long frames = 0;  // drawn so far (0: the first is still to come)
   // The pointer as the motion events give it. ImGui's SDL backend reads SDL's global mouse
   // state, which SDL 2.26 on X11 refreshes from XInput2 raw events only: pointer motion
   // injected with XTest (VNC, xdotool) is not seen until the next button press, so a click
