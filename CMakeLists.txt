@@ -43,12 +43,18 @@ gyropanel_embed_files(
         flights/standard-rate-360.csv flights/climb-3000m.csv
         assets/aircraft/default.toml)
 
-add_subdirectory(src/core)
+# The layers, lowest first; docs/architecture.md draws the arrows between them.
+add_subdirectory(src/model)
+add_subdirectory(src/document)
+add_subdirectory(src/session)
 add_subdirectory(src/cli)
 if(GYROPANEL_BUILD_APP)
+  include(cmake/ImGuiBackends.cmake)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
   add_subdirectory(src/gauges)
   add_subdirectory(src/views)
-  add_subdirectory(src/app)
+  add_subdirectory(src/render)
+  add_subdirectory(src/window)
 endif()
 add_subdirectory(src/main)
 

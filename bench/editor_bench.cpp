@@ -11,8 +11,9 @@
 #include <string>
 #include <thread>
 
-#include "editor_session.hpp"
-#include "gyropanel/aircraft_profile.hpp"
+#include "gyropanel/render/analysis_views.hpp"
+#include "gyropanel/session/editor_session.hpp"
+#include "gyropanel/model/aircraft_profile.hpp"
 
 namespace {
 
@@ -38,7 +39,7 @@ struct Fixture {
     c.sim.steps_per_maneuver = 10000;  // the default n_p; lowered to 1999 (full) and 49 (coarse)
     c.recovery_dir = (dir / "recovery").string();
     auto ed = std::make_unique<EditorSession>(std::move(c));
-    if (views) ed->want_view_data();
+    if (views) ed->want_view_data(build_view_data);
     ed->open(table);
     ed->wait_for_simulation(60s);
     ed->take_result();

@@ -5,12 +5,12 @@
 
 #include <benchmark/benchmark.h>
 
-#include "gyropanel/aircraft_profile.hpp"
-#include "gyropanel/convergence.hpp"
-#include "gyropanel/embedded.hpp"
-#include "gyropanel/kinematics.hpp"
-#include "gyropanel/table_reader.hpp"
-#include "gyropanel/trajectory.hpp"
+#include "gyropanel/model/aircraft_profile.hpp"
+#include "gyropanel/model/convergence.hpp"
+#include "gyropanel/model/embedded.hpp"
+#include "gyropanel/model/kinematics.hpp"
+#include "gyropanel/model/table_reader.hpp"
+#include "gyropanel/model/trajectory.hpp"
 
 namespace {
 

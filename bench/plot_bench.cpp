@@ -7,8 +7,8 @@
 #include <memory>
 #include <random>
 
-#include "plot.hpp"
-#include "testing/draw_probe.hpp"
+#include "gyropanel/views/plot.hpp"
+#include "support/draw_probe.hpp"
 
 namespace {
 

@@ -8,9 +8,9 @@
 #include <chrono>
 #include <vector>
 
-#include "flight_session.hpp"
-#include "gyropanel/aircraft_profile.hpp"
-#include "panel_painter.hpp"
+#include "gyropanel/session/flight_session.hpp"
+#include "gyropanel/model/aircraft_profile.hpp"
+#include "gyropanel/render/panel_painter.hpp"
 
 namespace {
 
@@ -31,12 +31,12 @@ void panel_frames(benchmark::State& state, bool cached) {
   r.painter().cache().enabled = cached;
   const auto& s = session();
   const auto layout = gauges::layout_panel(ImVec2(0, 0), ImVec2(float(w), float(h)), int(s.profile().tanks.size()));
-  r.render(layout, s.data_at(0.0), gauges::UnitSystem::Aviation, &s.profile());  // faces, fonts
+  r.render(layout, gauges::panel_data_at(*s.trajectory, 0.0), gauges::UnitSystem::Aviation, &s.profile());  // faces, fonts
   std::vector<double> ms;
   double t = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    r.render(layout, s.data_at(t), gauges::UnitSystem::Aviation, &s.profile());
+    r.render(layout, gauges::panel_data_at(*s.trajectory, t), gauges::UnitSystem::Aviation, &s.profile());
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     t = std::fmod(t + 7.3, s.duration_s());
   }

@@ -4,7 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "gyropanel/table_document.hpp"
+#include "gyropanel/document/table_document.hpp"
 
 namespace {
 

@@ -1,40 +1,57 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per source folder; tests/<folder>/*_test.cpp mirror src/<folder>/.
+# One test program per layer; tests/<layer>/*_test.cpp mirror src/<layer>/, and the fixtures
+# and probes they share are in tests/support/.
+#   gyropanel_test_program(NAME LAYER [RUNS_EXE] LIBRARIES...)
+# RUNS_EXE: the program starts build/gyropanel, so it is built after it; the others are not
+# held back by the link of the whole program.
 function(gyropanel_test_program name folder)
+  cmake_parse_arguments(arg "RUNS_EXE" "" "" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
   if(NOT sources)
     return()
   endif()
   add_executable(${name} ${sources})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src/${folder})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    GYROPANEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    GYROPANEL_EXE="$<TARGET_FILE:gyropanel>")
-  add_dependencies(${name} gyropanel)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE GYROPANEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  if(arg_RUNS_EXE)
+    target_compile_definitions(${name} PRIVATE GYROPANEL_EXE="$<TARGET_FILE:gyropanel>")
+    add_dependencies(${name} gyropanel)
+  endif()
+  target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
   gtest_discover_tests(${name} PROPERTIES LABELS ${folder} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-gyropanel_test_program(core_tests core gyropanel_core)
-gyropanel_test_program(cli_tests cli gyropanel_cli)
+gyropanel_test_program(model_tests model gyropanel_model)
+gyropanel_test_program(document_tests document gyropanel_document)
+gyropanel_test_program(session_tests session gyropanel_session)
+gyropanel_test_program(cli_tests cli RUNS_EXE gyropanel_cli)
 if(GYROPANEL_BUILD_APP)
   gyropanel_test_program(gauges_tests gauges gyropanel_gauges)
-  gyropanel_test_program(views_tests views gyropanel_views)
-  gyropanel_test_program(app_tests app gyropanel_app)
+  gyropanel_test_program(views_tests views gyropanel_views gyropanel_session Eigen3::Eigen)
+  gyropanel_test_program(render_tests render RUNS_EXE gyropanel_render)
+  gyropanel_test_program(window_tests window gyropanel_window)
   # A real XDND drag and drop on the window, under its own Xvfb (tests/live/drop_test.sh);
-  # skipped where Xvfb, xdotool or python3-xlib is missing.
-  foreach(case "ACsvOpens|${CMAKE_SOURCE_DIR}/flights/flight2.csv|gyropanel - flight2.csv"
-               "APictureChangesNothing|${CMAKE_SOURCE_DIR}/docs/images/compass.png|gyropanel - flight1.csv (built-in)")
-    string(REPLACE "|" ";" parts "${case}")
-    list(GET parts 0 name)
-    list(GET parts 1 file)
-    list(GET parts 2 title)
-    add_test(NAME LiveDrop.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live/drop_test.sh $<TARGET_FILE:gyropanel> ${file} ${title})
-    set_tests_properties(LiveDrop.${name} PROPERTIES LABELS live SKIP_RETURN_CODE 77 TIMEOUT 90)
-  endforeach()
+  # skipped where Xvfb, xdotool or python3-xlib is missing. Not run again under the
+  # sanitizers: it tests the X protocol path, which the in-process window tests cover there.
+  if(NOT GYROPANEL_SANITIZE)
+    foreach(case "ACsvOpens|${CMAKE_SOURCE_DIR}/flights/flight2.csv|gyropanel - flight2.csv"
+                 "APictureChangesNothing|${CMAKE_SOURCE_DIR}/docs/images/compass.png|gyropanel - flight1.csv (built-in)")
+      string(REPLACE "|" ";" parts "${case}")
+      list(GET parts 0 name)
+      list(GET parts 1 file)
+      list(GET parts 2 title)
+      add_test(NAME LiveDrop.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live/drop_test.sh $<TARGET_FILE:gyropanel> ${file} ${title})
+      set_tests_properties(LiveDrop.${name} PROPERTIES LABELS live SKIP_RETURN_CODE 77 TIMEOUT 90)
+    endforeach()
+  endif()
 endif()
+# Every include line names its layer and follows the allowed arrows (docs/architecture.md).
+add_test(NAME Layers.IncludesFollowTheArrows
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(Layers.IncludesFollowTheArrows PROPERTIES LABELS layers)
 
 if(GYROPANEL_BUILD_FUZZ)
   add_subdirectory(fuzz)

@@ -1,19 +1,20 @@
-#include "cli.hpp"
+#include "gyropanel/cli/cli.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
-#include "commands.hpp"
-#include "gyropanel/table_reader.hpp"
+#include "gyropanel/cli/commands.hpp"
+#include "gyropanel/model/edit_distance.hpp"
+#include "gyropanel/model/table_reader.hpp"
 
 namespace gyropanel::cli {
 namespace {
 
-std::vector<CommandRegistrar> all_commands(const std::vector<CommandRegistrar>& extra) {
+std::vector<CommandRegistrar> all_commands(const Frontends& frontends) {
   std::vector<CommandRegistrar> commands{simulate_command(), converge_command(), trace_command(),
                                          check_command()};
-  commands.insert(commands.end(), extra.begin(), extra.end());
+  if (frontends.render) commands.push_back(render_command(frontends.render));
   return commands;
 }
 
@@ -21,19 +22,20 @@ void print_diagnostics(const std::vector<Diagnostic>& diagnostics) {
   for (const Diagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
 }
 
-}  // namespace
-
-bool is_headless_invocation(int argc, char** argv, const std::vector<CommandRegistrar>& extra) {
+// True when argv[1] names a headless subcommand (or is --help / --version).
+bool is_headless_invocation(int argc, char** argv, const std::vector<CommandRegistrar>& commands) {
   if (argc < 2) return false;
   const std::string first = argv[1];
   if (first == "--help" || first == "-h" || first == "--version") return true;
-  for (const CommandRegistrar& c : all_commands(extra))
+  for (const CommandRegistrar& c : commands)
     if (first == c.name) return true;
   return false;
 }
 
+// When argv[1] looks like a mistyped command rather than a flight file (no such file, and no
+// '/' or '.' in it), the one-line usage error to print; the window is then not opened.
 std::optional<std::string> unknown_command_message(int argc, char** argv,
-                                                   const std::vector<CommandRegistrar>& extra) {
+                                                   const std::vector<CommandRegistrar>& commands) {
   if (argc < 2) return std::nullopt;
   const std::string word = argv[1];
   std::error_code ec;
@@ -41,25 +43,11 @@ std::optional<std::string> unknown_command_message(int argc, char** argv,
       std::filesystem::exists(word, ec))
     return std::nullopt;
   // Suggest the command with the smallest edit distance, if it is close.
-  auto distance = [](const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      std::size_t diagonal = row[0];
-      row[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j) {
-        const std::size_t above = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-        diagonal = above;
-      }
-    }
-    return row[b.size()];
-  };
   std::string names, best;
   std::size_t best_distance = 3;
-  for (const CommandRegistrar& c : all_commands(extra)) {
+  for (const CommandRegistrar& c : commands) {
     names += (names.empty() ? "" : ", ") + c.name;
-    if (const std::size_t d = distance(word, c.name); d < best_distance) {
+    if (const std::size_t d = edit_distance(word, c.name); d < best_distance) {
       best_distance = d;
       best = c.name;
     }
@@ -69,14 +57,14 @@ std::optional<std::string> unknown_command_message(int argc, char** argv,
   return message + " (commands: " + names + "; or give a flight file to open the cockpit)";
 }
 
-int run_headless(int argc, char** argv, const std::vector<CommandRegistrar>& extra) {
+int run_headless(int argc, char** argv, const std::vector<CommandRegistrar>& commands) {
   CLI::App app{"gyropanel: replays a flight from a maneuver table on aircraft instruments.\n"
                "Without a command it opens the cockpit window: gyropanel [FLIGHT.csv] [--aircraft FILE]",
                "gyropanel"};
-  app.set_version_flag("--version", std::string("gyropanel ") + "0.1.0");
+  app.set_version_flag("--version", std::string("gyropanel ") + GYROPANEL_VERSION);
   app.require_subcommand(1);
   int exit_status = kExitOk;
-  for (const CommandRegistrar& c : all_commands(extra)) c.add(app, exit_status);
+  for (const CommandRegistrar& c : commands) c.add(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -92,6 +80,26 @@ int run_headless(int argc, char** argv, const std::vector<CommandRegistrar>& ext
     return kExitUsage;
   }
   return exit_status;
+}
+
+}  // namespace
+
+int run_command_line(int argc, char** argv, const Frontends& frontends) {
+  const std::vector<CommandRegistrar> commands = all_commands(frontends);
+  if (is_headless_invocation(argc, argv, commands)) return run_headless(argc, argv, commands);
+  if (const auto message = unknown_command_message(argc, argv, commands)) {
+    std::fprintf(stderr, "%s\n", message->c_str());
+    return kExitUsage;
+  }
+  if (!frontends.cockpit) {
+    std::fprintf(stderr,
+                 "gyropanel: this build has no cockpit (built with GYROPANEL_BUILD_APP=OFF); "
+                 "use a headless command: simulate, converge, trace, check (see --help)\n");
+    return kExitUsage;
+  }
+  CockpitParse parsed = parse_cockpit_command_line(argc, argv);
+  if (parsed.exit_status) return *parsed.exit_status;
+  return frontends.cockpit(parsed.request);
 }
 
 std::optional<LoadedInputs> load_inputs(const std::string& flight_path, const std::string& aircraft_path) {

@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <memory>
 
-#include "commands.hpp"
-#include "gyropanel/convergence.hpp"
-#include "output.hpp"
+#include "gyropanel/cli/commands.hpp"
+#include "gyropanel/model/convergence.hpp"
+#include "gyropanel/cli/output.hpp"
 
 namespace gyropanel::cli {
 namespace {

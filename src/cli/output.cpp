@@ -1,4 +1,4 @@
-#include "output.hpp"
+#include "gyropanel/cli/output.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -2,9 +2,9 @@
 #include <cstdio>
 #include <memory>
 
-#include "commands.hpp"
-#include "gyropanel/trajectory.hpp"
-#include "output.hpp"
+#include "gyropanel/cli/commands.hpp"
+#include "gyropanel/model/trajectory.hpp"
+#include "gyropanel/cli/output.hpp"
 
 namespace gyropanel::cli {
 namespace {

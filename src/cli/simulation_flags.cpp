@@ -1,4 +1,4 @@
-#include "commands.hpp"
+#include "gyropanel/cli/commands.hpp"
 
 namespace gyropanel::cli {
 

@@ -3,10 +3,10 @@
 #include <cstdio>
 #include <memory>
 
-#include "commands.hpp"
-#include "gyropanel/instruments.hpp"
-#include "gyropanel/trajectory.hpp"
-#include "gyropanel/units.hpp"
+#include "gyropanel/cli/commands.hpp"
+#include "gyropanel/model/instruments.hpp"
+#include "gyropanel/model/trajectory.hpp"
+#include "gyropanel/model/units.hpp"
 
 namespace gyropanel::cli {
 namespace {

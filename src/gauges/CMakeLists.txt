@@ -1,8 +1,6 @@
-# The instruments: free functions over ImDrawList, one file per instrument. No SDL here; the
-# face cache is an interface the app implements with SDL textures.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)
+# gauges: one file per instrument, free functions over ImDrawList from a readings struct. No
+# SDL here; the face cache is an interface the renderer implements with SDL textures.
 file(GLOB gauges_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(gyropanel_gauges STATIC ${gauges_sources})
-target_include_directories(gyropanel_gauges PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gyropanel_gauges PUBLIC gyropanel_core PkgConfig::IMGUI)
+target_link_libraries(gyropanel_gauges PUBLIC gyropanel_model PkgConfig::IMGUI)
+target_precompile_headers(gyropanel_gauges PRIVATE <imgui.h>)

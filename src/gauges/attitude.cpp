@@ -6,7 +6,7 @@
 
 #include <imgui_internal.h>  // ImDrawListSharedData::TexUvWhitePixel for raw triangles
 
-#include "gauges.hpp"
+#include "gyropanel/gauges/gauges.hpp"
 
 namespace gyropanel::gauges {
 

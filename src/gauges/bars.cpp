@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "gauges.hpp"
+#include "gyropanel/gauges/gauges.hpp"
 
 namespace gyropanel::gauges {
 

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "gauges.hpp"
+#include "gyropanel/gauges/gauges.hpp"
 
 namespace gyropanel::gauges {
 

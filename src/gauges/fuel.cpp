@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "gauges.hpp"
+#include "gyropanel/gauges/gauges.hpp"
 
 namespace gyropanel::gauges {
 

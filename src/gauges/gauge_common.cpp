@@ -1,4 +1,4 @@
-#include "gauge_common.hpp"
+#include "gyropanel/gauges/gauge_common.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // Mach meter.
 #include <cstdio>
 
-#include "gauges.hpp"
+#include "gyropanel/gauges/gauges.hpp"
 
 namespace gyropanel::gauges {
 

@@ -1,4 +1,4 @@
-#include "panel.hpp"
+#include "gyropanel/gauges/panel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -215,6 +215,24 @@ void draw_panel(ImDrawList* dl, const PanelLayout& layout, const PanelData& data
     }
   }
   for (const Slot& s : layout.slots) draw_slot_indicators(dl, s, style, data);
+}
+
+PanelData panel_data_at(const Trajectory& trajectory, double t_s) {
+  PanelData d;
+  const FlightState state = trajectory.state_at(t_s);
+  const FlightPlan& plan = trajectory.plan();
+  const AircraftProfile& profile = trajectory.profile();
+  d.readings = read_instruments(state, profile);
+  d.clock.t_s = state.t_s;
+  d.clock.duration_s = trajectory.duration_s();
+  d.clock.maneuver = state.maneuver;
+  d.clock.maneuver_count = plan.maneuver_count();
+  const auto& ms = plan.maneuvers;
+  if (state.maneuver >= 0 && std::size_t(state.maneuver) < ms.size())
+    d.clock.note = ms[std::size_t(state.maneuver)].note;
+  for (std::size_t i = 0; i < profile.tanks.size() && i < d.tank_names.size(); ++i)
+    d.tank_names[i] = profile.tanks[i].name;
+  return d;
 }
 
 }  // namespace gyropanel::gauges

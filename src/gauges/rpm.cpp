@@ -1,7 +1,7 @@
 // RPM indicator (the seed's section 5): 5 main divisions with 5 subdivisions each.
 #include <cmath>
 
-#include "gauges.hpp"
+#include "gyropanel/gauges/gauges.hpp"
 
 namespace gyropanel::gauges {
 

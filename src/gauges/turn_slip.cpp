@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gauges.hpp"
+#include "gyropanel/gauges/gauges.hpp"
 
 namespace gyropanel::gauges {
 

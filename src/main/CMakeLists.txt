@@ -1,7 +1,7 @@
 add_executable(gyropanel main.cpp)
 target_link_libraries(gyropanel PRIVATE gyropanel_cli)
 if(GYROPANEL_BUILD_APP)
-  target_link_libraries(gyropanel PRIVATE gyropanel_app)
+  target_link_libraries(gyropanel PRIVATE gyropanel_window gyropanel_render)
   target_compile_definitions(gyropanel PRIVATE GYROPANEL_HAVE_APP=1)
 endif()
 install(TARGETS gyropanel RUNTIME DESTINATION bin)

@@ -1,4 +1,4 @@
-#include "axis.hpp"
+#include "gyropanel/views/axis.hpp"
 
 #include <algorithm>
 #include <cmath>

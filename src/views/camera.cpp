@@ -1,11 +1,11 @@
-#include "camera.hpp"
+#include "gyropanel/views/projection_3d.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
 
-#include "gyropanel/units.hpp"
+#include "gyropanel/model/units.hpp"
 
 namespace gyropanel::views {
 

@@ -1,4 +1,4 @@
-#include "convergence_view.hpp"
+#include "gyropanel/views/convergence_view.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -124,18 +124,18 @@ void draw_convergence_view(ImDrawList* dl, ImVec2 min, ImVec2 max, const Converg
   const float text_y = 0.5f * (l.header_min.y + l.header_max.y);
   draw_text(dl, style, ImVec2(min.x + 8.0f, text_y), colour::kText, title, 0.0f, 0.5f);
   const float order_x = min.x + 8.0f + measure_text(style, title).x + 2.0f * fp;
-  const bool show_bar = in.status && in.status->state != ConvergenceJob::State::Done;
+  const bool show_bar = in.status && in.status->state != ConvergenceProgress::State::Done;
   if (!show_bar || order_x + measure_text(style, order_text(in)).x < l.bar_min.x)
     draw_text(dl, style, ImVec2(order_x, text_y), colour::kReference, order_text(in), 0.0f, 0.5f);
   if (show_bar) {
-    const ConvergenceJob::Status& s = *in.status;
+    const ConvergenceProgress& s = *in.status;
     const float f = float(std::clamp(s.progress, 0.0, 1.0));
     dl->AddRectFilled(l.bar_min, l.bar_max, colour::kPlotArea);
     dl->AddRectFilled(l.bar_min, ImVec2(l.bar_min.x + (l.bar_max.x - l.bar_min.x) * f, l.bar_max.y), colour::kProgress);
     dl->AddRect(l.bar_min, l.bar_max, colour::kFrame);
     std::string label = format_fixed(100.0 * s.progress, 0) + " %  (" + std::to_string(s.rows_done) + " / " +
                         std::to_string(s.rows_total) + " n_p)";
-    if (s.state == ConvergenceJob::State::Cancelled) label = "cancelled at " + label;
+    if (s.state == ConvergenceProgress::State::Cancelled) label = "cancelled at " + label;
     draw_text(dl, style, ImVec2(0.5f * (l.bar_min.x + l.bar_max.x), 0.5f * (l.bar_min.y + l.bar_max.y)),
               colour::kText, label, 0.5f, 0.5f);
   }

@@ -1,4 +1,4 @@
-#include "marker_placer.hpp"
+#include "gyropanel/views/marker_placer.hpp"
 
 #include <algorithm>
 #include <cmath>

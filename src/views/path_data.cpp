@@ -2,16 +2,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "path_view.hpp"
-#include "path_view_draw.hpp"
+#include "gyropanel/views/path_view.hpp"
+#include "gyropanel/views/path_view_draw.hpp"
 
 namespace gyropanel::views {
 namespace {
-
-double dist(const Vec3& a, const Vec3& b) {
-  const double dx = a.x_m - b.x_m, dy = a.y_m - b.y_m, dz = a.z_m - b.z_m;
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
 
 double largest_span_m(const Extents& e) {
   return std::max({e.x_max_m - e.x_min_m, e.y_max_m - e.y_min_m, e.z_max_m - e.z_min_m});
@@ -57,7 +52,7 @@ PathData make_path_data(const Trajectory& trajectory, double tolerance_fraction)
   const int n_p = std::max(1, trajectory.options().steps_per_maneuver);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const bool boundary = i % std::size_t(n_p) == 0 || i + 1 == samples.size();
-    if (boundary || d.points.empty() || dist(samples[i].position, d.points.back()) >= d.tolerance_m) {
+    if (boundary || d.points.empty() || distance_m(samples[i].position, d.points.back()) >= d.tolerance_m) {
       d.points.push_back(samples[i].position);
       d.t_s.push_back(samples[i].t_s);
     }
@@ -140,14 +135,6 @@ ImVec2 side_view_point(const PlotLayout& l, const PathData& d, const Vec3& p, bo
 double vertical_scale_of(const PathViewInput& in) {
   if (in.vertical_scale > 0.0) return in.vertical_scale;
   return in.data ? auto_vertical_scale(in.data->extents) : 1.0;
-}
-
-Projection3D path_projection(const PathViewInput& in, const PathViewState& state, const Rect& r) {
-  // Fitted to the flight and its ground grid, so the grid's edges stay in view too.
-  Extents e = in.data ? in.data->extents : Extents{};
-  const detail::Grid g = detail::ground_grid(e);
-  e.y_min_m = g.east.lo, e.y_max_m = g.east.hi, e.x_min_m = g.north.lo, e.x_max_m = g.north.hi;
-  return Projection3D(state.camera, e, vertical_scale_of(in), r.min, r.max);
 }
 
 }  // namespace gyropanel::views

@@ -2,9 +2,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gyropanel/units.hpp"
-#include "path_view.hpp"
-#include "path_view_draw.hpp"
+#include "gyropanel/model/units.hpp"
+#include "gyropanel/views/path_view.hpp"
+#include "gyropanel/views/path_view_draw.hpp"
 
 namespace gyropanel::views {
 

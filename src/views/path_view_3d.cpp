@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gyropanel/units.hpp"
-#include "path_view.hpp"
-#include "path_view_draw.hpp"
+#include "gyropanel/model/units.hpp"
+#include "gyropanel/views/path_view.hpp"
+#include "gyropanel/views/path_view_draw.hpp"
+#include "gyropanel/views/projection_3d.hpp"
 
 namespace gyropanel::views {
 namespace {
@@ -123,6 +124,14 @@ void draw_3d_view(ImDrawList* dl, const Rect& r, const PathViewInput& in, const 
   draw_text(dl, style, ImVec2(r.min.x + 6.0f, r.max.y - 4.0f), colour::kTextDim, scale, 0.0f, 1.0f);
   dl->AddRect(r.min, r.max, colour::kFrame);
   dl->PopClipRect();
+}
+
+Projection3D path_projection(const PathViewInput& in, const PathViewState& state, const Rect& r) {
+  // Fitted to the flight and its ground grid, so the grid's edges stay in view too.
+  Extents e = in.data ? in.data->extents : Extents{};
+  const detail::Grid g = detail::ground_grid(e);
+  e.y_min_m = g.east.lo, e.y_max_m = g.east.hi, e.x_min_m = g.north.lo, e.x_max_m = g.north.hi;
+  return Projection3D(state.camera, e, vertical_scale_of(in), r.min, r.max);
 }
 
 }  // namespace gyropanel::views

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <limits>
 
-#include "path_view.hpp"
+#include "gyropanel/views/path_view.hpp"
 
 namespace gyropanel::views {
 namespace {

@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "plot.hpp"
+#include "gyropanel/views/plot.hpp"
 
 namespace gyropanel::views {
 namespace {

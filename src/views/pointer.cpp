@@ -1,4 +1,4 @@
-#include "pointer.hpp"
+#include "gyropanel/views/pointer.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "series.hpp"
+#include "gyropanel/views/series.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
-#include "time_plots_view.hpp"
+#include "gyropanel/views/time_plots_view.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "gyropanel/units.hpp"
+#include "gyropanel/model/units.hpp"
 
 namespace gyropanel::views {
 namespace {

@@ -1,10 +1,10 @@
-#include "trajectory_series.hpp"
+#include "gyropanel/views/trajectory_series.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
-#include "gyropanel/units.hpp"
+#include "gyropanel/model/units.hpp"
 
 namespace gyropanel::views {
 

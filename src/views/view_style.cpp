@@ -1,4 +1,4 @@
-#include "view_style.hpp"
+#include "gyropanel/views/view_style.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "run_process.hpp"
+#include "support/run_process.hpp"
 
 namespace gyropanel::test {
 namespace {

@@ -9,12 +9,12 @@ endif()
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 add_executable(table_reader_fuzz
   table_reader_fuzz.cpp
-  ${CMAKE_SOURCE_DIR}/src/core/csv.cpp
-  ${CMAKE_SOURCE_DIR}/src/core/diagnostic.cpp
-  ${CMAKE_SOURCE_DIR}/src/core/column_suggestions.cpp
-  ${CMAKE_SOURCE_DIR}/src/core/table_number.cpp
-  ${CMAKE_SOURCE_DIR}/src/core/table_reader.cpp
-  ${CMAKE_SOURCE_DIR}/src/core/text_util.cpp)
+  ${CMAKE_SOURCE_DIR}/src/model/csv.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/diagnostic.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/column_suggestions.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/table_number.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/table_reader.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/text_util.cpp)
 target_include_directories(table_reader_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/include)
 target_compile_options(table_reader_fuzz PRIVATE ${fuzz_flags} -g -fno-omit-frame-pointer)
 target_link_options(table_reader_fuzz PRIVATE ${fuzz_flags})

@@ -7,8 +7,8 @@
 #include <string>
 #include <string_view>
 
-#include "gyropanel/csv.hpp"
-#include "gyropanel/table_reader.hpp"
+#include "gyropanel/model/csv.hpp"
+#include "gyropanel/model/table_reader.hpp"
 
 namespace {
 

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "gauges.hpp"
-#include "panel.hpp"
+#include "gyropanel/gauges/gauges.hpp"
+#include "gyropanel/gauges/panel.hpp"
 
 namespace gyropanel::gauges {
 namespace {

@@ -6,7 +6,7 @@
 #include <random>
 #include <set>
 
-#include "axis.hpp"
+#include "gyropanel/views/axis.hpp"
 
 namespace gyropanel::views {
 namespace {

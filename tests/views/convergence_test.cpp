@@ -1,137 +1,26 @@
-// The background convergence study and its view (Figures 15-17).
+// The convergence view (Figures 15-17).
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
 #include <thread>
 
-#include "convergence_view.hpp"
-#include "core/plan_builders.hpp"
-#include "testing/draw_probe.hpp"
+#include "gyropanel/session/convergence_job.hpp"
+#include "gyropanel/views/convergence_view.hpp"
+#include "support/plan_builders.hpp"
+#include "support/draw_probe.hpp"
 
 namespace gyropanel::views {
 namespace {
+
+using app::ConvergenceJob;
 
 using testing::bounds;
 using testing::ImGuiHarness;
 using testing::vertices_with;
 
-void expect_same_study(const ConvergenceStudy& a, const ConvergenceStudy& b) {
-  EXPECT_EQ(a.integrator, b.integrator);
-  EXPECT_EQ(a.exact.position.x_m, b.exact.position.x_m);
-  EXPECT_EQ(a.exact.position.y_m, b.exact.position.y_m);
-  EXPECT_EQ(a.exact.position.z_m, b.exact.position.z_m);
-  ASSERT_EQ(a.rows.size(), b.rows.size());
-  for (std::size_t i = 0; i < a.rows.size(); ++i) {
-    const ConvergenceRow &r = a.rows[i], &s = b.rows[i];
-    ASSERT_EQ(r.steps, s.steps) << i;
-    EXPECT_EQ(r.result.position.x_m, s.result.position.x_m) << i;
-    EXPECT_EQ(r.result.position.y_m, s.result.position.y_m) << i;
-    EXPECT_EQ(r.result.position.z_m, s.result.position.z_m) << i;
-    EXPECT_EQ(r.result.path_length_m, s.result.path_length_m) << i;
-    EXPECT_EQ(r.error_m, s.error_m) << i;
-    EXPECT_EQ(r.order.has_value(), s.order.has_value()) << i;
-    if (r.order && s.order) {
-      EXPECT_EQ(*r.order, *s.order) << i;
-    }
-  }
-  ASSERT_EQ(a.observed_order.has_value(), b.observed_order.has_value());
-  if (a.observed_order) {
-    EXPECT_EQ(*a.observed_order, *b.observed_order);
-  }
-}
-
 // A list heavy enough to run for a while: each n_p costs n_p steps a maneuver.
 std::vector<int> heavy_steps() { return std::vector<int>(12, 8'000'000); }
-
-TEST(ConvergenceJob, FinishedStudyEqualsRunConvergence) {
-  const FlightPlan plan = test::bundled_flight("flight1.csv");
-  for (Integrator integrator : {Integrator::Euler, Integrator::Rk4, Integrator::Exact}) {
-    for (unsigned threads : {1u, 2u}) {
-      std::vector<int> steps;
-      for (int n = 1; n <= 300; n += 7) steps.push_back(n);
-      steps.push_back(50);  // out of order and repeated, as a user's list may be
-      steps.push_back(3000);
-      ConvergenceJob job;
-      job.start(plan, integrator, steps, threads);
-      job.wait();
-      const auto st = job.poll();
-      EXPECT_EQ(st.state, ConvergenceJob::State::Done);
-      EXPECT_EQ(st.progress, 1.0);
-      EXPECT_EQ(st.rows_done, steps.size());
-      expect_same_study(*job.snapshot(), run_convergence(plan, integrator, steps, 1));
-    }
-  }
-}
-
-TEST(ConvergenceJob, EulerIsFirstOrder) {
-  ConvergenceJob job;
-  job.start(test::bundled_flight("flight2.csv"), Integrator::Euler, {1000, 2000, 4000});
-  job.wait();
-  ASSERT_TRUE(job.snapshot()->observed_order);
-  EXPECT_NEAR(*job.snapshot()->observed_order, 1.0, 0.02);
-}
-
-TEST(ConvergenceJob, StartReturnsAtOnceAndPollNeverWaits) {
-  ConvergenceJob job;
-  job.start(test::bundled_flight("flight3.csv"), Integrator::Euler, heavy_steps());
-  // A start() that ran the sweep itself would come back with the study finished.
-  EXPECT_TRUE(job.poll().running());
-  // Poll like a 60 Hz frame loop: progress only goes up. (Wall-clock speed is not asserted
-  // here: a loaded CI machine would make such a test flaky.)
-  double last = -1.0;
-  int polls = 0;
-  for (;;) {
-    const auto s = job.poll();
-    auto snap = job.snapshot();
-    ASSERT_TRUE(snap);
-    EXPECT_GE(s.progress, last);
-    EXPECT_LE(snap->rows.size(), s.rows_total);
-    last = s.progress;
-    ++polls;
-    if (!s.running()) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(16));
-  }
-  EXPECT_GT(polls, 3);  // it really ran in the background
-  EXPECT_EQ(job.poll().state, ConvergenceJob::State::Done);
-  EXPECT_EQ(job.poll().progress, 1.0);
-  EXPECT_EQ(job.snapshot()->rows.size(), heavy_steps().size());
-}
-
-TEST(ConvergenceJob, CancelStopsAfterTheCurrentRun) {
-  ConvergenceJob job;
-  job.start(test::bundled_flight("flight1.csv"), Integrator::Euler, heavy_steps());
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  job.cancel();
-  job.wait();
-  const auto s = job.poll();
-  EXPECT_EQ(s.state, ConvergenceJob::State::Cancelled);
-  EXPECT_LT(s.rows_done, heavy_steps().size());
-  EXPECT_LT(s.progress, 1.0);
-  // What was finished is right; the orders of an incomplete study are not given.
-  const auto snap = job.snapshot();
-  EXPECT_EQ(snap->rows.size(), s.rows_done);
-  EXPECT_FALSE(snap->observed_order);
-  const FinalPosition want = integrate_final(test::bundled_flight("flight1.csv"), SimOptions{8'000'000, Integrator::Euler});
-  for (const ConvergenceRow& r : snap->rows) EXPECT_EQ(r.result.position.x_m, want.position.x_m);
-}
-
-TEST(ConvergenceJob, RestartAndDestroyWhileRunning) {
-  const FlightPlan plan = test::bundled_flight("flight2.csv");
-  {
-    ConvergenceJob job;
-    job.start(plan, Integrator::Euler, heavy_steps());
-    job.start(plan, Integrator::Rk4, {10, 100});  // the first is cancelled
-    job.wait();
-    expect_same_study(*job.snapshot(), run_convergence(plan, Integrator::Rk4, {10, 100}, 1));
-    job.start(plan, Integrator::Euler, heavy_steps());
-  }  // destroyed while running: cancels and joins, no crash, no leak
-  ConvergenceJob idle;
-  EXPECT_EQ(idle.poll().state, ConvergenceJob::State::Idle);
-  EXPECT_FALSE(idle.snapshot());
-  idle.cancel();
-  idle.wait();  // nothing to wait for
-}
 
 TEST(ConvergenceSeries, SortedByStepsWithoutRepeats) {
   const FlightPlan plan = test::bundled_flight("flight1.csv");

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "series.hpp"
+#include "gyropanel/views/series.hpp"
 
 namespace gyropanel::views {
 namespace {

@@ -1,12 +1,12 @@
 // The path views' marker thinning (MarkerPlacer) and titles cut to fit (fit_text).
-#include "marker_placer.hpp"
+#include "gyropanel/views/marker_placer.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "view_style.hpp"
+#include "gyropanel/views/view_style.hpp"
 
 namespace gyropanel::views {
 namespace {

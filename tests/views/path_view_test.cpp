@@ -4,10 +4,11 @@
 
 #include <cmath>
 
-#include "core/plan_builders.hpp"
-#include "gyropanel/aircraft_profile.hpp"
-#include "path_view.hpp"
-#include "testing/draw_probe.hpp"
+#include "support/plan_builders.hpp"
+#include "gyropanel/model/aircraft_profile.hpp"
+#include "gyropanel/views/path_view.hpp"
+#include "gyropanel/views/projection_3d.hpp"
+#include "support/draw_probe.hpp"
 
 namespace gyropanel::views {
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "plot.hpp"
-#include "testing/draw_probe.hpp"
+#include "gyropanel/views/plot.hpp"
+#include "support/draw_probe.hpp"
 
 namespace gyropanel::views {
 namespace {

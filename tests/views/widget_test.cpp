@@ -4,12 +4,12 @@
 
 #include <functional>
 
-#include "convergence_view.hpp"
-#include "core/plan_builders.hpp"
-#include "gyropanel/aircraft_profile.hpp"
-#include "path_view.hpp"
-#include "testing/draw_probe.hpp"
-#include "time_plots_view.hpp"
+#include "gyropanel/views/convergence_view.hpp"
+#include "support/plan_builders.hpp"
+#include "gyropanel/model/aircraft_profile.hpp"
+#include "gyropanel/views/path_view.hpp"
+#include "support/draw_probe.hpp"
+#include "gyropanel/views/time_plots_view.hpp"
 
 namespace gyropanel::views {
 namespace {

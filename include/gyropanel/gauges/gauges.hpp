@@ -1,0 +1,120 @@
+#pragma once
+// The instruments of the seed's Figure 10. Each one has a face (drawn once and cached by the
+// caller: the seed's draw-once technique) and indicators (drawn every frame over the face).
+// draw_<name>() draws both. Everything is drawn from plain reading structs; no physics here.
+#include <string>
+
+#include <imgui.h>
+
+#include "gyropanel/gauges/gauge_common.hpp"
+#include "gyropanel/model/instruments.hpp"
+
+namespace gyropanel::gauges {
+
+// Magnetic compass (section 2): N/E/S/W, 4 main and secondary divisions; the seed's airplane
+// sketch (Appendix A) turns with the heading, the small needle points the opposite way.
+void draw_compass_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
+void draw_compass_indicators(ImDrawList* dl, ImVec2 c, float r, const CompassReading& reading,
+                             const GaugeStyle& style);
+void draw_compass(ImDrawList* dl, ImVec2 c, float r, const CompassReading& reading,
+                  const GaugeStyle& style);
+
+// Attitude indicator (section 3, Eqs 6-10): sky and ground split by the horizon chord, the
+// pitch ladder moving with it, the fixed roll scale (0, 45, 90 and finer marks) on the ring.
+void draw_attitude_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
+void draw_attitude_indicators(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& reading,
+                              const GaugeStyle& style);
+void draw_attitude(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& reading,
+                   const GaugeStyle& style);
+// Radius of the moving sky/ground sphere inside the roll-scale ring.
+inline float attitude_sphere_radius(float r) { return r * 0.70f; }
+
+// Turn-and-slip (section 4): L/R, 6 main divisions with 5 subdivisions, the standard-rate
+// marks at +-kStandardRateNeedleDeg, the needle, and the ball in its curved tube.
+void draw_turn_slip_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
+void draw_turn_slip_indicators(ImDrawList* dl, ImVec2 c, float r, const TurnSlipReading& reading,
+                               const GaugeStyle& style);
+void draw_turn_slip(ImDrawList* dl, ImVec2 c, float r, const TurnSlipReading& reading,
+                    const GaugeStyle& style);
+// Geometry shared with the tests: the turn needle's tip radius and the ball tube's arc.
+inline float turn_needle_length(float r) { return r * 0.70f; }
+inline float turn_scale_radius(float r) { return face_radius(r) * 0.97f; }
+struct BallTube {
+  ImVec2 centre;      // centre of the tube's arc (above the dial centre)
+  float radius;       // arc radius
+  float half_angle;   // half the arc's opening, degrees either side of straight down
+  float ball_radius;
+};
+BallTube ball_tube(ImVec2 c, float r);
+ImVec2 ball_position(const BallTube& tube, double ball);  // ball in -1 ... 1, + right
+
+// RPM (section 5): 5 main divisions, 5 subdivisions each.
+void draw_rpm_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
+void draw_rpm_indicators(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& style);
+void draw_rpm(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& style);
+
+// Altimeter: three pointers (100s, 1 000s, 10 000s of feet; of metres in SI).
+void draw_altimeter_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
+void draw_altimeter_indicators(ImDrawList* dl, ImVec2 c, float r, const AltimeterReading& reading,
+                               double altitude_m, const GaugeStyle& style);
+void draw_altimeter(ImDrawList* dl, ImVec2 c, float r, const AltimeterReading& reading,
+                    double altitude_m, const GaugeStyle& style);
+
+// Vertical speed: fpm (m/s in SI); 0 at 9 o'clock, climb clockwise.
+void draw_vsi_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
+void draw_vsi_indicators(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm,
+                         double vertical_speed_mps, const GaugeStyle& style);
+void draw_vsi(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm, double vertical_speed_mps,
+              const GaugeStyle& style);
+
+// Airspeed: knots (km/h in SI) with the profile's coloured arcs.
+void draw_airspeed_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
+void draw_airspeed_indicators(ImDrawList* dl, ImVec2 c, float r, double airspeed_kt,
+                              const GaugeStyle& style);
+void draw_airspeed(ImDrawList* dl, ImVec2 c, float r, double airspeed_kt,
+                   const GaugeStyle& style);
+
+// Mach meter.
+void draw_mach_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
+void draw_mach_indicators(ImDrawList* dl, ImVec2 c, float r, double mach, const GaugeStyle& style);
+void draw_mach(ImDrawList* dl, ImVec2 c, float r, double mach, const GaugeStyle& style);
+
+// One fuel tank: E ... F, with the amount in kg.
+void draw_fuel_face(ImDrawList* dl, ImVec2 c, float r, const std::string& tank_name,
+                    const GaugeStyle& style);
+void draw_fuel_indicators(ImDrawList* dl, ImVec2 c, float r, double fuel_kg, double capacity_kg,
+                          const GaugeStyle& style);
+void draw_fuel(ImDrawList* dl, ImVec2 c, float r, const std::string& tank_name, double fuel_kg,
+               double capacity_kg, const GaugeStyle& style);
+
+// Horizontal bar indicators: outside air temperature (deg C) and static pressure (hPa).
+void draw_temperature_face(ImDrawList* dl, ImVec2 min, ImVec2 max, const GaugeStyle& style);
+void draw_temperature_indicators(ImDrawList* dl, ImVec2 min, ImVec2 max, double oat_c,
+                                 const GaugeStyle& style);
+void draw_pressure_face(ImDrawList* dl, ImVec2 min, ImVec2 max, const GaugeStyle& style);
+void draw_pressure_indicators(ImDrawList* dl, ImVec2 min, ImVec2 max, double pressure_hpa,
+                              const GaugeStyle& style);
+// The bar's inner track (where the fill goes), for the tests and the panel.
+struct BarTrack {
+  ImVec2 min, max;
+};
+BarTrack bar_track(ImVec2 min, ImVec2 max);
+
+// Clock: flight time (hands and MM:SS), maneuver number and the maneuver's note.
+struct ClockReading {
+  double t_s = 0.0;
+  double duration_s = 0.0;
+  int maneuver = 0;
+  int maneuver_count = 0;
+  std::string note;
+};
+void draw_clock_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
+void draw_clock_indicators(ImDrawList* dl, ImVec2 c, float r, const ClockReading& reading,
+                           const GaugeStyle& style);
+void draw_clock(ImDrawList* dl, ImVec2 c, float r, const ClockReading& reading,
+                const GaugeStyle& style);
+
+// "MM:SS" (or "H:MM:SS" past an hour) of a time in seconds.
+std::string format_clock(double t_s);
+
+}  // namespace gyropanel::gauges

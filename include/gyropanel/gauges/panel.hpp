@@ -1,0 +1,84 @@
+#pragma once
+// The panel of the seed's Figure 10 (left: three fuel dials, RPM, airspeed; bottom:
+// temperature and pressure bars; right: altimeter, vertical speed, turn-and-slip, compass,
+// attitude, Mach) plus the flight clock, and the face cache interface.
+#include <array>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <imgui.h>
+
+#include "gyropanel/gauges/gauges.hpp"
+#include "gyropanel/model/trajectory.hpp"
+
+namespace gyropanel::gauges {
+
+enum class InstrumentId {
+  Compass, Attitude, TurnSlip, Rpm, Altimeter, Vsi, Airspeed, Mach, Fuel, Temperature, Pressure,
+  Clock,
+};
+inline constexpr int kInstrumentCount = 12;
+const char* instrument_name(InstrumentId id);  // "compass", "turn-slip", ...
+std::optional<InstrumentId> parse_instrument(std::string_view name);
+std::vector<std::string> instrument_names();
+bool is_bar(InstrumentId id);
+
+// Where one instrument goes. Round ones use centre and radius; bars use min and max. box is
+// the pixel-aligned rectangle the face occupies (what the face cache stores).
+struct Slot {
+  InstrumentId id = InstrumentId::Compass;
+  int index = 0;  // tank number for Fuel
+  ImVec2 centre{0, 0};
+  float radius = 0.0f;
+  ImVec2 min{0, 0}, max{0, 0};
+  ImVec2 box_min{0, 0}, box_max{0, 0};
+};
+
+struct PanelLayout {
+  ImVec2 min{0, 0}, max{0, 0};  // the panel's own rectangle (aspect 16:10, centred)
+  std::vector<Slot> slots;
+};
+
+// The full panel, scaled to fit [min, max] keeping its 16:10 shape.
+PanelLayout layout_panel(ImVec2 min, ImVec2 max, int tank_count);
+// One instrument centred and filling [min, max] (Fuel: every tank side by side).
+PanelLayout layout_single(InstrumentId id, ImVec2 min, ImVec2 max, int tank_count);
+
+struct PanelData {
+  Readings readings;
+  ClockReading clock;
+  std::array<std::string, kMaxTanks> tank_names;
+};
+// The panel's data at t (clamped to the flight): the instruments read from the flight's state.
+PanelData panel_data_at(const Trajectory& trajectory, double t_s);
+
+// Caches dial faces. draw_face() must put the face of slot into dl: from its store when it
+// has the face for this key, otherwise by calling draw (which draws the face into the given
+// list with the given offset added to every coordinate) and storing the result.
+class FaceCache {
+ public:
+  virtual ~FaceCache() = default;
+  using FaceDrawer = std::function<void(ImDrawList* dl, ImVec2 offset)>;
+  virtual void draw_face(ImDrawList* dl, const Slot& slot, const std::string& key,
+                         const FaceDrawer& draw) = 0;
+};
+
+// The cache key of a slot's face: instrument, tank, size, sub-pixel position, units, fonts
+// and dial ranges.
+std::string face_key(const Slot& slot, const GaugeStyle& style, const PanelData& data);
+
+// Draws the face of one slot at offset (no cache).
+void draw_slot_face(ImDrawList* dl, const Slot& slot, ImVec2 offset, const GaugeStyle& style,
+                    const PanelData& data);
+void draw_slot_indicators(ImDrawList* dl, const Slot& slot, const GaugeStyle& style,
+                          const PanelData& data);
+
+// Draws every slot: faces from the cache (or directly when cache is nullptr), then the
+// indicators. With background set, first fills the panel's rectangle.
+void draw_panel(ImDrawList* dl, const PanelLayout& layout, const PanelData& data,
+                const GaugeStyle& style, FaceCache* cache, bool background = true);
+
+}  // namespace gyropanel::gauges

@@ -1,0 +1,69 @@
+#pragma once
+// An aircraft profile (assets/aircraft/*.toml): gauge ranges, the RPM model and the fuel model.
+#include <string>
+#include <vector>
+
+#include "gyropanel/model/diagnostic.hpp"
+
+namespace gyropanel {
+
+struct SpeedArc {  // a coloured arc on the airspeed indicator
+  double from_kt = 0.0;
+  double to_kt = 0.0;
+  enum class Colour { White, Green, Yellow, Red } colour = Colour::Green;
+};
+
+struct FuelTank {
+  std::string name;
+  double capacity_kg = 0.0;
+  double initial_kg = 0.0;  // <= capacity_kg
+};
+
+struct AircraftProfile {
+  std::string name;
+
+  // Gauge ranges (full-scale values of the dials).
+  double airspeed_max_kt = 200.0;
+  std::vector<SpeedArc> airspeed_arcs;
+  double altimeter_max_ft = 20000.0;   // the ten-thousands pointer wraps above this anyway
+  double vsi_max_fpm = 2000.0;
+  double mach_max = 0.5;
+  double rpm_max_dial = 3000.0;
+  double oat_min_c = -60.0, oat_max_c = 40.0;
+  double pressure_min_hpa = 200.0, pressure_max_hpa = 1050.0;
+
+  // RPM follows true airspeed (the seed's section 5): idle at rest, rising linearly to
+  // rpm_max at rpm_full_speed_kmh, and held there above it.
+  double rpm_idle = 700.0;
+  double rpm_max = 2700.0;
+  double rpm_full_speed_kmh = 250.0;
+
+  // Fuel burn grows with the square of true airspeed (the seed's section 6(e)):
+  // burn = idle + (cruise - idle) * (TAS / cruise_speed)^2, drawn from all tanks in
+  // proportion to the fuel each held at the start, so they run dry together.
+  double burn_idle_kg_per_h = 8.0;
+  double burn_cruise_kg_per_h = 30.0;
+  double cruise_speed_kmh = 200.0;
+  std::vector<FuelTank> tanks;
+
+  double total_initial_fuel_kg() const {
+    double f = 0.0;
+    for (const auto& t : tanks) f += t.initial_kg;
+    return f;
+  }
+};
+
+// The profile that ships as assets/aircraft/default.toml, compiled in so that the program
+// works from any directory.
+const AircraftProfile& default_aircraft_profile();
+
+struct ProfileReadResult {
+  bool ok = false;
+  AircraftProfile profile;
+  std::vector<Diagnostic> diagnostics;
+};
+
+ProfileReadResult read_aircraft_profile_text(std::string_view text, const std::string& file_name);
+ProfileReadResult read_aircraft_profile_file(const std::string& path);
+
+}  // namespace gyropanel

@@ -1,0 +1,30 @@
+#pragma once
+// One maneuver as linear profiles over [0, T]: the shared input of every integration scheme.
+#include <vector>
+
+#include "gyropanel/model/flight_plan.hpp"
+
+namespace gyropanel::detail {
+
+struct Segment {
+  double v_hor0_mps, v_hor1_mps;    // horizontal speed at the start and the end
+  double v_vert0_mps, v_vert1_mps;  // vertical speed
+  double heading0_rad, heading1_rad;
+  double duration_s;
+};
+
+// Maneuver n of the plan (n >= 1) as a segment.
+Segment segment_of(const FlightPlan& plan, int n);
+std::vector<Segment> segments_of(const FlightPlan& plan);
+
+// The part of a segment between times a and b (0 <= a < b <= T), itself linear.
+Segment sub_segment(const Segment& s, double a_s, double b_s);
+
+// Closed-form integrals over the whole segment (the `exact` scheme's oracle).
+struct SegmentIntegral {
+  double dx_m, dy_m, dz_m, path_m;
+  double tas_squared_integral;  // integral of (v_hor^2 + v_vert^2) dt, for the fuel model
+};
+SegmentIntegral integrate_exact(const Segment& s);
+
+}  // namespace gyropanel::detail

@@ -1,0 +1,97 @@
+#pragma once
+// The full simulated flight: samples on the fixed-dt grid plus the summary of the seed's
+// Table 2 (final position, path length, extents), and the state at any time for replay.
+#include <array>
+#include <vector>
+
+#include "gyropanel/model/aircraft_profile.hpp"
+#include "gyropanel/model/atmosphere.hpp"
+#include "gyropanel/model/kinematics.hpp"
+
+namespace gyropanel {
+
+struct Sample {  // one point of the step grid
+  double t_s = 0.0;
+  Vec3 position;
+  double path_length_m = 0.0;
+  double fuel_used_kg = 0.0;
+};
+
+struct Extents {  // Eqs 19-21
+  double x_min_m = 0.0, x_max_m = 0.0;
+  double y_min_m = 0.0, y_max_m = 0.0;
+  double z_min_m = 0.0, z_max_m = 0.0;
+};
+
+struct ManeuverAcceleration {  // Eqs 11-13, per maneuver
+  double a_x_mps2 = 0.0, a_y_mps2 = 0.0, a_z_mps2 = 0.0;
+};
+
+struct FlightSummary {
+  Vec3 final_position;
+  double path_length_m = 0.0;
+  double duration_s = 0.0;
+  long long steps = 0;  // total steps, n_p x maneuvers
+  Integrator integrator = Integrator::Euler;
+  Extents extents;
+  double fuel_used_kg = 0.0;
+  std::vector<ManeuverAcceleration> accelerations;  // index n-1 for maneuver n
+};
+
+inline constexpr int kMaxTanks = 4;
+
+// Everything the instruments need, at one instant.
+struct FlightState {
+  double t_s = 0.0;
+  int maneuver = 0;
+  Vec3 position;
+  double path_length_m = 0.0;
+  double v_hor_mps = 0.0, v_vert_mps = 0.0, tas_mps = 0.0;
+  double heading_deg = 0.0;       // unwrapped
+  double turn_rate_dps = 0.0;     // + clockwise (right turn)
+  double pitch_deg = 0.0;         // + nose up
+  double roll_deg = 0.0;          // + right wing down
+  double lateral_accel_mps2 = 0.0;  // body-axis specific force, + to the right
+  double normal_accel_mps2 = 0.0;   // body-axis specific force along the floor normal
+  double rpm = 0.0;
+  int tank_count = 0;
+  std::array<double, kMaxTanks> fuel_kg{};
+  double fuel_used_kg = 0.0;
+  IsaState air;
+  double mach = 0.0;
+};
+
+// The summary alone, without storing samples (any n_p, constant memory).
+FlightSummary summarize_flight(const FlightPlan& plan, const AircraftProfile& profile,
+                               const SimOptions& options);
+
+// A stored trajectory holds maneuvers x n_p + 1 samples; commands refuse more than this.
+inline constexpr long long kMaxStoredSamples = 20'000'000;
+
+class Trajectory {
+ public:
+  Trajectory(FlightPlan plan, AircraftProfile profile, SimOptions options);
+
+  const FlightPlan& plan() const { return plan_; }
+  const AircraftProfile& profile() const { return profile_; }
+  const SimOptions& options() const { return options_; }
+  const std::vector<Sample>& samples() const { return samples_; }
+  const FlightSummary& summary() const { return summary_; }
+  double duration_s() const { return summary_.duration_s; }
+  // Start time of maneuver n (1..N); start_time_s(N+1) is the end of the flight.
+  double start_time_s(int maneuver) const;
+
+  // Position interpolated linearly between samples; speeds, angles and derived values from
+  // the table's profiles at t. t is clamped to [0, duration].
+  FlightState state_at(double t_s) const;
+
+ private:
+  FlightPlan plan_;
+  AircraftProfile profile_;
+  SimOptions options_;
+  std::vector<Sample> samples_;
+  std::vector<double> maneuver_start_s_;
+  FlightSummary summary_;
+};
+
+}  // namespace gyropanel

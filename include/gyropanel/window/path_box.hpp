@@ -1,0 +1,15 @@
+#pragma once
+// The typed-path box of the File > Open and Save As dialogs.
+#include <cstddef>
+#include <string>
+
+#include "gyropanel/session/path_completion.hpp"
+
+namespace gyropanel::app {
+
+// An input box for a path, 36 characters wide and focused when its dialog appears: Tab
+// completes it (directories and .csv files), and when several entries match, the first
+// max_listed of them are listed under it. True when Enter was pressed in it.
+bool path_box(std::string& path, Completion& completion, std::size_t max_listed);
+
+}  // namespace gyropanel::app

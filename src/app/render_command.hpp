@@ -1,6 +1,0 @@
-#pragma once
-#include "cli.hpp"
-
-namespace gyropanel::app {
-cli::CommandRegistrar render_command();
-}

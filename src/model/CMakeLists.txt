@@ -1,0 +1,12 @@
+# model: the flight model. Tables and profiles in, plans, trajectories, atmosphere,
+# instruments and convergence out. No SDL, no ImGui, no file writing.
+file(GLOB model_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(gyropanel_model STATIC ${model_sources} ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)
+target_include_directories(gyropanel_model PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(gyropanel_model PRIVATE PkgConfig::TOMLPP PUBLIC Threads::Threads)
+# The step kernels are written for the auto-vectoriser.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/kinematics.cpp PROPERTIES
+  COMPILE_OPTIONS "-O3;-fopenmp-simd;-fno-math-errno" SKIP_UNITY_BUILD_INCLUSION ON)
+if(NOT GYROPANEL_MULTIVERSION)
+  target_compile_definitions(gyropanel_model PRIVATE GYROPANEL_NO_MULTIVERSION)
+endif()

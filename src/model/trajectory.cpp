@@ -1,0 +1,161 @@
+// The sampled flight and the derived state at any instant.
+#include "gyropanel/model/trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gyropanel/model/units.hpp"
+#include "gyropanel/model/segment.hpp"
+#include "gyropanel/model/step_schemes.hpp"
+
+namespace gyropanel {
+namespace {
+
+// Fuel model (the seed's section 6(e)): burn grows with the square of true airspeed, so the
+// fuel used over a step is idle * dt + (cruise - idle) / V_cruise^2 * integral(TAS^2 dt).
+double fuel_used_kg(const AircraftProfile& p, double dt_s, double tas_squared_dt) {
+  const double v_cruise_mps = units::kmh_to_mps(p.cruise_speed_kmh);
+  const double idle_kgps = p.burn_idle_kg_per_h / units::kSecondsPerHour;
+  const double extra_kgps = (p.burn_cruise_kg_per_h - p.burn_idle_kg_per_h) / units::kSecondsPerHour;
+  return idle_kgps * dt_s + extra_kgps * tas_squared_dt / (v_cruise_mps * v_cruise_mps);
+}
+
+void widen(Extents& e, const Vec3& p) {
+  e.x_min_m = std::min(e.x_min_m, p.x_m);
+  e.x_max_m = std::max(e.x_max_m, p.x_m);
+  e.y_min_m = std::min(e.y_min_m, p.y_m);
+  e.y_max_m = std::max(e.y_max_m, p.y_m);
+  e.z_min_m = std::min(e.z_min_m, p.z_m);
+  e.z_max_m = std::max(e.z_max_m, p.z_m);
+}
+
+// Walks the step grid once, handing every sample to on_sample; the stored trajectory and the
+// sample-free summary share this loop so they cannot disagree.
+template <typename OnSample>
+FlightSummary walk(const FlightPlan& plan, const AircraftProfile& profile, const SimOptions& options,
+                   std::vector<double>& maneuver_start_s, OnSample&& on_sample) {
+  FlightSummary summary;
+  const int n = std::max(1, options.steps_per_maneuver);
+  const int maneuvers = plan.maneuver_count();
+  maneuver_start_s.assign(std::size_t(maneuvers) + 2, 0.0);
+  Sample cur{};
+  on_sample(cur);
+  for (int m = 1; m <= maneuvers; ++m) {
+    const detail::Segment seg = detail::segment_of(plan, m);
+    const double start_s = maneuver_start_s[std::size_t(m)];
+    for (int k = 1; k <= n; ++k) {
+      const detail::StepIncrement d = detail::step(options.integrator, seg, k, n);
+      cur.position.x_m += d.dx_m;
+      cur.position.y_m += d.dy_m;
+      cur.position.z_m += d.dz_m;
+      cur.path_length_m += d.dpath_m;
+      cur.fuel_used_kg += fuel_used_kg(profile, seg.duration_s / n, d.tas_squared_dt);
+      cur.t_s = start_s + seg.duration_s * (double(k) / n);  // no drift from summing dt
+      on_sample(cur);
+      widen(summary.extents, cur.position);
+    }
+    maneuver_start_s[std::size_t(m) + 1] = start_s + seg.duration_s;
+
+    // Eqs 11-13: mean acceleration of the velocity components over the maneuver.
+    const Maneuver& a = plan.maneuvers[std::size_t(m - 1)];
+    const Maneuver& b = plan.maneuvers[std::size_t(m)];
+    auto vx = [](const Maneuver& r) { return r.v_hor_mps * std::cos(units::deg_to_rad(r.heading_deg)); };
+    auto vy = [](const Maneuver& r) { return r.v_hor_mps * std::sin(units::deg_to_rad(r.heading_deg)); };
+    summary.accelerations.push_back(ManeuverAcceleration{(vx(b) - vx(a)) / b.duration_s,
+                                                         (vy(b) - vy(a)) / b.duration_s,
+                                                         (b.v_vert_mps - a.v_vert_mps) / b.duration_s});
+  }
+  summary.final_position = cur.position;
+  summary.path_length_m = cur.path_length_m;
+  summary.duration_s = maneuver_start_s.back();
+  summary.steps = (long long)maneuvers * n;
+  summary.integrator = options.integrator;
+  summary.fuel_used_kg = cur.fuel_used_kg;
+  return summary;
+}
+
+}  // namespace
+
+FlightSummary summarize_flight(const FlightPlan& plan, const AircraftProfile& profile,
+                               const SimOptions& options) {
+  std::vector<double> starts;
+  return walk(plan, profile, options, starts, [](const Sample&) {});
+}
+
+Trajectory::Trajectory(FlightPlan plan, AircraftProfile profile, SimOptions options)
+    : plan_(std::move(plan)), profile_(std::move(profile)), options_(options) {
+  options_.steps_per_maneuver = std::max(1, options_.steps_per_maneuver);
+  samples_.reserve(std::size_t(plan_.maneuver_count()) * std::size_t(options_.steps_per_maneuver) + 1);
+  summary_ = walk(plan_, profile_, options_, maneuver_start_s_,
+                  [this](const Sample& s) { samples_.push_back(s); });
+}
+
+double Trajectory::start_time_s(int maneuver) const {
+  const int last = int(maneuver_start_s_.size()) - 1;
+  return maneuver_start_s_[std::size_t(std::clamp(maneuver, 1, last))];
+}
+
+FlightState Trajectory::state_at(double t_s) const {
+  FlightState s;
+  t_s = std::clamp(std::isfinite(t_s) ? t_s : 0.0, 0.0, duration_s());
+  s.t_s = t_s;
+
+  // Position, path and fuel: linear between the two samples around t.
+  auto it = std::lower_bound(samples_.begin(), samples_.end(), t_s,
+                             [](const Sample& a, double t) { return a.t_s < t; });
+  if (it == samples_.begin()) {
+    s.position = it->position;
+    s.path_length_m = it->path_length_m;
+    s.fuel_used_kg = it->fuel_used_kg;
+  } else {
+    if (it == samples_.end()) --it;
+    const Sample& b = *it;
+    const Sample& a = *(it - 1);
+    const double f = (b.t_s > a.t_s) ? std::clamp((t_s - a.t_s) / (b.t_s - a.t_s), 0.0, 1.0) : 1.0;
+    auto lerp = [f](double u, double v) { return u + (v - u) * f; };
+    s.position = Vec3{lerp(a.position.x_m, b.position.x_m), lerp(a.position.y_m, b.position.y_m),
+                      lerp(a.position.z_m, b.position.z_m)};
+    s.path_length_m = lerp(a.path_length_m, b.path_length_m);
+    s.fuel_used_kg = lerp(a.fuel_used_kg, b.fuel_used_kg);
+  }
+
+  // Speeds and angles: the table's profiles at t.
+  const ProfilePoint p = profile_at(plan_, t_s);
+  s.maneuver = p.maneuver;
+  s.v_hor_mps = p.v_hor_mps;
+  s.v_vert_mps = p.v_vert_mps;
+  s.tas_mps = std::hypot(p.v_hor_mps, p.v_vert_mps);
+  s.heading_deg = p.heading_deg;
+  s.turn_rate_dps = p.heading_rate_dps;
+  // The seed: pitch equals the flight-path angle unless the table says otherwise.
+  s.pitch_deg = p.pitch_deg ? *p.pitch_deg
+                            : (s.tas_mps > 0.0 ? units::rad_to_deg(std::atan2(p.v_vert_mps, p.v_hor_mps)) : 0.0);
+
+  // A turn needs centripetal acceleration v_hor * omega; with no roll column the bank is the
+  // coordinated one, tan(bank) = v_hor * omega / g, so the ball stays centred.
+  const double omega_rps = units::deg_to_rad(p.heading_rate_dps);
+  const double centripetal_mps2 = p.v_hor_mps * omega_rps;
+  s.roll_deg = p.roll_deg ? *p.roll_deg
+                          : units::rad_to_deg(std::atan2(centripetal_mps2, isa::kG0_mps2));
+  const double bank_rad = units::deg_to_rad(s.roll_deg);
+  s.lateral_accel_mps2 = centripetal_mps2 * std::cos(bank_rad) - isa::kG0_mps2 * std::sin(bank_rad);
+  s.normal_accel_mps2 = centripetal_mps2 * std::sin(bank_rad) + isa::kG0_mps2 * std::cos(bank_rad);
+
+  // RPM follows true airspeed (the seed's section 5), from idle to max at full speed.
+  const double tas_kmh = units::mps_to_kmh(s.tas_mps);
+  const double throttle = std::clamp(tas_kmh / profile_.rpm_full_speed_kmh, 0.0, 1.0);
+  s.rpm = profile_.rpm_idle + (profile_.rpm_max - profile_.rpm_idle) * throttle;
+
+  // Fuel comes out of every tank in proportion to what it held at the start.
+  const double initial_kg = profile_.total_initial_fuel_kg();
+  const double remaining_fraction = initial_kg > 0.0 ? std::max(0.0, 1.0 - s.fuel_used_kg / initial_kg) : 0.0;
+  s.tank_count = std::min<int>(kMaxTanks, int(profile_.tanks.size()));
+  for (int i = 0; i < s.tank_count; ++i)
+    s.fuel_kg[std::size_t(i)] = profile_.tanks[std::size_t(i)].initial_kg * remaining_fraction;
+
+  s.air = isa_at(s.position.z_m);
+  s.mach = s.air.speed_of_sound_mps > 0.0 ? s.tas_mps / s.air.speed_of_sound_mps : 0.0;
+  return s;
+}
+
+}  // namespace gyropanel

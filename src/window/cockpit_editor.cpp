@@ -1,0 +1,377 @@
+// The cockpit's side of the table editor: opening through the editor, the question before
+// unsaved edits would be dropped, Save and Save As, recovery at start, a file changed on disk,
+// and the trajectories the background simulation sends back.
+#include <SDL.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+
+#include "gyropanel/window/cockpit.hpp"
+#include "gyropanel/window/path_box.hpp"
+
+namespace gyropanel::app {
+
+// ---------------------------------------------------------------- operations
+
+bool Cockpit::open_flight(const std::string& path, bool remember, bool builtin) {
+  if (builtin) {
+    if (!editor->open_builtin(path)) {
+      error_title = "Cannot open " + path;
+      error_lines = {path + " is not a built-in flight"};
+      error_requested = true;
+      return false;
+    }
+  } else {
+    const EditorSession::OpenResult r = editor->open(path);
+    if (!r.ok) {
+      error_title = "Cannot open " + path;
+      error_lines = {r.message};
+      error_requested = true;
+      return false;
+    }
+  }
+  table_ui.reset();
+  if (!editor->has_valid_plan()) {
+    settings.show_side_pane = true;
+    pane_tab_request = "Table";
+    set_status(editor->name() + " has errors: fix them in the table (the panel keeps the previous flight)");
+  } else {
+    set_status("Opened " + editor->name());
+  }
+  if (remember && editor->has_file()) add_recent_file(settings, editor->doc().file_path());
+  return true;
+}
+
+void Cockpit::guarded(Pending p) {
+  if (p.step == Step::None) return;
+  if (editor && editor->dirty()) {
+    unsaved_pending = std::move(p);
+    unsaved_prompt_requested = true;
+    return;
+  }
+  run(p);
+}
+
+void Cockpit::run(const Pending& p) {
+  switch (p.step) {
+    case Step::None: break;
+    case Step::Quit: quit = true; break;
+    case Step::Open: open_flight(p.path, p.remember); break;
+    case Step::OpenBuiltin: open_flight(p.path, false, true); break;
+    case Step::New:
+      editor->new_from_template();
+      table_ui.reset();
+      settings.show_side_pane = true;
+      pane_tab_request = "Table";
+      set_status("A new flight from the template: edit it, then Save As");
+      break;
+  }
+}
+
+bool Cockpit::save(const Pending& then) {
+  if (!editor->has_file()) {  // the built-in flight or a new one: choose a file
+    after_save_as = then;
+    save_as_requested = true;
+    return false;
+  }
+  const SaveResult r = editor->save();
+  if (!r.ok) {
+    error_title = "Cannot save " + editor->name();
+    error_lines = {r.message};
+    error_requested = true;
+    set_status(r.message);
+    return false;
+  }
+  const auto base = [](const std::string& p) { return std::filesystem::path(p).filename().string(); };
+  set_status("Saved " + base(r.saved_path) +
+             (r.backup_path.empty() ? "" : " (the previous version is " + base(r.backup_path) + ")"));
+  run(then);
+  return true;
+}
+
+bool Cockpit::save_as(const std::string& path) {
+  const SaveResult r = editor->save_as(path);
+  if (!r.ok) {
+    save_as_error = r.message;
+    set_status(r.message);
+    return false;
+  }
+  save_as_error.clear();
+  add_recent_file(settings, path);
+  set_status("Saved " + r.saved_path);
+  const Pending then = std::exchange(after_save_as, Pending{});
+  run(then);
+  return true;
+}
+
+void Cockpit::undo() {
+  const std::string label = editor->history().undo_label();
+  if (editor->undo()) set_status("Undone: " + label);
+}
+
+void Cockpit::redo() {
+  const std::string label = editor->history().redo_label();
+  if (editor->redo()) set_status("Redone: " + label);
+}
+
+void Cockpit::set_status(std::string text) {
+  status = std::move(text);
+  status_until = (ImGui::GetCurrentContext() ? ImGui::GetTime() : 0.0) + 6.0;
+}
+
+void Cockpit::adopt(SimResult&& r) {
+  const bool fresh = r.tag == EditorSession::kNewTable;
+  adopt_result(std::move(r), session, clock, editor->name());
+  if (fresh) clock.play();
+}
+
+void Cockpit::update_editor() {
+  editor->tick(std::chrono::steady_clock::now());
+  if (std::optional<SimResult> r = editor->take_result()) adopt(std::move(*r));
+  if (editor->take_reloaded()) set_status(editor->name() + " was changed on disk: reloaded");
+  const std::string title = editor->window_title();
+  if (window && title != shown_title) {
+    SDL_SetWindowTitle(window, title.c_str());
+    shown_title = title;
+  }
+}
+
+float Cockpit::side_pane_width(float ww) const {
+  if (!settings.show_side_pane) return 0.0f;
+  const float splitter = std::round(8.0f * ui_scale);
+  const float w = std::clamp(float(settings.side_pane_width), 260.0f, std::max(260.0f, ww - 240.0f));
+  return std::min(w + splitter, ww - 40.0f);
+}
+
+bool Cockpit::escape_pressed() {
+  if (ImGui::IsWindowAppearing()) return false;  // the key that opened this dialog
+  const bool pressed = key_escape || ImGui::IsKeyPressed(SDL_SCANCODE_ESCAPE, false);
+  if (pressed) key_escape = false;
+  return pressed;
+}
+
+bool Cockpit::enter_pressed() {
+  if (ImGui::IsWindowAppearing()) return false;
+  const bool pressed = key_enter || ImGui::IsKeyPressed(SDL_SCANCODE_RETURN, false) ||
+                       ImGui::IsKeyPressed(SDL_SCANCODE_KP_ENTER, false);
+  if (pressed) key_enter = false;
+  return pressed;
+}
+
+// ---------------------------------------------------------------- dialogs
+
+namespace {
+
+constexpr const char* kUnsavedPopup = "Unsaved changes";
+constexpr const char* kSaveAsPopup = "Save the table as";
+constexpr const char* kRecoveryPopup = "Restore unsaved edits?";
+constexpr const char* kDiskPopup = "The file changed on disk";
+constexpr const char* kRemovedPopup = "The file is gone";
+constexpr const char* kNotTextPopup = "The file is no longer text";
+
+bool any_popup() { return ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId); }
+
+void centre_next(float y = 0.4f) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * y), ImGuiCond_Appearing,
+                          ImVec2(0.5f, 0.5f));
+}
+
+std::string doing(const Cockpit::Pending& p) {
+  switch (p.step) {
+    case Cockpit::Step::Quit: return "before quitting";
+    case Cockpit::Step::Open:
+    case Cockpit::Step::OpenBuiltin: return "before opening " + p.path;
+    case Cockpit::Step::New: return "before starting a new flight";
+    case Cockpit::Step::None: break;
+  }
+  return "";
+}
+
+void unsaved_dialog(Cockpit& app) {
+  if (app.unsaved_prompt_requested && !any_popup()) {
+    app.unsaved_prompt_requested = false;
+    ImGui::OpenPopup(kUnsavedPopup);
+  }
+  centre_next();
+  if (!ImGui::BeginPopupModal(kUnsavedPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::Text("%s has unsaved changes.", app.editor->name().c_str());
+  ImGui::Text("Save them %s?", doing(app.unsaved_pending).c_str());
+  ImGui::Separator();
+  const Cockpit::Pending p = app.unsaved_pending;
+  if (ImGui::Button("Save") || app.enter_pressed()) {
+    ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+    app.save(p);  // then runs p; without a file it asks where first
+    return;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Discard")) {
+    ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+    app.run(p);
+    return;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || app.escape_pressed()) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
+std::string default_save_path(const EditorSession& ed) {
+  if (ed.has_file()) return ed.doc().file_path();
+  std::error_code ec;
+  std::string dir = std::filesystem::current_path(ec).string();
+  std::string name = ed.is_builtin() ? ed.name().substr(0, ed.name().find(' ')) : "untitled.csv";
+  return (dir.empty() ? "" : dir + "/") + name;
+}
+
+void save_as_dialog(Cockpit& app) {
+  if (app.save_as_requested && !any_popup()) {
+    app.save_as_requested = false;
+    app.save_as_path = default_save_path(*app.editor);
+    app.save_as_confirm.clear();
+    app.completion = {};
+    app.save_as_error.clear();
+    ImGui::OpenPopup(kSaveAsPopup);
+  }
+  centre_next(0.35f);
+  if (!ImGui::BeginPopupModal(kSaveAsPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::TextUnformatted("Save the table to (Tab completes):");
+  bool go = path_box(app.save_as_path, app.completion, 8);
+  std::error_code ec;
+  const bool exists = !app.save_as_path.empty() && std::filesystem::exists(app.save_as_path, ec) &&
+                      app.save_as_path != app.editor->doc().file_path();
+  if (exists && app.save_as_confirm == app.save_as_path)
+    ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "%s exists: Save again to replace it (it is kept as .bak).",
+                       app.save_as_path.c_str());
+  if (!app.save_as_error.empty()) {
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 36.0f);
+    ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", app.save_as_error.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  ImGui::Separator();
+  if (ImGui::Button("Save")) go = true;
+  ImGui::SameLine();
+  const bool cancel = ImGui::Button("Cancel") || app.escape_pressed();
+  if (go && !app.save_as_path.empty()) {
+    if (exists && app.save_as_confirm != app.save_as_path) {
+      app.save_as_confirm = app.save_as_path;  // ask once
+    } else if (app.save_as(app.save_as_path)) {
+      ImGui::CloseCurrentPopup();
+    }
+  }
+  if (cancel) {
+    app.after_save_as = {};
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+std::string local_time(std::int64_t unix_ns) {
+  const std::time_t t = std::time_t(unix_ns / 1'000'000'000);
+  std::tm tm{};
+  localtime_r(&t, &tm);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S", &tm);
+  return buf;
+}
+
+void recovery_dialog(Cockpit& app) {
+  if (app.recovery_offers.empty()) return;
+  if (!ImGui::IsPopupOpen(kRecoveryPopup)) {
+    if (any_popup()) return;
+    ImGui::OpenPopup(kRecoveryPopup);
+  }
+  centre_next();
+  if (!ImGui::BeginPopupModal(kRecoveryPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  const RecoveryEntry& e = app.recovery_offers.front();
+  ImGui::TextUnformatted("gyropanel did not quit normally last time.");
+  if (e.document_path.empty())
+    ImGui::Text("A new flight that was never saved was being edited.");
+  else
+    ImGui::Text("%s had unsaved edits.", e.document_path.c_str());
+  ImGui::Text("They were written aside at %s.", local_time(e.written_unix_ns).c_str());
+  if (app.recovery_offers.size() > 1)
+    ImGui::TextDisabled("(%zu more after this one)", app.recovery_offers.size() - 1);
+  ImGui::Separator();
+  if (ImGui::Button("Restore")) {
+    app.editor->restore(e);
+    app.table_ui.reset();
+    app.settings.show_side_pane = true;
+    app.pane_tab_request = "Table";
+    app.set_status("Restored the unsaved edits of " + app.editor->name() + ": save them to keep them");
+    // The others stay on disk for the next start: restoring another would drop these edits.
+    app.recovery_offers.clear();
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Discard")) {
+    EditorSession::decline(e);
+    app.recovery_offers.erase(app.recovery_offers.begin());
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void disk_dialogs(Cockpit& app) {
+  EditorSession& ed = *app.editor;
+  const EditorSession::DiskNotice n = ed.disk_notice();
+  const char* id = n == EditorSession::DiskNotice::ChangedWhileDirty ? kDiskPopup
+                   : n == EditorSession::DiskNotice::Removed         ? kRemovedPopup
+                   : n == EditorSession::DiskNotice::NotText         ? kNotTextPopup
+                                                                     : nullptr;
+  if (id && !ImGui::IsPopupOpen(id) && !any_popup()) ImGui::OpenPopup(id);
+  centre_next();
+  if (ImGui::BeginPopupModal(kDiskPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s was changed on disk by another program,", ed.doc().file_path().c_str());
+    ImGui::TextUnformatted("and the table here has unsaved edits.");
+    ImGui::Separator();
+    if (ImGui::Button("Reload the file (drop my edits)")) {
+      if (ed.reload_from_disk()) app.set_status("Reloaded " + ed.name());
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Keep my edits") || app.escape_pressed()) {
+      ed.keep_edits();
+      app.set_status("Kept your edits: saving replaces the file on disk");
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  centre_next();
+  if (ImGui::BeginPopupModal(kRemovedPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s was deleted or renamed.", ed.doc().file_path().c_str());
+    ImGui::TextUnformatted("The table stays in the editor; Save writes the file again.");
+    if (ImGui::Button("OK") || app.escape_pressed() || app.enter_pressed()) {
+      ed.dismiss_notice();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  centre_next();
+  if (ImGui::BeginPopupModal(kNotTextPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s was changed on disk, and it is no longer a text table:", ed.doc().file_path().c_str());
+    ImGui::TextUnformatted(ed.disk_problem().c_str());
+    ImGui::TextUnformatted("The table stays in the editor; Save writes it back as UTF-8 text.");
+    if (ImGui::Button("OK") || app.escape_pressed() || app.enter_pressed()) {
+      ed.dismiss_notice();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+}
+
+}  // namespace
+
+void draw_editor_dialogs(Cockpit& app) {
+  recovery_dialog(app);
+  unsaved_dialog(app);
+  save_as_dialog(app);
+  disk_dialogs(app);
+}
+
+}  // namespace gyropanel::app

@@ -1,0 +1,346 @@
+// The cockpit window: SDL2 window and renderer, Dear ImGui on top, the panel drawn by the same
+// code as `gyropanel render`. Replay is paced against the wall clock.
+#include "gyropanel/window/cockpit_window.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+
+#include <imgui_impl_sdl.h>
+#include <imgui_impl_sdlrenderer.h>
+
+#include "gyropanel/cli/exit_codes.hpp"
+#include "gyropanel/model/diagnostic.hpp"
+
+namespace gyropanel::app {
+
+namespace {
+
+// Taken during static initialisation, i.e. just before main(): the start of "time to first frame".
+const auto kProcessStart = std::chrono::steady_clock::now();
+
+double ms_since_start() {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - kProcessStart).count();
+}
+
+bool tracing_startup() { return std::getenv("GYROPANEL_TRACE_STARTUP") != nullptr; }
+
+void mark(const char* what) {
+  if (tracing_startup()) std::fprintf(stderr, "gyropanel: %7.1f ms  %s\n", ms_since_start(), what);
+}
+
+// A GPU the kernel knows about. Without one, OpenGL is a software rasteriser (llvmpipe) that
+// takes a few hundred milliseconds to start and draws no faster than SDL's own software
+// renderer, so that one is used instead (with no hidden GL context behind its window surface).
+bool has_gpu() {
+  std::error_code ec;
+  if (std::filesystem::exists("/dev/nvidiactl", ec)) return true;
+  for (const auto& e : std::filesystem::directory_iterator("/dev/dri", ec)) {
+    (void)e;
+    return true;
+  }
+  return false;
+}
+
+SDL_Renderer* create_renderer(SDL_Window* window) {
+  const char* choice = std::getenv("GYROPANEL_RENDERER");  // "software" or "accelerated"
+  const bool software = choice && *choice ? std::strcmp(choice, "software") == 0
+                                          : (!has_gpu() && !std::getenv("SDL_RENDER_DRIVER"));
+  if (software) {
+    SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
+    if (SDL_Renderer* r = SDL_CreateRenderer(window, -1, SDL_RENDERER_SOFTWARE)) return r;
+  }
+  if (SDL_Renderer* r = SDL_CreateRenderer(window, -1, SDL_RENDERER_ACCELERATED | SDL_RENDERER_PRESENTVSYNC))
+    return r;
+  return SDL_CreateRenderer(window, -1, SDL_RENDERER_SOFTWARE);
+}
+
+int no_display(const std::string& why) {
+  std::fprintf(stderr,
+               "gyropanel: no display available (%s); use the headless commands: "
+               "gyropanel simulate|converge|trace|check|render --help\n",
+               why.c_str());
+  return cli::kExitUsage;
+}
+
+bool env_set(const char* name) {
+  const char* v = std::getenv(name);
+  return v && *v;
+}
+
+// The window's DPI may have changed (moved to another display): the style is rescaled now, the
+// fonts at the next prepare(), which drops every cached face for one redraw at the new size.
+void rescale_for_display(Cockpit& app) {
+  const float s = display_scale(app.window);
+  if (s == app.ui_scale) return;
+  ImGui::GetStyle().ScaleAllSizes(s / app.ui_scale);
+  app.ui_scale = s;
+}
+
+}  // namespace
+
+float display_scale(SDL_Window* window) {
+  if (const char* env = std::getenv("GYROPANEL_UI_SCALE"); env && *env) {
+    const float s = float(std::atof(env));
+    if (s >= 0.5f && s <= 4.0f) return s;
+  }
+  float ddpi = 0;
+  const int display = window ? SDL_GetWindowDisplayIndex(window) : 0;
+  if (SDL_GetDisplayDPI(display < 0 ? 0 : display, &ddpi, nullptr, nullptr) == 0 && ddpi > 0)
+    return std::clamp(ddpi / 96.0f, 1.0f, 3.0f);
+  return 1.0f;
+}
+
+int load_first_flight(Cockpit& app, const std::string& flight) {
+  std::optional<AircraftProfile> profile;
+  if (app.aircraft_path.empty()) {
+    profile = default_aircraft_profile();
+  } else {
+    auto r = read_aircraft_profile_file(app.aircraft_path);
+    for (const auto& d : r.diagnostics) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
+    if (!r.ok) return cli::kExitBadInput;
+    profile = std::move(r.profile);
+  }
+  EditorSession::Config config;
+  config.profile = std::move(*profile);
+  config.sim = app.sim;
+  app.editor = std::make_unique<EditorSession>(std::move(config));
+  const bool opened = flight.empty() ? app.open_flight(kBuiltinFlight, false, true) : app.open_flight(flight, true);
+  if (!opened) {
+    for (const auto& l : app.error_lines) std::fprintf(stderr, "gyropanel: %s\n", l.c_str());
+    return cli::kExitBadInput;
+  }
+  for (const auto& d : app.editor->validation().diagnostics)
+    std::fprintf(stderr, "%s\n", format_diagnostic(d.diagnostic).c_str());
+  if (!app.editor->has_valid_plan()) return cli::kExitBadInput;  // the diagnostics are on stderr
+  std::optional<SimResult> first;
+  if (app.editor->wait_for_simulation(std::chrono::minutes(5))) first = app.editor->take_result();
+  if (!first) {
+    std::fprintf(stderr, "gyropanel: the flight could not be simulated\n");
+    return cli::kExitBadInput;
+  }
+  app.adopt(std::move(*first));
+  app.error_requested = false;
+  app.status.clear();
+  mark("flight loaded and simulated");
+  return cli::kExitOk;
+}
+
+int open_window(Cockpit& app, FrameLoop& loop) {
+  loop.trace_startup = tracing_startup();
+  SDL_SetHint(SDL_HINT_VIDEO_X11_NET_WM_BYPASS_COMPOSITOR, "0");
+  // Closing the window asks about unsaved edits first; SDL_QUIT then only means a signal.
+  SDL_SetHint(SDL_HINT_QUIT_ON_LAST_WINDOW_CLOSE, "0");
+  // SDL 2.26 quietly falls back to its invisible "offscreen" driver when there is no display;
+  // a window nobody can see is no use, so that counts as no display unless asked for.
+  const bool explicit_driver = env_set("SDL_VIDEODRIVER");
+  if (!explicit_driver && !env_set("DISPLAY") && !env_set("WAYLAND_DISPLAY"))
+    return no_display("DISPLAY and WAYLAND_DISPLAY are not set");
+  if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0) return no_display(SDL_GetError());
+  mark("SDL video initialised");
+  if (const char* driver = SDL_GetCurrentVideoDriver();
+      !explicit_driver && driver && (std::strcmp(driver, "offscreen") == 0 || std::strcmp(driver, "dummy") == 0)) {
+    SDL_Quit();
+    return no_display(std::string("only SDL's ") + driver + " video driver works here");
+  }
+  // No SDL_WINDOW_ALLOW_HIGHDPI: one pixel per point, labels scaled by the display's DPI instead.
+  Uint32 flags = SDL_WINDOW_RESIZABLE;
+  if (app.settings.maximized) flags |= SDL_WINDOW_MAXIMIZED;
+  app.window = SDL_CreateWindow("gyropanel", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
+                                app.settings.window_width, app.settings.window_height, flags);
+  if (!app.window) {
+    const int status = no_display(std::string("cannot open a window: ") + SDL_GetError());
+    SDL_Quit();
+    return status;
+  }
+  SDL_SetWindowMinimumSize(app.window, 480, 320);
+  mark("window created");
+  app.renderer = create_renderer(app.window);
+  if (!app.renderer) {
+    std::fprintf(stderr, "gyropanel: cannot create a renderer: %s\n", SDL_GetError());
+    SDL_DestroyWindow(app.window);
+    app.window = nullptr;
+    SDL_Quit();
+    return cli::kExitBadInput;
+  }
+  mark("renderer created");
+  SDL_RendererInfo info{};
+  SDL_GetRendererInfo(app.renderer, &info);
+  // The software renderer may report vsync without waiting for it.
+  loop.vsync = (info.flags & SDL_RENDERER_PRESENTVSYNC) && !(info.flags & SDL_RENDERER_SOFTWARE);
+  loop.renderer_name = info.name ? info.name : "?";
+  app.software_renderer = (info.flags & SDL_RENDERER_SOFTWARE) != 0;
+  app.shown_title = app.editor->window_title();
+  SDL_SetWindowTitle(app.window, app.shown_title.c_str());
+  app.recovery_offers = app.editor->recoverable();  // a crashed session's unsaved edits
+  app.pane_tab_request = app.settings.side_pane_tab;
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is ours; nothing written to the working directory
+  io.LogFilename = nullptr;
+  ImGui::StyleColorsDark();
+  ImGui_ImplSDL2_InitForSDLRenderer(app.window);
+  ImGui_ImplSDLRenderer_Init(app.renderer);
+  app.painter = std::make_unique<PanelPainter>(app.renderer);
+  app.ui_scale = display_scale(app.window);
+  ImGui::GetStyle().ScaleAllSizes(app.ui_scale);
+
+  loop.freq = double(SDL_GetPerformanceFrequency());
+  loop.last = SDL_GetPerformanceCounter();
+  loop.next_frame = double(loop.last) / loop.freq;
+  loop.loop_start = loop.next_frame;
+  return cli::kExitOk;
+}
+
+void handle_event(Cockpit& app, FrameLoop& loop, const SDL_Event& e) {
+  ImGui_ImplSDL2_ProcessEvent(&e);
+  if (e.type == SDL_MOUSEMOTION && e.motion.windowID == SDL_GetWindowID(app.window)) {
+    loop.motion_pos = ImVec2(float(e.motion.x), float(e.motion.y));
+    loop.motion_this_frame = true;
+  }
+  switch (e.type) {
+    case SDL_QUIT:  // SIGTERM, SIGINT: quit at once; unsaved edits go to the recovery file
+      app.signalled = true;
+      app.editor->write_recovery_now();
+      app.quit = true;
+      break;
+    case SDL_WINDOWEVENT:
+      if (e.window.event == SDL_WINDOWEVENT_CLOSE) app.request_quit();
+      if (e.window.event == SDL_WINDOWEVENT_MINIMIZED) loop.minimized = true;
+      if (e.window.event == SDL_WINDOWEVENT_RESTORED || e.window.event == SDL_WINDOWEVENT_SHOWN ||
+          e.window.event == SDL_WINDOWEVENT_EXPOSED || e.window.event == SDL_WINDOWEVENT_MAXIMIZED)
+        loop.minimized = false;
+      if (e.window.event == SDL_WINDOWEVENT_DISPLAY_CHANGED) rescale_for_display(app);
+      break;
+    case SDL_DROPFILE:  // the event owns the path; the caller frees it
+      if (e.drop.file) app.guarded({Cockpit::Step::Open, e.drop.file});
+      break;
+    case SDL_KEYDOWN:
+      if (ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) {  // the dialog has the keys
+        if (e.key.keysym.sym == SDLK_ESCAPE) app.key_escape = true;
+        if (e.key.keysym.sym == SDLK_RETURN || e.key.keysym.sym == SDLK_KP_ENTER) app.key_enter = true;
+        break;
+      }
+      if (!ImGui::GetIO().WantTextInput || acts_while_typing(e.key.keysym.sym, e.key.keysym.mod))
+        app.apply(key_action(e.key.keysym.sym, e.key.keysym.mod));
+      break;
+    default: break;
+  }
+}
+
+void run_frame(Cockpit& app, FrameLoop& loop) {
+  loop.motion_this_frame = false;
+  std::vector<SDL_Event> releases;
+  releases.swap(loop.deferred_releases);
+  for (const SDL_Event& r : releases) handle_event(app, loop, r);
+  std::vector<SDL_Scancode> pressed;  // pressed in this frame
+  SDL_Event e;
+  while (SDL_PollEvent(&e)) {
+    if (e.type == SDL_KEYUP &&
+        std::find(pressed.begin(), pressed.end(), e.key.keysym.scancode) != pressed.end()) {
+      loop.deferred_releases.push_back(e);
+      continue;
+    }
+    if (e.type == SDL_KEYDOWN) pressed.push_back(e.key.keysym.scancode);
+    handle_event(app, loop, e);
+    if (e.type == SDL_DROPFILE) SDL_free(e.drop.file);
+  }
+  const Uint64 now = SDL_GetPerformanceCounter();
+  const double dt = double(now - loop.last) / loop.freq;
+  loop.last = now;
+  app.update_editor();  // recovery file, the file on disk, new trajectories, the title
+  app.clock.advance(dt);
+  if (app.quit) return;
+  if (loop.minimized || (SDL_GetWindowFlags(app.window) & SDL_WINDOW_MINIMIZED)) {
+    SDL_WaitEventTimeout(nullptr, 100);  // nothing to draw: sleep until something happens
+    return;
+  }
+
+  int w = 0, h = 0;
+  SDL_GetRendererOutputSize(app.renderer, &w, &h);
+  int ww = 0, wh = 0;
+  SDL_GetWindowSize(app.window, &ww, &wh);
+  ImGuiIO& io = ImGui::GetIO();
+  io.FontGlobalScale = 1.0f;
+  if (w != loop.last_w || h != loop.last_h) {
+    app.painter->cache().clear();  // new size: the faces are drawn again, once
+    loop.last_w = w;
+    loop.last_h = h;
+  }
+  const float top = app.menu_height(), bottom = app.controls_height();
+  const float pane = app.side_pane_width(float(ww));
+  const gauges::PanelLayout layout = gauges::layout_panel(
+      ImVec2(0, top), ImVec2(std::max(40.0f, float(ww) - pane), std::max(top + 10.0f, float(wh) - bottom)),
+      int(app.session->profile().tanks.size()));
+  app.painter->prepare(layout, app.ui_px(), true);
+  if (loop.frames == 0) mark("fonts baked");
+
+  ImGui_ImplSDLRenderer_NewFrame();
+  ImGui_ImplSDL2_NewFrame();
+  if (loop.motion_this_frame) loop.backend_pos_at_motion = io.MousePos;
+  if (loop.motion_pos && io.MousePos.x == loop.backend_pos_at_motion.x &&
+      io.MousePos.y == loop.backend_pos_at_motion.y)
+    io.MousePos = *loop.motion_pos;  // the backend has not caught up with the pointer
+  else
+    loop.motion_pos.reset();         // it has: trust it (also outside the window)
+  ImGui::NewFrame();
+  app.draw_ui();
+  app.key_escape = app.key_enter = false;
+  app.painter->paint(ImGui::GetBackgroundDrawList(), layout, gauges::panel_data_at(*app.session->trajectory, app.clock.time()),
+                     app.units, &app.session->profile());
+  ImGui::Render();
+  const ImU32 bg = gauges::colour::kPanel;
+  SDL_SetRenderDrawColor(app.renderer, bg & 0xFF, (bg >> 8) & 0xFF, (bg >> 16) & 0xFF, 255);
+  SDL_RenderClear(app.renderer);
+  ImGui_ImplSDLRenderer_RenderDrawData(ImGui::GetDrawData());
+  SDL_RenderPresent(app.renderer);
+  if (++loop.frames == 1 && loop.trace_startup)
+    std::fprintf(stderr, "gyropanel: first frame after %.1f ms (renderer %s%s)\n", ms_since_start(),
+                 loop.renderer_name.c_str(), loop.vsync ? ", vsync" : "");
+  // Pace at 60 frames per second (a no-op when vsync already holds us back).
+  if (!app.clock.as_fast_as_possible()) {
+    constexpr double kFramePeriod = 1.0 / 60.0;
+    loop.next_frame += kFramePeriod;
+    const double t = double(SDL_GetPerformanceCounter()) / loop.freq;
+    if (loop.next_frame > t) SDL_Delay(Uint32((loop.next_frame - t) * 1000.0));
+    else if (t - loop.next_frame > kFramePeriod) loop.next_frame = t;  // behind: don't try to catch up
+  }
+}
+
+void close_window(Cockpit& app, FrameLoop& loop) {
+  if (loop.trace_startup) {
+    const double secs = double(SDL_GetPerformanceCounter()) / loop.freq - loop.loop_start;
+    std::fprintf(stderr, "gyropanel: %lld frames in %.2f s (%.1f per second)\n", loop.frames, secs,
+                 secs > 0 ? double(loop.frames) / secs : 0.0);
+  }
+  // Remember the window and the layout.
+  const Uint32 wf = SDL_GetWindowFlags(app.window);
+  app.settings.maximized = wf & SDL_WINDOW_MAXIMIZED;
+  if (!app.fullscreen && !app.settings.maximized)
+    SDL_GetWindowSize(app.window, &app.settings.window_width, &app.settings.window_height);
+  app.settings.loop = app.clock.loop();
+  if (!app.clock.as_fast_as_possible()) app.settings.speed = app.clock.speed();
+  std::string error;
+  if (!save_settings(app.settings_file, app.settings, &error))
+    std::fprintf(stderr, "gyropanel: settings not saved: %s\n", error.c_str());
+
+  if (!app.signalled) app.editor->close_cleanly();  // quit normally: no recovery file left
+
+  app.painter.reset();
+  ImGui_ImplSDLRenderer_Shutdown();
+  ImGui_ImplSDL2_Shutdown();
+  ImGui::DestroyContext();
+  SDL_DestroyRenderer(app.renderer);
+  SDL_DestroyWindow(app.window);
+  app.renderer = nullptr;
+  app.window = nullptr;
+  SDL_Quit();
+}
+
+}  // namespace gyropanel::app

@@ -1,0 +1,42 @@
+#include "gyropanel/window/path_box.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+namespace gyropanel::app {
+
+namespace {
+
+int complete_callback(ImGuiInputTextCallbackData* data) {
+  auto* completion = static_cast<Completion*>(data->UserData);
+  if (data->EventFlag == ImGuiInputTextFlags_CallbackCompletion) {
+    *completion = complete_path(std::string(data->Buf, std::size_t(data->BufTextLen)));
+    data->DeleteChars(0, data->BufTextLen);
+    data->InsertChars(0, completion->completed.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+bool path_box(std::string& path, Completion& completion, std::size_t max_listed) {
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 36.0f);
+  const bool enter = ImGui::InputText("##path", &path,
+                                      ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackCompletion,
+                                      complete_callback, &completion);
+  if (completion.candidates.size() > 1) {
+    ImGui::TextDisabled("%zu matches:", completion.candidates.size());
+    std::size_t shown = 0;
+    for (const auto& c : completion.candidates) {
+      if (++shown > max_listed) {
+        ImGui::TextDisabled("...");
+        break;
+      }
+      ImGui::BulletText("%s", c.c_str());
+    }
+  }
+  return enter;
+}
+
+}  // namespace gyropanel::app

@@ -1,0 +1,224 @@
+// Pixel probes on instruments rendered headless through SDL's software renderer.
+#include <gtest/gtest.h>
+
+#include "gyropanel/model/instruments.hpp"
+#include "support/probe_support.hpp"
+
+namespace gyropanel::test {
+namespace {
+
+using gauges::InstrumentId;
+
+gauges::PanelData with_attitude(double roll, double pitch) {
+  gauges::PanelData d;
+  d.readings.attitude.roll_deg = roll;
+  d.readings.attitude.pitch_deg = pitch;
+  return d;
+}
+
+gauges::PanelData with_heading(double heading) {
+  gauges::PanelData d;
+  d.readings.compass = read_compass(heading);
+  return d;
+}
+
+// The first row (from the top) at column x where the sphere turns from sky to ground.
+int horizon_row(const app::Image& img, int x, int y0, int y1) {
+  for (int y = y0; y < y1; ++y)
+    if (is_ground(img.at(x, y))) return y;
+  return -1;
+}
+
+TEST(AttitudeProbe, LevelFlightHasSkyAboveAndGroundBelow) {
+  const auto img = render_instrument(InstrumentId::Attitude, with_attitude(0, 0), 400, "attitude-level");
+  const Dial d = dial_of(InstrumentId::Attitude);
+  const float rs = gauges::attitude_sphere_radius(d.r);
+  for (float x : {-0.5f, 0.0f, 0.5f}) {
+    EXPECT_TRUE(is_sky(img.at(int(d.cx + x * rs), int(d.cy - 0.4f * rs)))) << x;
+    EXPECT_TRUE(is_ground(img.at(int(d.cx + x * rs), int(d.cy + 0.4f * rs)))) << x;
+  }
+}
+
+TEST(AttitudeProbe, RightBankRaisesTheHorizonOnTheRight) {
+  const auto img = render_instrument(InstrumentId::Attitude, with_attitude(30, 0), 400, "attitude-right-bank");
+  const Dial d = dial_of(InstrumentId::Attitude);
+  const float rs = gauges::attitude_sphere_radius(d.r);
+  // Right of centre, a little above it: ground now (the horizon rose there).
+  EXPECT_TRUE(is_ground(img.at(int(d.cx + 0.5f * rs), int(d.cy - 0.15f * rs))));
+  // Left of centre, a little below it: sky (the horizon sank there).
+  EXPECT_TRUE(is_sky(img.at(int(d.cx - 0.5f * rs), int(d.cy + 0.15f * rs))));
+  const int right = horizon_row(img, int(d.cx + 0.5f * rs), int(d.cy - 0.9f * rs), int(d.cy + 0.9f * rs));
+  const int left = horizon_row(img, int(d.cx - 0.5f * rs), int(d.cy - 0.9f * rs), int(d.cy + 0.9f * rs));
+  ASSERT_GT(right, 0);
+  ASSERT_GT(left, 0);
+  EXPECT_LT(right, left);  // screen y grows downwards: the right end is higher
+  // The slope is the bank: tan(30 deg) over the probe spacing, within a few pixels.
+  EXPECT_NEAR(double(left - right), std::tan(30.0 * 3.14159265 / 180.0) * rs, 4.0);
+}
+
+TEST(AttitudeProbe, LeftBankRaisesTheHorizonOnTheLeft) {
+  const auto img = render_instrument(InstrumentId::Attitude, with_attitude(-30, 0));
+  const Dial d = dial_of(InstrumentId::Attitude);
+  const float rs = gauges::attitude_sphere_radius(d.r);
+  const int right = horizon_row(img, int(d.cx + 0.5f * rs), int(d.cy - 0.9f * rs), int(d.cy + 0.9f * rs));
+  const int left = horizon_row(img, int(d.cx - 0.5f * rs), int(d.cy - 0.9f * rs), int(d.cy + 0.9f * rs));
+  EXPECT_GT(right, left);
+}
+
+TEST(AttitudeProbe, NoseUpPutsSkyAtTheCentre) {
+  const auto img = render_instrument(InstrumentId::Attitude, with_attitude(0, 20), 400, "attitude-nose-up");
+  const Dial d = dial_of(InstrumentId::Attitude);
+  const float rs = gauges::attitude_sphere_radius(d.r);
+  // Just above and below the nose dot (the ladder's 5-degree marks sit at +-0.087 rs).
+  EXPECT_TRUE(is_sky(img.at(int(d.cx), int(d.cy - 0.06f * rs))));
+  EXPECT_TRUE(is_sky(img.at(int(d.cx), int(d.cy + 0.06f * rs))));
+  // The horizon is r sin(20 deg) below the centre (Eq 10); the first ground row lies half
+  // the white horizon line's width (about 5 px here) below it.
+  const int row = horizon_row(img, int(d.cx - 0.45f * rs), int(d.cy - 0.9f * rs), int(d.cy + 0.9f * rs));
+  EXPECT_NEAR(double(row) - d.cy, std::sin(20.0 * 3.14159265 / 180.0) * rs + 2.5, 2.0);
+}
+
+TEST(AttitudeProbe, NoseDownPutsGroundAtTheCentre) {
+  const auto img = render_instrument(InstrumentId::Attitude, with_attitude(0, -20));
+  const Dial d = dial_of(InstrumentId::Attitude);
+  const float rs = gauges::attitude_sphere_radius(d.r);
+  EXPECT_TRUE(is_ground(img.at(int(d.cx), int(d.cy - 0.06f * rs))));
+  EXPECT_TRUE(is_ground(img.at(int(d.cx), int(d.cy + 0.06f * rs))));
+}
+
+TEST(AttitudeProbe, RollsAFullTurnWithoutTumbling) {
+  const Dial d = dial_of(InstrumentId::Attitude);
+  const float rs = gauges::attitude_sphere_radius(d.r);
+  // Inverted: sky below, ground above.
+  const auto inverted = render_instrument(InstrumentId::Attitude, with_attitude(180, 0), 400, "attitude-inverted");
+  EXPECT_TRUE(is_ground(inverted.at(int(d.cx), int(d.cy - 0.4f * rs))));
+  EXPECT_TRUE(is_sky(inverted.at(int(d.cx), int(d.cy + 0.4f * rs))));
+  // Knife edge right (90): sky on the left, ground on the right.
+  const auto knife = render_instrument(InstrumentId::Attitude, with_attitude(90, 0), 400, "attitude-knife-edge");
+  // (Probes clear of the fixed wings at the centre row and of the now vertical ladder.)
+  EXPECT_TRUE(is_sky(knife.at(int(d.cx - 0.42f * rs), int(d.cy + 0.62f * rs))));
+  EXPECT_TRUE(is_ground(knife.at(int(d.cx + 0.42f * rs), int(d.cy + 0.62f * rs))));
+  // 360 and -720 look like level flight.
+  for (double roll : {360.0, -720.0}) {
+    const auto img = render_instrument(InstrumentId::Attitude, with_attitude(roll, 0));
+    EXPECT_TRUE(is_sky(img.at(int(d.cx), int(d.cy - 0.4f * rs)))) << roll;
+    EXPECT_TRUE(is_ground(img.at(int(d.cx), int(d.cy + 0.4f * rs)))) << roll;
+  }
+}
+
+TEST(AttitudeProbe, VerticalPitchShowsOnlySkyOrOnlyGround) {
+  const Dial d = dial_of(InstrumentId::Attitude);
+  const float rs = gauges::attitude_sphere_radius(d.r);
+  for (double roll : {0.0, 45.0}) {
+    const auto up = render_instrument(InstrumentId::Attitude, with_attitude(roll, 90), 400,
+                                      roll == 0 ? "attitude-vertical-up" : "");
+    const auto down = render_instrument(InstrumentId::Attitude, with_attitude(roll, -90));
+    // Probes along the horizon direction, beyond the ladder's lines and labels.
+    const float tx = float(std::cos(roll * 3.14159265 / 180.0)), ty = float(std::sin(roll * 3.14159265 / 180.0));
+    for (float k : {-0.8f, 0.8f}) {
+      const int x = int(d.cx + k * rs * tx), y = int(d.cy - k * rs * ty);
+      EXPECT_TRUE(is_sky(up.at(x, y))) << roll << " " << k;
+      EXPECT_TRUE(is_ground(down.at(x, y))) << roll << " " << k;
+    }
+    for (float y : {-0.3f, 0.3f}) {
+      if (roll != 0.0) continue;
+      EXPECT_TRUE(is_sky(up.at(int(d.cx + 0.75f * rs), int(d.cy + y * rs)))) << y;
+      EXPECT_TRUE(is_ground(down.at(int(d.cx - 0.75f * rs), int(d.cy + y * rs)))) << y;
+    }
+  }
+}
+
+TEST(CompassProbe, SketchNoseAtEastForHeading90) {
+  const Dial d = dial_of(InstrumentId::Compass);
+  const float unit = d.r * 0.72f;  // the sketch's unit length (compass.cpp)
+  const auto east = render_instrument(InstrumentId::Compass, with_heading(90), 400, "compass-090");
+  EXPECT_TRUE(is_symbol(at_polar(east, d, 0.45f * unit, 90.0f)));
+  const auto north = render_instrument(InstrumentId::Compass, with_heading(0), 400, "compass-000");
+  EXPECT_TRUE(is_symbol(at_polar(north, d, 0.45f * unit, 0.0f)));
+  // Heading 180: nothing of the sketch at that point east of the centre.
+  const auto south = render_instrument(InstrumentId::Compass, with_heading(180));
+  EXPECT_FALSE(is_symbol(at_polar(south, d, 0.45f * unit, 90.0f)));
+  // Unwrapped headings from the table: -270 is east as well.
+  const auto unwrapped = render_instrument(InstrumentId::Compass, with_heading(-270));
+  EXPECT_TRUE(is_symbol(at_polar(unwrapped, d, 0.45f * unit, 90.0f)));
+}
+
+TEST(CompassProbe, SmallNeedlePointsOppositeTheNose) {
+  const Dial d = dial_of(InstrumentId::Compass);
+  const auto west = render_instrument(InstrumentId::Compass, with_heading(90));
+  EXPECT_TRUE(is_red(at_polar(west, d, 0.65f * d.r, 270.0f)));
+  EXPECT_FALSE(is_red(at_polar(west, d, 0.65f * d.r, 90.0f)));
+  const auto east = render_instrument(InstrumentId::Compass, with_heading(270));
+  EXPECT_TRUE(is_red(at_polar(east, d, 0.65f * d.r, 90.0f)));
+}
+
+// The dial angle of the white thing crossing the circle of radius dist, by centroid.
+double white_angle(const app::Image& img, const Dial& d, float dist, float from, float to) {
+  double sum = 0, n = 0;
+  for (float a = from; a <= to; a += 0.25f)
+    if (is_white(at_polar(img, d, dist, a))) {
+      sum += a;
+      n += 1;
+    }
+  return n > 0 ? sum / n : 1e9;
+}
+
+TEST(TurnSlipProbe, NeedleOnTheStandardRateMarkAt3DegreesPerSecond) {
+  gauges::PanelData data;
+  data.readings.turn_slip = read_turn_slip(3.0, 0.0, 9.80665);
+  const auto img = render_instrument(InstrumentId::TurnSlip, data, 400, "turn-slip-standard-rate");
+  const Dial d = dial_of(InstrumentId::TurnSlip);
+  const double needle = white_angle(img, d, 0.45f * d.r, -70.0f, 70.0f);
+  // The standard-rate mark, beyond the needle's tip.
+  const float mark_r = gauges::turn_scale_radius(d.r) - 0.14f * d.r;
+  ASSERT_GT(mark_r, gauges::turn_needle_length(d.r));
+  const double mark = white_angle(img, d, mark_r, 5.0f, 40.0f);
+  EXPECT_NEAR(needle, kStandardRateNeedleDeg, 1.0);
+  EXPECT_NEAR(mark, kStandardRateNeedleDeg, 1.0);
+  // Straight flight: the needle is vertical.
+  gauges::PanelData straight;
+  straight.readings.turn_slip = read_turn_slip(0.0, 0.0, 9.80665);
+  const auto img0 = render_instrument(InstrumentId::TurnSlip, straight);
+  EXPECT_NEAR(white_angle(img0, d, 0.45f * d.r, -70.0f, 70.0f), 0.0, 1.0);
+}
+
+TEST(TurnSlipProbe, BallSitsWhereTheReadingSays) {
+  const Dial d = dial_of(InstrumentId::TurnSlip);
+  const ImVec2 c(d.cx, d.cy);
+  const auto tube = gauges::ball_tube(c, d.r);
+  for (double ball : {-1.0, 0.0, 0.6}) {
+    gauges::PanelData data;
+    data.readings.turn_slip.ball = ball;
+    const auto img = render_instrument(InstrumentId::TurnSlip, data);
+    const ImVec2 p = gauges::ball_position(tube, ball);
+    const auto px = img.at(int(p.x), int(p.y));
+    EXPECT_LT(px.r + px.g + px.b, 60) << ball;  // the black ball
+    // And the tube is light where the ball is not (mirror position).
+    if (ball != 0.0) {
+      const ImVec2 q = gauges::ball_position(tube, -ball);
+      const auto qx = img.at(int(q.x), int(q.y));
+      EXPECT_GT(qx.r + qx.g + qx.b, 400) << ball;
+    }
+  }
+}
+
+TEST(RoundGaugeProbe, VsiNeedleAtNineOClockWhenLevel) {
+  const Dial d = dial_of(InstrumentId::Vsi);
+  gauges::PanelData data;
+  const auto img = render_instrument(InstrumentId::Vsi, data, 400, "vsi-zero");
+  EXPECT_NEAR(white_angle(img, d, 0.5f * d.r, 250.0f, 290.0f), 270.0, 1.0);
+}
+
+TEST(RoundGaugeProbe, AltimeterPointersForThreeThousandFeet) {
+  const Dial d = dial_of(InstrumentId::Altimeter);
+  gauges::PanelData data;
+  data.readings.altimeter = read_altimeter(3000.0 * 0.3048 + 250.0 * 0.3048);  // 3 250 ft
+  const auto img = render_instrument(InstrumentId::Altimeter, data, 400, "altimeter-3250");
+  // Long pointer at 250 ft = 90 degrees; the short one at 3 250 / 10 000 of a turn = 117.
+  // (At 0.765 r: beyond the digits, inside the ticks.)
+  EXPECT_NEAR(white_angle(img, d, 0.765f * d.r, 45.0f, 100.0f), 90.0, 1.5);
+  EXPECT_NEAR(white_angle(img, d, 0.40f * d.r, 100.0f, 135.0f), 117.0, 2.0);
+}
+
+}  // namespace
+}  // namespace gyropanel::test

@@ -1,0 +1,345 @@
+// The cockpit's own window code (cockpit_window.cpp) driven through SDL's dummy video driver,
+// which needs no display: events go through SDL's queue and the very handlers and frame loop
+// that `gyropanel` runs. A file dropped on the window, a display change with a new DPI, a
+// resize, closing and the settings it leaves.
+#include "gyropanel/window/cockpit_window.hpp"
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "gyropanel/session/settings.hpp"
+#include "support/test_support.hpp"
+
+namespace gyropanel::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Sets an environment variable for one test and puts the old value back.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const std::string& value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    ::setenv(name, value.c_str(), 1);
+  }
+  ~ScopedEnv() {
+    if (old_) ::setenv(name_, old_->c_str(), 1);
+    else ::unsetenv(name_);
+  }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+double flight_duration_s(const std::string& path) {
+  std::vector<Diagnostic> diagnostics;
+  const std::optional<FlightPlan> plan = read_flight(path, &diagnostics);
+  EXPECT_TRUE(plan) << path;
+  return plan ? plan->total_duration_s() : -1.0;
+}
+
+class CockpitWindow : public testing::Test {
+ protected:
+  void SetUp() override {
+    static int counter = 0;
+    dir_ = fs::temp_directory_path() /
+           ("gyropanel-window-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    for (const char* name : {"flight1.csv", "flight2.csv"})
+      fs::copy_file(test::flight_path(name), dir_ / name);
+    app_.settings_file = (dir_ / "config" / "gyropanel" / "settings.toml").string();
+    app_.sim.steps_per_maneuver = 200;  // the pictures need no more; the tests stay quick
+  }
+  void TearDown() override {
+    if (app_.window) close_window(app_, loop_);
+    app_.editor.reset();
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+    fs::remove_all(state_dir_, ec);
+  }
+
+  // Loads `flight` (empty: the built-in flight 1) and opens the window on the dummy driver.
+  void open(const std::string& flight = "") {
+    ASSERT_EQ(load_first_flight(app_, flight), 0);
+    ASSERT_EQ(open_window(app_, loop_), 0) << SDL_GetError();
+    ASSERT_NE(app_.window, nullptr);
+    ASSERT_NE(app_.renderer, nullptr);
+  }
+
+  // Frames until done() holds, at most `limit` of them (60 a second): false if it never did.
+  bool frames_until(const std::function<bool()>& done, int limit = 600) {
+    for (int i = 0; i < limit; ++i) {
+      run_frame(app_, loop_);
+      if (done()) return true;
+    }
+    return false;
+  }
+  void frames(int n) {
+    for (int i = 0; i < n; ++i) run_frame(app_, loop_);
+  }
+
+  // What SDL's X11 and Wayland back ends send when a file is dropped on the window.
+  void drop(const std::string& path) {
+    SDL_Event e{};
+    e.type = SDL_DROPFILE;
+    e.drop.file = SDL_strdup(path.c_str());  // freed by the frame loop, as SDL's own are
+    e.drop.windowID = SDL_GetWindowID(app_.window);
+    ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
+  }
+  void window_event(Uint8 what) {
+    SDL_Event e{};
+    e.type = SDL_WINDOWEVENT;
+    e.window.event = what;
+    e.window.windowID = SDL_GetWindowID(app_.window);
+    ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
+  }
+
+  void push_key(Uint32 type, SDL_Keycode sym, Uint16 mod) {
+    SDL_Event e{};
+    e.type = type;
+    e.key.windowID = SDL_GetWindowID(app_.window);
+    e.key.state = type == SDL_KEYDOWN ? SDL_PRESSED : SDL_RELEASED;
+    e.key.keysym.sym = sym;
+    e.key.keysym.scancode = SDL_GetScancodeFromKey(sym);
+    e.key.keysym.mod = mod;
+    ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
+  }
+  // Held down across frames, as a person presses a key.
+  void key(SDL_Keycode sym, Uint16 mod = KMOD_NONE) {
+    push_key(SDL_KEYDOWN, sym, mod);
+    frames(2);
+    push_key(SDL_KEYUP, sym, mod);
+    frames(2);
+  }
+  // Pressed and released between two frames, as a quick tap or xdotool does it.
+  void tap(SDL_Keycode sym, Uint16 mod = KMOD_NONE) {
+    push_key(SDL_KEYDOWN, sym, mod);
+    push_key(SDL_KEYUP, sym, mod);
+    frames(3);
+  }
+  // Text as the keyboard's SDL_TEXTINPUT events bring it, in pieces that fit one event.
+  void type(const std::string& text, bool then_a_frame = true) {
+    SDL_Event e{};
+    constexpr std::size_t kPiece = sizeof e.text.text - 1;  // ASCII here: never half a character
+    for (std::size_t at = 0; at < text.size(); at += kPiece) {
+      e.type = SDL_TEXTINPUT;
+      e.text.windowID = SDL_GetWindowID(app_.window);
+      SDL_strlcpy(e.text.text, text.substr(at, kPiece).c_str(), sizeof e.text.text);
+      ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
+    }
+    if (then_a_frame) frames(2);
+  }
+
+  bool flying(const std::string& name) const { return app_.session && app_.session->source == name; }
+  std::string title() const { return SDL_GetWindowTitle(app_.window); }
+  std::string path(const char* name) const { return (dir_ / name).string(); }
+
+  ScopedEnv driver_{"SDL_VIDEODRIVER", "dummy"};
+  ScopedEnv scale_{"GYROPANEL_UI_SCALE", "1"};
+  // Recovery files of this process only: another test's must not be offered here.
+  const fs::path state_dir_ = fs::temp_directory_path() / ("gyropanel-window-state-" + std::to_string(::getpid()));
+  ScopedEnv state_{"XDG_STATE_HOME", state_dir_.string()};
+  fs::path dir_;
+  Cockpit app_;
+  FrameLoop loop_;
+};
+
+TEST_F(CockpitWindow, ADroppedTableBecomesTheFlightAndTheReplayStartsAgain) {
+  open();
+  frames(3);
+  ASSERT_TRUE(flying("flight1.csv (built-in)"));
+  app_.clock.seek(600.0);
+  drop(path("flight2.csv"));
+  ASSERT_TRUE(frames_until([&] { return flying("flight2.csv"); }));
+  EXPECT_EQ(app_.editor->doc().file_path(), path("flight2.csv"));
+  EXPECT_NEAR(app_.session->duration_s(), flight_duration_s(path("flight2.csv")), 1e-9);
+  EXPECT_NE(app_.session->duration_s(), flight_duration_s(path("flight1.csv")));
+  EXPECT_LT(app_.clock.time(), 1.0);  // a new table replays from the start
+  EXPECT_NE(title().find("flight2.csv"), std::string::npos) << title();
+  ASSERT_FALSE(app_.settings.recent_files.empty());
+  EXPECT_EQ(app_.settings.recent_files.front(), path("flight2.csv"));
+}
+
+TEST_F(CockpitWindow, ADroppedFileThatCannotBeReadChangesNothingAndSaysWhy) {
+  open();
+  frames(2);
+  std::ofstream(path("picture.png"), std::ios::binary) << std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16);
+  drop(path("picture.png"));
+  frames(2);
+  EXPECT_TRUE(flying("flight1.csv (built-in)"));
+  EXPECT_TRUE(app_.editor->is_builtin());
+  EXPECT_EQ(app_.error_title, "Cannot open " + path("picture.png"));
+  ASSERT_FALSE(app_.error_lines.empty());
+  EXPECT_NE(app_.error_lines.front().find("binary"), std::string::npos) << app_.error_lines.front();
+
+  drop(path("no-such-file.csv"));
+  frames(2);
+  EXPECT_TRUE(flying("flight1.csv (built-in)"));
+  EXPECT_EQ(app_.error_title, "Cannot open " + path("no-such-file.csv"));
+}
+
+TEST_F(CockpitWindow, ADroppedTableWithErrorsOpensInTheEditorAndThePanelKeepsItsFlight) {
+  open();
+  frames(2);
+  std::ofstream(path("broken.csv")) << "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n100,0,90,-2\n";
+  drop(path("broken.csv"));
+  frames(3);
+  EXPECT_EQ(app_.editor->name(), "broken.csv");
+  EXPECT_FALSE(app_.editor->has_valid_plan());
+  EXPECT_TRUE(flying("flight1.csv (built-in)"));  // the last valid flight
+  EXPECT_TRUE(app_.settings.show_side_pane);      // the table, with its errors, is shown
+}
+
+TEST_F(CockpitWindow, DroppingOverUnsavedEditsAsksFirstAndKeepsThem) {
+  open(path("flight1.csv"));
+  frames(2);
+  ASSERT_TRUE(app_.editor->set_cell(2, 1, "130"));
+  ASSERT_TRUE(app_.editor->dirty());
+  drop(path("flight2.csv"));
+  frames(3);
+  EXPECT_EQ(app_.editor->name(), "flight1.csv");
+  EXPECT_TRUE(app_.editor->dirty());
+  EXPECT_EQ(app_.unsaved_pending.step, Cockpit::Step::Open);
+  EXPECT_EQ(app_.unsaved_pending.path, path("flight2.csv"));
+  EXPECT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));  // the question is up
+}
+
+TEST_F(CockpitWindow, TheOpenBoxCompletesWithTabAndOpensWithEnter) {
+  open();
+  frames(2);
+  key(SDLK_o, KMOD_LCTRL);
+  ASSERT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
+  type((dir_ / "fli").string());
+  key(SDLK_TAB);
+  EXPECT_EQ(app_.open_path, (dir_ / "flight").string());  // the common part of flight1/flight2
+  EXPECT_EQ(app_.completion.candidates.size(), 2u);
+  type("2.csv");
+  key(SDLK_RETURN);
+  ASSERT_TRUE(frames_until([&] { return flying("flight2.csv"); }));
+  EXPECT_FALSE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
+}
+
+TEST_F(CockpitWindow, QuickTapsReachTheOpenBoxAsWell) {
+  open();
+  frames(2);
+  tap(SDLK_o, KMOD_LCTRL);
+  ASSERT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
+  type((dir_ / "fli").string());
+  tap(SDLK_TAB);
+  EXPECT_EQ(app_.open_path, (dir_ / "flight").string());
+  type("2.csv");
+  tap(SDLK_RETURN);
+  ASSERT_TRUE(frames_until([&] { return flying("flight2.csv"); }));
+}
+
+TEST_F(CockpitWindow, TheLastLetterAndEnterInOneFrameOpenTheWholePath) {
+  open();
+  frames(2);
+  tap(SDLK_o, KMOD_LCTRL);
+  type((dir_ / "flight2.cs").string());
+  type("v", false);  // typed fast: the letter and Enter reach the same frame
+  tap(SDLK_RETURN);
+  EXPECT_EQ(app_.open_path, (dir_ / "flight2.csv").string());
+  EXPECT_TRUE(frames_until([&] { return flying("flight2.csv"); }));
+}
+
+TEST_F(CockpitWindow, AJumpToAManeuverShowsThatManeuver) {
+  open();
+  frames(2);
+  key(SDLK_SPACE);  // paused: the time stays where the jump put it
+  ASSERT_FALSE(app_.clock.playing());
+  for (int n : {4, 2, 7}) {
+    key(SDLK_0 + n);
+    EXPECT_DOUBLE_EQ(app_.clock.time(), app_.session->maneuver_start_s(n)) << n;
+    EXPECT_EQ(gauges::panel_data_at(*app_.session->trajectory, app_.clock.time()).clock.maneuver, n);
+  }
+}
+
+TEST_F(CockpitWindow, ADisplayChangeWithANewDpiRedrawsTheFacesOnceAtTheNewScale) {
+  open();
+  frames(3);
+  SdlFaceCache& cache = app_.painter->cache();
+  const std::size_t faces = cache.size();
+  ASSERT_GE(faces, 12u);  // every instrument of the panel
+  const std::uint64_t drawn = cache.renders();
+  frames(3);
+  EXPECT_EQ(cache.renders(), drawn);  // steady frames copy the faces
+  const float padding = ImGui::GetStyle().WindowPadding.x;
+
+  window_event(SDL_WINDOWEVENT_DISPLAY_CHANGED);  // moved to a display of the same DPI
+  frames(2);
+  EXPECT_EQ(cache.renders(), drawn);
+  EXPECT_FLOAT_EQ(app_.ui_scale, 1.0f);
+
+  ScopedEnv hidpi("GYROPANEL_UI_SCALE", "2");  // the DPI the new display reports
+  window_event(SDL_WINDOWEVENT_DISPLAY_CHANGED);
+  frames(1);
+  EXPECT_FLOAT_EQ(app_.ui_scale, 2.0f);
+  EXPECT_FLOAT_EQ(app_.ui_px(), 30.0f);
+  EXPECT_FLOAT_EQ(ImGui::GetStyle().WindowPadding.x, 2.0f * padding);
+  EXPECT_GE(cache.renders(), drawn + faces);  // every face drawn again, with the new fonts
+  const std::uint64_t redrawn = cache.renders();
+  frames(3);
+  EXPECT_EQ(cache.renders(), redrawn);  // and cached again
+}
+
+TEST_F(CockpitWindow, AResizeRedrawsTheFacesOnce) {
+  open();
+  frames(3);
+  SdlFaceCache& cache = app_.painter->cache();
+  const std::uint64_t drawn = cache.renders();
+  SDL_SetWindowSize(app_.window, 900, 640);
+  frames(2);
+  int w = 0, h = 0;
+  SDL_GetRendererOutputSize(app_.renderer, &w, &h);
+  ASSERT_EQ(w, 900);
+  ASSERT_EQ(h, 640);
+  EXPECT_GT(cache.renders(), drawn);
+  const std::uint64_t redrawn = cache.renders();
+  frames(3);
+  EXPECT_EQ(cache.renders(), redrawn);
+}
+
+TEST_F(CockpitWindow, MinimisedItDrawsNothing) {
+  open();
+  frames(2);
+  const long long drawn = loop_.frames;
+  window_event(SDL_WINDOWEVENT_MINIMIZED);
+  frames(3);
+  EXPECT_TRUE(loop_.minimized);
+  EXPECT_EQ(loop_.frames, drawn);
+  window_event(SDL_WINDOWEVENT_RESTORED);
+  // An event pushed after SDL's last pump is seen one poll later (its poll sentinel).
+  frames(3);
+  EXPECT_FALSE(loop_.minimized);
+  EXPECT_GE(loop_.frames, drawn + 2);
+}
+
+TEST_F(CockpitWindow, ClosingTheWindowQuitsAndRemembersItsSize) {
+  open();
+  frames(2);
+  SDL_SetWindowSize(app_.window, 1000, 700);
+  frames(1);
+  window_event(SDL_WINDOWEVENT_CLOSE);
+  frames(1);
+  EXPECT_TRUE(app_.quit);
+  close_window(app_, loop_);
+  const Settings saved = load_settings(app_.settings_file);
+  EXPECT_EQ(saved.window_width, 1000);
+  EXPECT_EQ(saved.window_height, 700);
+}
+
+}  // namespace
+}  // namespace gyropanel::app
