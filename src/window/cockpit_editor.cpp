@@ -19,38 +19,34 @@ namespace gyropanel::app {
 
 bool Cockpit::open_flight(const std::string& path, bool remember, bool builtin) {
   if (builtin) {
-    if (!editor->open_builtin(path)) {
-      error_title = "Cannot open " + path;
-      error_lines = {path + " is not a built-in flight"};
-      error_requested = true;
+    if (!editor_pane.editor->open_builtin(path)) {
+      dialogs.show_error("Cannot open " + path, {path + " is not a built-in flight"});
       return false;
     }
   } else {
-    const EditorSession::OpenResult r = editor->open(path);
+    const EditorSession::OpenResult r = editor_pane.editor->open(path);
     if (!r.ok) {
-      error_title = "Cannot open " + path;
-      error_lines = {r.message};
-      error_requested = true;
+      dialogs.show_error("Cannot open " + path, {r.message});
       return false;
     }
   }
-  table_ui.reset();
-  if (!editor->has_valid_plan()) {
-    settings.show_side_pane = true;
+  editor_pane.table_ui.reset();
+  if (!editor_pane.editor->has_valid_plan()) {
+    prefs.settings.show_side_pane = true;
     pane_tab_request = "Table";
-    set_status(editor->name() + " has errors: fix them in the table (the panel keeps the previous flight)");
+    editor_pane.set_status(editor_pane.editor->name() + " has errors: fix them in the table (the panel keeps the previous flight)");
   } else {
-    set_status("Opened " + editor->name());
+    editor_pane.set_status("Opened " + editor_pane.editor->name());
   }
-  if (remember && editor->has_file()) add_recent_file(settings, editor->doc().file_path());
+  if (remember && editor_pane.editor->has_file()) add_recent_file(prefs.settings, editor_pane.editor->doc().file_path());
   return true;
 }
 
 void Cockpit::guarded(Pending p) {
   if (p.step == Step::None) return;
-  if (editor && editor->dirty()) {
-    unsaved_pending = std::move(p);
-    unsaved_prompt_requested = true;
+  if (editor_pane.editor && editor_pane.editor->dirty()) {
+    dialogs.unsaved.pending = std::move(p);
+    dialogs.unsaved.requested = true;
     return;
   }
   run(p);
@@ -63,103 +59,103 @@ void Cockpit::run(const Pending& p) {
     case Step::Open: open_flight(p.path, p.remember); break;
     case Step::OpenBuiltin: open_flight(p.path, false, true); break;
     case Step::New:
-      editor->new_from_template();
-      table_ui.reset();
-      settings.show_side_pane = true;
+      editor_pane.editor->new_from_template();
+      editor_pane.table_ui.reset();
+      prefs.settings.show_side_pane = true;
       pane_tab_request = "Table";
-      set_status("A new flight from the template: edit it, then Save As");
+      editor_pane.set_status("A new flight from the template: edit it, then Save As");
       break;
   }
 }
 
 bool Cockpit::save(const Pending& then) {
-  if (!editor->has_file()) {  // the built-in flight or a new one: choose a file
-    after_save_as = then;
-    save_as_requested = true;
+  if (!editor_pane.editor->has_file()) {  // the built-in flight or a new one: choose a file
+    dialogs.save_as.then = then;
+    dialogs.save_as.requested = true;
     return false;
   }
-  const SaveResult r = editor->save();
+  const SaveResult r = editor_pane.editor->save();
   if (!r.ok) {
-    error_title = "Cannot save " + editor->name();
-    error_lines = {r.message};
-    error_requested = true;
-    set_status(r.message);
+    dialogs.show_error("Cannot save " + editor_pane.editor->name(), {r.message});
+    editor_pane.set_status(r.message);
     return false;
   }
   const auto base = [](const std::string& p) { return std::filesystem::path(p).filename().string(); };
-  set_status("Saved " + base(r.saved_path) +
+  editor_pane.set_status("Saved " + base(r.saved_path) +
              (r.backup_path.empty() ? "" : " (the previous version is " + base(r.backup_path) + ")"));
   run(then);
   return true;
 }
 
 bool Cockpit::save_as(const std::string& path) {
-  const SaveResult r = editor->save_as(path);
+  const SaveResult r = editor_pane.editor->save_as(path);
   if (!r.ok) {
-    save_as_error = r.message;
-    set_status(r.message);
+    dialogs.save_as.error = r.message;
+    editor_pane.set_status(r.message);
     return false;
   }
-  save_as_error.clear();
-  add_recent_file(settings, path);
-  set_status("Saved " + r.saved_path);
-  const Pending then = std::exchange(after_save_as, Pending{});
+  dialogs.save_as.error.clear();
+  add_recent_file(prefs.settings, path);
+  editor_pane.set_status("Saved " + r.saved_path);
+  const Pending then = std::exchange(dialogs.save_as.then, Pending{});
   run(then);
   return true;
 }
 
 void Cockpit::undo() {
-  const std::string label = editor->history().undo_label();
-  if (editor->undo()) set_status("Undone: " + label);
+  const std::string label = editor_pane.editor->history().undo_label();
+  if (editor_pane.editor->undo()) editor_pane.set_status("Undone: " + label);
 }
 
 void Cockpit::redo() {
-  const std::string label = editor->history().redo_label();
-  if (editor->redo()) set_status("Redone: " + label);
+  const std::string label = editor_pane.editor->history().redo_label();
+  if (editor_pane.editor->redo()) editor_pane.set_status("Redone: " + label);
 }
 
-void Cockpit::set_status(std::string text) {
+void EditorPane::set_status(std::string text) {
   status = std::move(text);
   status_until = (ImGui::GetCurrentContext() ? ImGui::GetTime() : 0.0) + 6.0;
 }
 
-void Cockpit::adopt(SimResult&& r) {
+void Replay::adopt(SimResult&& r, const std::string& flight_name) {
   const bool fresh = r.tag == EditorSession::kNewTable;
-  adopt_result(std::move(r), session, clock, editor->name());
+  adopt_result(std::move(r), session, clock, flight_name);
   if (fresh) clock.play();
 }
 
 void Cockpit::update_editor() {
-  editor->tick(std::chrono::steady_clock::now());
-  if (std::optional<SimResult> r = editor->take_result()) adopt(std::move(*r));
-  if (editor->take_reloaded()) set_status(editor->name() + " was changed on disk: reloaded");
-  const std::string title = editor->window_title();
-  if (window && title != shown_title) {
-    SDL_SetWindowTitle(window, title.c_str());
-    shown_title = title;
-  }
+  editor_pane.editor->tick(std::chrono::steady_clock::now());
+  if (std::optional<SimResult> r = editor_pane.editor->take_result()) replay.adopt(std::move(*r), editor_pane.editor->name());
+  if (editor_pane.editor->take_reloaded()) editor_pane.set_status(editor_pane.editor->name() + " was changed on disk: reloaded");
+  display.set_title(editor_pane.editor->window_title());
 }
 
 float Cockpit::side_pane_width(float ww) const {
-  if (!settings.show_side_pane) return 0.0f;
-  const float splitter = std::round(8.0f * ui_scale);
-  const float w = std::clamp(float(settings.side_pane_width), 260.0f, std::max(260.0f, ww - 240.0f));
+  if (!prefs.settings.show_side_pane) return 0.0f;
+  const float splitter = std::round(8.0f * display.ui_scale);
+  const float w = std::clamp(float(prefs.settings.side_pane_width), 260.0f, std::max(260.0f, ww - 240.0f));
   return std::min(w + splitter, ww - 40.0f);
 }
 
-bool Cockpit::escape_pressed() {
+bool Dialogs::escape_pressed() {
   if (ImGui::IsWindowAppearing()) return false;  // the key that opened this dialog
   const bool pressed = key_escape || ImGui::IsKeyPressed(SDL_SCANCODE_ESCAPE, false);
   if (pressed) key_escape = false;
   return pressed;
 }
 
-bool Cockpit::enter_pressed() {
+bool Dialogs::enter_pressed() {
   if (ImGui::IsWindowAppearing()) return false;
   const bool pressed = key_enter || ImGui::IsKeyPressed(SDL_SCANCODE_RETURN, false) ||
                        ImGui::IsKeyPressed(SDL_SCANCODE_KP_ENTER, false);
   if (pressed) key_enter = false;
   return pressed;
+}
+
+void Dialogs::show_error(std::string title, std::vector<std::string> lines) {
+  error.title = std::move(title);
+  error.lines = std::move(lines);
+  error.requested = true;
 }
 
 // ---------------------------------------------------------------- dialogs
@@ -193,17 +189,17 @@ std::string doing(const Cockpit::Pending& p) {
 }
 
 void unsaved_dialog(Cockpit& app) {
-  if (app.unsaved_prompt_requested && !any_popup()) {
-    app.unsaved_prompt_requested = false;
+  if (app.dialogs.unsaved.requested && !any_popup()) {
+    app.dialogs.unsaved.requested = false;
     ImGui::OpenPopup(kUnsavedPopup);
   }
   centre_next();
   if (!ImGui::BeginPopupModal(kUnsavedPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::Text("%s has unsaved changes.", app.editor->name().c_str());
-  ImGui::Text("Save them %s?", doing(app.unsaved_pending).c_str());
+  ImGui::Text("%s has unsaved changes.", app.editor_pane.editor->name().c_str());
+  ImGui::Text("Save them %s?", doing(app.dialogs.unsaved.pending).c_str());
   ImGui::Separator();
-  const Cockpit::Pending p = app.unsaved_pending;
-  if (ImGui::Button("Save") || app.enter_pressed()) {
+  const Cockpit::Pending p = app.dialogs.unsaved.pending;
+  if (ImGui::Button("Save") || app.dialogs.enter_pressed()) {
     ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
     app.save(p);  // then runs p; without a file it asks where first
@@ -217,7 +213,7 @@ void unsaved_dialog(Cockpit& app) {
     return;
   }
   ImGui::SameLine();
-  if (ImGui::Button("Cancel") || app.escape_pressed()) ImGui::CloseCurrentPopup();
+  if (ImGui::Button("Cancel") || app.dialogs.escape_pressed()) ImGui::CloseCurrentPopup();
   ImGui::EndPopup();
 }
 
@@ -230,42 +226,42 @@ std::string default_save_path(const EditorSession& ed) {
 }
 
 void save_as_dialog(Cockpit& app) {
-  if (app.save_as_requested && !any_popup()) {
-    app.save_as_requested = false;
-    app.save_as_path = default_save_path(*app.editor);
-    app.save_as_confirm.clear();
-    app.completion = {};
-    app.save_as_error.clear();
+  if (app.dialogs.save_as.requested && !any_popup()) {
+    app.dialogs.save_as.requested = false;
+    app.dialogs.save_as.path = default_save_path(*app.editor_pane.editor);
+    app.dialogs.save_as.confirm.clear();
+    app.dialogs.open.completion = {};
+    app.dialogs.save_as.error.clear();
     ImGui::OpenPopup(kSaveAsPopup);
   }
   centre_next(0.35f);
   if (!ImGui::BeginPopupModal(kSaveAsPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ImGui::TextUnformatted("Save the table to (Tab completes):");
-  bool go = path_box(app.save_as_path, app.completion, 8);
+  bool go = path_box(app.dialogs.save_as.path, app.dialogs.open.completion, 8);
   std::error_code ec;
-  const bool exists = !app.save_as_path.empty() && std::filesystem::exists(app.save_as_path, ec) &&
-                      app.save_as_path != app.editor->doc().file_path();
-  if (exists && app.save_as_confirm == app.save_as_path)
+  const bool exists = !app.dialogs.save_as.path.empty() && std::filesystem::exists(app.dialogs.save_as.path, ec) &&
+                      app.dialogs.save_as.path != app.editor_pane.editor->doc().file_path();
+  if (exists && app.dialogs.save_as.confirm == app.dialogs.save_as.path)
     ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "%s exists: Save again to replace it (it is kept as .bak).",
-                       app.save_as_path.c_str());
-  if (!app.save_as_error.empty()) {
+                       app.dialogs.save_as.path.c_str());
+  if (!app.dialogs.save_as.error.empty()) {
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 36.0f);
-    ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", app.save_as_error.c_str());
+    ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", app.dialogs.save_as.error.c_str());
     ImGui::PopTextWrapPos();
   }
   ImGui::Separator();
   if (ImGui::Button("Save")) go = true;
   ImGui::SameLine();
-  const bool cancel = ImGui::Button("Cancel") || app.escape_pressed();
-  if (go && !app.save_as_path.empty()) {
-    if (exists && app.save_as_confirm != app.save_as_path) {
-      app.save_as_confirm = app.save_as_path;  // ask once
-    } else if (app.save_as(app.save_as_path)) {
+  const bool cancel = ImGui::Button("Cancel") || app.dialogs.escape_pressed();
+  if (go && !app.dialogs.save_as.path.empty()) {
+    if (exists && app.dialogs.save_as.confirm != app.dialogs.save_as.path) {
+      app.dialogs.save_as.confirm = app.dialogs.save_as.path;  // ask once
+    } else if (app.save_as(app.dialogs.save_as.path)) {
       ImGui::CloseCurrentPopup();
     }
   }
   if (cancel) {
-    app.after_save_as = {};
+    app.dialogs.save_as.then = {};
     ImGui::CloseCurrentPopup();
   }
   ImGui::EndPopup();
@@ -281,44 +277,44 @@ std::string local_time(std::int64_t unix_ns) {
 }
 
 void recovery_dialog(Cockpit& app) {
-  if (app.recovery_offers.empty()) return;
+  if (app.dialogs.recovery_offers.empty()) return;
   if (!ImGui::IsPopupOpen(kRecoveryPopup)) {
     if (any_popup()) return;
     ImGui::OpenPopup(kRecoveryPopup);
   }
   centre_next();
   if (!ImGui::BeginPopupModal(kRecoveryPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  const RecoveryEntry& e = app.recovery_offers.front();
+  const RecoveryEntry& e = app.dialogs.recovery_offers.front();
   ImGui::TextUnformatted("gyropanel did not quit normally last time.");
   if (e.document_path.empty())
     ImGui::Text("A new flight that was never saved was being edited.");
   else
     ImGui::Text("%s had unsaved edits.", e.document_path.c_str());
   ImGui::Text("They were written aside at %s.", local_time(e.written_unix_ns).c_str());
-  if (app.recovery_offers.size() > 1)
-    ImGui::TextDisabled("(%zu more after this one)", app.recovery_offers.size() - 1);
+  if (app.dialogs.recovery_offers.size() > 1)
+    ImGui::TextDisabled("(%zu more after this one)", app.dialogs.recovery_offers.size() - 1);
   ImGui::Separator();
   if (ImGui::Button("Restore")) {
-    app.editor->restore(e);
-    app.table_ui.reset();
-    app.settings.show_side_pane = true;
+    app.editor_pane.editor->restore(e);
+    app.editor_pane.table_ui.reset();
+    app.prefs.settings.show_side_pane = true;
     app.pane_tab_request = "Table";
-    app.set_status("Restored the unsaved edits of " + app.editor->name() + ": save them to keep them");
+    app.editor_pane.set_status("Restored the unsaved edits of " + app.editor_pane.editor->name() + ": save them to keep them");
     // The others stay on disk for the next start: restoring another would drop these edits.
-    app.recovery_offers.clear();
+    app.dialogs.recovery_offers.clear();
     ImGui::CloseCurrentPopup();
   }
   ImGui::SameLine();
   if (ImGui::Button("Discard")) {
     EditorSession::decline(e);
-    app.recovery_offers.erase(app.recovery_offers.begin());
+    app.dialogs.recovery_offers.erase(app.dialogs.recovery_offers.begin());
     ImGui::CloseCurrentPopup();
   }
   ImGui::EndPopup();
 }
 
 void disk_dialogs(Cockpit& app) {
-  EditorSession& ed = *app.editor;
+  EditorSession& ed = *app.editor_pane.editor;
   const EditorSession::DiskNotice n = ed.disk_notice();
   const char* id = n == EditorSession::DiskNotice::ChangedWhileDirty ? kDiskPopup
                    : n == EditorSession::DiskNotice::Removed         ? kRemovedPopup
@@ -331,13 +327,13 @@ void disk_dialogs(Cockpit& app) {
     ImGui::TextUnformatted("and the table here has unsaved edits.");
     ImGui::Separator();
     if (ImGui::Button("Reload the file (drop my edits)")) {
-      if (ed.reload_from_disk()) app.set_status("Reloaded " + ed.name());
+      if (ed.reload_from_disk()) app.editor_pane.set_status("Reloaded " + ed.name());
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Keep my edits") || app.escape_pressed()) {
+    if (ImGui::Button("Keep my edits") || app.dialogs.escape_pressed()) {
       ed.keep_edits();
-      app.set_status("Kept your edits: saving replaces the file on disk");
+      app.editor_pane.set_status("Kept your edits: saving replaces the file on disk");
       ImGui::CloseCurrentPopup();
     }
     ImGui::EndPopup();
@@ -346,7 +342,7 @@ void disk_dialogs(Cockpit& app) {
   if (ImGui::BeginPopupModal(kRemovedPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("%s was deleted or renamed.", ed.doc().file_path().c_str());
     ImGui::TextUnformatted("The table stays in the editor; Save writes the file again.");
-    if (ImGui::Button("OK") || app.escape_pressed() || app.enter_pressed()) {
+    if (ImGui::Button("OK") || app.dialogs.escape_pressed() || app.dialogs.enter_pressed()) {
       ed.dismiss_notice();
       ImGui::CloseCurrentPopup();
     }
@@ -357,7 +353,7 @@ void disk_dialogs(Cockpit& app) {
     ImGui::Text("%s was changed on disk, and it is no longer a text table:", ed.doc().file_path().c_str());
     ImGui::TextUnformatted(ed.disk_problem().c_str());
     ImGui::TextUnformatted("The table stays in the editor; Save writes it back as UTF-8 text.");
-    if (ImGui::Button("OK") || app.escape_pressed() || app.enter_pressed()) {
+    if (ImGui::Button("OK") || app.dialogs.escape_pressed() || app.dialogs.enter_pressed()) {
       ed.dismiss_notice();
       ImGui::CloseCurrentPopup();
     }

@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include "gyropanel/window/cockpit.hpp"
+#include "gyropanel/window/editor_panel.hpp"
 #include "gyropanel/model/embedded.hpp"
 #include "gyropanel/window/path_box.hpp"
 
@@ -30,7 +31,7 @@ std::string clock_label(double t) {
 }
 
 void timeline(Cockpit& app, float height) {
-  const FlightSession& s = *app.session;
+  const FlightSession& s = *app.replay.session;
   const double dur = std::max(1e-9, s.duration_s());
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 p = ImGui::GetCursorScreenPos();
@@ -41,12 +42,12 @@ void timeline(Cockpit& app, float height) {
   const float x0 = p.x + pad, x1 = p.x + w - pad;
   const auto x_of = [&](double t) { return x0 + float(t / dur) * (x1 - x0); };
   const auto t_of = [&](float x) { return std::clamp(double((x - x0) / (x1 - x0)) * dur, 0.0, dur); };
-  if (ImGui::IsItemActive()) app.clock.seek(t_of(ImGui::GetIO().MousePos.x));  // scrub
+  if (ImGui::IsItemActive()) app.replay.clock.seek(t_of(ImGui::GetIO().MousePos.x));  // scrub
 
   const float track_y = p.y + height * 0.68f;
   dl->AddRectFilled(ImVec2(p.x, p.y), ImVec2(p.x + w, p.y + height), IM_COL32(25, 26, 29, 255), 4.0f);
   dl->AddRectFilled(ImVec2(x0, track_y - 3), ImVec2(x1, track_y + 3), IM_COL32(70, 72, 78, 255), 3.0f);
-  dl->AddRectFilled(ImVec2(x0, track_y - 3), ImVec2(x_of(app.clock.time()), track_y + 3),
+  dl->AddRectFilled(ImVec2(x0, track_y - 3), ImVec2(x_of(app.replay.clock.time()), track_y + 3),
                     IM_COL32(255, 170, 30, 255), 3.0f);
   // A tick and a label for each maneuver.
   const int n = s.plan().maneuver_count();
@@ -64,7 +65,7 @@ void timeline(Cockpit& app, float height) {
       dl->AddText(ImVec2(x + 3, label_y), IM_COL32(220, 220, 220, 255), label);
   }
   // The play head.
-  const float hx = x_of(app.clock.time());
+  const float hx = x_of(app.replay.clock.time());
   dl->AddTriangleFilled(ImVec2(hx - 6, track_y - 11), ImVec2(hx + 6, track_y - 11), ImVec2(hx, track_y - 2),
                         IM_COL32(255, 255, 255, 255));
   if (hovered) {
@@ -87,8 +88,8 @@ void replay_bar(Cockpit& app) {
   ImGui::Begin("##replay", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoFocusOnAppearing);
-  timeline(app, timeline_h(app.ui_px()));
-  ReplayClock& c = app.clock;
+  timeline(app, timeline_h(app.display.ui_px()));
+  ReplayClock& c = app.replay.clock;
   if (ImGui::Button("|<")) c.seek(0.0);
   ImGui::SameLine();
   if (ImGui::Button("<")) c.step(-1);
@@ -115,7 +116,7 @@ void replay_bar(Cockpit& app) {
   bool loop = c.loop();
   if (ImGui::Checkbox("Loop", &loop)) c.set_loop(loop);
   ImGui::SameLine();
-  const FlightSession& s = *app.session;
+  const FlightSession& s = *app.replay.session;
   const int cur = s.trajectory->state_at(c.time()).maneuver;
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * (s.plan().maneuver_count() >= 100 ? 11.0f : 9.0f));
   char preview[48];
@@ -140,13 +141,13 @@ void replay_bar(Cockpit& app) {
 void menu_bar(Cockpit& app) {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) app.open_dialog_requested = true;
-    if (ImGui::BeginMenu("Open recent", !app.settings.recent_files.empty())) {
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) app.dialogs.open.requested = true;
+    if (ImGui::BeginMenu("Open recent", !app.prefs.settings.recent_files.empty())) {
       std::string chosen;
-      for (const auto& f : app.settings.recent_files)
+      for (const auto& f : app.prefs.settings.recent_files)
         if (ImGui::MenuItem(f.c_str())) chosen = f;
       ImGui::Separator();
-      if (ImGui::MenuItem("Clear the list")) app.settings.recent_files.clear();
+      if (ImGui::MenuItem("Clear the list")) app.prefs.settings.recent_files.clear();
       ImGui::EndMenu();
       if (!chosen.empty()) app.guarded({Cockpit::Step::Open, chosen});
     }
@@ -161,55 +162,55 @@ void menu_bar(Cockpit& app) {
     ImGui::Separator();
     if (ImGui::MenuItem("Save", "Ctrl+S")) app.save();
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) {
-      app.after_save_as = {};
-      app.save_as_requested = true;
+      app.dialogs.save_as.then = {};
+      app.dialogs.save_as.requested = true;
     }
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) app.request_quit();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    const EditHistory& h = app.editor->history();
+    const EditHistory& h = app.editor_pane.editor->history();
     const std::string undo = h.can_undo() ? "Undo " + h.undo_label() : std::string("Undo");
     const std::string redo = h.can_redo() ? "Redo " + h.redo_label() : std::string("Redo");
     if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, h.can_undo())) app.undo();
     if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, h.can_redo())) app.redo();
     ImGui::Separator();
-    if (ImGui::MenuItem("Edit the table", "E", app.settings.show_side_pane && app.settings.side_pane_tab == "Table")) {
-      app.settings.show_side_pane = true;
+    if (ImGui::MenuItem("Edit the table", "E", app.prefs.settings.show_side_pane && app.prefs.settings.side_pane_tab == "Table")) {
+      app.prefs.settings.show_side_pane = true;
       app.pane_tab_request = "Table";
     }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("Aviation units (kt, ft, fpm, hPa)", "U", app.units == gauges::UnitSystem::Aviation))
+    if (ImGui::MenuItem("Aviation units (kt, ft, fpm, hPa)", "U", app.prefs.units == gauges::UnitSystem::Aviation))
       app.set_units(gauges::UnitSystem::Aviation);
-    if (ImGui::MenuItem("SI units (km/h, m, m/s)", "U", app.units == gauges::UnitSystem::Si))
+    if (ImGui::MenuItem("SI units (km/h, m, m/s)", "U", app.prefs.units == gauges::UnitSystem::Si))
       app.set_units(gauges::UnitSystem::Si);
     ImGui::Separator();
-    ImGui::MenuItem("Replay bar", nullptr, &app.settings.show_controls);
-    ImGui::MenuItem("Editor and analysis pane", "E, Ctrl+E", &app.settings.show_side_pane);
-    if (ImGui::MenuItem("Fullscreen", "F", app.fullscreen)) app.toggle_fullscreen();
+    ImGui::MenuItem("Replay bar", nullptr, &app.prefs.settings.show_controls);
+    ImGui::MenuItem("Editor and analysis pane", "E, Ctrl+E", &app.prefs.settings.show_side_pane);
+    if (ImGui::MenuItem("Fullscreen", "F", app.display.fullscreen)) app.display.toggle_fullscreen();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
-    if (ImGui::MenuItem("Keyboard shortcuts", "F1")) app.show_help = true;
+    if (ImGui::MenuItem("Keyboard shortcuts", "F1")) app.dialogs.show_help = true;
     ImGui::EndMenu();
   }
   // The table being edited, with a mark while it has unsaved changes (ASCII: the UI font).
-  const std::string title = app.editor->name() + (app.editor->dirty() ? " *" : "");
+  const std::string title = app.editor_pane.editor->name() + (app.editor_pane.editor->dirty() ? " *" : "");
   ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 20);
   ImGui::TextDisabled("%s", title.c_str());
   ImGui::EndMainMenuBar();
 }
 
 void help_overlay(Cockpit& app) {
-  if (!app.show_help) return;
+  if (!app.dialogs.show_help) return;
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.45f),
                           ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowBgAlpha(0.92f);
-  ImGui::Begin("Keyboard shortcuts", &app.show_help,
+  ImGui::Begin("Keyboard shortcuts", &app.dialogs.show_help,
                ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse);
   if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
     for (const auto& k : shortcut_help()) {
@@ -226,9 +227,9 @@ void help_overlay(Cockpit& app) {
 }
 
 void open_dialog(Cockpit& app) {
-  if (app.open_dialog_requested) {
-    app.open_dialog_requested = false;
-    app.completion = {};
+  if (app.dialogs.open.requested) {
+    app.dialogs.open.requested = false;
+    app.dialogs.open.completion = {};
     ImGui::OpenPopup(kOpenPopup);
   }
   const ImGuiViewport* vp = ImGui::GetMainViewport();
@@ -236,24 +237,24 @@ void open_dialog(Cockpit& app) {
                           ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (!ImGui::BeginPopupModal(kOpenPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ImGui::TextUnformatted("Path of a maneuver table (Tab completes):");
-  bool go = path_box(app.open_path, app.completion, 12);
-  if (!app.settings.recent_files.empty()) {
+  bool go = path_box(app.dialogs.open.path, app.dialogs.open.completion, 12);
+  if (!app.prefs.settings.recent_files.empty()) {
     ImGui::Separator();
     ImGui::TextUnformatted("Recent files:");
-    for (const auto& f : app.settings.recent_files)
+    for (const auto& f : app.prefs.settings.recent_files)
       if (ImGui::Selectable(f.c_str())) {
-        app.open_path = f;
+        app.dialogs.open.path = f;
         go = true;
       }
   }
   ImGui::Separator();
   if (ImGui::Button("Open") ) go = true;
   ImGui::SameLine();
-  const bool cancel = ImGui::Button("Cancel") || app.escape_pressed();
-  if (go && !app.open_path.empty()) {
+  const bool cancel = ImGui::Button("Cancel") || app.dialogs.escape_pressed();
+  if (go && !app.dialogs.open.path.empty()) {
     ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
-    app.guarded({Cockpit::Step::Open, app.open_path});
+    app.guarded({Cockpit::Step::Open, app.dialogs.open.path});
     return;
   }
   if (cancel) ImGui::CloseCurrentPopup();
@@ -261,35 +262,35 @@ void open_dialog(Cockpit& app) {
 }
 
 void error_dialog(Cockpit& app) {
-  if (app.error_requested && !ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) {
-    app.error_requested = false;
+  if (app.dialogs.error.requested && !ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) {
+    app.dialogs.error.requested = false;
     ImGui::OpenPopup(kErrorPopup);
   }
   if (!ImGui::BeginPopupModal(kErrorPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::TextUnformatted(app.error_title.c_str());
+  ImGui::TextUnformatted(app.dialogs.error.title.c_str());
   ImGui::Separator();
-  for (const auto& l : app.error_lines) ImGui::TextUnformatted(l.c_str());
-  if (ImGui::Button("OK") || app.escape_pressed() || app.enter_pressed())
+  for (const auto& l : app.dialogs.error.lines) ImGui::TextUnformatted(l.c_str());
+  if (ImGui::Button("OK") || app.dialogs.escape_pressed() || app.dialogs.enter_pressed())
     ImGui::CloseCurrentPopup();
   ImGui::EndPopup();
 }
 
 }  // namespace
 
-float Cockpit::menu_height() const { return frame_h(ui_px()); }
+float Cockpit::menu_height() const { return frame_h(display.ui_px()); }
 
 float Cockpit::controls_height() const {
-  if (!settings.show_controls) return 0.0f;
+  if (!prefs.settings.show_controls) return 0.0f;
   const ImGuiStyle& st = ImGui::GetStyle();
-  return timeline_h(ui_px()) + frame_h(ui_px()) + st.ItemSpacing.y + 2.0f * st.WindowPadding.y;
+  return timeline_h(display.ui_px()) + frame_h(display.ui_px()) + st.ItemSpacing.y + 2.0f * st.WindowPadding.y;
 }
 
 void Cockpit::draw_ui() {
   menu_bar(*this);
-  if (settings.show_controls) replay_bar(*this);
+  if (prefs.settings.show_controls) replay_bar(*this);
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   if (const float pane = side_pane_width(vp->Size.x); pane > 0) {
-    const float splitter = std::round(8.0f * ui_scale);
+    const float splitter = std::round(8.0f * display.ui_scale);
     const float top = vp->Pos.y + menu_height(), bottom = vp->Pos.y + vp->Size.y - controls_height();
     const float x0 = vp->Pos.x + vp->Size.x - pane;
     draw_pane_splitter(*this, ImVec2(x0, top), ImVec2(x0 + splitter, bottom));

@@ -14,6 +14,7 @@
 #include <imgui_impl_sdlrenderer.h>
 
 #include "gyropanel/cli/exit_codes.hpp"
+#include "gyropanel/window/app_entry.hpp"
 #include "gyropanel/model/diagnostic.hpp"
 
 namespace gyropanel::app {
@@ -75,10 +76,10 @@ bool env_set(const char* name) {
 // The window's DPI may have changed (moved to another display): the style is rescaled now, the
 // fonts at the next prepare(), which drops every cached face for one redraw at the new size.
 void rescale_for_display(Cockpit& app) {
-  const float s = display_scale(app.window);
-  if (s == app.ui_scale) return;
-  ImGui::GetStyle().ScaleAllSizes(s / app.ui_scale);
-  app.ui_scale = s;
+  const float s = display_scale(app.display.window);
+  if (s == app.display.ui_scale) return;
+  ImGui::GetStyle().ScaleAllSizes(s / app.display.ui_scale);
+  app.display.ui_scale = s;
 }
 
 }  // namespace
@@ -97,35 +98,35 @@ float display_scale(SDL_Window* window) {
 
 int load_first_flight(Cockpit& app, const std::string& flight) {
   std::optional<AircraftProfile> profile;
-  if (app.aircraft_path.empty()) {
+  if (app.replay.aircraft_path.empty()) {
     profile = default_aircraft_profile();
   } else {
-    auto r = read_aircraft_profile_file(app.aircraft_path);
+    auto r = read_aircraft_profile_file(app.replay.aircraft_path);
     for (const auto& d : r.diagnostics) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
     if (!r.ok) return cli::kExitBadInput;
     profile = std::move(r.profile);
   }
   EditorSession::Config config;
   config.profile = std::move(*profile);
-  config.sim = app.sim;
-  app.editor = std::make_unique<EditorSession>(std::move(config));
+  config.sim = app.replay.sim;
+  app.editor_pane.editor = std::make_unique<EditorSession>(std::move(config));
   const bool opened = flight.empty() ? app.open_flight(kBuiltinFlight, false, true) : app.open_flight(flight, true);
   if (!opened) {
-    for (const auto& l : app.error_lines) std::fprintf(stderr, "gyropanel: %s\n", l.c_str());
+    for (const auto& l : app.dialogs.error.lines) std::fprintf(stderr, "gyropanel: %s\n", l.c_str());
     return cli::kExitBadInput;
   }
-  for (const auto& d : app.editor->validation().diagnostics)
+  for (const auto& d : app.editor_pane.editor->validation().diagnostics)
     std::fprintf(stderr, "%s\n", format_diagnostic(d.diagnostic).c_str());
-  if (!app.editor->has_valid_plan()) return cli::kExitBadInput;  // the diagnostics are on stderr
+  if (!app.editor_pane.editor->has_valid_plan()) return cli::kExitBadInput;  // the diagnostics are on stderr
   std::optional<SimResult> first;
-  if (app.editor->wait_for_simulation(std::chrono::minutes(5))) first = app.editor->take_result();
+  if (app.editor_pane.editor->wait_for_simulation(std::chrono::minutes(5))) first = app.editor_pane.editor->take_result();
   if (!first) {
     std::fprintf(stderr, "gyropanel: the flight could not be simulated\n");
     return cli::kExitBadInput;
   }
-  app.adopt(std::move(*first));
-  app.error_requested = false;
-  app.status.clear();
+  app.replay.adopt(std::move(*first), app.editor_pane.editor->name());
+  app.dialogs.error.requested = false;
+  app.editor_pane.status.clear();
   mark("flight loaded and simulated");
   return cli::kExitOk;
 }
@@ -149,35 +150,35 @@ int open_window(Cockpit& app, FrameLoop& loop) {
   }
   // No SDL_WINDOW_ALLOW_HIGHDPI: one pixel per point, labels scaled by the display's DPI instead.
   Uint32 flags = SDL_WINDOW_RESIZABLE;
-  if (app.settings.maximized) flags |= SDL_WINDOW_MAXIMIZED;
-  app.window = SDL_CreateWindow("gyropanel", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
-                                app.settings.window_width, app.settings.window_height, flags);
-  if (!app.window) {
+  if (app.prefs.settings.maximized) flags |= SDL_WINDOW_MAXIMIZED;
+  app.display.window = SDL_CreateWindow("gyropanel", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
+                                app.prefs.settings.window_width, app.prefs.settings.window_height, flags);
+  if (!app.display.window) {
     const int status = no_display(std::string("cannot open a window: ") + SDL_GetError());
     SDL_Quit();
     return status;
   }
-  SDL_SetWindowMinimumSize(app.window, 480, 320);
+  SDL_SetWindowMinimumSize(app.display.window, 480, 320);
   mark("window created");
-  app.renderer = create_renderer(app.window);
-  if (!app.renderer) {
+  app.display.renderer = create_renderer(app.display.window);
+  if (!app.display.renderer) {
     std::fprintf(stderr, "gyropanel: cannot create a renderer: %s\n", SDL_GetError());
-    SDL_DestroyWindow(app.window);
-    app.window = nullptr;
+    SDL_DestroyWindow(app.display.window);
+    app.display.window = nullptr;
     SDL_Quit();
     return cli::kExitBadInput;
   }
   mark("renderer created");
   SDL_RendererInfo info{};
-  SDL_GetRendererInfo(app.renderer, &info);
+  SDL_GetRendererInfo(app.display.renderer, &info);
   // The software renderer may report vsync without waiting for it.
   loop.vsync = (info.flags & SDL_RENDERER_PRESENTVSYNC) && !(info.flags & SDL_RENDERER_SOFTWARE);
   loop.renderer_name = info.name ? info.name : "?";
-  app.software_renderer = (info.flags & SDL_RENDERER_SOFTWARE) != 0;
-  app.shown_title = app.editor->window_title();
-  SDL_SetWindowTitle(app.window, app.shown_title.c_str());
-  app.recovery_offers = app.editor->recoverable();  // a crashed session's unsaved edits
-  app.pane_tab_request = app.settings.side_pane_tab;
+  app.display.software_renderer = (info.flags & SDL_RENDERER_SOFTWARE) != 0;
+  app.display.shown_title = app.editor_pane.editor->window_title();
+  SDL_SetWindowTitle(app.display.window, app.display.shown_title.c_str());
+  app.dialogs.recovery_offers = app.editor_pane.editor->recoverable();  // a crashed session's unsaved edits
+  app.pane_tab_request = app.prefs.settings.side_pane_tab;
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -185,11 +186,11 @@ int open_window(Cockpit& app, FrameLoop& loop) {
   io.IniFilename = nullptr;  // the layout is ours; nothing written to the working directory
   io.LogFilename = nullptr;
   ImGui::StyleColorsDark();
-  ImGui_ImplSDL2_InitForSDLRenderer(app.window);
-  ImGui_ImplSDLRenderer_Init(app.renderer);
-  app.painter = std::make_unique<PanelPainter>(app.renderer);
-  app.ui_scale = display_scale(app.window);
-  ImGui::GetStyle().ScaleAllSizes(app.ui_scale);
+  ImGui_ImplSDL2_InitForSDLRenderer(app.display.window);
+  ImGui_ImplSDLRenderer_Init(app.display.renderer);
+  app.display.painter = std::make_unique<PanelPainter>(app.display.renderer);
+  app.display.ui_scale = display_scale(app.display.window);
+  ImGui::GetStyle().ScaleAllSizes(app.display.ui_scale);
 
   loop.freq = double(SDL_GetPerformanceFrequency());
   loop.last = SDL_GetPerformanceCounter();
@@ -200,14 +201,14 @@ int open_window(Cockpit& app, FrameLoop& loop) {
 
 void handle_event(Cockpit& app, FrameLoop& loop, const SDL_Event& e) {
   ImGui_ImplSDL2_ProcessEvent(&e);
-  if (e.type == SDL_MOUSEMOTION && e.motion.windowID == SDL_GetWindowID(app.window)) {
+  if (e.type == SDL_MOUSEMOTION && e.motion.windowID == SDL_GetWindowID(app.display.window)) {
     loop.motion_pos = ImVec2(float(e.motion.x), float(e.motion.y));
     loop.motion_this_frame = true;
   }
   switch (e.type) {
     case SDL_QUIT:  // SIGTERM, SIGINT: quit at once; unsaved edits go to the recovery file
       app.signalled = true;
-      app.editor->write_recovery_now();
+      app.editor_pane.editor->write_recovery_now();
       app.quit = true;
       break;
     case SDL_WINDOWEVENT:
@@ -223,8 +224,8 @@ void handle_event(Cockpit& app, FrameLoop& loop, const SDL_Event& e) {
       break;
     case SDL_KEYDOWN:
       if (ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) {  // the dialog has the keys
-        if (e.key.keysym.sym == SDLK_ESCAPE) app.key_escape = true;
-        if (e.key.keysym.sym == SDLK_RETURN || e.key.keysym.sym == SDLK_KP_ENTER) app.key_enter = true;
+        if (e.key.keysym.sym == SDLK_ESCAPE) app.dialogs.key_escape = true;
+        if (e.key.keysym.sym == SDLK_RETURN || e.key.keysym.sym == SDLK_KP_ENTER) app.dialogs.key_enter = true;
         break;
       }
       if (!ImGui::GetIO().WantTextInput || acts_while_typing(e.key.keysym.sym, e.key.keysym.mod))
@@ -255,21 +256,21 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
   const double dt = double(now - loop.last) / loop.freq;
   loop.last = now;
   app.update_editor();  // recovery file, the file on disk, new trajectories, the title
-  app.clock.advance(dt);
+  app.replay.clock.advance(dt);
   if (app.quit) return;
-  if (loop.minimized || (SDL_GetWindowFlags(app.window) & SDL_WINDOW_MINIMIZED)) {
+  if (loop.minimized || (SDL_GetWindowFlags(app.display.window) & SDL_WINDOW_MINIMIZED)) {
     SDL_WaitEventTimeout(nullptr, 100);  // nothing to draw: sleep until something happens
     return;
   }
 
   int w = 0, h = 0;
-  SDL_GetRendererOutputSize(app.renderer, &w, &h);
+  SDL_GetRendererOutputSize(app.display.renderer, &w, &h);
   int ww = 0, wh = 0;
-  SDL_GetWindowSize(app.window, &ww, &wh);
+  SDL_GetWindowSize(app.display.window, &ww, &wh);
   ImGuiIO& io = ImGui::GetIO();
   io.FontGlobalScale = 1.0f;
   if (w != loop.last_w || h != loop.last_h) {
-    app.painter->cache().clear();  // new size: the faces are drawn again, once
+    app.display.painter->cache().clear();  // new size: the faces are drawn again, once
     loop.last_w = w;
     loop.last_h = h;
   }
@@ -277,8 +278,8 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
   const float pane = app.side_pane_width(float(ww));
   const gauges::PanelLayout layout = gauges::layout_panel(
       ImVec2(0, top), ImVec2(std::max(40.0f, float(ww) - pane), std::max(top + 10.0f, float(wh) - bottom)),
-      int(app.session->profile().tanks.size()));
-  app.painter->prepare(layout, app.ui_px(), true);
+      int(app.replay.session->profile().tanks.size()));
+  app.display.painter->prepare(layout, app.display.ui_px(), true);
   if (loop.frames == 0) mark("fonts baked");
 
   ImGui_ImplSDLRenderer_NewFrame();
@@ -291,20 +292,20 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
     loop.motion_pos.reset();         // it has: trust it (also outside the window)
   ImGui::NewFrame();
   app.draw_ui();
-  app.key_escape = app.key_enter = false;
-  app.painter->paint(ImGui::GetBackgroundDrawList(), layout, gauges::panel_data_at(*app.session->trajectory, app.clock.time()),
-                     app.units, &app.session->profile());
+  app.dialogs.key_escape = app.dialogs.key_enter = false;
+  app.display.painter->paint(ImGui::GetBackgroundDrawList(), layout, gauges::panel_data_at(*app.replay.session->trajectory, app.replay.clock.time()),
+                     app.prefs.units, &app.replay.session->profile());
   ImGui::Render();
   const ImU32 bg = gauges::colour::kPanel;
-  SDL_SetRenderDrawColor(app.renderer, bg & 0xFF, (bg >> 8) & 0xFF, (bg >> 16) & 0xFF, 255);
-  SDL_RenderClear(app.renderer);
+  SDL_SetRenderDrawColor(app.display.renderer, bg & 0xFF, (bg >> 8) & 0xFF, (bg >> 16) & 0xFF, 255);
+  SDL_RenderClear(app.display.renderer);
   ImGui_ImplSDLRenderer_RenderDrawData(ImGui::GetDrawData());
-  SDL_RenderPresent(app.renderer);
+  SDL_RenderPresent(app.display.renderer);
   if (++loop.frames == 1 && loop.trace_startup)
     std::fprintf(stderr, "gyropanel: first frame after %.1f ms (renderer %s%s)\n", ms_since_start(),
                  loop.renderer_name.c_str(), loop.vsync ? ", vsync" : "");
   // Pace at 60 frames per second (a no-op when vsync already holds us back).
-  if (!app.clock.as_fast_as_possible()) {
+  if (!app.replay.clock.as_fast_as_possible()) {
     constexpr double kFramePeriod = 1.0 / 60.0;
     loop.next_frame += kFramePeriod;
     const double t = double(SDL_GetPerformanceCounter()) / loop.freq;
@@ -320,27 +321,55 @@ void close_window(Cockpit& app, FrameLoop& loop) {
                  secs > 0 ? double(loop.frames) / secs : 0.0);
   }
   // Remember the window and the layout.
-  const Uint32 wf = SDL_GetWindowFlags(app.window);
-  app.settings.maximized = wf & SDL_WINDOW_MAXIMIZED;
-  if (!app.fullscreen && !app.settings.maximized)
-    SDL_GetWindowSize(app.window, &app.settings.window_width, &app.settings.window_height);
-  app.settings.loop = app.clock.loop();
-  if (!app.clock.as_fast_as_possible()) app.settings.speed = app.clock.speed();
+  const Uint32 wf = SDL_GetWindowFlags(app.display.window);
+  app.prefs.settings.maximized = wf & SDL_WINDOW_MAXIMIZED;
+  if (!app.display.fullscreen && !app.prefs.settings.maximized)
+    SDL_GetWindowSize(app.display.window, &app.prefs.settings.window_width, &app.prefs.settings.window_height);
+  app.prefs.settings.loop = app.replay.clock.loop();
+  if (!app.replay.clock.as_fast_as_possible()) app.prefs.settings.speed = app.replay.clock.speed();
   std::string error;
-  if (!save_settings(app.settings_file, app.settings, &error))
+  if (!save_settings(app.prefs.settings_file, app.prefs.settings, &error))
     std::fprintf(stderr, "gyropanel: settings not saved: %s\n", error.c_str());
 
-  if (!app.signalled) app.editor->close_cleanly();  // quit normally: no recovery file left
+  if (!app.signalled) app.editor_pane.editor->close_cleanly();  // quit normally: no recovery file left
 
-  app.painter.reset();
+  app.display.painter.reset();
   ImGui_ImplSDLRenderer_Shutdown();
   ImGui_ImplSDL2_Shutdown();
   ImGui::DestroyContext();
-  SDL_DestroyRenderer(app.renderer);
-  SDL_DestroyWindow(app.window);
-  app.renderer = nullptr;
-  app.window = nullptr;
+  SDL_DestroyRenderer(app.display.renderer);
+  SDL_DestroyWindow(app.display.window);
+  app.display.renderer = nullptr;
+  app.display.window = nullptr;
   SDL_Quit();
 }
+
+namespace {
+
+int cockpit_main(Cockpit& app, const std::string& flight) {
+  if (const int status = load_first_flight(app, flight); status != cli::kExitOk) return status;
+  FrameLoop loop;
+  if (const int status = open_window(app, loop); status != cli::kExitOk) return status;
+  while (!app.quit) run_frame(app, loop);
+  close_window(app, loop);
+  return cli::kExitOk;
+}
+
+}  // namespace
+
+int run_cockpit(const cli::CockpitRequest& request) {
+  Cockpit app;
+  app.prefs.settings_file = settings_path();
+  app.prefs.settings = load_settings(app.prefs.settings_file);
+  app.replay.aircraft_path = request.aircraft_path;
+  app.replay.sim = request.sim;
+  app.prefs.units = (request.units.empty() ? app.prefs.settings.units : request.units) == "si" ? gauges::UnitSystem::Si
+                                                                   : gauges::UnitSystem::Aviation;
+  app.prefs.settings.units = gauges::unit_system_name(app.prefs.units);
+  app.replay.clock.set_loop(app.prefs.settings.loop);
+  app.replay.clock.set_speed(app.prefs.settings.speed);
+  return cockpit_main(app, request.flight);
+}
+
 
 }  // namespace gyropanel::app

@@ -83,7 +83,7 @@ std::string fmt_count(long long n) {  // 2 000 001
 }
 
 void toolbar(Cockpit& app, Deferred& act, std::optional<std::size_t> sel) {
-  EditorSession& ed = *app.editor;
+  EditorSession& ed = *app.editor_pane.editor;
   const TableDocument& doc = ed.doc();
   if (ImGui::Button("New")) app.guarded({Cockpit::Step::New});
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("A new flight from a template (Ctrl+N)");
@@ -92,8 +92,8 @@ void toolbar(Cockpit& app, Deferred& act, std::optional<std::size_t> sel) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip(ed.has_file() ? "Ctrl+S" : "Ctrl+S (this table has no file yet: Save As)");
   ImGui::SameLine();
   if (ImGui::Button("Save As...")) {
-    app.after_save_as = {};
-    app.save_as_requested = true;
+    app.dialogs.save_as.then = {};
+    app.dialogs.save_as.requested = true;
   }
   ImGui::SameLine();
   ImGui::TextDisabled("|");
@@ -179,17 +179,17 @@ void toolbar(Cockpit& app, Deferred& act, std::optional<std::size_t> sel) {
 // One line under the buttons, so the table does not jump: a fresh message (saved, undone,
 // reloaded) for a few seconds, else the table's errors, else how the flight was simulated.
 void status_line(Cockpit& app) {
-  EditorSession& ed = *app.editor;
+  EditorSession& ed = *app.editor_pane.editor;
   const Validation& v = ed.validation();
   int errors = 0, warnings = 0;
   for (const auto& d : v.diagnostics) (d.diagnostic.severity == Severity::Error ? errors : warnings)++;
   char line[512];
   std::string tip;
   ImVec4 colour = ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled);
-  if (!app.status.empty() && ImGui::GetTime() < app.status_until) {
-    std::snprintf(line, sizeof line, "%s", app.status.c_str());
+  if (!app.editor_pane.status.empty() && ImGui::GetTime() < app.editor_pane.status_until) {
+    std::snprintf(line, sizeof line, "%s", app.editor_pane.status.c_str());
     colour = ImGui::GetStyleColorVec4(ImGuiCol_Text);
-    tip = app.status;
+    tip = app.editor_pane.status;
   } else if (!ed.has_valid_plan()) {
     std::snprintf(line, sizeof line, "%d error%s: this table cannot fly yet; the panel shows the previous flight",
                   errors, errors == 1 ? "" : "s");
@@ -226,8 +226,8 @@ void status_line(Cockpit& app) {
 }
 
 void cell_input(Cockpit& app, Deferred& act, std::size_t r, std::size_t c, RowId id) {
-  EditorSession& ed = *app.editor;
-  TablePanelState& ui = app.table_ui;
+  EditorSession& ed = *app.editor_pane.editor;
+  TablePanelState& ui = app.editor_pane.table_ui;
   bool error = false;
   const std::string* problem = problem_at(ui, r, (long long)c, &error);
   if (problem) {
@@ -259,9 +259,9 @@ void cell_input(Cockpit& app, Deferred& act, std::size_t r, std::size_t c, RowId
 }
 
 void row_menu(Cockpit& app, Deferred& act, std::size_t r) {
-  const TableDocument& doc = app.editor->doc();
+  const TableDocument& doc = app.editor_pane.editor->doc();
   if (!ImGui::BeginPopupContextItem("##rowmenu")) return;
-  app.table_ui.selected = doc.row_id(r);
+  app.editor_pane.table_ui.selected = doc.row_id(r);
   if (ImGui::MenuItem("Insert above")) act = {Deferred::InsertRow, r};
   if (ImGui::MenuItem("Insert below")) act = {Deferred::InsertRow, r + 1};
   if (ImGui::MenuItem("Duplicate")) act = {Deferred::DuplicateRow, r};
@@ -273,20 +273,20 @@ void row_menu(Cockpit& app, Deferred& act, std::size_t r) {
     ImGui::Separator();
     if (ImGui::MenuItem("Fit to the header")) act = {Deferred::FitRow, r};
   }
-  if (app.session && r > 0 && app.editor->validation().ok &&
-      int(r) <= app.session->plan().maneuver_count()) {
+  if (app.replay.session && r > 0 && app.editor_pane.editor->validation().ok &&
+      int(r) <= app.replay.session->plan().maneuver_count()) {
     ImGui::Separator();
     if (ImGui::MenuItem("Replay from this maneuver")) {
       act.kind = Deferred::Seek;
-      act.t_s = app.session->maneuver_start_s(int(r));
+      act.t_s = app.replay.session->maneuver_start_s(int(r));
     }
   }
   ImGui::EndPopup();
 }
 
 void header_cell(Cockpit& app, Deferred& act, std::size_t c) {
-  const TableDocument& doc = app.editor->doc();
-  TablePanelState& ui = app.table_ui;
+  const TableDocument& doc = app.editor_pane.editor->doc();
+  TablePanelState& ui = app.editor_pane.table_ui;
   ImGui::TableSetColumnIndex(int(c) + 1);
   bool error = false;
   const std::string* problem = problem_at(ui, kHeaderRow, (long long)c, &error);
@@ -339,9 +339,9 @@ void header_cell(Cockpit& app, Deferred& act, std::size_t c) {
 }
 
 void diagnostics_list(Cockpit& app, float height) {
-  EditorSession& ed = *app.editor;
+  EditorSession& ed = *app.editor_pane.editor;
   const Validation& v = ed.validation();
-  TablePanelState& ui = app.table_ui;
+  TablePanelState& ui = app.editor_pane.table_ui;
   ImGui::BeginChild("##diagnostics", ImVec2(0, height), true);
   if (v.diagnostics.empty()) ImGui::TextDisabled("No problems: the table flies as it is.");
   int i = 0;
@@ -364,8 +364,8 @@ void diagnostics_list(Cockpit& app, float height) {
 }
 
 void apply(Cockpit& app, const Deferred& act) {
-  EditorSession& ed = *app.editor;
-  TablePanelState& ui = app.table_ui;
+  EditorSession& ed = *app.editor_pane.editor;
+  TablePanelState& ui = app.editor_pane.table_ui;
   const auto select = [&](std::size_t r) {
     if (r < ed.doc().row_count()) ui.selected = ed.doc().row_id(r);
   };
@@ -386,13 +386,13 @@ void apply(Cockpit& app, const Deferred& act) {
     case Deferred::RemoveColumn: ed.remove_column(act.column); break;
     case Deferred::RenameColumn: ed.rename_column(act.column, act.text); break;
     case Deferred::FitRow: ed.fit_row_to_header(act.row); break;
-    case Deferred::Seek: app.clock.seek(act.t_s); break;
+    case Deferred::Seek: app.replay.clock.seek(act.t_s); break;
   }
 }
 
 void table_tab(Cockpit& app) {
-  EditorSession& ed = *app.editor;
-  TablePanelState& ui = app.table_ui;
+  EditorSession& ed = *app.editor_pane.editor;
+  TablePanelState& ui = app.editor_pane.table_ui;
   index_problems(ed, ui);
   const TableDocument& doc = ed.doc();
   std::optional<std::size_t> sel = ui.selected ? doc.row_index(ui.selected) : std::nullopt;
@@ -447,7 +447,7 @@ void table_tab(Cockpit& app) {
 
       // The maneuver in progress, when the rows are what the panel flies.
       int current = -1;
-      if (app.session && ed.validation().ok) current = app.session->trajectory->state_at(app.clock.time()).maneuver;
+      if (app.replay.session && ed.validation().ok) current = app.replay.session->trajectory->state_at(app.replay.clock.time()).maneuver;
 
       const std::size_t rows = doc.row_count();
       std::optional<std::size_t> scroll_to;
@@ -505,17 +505,17 @@ void table_tab(Cockpit& app) {
 }  // namespace
 
 void draw_analysis_tab(Cockpit& app, AnalysisView view) {
-  app.editor->want_view_data(build_view_data);  // from now on every simulation builds them
-  if (!app.session || !app.session->views) {
+  app.editor_pane.editor->want_view_data(build_view_data);  // from now on every simulation builds them
+  if (!app.replay.session || !app.replay.session->views) {
     ImGui::TextDisabled("Preparing the view...");
     return;
   }
-  const FlightSession& s = *app.session;
+  const FlightSession& s = *app.replay.session;
   const ViewData& data = *view_data_of(s);
   AnalysisPaneState& a = app.analysis;
-  ImFont* font = app.painter ? app.painter->fonts().ui() : nullptr;
+  ImFont* font = app.display.painter ? app.display.painter->fonts().ui() : nullptr;
   const views::ViewStyle style{font, font ? font->FontSize : ImGui::GetFontSize()};
-  const double t = app.clock.time();
+  const double t = app.replay.clock.time();
   std::optional<double> seek;
 
   switch (view) {
@@ -531,7 +531,7 @@ void draw_analysis_tab(Cockpit& app, AnalysisView view) {
       in.kind = speed ? views::TimePlotKind::Speed : views::TimePlotKind::Displacement;
       in.arrangement = stacked ? views::TimePlotArrangement::Stacked : views::TimePlotArrangement::Combined;
       in.replay_t_s = t;
-      const CrispLines crisp(ImGui::GetWindowDrawList(), app.software_renderer);
+      const CrispLines crisp(ImGui::GetWindowDrawList(), app.display.software_renderer);
       seek = views::time_plot_widget(speed ? "##speed" : "##displacement", ImGui::GetContentRegionAvail(), in,
                                      speed ? a.speed : a.displacement, style);
       break;
@@ -544,13 +544,13 @@ void draw_analysis_tab(Cockpit& app, AnalysisView view) {
       in.data = &data.path;
       in.aircraft = views::aircraft_at(*s.trajectory, t);
       in.panels = a.path_3d_only ? views::k3dPanel : views::kAllPanels;
-      const CrispLines crisp(ImGui::GetWindowDrawList(), app.software_renderer);
+      const CrispLines crisp(ImGui::GetWindowDrawList(), app.display.software_renderer);
       seek = views::path_view_widget("##path", ImGui::GetContentRegionAvail(), in, a.path, style);
       break;
     }
     case AnalysisView::Convergence: {
       // The study of the flight shown, restarted when it changes (not for a coarse first pass).
-      int scheme = a.integrator >= 0 ? a.integrator : int(app.sim.integrator);
+      int scheme = a.integrator >= 0 ? a.integrator : int(app.replay.sim.integrator);
       ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
       if (ImGui::BeginCombo("scheme", integrator_name(Integrator(scheme)))) {
         for (Integrator i : {Integrator::Euler, Integrator::Rk4, Integrator::Exact})
@@ -580,12 +580,12 @@ void draw_analysis_tab(Cockpit& app, AnalysisView view) {
         ImGui::TextDisabled("Starting the study...");
         break;
       }
-      const CrispLines crisp(ImGui::GetWindowDrawList(), app.software_renderer);
+      const CrispLines crisp(ImGui::GetWindowDrawList(), app.display.software_renderer);
       views::convergence_view_widget("##convergence", ImGui::GetContentRegionAvail(), in, a.convergence, style);
       break;
     }
   }
-  if (seek) app.clock.seek(*seek);
+  if (seek) app.replay.clock.seek(*seek);
 }
 
 void draw_pane_splitter(Cockpit& app, ImVec2 min, ImVec2 max) {
@@ -601,7 +601,7 @@ void draw_pane_splitter(Cockpit& app, ImVec2 min, ImVec2 max) {
   if (ImGui::IsItemHovered() || active) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
   if (active) {
     const float ww = ImGui::GetMainViewport()->Size.x;
-    app.settings.side_pane_width = int(std::clamp(ww - ImGui::GetIO().MousePos.x, 260.0f, std::max(260.0f, ww - 240.0f)));
+    app.prefs.settings.side_pane_width = int(std::clamp(ww - ImGui::GetIO().MousePos.x, 260.0f, std::max(260.0f, ww - 240.0f)));
   }
   const ImU32 col = active ? IM_COL32(255, 170, 30, 255)
                            : ImGui::IsItemHovered() ? IM_COL32(140, 140, 150, 255) : IM_COL32(60, 62, 68, 255);
@@ -625,7 +625,7 @@ void draw_side_pane(Cockpit& app, ImVec2 min, ImVec2 max) {
         app.pane_tab_request.clear();
       }
       const bool open = ImGui::BeginTabItem(name, nullptr, f);
-      if (open && app.pane_tab_request.empty()) app.settings.side_pane_tab = name;
+      if (open && app.pane_tab_request.empty()) app.prefs.settings.side_pane_tab = name;
       return open;
     };
     if (tab("Table")) {

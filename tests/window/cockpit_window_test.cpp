@@ -59,12 +59,12 @@ class CockpitWindow : public testing::Test {
     fs::create_directories(dir_);
     for (const char* name : {"flight1.csv", "flight2.csv"})
       fs::copy_file(test::flight_path(name), dir_ / name);
-    app_.settings_file = (dir_ / "config" / "gyropanel" / "settings.toml").string();
-    app_.sim.steps_per_maneuver = 200;  // the pictures need no more; the tests stay quick
+    app_.prefs.settings_file = (dir_ / "config" / "gyropanel" / "settings.toml").string();
+    app_.replay.sim.steps_per_maneuver = 200;  // the pictures need no more; the tests stay quick
   }
   void TearDown() override {
-    if (app_.window) close_window(app_, loop_);
-    app_.editor.reset();
+    if (app_.display.window) close_window(app_, loop_);
+    app_.editor_pane.editor.reset();
     std::error_code ec;
     fs::remove_all(dir_, ec);
     fs::remove_all(state_dir_, ec);
@@ -74,8 +74,8 @@ class CockpitWindow : public testing::Test {
   void open(const std::string& flight = "") {
     ASSERT_EQ(load_first_flight(app_, flight), 0);
     ASSERT_EQ(open_window(app_, loop_), 0) << SDL_GetError();
-    ASSERT_NE(app_.window, nullptr);
-    ASSERT_NE(app_.renderer, nullptr);
+    ASSERT_NE(app_.display.window, nullptr);
+    ASSERT_NE(app_.display.renderer, nullptr);
   }
 
   // Frames until done() holds, at most `limit` of them (60 a second): false if it never did.
@@ -95,21 +95,21 @@ class CockpitWindow : public testing::Test {
     SDL_Event e{};
     e.type = SDL_DROPFILE;
     e.drop.file = SDL_strdup(path.c_str());  // freed by the frame loop, as SDL's own are
-    e.drop.windowID = SDL_GetWindowID(app_.window);
+    e.drop.windowID = SDL_GetWindowID(app_.display.window);
     ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
   }
   void window_event(Uint8 what) {
     SDL_Event e{};
     e.type = SDL_WINDOWEVENT;
     e.window.event = what;
-    e.window.windowID = SDL_GetWindowID(app_.window);
+    e.window.windowID = SDL_GetWindowID(app_.display.window);
     ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
   }
 
   void push_key(Uint32 type, SDL_Keycode sym, Uint16 mod) {
     SDL_Event e{};
     e.type = type;
-    e.key.windowID = SDL_GetWindowID(app_.window);
+    e.key.windowID = SDL_GetWindowID(app_.display.window);
     e.key.state = type == SDL_KEYDOWN ? SDL_PRESSED : SDL_RELEASED;
     e.key.keysym.sym = sym;
     e.key.keysym.scancode = SDL_GetScancodeFromKey(sym);
@@ -135,15 +135,15 @@ class CockpitWindow : public testing::Test {
     constexpr std::size_t kPiece = sizeof e.text.text - 1;  // ASCII here: never half a character
     for (std::size_t at = 0; at < text.size(); at += kPiece) {
       e.type = SDL_TEXTINPUT;
-      e.text.windowID = SDL_GetWindowID(app_.window);
+      e.text.windowID = SDL_GetWindowID(app_.display.window);
       SDL_strlcpy(e.text.text, text.substr(at, kPiece).c_str(), sizeof e.text.text);
       ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
     }
     if (then_a_frame) frames(2);
   }
 
-  bool flying(const std::string& name) const { return app_.session && app_.session->source == name; }
-  std::string title() const { return SDL_GetWindowTitle(app_.window); }
+  bool flying(const std::string& name) const { return app_.replay.session && app_.replay.session->source == name; }
+  std::string title() const { return SDL_GetWindowTitle(app_.display.window); }
   std::string path(const char* name) const { return (dir_ / name).string(); }
 
   ScopedEnv driver_{"SDL_VIDEODRIVER", "dummy"};
@@ -160,16 +160,16 @@ TEST_F(CockpitWindow, ADroppedTableBecomesTheFlightAndTheReplayStartsAgain) {
   open();
   frames(3);
   ASSERT_TRUE(flying("flight1.csv (built-in)"));
-  app_.clock.seek(600.0);
+  app_.replay.clock.seek(600.0);
   drop(path("flight2.csv"));
   ASSERT_TRUE(frames_until([&] { return flying("flight2.csv"); }));
-  EXPECT_EQ(app_.editor->doc().file_path(), path("flight2.csv"));
-  EXPECT_NEAR(app_.session->duration_s(), flight_duration_s(path("flight2.csv")), 1e-9);
-  EXPECT_NE(app_.session->duration_s(), flight_duration_s(path("flight1.csv")));
-  EXPECT_LT(app_.clock.time(), 1.0);  // a new table replays from the start
+  EXPECT_EQ(app_.editor_pane.editor->doc().file_path(), path("flight2.csv"));
+  EXPECT_NEAR(app_.replay.session->duration_s(), flight_duration_s(path("flight2.csv")), 1e-9);
+  EXPECT_NE(app_.replay.session->duration_s(), flight_duration_s(path("flight1.csv")));
+  EXPECT_LT(app_.replay.clock.time(), 1.0);  // a new table replays from the start
   EXPECT_NE(title().find("flight2.csv"), std::string::npos) << title();
-  ASSERT_FALSE(app_.settings.recent_files.empty());
-  EXPECT_EQ(app_.settings.recent_files.front(), path("flight2.csv"));
+  ASSERT_FALSE(app_.prefs.settings.recent_files.empty());
+  EXPECT_EQ(app_.prefs.settings.recent_files.front(), path("flight2.csv"));
 }
 
 TEST_F(CockpitWindow, ADroppedFileThatCannotBeReadChangesNothingAndSaysWhy) {
@@ -179,15 +179,15 @@ TEST_F(CockpitWindow, ADroppedFileThatCannotBeReadChangesNothingAndSaysWhy) {
   drop(path("picture.png"));
   frames(2);
   EXPECT_TRUE(flying("flight1.csv (built-in)"));
-  EXPECT_TRUE(app_.editor->is_builtin());
-  EXPECT_EQ(app_.error_title, "Cannot open " + path("picture.png"));
-  ASSERT_FALSE(app_.error_lines.empty());
-  EXPECT_NE(app_.error_lines.front().find("binary"), std::string::npos) << app_.error_lines.front();
+  EXPECT_TRUE(app_.editor_pane.editor->is_builtin());
+  EXPECT_EQ(app_.dialogs.error.title, "Cannot open " + path("picture.png"));
+  ASSERT_FALSE(app_.dialogs.error.lines.empty());
+  EXPECT_NE(app_.dialogs.error.lines.front().find("binary"), std::string::npos) << app_.dialogs.error.lines.front();
 
   drop(path("no-such-file.csv"));
   frames(2);
   EXPECT_TRUE(flying("flight1.csv (built-in)"));
-  EXPECT_EQ(app_.error_title, "Cannot open " + path("no-such-file.csv"));
+  EXPECT_EQ(app_.dialogs.error.title, "Cannot open " + path("no-such-file.csv"));
 }
 
 TEST_F(CockpitWindow, ADroppedTableWithErrorsOpensInTheEditorAndThePanelKeepsItsFlight) {
@@ -196,23 +196,23 @@ TEST_F(CockpitWindow, ADroppedTableWithErrorsOpensInTheEditorAndThePanelKeepsIts
   std::ofstream(path("broken.csv")) << "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n100,0,90,-2\n";
   drop(path("broken.csv"));
   frames(3);
-  EXPECT_EQ(app_.editor->name(), "broken.csv");
-  EXPECT_FALSE(app_.editor->has_valid_plan());
+  EXPECT_EQ(app_.editor_pane.editor->name(), "broken.csv");
+  EXPECT_FALSE(app_.editor_pane.editor->has_valid_plan());
   EXPECT_TRUE(flying("flight1.csv (built-in)"));  // the last valid flight
-  EXPECT_TRUE(app_.settings.show_side_pane);      // the table, with its errors, is shown
+  EXPECT_TRUE(app_.prefs.settings.show_side_pane);      // the table, with its errors, is shown
 }
 
 TEST_F(CockpitWindow, DroppingOverUnsavedEditsAsksFirstAndKeepsThem) {
   open(path("flight1.csv"));
   frames(2);
-  ASSERT_TRUE(app_.editor->set_cell(2, 1, "130"));
-  ASSERT_TRUE(app_.editor->dirty());
+  ASSERT_TRUE(app_.editor_pane.editor->set_cell(2, 1, "130"));
+  ASSERT_TRUE(app_.editor_pane.editor->dirty());
   drop(path("flight2.csv"));
   frames(3);
-  EXPECT_EQ(app_.editor->name(), "flight1.csv");
-  EXPECT_TRUE(app_.editor->dirty());
-  EXPECT_EQ(app_.unsaved_pending.step, Cockpit::Step::Open);
-  EXPECT_EQ(app_.unsaved_pending.path, path("flight2.csv"));
+  EXPECT_EQ(app_.editor_pane.editor->name(), "flight1.csv");
+  EXPECT_TRUE(app_.editor_pane.editor->dirty());
+  EXPECT_EQ(app_.dialogs.unsaved.pending.step, Cockpit::Step::Open);
+  EXPECT_EQ(app_.dialogs.unsaved.pending.path, path("flight2.csv"));
   EXPECT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));  // the question is up
 }
 
@@ -223,8 +223,8 @@ TEST_F(CockpitWindow, TheOpenBoxCompletesWithTabAndOpensWithEnter) {
   ASSERT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
   type((dir_ / "fli").string());
   key(SDLK_TAB);
-  EXPECT_EQ(app_.open_path, (dir_ / "flight").string());  // the common part of flight1/flight2
-  EXPECT_EQ(app_.completion.candidates.size(), 2u);
+  EXPECT_EQ(app_.dialogs.open.path, (dir_ / "flight").string());  // the common part of flight1/flight2
+  EXPECT_EQ(app_.dialogs.open.completion.candidates.size(), 2u);
   type("2.csv");
   key(SDLK_RETURN);
   ASSERT_TRUE(frames_until([&] { return flying("flight2.csv"); }));
@@ -238,7 +238,7 @@ TEST_F(CockpitWindow, QuickTapsReachTheOpenBoxAsWell) {
   ASSERT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
   type((dir_ / "fli").string());
   tap(SDLK_TAB);
-  EXPECT_EQ(app_.open_path, (dir_ / "flight").string());
+  EXPECT_EQ(app_.dialogs.open.path, (dir_ / "flight").string());
   type("2.csv");
   tap(SDLK_RETURN);
   ASSERT_TRUE(frames_until([&] { return flying("flight2.csv"); }));
@@ -251,7 +251,7 @@ TEST_F(CockpitWindow, TheLastLetterAndEnterInOneFrameOpenTheWholePath) {
   type((dir_ / "flight2.cs").string());
   type("v", false);  // typed fast: the letter and Enter reach the same frame
   tap(SDLK_RETURN);
-  EXPECT_EQ(app_.open_path, (dir_ / "flight2.csv").string());
+  EXPECT_EQ(app_.dialogs.open.path, (dir_ / "flight2.csv").string());
   EXPECT_TRUE(frames_until([&] { return flying("flight2.csv"); }));
 }
 
@@ -259,18 +259,18 @@ TEST_F(CockpitWindow, AJumpToAManeuverShowsThatManeuver) {
   open();
   frames(2);
   key(SDLK_SPACE);  // paused: the time stays where the jump put it
-  ASSERT_FALSE(app_.clock.playing());
+  ASSERT_FALSE(app_.replay.clock.playing());
   for (int n : {4, 2, 7}) {
     key(SDLK_0 + n);
-    EXPECT_DOUBLE_EQ(app_.clock.time(), app_.session->maneuver_start_s(n)) << n;
-    EXPECT_EQ(gauges::panel_data_at(*app_.session->trajectory, app_.clock.time()).clock.maneuver, n);
+    EXPECT_DOUBLE_EQ(app_.replay.clock.time(), app_.replay.session->maneuver_start_s(n)) << n;
+    EXPECT_EQ(gauges::panel_data_at(*app_.replay.session->trajectory, app_.replay.clock.time()).clock.maneuver, n);
   }
 }
 
 TEST_F(CockpitWindow, ADisplayChangeWithANewDpiRedrawsTheFacesOnceAtTheNewScale) {
   open();
   frames(3);
-  SdlFaceCache& cache = app_.painter->cache();
+  SdlFaceCache& cache = app_.display.painter->cache();
   const std::size_t faces = cache.size();
   ASSERT_GE(faces, 12u);  // every instrument of the panel
   const std::uint64_t drawn = cache.renders();
@@ -281,13 +281,13 @@ TEST_F(CockpitWindow, ADisplayChangeWithANewDpiRedrawsTheFacesOnceAtTheNewScale)
   window_event(SDL_WINDOWEVENT_DISPLAY_CHANGED);  // moved to a display of the same DPI
   frames(2);
   EXPECT_EQ(cache.renders(), drawn);
-  EXPECT_FLOAT_EQ(app_.ui_scale, 1.0f);
+  EXPECT_FLOAT_EQ(app_.display.ui_scale, 1.0f);
 
   ScopedEnv hidpi("GYROPANEL_UI_SCALE", "2");  // the DPI the new display reports
   window_event(SDL_WINDOWEVENT_DISPLAY_CHANGED);
   frames(1);
-  EXPECT_FLOAT_EQ(app_.ui_scale, 2.0f);
-  EXPECT_FLOAT_EQ(app_.ui_px(), 30.0f);
+  EXPECT_FLOAT_EQ(app_.display.ui_scale, 2.0f);
+  EXPECT_FLOAT_EQ(app_.display.ui_px(), 30.0f);
   EXPECT_FLOAT_EQ(ImGui::GetStyle().WindowPadding.x, 2.0f * padding);
   EXPECT_GE(cache.renders(), drawn + faces);  // every face drawn again, with the new fonts
   const std::uint64_t redrawn = cache.renders();
@@ -298,12 +298,12 @@ TEST_F(CockpitWindow, ADisplayChangeWithANewDpiRedrawsTheFacesOnceAtTheNewScale)
 TEST_F(CockpitWindow, AResizeRedrawsTheFacesOnce) {
   open();
   frames(3);
-  SdlFaceCache& cache = app_.painter->cache();
+  SdlFaceCache& cache = app_.display.painter->cache();
   const std::uint64_t drawn = cache.renders();
-  SDL_SetWindowSize(app_.window, 900, 640);
+  SDL_SetWindowSize(app_.display.window, 900, 640);
   frames(2);
   int w = 0, h = 0;
-  SDL_GetRendererOutputSize(app_.renderer, &w, &h);
+  SDL_GetRendererOutputSize(app_.display.renderer, &w, &h);
   ASSERT_EQ(w, 900);
   ASSERT_EQ(h, 640);
   EXPECT_GT(cache.renders(), drawn);
@@ -330,13 +330,13 @@ TEST_F(CockpitWindow, MinimisedItDrawsNothing) {
 TEST_F(CockpitWindow, ClosingTheWindowQuitsAndRemembersItsSize) {
   open();
   frames(2);
-  SDL_SetWindowSize(app_.window, 1000, 700);
+  SDL_SetWindowSize(app_.display.window, 1000, 700);
   frames(1);
   window_event(SDL_WINDOWEVENT_CLOSE);
   frames(1);
   EXPECT_TRUE(app_.quit);
   close_window(app_, loop_);
-  const Settings saved = load_settings(app_.settings_file);
+  const Settings saved = load_settings(app_.prefs.settings_file);
   EXPECT_EQ(saved.window_width, 1000);
   EXPECT_EQ(saved.window_height, 700);
 }

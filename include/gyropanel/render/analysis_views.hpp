@@ -10,7 +10,6 @@
 
 #include <imgui.h>
 
-#include "gyropanel/session/convergence_job.hpp"
 #include "gyropanel/session/flight_session.hpp"
 #include "gyropanel/views/convergence_view.hpp"
 #include "gyropanel/views/path_view.hpp"
@@ -71,19 +70,5 @@ float view_font_px(int width, int height);
 void draw_analysis_view(ImDrawList* dl, ImVec2 min, ImVec2 max, AnalysisView view, const Trajectory& trajectory,
                         const ViewData& data, std::optional<double> at_s, const ConvergenceStudy* study,
                         const views::ViewStyle& style);
-
-// What the pane's view tabs keep between frames.
-struct AnalysisPaneState {
-  views::TimePlotState speed, displacement;
-  bool speed_stacked = false, displacement_stacked = false;
-  views::PathViewState path;
-  bool path_3d_only = false;
-  // The convergence study runs in the background for the flight being shown.
-  ConvergenceJob job;
-  std::weak_ptr<const Trajectory> job_for;  // the trajectory the job was started for
-  int job_integrator = -1;              // as Integrator, -1 before the first start
-  views::ConvergenceViewState convergence;
-  int integrator = -1;                  // the scheme chosen in the tab; -1: the app's --integrator
-};
 
 }  // namespace gyropanel::app

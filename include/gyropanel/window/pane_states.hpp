@@ -1,0 +1,53 @@
+#pragma once
+// What the side pane's tabs keep between frames: the table editor's selection and focus, and
+// the analysis views' zoom, camera and convergence study.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+
+#include "gyropanel/document/table_document.hpp"
+#include "gyropanel/render/analysis_views.hpp"
+#include "gyropanel/session/convergence_job.hpp"
+
+namespace gyropanel::app {
+
+// What the table widget keeps between frames.
+struct TablePanelState {
+  RowId selected = 0;  // the row the row buttons act on; 0 = none
+  // A cell to give the keyboard to (and scroll to), from a click on a message.
+  RowId focus_row = 0;
+  std::size_t focus_column = 0;
+  bool focus_pending = false;
+  bool scroll_pending = false;
+  // Messages by cell, rebuilt when the table changes: key_of(row, column).
+  std::uint64_t indexed_revision = ~std::uint64_t(0);
+  std::string indexed_path;
+  std::unordered_map<std::uint64_t, std::string> problems;
+  std::unordered_map<std::uint64_t, bool> problem_is_error;
+  // The header cell being renamed, and its text.
+  int rename_column = -1;
+  std::string rename_text;
+
+  static std::uint64_t key_of(std::size_t row, long long column) {  // column -1: the whole row
+    const std::uint64_t r = row == kHeaderRow ? 0 : std::uint64_t(row) + 1;
+    return (r << 16) | std::uint64_t(column + 1);
+  }
+  void reset() { *this = TablePanelState{}; }
+};
+
+// What the pane's view tabs keep between frames.
+struct AnalysisPaneState {
+  views::TimePlotState speed, displacement;
+  bool speed_stacked = false, displacement_stacked = false;
+  views::PathViewState path;
+  bool path_3d_only = false;
+  // The convergence study runs in the background for the flight being shown.
+  ConvergenceJob job;
+  std::weak_ptr<const Trajectory> job_for;  // the trajectory the job was started for
+  int job_integrator = -1;              // as Integrator, -1 before the first start
+  views::ConvergenceViewState convergence;
+  int integrator = -1;                  // the scheme chosen in the tab; -1: the app's --integrator
+};
+
+}  // namespace gyropanel::app
