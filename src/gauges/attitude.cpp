@@ -6,14 +6,12 @@
 
 #include <imgui_internal.h>  // ImDrawListSharedData::TexUvWhitePixel for raw triangles
 
+#include "gyropanel/gauges/gauge_common.hpp"
 #include "gyropanel/gauges/gauges.hpp"
 
 namespace gyropanel::gauges {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 ImVec2 to_screen(ImVec2 c, double x, double y) { return ImVec2(float(c.x + x), float(c.y - y)); }
 
@@ -24,7 +22,7 @@ ImVec2 to_screen(ImVec2 c, double x, double y) { return ImVec2(float(c.x + x), f
 // fringe is needed: the horizon line and the sphere's rim are drawn over the edges.
 void fill_segment(ImDrawList* dl, ImVec2 c, double radius, double a0, double span, ImU32 col) {
   if (span <= 1e-6) return;
-  const int n = std::max(3, int(span / (2.0 * kPi) * 128.0) + 2);
+  const int n = std::max(3, int(span / (2.0 * units::kPi) * 128.0) + 2);
   const int m = n + 1;  // vertices
   const ImVec2 uv = dl->_Data->TexUvWhitePixel;
   dl->PrimReserve(3 * (m - 2), m);
@@ -77,17 +75,17 @@ void draw_attitude_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& sty
 void draw_attitude_indicators(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& reading,
                               const GaugeStyle& style) {
   const double rs = attitude_sphere_radius(r);
-  const double pitch = std::clamp(reading.pitch_deg, -90.0, 90.0) * kDeg;
-  const double roll = std::fmod(reading.roll_deg, 360.0) * kDeg;  // any roll: no tumbling
+  const double pitch = std::clamp(reading.pitch_deg, -90.0, 90.0) * units::kRadPerDeg;
+  const double roll = std::fmod(reading.roll_deg, 360.0) * units::kRadPerDeg;  // any roll: no tumbling
 
   // Eqs 6-10: the horizon chord, offset by r sin(pitch) and turned by the roll.
   const HorizonLine h = horizon_endpoints(reading.roll_deg, reading.pitch_deg, rs);
   // The sky is the arc from the chord's right-hand end counter-clockwise to its left-hand
   // end: it starts at angle roll - pitch and spans 180 + 2 pitch degrees.
   const double sky_from = roll - pitch;
-  const double sky_span = kPi + 2.0 * pitch;
+  const double sky_span = units::kPi + 2.0 * pitch;
   fill_segment(dl, c, rs, sky_from, sky_span, colour::kSky);
-  fill_segment(dl, c, rs, sky_from + sky_span, 2.0 * kPi - sky_span, colour::kGround);
+  fill_segment(dl, c, rs, sky_from + sky_span, 2.0 * units::kPi - sky_span, colour::kGround);
 
   const float lw = line_width(r);
   if (std::fabs(reading.pitch_deg) < 89.9)
@@ -99,11 +97,11 @@ void draw_attitude_indicators(ImDrawList* dl, ImVec2 c, float r, const AttitudeR
   const double tx = std::cos(roll), ty = std::sin(roll);   // along the horizon, to the right
   for (int a = -90; a <= 90; a += 5) {
     if (a == 0) continue;
-    const double rel = double(a) * kDeg - pitch;
-    if (std::fabs(rel) >= kPi / 2.0) continue;
+    const double rel = double(a) * units::kRadPerDeg - pitch;
+    if (std::fabs(rel) >= units::kPi / 2.0) continue;
     const double s = rs * std::sin(rel);
     if (std::fabs(s) > rs * 0.72) continue;
-    if (a % 10 != 0 && std::fabs(rel) > 25.0 * kDeg) continue;
+    if (a % 10 != 0 && std::fabs(rel) > 25.0 * units::kRadPerDeg) continue;
     const bool labelled = a % 10 == 0;
     const double chord = std::sqrt(std::max(0.0, rs * rs - s * s)) * 0.85;
     const double half = std::min(chord, rs * (labelled ? (a % 30 == 0 ? 0.32 : 0.22) : 0.11));

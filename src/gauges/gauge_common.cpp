@@ -6,10 +6,6 @@
 
 namespace gyropanel::gauges {
 
-namespace {
-constexpr float kDegToRad = 3.14159265358979f / 180.0f;
-}
-
 const char* unit_system_name(UnitSystem units) {
   return units == UnitSystem::Si ? "si" : "aviation";
 }
@@ -47,7 +43,7 @@ const AircraftProfile& GaugeStyle::dial() const {
 }
 
 ImVec2 polar(ImVec2 c, float r, float angle_deg) {
-  const float a = angle_deg * kDegToRad;
+  const float a = angle_deg * kRadPerDegF;
   return ImVec2(c.x + r * std::sin(a), c.y - r * std::cos(a));
 }
 
@@ -121,7 +117,7 @@ void arc_band(ImDrawList* dl, ImVec2 c, float r_in, float r_out, float a0_deg, f
   // One thick stroke along the middle radius: no seams between slices. ImGui's arc angles
   // run clockwise on screen from +x, i.e. dial angle - 90.
   const int n = std::max(4, int((a1_deg - a0_deg) / 2.0f) + 1);
-  dl->PathArcTo(c, (r_in + r_out) * 0.5f, (a0_deg - 90.0f) * kDegToRad, (a1_deg - 90.0f) * kDegToRad, n);
+  dl->PathArcTo(c, (r_in + r_out) * 0.5f, (a0_deg - 90.0f) * kRadPerDegF, (a1_deg - 90.0f) * kRadPerDegF, n);
   dl->PathStroke(col, ImDrawFlags_None, r_out - r_in);
 }
 

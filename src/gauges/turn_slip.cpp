@@ -2,13 +2,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gyropanel/gauges/gauge_common.hpp"
 #include "gyropanel/gauges/gauges.hpp"
 
 namespace gyropanel::gauges {
 
 namespace {
 constexpr float kScaleHalfDeg = 60.0f;  // the scale spans -60 ... +60 degrees of needle
-constexpr float kDeg = 3.14159265358979f / 180.0f;
 }  // namespace
 
 BallTube ball_tube(ImVec2 c, float r) {
@@ -22,10 +22,10 @@ BallTube ball_tube(ImVec2 c, float r) {
 
 ImVec2 ball_position(const BallTube& tube, double ball) {
   // The ball rolls along the tube's arc; at +-1 it touches the tube's ends.
-  const float stop = tube.half_angle - (tube.ball_radius / tube.radius) / kDeg * 1.1f;
+  const float stop = tube.half_angle - (tube.ball_radius / tube.radius) / kRadPerDegF * 1.1f;
   const float a = float(std::clamp(ball, -1.0, 1.0)) * stop;  // degrees from straight down
-  return ImVec2(tube.centre.x + tube.radius * std::sin(a * kDeg),
-                tube.centre.y + tube.radius * std::cos(a * kDeg));
+  return ImVec2(tube.centre.x + tube.radius * std::sin(a * kRadPerDegF),
+                tube.centre.y + tube.radius * std::cos(a * kRadPerDegF));
 }
 
 void draw_turn_slip_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
@@ -64,8 +64,8 @@ void draw_turn_slip_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& st
   const float half = t.ball_radius * 1.25f;
   const int n = 40;
   for (int i = 0; i < n; ++i) {
-    const float a0 = (-t.half_angle + 2.0f * t.half_angle * float(i) / float(n)) * kDeg;
-    const float a1 = (-t.half_angle + 2.0f * t.half_angle * float(i + 1) / float(n)) * kDeg;
+    const float a0 = (-t.half_angle + 2.0f * t.half_angle * float(i) / float(n)) * kRadPerDegF;
+    const float a1 = (-t.half_angle + 2.0f * t.half_angle * float(i + 1) / float(n)) * kRadPerDegF;
     const auto at = [&](float a, float rr) {
       return ImVec2(t.centre.x + rr * std::sin(a), t.centre.y + rr * std::cos(a));
     };

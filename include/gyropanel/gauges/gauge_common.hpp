@@ -10,8 +10,12 @@
 #include <imgui.h>
 
 #include "gyropanel/model/aircraft_profile.hpp"
+#include "gyropanel/model/units.hpp"
 
 namespace gyropanel::gauges {
+
+// Degrees to radians in the float arithmetic of ImGui's coordinates (units.hpp has the double).
+inline constexpr float kRadPerDegF = float(units::kRadPerDeg);
 
 enum class UnitSystem { Aviation, Si };  // kt, ft, fpm, hPa  |  km/h, m, m/s, hPa
 const char* unit_system_name(UnitSystem units);  // "aviation" / "si"
