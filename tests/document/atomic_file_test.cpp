@@ -26,6 +26,7 @@
 
 #include "gyropanel/model/table_reader.hpp"
 #include "support/test_support.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gyropanel {
 namespace {
@@ -53,20 +54,11 @@ int stray_temps(const fs::path& dir, const std::string& name) {
 class AtomicFile : public testing::Test {
  protected:
   void SetUp() override {
-    static int counter = 0;
-    dir_ = fs::temp_directory_path() / ("gyropanel-atomic-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     fs::permissions(dir_, fs::perms(0755));
     path_ = (dir_ / "flight.csv").string();
   }
-  void TearDown() override {
-    std::error_code ec;
-    for (fs::recursive_directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec))
-      fs::permissions(it->path(), fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(dir_, ec);
-  }
+  test::TempDir tmp_{"atomic"};
+  fs::path dir_ = tmp_.path();
   // The old file must be exactly as it was, with nothing left next to it.
   void expect_untouched(const std::string& old, const SaveResult& r) {
     EXPECT_FALSE(r.ok);
@@ -75,7 +67,6 @@ class AtomicFile : public testing::Test {
     EXPECT_NE(r.message.find("your edits are kept"), std::string::npos) << r.message;
     EXPECT_NE(r.message.find(path_), std::string::npos) << r.message;
   }
-  fs::path dir_;
   std::string path_;
 };
 

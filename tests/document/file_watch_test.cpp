@@ -12,6 +12,7 @@
 #include <string>
 
 #include "gyropanel/document/atomic_file.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gyropanel {
 namespace {
@@ -21,17 +22,13 @@ namespace fs = std::filesystem;
 class Watch : public testing::Test {
  protected:
   void SetUp() override {
-    static int counter = 0;
-    dir_ = fs::temp_directory_path() / ("gyropanel-watch-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     path_ = (dir_ / "flight.csv").string();
     write("a,b\n1,2\n");
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  test::TempDir tmp_{"watch"};
   void write(const std::string& bytes) { std::ofstream(path_, std::ios::binary | std::ios::trunc) << bytes; }
 
-  fs::path dir_;
+  fs::path dir_ = tmp_.path();
   std::string path_;
 };
 

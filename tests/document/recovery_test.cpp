@@ -16,6 +16,7 @@
 
 #include "gyropanel/document/atomic_file.hpp"
 #include "support/test_support.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gyropanel {
 namespace {
@@ -33,20 +34,16 @@ constexpr const char* kEdited =
 class Recovery : public testing::Test {
  protected:
   void SetUp() override {
-    static int counter = 0;
-    base_ = fs::temp_directory_path() / ("gyropanel-recovery-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(base_);
-    fs::create_directories(base_);
     dir_ = (base_ / "state" / "gyropanel" / "recovery").string();
     flight_ = (base_ / "flight.csv").string();
     ASSERT_TRUE(save_file_atomically(flight_, "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n").ok);
   }
-  void TearDown() override { fs::remove_all(base_); }
 
   // A document with unsaved edits of flight_.
   TableDocument edited() const { return TableDocument::from_text(kEdited, flight_); }
 
-  fs::path base_;
+  test::TempDir tmp_{"recovery"};
+  fs::path base_ = tmp_.path();
   std::string dir_, flight_;
 };
 

@@ -10,6 +10,7 @@
 
 #include "support/run_process.hpp"
 #include "support/test_support.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gyropanel::test {
 namespace {
@@ -18,17 +19,9 @@ namespace fs = std::filesystem;
 
 class RenderCommand : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/gyropanel-render-XXXXXX";
-    ASSERT_NE(mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
   std::string flight1() const { return flight_path("flight1.csv"); }
-  std::string dir_;
+  test::TempDir tmp_{"render"};
+  std::string dir_ = tmp_.path().string();
 };
 
 TEST_F(RenderCommand, PanelAtATimeWithoutADisplay) {

@@ -17,6 +17,7 @@
 #include "gyropanel/render/panel_painter.hpp"
 #include "support/run_process.hpp"
 #include "support/test_support.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gyropanel::app {
 namespace {
@@ -28,17 +29,9 @@ using test::run_gyropanel;
 
 class RenderView : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/gyropanel-render-view-XXXXXX";
-    ASSERT_NE(mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
   std::string flight1() const { return test::flight_path("flight1.csv"); }
-  std::string dir_;
+  test::TempDir tmp_{"render-view"};
+  std::string dir_ = tmp_.path().string();
 };
 
 TEST_F(RenderView, EveryViewWritesAPngOfTheAskedSize) {

@@ -20,6 +20,7 @@
 #include "gyropanel/model/diagnostic.hpp"
 #include "gyropanel/model/table_reader.hpp"
 #include "support/test_support.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gyropanel::app {
 namespace {
@@ -32,18 +33,8 @@ using namespace std::chrono_literals;
 class EditorSessionTest : public testing::Test {
  protected:
   void SetUp() override {
-    static int counter = 0;
-    dir_ = fs::temp_directory_path() /
-           ("gyropanel-editor-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     flight_ = (dir_ / "flight1.csv").string();
     fs::copy_file(test::flight_path("flight1.csv"), flight_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(dir_, ec);
   }
 
   EditorSession::Config config() const {
@@ -63,7 +54,8 @@ class EditorSessionTest : public testing::Test {
     return r ? std::move(*r) : SimResult{};
   }
 
-  fs::path dir_;
+  test::TempDir tmp_{"editor"};
+  fs::path dir_ = tmp_.path();
   std::string flight_;
 };
 

@@ -17,6 +17,7 @@
 
 #include "gyropanel/session/settings.hpp"
 #include "support/test_support.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gyropanel::app {
 namespace {
@@ -52,11 +53,6 @@ double flight_duration_s(const std::string& path) {
 class CockpitWindow : public testing::Test {
  protected:
   void SetUp() override {
-    static int counter = 0;
-    dir_ = fs::temp_directory_path() /
-           ("gyropanel-window-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     for (const char* name : {"flight1.csv", "flight2.csv"})
       fs::copy_file(test::flight_path(name), dir_ / name);
     app_.prefs.settings_file = (dir_ / "config" / "gyropanel" / "settings.toml").string();
@@ -65,9 +61,6 @@ class CockpitWindow : public testing::Test {
   void TearDown() override {
     if (app_.display.window) close_window(app_, loop_);
     app_.editor_pane.editor.reset();
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-    fs::remove_all(state_dir_, ec);
   }
 
   // Loads `flight` (empty: the built-in flight 1) and opens the window on the dummy driver.
@@ -149,9 +142,10 @@ class CockpitWindow : public testing::Test {
   ScopedEnv driver_{"SDL_VIDEODRIVER", "dummy"};
   ScopedEnv scale_{"GYROPANEL_UI_SCALE", "1"};
   // Recovery files of this process only: another test's must not be offered here.
-  const fs::path state_dir_ = fs::temp_directory_path() / ("gyropanel-window-state-" + std::to_string(::getpid()));
-  ScopedEnv state_{"XDG_STATE_HOME", state_dir_.string()};
-  fs::path dir_;
+  test::TempDir state_tmp_{"window-state"};
+  ScopedEnv state_{"XDG_STATE_HOME", state_tmp_.path().string()};
+  test::TempDir tmp_{"window"};
+  fs::path dir_ = tmp_.path();
   Cockpit app_;
   FrameLoop loop_;
 };

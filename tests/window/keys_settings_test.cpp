@@ -11,6 +11,7 @@
 #include "gyropanel/window/keys.hpp"
 #include "gyropanel/session/path_completion.hpp"
 #include "gyropanel/session/settings.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gyropanel::app {
 namespace {
@@ -78,16 +79,8 @@ TEST(SettingsText, SidePaneIsRemembered) {
 
 class TempDir : public ::testing::Test {
  protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/gyropanel-test-XXXXXX";
-    ASSERT_NE(mkdtemp(tmpl), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  std::string dir_;
+  test::TempDir tmp_{"test"};
+  std::string dir_ = tmp_.path().string();
 };
 
 using SettingsFile = TempDir;
