@@ -11,29 +11,11 @@ int steps_within_budget(int maneuvers, int requested, long long max_samples) {
   return int(std::clamp<long long>(fit, 1, requested));
 }
 
-BackgroundSimulator::BackgroundSimulator() : worker_([this] { work(); }) {}
-
-BackgroundSimulator::~BackgroundSimulator() {
-  {
-    std::lock_guard lock(mutex_);
-    stop_ = true;
-    queued_.reset();
-  }
-  cv_.notify_all();
-  worker_.join();
-}
-
 std::uint64_t BackgroundSimulator::request(SimJob job) {
-  std::uint64_t g;
-  {
-    std::lock_guard lock(mutex_);
-    g = ++requested_;
-    if (queued_) ++dropped_;  // overtaken before it started
-    queued_ = std::move(job);
-    queued_generation_ = g;
-    queued_at_ = std::chrono::steady_clock::now();
-  }
-  cv_.notify_all();
+  std::lock_guard lock(mutex_);  // held while submitting: generations reach the worker in order
+  const std::uint64_t g = ++requested_;
+  const auto asked = std::chrono::steady_clock::now();
+  worker_.submit([this, job = std::move(job), g, asked](const std::atomic<bool>& stop) { work(job, g, asked, stop); });
   return g;
 }
 
@@ -45,10 +27,7 @@ std::optional<SimResult> BackgroundSimulator::take() {
   return r;
 }
 
-bool BackgroundSimulator::busy() const {
-  std::lock_guard lock(mutex_);
-  return queued_.has_value() || running_;
-}
+bool BackgroundSimulator::busy() const { return worker_.busy(); }
 
 bool BackgroundSimulator::wait(std::chrono::milliseconds timeout) const {
   std::unique_lock lock(mutex_);
@@ -62,7 +41,7 @@ std::uint64_t BackgroundSimulator::latest_generation() const {
 
 std::uint64_t BackgroundSimulator::dropped() const {
   std::lock_guard lock(mutex_);
-  return dropped_;
+  return dropped_ + worker_.dropped();
 }
 
 SimResult BackgroundSimulator::run(const SimJob& job, int steps_per_maneuver) {
@@ -83,62 +62,49 @@ SimResult BackgroundSimulator::run(const SimJob& job, int steps_per_maneuver) {
   return r;
 }
 
-void BackgroundSimulator::work() {
-  std::unique_lock lock(mutex_);
-  for (;;) {
-    cv_.wait(lock, [&] { return stop_ || queued_; });
-    if (stop_) return;
-    SimJob job = std::move(*queued_);
-    queued_.reset();
-    const std::uint64_t g = queued_generation_;
-    const auto asked = queued_at_;
-    running_ = true;
-    const bool two_passes = job.preview_steps > 0 && job.preview_steps < job.options.steps_per_maneuver;
-    for (int pass = two_passes ? 0 : 1; pass < 2; ++pass) {
-      lock.unlock();
-      SimResult r = run(job, pass == 0 ? job.preview_steps : 0);
-      r.generation = g;
-      r.latency_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - asked).count();
-      lock.lock();
-      if (g != requested_) {  // an edit came while it ran
-        ++dropped_;
-        break;
-      }
-      // The trajectory first (the instruments follow at once), then its views' data.
-      const std::shared_ptr<const Trajectory> trajectory = r.trajectory;
-      SimResult with_views;
-      if (job.with_views) {
-        with_views = r;  // the same result, without the sample grid (it goes with the first)
-        with_views.sample_times = {};
-      }
-      ready_ = std::move(r);
-      if (pass == 1 && !job.with_views) finished_ = g;
-      cv_.notify_all();
-      if (queued_ || stop_) break;  // no more for a table already edited again
-      if (job.with_views) {
-        lock.unlock();
-        const auto v0 = std::chrono::steady_clock::now();
-        with_views.views = job.with_views(*trajectory);
-        with_views.views_pending = false;
-        const auto v1 = std::chrono::steady_clock::now();
-        with_views.views_ms = std::chrono::duration<double, std::milli>(v1 - v0).count();
-        with_views.latency_ms = std::chrono::duration<double, std::milli>(v1 - asked).count();
-        lock.lock();
-        if (g != requested_) {
-          ++dropped_;
-          break;
-        }
-        // Not taken yet: one result with both.
-        if (ready_ && ready_->generation == g && ready_->trajectory == trajectory)
-          with_views.sample_times = std::move(ready_->sample_times);
-        ready_ = std::move(with_views);
-        if (pass == 1) finished_ = g;
-        cv_.notify_all();
-        if (queued_ || stop_) break;
-      }
+void BackgroundSimulator::work(const SimJob& job, std::uint64_t g, std::chrono::steady_clock::time_point asked,
+                               const std::atomic<bool>& stop) {
+  const bool two_passes = job.preview_steps > 0 && job.preview_steps < job.options.steps_per_maneuver;
+  for (int pass = two_passes ? 0 : 1; pass < 2; ++pass) {
+    SimResult r = run(job, pass == 0 ? job.preview_steps : 0);
+    r.generation = g;
+    r.latency_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - asked).count();
+    std::unique_lock lock(mutex_);
+    if (g != requested_) {  // an edit came while it ran
+      ++dropped_;
+      return;
     }
-    running_ = false;
+    // The trajectory first (the instruments follow at once), then its views' data.
+    const std::shared_ptr<const Trajectory> trajectory = r.trajectory;
+    SimResult with_views;
+    if (job.with_views) {
+      with_views = r;  // the same result, without the sample grid (it goes with the first)
+      with_views.sample_times = {};
+    }
+    ready_ = std::move(r);
+    if (pass == 1 && !job.with_views) finished_ = g;
     cv_.notify_all();
+    if (stop) return;  // no more for a table already edited again
+    if (!job.with_views) continue;
+    lock.unlock();
+    const auto v0 = std::chrono::steady_clock::now();
+    with_views.views = job.with_views(*trajectory);
+    with_views.views_pending = false;
+    const auto v1 = std::chrono::steady_clock::now();
+    with_views.views_ms = std::chrono::duration<double, std::milli>(v1 - v0).count();
+    with_views.latency_ms = std::chrono::duration<double, std::milli>(v1 - asked).count();
+    lock.lock();
+    if (g != requested_) {
+      ++dropped_;
+      return;
+    }
+    // Not taken yet: one result with both.
+    if (ready_ && ready_->generation == g && ready_->trajectory == trajectory)
+      with_views.sample_times = std::move(ready_->sample_times);
+    ready_ = std::move(with_views);
+    if (pass == 1) finished_ = g;
+    cv_.notify_all();
+    if (stop) return;
   }
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 namespace gyropanel::app {
 namespace {
@@ -16,14 +17,11 @@ constexpr std::int64_t kPublishEveryNs = 50'000'000;
 
 }  // namespace
 
-ConvergenceJob::~ConvergenceJob() {
-  cancel();
-  if (worker_.joinable()) worker_.join();
-}
+ConvergenceJob::~ConvergenceJob() { cancel(); }
 
 void ConvergenceJob::start(FlightPlan plan, Integrator integrator, std::vector<int> steps, unsigned threads) {
   cancel();
-  if (worker_.joinable()) worker_.join();
+  worker_.wait_idle();
   plan_ = std::move(plan);
   integrator_ = integrator;
   steps_ = std::move(steps);
@@ -32,7 +30,6 @@ void ConvergenceJob::start(FlightPlan plan, Integrator integrator, std::vector<i
   for (int s : steps_) work_total_ += std::uint64_t(std::max(s, 1));
   work_done_ = 0;
   rows_done_ = 0;
-  cancel_ = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     done_.assign(steps_.size(), 0);
@@ -43,16 +40,16 @@ void ConvergenceJob::start(FlightPlan plan, Integrator integrator, std::vector<i
   }
   version_.fetch_add(1, std::memory_order_release);
   state_ = State::Running;
-  worker_ = std::thread([this, threads] { run(std::max(1u, threads)); });
+  worker_.submit([this, threads](const std::atomic<bool>& stop) { run(std::max(1u, threads), stop); });
 }
 
 void ConvergenceJob::cancel() {
-  if (state_.load() == State::Running) cancel_ = true;
+  if (state_.load() != State::Running) return;
+  // Not started yet: it never will, so it ends here; a running study ends itself.
+  if (worker_.cancel()) state_.store(State::Cancelled, std::memory_order_release);
 }
 
-void ConvergenceJob::wait() {
-  if (worker_.joinable()) worker_.join();
-}
+void ConvergenceJob::wait() { worker_.wait_idle(); }
 
 ConvergenceJob::Status ConvergenceJob::poll() const {
   Status s;
@@ -70,12 +67,12 @@ std::shared_ptr<const ConvergenceStudy> ConvergenceJob::snapshot() const {
   return snapshot_;
 }
 
-void ConvergenceJob::run(unsigned threads) {
+void ConvergenceJob::run(unsigned threads, const std::atomic<bool>& stop) {
   exact_ = integrate_final(plan_, SimOptions{1, Integrator::Exact});
   std::atomic<std::size_t> next{0};
   // Step-list order, so a plot of the rows so far fills in from the left.
   auto worker = [&] {
-    for (std::size_t i; !cancel_.load(std::memory_order_relaxed) && (i = next.fetch_add(1)) < steps_.size();) {
+    for (std::size_t i; !stop.load(std::memory_order_relaxed) && (i = next.fetch_add(1)) < steps_.size();) {
       ConvergenceRow row;
       row.steps = steps_[i];
       row.result = integrate_final(plan_, SimOptions{row.steps, integrator_});
@@ -94,7 +91,7 @@ void ConvergenceJob::run(unsigned threads) {
   for (unsigned t = 1; t < threads; ++t) helpers.emplace_back(worker);
   worker();
   for (auto& t : helpers) t.join();
-  const bool cancelled = cancel_.load();
+  const bool cancelled = stop.load();
   publish(true);
   state_.store(cancelled ? State::Cancelled : State::Done, std::memory_order_release);
 }

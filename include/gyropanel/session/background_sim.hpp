@@ -2,19 +2,20 @@
 // Re-simulation off the UI thread: the editor asks for a trajectory after every edit, a
 // single worker builds it, and only the newest request's result is handed back (results of
 // requests overtaken by a later edit are dropped). No SDL, no ImGui.
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <thread>
 #include <vector>
 
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/flight_plan.hpp"
 #include "gyropanel/model/kinematics.hpp"
 #include "gyropanel/model/trajectory.hpp"
+#include "gyropanel/session/background_worker.hpp"
 #include "gyropanel/session/flight_session.hpp"
 
 namespace gyropanel::app {
@@ -60,8 +61,8 @@ struct SimResult {
 
 class BackgroundSimulator {
  public:
-  BackgroundSimulator();
-  ~BackgroundSimulator();  // waits for the job in progress, drops the queued one
+  BackgroundSimulator() = default;
+  ~BackgroundSimulator() = default;  // waits for the job in progress, drops the queued one
   BackgroundSimulator(const BackgroundSimulator&) = delete;
   BackgroundSimulator& operator=(const BackgroundSimulator&) = delete;
 
@@ -82,20 +83,17 @@ class BackgroundSimulator {
   static SimResult run(const SimJob& job, int steps_per_maneuver = 0);
 
  private:
-  void work();
+  // One job on the worker: its trajectory (a coarse one first when asked), then its views.
+  void work(const SimJob& job, std::uint64_t generation, std::chrono::steady_clock::time_point asked,
+            const std::atomic<bool>& stop);
 
   mutable std::mutex mutex_;
   mutable std::condition_variable cv_;
-  std::optional<SimJob> queued_;
-  std::uint64_t queued_generation_ = 0;
-  std::chrono::steady_clock::time_point queued_at_;
   std::uint64_t requested_ = 0;  // newest generation asked for
   std::optional<SimResult> ready_;
   std::uint64_t finished_ = 0;   // newest generation whose full result was published
-  std::uint64_t dropped_ = 0;
-  bool running_ = false;
-  bool stop_ = false;
-  std::thread worker_;
+  std::uint64_t dropped_ = 0;    // results that came after a newer request
+  BackgroundWorker worker_;      // last: its thread stops before the rest goes
 };
 
 }  // namespace gyropanel::app

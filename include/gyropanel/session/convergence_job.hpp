@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
-#include <thread>
 #include <vector>
 
 #include "gyropanel/model/convergence.hpp"
 #include "gyropanel/model/flight_plan.hpp"
+#include "gyropanel/session/background_worker.hpp"
 
 namespace gyropanel::app {
 
@@ -40,7 +40,7 @@ class ConvergenceJob {
   std::uint64_t version() const { return version_.load(std::memory_order_acquire); }
 
  private:
-  void run(unsigned threads);
+  void run(unsigned threads, const std::atomic<bool>& stop);
   void publish(bool final);
 
   FlightPlan plan_;
@@ -50,8 +50,6 @@ class ConvergenceJob {
   std::vector<std::uint8_t> done_;   // per row, guarded by mutex_
   FinalPosition exact_;
 
-  std::thread worker_;
-  std::atomic<bool> cancel_{false};
   std::atomic<State> state_{State::Idle};
   std::atomic<std::uint64_t> work_done_{0};
   std::atomic<std::size_t> rows_done_{0};
@@ -61,6 +59,7 @@ class ConvergenceJob {
   mutable std::mutex mutex_;         // guards done_, snapshot_ and last_publish_ns_
   std::shared_ptr<const ConvergenceStudy> snapshot_;
   std::int64_t last_publish_ns_ = 0;
+  BackgroundWorker worker_;          // last: its thread stops before the rest goes
 };
 
 }  // namespace gyropanel::app
