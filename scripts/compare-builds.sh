@@ -25,6 +25,17 @@ cases=(
   "check tests/data/tables/bad-numbers.csv"
   "check flights/flight1.csv --aircraft tests/data/aircraft/many-problems.toml"
   "simulte flights/flight1.csv"
+  "simulate --help"
+  "converge --help"
+  "trace --help"
+  "check --help"
+  "render --help"
+  "flights/flight1.csv --help"
+  "converge flights/flight1.csv --csv --json"
+  "converge flights/flight1.csv --threads 999"
+  "trace flights/flight1.csv --every -1"
+  "render flights/flight1.csv --units metric --at 1 --out OUT"
+  "simulate flights/flight1.csv --integrator verlet"
   "simulate flights/flight1.csv --steps 0"
 )
 renders=(

@@ -13,12 +13,11 @@ CommandRegistrar check_command() {
     std::vector<std::string> files;
     std::string aircraft_path;
   };
-  return {"check", [](CLI::App& app, int& exit_status) {
+  return {"check", "Validate maneuver tables (and an aircraft profile)", [](CommandBuilder& cmd) {
             auto args = std::make_shared<Args>();
-            CLI::App* cmd = app.add_subcommand("check", "Validate maneuver tables (and an aircraft profile)");
-            cmd->add_option("FLIGHT", args->files, "Maneuver tables (CSV)")->required();
-            cmd->add_option("--aircraft", args->aircraft_path, "Also validate this aircraft profile (TOML)");
-            cmd->callback([args, &exit_status] {
+            cmd.option("FLIGHT", args->files, "Maneuver tables (CSV)").required();
+            cmd.option("--aircraft", args->aircraft_path, "Also validate this aircraft profile (TOML)");
+            cmd.on_run([args]() -> int {
               bool all_ok = true;
               if (!args->aircraft_path.empty()) {
                 const ProfileReadResult p = read_aircraft_profile_file(args->aircraft_path);
@@ -43,7 +42,7 @@ CommandRegistrar check_command() {
                             plan.has_roll ? ", roll given" : "", plan.has_pitch ? ", pitch given" : "",
                             warnings ? (", " + std::to_string(warnings) + " warning(s)").c_str() : "");
               }
-              exit_status = all_ok ? kExitOk : kExitBadInput;
+              return all_ok ? kExitOk : kExitBadInput;
             });
           }};
 }

@@ -57,31 +57,6 @@ std::optional<std::string> unknown_command_message(int argc, char** argv,
   return message + " (commands: " + names + "; or give a flight file to open the cockpit)";
 }
 
-int run_headless(int argc, char** argv, const std::vector<CommandRegistrar>& commands) {
-  CLI::App app{"gyropanel: replays a flight from a maneuver table on aircraft instruments.\n"
-               "Without a command it opens the cockpit window: gyropanel [FLIGHT.csv] [--aircraft FILE]",
-               "gyropanel"};
-  app.set_version_flag("--version", std::string("gyropanel ") + GYROPANEL_VERSION);
-  app.require_subcommand(1);
-  int exit_status = kExitOk;
-  for (const CommandRegistrar& c : commands) c.add(app, exit_status);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    // Every other parse problem is a usage error: one clear line, exit status 2.
-    std::fprintf(stderr, "gyropanel: %s\nRun 'gyropanel %s--help' for usage.\n", e.what(),
-                 argc >= 2 && std::string(argv[1]).rfind("-", 0) != 0 ? (std::string(argv[1]) + " ").c_str() : "");
-    return kExitUsage;
-  }
-  return exit_status;
-}
-
 }  // namespace
 
 int run_command_line(int argc, char** argv, const Frontends& frontends) {

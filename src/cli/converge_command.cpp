@@ -73,31 +73,25 @@ void print_text(const std::string& flight, const ConvergenceStudy& s) {
 }  // namespace
 
 CommandRegistrar converge_command() {
-  return {"converge", [](CLI::App& app, int& exit_status) {
+  return {"converge", "Final position for many step counts n_p, and the observed order of convergence", [](CommandBuilder& cmd) {
             auto args = std::make_shared<ConvergeArgs>();
-            CLI::App* cmd = app.add_subcommand(
-                "converge", "Final position for many step counts n_p, and the observed order of convergence");
-            cmd->add_option("FLIGHT", args->flight, "Maneuver table (CSV)")->required();
-            args->sim.add_to(*cmd, /*with_steps=*/false);
-            cmd->add_option("--steps", args->steps,
-                            "Step counts: a list 10,100,1000; A:B:K for K log-spaced values; A..B for all")
-                ->capture_default_str();
-            cmd->add_option("--threads", args->threads, "Worker threads (0 = one per core)")
-                ->check(CLI::Range(0u, 256u));
-            auto* csv = cmd->add_flag("--csv", args->csv, "CSV: steps,x_m,y_m,z_m,path_length_m,error_m,order");
-            cmd->add_flag("--json", args->json, "One JSON object")->excludes(csv);
-            cmd->callback([args, &exit_status] {
+            cmd.option("FLIGHT", args->flight, "Maneuver table (CSV)").required();
+            args->sim.add_to(cmd, /*with_steps=*/false);
+            cmd.option("--steps", args->steps,
+                            "Step counts: a list 10,100,1000; A:B:K for K log-spaced values; A..B for all").show_default();
+            cmd.option("--threads", args->threads, "Worker threads (0 = one per core)").in_range(0u, 256u);
+            const OptionRef csv = cmd.flag("--csv", args->csv, "CSV: steps,x_m,y_m,z_m,path_length_m,error_m,order");
+            cmd.flag("--json", args->json, "One JSON object").excludes(csv);
+            cmd.on_run([args]() -> int {
               std::string error;
               const auto steps = parse_step_list(args->steps, error);
               if (!steps) {
                 std::fprintf(stderr, "gyropanel converge: --steps: %s\n", error.c_str());
-                exit_status = kExitUsage;
-                return;
+                return kExitUsage;
               }
               auto inputs = load_inputs(args->flight, args->sim.aircraft_path);
               if (!inputs) {
-                exit_status = kExitBadInput;
-                return;
+                return kExitBadInput;
               }
               const ConvergenceStudy study =
                   run_convergence(inputs->plan, args->sim.options().integrator, *steps, args->threads);
@@ -107,6 +101,7 @@ CommandRegistrar converge_command() {
                 print_json(args->flight, study);
               else
                 print_text(args->flight, study);
+              return kExitOk;
             });
           }};
 }

@@ -7,35 +7,31 @@
 namespace gyropanel::cli {
 
 CommandRegistrar render_command(std::function<int(const RenderRequest&)> render) {
-  return {"render", [render](CLI::App& app, int& exit_status) {
+  return {"render", "Draw the panel (or one instrument) at a time into a PNG, headless", [render](CommandBuilder& cmd) {
             auto args = std::make_shared<RenderRequest>();
             auto sim = std::make_shared<SimulationFlags>();
-            CLI::App* cmd = app.add_subcommand(
-                "render", "Draw the panel (or one instrument) at a time into a PNG, headless");
-            cmd->add_option("FLIGHT", args->flight, "Maneuver table (CSV)")->required();
-            cmd->add_option("--at", args->at, "Flight time: SECONDS or MM:SS");
-            cmd->add_option("--out", args->out, "Output PNG (with --frames: a directory)")->required();
-            cmd->add_option("--size", args->size, "Image size WxH")->capture_default_str();
-            cmd->add_option("--instrument", args->instrument,
+            cmd.option("FLIGHT", args->flight, "Maneuver table (CSV)").required();
+            cmd.option("--at", args->at, "Flight time: SECONDS or MM:SS");
+            cmd.option("--out", args->out, "Output PNG (with --frames: a directory)").required();
+            cmd.option("--size", args->size, "Image size WxH").show_default();
+            cmd.option("--instrument", args->instrument,
                             "Draw one instrument: compass, attitude, turn-slip, rpm, altimeter, vsi, "
                             "airspeed, mach, fuel, temperature, pressure, clock");
-            cmd->add_option("--frames", args->frames,
+            cmd.option("--frames", args->frames,
                             "FROM:TO:STEP in seconds: a numbered PNG sequence in the --out directory");
-            cmd->add_option("--view", args->view,
+            cmd.option("--view", args->view,
                             "Draw an analysis view instead of the panel: path (Figure 13), speed (Figure 11), "
                             "displacement (Figure 12) or convergence (Figures 15-17); --at puts the replay "
                             "cursor and the aircraft there");
-            cmd->add_option("--steps-list", args->steps_list,
+            cmd.option("--steps-list", args->steps_list,
                             "With --view convergence: the n_p to run, \"10,100,1000\", \"A:B:K\" (log-spaced) "
                             "or \"A..B\"; default 1..3000 (fewer, log-spaced, for big tables)");
-            cmd->add_option("--units", args->units, "aviation (kt, ft, fpm) or si (km/h, m, m/s)")
-                ->check(CLI::IsMember({"aviation", "si"}))
-                ->capture_default_str();
-            sim->add_to(*cmd);
-            cmd->callback([render, args, sim, &exit_status] {
+            cmd.option("--units", args->units, "aviation (kt, ft, fpm) or si (km/h, m, m/s)").one_of({"aviation", "si"}).show_default();
+            sim->add_to(cmd);
+            cmd.on_run([render, args, sim]() -> int {
               args->aircraft_path = sim->aircraft_path;
               args->sim = sim->options();
-              exit_status = render(*args);
+              return render(*args);
             });
           }};
 }

@@ -63,22 +63,21 @@ void print_json(const std::string& flight, const Run& t) {
 }  // namespace
 
 CommandRegistrar simulate_command() {
-  return {"simulate", [](CLI::App& app, int& exit_status) {
+  return {"simulate", "Integrate a flight and print the seed's Table 2 line "
+                                                           "(final x, y, z, path length, extents, fuel)", [](CommandBuilder& cmd) {
             auto args = std::make_shared<SimulateArgs>();
-            CLI::App* cmd = app.add_subcommand("simulate", "Integrate a flight and print the seed's Table 2 line "
-                                                           "(final x, y, z, path length, extents, fuel)");
-            cmd->add_option("FLIGHT", args->flight, "Maneuver table (CSV)")->required();
-            args->sim.add_to(*cmd);
-            cmd->add_flag("--json", args->json, "Print one JSON object");
-            cmd->callback([args, &exit_status] {
+            cmd.option("FLIGHT", args->flight, "Maneuver table (CSV)").required();
+            args->sim.add_to(cmd);
+            cmd.flag("--json", args->json, "Print one JSON object");
+            cmd.on_run([args]() -> int {
               auto inputs = load_inputs(args->flight, args->sim.aircraft_path);
               if (!inputs) {
-                exit_status = kExitBadInput;
-                return;
+                return kExitBadInput;
               }
               const SimOptions options = args->sim.options();
               const Run run{*inputs, options, summarize_flight(inputs->plan, inputs->profile, options)};
               args->json ? print_json(args->flight, run) : print_text(args->flight, run);
+              return kExitOk;
             });
           }};
 }

@@ -31,19 +31,15 @@ void print_row(const FlightState& s, const Readings& r) {
 }  // namespace
 
 CommandRegistrar trace_command() {
-  return {"trace", [](CLI::App& app, int& exit_status) {
+  return {"trace", "CSV of the state and the instrument readings over time", [](CommandBuilder& cmd) {
             auto args = std::make_shared<TraceArgs>();
-            CLI::App* cmd = app.add_subcommand("trace", "CSV of the state and the instrument readings over time");
-            cmd->add_option("FLIGHT", args->flight, "Maneuver table (CSV)")->required();
-            cmd->add_option("--every", args->every_s, "Seconds between rows (plus a row at the end)")
-                ->check(CLI::PositiveNumber)
-                ->capture_default_str();
-            args->sim.add_to(*cmd);
-            cmd->callback([args, &exit_status] {
+            cmd.option("FLIGHT", args->flight, "Maneuver table (CSV)").required();
+            cmd.option("--every", args->every_s, "Seconds between rows (plus a row at the end)").positive().show_default();
+            args->sim.add_to(cmd);
+            cmd.on_run([args]() -> int {
               auto inputs = load_inputs(args->flight, args->sim.aircraft_path);
               if (!inputs) {
-                exit_status = kExitBadInput;
-                return;
+                return kExitBadInput;
               }
               const SimOptions options = args->sim.options();
               const long long samples = (long long)inputs->plan.maneuver_count() * options.steps_per_maneuver;
@@ -52,8 +48,7 @@ CommandRegistrar trace_command() {
                              "gyropanel trace: %d maneuvers x %d steps = %lld samples is more than the %lld a "
                              "trace keeps in memory; use fewer --steps\n",
                              inputs->plan.maneuver_count(), options.steps_per_maneuver, samples, kMaxStoredSamples);
-                exit_status = kExitUsage;
-                return;
+                return kExitUsage;
               }
               const Trajectory t(std::move(inputs->plan), std::move(inputs->profile), options);
               const double end_s = t.duration_s();
@@ -61,8 +56,7 @@ CommandRegistrar trace_command() {
               if (rows > 10'000'000) {
                 std::fprintf(stderr, "gyropanel trace: --every %g gives %lld rows; use a larger interval\n",
                              args->every_s, rows);
-                exit_status = kExitUsage;
-                return;
+                return kExitUsage;
               }
               std::printf("t_s,maneuver,x_m,y_m,z_m,v_hor_kmh,v_vert_kmh,heading_deg,compass_deg,pitch_deg,"
                           "roll_deg,turn_rate_dps,slip_ball,rpm,airspeed_kt,vsi_fpm,altitude_ft,mach,oat_c,"
@@ -77,6 +71,7 @@ CommandRegistrar trace_command() {
                 const FlightState s = t.state_at(end_s);
                 print_row(s, read_instruments(s, t.profile()));
               }
+              return kExitOk;
             });
           }};
 }

@@ -29,7 +29,7 @@ LIBRARIES = [
     (re.compile(r"^imgui"), {"gauges", "views", "render", "window"}, "Dear ImGui"),
     (re.compile(r"^Eigen/"), {"src/views/camera.cpp", "src/views/path_view_3d.cpp",
                               "include/gyropanel/views/projection_3d.hpp"}, "Eigen"),
-    (re.compile(r"^CLI/"), {"cli"}, "CLI11"),
+    (re.compile(r"^CLI/"), {"src/cli/parser.cpp"}, "CLI11"),
     (re.compile(r"^toml\+\+/"), {"src/model/aircraft_profile.cpp"}, "toml++"),
 ]
 INCLUDE = re.compile(r'^\s*#\s*include\s+([<"])([^>"]+)[>"]')

@@ -1,23 +1,64 @@
 #pragma once
-// The subcommands and the options they share, over CLI11. Only src/cli includes this: no
-// other layer sees CLI11.
+// The subcommands and the options they share. Commands define their options through
+// CommandBuilder, a thin layer over CLI11 that src/cli/parser.cpp implements: CLI11's headers
+// (slow to compile) reach that one file only.
 #include <functional>
 #include <string>
-
-#include <CLI/CLI.hpp>
+#include <vector>
 
 #include "gyropanel/cli/cli.hpp"
 #include "gyropanel/cli/exit_codes.hpp"
 #include "gyropanel/cli/requests.hpp"
 #include "gyropanel/model/kinematics.hpp"
 
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
+
 namespace gyropanel::cli {
 
-// Adds one subcommand to the app. The subcommand's callback stores its exit status in
-// exit_status (CLI11 callbacks cannot return one).
+// One option being defined: its checks, in CLI11's words (the help and errors are CLI11's).
+class OptionRef {
+ public:
+  explicit OptionRef(CLI::Option* option) : option_(option) {}
+  OptionRef& required();
+  OptionRef& show_default();                            // "[10000]" in the help
+  OptionRef& one_of(const std::vector<std::string>& names);
+  OptionRef& in_range(int lo, int hi);
+  OptionRef& in_range(unsigned lo, unsigned hi);
+  OptionRef& positive();
+  OptionRef& excludes(const OptionRef& other);
+
+ private:
+  CLI::Option* option_;
+};
+
+// A command (or the cockpit's own command line) being defined.
+class CommandBuilder {
+ public:
+  // exit_status receives what the run function returns.
+  CommandBuilder(CLI::App* app, int* exit_status) : app_(app), exit_status_(exit_status) {}
+  OptionRef option(const std::string& name, std::string& into, const std::string& help);
+  OptionRef option(const std::string& name, std::vector<std::string>& into, const std::string& help);
+  OptionRef option(const std::string& name, int& into, const std::string& help);
+  OptionRef option(const std::string& name, unsigned& into, const std::string& help);
+  OptionRef option(const std::string& name, double& into, const std::string& help);
+  OptionRef flag(const std::string& name, bool& into, const std::string& help);
+  // What runs once the command line has been parsed; returns the exit status.
+  void on_run(std::function<int()> run);
+
+ private:
+  CLI::App* app_;
+  int* exit_status_;
+};
+
+// One subcommand: its name, its one-line description, and how it defines its options. The
+// run function handed to on_run sets the program's exit status.
 struct CommandRegistrar {
   std::string name;
-  std::function<void(CLI::App& app, int& exit_status)> add;
+  std::string description;
+  std::function<void(CommandBuilder& command)> define;
 };
 
 CommandRegistrar simulate_command();
@@ -27,13 +68,16 @@ CommandRegistrar check_command();
 // `render`: parses into a RenderRequest and hands it to the renderer.
 CommandRegistrar render_command(std::function<int(const RenderRequest&)> render);
 
+// Runs one of the commands on argv (argv[1] names it, or is --help / --version).
+int run_headless(int argc, char** argv, const std::vector<CommandRegistrar>& commands);
+
 // --aircraft, --steps and --integrator, the same on every command that simulates.
 struct SimulationFlags {
   std::string aircraft_path;
   int steps_per_maneuver = SimOptions{}.steps_per_maneuver;
   std::string integrator = "euler";
 
-  void add_to(CLI::App& command, bool with_steps = true);
+  void add_to(CommandBuilder& command, bool with_steps = true);
   SimOptions options() const;  // call after parsing; names are validated by CLI11
 };
 

@@ -1,0 +1,114 @@
+// The one file that includes CLI11: CommandBuilder and OptionRef over CLI::App, the headless
+// run, and the cockpit's command line.
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "gyropanel/cli/commands.hpp"
+
+namespace gyropanel::cli {
+
+OptionRef& OptionRef::required() {
+  option_->required();
+  return *this;
+}
+OptionRef& OptionRef::show_default() {
+  option_->capture_default_str();
+  return *this;
+}
+OptionRef& OptionRef::one_of(const std::vector<std::string>& names) {
+  option_->check(CLI::IsMember(names));
+  return *this;
+}
+OptionRef& OptionRef::in_range(int lo, int hi) {
+  option_->check(CLI::Range(lo, hi));
+  return *this;
+}
+OptionRef& OptionRef::in_range(unsigned lo, unsigned hi) {
+  option_->check(CLI::Range(lo, hi));
+  return *this;
+}
+OptionRef& OptionRef::positive() {
+  option_->check(CLI::PositiveNumber);
+  return *this;
+}
+OptionRef& OptionRef::excludes(const OptionRef& other) {
+  option_->excludes(other.option_);
+  return *this;
+}
+
+OptionRef CommandBuilder::option(const std::string& name, std::string& into, const std::string& help) {
+  return OptionRef(app_->add_option(name, into, help));
+}
+OptionRef CommandBuilder::option(const std::string& name, std::vector<std::string>& into, const std::string& help) {
+  return OptionRef(app_->add_option(name, into, help));
+}
+OptionRef CommandBuilder::option(const std::string& name, int& into, const std::string& help) {
+  return OptionRef(app_->add_option(name, into, help));
+}
+OptionRef CommandBuilder::option(const std::string& name, unsigned& into, const std::string& help) {
+  return OptionRef(app_->add_option(name, into, help));
+}
+OptionRef CommandBuilder::option(const std::string& name, double& into, const std::string& help) {
+  return OptionRef(app_->add_option(name, into, help));
+}
+OptionRef CommandBuilder::flag(const std::string& name, bool& into, const std::string& help) {
+  return OptionRef(app_->add_flag(name, into, help));
+}
+void CommandBuilder::on_run(std::function<int()> run) {
+  app_->callback([run = std::move(run), status = exit_status_] { *status = run(); });
+}
+
+int run_headless(int argc, char** argv, const std::vector<CommandRegistrar>& commands) {
+  CLI::App app{"gyropanel: replays a flight from a maneuver table on aircraft instruments.\n"
+               "Without a command it opens the cockpit window: gyropanel [FLIGHT.csv] [--aircraft FILE]",
+               "gyropanel"};
+  app.set_version_flag("--version", std::string("gyropanel ") + GYROPANEL_VERSION);
+  app.require_subcommand(1);
+  int exit_status = kExitOk;
+  for (const CommandRegistrar& c : commands) {
+    CommandBuilder command(app.add_subcommand(c.name, c.description), &exit_status);
+    c.define(command);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Every other parse problem is a usage error: one clear line, exit status 2.
+    std::fprintf(stderr, "gyropanel: %s\nRun 'gyropanel %s--help' for usage.\n", e.what(),
+                 argc >= 2 && std::string(argv[1]).rfind("-", 0) != 0 ? (std::string(argv[1]) + " ").c_str() : "");
+    return kExitUsage;
+  }
+  return exit_status;
+}
+
+CockpitParse parse_cockpit_command_line(int argc, char** argv) {
+  CLI::App cli_app{"gyropanel: the cockpit window. gyropanel [FLIGHT.csv] [--aircraft FILE]", "gyropanel"};
+  CockpitParse parsed;
+  int unused_status = kExitOk;
+  CommandBuilder command(&cli_app, &unused_status);
+  SimulationFlags sim;
+  command.option("FLIGHT", parsed.request.flight, "Maneuver table (CSV); default: the built-in flight 1");
+  sim.add_to(command);
+  command.option("--units", parsed.request.units, "aviation or si (default: as last time)").one_of({"aviation", "si"});
+  try {
+    cli_app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    parsed.exit_status = cli_app.exit(e);
+    return parsed;
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "gyropanel: %s\nRun 'gyropanel --help' for usage.\n", e.what());
+    parsed.exit_status = kExitUsage;
+    return parsed;
+  }
+  parsed.request.aircraft_path = sim.aircraft_path;
+  parsed.request.sim = sim.options();
+  return parsed;
+}
+
+}  // namespace gyropanel::cli
