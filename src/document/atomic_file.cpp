@@ -1,5 +1,5 @@
 // Crash-safe saving (temporary file, fsync, backup link, rename, fsync of the folder) and
-// whole-file reading. See include/gyropanel/atomic_file.hpp for the guarantees.
+// whole-file reading. See include/gyropanel/document/atomic_file.hpp for the guarantees.
 #include "gyropanel/document/atomic_file.hpp"
 
 #include <dirent.h>

@@ -1,4 +1,4 @@
-// RFC 4180 tokenizer with positions; see include/gyropanel/csv.hpp for the dialect.
+// RFC 4180 tokenizer with positions; see include/gyropanel/model/csv.hpp for the dialect.
 #include "gyropanel/model/csv.hpp"
 
 #include <string>

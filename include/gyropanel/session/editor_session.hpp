@@ -2,7 +2,7 @@
 // The instructor's table editor without a window: the open table (TableDocument) with its
 // undo history, its recovery file, the watch on its file and the background re-simulation.
 // The ImGui panel (editor_panel.cpp) and the cockpit call these operations; the tests drive
-// them directly (tests/app/editor_session_test.cpp). No SDL, no ImGui.
+// them directly (tests/session/editor_session_test.cpp). No SDL, no ImGui.
 //
 //   EditorSession ed(config);
 //   ed.open("flights/flight3.csv");
