@@ -1,7 +1,6 @@
 // Reads and validates aircraft profiles (assets/aircraft/*.toml, schema in
 // docs/aircraft-profile.md). Every key is required except the airspeed arcs, so that a
 // forgotten line never silently draws a wrong dial; every problem found is reported.
-#include "gyropanel/model/edit_distance.hpp"
 #include "gyropanel/model/aircraft_profile.hpp"
 
 #include <algorithm>
@@ -21,8 +20,8 @@
 
 #include <toml++/toml.h>
 
+#include "gyropanel/model/edit_distance.hpp"
 #include "gyropanel/model/embedded.hpp"
-#include "gyropanel/model/trajectory.hpp"  // kMaxTanks
 
 namespace gyropanel {
 namespace {

@@ -7,6 +7,9 @@
 
 namespace gyropanel {
 
+// A profile lists 1 to kMaxTanks fuel tanks (the panel has a dial for each).
+inline constexpr int kMaxTanks = 4;
+
 struct SpeedArc {  // a coloured arc on the airspeed indicator
   double from_kt = 0.0;
   double to_kt = 0.0;

@@ -38,8 +38,6 @@ struct FlightSummary {
   std::vector<ManeuverAcceleration> accelerations;  // index n-1 for maneuver n
 };
 
-inline constexpr int kMaxTanks = 4;
-
 // Everything the instruments need, at one instant.
 struct FlightState {
   double t_s = 0.0;

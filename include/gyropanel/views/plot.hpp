@@ -2,7 +2,8 @@
 // The one small plotting component behind every analysis view (Debian has no ImPlot): axes
 // with 1-2-5 or decade ticks and unit labels, several decimated series, horizontal reference
 // lines, maneuver markers, a cursor, a legend and a hover read-out, drawn into an ImDrawList.
-// Layout and drawing are pure functions of their inputs; plot_widget.hpp adds the mouse.
+// Layout and drawing are pure functions of their inputs; the views' *_widget functions add the
+// mouse (pointer.hpp).
 #include <optional>
 #include <string>
 #include <utility>
