@@ -1,6 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# GoogleTest's headers, precompiled once and shared by every test program.
+add_library(gyropanel_test_pch OBJECT support/pch_anchor.cpp)
+target_link_libraries(gyropanel_test_pch PRIVATE GTest::gtest GTest::gmock Threads::Threads)
+target_precompile_headers(gyropanel_test_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
+# SDL's flags define _REENTRANT; a header precompiled without it is refused by the programs that
+# have it, so every test program and the header get it (a no-op for glibc).
+target_compile_definitions(gyropanel_test_pch PRIVATE _REENTRANT)
+# The test code itself is compiled at -O1 (a third faster to build than -O3); the code it tests
+# keeps the build's own optimisation.
+set(GYROPANEL_TEST_CODE_OPT -O1)
+target_compile_options(gyropanel_test_pch PRIVATE ${GYROPANEL_TEST_CODE_OPT})
+
 # One test program per layer; tests/<layer>/*_test.cpp mirror src/<layer>/, and the fixtures
 # and probes they share are in tests/support/.
 #   gyropanel_test_program(NAME LAYER [RUNS_EXE] LIBRARIES...)
@@ -15,12 +27,13 @@ function(gyropanel_test_program name folder)
   add_executable(${name} ${sources})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gmock GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE GYROPANEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE GYROPANEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" _REENTRANT)
   if(arg_RUNS_EXE)
     target_compile_definitions(${name} PRIVATE GYROPANEL_EXE="$<TARGET_FILE:gyropanel>")
     add_dependencies(${name} gyropanel)
   endif()
-  target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
+  target_compile_options(${name} PRIVATE ${GYROPANEL_TEST_CODE_OPT})
+  target_precompile_headers(${name} REUSE_FROM gyropanel_test_pch)
   gtest_discover_tests(${name} PROPERTIES LABELS ${folder} DISCOVERY_TIMEOUT 60)
 endfunction()
 

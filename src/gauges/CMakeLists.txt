@@ -3,4 +3,3 @@
 file(GLOB gauges_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(gyropanel_gauges STATIC ${gauges_sources})
 target_link_libraries(gyropanel_gauges PUBLIC gyropanel_model PkgConfig::IMGUI)
-target_precompile_headers(gyropanel_gauges PRIVATE <imgui.h>)

@@ -27,7 +27,12 @@ std::optional<SimResult> BackgroundSimulator::take() {
   return r;
 }
 
-bool BackgroundSimulator::busy() const { return worker_.busy(); }
+bool BackgroundSimulator::busy() const {
+  // Not the worker's own flag: it stays up for the instant after the last result is published,
+  // and a caller that has waited for that result must see the simulator idle.
+  std::lock_guard lock(mutex_);
+  return finished_ != requested_;
+}
 
 bool BackgroundSimulator::wait(std::chrono::milliseconds timeout) const {
   std::unique_lock lock(mutex_);

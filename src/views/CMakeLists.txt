@@ -3,4 +3,3 @@
 file(GLOB views_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(gyropanel_views STATIC ${views_sources})
 target_link_libraries(gyropanel_views PUBLIC gyropanel_model PkgConfig::IMGUI PRIVATE Eigen3::Eigen)
-target_precompile_headers(gyropanel_views PRIVATE <imgui.h>)

@@ -4,4 +4,3 @@ file(GLOB window_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(gyropanel_window STATIC ${window_sources} ${GYROPANEL_SDL2_BACKEND})
 target_link_libraries(gyropanel_window PUBLIC gyropanel_render gyropanel_session gyropanel_document
                                               PkgConfig::SDL2 PkgConfig::IMGUI)
-target_precompile_headers(gyropanel_window PRIVATE <imgui.h> <SDL.h>)

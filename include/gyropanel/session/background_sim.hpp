@@ -71,7 +71,7 @@ class BackgroundSimulator {
   // The newest request's newest result (its preview, then its full result), once each,
   // when ready; never waits.
   std::optional<SimResult> take();
-  // True while the worker has a job queued or running.
+  // True until the newest request's full result is ready (a job queued or running for it).
   bool busy() const;
   // Waits until the newest request's full result is ready (or taken); false on timeout.
   bool wait(std::chrono::milliseconds timeout) const;
