@@ -23,8 +23,8 @@ DoubleDouble two_sum(double a, double b) {
   return {s, (a - (s - bb)) + (b - bb)};
 }
 
-// x - q 2 pi for an integer q: a double result would lose the digits that the step index
-// later multiplies (phi = reduced / n is summed with weights up to n).
+// x - q 2 pi for an integer q, as a double-double: when x is nearly q 2 pi (a turn of whole
+// turns per step) a double result would keep none of the difference's digits.
 DoubleDouble minus_turns(double x, double q) {
   const double p = q * kTwoPiHi;
   const double p_err = std::fma(q, kTwoPiHi, -p);  // q hi = p + p_err exactly
@@ -65,7 +65,8 @@ double g_direct(double x) { return std::abs(x) < 1.0 ? g_series(x) : std::sin(x)
 CenteredPhasorSums centered_sums(double start_rad, double turn_rad, std::int64_t n) {
   const double steps = double(n);
   // Only e^{i phi} enters the sum: bring phi to [-pi, pi] so sin(phi/2) = 0 only at phi = 0.
-  // The reduced turn n phi keeps its low part; the sum's sensitivity to it grows with n.
+  // The reduction is done in double-double: a plain double would round the reduced turn to
+  // 1e-16 of the unreduced one, which is everything when the two nearly cancel (aliasing).
   DoubleDouble turn{turn_rad, 0.0};
   const double wraps = std::nearbyint(turn_rad / steps / kTwoPiHi);
   if (wraps != 0.0) turn = minus_turns(turn_rad, wraps * steps);
@@ -73,7 +74,8 @@ CenteredPhasorSums centered_sums(double start_rad, double turn_rad, std::int64_t
   const double half_step = turn.hi / (2.0 * steps);           // b = phi / 2
 
   CenteredPhasorSums r{};
-  // Mid heading start + A + b, reduced in double-double: A may be many turns.
+  // Mid heading start + A + b, reduced in double-double: the unwrapped start heading and A
+  // may be many turns, and a double near 6283 rad is good to 5e-13 only.
   const double q = std::nearbyint((start_rad + half_turn.hi) / kTwoPiHi);
   const DoubleDouble reduced = minus_turns(half_turn.hi, q);
   r.mid_angle_rad = (reduced.hi + start_rad) + (reduced.lo + half_turn.lo + half_step);
@@ -89,18 +91,14 @@ CenteredPhasorSums centered_sums(double start_rad, double turn_rad, std::int64_t
     r.e = half_turn.hi * (1.0 - 1.0 / (steps * steps)) / 6.0;
     return r;
   }
-  double sin_a = std::sin(half_turn.hi), cos_a = std::cos(half_turn.hi);
-  if (half_turn.lo != 0.0) {
-    const double s = sin_a;
-    sin_a += cos_a * half_turn.lo;
-    cos_a -= s * half_turn.lo;
-  }
+  // half_turn.lo moves A by 1e-16 of itself: it changes D and E by 1e-16 of their size
+  // (A enters them against n b = A), so only the mid angle keeps it.
+  const double sin_a = std::sin(half_turn.hi), cos_a = std::cos(half_turn.hi);
   const double sin_b = std::sin(half_step), cos_b = std::cos(half_step);
   const double n_sin_b = steps * sin_b;
   r.d = sin_a / n_sin_b;
   // E = -dD/dphi with the cancelling parts gathered into g: no 1 - cos, no 1 - e^{i phi}.
-  const double g_a = abs_half_turn < 1.0 ? g_series(half_turn.hi)
-                                         : sin_a - half_turn.hi * cos_a - half_turn.lo * cos_a;
+  const double g_a = abs_half_turn < 1.0 ? g_series(half_turn.hi) : sin_a - half_turn.hi * cos_a;
   const double g_b = g_direct(half_step);
   r.e = (cos_b * g_a - steps * cos_a * g_b) / (2.0 * n_sin_b * n_sin_b);
   return r;
@@ -131,19 +129,32 @@ struct SpeedShape {
   double q2, sqrt_q2, cross, k_star, width;
 };
 
+// Compensated (TwoSum) in double: as exact as long double here, at half the cost.
 long double direct_sum(const SpeedLine& s, std::int64_t first, std::int64_t last) {
-  long double sum = 0.0L;
-  for (std::int64_t k = first; k <= last; ++k) sum += s.at(double(k));
-  return sum;
+  double sum = 0.0, compensation = 0.0;
+  for (std::int64_t k = first; k <= last; ++k) {
+    const double x = s.at(double(k));
+    const double t = sum + x;
+    const double bp = t - sum;
+    compensation += (sum - (t - bp)) + (x - bp);
+    sum = t;
+  }
+  return static_cast<long double>(sum) + compensation;
 }
 
-// Taylor coefficients of the speed at step e: F(e + t) = sum a_m t^m. From F^2 = quadratic,
-// 2 a_0 a_m = (the quadratic's t^m coefficient) - sum_{i=1}^{m-1} a_i a_{m-i}.
-void speed_taylor(const SpeedLine& s, const SpeedShape& shape, double e, double a[kTaylorOrder + 1]) {
+// The Euler-Maclaurin terms at step e, sum_j B_2j/(2j) F^(2j-1)(e) / (2j-1)!, from the
+// Taylor coefficients F(e + t) = sum a_m t^m: F^2 is the quadratic, so
+// 2 a_0 a_m = (its t^m coefficient) - sum_{i=1}^{m-1} a_i a_{m-i}. The terms' envelope falls
+// at least 70-fold per term (branch points >= 24 steps away): stop after two in a row below
+// `negligible` (one alone may be a zero of that coefficient, as a_5 has at |t| = 1.15 width).
+double em_endpoint_terms(const SpeedLine& s, const SpeedShape& shape, double e, double negligible) {
+  double a[kTaylorOrder + 1];
   const double v = s.v0 + s.dv * e, w = s.w0 + s.dw * e;
   a[0] = std::sqrt(v * v + w * w);
   a[1] = (v * s.dv + w * s.dw) / a[0];
   a[2] = shape.cross * shape.cross / (2.0 * a[0] * a[0] * a[0]);  // Lagrange: no cancellation
+  double terms = kEmWeights[0] * a[1];
+  int small_in_a_row = std::abs(terms) < negligible ? 1 : 0;
   const double inv_2a0 = 0.5 / a[0];
   for (int m = 3; m <= kTaylorOrder; ++m) {
     double sum = 0.0;
@@ -151,7 +162,14 @@ void speed_taylor(const SpeedLine& s, const SpeedShape& shape, double e, double 
     sum *= 2.0;
     if (m % 2 == 0) sum += a[m / 2] * a[m / 2];
     a[m] = -sum * inv_2a0;
+    if (m % 2 == 1) {
+      const double term = kEmWeights[(m - 1) / 2] * a[m];
+      terms += term;
+      small_in_a_row = std::abs(term) < negligible ? small_in_a_row + 1 : 0;
+      if (small_in_a_row == 2) break;
+    }
   }
+  return terms;
 }
 
 // sum_{k=first..last} F(k) by Euler-Maclaurin: every point of [first, last] is at least
@@ -179,11 +197,9 @@ long double em_sum(const SpeedLine& s, const SpeedShape& shape, std::int64_t fir
     }
   }
   const double integral = 0.5 * (tf + shape.sqrt_q2 * shape.width * shape.width * asinh_diff);
-  double ca[kTaylorOrder + 1], cb[kTaylorOrder + 1];
-  speed_taylor(s, shape, double(first), ca);
-  speed_taylor(s, shape, double(last), cb);
-  double correction = 0.0;
-  for (int j = 8; j >= 1; --j) correction += kEmWeights[j - 1] * (cb[2 * j - 1] - ca[2 * j - 1]);
+  const double negligible = 1e-20 * integral;
+  const double correction = em_endpoint_terms(s, shape, double(last), negligible) -
+                            em_endpoint_terms(s, shape, double(first), negligible);
   return static_cast<long double>(integral) + 0.5L * (static_cast<long double>(fa) + fb) + correction;
 }
 
@@ -198,7 +214,7 @@ double speed_sum(double v0_mps, double w0_mps, double dv_mps, double dw_mps, std
   if (n <= kDirectSteps) return double(direct_sum(s, 1, n));
   const double steps = double(n);
   const double q2 = dv_mps * dv_mps + dw_mps * dw_mps;
-  // Speed within 1e-9 of constant: the curvature's share is below 1e-19, the midpoint is it.
+  // Speed within 1e-9 of constant: the curvature adds below 1e-19, so n times the mid speed.
   if (q2 * steps * steps <= 1e-18 * (v0_mps * v0_mps + w0_mps * w0_mps)) return steps * s.at(0.5 * (steps + 1.0));
   SpeedShape shape{};
   shape.q2 = q2;

@@ -13,8 +13,9 @@
 //   g(x) = sin x - x cos x (a series for |x| < 1),
 // after phi is brought to [-pi, pi] (the sum only sees e^{i phi}), so sin(phi/2) vanishes
 // only at phi = 0, where D = n and E = 0. The path length, a sum of the square root of a
-// quadratic in k, is Euler-Maclaurin against the closed-form integral, with the few steps
-// around the least speed (where the square root bends sharply) summed one by one.
+// quadratic in k, is summed one by one up to n = 64; beyond, Euler-Maclaurin against the
+// closed-form integral of the square root, with the steps within 24 of the least speed
+// (where the square root bends sharply, a corner at a stop) summed one by one.
 #include <cstdint>
 
 #include "gyropanel/model/flight_plan.hpp"
@@ -41,8 +42,10 @@ FinalPosition euler_final_closed_form(const FlightPlan& plan, int steps_per_mane
 
 namespace detail {
 
-// The heading sums of one maneuver turning through turn_rad in n steps, phi = turn_rad / n,
-// normalised to order one: with theta = mid_angle_rad,
+// The heading sums of one maneuver turning through turn_rad in n steps, phi = turn_rad / n
+// taken to [-pi, pi] by whole turns (which leaves the sums over k alone but, for even n,
+// may flip the signs of d, e and e^{i theta} together), normalised to order one: with
+// theta = mid_angle_rad,
 //   sum_{k=1..n} e^{i k phi}   = n   e^{i theta} d
 //   sum_{k=1..n} k e^{i k phi} = n^2 e^{i theta} ((n+1)/(2n) d + i e)
 struct CenteredPhasorSums {
