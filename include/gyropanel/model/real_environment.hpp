@@ -1,0 +1,94 @@
+#pragma once
+// The environment of a flight for the `real` instrument mode: where it starts, the weather
+// of the day, the magnetic field, the altimeter setting and the failures an instructor sets.
+// A default-constructed FlightEnvironment is the seed's world: a field at sea level (z is
+// height above it), a standard day, the altimeter set to 1013.25 hPa, no failures.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gyropanel/model/diagnostic.hpp"
+
+namespace gyropanel {
+
+enum class FailureKind { Vacuum, Pitot, Static, Electrical };
+inline constexpr int kFailureKindCount = 4;
+
+// "vacuum", "pitot", "static", "electrical".
+const char* failure_name(FailureKind kind);
+std::optional<FailureKind> parse_failure_name(std::string_view name);  // exact, lower case
+
+struct Failure {
+  FailureKind kind = FailureKind::Vacuum;
+  double from_s = 0.0;  // flight time from which it is active (and stays active)
+};
+
+// "NAME@SECONDS", the form of `--fail`; nothing (and *error says why) when it is not one.
+std::optional<Failure> parse_failure_spec(std::string_view text, std::string* error = nullptr);
+
+// Active failures as a bit set: bit (1 << int(kind)).
+using FailureMask = unsigned;
+inline constexpr FailureMask failure_bit(FailureKind k) { return FailureMask(1) << int(k); }
+// Names of the set bits joined by ';' in the order vacuum, pitot, static, electrical; "" if none.
+std::string failure_list_text(FailureMask mask);
+
+struct FlightEnvironment {
+  // Origin: where the flight starts; z of the trajectory is height above this field.
+  double origin_lat_deg = 0.0;    // + north
+  double origin_lon_deg = 0.0;    // + east
+  double field_elevation_m = 0.0; // above mean sea level
+
+  double qnh_hpa = 1013.25;       // sea-level pressure of the day
+  double isa_dev_c = 0.0;         // temperature deviation from the ISA, every height
+  std::optional<double> kollsman_hpa;   // altimeter setting at the start; absent = the QNH
+  std::optional<double> variation_deg;  // east +; magnetic = true - variation; absent = model
+  std::optional<double> dip_deg;        // + field points down (north); absent = model
+
+  std::vector<Failure> failures;
+};
+
+// The Earth's field from a centred tilted dipole: the first three Gauss coefficients of
+// IGRF-13 for epoch 2020.0 (g10 = -29404.8 nT, g11 = -1450.9 nT, h11 = 4652.5 nT; Alken et al.
+// 2021, Earth Planets Space 73:49), on a spherical Earth (geodetic latitude used as geocentric,
+// at the surface). It is a dipole approximation: it gets the dip to within a few degrees
+// over most of the world but the declination can be 10-20 degrees off where the non-dipole
+// field is strong (e.g. it gives about -15 deg at London, where the real value is about 0).
+// Give variation and dip explicitly for a real place.
+struct DipoleField {
+  double declination_deg = 0.0;  // east +
+  double inclination_deg = 0.0;  // down +
+  double north_nT = 0.0, east_nT = 0.0, down_nT = 0.0;
+};
+DipoleField dipole_field(double lat_deg, double lon_deg);
+
+// The values the instruments use: the explicit one when given, else the dipole's / the QNH.
+double effective_variation_deg(const FlightEnvironment& env);
+double effective_dip_deg(const FlightEnvironment& env);
+double effective_kollsman_hpa(const FlightEnvironment& env);
+
+// Failures of `env` active at flight time t.
+FailureMask active_failures(const FlightEnvironment& env, double t_s);
+
+// A problem with one setting. `field` names it so that a caller that knows where each
+// setting was written can turn it into FILE:LINE:COL; `index` is the failure's position in
+// env.failures for the failure fields, else -1.
+enum class EnvironmentField { Latitude, Longitude, Elevation, Qnh, IsaDev, Kollsman, Variation, Dip, FailureTime };
+const char* environment_field_name(EnvironmentField field);  // the option's name: "origin", "qnh", ...
+
+struct EnvironmentProblem {
+  EnvironmentField field = EnvironmentField::Latitude;
+  int index = -1;
+  Severity severity = Severity::Error;
+  std::string message;
+};
+
+// Accepted ranges (errors outside them): latitude [-90, 90], longitude [-180, 180], field
+// elevation [-500, 9000] m, QNH [850, 1100] hPa, ISA deviation [-80, 60] C, Kollsman
+// [948, 1050] hPa (28.00-31.00 inHg, a real altimeter's setting window), variation
+// [-180, 180], dip [-90, 90], failure time finite and >= 0; every number finite. Warnings:
+// a QNH outside the Kollsman window when no setting is given (the altimeter cannot be set
+// to it), the same failure given twice (the earlier one counts).
+std::vector<EnvironmentProblem> validate_environment(const FlightEnvironment& env);
+
+}  // namespace gyropanel

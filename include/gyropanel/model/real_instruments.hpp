@@ -1,0 +1,184 @@
+#pragma once
+// Instruments that sense physics (`--instruments real`), and the seed's ideal readings
+// (`--instruments ideal`) behind the same interface.
+//
+// RealInstruments steps the instruments' dynamic states (VSI case, compass card, gyros,
+// roll-in, turn needle, ball, engine and fuel, blocked pressures) at one fixed step of its own
+// (params.step_s, 0.05 s by default) through the kinematic flight of a Trajectory. It is
+// independent of any frame rate or trace interval: readings_at(t) is a pure function of t
+// (and of the flight, environment, parameters and pilot actions), bit for bit, whichever way
+// t was reached. The full dynamic state is kept every params.checkpoint_interval_s of flight
+// time, computed for the whole flight at construction, so a seek anywhere costs at most one
+// checkpoint interval of steps (200 steps by default) and continuous play only the new steps.
+//
+// Models, constants and sources: real_instrument_params.hpp, real_air_data.hpp and the
+// comments in src/model/real_instruments.cpp.
+#include <array>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gyropanel/model/real_air_data.hpp"
+#include "gyropanel/model/real_environment.hpp"
+#include "gyropanel/model/real_instrument_params.hpp"
+#include "gyropanel/model/trajectory.hpp"
+
+namespace gyropanel {
+
+enum class InstrumentMode { Ideal, Real };
+const char* instrument_mode_name(InstrumentMode mode);              // "ideal", "real"
+std::optional<InstrumentMode> parse_instrument_mode(std::string_view name);
+
+// What the pilot does with the knobs, at a flight time. Part of the flight's inputs: changing
+// them changes the readings from their time on (set_pilot_actions recomputes from there).
+struct PilotAction {
+  enum class Kind {
+    CageAttitude,         // pull the attitude indicator's cage knob: it reads 0/0 while caged
+    UncageAttitude,       // release it: the gyro is erect to the aircraft's attitude of now
+    SetHeadingIndicator,  // value = the heading to set; NaN = set it to the compass
+    SetKollsman,          // value = the altimeter setting, hPa
+  };
+  double t_s = 0.0;
+  Kind kind = Kind::CageAttitude;
+  double value = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct RealReadings {
+  double t_s = 0.0;
+  int maneuver = 0;
+
+  double ias_kt = 0.0;           // airspeed dial: calibrated airspeed of the pitot-static system
+  double tas_kt = 0.0;           // the aircraft's true airspeed (the dial's TAS window)
+  double altimeter_ft = 0.0;     // pressure altimeter against kollsman_hpa
+  double kollsman_hpa = 1013.25; // the altimeter's setting window
+  double vsi_ind_fpm = 0.0;
+  double compass_ind_deg = 0.0;  // magnetic compass card, [0, 360)
+  double heading_ind_deg = 0.0;  // directional gyro, [0, 360)
+  double ai_pitch_deg = 0.0;     // attitude indicator, + nose up, [-90, 90]
+  double ai_roll_deg = 0.0;      // + right wing down, (-180, 180]
+  double turn_ind_dps = 0.0;     // turn needle as a turn rate: 3.0 on the standard-rate mark
+  double ball_ind = 0.0;         // -1 left stop ... +1 right stop
+  double oat_ind_c = 0.0;        // probe temperature (static + ram rise)
+  double rpm_ind = 0.0;
+  double fuel_flow_kgph = 0.0;
+  double fuel_ind_kg = 0.0;      // total in the tanks
+  int tank_count = 0;
+  std::array<double, kMaxTanks> tank_fuel_kg{};  // per tank, drawn in proportion
+
+  FailureMask failures = 0;      // active failures (set by the instructor; the panel shows none)
+  bool engine_stopped = false;
+  double fuel_exhausted_at_s = std::numeric_limits<double>::quiet_NaN();  // once it happened
+  bool ai_tumbled = false;
+  bool ai_caged = false;
+  bool turn_off_flag = false;    // the turn coordinator's OFF flag (no electrical power)
+
+  // For the other views and the tests: the aircraft's actual bank (rolled in at a finite
+  // rate), the static pressure at the aircraft, its Mach number, the engine's shaft power and
+  // the gyros' spin (0..1).
+  double bank_deg = 0.0;
+  double static_pressure_hpa = 0.0;
+  double mach = 0.0;
+  double engine_power_kw = 0.0;
+  double ai_spin = 1.0, hi_spin = 1.0, tc_spin = 1.0;
+
+  std::string failure_names() const { return failure_list_text(failures); }
+};
+
+namespace detail {
+// The whole dynamic state of the real instruments after step `k` (t = k * step_s).
+struct RealDynState {
+  long long k = 0;
+  std::size_t next_action = 0;  // pilot actions before this index have been applied
+  double kollsman_hpa = 1013.25;
+  // roll-in
+  double bank_deg = 0.0, roll_rate_dps = 0.0;
+  // VSI: the case's lagged pressure altitude (the blocked pressures are constants of the
+  // flight, taken at the failure's time, so they need no state)
+  double vsi_case_alt_m = 0.0;
+  double vsi_static_alt_m = 0.0;  // the static port's pressure altitude at the last step
+  // compass card
+  double card_deg = 0.0, card_rate_dps = 0.0;
+  // attitude indicator
+  double ai_spin = 1.0, ai_err_roll_deg = 0.0, ai_err_pitch_deg = 0.0;
+  bool ai_tumbled = false, ai_beyond_limits = false, ai_caged = false;
+  // heading indicator: indicated = magnetic heading + hi_err_deg
+  double hi_spin = 1.0, hi_err_deg = 0.0;
+  // turn coordinator and ball
+  double tc_spin = 1.0, needle_dps = 0.0, ball = 0.0;
+  // engine and fuel
+  double rpm = 0.0, power_w = 0.0, flow_kgph = 0.0, fuel_kg = 0.0;
+  bool engine_stopped = false;
+  double exhausted_at_s = std::numeric_limits<double>::quiet_NaN();
+};
+}  // namespace detail
+
+class RealInstruments {
+ public:
+  // The trajectory's profile gives rpm_idle, rpm_max and the tanks. Throws nothing; invalid
+  // environments should be refused by validate_environment before.
+  RealInstruments(std::shared_ptr<const Trajectory> trajectory, FlightEnvironment environment,
+                  RealInstrumentParams params = {}, InstrumentMode mode = InstrumentMode::Real,
+                  std::vector<PilotAction> actions = {});
+
+  // The readings at flight time t (clamped to the flight). Continuous play (t increasing)
+  // costs only the steps since the last call; any other t at most one checkpoint interval.
+  // Not thread-safe (it moves a cursor); evaluate_at is.
+  RealReadings readings_at(double t_s);
+  // The same readings, always from the checkpoint at or before t; const and thread-safe.
+  RealReadings evaluate_at(double t_s) const;
+
+  // When the tanks ran dry (the engine stopped), if they did during the flight (real mode).
+  std::optional<double> fuel_exhausted_at_s() const { return exhausted_at_s_; }
+
+  // Replaces the pilot's actions (any order; sorted by time) and recomputes the checkpoints
+  // from the first time at which the new list differs from the old one.
+  void set_pilot_actions(std::vector<PilotAction> actions);
+  const std::vector<PilotAction>& pilot_actions() const { return actions_; }
+
+  InstrumentMode mode() const { return mode_; }
+  const FlightEnvironment& environment() const { return env_; }
+  const RealInstrumentParams& params() const { return params_; }
+  const Trajectory& trajectory() const { return *trajectory_; }
+  double variation_deg() const { return variation_deg_; }
+  double dip_deg() const { return dip_deg_; }
+  std::size_t checkpoint_count() const { return checkpoints_.size(); }
+  // Fixed steps the last readings_at call took (a partial step to t counts as one).
+  long long steps_in_last_query() const { return last_query_steps_; }
+
+ private:
+  struct Inputs;
+  Inputs inputs_at(double t_s) const;
+  detail::RealDynState initial_state() const;
+  void step(detail::RealDynState& s, double t_from, double t_to, long long& steps) const;
+  void apply_actions(detail::RealDynState& s, double t_s, double pitch_deg, double magnetic_heading_deg) const;
+  void advance(detail::RealDynState& s, long long k, long long& steps) const;
+  RealReadings output(const detail::RealDynState& s, double t_s) const;
+  double measured_static_pa(const Inputs& in) const;
+  double measured_total_pa(const Inputs& in) const;
+  RealReadings ideal_readings(double t_s) const;
+  RealReadings query(detail::RealDynState& cursor, double t_s, long long& steps) const;
+  void build_checkpoints(std::size_t from_index);
+  double step_time(long long k) const { return double(k) * params_.step_s; }
+
+  std::shared_ptr<const Trajectory> trajectory_;
+  FlightEnvironment env_;
+  RealInstrumentParams params_;
+  InstrumentMode mode_;
+  std::vector<PilotAction> actions_;
+  air::DayAtmosphere day_;
+  double variation_deg_ = 0.0, dip_deg_ = 0.0;
+  double prop_k_ = 0.0, prop_b_ = 0.0, idle_power_w_ = 0.0, initial_fuel_kg_ = 0.0;
+  double static_fail_s_ = 0.0, pitot_fail_s_ = 0.0;      // +inf when not set
+  double frozen_static_pa_ = 0.0, frozen_total_pa_ = 0.0;  // the pressures trapped then
+  long long total_steps_ = 0, checkpoint_steps_ = 1;
+  std::vector<detail::RealDynState> checkpoints_;
+  std::optional<double> exhausted_at_s_;
+  detail::RealDynState cursor_;
+  long long last_query_steps_ = 0;
+};
+
+}  // namespace gyropanel

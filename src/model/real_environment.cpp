@@ -1,0 +1,168 @@
+// The environment of a flight: failures, the dipole field, validation (real_environment.hpp).
+#include "gyropanel/model/real_environment.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+#include "gyropanel/model/units.hpp"
+
+namespace gyropanel {
+namespace {
+
+constexpr FailureKind kAllFailures[kFailureKindCount] = {FailureKind::Vacuum, FailureKind::Pitot,
+                                                         FailureKind::Static, FailureKind::Electrical};
+
+// IGRF-13, epoch 2020.0, degree 1 (nT).
+constexpr double kG10_nT = -29404.8;
+constexpr double kG11_nT = -1450.9;
+constexpr double kH11_nT = 4652.5;
+
+std::string number_text(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+const char* failure_name(FailureKind kind) {
+  switch (kind) {
+    case FailureKind::Vacuum: return "vacuum";
+    case FailureKind::Pitot: return "pitot";
+    case FailureKind::Static: return "static";
+    case FailureKind::Electrical: return "electrical";
+  }
+  return "?";
+}
+
+std::optional<FailureKind> parse_failure_name(std::string_view name) {
+  for (FailureKind k : kAllFailures)
+    if (name == failure_name(k)) return k;
+  return std::nullopt;
+}
+
+std::optional<Failure> parse_failure_spec(std::string_view text, std::string* error) {
+  const auto fail = [&](std::string why) -> std::optional<Failure> {
+    if (error) *error = std::move(why);
+    return std::nullopt;
+  };
+  const std::size_t at = text.find('@');
+  if (at == std::string_view::npos) return fail("expected NAME@SECONDS, e.g. vacuum@600");
+  const std::string_view name = text.substr(0, at);
+  const std::string_view time = text.substr(at + 1);
+  const auto kind = parse_failure_name(name);
+  if (!kind) {
+    std::string why = "unknown failure '";
+    why.append(name).append("' (vacuum, pitot, static or electrical)");
+    return fail(std::move(why));
+  }
+  double t = 0.0;
+  const auto [end, ec] = std::from_chars(time.data(), time.data() + time.size(), t);
+  if (ec != std::errc() || end != time.data() + time.size() || time.empty()) {
+    std::string why = "'";
+    why.append(time).append("' is not a number of seconds");
+    return fail(std::move(why));
+  }
+  if (!std::isfinite(t) || t < 0.0) return fail("the failure time must be 0 or more seconds");
+  return Failure{*kind, t};
+}
+
+std::string failure_list_text(FailureMask mask) {
+  std::string s;
+  for (FailureKind k : kAllFailures) {
+    if (!(mask & failure_bit(k))) continue;
+    if (!s.empty()) s += ';';
+    s += failure_name(k);
+  }
+  return s;
+}
+
+DipoleField dipole_field(double lat_deg, double lon_deg) {
+  // Potential V = a [g10 cos(theta) + (g11 cos(lambda) + h11 sin(lambda)) sin(theta)] at r = a,
+  // theta the colatitude. North X = -B_theta, east Y = B_lambda, down Z = -B_r.
+  const double theta = units::deg_to_rad(90.0 - lat_deg);
+  const double lambda = units::deg_to_rad(lon_deg);
+  const double ct = std::cos(theta), st = std::sin(theta);
+  const double cl = std::cos(lambda), sl = std::sin(lambda);
+  const double g1 = kG11_nT * cl + kH11_nT * sl;
+  DipoleField f;
+  f.north_nT = -kG10_nT * st + g1 * ct;
+  f.east_nT = kG11_nT * sl - kH11_nT * cl;
+  f.down_nT = -2.0 * (kG10_nT * ct + g1 * st);
+  f.declination_deg = units::rad_to_deg(std::atan2(f.east_nT, f.north_nT));
+  f.inclination_deg = units::rad_to_deg(std::atan2(f.down_nT, std::hypot(f.north_nT, f.east_nT)));
+  return f;
+}
+
+double effective_variation_deg(const FlightEnvironment& env) {
+  return env.variation_deg ? *env.variation_deg : dipole_field(env.origin_lat_deg, env.origin_lon_deg).declination_deg;
+}
+double effective_dip_deg(const FlightEnvironment& env) {
+  return env.dip_deg ? *env.dip_deg : dipole_field(env.origin_lat_deg, env.origin_lon_deg).inclination_deg;
+}
+double effective_kollsman_hpa(const FlightEnvironment& env) {
+  return env.kollsman_hpa ? *env.kollsman_hpa : env.qnh_hpa;
+}
+
+FailureMask active_failures(const FlightEnvironment& env, double t_s) {
+  FailureMask m = 0;
+  for (const Failure& f : env.failures)
+    if (f.from_s <= t_s) m |= failure_bit(f.kind);
+  return m;
+}
+
+const char* environment_field_name(EnvironmentField field) {
+  switch (field) {
+    case EnvironmentField::Latitude:
+    case EnvironmentField::Longitude:
+    case EnvironmentField::Elevation: return "origin";
+    case EnvironmentField::Qnh: return "qnh";
+    case EnvironmentField::IsaDev: return "isa-dev";
+    case EnvironmentField::Kollsman: return "kollsman";
+    case EnvironmentField::Variation: return "variation";
+    case EnvironmentField::Dip: return "dip";
+    case EnvironmentField::FailureTime: return "fail";
+  }
+  return "?";
+}
+
+std::vector<EnvironmentProblem> validate_environment(const FlightEnvironment& env) {
+  std::vector<EnvironmentProblem> out;
+  const auto range = [&](EnvironmentField field, double v, double lo, double hi, const char* what,
+                         const char* unit) {
+    if (std::isfinite(v) && v >= lo && v <= hi) return;
+    out.push_back({field, -1, Severity::Error,
+                   std::string(what) + " " + number_text(v) + unit + " is outside " + number_text(lo) + " .. " +
+                       number_text(hi) + unit});
+  };
+  range(EnvironmentField::Latitude, env.origin_lat_deg, -90.0, 90.0, "latitude", " deg");
+  range(EnvironmentField::Longitude, env.origin_lon_deg, -180.0, 180.0, "longitude", " deg");
+  range(EnvironmentField::Elevation, env.field_elevation_m, -500.0, 9000.0, "field elevation", " m");
+  range(EnvironmentField::Qnh, env.qnh_hpa, 850.0, 1100.0, "QNH", " hPa");
+  range(EnvironmentField::IsaDev, env.isa_dev_c, -80.0, 60.0, "ISA deviation", " C");
+  if (env.kollsman_hpa) {
+    range(EnvironmentField::Kollsman, *env.kollsman_hpa, 948.0, 1050.0, "altimeter setting", " hPa");
+  } else if (std::isfinite(env.qnh_hpa) && (env.qnh_hpa < 948.0 || env.qnh_hpa > 1050.0)) {
+    out.push_back({EnvironmentField::Qnh, -1, Severity::Warning,
+                   "QNH " + number_text(env.qnh_hpa) +
+                       " hPa is outside an altimeter's setting window (948 .. 1050 hPa); give --kollsman"});
+  }
+  if (env.variation_deg) range(EnvironmentField::Variation, *env.variation_deg, -180.0, 180.0, "variation", " deg");
+  if (env.dip_deg) range(EnvironmentField::Dip, *env.dip_deg, -90.0, 90.0, "dip", " deg");
+  FailureMask seen = 0;
+  for (std::size_t i = 0; i < env.failures.size(); ++i) {
+    const Failure& f = env.failures[i];
+    if (!std::isfinite(f.from_s) || f.from_s < 0.0)
+      out.push_back({EnvironmentField::FailureTime, int(i), Severity::Error,
+                     std::string(failure_name(f.kind)) + " failure time " + number_text(f.from_s) +
+                         " s must be 0 or more seconds"});
+    if (seen & failure_bit(f.kind))
+      out.push_back({EnvironmentField::FailureTime, int(i), Severity::Warning,
+                     std::string(failure_name(f.kind)) + " failure given more than once; the earliest counts"});
+    seen |= failure_bit(f.kind);
+  }
+  return out;
+}
+
+}  // namespace gyropanel

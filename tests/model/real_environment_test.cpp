@@ -1,0 +1,161 @@
+// The flight environment: defaults, failure specs, validation and the dipole field.
+#include "gyropanel/model/real_environment.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace gyropanel {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+double rad(double d) { return d * kPi / 180.0; }
+double deg(double r) { return r * 180.0 / kPi; }
+
+TEST(RealEnvironment, DefaultIsTheSeedsWorld) {
+  const FlightEnvironment env;
+  EXPECT_EQ(env.field_elevation_m, 0.0);
+  EXPECT_EQ(env.qnh_hpa, 1013.25);
+  EXPECT_EQ(env.isa_dev_c, 0.0);
+  EXPECT_EQ(effective_kollsman_hpa(env), 1013.25);
+  EXPECT_TRUE(validate_environment(env).empty());
+  EXPECT_EQ(active_failures(env, 1e9), 0u);
+}
+
+TEST(RealEnvironment, KollsmanDefaultsToTheQnhAndExplicitValuesWin) {
+  FlightEnvironment env;
+  env.qnh_hpa = 998.0;
+  EXPECT_EQ(effective_kollsman_hpa(env), 998.0);
+  env.kollsman_hpa = 1013.25;
+  EXPECT_EQ(effective_kollsman_hpa(env), 1013.25);
+  env.variation_deg = -3.5;
+  env.dip_deg = 64.0;
+  EXPECT_EQ(effective_variation_deg(env), -3.5);
+  EXPECT_EQ(effective_dip_deg(env), 64.0);
+}
+
+TEST(RealEnvironment, FailureSpecs) {
+  std::string why;
+  auto f = parse_failure_spec("vacuum@600", &why);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->kind, FailureKind::Vacuum);
+  EXPECT_EQ(f->from_s, 600.0);
+  f = parse_failure_spec("static@12.5");
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->kind, FailureKind::Static);
+  EXPECT_EQ(f->from_s, 12.5);
+  EXPECT_FALSE(parse_failure_spec("vacum@600", &why));
+  EXPECT_NE(why.find("unknown failure"), std::string::npos);
+  EXPECT_FALSE(parse_failure_spec("pitot", &why));
+  EXPECT_FALSE(parse_failure_spec("pitot@", &why));
+  EXPECT_FALSE(parse_failure_spec("pitot@-1", &why));
+  EXPECT_FALSE(parse_failure_spec("pitot@10s", &why));
+  for (const char* n : {"vacuum", "pitot", "static", "electrical"}) {
+    ASSERT_TRUE(parse_failure_name(n)) << n;
+    EXPECT_STREQ(failure_name(*parse_failure_name(n)), n);
+  }
+}
+
+TEST(RealEnvironment, FailuresActiveFromTheirTimeAndListedInOrder) {
+  FlightEnvironment env;
+  env.failures = {{FailureKind::Electrical, 100.0}, {FailureKind::Vacuum, 50.0}, {FailureKind::Static, 300.0}};
+  EXPECT_EQ(active_failures(env, 49.9), 0u);
+  EXPECT_EQ(failure_list_text(active_failures(env, 50.0)), "vacuum");
+  EXPECT_EQ(failure_list_text(active_failures(env, 100.0)), "vacuum;electrical");
+  EXPECT_EQ(failure_list_text(active_failures(env, 1000.0)), "vacuum;static;electrical");
+  EXPECT_EQ(failure_list_text(0), "");
+}
+
+TEST(RealEnvironment, ValidationNamesTheField) {
+  const auto only = [](const FlightEnvironment& env, EnvironmentField field, Severity severity) {
+    const auto problems = validate_environment(env);
+    return problems.size() == 1 && problems[0].field == field && problems[0].severity == severity;
+  };
+  FlightEnvironment env;
+  env.origin_lat_deg = 91.0;
+  EXPECT_TRUE(only(env, EnvironmentField::Latitude, Severity::Error));
+  env = {};
+  env.origin_lon_deg = -181.0;
+  EXPECT_TRUE(only(env, EnvironmentField::Longitude, Severity::Error));
+  env = {};
+  env.field_elevation_m = NAN;
+  EXPECT_TRUE(only(env, EnvironmentField::Elevation, Severity::Error));
+  env = {};
+  env.qnh_hpa = 849.0;
+  env.kollsman_hpa = 1000.0;
+  EXPECT_TRUE(only(env, EnvironmentField::Qnh, Severity::Error));
+  env.qnh_hpa = 1101.0;
+  EXPECT_TRUE(only(env, EnvironmentField::Qnh, Severity::Error));
+  env.qnh_hpa = 1100.0;
+  EXPECT_TRUE(validate_environment(env).empty());
+  env = {};
+  env.qnh_hpa = 940.0;  // fine as weather, but no altimeter can be set to it
+  EXPECT_TRUE(only(env, EnvironmentField::Qnh, Severity::Warning));
+  env = {};
+  env.kollsman_hpa = 947.0;
+  EXPECT_TRUE(only(env, EnvironmentField::Kollsman, Severity::Error));
+  env = {};
+  env.isa_dev_c = 61.0;
+  EXPECT_TRUE(only(env, EnvironmentField::IsaDev, Severity::Error));
+  env = {};
+  env.variation_deg = 190.0;
+  EXPECT_TRUE(only(env, EnvironmentField::Variation, Severity::Error));
+  env = {};
+  env.dip_deg = -91.0;
+  EXPECT_TRUE(only(env, EnvironmentField::Dip, Severity::Error));
+  env = {};
+  env.failures = {{FailureKind::Pitot, -1.0}};
+  auto problems = validate_environment(env);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].field, EnvironmentField::FailureTime);
+  EXPECT_EQ(problems[0].index, 0);
+  env.failures = {{FailureKind::Pitot, 10.0}, {FailureKind::Pitot, 20.0}};
+  problems = validate_environment(env);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].severity, Severity::Warning);
+  EXPECT_EQ(problems[0].index, 1);
+  EXPECT_STREQ(environment_field_name(EnvironmentField::Latitude), "origin");
+}
+
+// The dipole against its own geometry, computed here from the three coefficients: the field
+// is vertical at the dipole's boreal pole, tan(dip) = 2 tan(magnetic latitude) everywhere, and
+// the horizontal field points along the great circle toward that pole.
+TEST(RealEnvironment, DipoleFieldGeometry) {
+  const double g10 = -29404.8, g11 = -1450.9, h11 = 4652.5;
+  const double b0 = std::sqrt(g10 * g10 + g11 * g11 + h11 * h11);
+  const double pole_lat = 90.0 - deg(std::acos(-g10 / b0));
+  const double pole_lon = deg(std::atan2(-h11, -g11));
+  // The 2020 geomagnetic north pole is in the Canadian Arctic, near 80.6 N, 72.7 W.
+  EXPECT_GT(pole_lat, 80.0);
+  EXPECT_LT(pole_lat, 81.5);
+  EXPECT_GT(pole_lon, -74.0);
+  EXPECT_LT(pole_lon, -71.0);
+  EXPECT_GT(dipole_field(pole_lat, pole_lon).inclination_deg, 89.99);
+  const double axis[3] = {std::cos(rad(pole_lat)) * std::cos(rad(pole_lon)),
+                          std::cos(rad(pole_lat)) * std::sin(rad(pole_lon)), std::sin(rad(pole_lat))};
+  for (const auto& [lat, lon] : {std::pair{51.5, 0.0}, std::pair{-33.9, 151.2}, std::pair{40.0, -105.0},
+                                 std::pair{0.0, 30.0}, std::pair{-60.0, -70.0}}) {
+    const DipoleField f = dipole_field(lat, lon);
+    const double p[3] = {std::cos(rad(lat)) * std::cos(rad(lon)), std::cos(rad(lat)) * std::sin(rad(lon)),
+                         std::sin(rad(lat))};
+    const double mlat = std::asin(p[0] * axis[0] + p[1] * axis[1] + p[2] * axis[2]);
+    EXPECT_NEAR(std::tan(rad(f.inclination_deg)), 2.0 * std::tan(mlat), 1e-9) << lat << "," << lon;
+    // Initial great-circle bearing from the place to the pole.
+    const double dlon = rad(pole_lon - lon);
+    const double bearing = deg(std::atan2(std::sin(dlon) * std::cos(rad(pole_lat)),
+                                          std::cos(rad(lat)) * std::sin(rad(pole_lat)) -
+                                              std::sin(rad(lat)) * std::cos(rad(pole_lat)) * std::cos(dlon)));
+    EXPECT_NEAR(f.declination_deg, bearing, 1e-9) << lat << "," << lon;
+  }
+  // Hemispheres: dip down in the north, up in the south.
+  EXPECT_GT(dipole_field(50.0, 10.0).inclination_deg, 55.0);
+  EXPECT_LT(dipole_field(-45.0, 170.0).inclination_deg, -55.0);
+  FlightEnvironment env;
+  env.origin_lat_deg = 50.0;
+  env.origin_lon_deg = 10.0;
+  EXPECT_EQ(effective_dip_deg(env), dipole_field(50.0, 10.0).inclination_deg);
+  EXPECT_EQ(effective_variation_deg(env), dipole_field(50.0, 10.0).declination_deg);
+}
+
+}  // namespace
+}  // namespace gyropanel
