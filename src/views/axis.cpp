@@ -16,12 +16,20 @@ std::vector<double> multiples(double lo, double hi, double step) {
   if (!(step > 0.0)) return out;
   const double k0 = std::ceil(lo / step - 1e-9), k1 = std::floor(hi / step + 1e-9);
   if (!(k1 - k0 < 10000.0)) return out;  // a step far too small for the range: refuse
+  // A step below the values' rounding: k + 1 would equal k and the loop never end.
+  if (!(std::max(std::fabs(k0), std::fabs(k1)) < 1e15)) return out;
   for (double k = k0; k <= k1; k += 1.0) {
     double v = k * step;
     if (std::fabs(v) < step * 1e-9) v = 0.0;
     out.push_back(v);
   }
   return out;
+}
+
+// Values this close are one value on any axis: their difference is rounding, and ticks that
+// fine would need more digits than a double has.
+bool within_rounding(double lo, double hi) {
+  return hi - lo <= 1e-12 * std::max(std::fabs(lo), std::fabs(hi));
 }
 
 }  // namespace
@@ -100,7 +108,8 @@ TickSet linear_ticks(double lo, double hi, int target) {
   TickSet ts;
   if (!std::isfinite(lo) || !std::isfinite(hi)) return ts;
   if (hi < lo) std::swap(lo, hi);
-  if (hi == lo) {
+  if (within_rounding(lo, hi)) {
+    lo = hi = lo + (hi - lo) / 2.0;
     // One tick at the value, labelled to about 4 significant digits.
     ts.step = lo == 0.0 ? 1.0 : nice_step(std::fabs(lo) * 0.01, 1);
     ts.major.push_back({lo, tick_label(lo, ts.step)});
@@ -176,9 +185,10 @@ Range padded_range(double lo, double hi, double fraction, AxisScale scale) {
     const double f = hi == lo ? 2.0 : std::pow(hi / lo, fraction);
     return {lo / f, hi * f};
   }
-  if (hi == lo) {
-    const double d = lo == 0.0 ? 1.0 : std::fabs(lo) * 0.1;
-    return {lo - d, hi + d};
+  if (within_rounding(lo, hi)) {  // one value (its copies differ by rounding at most)
+    const double mid = lo + (hi - lo) / 2.0;
+    const double d = mid == 0.0 ? 1.0 : std::fabs(mid) * 0.1;
+    return {mid - d, mid + d};
   }
   const double d = (hi - lo) * fraction;
   return {lo - d, hi + d};

@@ -41,6 +41,15 @@ TEST_F(RenderCommand, OneInstrumentFillsTheImage) {
   }
 }
 
+// RK4's final positions at these n_p agree to rounding: the view once looped for ever on them.
+TEST_F(RenderCommand, AConvergenceStudyWhoseRowsAgreeToRoundingDraws) {
+  const std::string out = dir_ + "/rk4.png";
+  const ProcessResult r = run_gyropanel("render " + flight1() + " --view convergence --integrator rk4 " +
+                                        "--steps-list 20000,40000,80000 --size 640x400 --out " + out);
+  ASSERT_EQ(r.exit_status, 0) << r.all();
+  EXPECT_EQ(png_size(out), std::make_pair(640, 400));
+}
+
 TEST_F(RenderCommand, FramesMakeANumberedSequence) {
   const std::string out = dir_ + "/frames";
   const ProcessResult r = run_gyropanel("render " + flight1() + " --frames 0:20:5 --out " + out + "/ --size 160x100");

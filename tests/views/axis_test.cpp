@@ -107,6 +107,21 @@ TEST(LinearTicks, ZeroWidthRangeGetsOneTickAtTheValue) {
   }
 }
 
+// Values that differ by rounding only (an RK4 study's positions at large n_p): a step that fine
+// would be below the doubles' resolution, and stepping through its multiples never ended.
+TEST(LinearTicks, ARangeOfRoundingNoiseIsOneValue) {
+  for (double v : {21752.9, -3.5e6, 1e-7}) {
+    const double hi = v + std::fabs(v) * 3e-15;
+    const TickSet ts = linear_ticks(v, hi, 6);
+    ASSERT_EQ(ts.major.size(), 1u) << v;
+    EXPECT_NEAR(ts.major[0].value, v, std::fabs(v) * 1e-14);
+    const Range r = padded_range(v, hi, 0.05);
+    EXPECT_NEAR(r.span(), 0.2 * std::fabs(v), 1e-6 * std::fabs(v)) << v;  // as for one value
+  }
+  // Still ticks where the values differ by far more than rounding.
+  EXPECT_GE(linear_ticks(21752.9, 21752.9 + 1e-6, 6).major.size(), 2u);
+}
+
 TEST(LinearTicks, NonFiniteBoundsGiveNoTicks) {
   EXPECT_TRUE(linear_ticks(std::nan(""), 1.0).major.empty());
   EXPECT_TRUE(linear_ticks(0.0, INFINITY).major.empty());
