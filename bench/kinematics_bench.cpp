@@ -21,21 +21,30 @@ FlightPlan seed_flight(int n) {
   return *read_table_text(*embedded_file(name), name).plan;
 }
 
-void final_position(benchmark::State& state, Integrator scheme, bool direct) {
+enum class Way { ClosedForm, Stepped, Direct };
+
+void final_position(benchmark::State& state, Integrator scheme, Way way) {
   const FlightPlan plan = seed_flight(1);
   const SimOptions options{int(state.range(0)), scheme};
   for (auto _ : state) {
-    FinalPosition r = direct ? integrate_final_direct(plan, options) : integrate_final(plan, options);
+    FinalPosition r = way == Way::Direct    ? integrate_final_direct(plan, options)
+                      : way == Way::Stepped ? integrate_final_stepped(plan, options)
+                                            : integrate_final(plan, options);
     benchmark::DoNotOptimize(r);
   }
   const double steps = double(plan.maneuver_count()) * options.steps_per_maneuver;
   state.counters["steps/s"] = benchmark::Counter(steps, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["maneuvers"] = plan.maneuver_count();
 }
 
-void BM_EulerFinal(benchmark::State& s) { final_position(s, Integrator::Euler, false); }
-void BM_EulerDirect(benchmark::State& s) { final_position(s, Integrator::Euler, true); }
-void BM_Rk4Final(benchmark::State& s) { final_position(s, Integrator::Rk4, false); }
-void BM_ExactPerStep(benchmark::State& s) { final_position(s, Integrator::Exact, true); }
+// Euler summed in closed form per maneuver: the same time at every n_p.
+void BM_EulerClosedForm(benchmark::State& s) { final_position(s, Integrator::Euler, Way::ClosedForm); }
+// The blocked, vectorised kernel, one step at a time.
+void BM_EulerFinal(benchmark::State& s) { final_position(s, Integrator::Euler, Way::Stepped); }
+void BM_EulerDirect(benchmark::State& s) { final_position(s, Integrator::Euler, Way::Direct); }
+void BM_Rk4Final(benchmark::State& s) { final_position(s, Integrator::Rk4, Way::Stepped); }
+void BM_ExactPerStep(benchmark::State& s) { final_position(s, Integrator::Exact, Way::Direct); }
+BENCHMARK(BM_EulerClosedForm)->Arg(10)->Arg(10000)->Arg(1000000000);
 BENCHMARK(BM_EulerFinal)->Arg(10000)->Arg(1000000);
 BENCHMARK(BM_EulerDirect)->Arg(10000);
 BENCHMARK(BM_Rk4Final)->Arg(10000);

@@ -21,6 +21,11 @@ struct Run {
   FlightSummary summary;
 };
 
+// How the grid's figures were found: Euler in closed form at any n_p, the others by stepping.
+const char* method(const FlightSummary& s) {
+  return s.integrator == Integrator::Euler ? "summed in closed form" : "stepped through";
+}
+
 void print_text(const std::string& flight, const Run& t) {
   const FlightSummary& s = t.summary;
   const Extents& e = s.extents;
@@ -34,6 +39,7 @@ void print_text(const std::string& flight, const Run& t) {
               e.x_max_m, e.y_min_m, e.y_max_m, e.z_min_m, e.z_max_m);
   std::printf("max altitude     %12.3f m\n", e.z_max_m);
   std::printf("fuel used        %12.3f kg of %.1f kg\n", s.fuel_used_kg, t.in.profile.total_initial_fuel_kg());
+  std::printf("(all figures are those of the %lld-step grid, %s)\n", s.steps, method(s));
 }
 
 void print_json(const std::string& flight, const Run& t) {
@@ -55,6 +61,7 @@ void print_json(const std::string& flight, const Run& t) {
          ", \"z_min_m\": " + json_number(e.z_min_m) + ", \"z_max_m\": " + json_number(e.z_max_m) + "}";
   out += ", \"max_altitude_m\": " + json_number(e.z_max_m);
   out += ", \"fuel_used_kg\": " + json_number(s.fuel_used_kg);
+  out += ", \"grid_figures\": " + json_string(method(s));
   out += ", \"aircraft\": " + json_string(t.in.profile.name);
   out += "}";
   std::printf("%s\n", out.c_str());

@@ -1,4 +1,5 @@
 // Integration of the maneuver table to the final position (the convergence study's hot loop).
+#include "gyropanel/model/euler_closed_form.hpp"
 #include "gyropanel/model/kinematics.hpp"
 
 #include <algorithm>
@@ -85,6 +86,12 @@ void euler_segment(const Segment& s, int n, FinalPosition& out) {
 }  // namespace detail
 
 FinalPosition integrate_final(const FlightPlan& plan, const SimOptions& options) {
+  if (options.integrator == Integrator::Euler)
+    return euler_final_closed_form(plan, options.steps_per_maneuver);
+  return integrate_final_stepped(plan, options);
+}
+
+FinalPosition integrate_final_stepped(const FlightPlan& plan, const SimOptions& options) {
   FinalPosition out;
   const int n = std::max(1, options.steps_per_maneuver);
   for (const detail::Segment& s : detail::segments_of(plan)) {

@@ -55,16 +55,8 @@ FlightSummary walk(const FlightPlan& plan, const AircraftProfile& profile, const
       widen(summary.extents, cur.position);
     }
     maneuver_start_s[std::size_t(m) + 1] = start_s + seg.duration_s;
-
-    // Eqs 11-13: mean acceleration of the velocity components over the maneuver.
-    const Maneuver& a = plan.maneuvers[std::size_t(m - 1)];
-    const Maneuver& b = plan.maneuvers[std::size_t(m)];
-    auto vx = [](const Maneuver& r) { return r.v_hor_mps * std::cos(units::deg_to_rad(r.heading_deg)); };
-    auto vy = [](const Maneuver& r) { return r.v_hor_mps * std::sin(units::deg_to_rad(r.heading_deg)); };
-    summary.accelerations.push_back(ManeuverAcceleration{(vx(b) - vx(a)) / b.duration_s,
-                                                         (vy(b) - vy(a)) / b.duration_s,
-                                                         (b.v_vert_mps - a.v_vert_mps) / b.duration_s});
   }
+  summary.accelerations = maneuver_accelerations(plan);
   summary.final_position = cur.position;
   summary.path_length_m = cur.path_length_m;
   summary.duration_s = maneuver_start_s.back();
@@ -76,8 +68,29 @@ FlightSummary walk(const FlightPlan& plan, const AircraftProfile& profile, const
 
 }  // namespace
 
+std::vector<ManeuverAcceleration> maneuver_accelerations(const FlightPlan& plan) {
+  std::vector<ManeuverAcceleration> out;
+  auto vx = [](const Maneuver& r) { return r.v_hor_mps * std::cos(units::deg_to_rad(r.heading_deg)); };
+  auto vy = [](const Maneuver& r) { return r.v_hor_mps * std::sin(units::deg_to_rad(r.heading_deg)); };
+  for (int m = 1; m <= plan.maneuver_count(); ++m) {
+    const Maneuver& a = plan.maneuvers[std::size_t(m - 1)];
+    const Maneuver& b = plan.maneuvers[std::size_t(m)];
+    out.push_back(ManeuverAcceleration{(vx(b) - vx(a)) / b.duration_s, (vy(b) - vy(a)) / b.duration_s,
+                                       (b.v_vert_mps - a.v_vert_mps) / b.duration_s});
+  }
+  return out;
+}
+
 FlightSummary summarize_flight(const FlightPlan& plan, const AircraftProfile& profile,
                                const SimOptions& options) {
+  if (options.integrator == Integrator::Euler)
+    if (std::optional<FlightSummary> s = summarize_euler_closed_form(plan, profile, options.steps_per_maneuver))
+      return *s;
+  return summarize_flight_stepped(plan, profile, options);
+}
+
+FlightSummary summarize_flight_stepped(const FlightPlan& plan, const AircraftProfile& profile,
+                                       const SimOptions& options) {
   std::vector<double> starts;
   return walk(plan, profile, options, starts, [](const Sample&) {});
 }

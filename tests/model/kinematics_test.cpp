@@ -61,15 +61,18 @@ TEST_P(ShippedFlight, ExactDoesNotDependOnTheStepCount) {
 TEST_P(ShippedFlight, FastEulerAgreesWithTheDirectFormula) {
   const FlightPlan plan = bundled_flight(GetParam());
   ASSERT_GT(plan.maneuver_count(), 0);
-  // Step counts below, at and around the kernel's block size, and the seed's 10 000.
+  // Step counts below, at and around the kernel's block size, and the seed's 10 000; both the
+  // closed form (integrate_final) and the blocked kernel (integrate_final_stepped).
   for (int n : {1, 2, 7, 63, 64, 65, 129, 1000, 10000}) {
-    const FinalPosition fast = integrate_final(plan, {n, Integrator::Euler});
     const FinalPosition direct = integrate_final_direct(plan, {n, Integrator::Euler});
     const double scale = direct.path_length_m;
-    EXPECT_NEAR(fast.position.x_m, direct.position.x_m, 1e-9 * scale) << "n = " << n;
-    EXPECT_NEAR(fast.position.y_m, direct.position.y_m, 1e-9 * scale) << "n = " << n;
-    EXPECT_NEAR(fast.position.z_m, direct.position.z_m, 1e-9 * scale) << "n = " << n;
-    EXPECT_NEAR(fast.path_length_m, direct.path_length_m, 1e-9 * scale) << "n = " << n;
+    for (const FinalPosition& fast :
+         {integrate_final(plan, {n, Integrator::Euler}), integrate_final_stepped(plan, {n, Integrator::Euler})}) {
+      EXPECT_NEAR(fast.position.x_m, direct.position.x_m, 1e-9 * scale) << "n = " << n;
+      EXPECT_NEAR(fast.position.y_m, direct.position.y_m, 1e-9 * scale) << "n = " << n;
+      EXPECT_NEAR(fast.position.z_m, direct.position.z_m, 1e-9 * scale) << "n = " << n;
+      EXPECT_NEAR(fast.path_length_m, direct.path_length_m, 1e-9 * scale) << "n = " << n;
+    }
   }
 }
 

@@ -49,10 +49,16 @@ TEST(Trajectory, AgreesWithTheFastFinalPositionForEveryScheme) {
       EXPECT_NEAR(t.summary().final_position.y_m, fast.position.y_m, tol) << name;
       EXPECT_NEAR(t.summary().final_position.z_m, fast.position.z_m, tol) << name;
       EXPECT_NEAR(t.summary().path_length_m, fast.path_length_m, tol) << name;
-      const FlightSummary streamed = summarize_flight(plan, test_profile(), o);
+      // The stepped summary walks the very loop the trajectory does; summarize_flight (for
+      // Euler the closed form, tested in euler_summary_test.cpp) agrees to rounding.
+      const FlightSummary streamed = summarize_flight_stepped(plan, test_profile(), o);
       EXPECT_DOUBLE_EQ(streamed.final_position.x_m, t.summary().final_position.x_m);
       EXPECT_DOUBLE_EQ(streamed.fuel_used_kg, t.summary().fuel_used_kg);
       EXPECT_DOUBLE_EQ(streamed.extents.y_min_m, t.summary().extents.y_min_m);
+      const FlightSummary summary = summarize_flight(plan, test_profile(), o);
+      EXPECT_NEAR(summary.final_position.x_m, t.summary().final_position.x_m, tol) << name;
+      EXPECT_NEAR(summary.fuel_used_kg, t.summary().fuel_used_kg, 1e-9 * t.summary().fuel_used_kg) << name;
+      EXPECT_NEAR(summary.extents.y_min_m, t.summary().extents.y_min_m, tol) << name;
     }
   }
 }

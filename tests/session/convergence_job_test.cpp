@@ -37,8 +37,9 @@ void expect_same_study(const ConvergenceStudy& a, const ConvergenceStudy& b) {
   }
 }
 
-// A list heavy enough to run for a while: each n_p costs n_p steps a maneuver.
-std::vector<int> heavy_steps() { return std::vector<int>(12, 8'000'000); }
+// A study heavy enough to run for a while: RK4 steps (Euler is summed in closed form, the
+// same cost at every n_p), each n_p costing n_p steps a maneuver.
+std::vector<int> heavy_steps() { return std::vector<int>(12, 400'000); }
 
 TEST(ConvergenceJob, FinishedStudyEqualsRunConvergence) {
   const FlightPlan plan = test::bundled_flight("flight1.csv");
@@ -70,7 +71,7 @@ TEST(ConvergenceJob, EulerIsFirstOrder) {
 
 TEST(ConvergenceJob, StartReturnsAtOnceAndPollNeverWaits) {
   ConvergenceJob job;
-  job.start(test::bundled_flight("flight3.csv"), Integrator::Euler, heavy_steps());
+  job.start(test::bundled_flight("flight3.csv"), Integrator::Rk4, heavy_steps());
   // A start() that ran the sweep itself would come back with the study finished.
   EXPECT_TRUE(job.poll().running());
   // Poll like a 60 Hz frame loop: progress only goes up. (Wall-clock speed is not asserted
@@ -96,7 +97,7 @@ TEST(ConvergenceJob, StartReturnsAtOnceAndPollNeverWaits) {
 
 TEST(ConvergenceJob, CancelStopsAfterTheCurrentRun) {
   ConvergenceJob job;
-  job.start(test::bundled_flight("flight1.csv"), Integrator::Euler, heavy_steps());
+  job.start(test::bundled_flight("flight1.csv"), Integrator::Rk4, heavy_steps());
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   job.cancel();
   job.wait();
@@ -108,7 +109,7 @@ TEST(ConvergenceJob, CancelStopsAfterTheCurrentRun) {
   const auto snap = job.snapshot();
   EXPECT_EQ(snap->rows.size(), s.rows_done);
   EXPECT_FALSE(snap->observed_order);
-  const FinalPosition want = integrate_final(test::bundled_flight("flight1.csv"), SimOptions{8'000'000, Integrator::Euler});
+  const FinalPosition want = integrate_final(test::bundled_flight("flight1.csv"), SimOptions{heavy_steps()[0], Integrator::Rk4});
   for (const ConvergenceRow& r : snap->rows) EXPECT_EQ(r.result.position.x_m, want.position.x_m);
 }
 
@@ -116,11 +117,11 @@ TEST(ConvergenceJob, RestartAndDestroyWhileRunning) {
   const FlightPlan plan = test::bundled_flight("flight2.csv");
   {
     ConvergenceJob job;
-    job.start(plan, Integrator::Euler, heavy_steps());
+    job.start(plan, Integrator::Rk4, heavy_steps());
     job.start(plan, Integrator::Rk4, {10, 100});  // the first is cancelled
     job.wait();
     expect_same_study(*job.snapshot(), run_convergence(plan, Integrator::Rk4, {10, 100}, 1));
-    job.start(plan, Integrator::Euler, heavy_steps());
+    job.start(plan, Integrator::Rk4, heavy_steps());
   }  // destroyed while running: cancels and joins, no crash, no leak
   ConvergenceJob idle;
   EXPECT_EQ(idle.poll().state, ConvergenceJob::State::Idle);

@@ -19,8 +19,9 @@ using testing::bounds;
 using testing::ImGuiHarness;
 using testing::vertices_with;
 
-// A list heavy enough to run for a while: each n_p costs n_p steps a maneuver.
-std::vector<int> heavy_steps() { return std::vector<int>(12, 8'000'000); }
+// A study heavy enough to run for a while: RK4 steps (Euler is summed in closed form, the
+// same cost at every n_p), each n_p costing n_p steps a maneuver.
+std::vector<int> heavy_steps() { return std::vector<int>(12, 400'000); }
 
 TEST(ConvergenceSeries, SortedByStepsWithoutRepeats) {
   const FlightPlan plan = test::bundled_flight("flight1.csv");
@@ -81,7 +82,7 @@ TEST(ConvergenceView, ExactLineLogAxisAndOrder) {
 TEST(ConvergenceView, ProgressBarWhileRunningAndPartialRows) {
   ImGuiHarness h;
   ConvergenceJob job;
-  job.start(test::bundled_flight("flight2.csv"), Integrator::Euler, heavy_steps());
+  job.start(test::bundled_flight("flight2.csv"), Integrator::Rk4, heavy_steps());
   ConvergenceViewInput in;
   in.study = job.snapshot();
   in.status = job.poll();

@@ -40,8 +40,13 @@ struct FinalPosition {
   double path_length_m = 0.0;  // Eq 18: sum of |dr| over the steps
 };
 
-// Fast path: final position and path length only, no samples stored.
+// Final position and path length only, no samples stored. Euler is summed in closed form per
+// maneuver (euler_closed_form.hpp): the same cost at n_p = 10 as at 10^9.
 FinalPosition integrate_final(const FlightPlan& plan, const SimOptions& options);
+
+// The same, stepping: Euler through the blocked, vectorised kernel (the closed form's twin,
+// for the benchmarks and the tests), the other schemes as integrate_final.
+FinalPosition integrate_final_stepped(const FlightPlan& plan, const SimOptions& options);
 
 // The same result computed the plain way, one step at a time with a sin and cos per step:
 // the reference the fast path is tested and benchmarked against.

@@ -2,6 +2,7 @@
 // The full simulated flight: samples on the fixed-dt grid plus the summary of the seed's
 // Table 2 (final position, path length, extents), and the state at any time for replay.
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "gyropanel/model/aircraft_profile.hpp"
@@ -59,9 +60,20 @@ struct FlightState {
   double mach = 0.0;
 };
 
-// The summary alone, without storing samples (any n_p, constant memory).
+// The summary alone, without storing samples (any n_p, constant memory). The extents, the
+// maximum altitude and the fuel are those of the n_p step grid, as the stored trajectory has
+// them. Euler's is computed in closed form (summarize_euler_closed_form), in time independent
+// of n_p; the other schemes step through the grid (summarize_flight_stepped).
 FlightSummary summarize_flight(const FlightPlan& plan, const AircraftProfile& profile,
                                const SimOptions& options);
+FlightSummary summarize_flight_stepped(const FlightPlan& plan, const AircraftProfile& profile,
+                                       const SimOptions& options);
+// Nothing for a maneuver that turns through more than about 90 million degrees (too many
+// extremes to visit one by one).
+std::optional<FlightSummary> summarize_euler_closed_form(const FlightPlan& plan, const AircraftProfile& profile,
+                                                         int steps_per_maneuver);
+// Eqs 11-13: the mean acceleration of the velocity components over each maneuver.
+std::vector<ManeuverAcceleration> maneuver_accelerations(const FlightPlan& plan);
 
 // A stored trajectory holds maneuvers x n_p + 1 samples; commands refuse more than this.
 inline constexpr long long kMaxStoredSamples = 20'000'000;
