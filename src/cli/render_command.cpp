@@ -25,7 +25,7 @@ CommandRegistrar render_command(std::function<int(const RenderRequest&)> render)
                             "cursor and the aircraft there");
             cmd.option("--steps-list", args->steps_list,
                             "With --view convergence: the n_p to run, \"10,100,1000\", \"A:B:K\" (log-spaced) "
-                            "or \"A..B\"; default 1..3000 (fewer, log-spaced, for big tables)");
+                            "or \"A..B\"; default 1..3000 (fewer, log-spaced, for big tables with rk4 or exact)");
             cmd.option("--units", args->units, "aviation (kt, ft, fpm) or si (km/h, m, m/s)").one_of({"aviation", "si"}).show_default();
             sim->add_to(cmd);
             cmd.on_run([render, args, sim]() -> int {

@@ -57,10 +57,11 @@ const std::vector<AnalysisView>& analysis_views() {
   return kAll;
 }
 
-std::vector<int> convergence_steps_for(const FlightPlan& plan) {
+std::vector<int> convergence_steps_for(const FlightPlan& plan, Integrator integrator) {
   constexpr long long kSeedSweepSteps = 3000LL * 3001 / 2;  // 1 + 2 + ... + 3000
   constexpr long long kBudget = 200'000'000;
-  if ((long long)plan.maneuver_count() * kSeedSweepSteps <= kBudget) return seed_step_sweep();
+  if (integrator == Integrator::Euler || (long long)plan.maneuver_count() * kSeedSweepSteps <= kBudget)
+    return seed_step_sweep();
   std::string error;
   return parse_step_list("1:3000:60", error).value_or(std::vector<int>{1, 10, 100, 1000});
 }

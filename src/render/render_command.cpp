@@ -95,7 +95,7 @@ int run_render(const RenderRequest& a) {
     std::optional<ConvergenceStudy> study;
     if (*view == AnalysisView::Convergence)
       study = run_convergence(session->plan(), a.sim.integrator,
-                              steps_list ? *steps_list : convergence_steps_for(session->plan()));
+                              steps_list ? *steps_list : convergence_steps_for(session->plan(), a.sim.integrator));
     std::unique_ptr<OffscreenRenderer> r;
     try {
       r = std::make_unique<OffscreenRenderer>(w, h);

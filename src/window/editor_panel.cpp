@@ -559,7 +559,7 @@ void draw_analysis_tab(Cockpit& app, AnalysisView view) {
       }
       const bool stale = a.job_for.lock() != s.trajectory || a.job_integrator != scheme;
       if (stale && !s.preview) {
-        a.job.start(s.plan(), Integrator(scheme), convergence_steps_for(s.plan()), 1);
+        a.job.start(s.plan(), Integrator(scheme), convergence_steps_for(s.plan(), Integrator(scheme)), 1);
         a.job_for = s.trajectory;
         a.job_integrator = scheme;
       }

@@ -37,9 +37,10 @@ const char* analysis_view_name(AnalysisView view);  // "path"
 const char* analysis_view_tab(AnalysisView view);   // "Path"
 const std::vector<AnalysisView>& analysis_views();
 
-// The n_p of the convergence study: the seed's sweep 1 ... 3000 when it costs at most about
-// 200 million steps, otherwise 60 log-spaced values from 1 to 3000 (big tables).
-std::vector<int> convergence_steps_for(const FlightPlan& plan);
+// The n_p of the convergence study: the seed's sweep 1 ... 3000. Euler's costs the same at
+// every n_p (closed form), so it is always the whole sweep; a stepped scheme (rk4, exact) gets
+// it when it costs at most about 200 million steps, otherwise 60 log-spaced values.
+std::vector<int> convergence_steps_for(const FlightPlan& plan, Integrator integrator);
 
 // Lines without anti-aliasing in dl while it lives. SDL's software renderer (the headless
 // render, and the window without a GPU) draws ImGui's anti-aliased polylines of many short
