@@ -43,6 +43,12 @@ gyropanel_embed_files(
         flights/standard-rate-360.csv flights/climb-3000m.csv
         assets/aircraft/default.toml)
 
+# The drawing layers go into a loadable module (src/main), so every library is position
+# independent.
+if(GYROPANEL_BUILD_APP)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 # The layers, lowest first; docs/architecture.md draws the arrows between them.
 add_subdirectory(src/model)
 add_subdirectory(src/document)

@@ -1,8 +1,20 @@
+# main: the one gyropanel program. It links the headless layers only; the window and the
+# renderer are a module (gyropanel-gui.so) it loads with dlopen when the cockpit or `render`
+# is asked for, so the headless commands start without SDL and the libraries behind it.
 add_executable(gyropanel main.cpp)
-target_link_libraries(gyropanel PRIVATE gyropanel_cli)
+target_link_libraries(gyropanel PRIVATE gyropanel_cli ${CMAKE_DL_LIBS})
+target_compile_definitions(gyropanel PRIVATE GYROPANEL_VERSION="${PROJECT_VERSION}")
 if(GYROPANEL_BUILD_APP)
-  target_link_libraries(gyropanel PRIVATE gyropanel_window gyropanel_render)
+  add_library(gyropanel_gui MODULE gui_module.cpp)
+  target_link_libraries(gyropanel_gui PRIVATE gyropanel_window gyropanel_render)
+  target_compile_definitions(gyropanel_gui PRIVATE GYROPANEL_VERSION="${PROJECT_VERSION}")
+  # Only the three entry points are exported; the layers linked in stay private to the module.
+  target_link_options(gyropanel_gui PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+  set_target_properties(gyropanel_gui PROPERTIES PREFIX "" OUTPUT_NAME gyropanel-gui
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
+  add_dependencies(gyropanel gyropanel_gui)
   target_compile_definitions(gyropanel PRIVATE GYROPANEL_HAVE_APP=1)
+  install(TARGETS gyropanel_gui LIBRARY DESTINATION lib/gyropanel)
 endif()
 install(TARGETS gyropanel RUNTIME DESTINATION bin)
 # build/gyropanel, where README.md says it is.

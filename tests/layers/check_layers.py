@@ -19,7 +19,7 @@ ALLOWED = {
     "views": {"model"},
     "render": {"gauges", "views", "session", "document", "model", "cli"},
     "window": {"render", "gauges", "views", "session", "document", "model", "cli"},
-    "main": {"cli", "render", "window"},
+    "main": {"cli", "render", "window"},  # render and window: in gui_module.cpp only
 }
 # What render and window may take from cli: the requests and exit codes, never the parser.
 CLI_FOR_OTHERS = {"gyropanel/cli/cli.hpp", "gyropanel/cli/exit_codes.hpp", "gyropanel/cli/requests.hpp"}

@@ -50,6 +50,29 @@ TEST_F(RenderCommand, AConvergenceStudyWhoseRowsAgreeToRoundingDraws) {
   EXPECT_EQ(png_size(out), std::make_pair(640, 400));
 }
 
+// The shared libraries a run of gyropanel loads, as the dynamic loader reports them.
+std::string libraries_loaded_by(const std::string& args, const std::string& dir) {
+  const std::string log = dir + "/ld.log";
+  const std::string cmd = "LD_DEBUG=libs '" + exe_path() + "' " + args + " </dev/null >/dev/null 2>'" + log + "'";
+  EXPECT_EQ(std::system(cmd.c_str()) == -1, false);
+  return read_bytes(log);
+}
+
+// The headless commands never load SDL (nor the display and sound libraries behind it); the
+// renderer does, from the module it loads when asked.
+TEST_F(RenderCommand, OnlyTheCommandsThatDrawLoadSdl) {
+  for (const std::string& args : std::vector<std::string>{"--version", "check " + flight1(), "simulate " + flight1(),
+                                 "trace " + flight1() + " --every 600", "converge " + flight1() + " --steps 1..30"}) {
+    const std::string libs = libraries_loaded_by(args, dir_);
+    ASSERT_NE(libs.find("libstdc++"), std::string::npos) << args << ": no loader log";
+    EXPECT_EQ(libs.find("libSDL2"), std::string::npos) << args;
+    EXPECT_EQ(libs.find("gyropanel-gui"), std::string::npos) << args;
+  }
+  const std::string libs = libraries_loaded_by("render " + flight1() + " --at 60 --size 64x64 --out " + dir_ + "/p.png", dir_);
+  EXPECT_NE(libs.find("gyropanel-gui.so"), std::string::npos);
+  EXPECT_NE(libs.find("libSDL2"), std::string::npos);
+}
+
 TEST_F(RenderCommand, FramesMakeANumberedSequence) {
   const std::string out = dir_ + "/frames";
   const ProcessResult r = run_gyropanel("render " + flight1() + " --frames 0:20:5 --out " + out + "/ --size 160x100");
