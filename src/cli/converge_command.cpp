@@ -1,5 +1,6 @@
 // gyropanel converge: the final position for many n_p (the seed's Figures 15-17) and the
 // observed order of convergence against the closed form.
+#include <charconv>
 #include <cstdio>
 #include <memory>
 
@@ -26,12 +27,30 @@ std::string order_text(const std::optional<double>& order) {
   return buf;
 }
 
+// printf's "%.<digits>g", through std::to_chars: the same characters, without the
+// multi-precision arithmetic that made printing 3000 rows cost more than computing them.
+void append_g(std::string& out, double value, int digits) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, digits);
+  out.append(buf, r.ptr);
+}
+
 void print_csv(const ConvergenceStudy& s) {
-  std::printf("steps,x_m,y_m,z_m,path_length_m,error_m,order\n");
-  for (const ConvergenceRow& r : s.rows)
-    std::printf("%d,%.17g,%.17g,%.17g,%.17g,%.6g,%s\n", r.steps, r.result.position.x_m,
-                r.result.position.y_m, r.result.position.z_m, r.result.path_length_m, r.error_m,
-                order_text(r.order).c_str());
+  std::string out = "steps,x_m,y_m,z_m,path_length_m,error_m,order\n";
+  out.reserve(out.size() + s.rows.size() * 112);
+  for (const ConvergenceRow& r : s.rows) {
+    out += std::to_string(r.steps);
+    for (const double v : {r.result.position.x_m, r.result.position.y_m, r.result.position.z_m, r.result.path_length_m}) {
+      out += ',';
+      append_g(out, v, 17);
+    }
+    out += ',';
+    append_g(out, r.error_m, 6);
+    out += ',';
+    out += order_text(r.order);
+    out += '\n';
+  }
+  std::fwrite(out.data(), 1, out.size(), stdout);
 }
 
 void print_json(const std::string& flight, const ConvergenceStudy& s) {
