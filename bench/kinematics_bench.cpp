@@ -85,6 +85,21 @@ void BM_ConvergenceSweep(benchmark::State& state) {
 }
 BENCHMARK(BM_ConvergenceSweep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The same sweep of a 1000-maneuver table (turning 3 deg a leg, climbing and descending).
+void BM_ConvergenceSweep1000Maneuvers(benchmark::State& state) {
+  std::string text = "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0,0\n";
+  for (int i = 1; i <= 1000; ++i)
+    text += std::to_string(i) + ",180," + (i % 2 ? "3," : "-3,") + std::to_string(i * 3) + ",0.5\n";
+  const FlightPlan plan = *read_table_text(text, "legs.csv").plan;
+  std::vector<int> steps;
+  for (int n = 1; n <= 3000; ++n) steps.push_back(n);
+  for (auto _ : state) {
+    ConvergenceStudy s = run_convergence(plan, Integrator::Euler, steps, unsigned(state.range(0)));
+    benchmark::DoNotOptimize(s.rows.data());
+  }
+}
+BENCHMARK(BM_ConvergenceSweep1000Maneuvers)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 }  // namespace
 
 BENCHMARK_MAIN();
