@@ -45,8 +45,11 @@ gyropanel_embed_files(
 
 # The drawing layers go into a loadable module (src/main), so every library is position
 # independent.
+# -fno-semantic-interposition lets that code call its own functions directly, as position-
+# dependent code does (without it the cached panel frame took 40 % longer).
 if(GYROPANEL_BUILD_APP)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
 endif()
 
 # The layers, lowest first; docs/architecture.md draws the arrows between them.
