@@ -12,6 +12,7 @@ add_executable(table_reader_fuzz
   ${CMAKE_SOURCE_DIR}/src/model/csv.cpp
   ${CMAKE_SOURCE_DIR}/src/model/diagnostic.cpp
   ${CMAKE_SOURCE_DIR}/src/model/column_suggestions.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/edit_distance.cpp
   ${CMAKE_SOURCE_DIR}/src/model/table_number.cpp
   ${CMAKE_SOURCE_DIR}/src/model/table_reader.cpp
   ${CMAKE_SOURCE_DIR}/src/model/text_util.cpp)
