@@ -52,6 +52,9 @@ OptionRef CommandBuilder::option(const std::string& name, unsigned& into, const 
 OptionRef CommandBuilder::option(const std::string& name, double& into, const std::string& help) {
   return OptionRef(app_->add_option(name, into, help));
 }
+OptionRef CommandBuilder::option(const std::string& name, std::optional<double>& into, const std::string& help) {
+  return OptionRef(app_->add_option(name, into, help));
+}
 OptionRef CommandBuilder::flag(const std::string& name, bool& into, const std::string& help) {
   return OptionRef(app_->add_flag(name, into, help));
 }

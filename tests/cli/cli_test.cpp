@@ -1,7 +1,9 @@
 // End-to-end: every command, its output contract and its exit status.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gmock/gmock.h>
@@ -149,16 +151,113 @@ TEST(CliTrace, RowsAtEveryIntervalAndAtTheEnd) {
   const ProcessResult r = run_gyropanel("trace " + flight("flight1.csv") + " --every 60 --steps 1000");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const auto lines = lines_of(r.out);
+  // Today's columns, then the instruments' in the contract's order.
   EXPECT_EQ(lines[0],
             "t_s,maneuver,x_m,y_m,z_m,v_hor_kmh,v_vert_kmh,heading_deg,compass_deg,pitch_deg,roll_deg,"
-            "turn_rate_dps,slip_ball,rpm,airspeed_kt,vsi_fpm,altitude_ft,mach,oat_c,pressure_hpa,fuel_kg");
+            "turn_rate_dps,slip_ball,rpm,airspeed_kt,vsi_fpm,altitude_ft,mach,oat_c,pressure_hpa,fuel_kg,"
+            "ias_kt,tas_kt,altimeter_ft,kollsman_hpa,vsi_ind_fpm,compass_ind_deg,heading_ind_deg,ai_pitch_deg,"
+            "ai_roll_deg,turn_ind_dps,ball_ind,oat_ind_c,rpm_ind,fuel_flow_kgph,fuel_ind_kg,failures");
   // 2769 s: rows at 0, 60, ..., 2760 (47 rows) and one at the end.
   ASSERT_EQ(lines.size(), 1u + 47u + 1u);
   EXPECT_THAT(lines[1], StartsWith("0.000,0,"));
   EXPECT_THAT(lines[2], StartsWith("60.000,1,"));
   EXPECT_THAT(lines.back(), StartsWith("2769.000,7,"));
   // Columns per row match the header.
-  for (const auto& line : lines) EXPECT_EQ(std::count(line.begin(), line.end(), ','), 20) << line;
+  for (const auto& line : lines) EXPECT_EQ(std::count(line.begin(), line.end(), ','), 36) << line;
+}
+
+std::vector<std::vector<std::string>> cells_of(const std::string& csv) {
+  std::vector<std::vector<std::string>> rows;
+  for (const std::string& line : lines_of(csv)) {
+    std::vector<std::string> row;
+    std::string cell;
+    std::istringstream in(line);
+    while (std::getline(in, cell, ',')) row.push_back(cell);
+    if (!line.empty() && line.back() == ',') row.push_back("");  // an empty last cell
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::size_t column(const std::vector<std::string>& header, const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  EXPECT_NE(it, header.end()) << name;
+  return std::size_t(it - header.begin());
+}
+
+TEST(CliTrace, IdealInstrumentsEqualTheirCounterpartsCellForCell) {
+  for (const char* name : {"flight1.csv", "flight2.csv", "flight3.csv", "standard-rate-360.csv"}) {
+    const ProcessResult r = run_gyropanel("trace " + flight(name) + " --every 7 --steps 500 --instruments ideal");
+    ASSERT_EQ(r.exit_status, 0) << r.err;
+    const auto rows = cells_of(r.out);
+    const auto& h = rows[0];
+    for (const auto& [ind, today] : std::vector<std::pair<std::string, std::string>>{
+             {"ias_kt", "airspeed_kt"}, {"altimeter_ft", "altitude_ft"}, {"vsi_ind_fpm", "vsi_fpm"},
+             {"compass_ind_deg", "compass_deg"}, {"ai_roll_deg", "roll_deg"}, {"ai_pitch_deg", "pitch_deg"},
+             {"turn_ind_dps", "turn_rate_dps"}, {"ball_ind", "slip_ball"}, {"rpm_ind", "rpm"}}) {
+      const std::size_t a = column(h, ind), b = column(h, today);
+      for (std::size_t i = 1; i < rows.size(); ++i) ASSERT_EQ(rows[i][a], rows[i][b]) << name << " " << ind << " row " << i;
+    }
+  }
+}
+
+// The default (real) instruments leave today's columns exactly as they were.
+TEST(CliTrace, RealInstrumentsLeaveTodaysColumnsAlone) {
+  const ProcessResult ideal = run_gyropanel("trace " + flight("flight2.csv") + " --every 30 --instruments ideal");
+  const ProcessResult real = run_gyropanel("trace " + flight("flight2.csv") + " --every 30");
+  ASSERT_EQ(ideal.exit_status, 0) << ideal.err;
+  ASSERT_EQ(real.exit_status, 0) << real.err;
+  const auto a = cells_of(ideal.out), b = cells_of(real.out);
+  ASSERT_EQ(a.size(), b.size());
+  bool some_reading_differs = false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (std::size_t c = 0; c < 21; ++c) ASSERT_EQ(a[i][c], b[i][c]) << "row " << i << " column " << c;
+    some_reading_differs |= a[i][21] != b[i][21];  // IAS is not TAS in a climb
+  }
+  EXPECT_TRUE(some_reading_differs);
+}
+
+// Instrument dynamics run at a fixed step of their own: a row for time t reads the same
+// whatever the interval of the rows before it.
+TEST(CliTrace, ReadingsDoNotDependOnTheInterval) {
+  std::map<std::string, std::vector<std::string>> by_time[2];
+  int k = 0;
+  for (const char* every : {"--every 3", "--every 45"}) {
+    const ProcessResult r = run_gyropanel("trace " + flight("flight3.csv") + " " + every + " --steps 800");
+    ASSERT_EQ(r.exit_status, 0) << r.err;
+    for (const auto& row : cells_of(r.out)) by_time[k][row[0]] = row;
+    ++k;
+  }
+  int shared = 0;
+  for (const auto& [t, row] : by_time[1]) {
+    if (!by_time[0].count(t)) continue;
+    EXPECT_EQ(by_time[0][t], row) << "t = " << t;
+    ++shared;
+  }
+  EXPECT_GT(shared, 10);
+}
+
+TEST(CliTrace, AFailureIsListedFromItsTimeOn) {
+  const ProcessResult r = run_gyropanel("trace " + flight("flight1.csv") + " --every 30 --fail vacuum@600 --fail pitot@900");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto rows = cells_of(r.out);
+  const std::size_t t = 0, f = column(rows[0], "failures");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double t_s = std::stod(rows[i][t]);
+    const std::string want = t_s < 600 ? "" : t_s < 900 ? "vacuum" : "vacuum;pitot";
+    EXPECT_EQ(rows[i][f], want) << "t = " << t_s;
+  }
+}
+
+TEST(CliTrace, BadEnvironmentOptionsAreUsageErrors) {
+  for (const std::string& bad : std::vector<std::string>{"--origin 95,0,0", "--origin 47,11", "--origin a,b,c",
+                                                         "--fail smoke@10", "--fail vacuum@-5", "--qnh 2000",
+                                                         "--instruments fancy"}) {
+    const ProcessResult r = run_gyropanel("trace " + flight("flight1.csv") + " " + bad);
+    EXPECT_EQ(r.exit_status, 2) << bad;
+    EXPECT_FALSE(r.err.empty()) << bad;
+    EXPECT_TRUE(r.out.empty()) << bad;
+  }
 }
 
 TEST(CliTrace, CompassIsTheHeadingWrapped) {

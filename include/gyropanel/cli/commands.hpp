@@ -10,6 +10,8 @@
 #include "gyropanel/cli/exit_codes.hpp"
 #include "gyropanel/cli/requests.hpp"
 #include "gyropanel/model/kinematics.hpp"
+#include "gyropanel/model/real_environment.hpp"
+#include "gyropanel/model/real_instruments.hpp"
 
 namespace CLI {
 class App;
@@ -44,6 +46,7 @@ class CommandBuilder {
   OptionRef option(const std::string& name, int& into, const std::string& help);
   OptionRef option(const std::string& name, unsigned& into, const std::string& help);
   OptionRef option(const std::string& name, double& into, const std::string& help);
+  OptionRef option(const std::string& name, std::optional<double>& into, const std::string& help);
   OptionRef flag(const std::string& name, bool& into, const std::string& help);
   // What runs once the command line has been parsed; returns the exit status.
   void on_run(std::function<int()> run);
@@ -79,6 +82,24 @@ struct SimulationFlags {
 
   void add_to(CommandBuilder& command, bool with_steps = true);
   SimOptions options() const;  // call after parsing; names are validated by CLI11
+};
+
+// The flight's environment and the instrument model, the same on every command that reads
+// instruments (docs/instruments.md).
+struct EnvironmentFlags {
+  std::string instruments = "real";
+  std::string origin;  // LAT,LON,ELEV_M
+  double qnh_hpa = 1013.25;
+  double isa_dev_c = 0.0;
+  std::optional<double> kollsman;
+  std::optional<double> variation;
+  std::optional<double> dip;
+  std::vector<std::string> failures;  // NAME@SECONDS
+
+  void add_to(CommandBuilder& command);
+  // The environment, or nothing with a one-line reason (a usage error).
+  std::optional<FlightEnvironment> environment(std::string& error) const;
+  InstrumentMode mode() const;
 };
 
 // `gyropanel [FLIGHT.csv] ...`: the cockpit's own options. Returns the request, or the exit

@@ -1,0 +1,81 @@
+// The flight's environment on the command line: --instruments, --origin, --qnh, --isa-dev,
+// --kollsman, --variation, --dip and --fail, shared by the commands that read instruments.
+#include <charconv>
+#include <cstdio>
+
+#include "gyropanel/cli/commands.hpp"
+
+namespace gyropanel::cli {
+namespace {
+
+bool parse_number(std::string_view text, double& out) {
+  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
+  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), out);
+  return r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isfinite(out);
+}
+
+}  // namespace
+
+void EnvironmentFlags::add_to(CommandBuilder& command) {
+  command.option("--instruments", instruments, "ideal (the seed's instrument model) or real (pitot-static, "
+                                               "magnetic and gyroscopic models with their errors)")
+      .one_of({"ideal", "real"})
+      .show_default();
+  command.option("--origin", origin, "LAT,LON,ELEV_M: where the flight starts (degrees, metres above sea "
+                                     "level); z is height above that field. Default 0,0,0");
+  command.option("--qnh", qnh_hpa, "Sea-level pressure of the day, hPa").show_default();
+  command.option("--isa-dev", isa_dev_c, "Temperature deviation from the ISA, deg C").show_default();
+  command.option("--kollsman", kollsman, "The altimeter setting, hPa (default: the QNH)");
+  command.option("--variation", variation, "Magnetic variation, deg, east + (magnetic = true - variation); "
+                                           "default: from the origin (tilted dipole)");
+  command.option("--dip", dip, "Magnetic dip, deg, negative in the southern hemisphere; default: from the origin");
+  command.option("--fail", failures, "NAME@SECONDS: vacuum, pitot, static or electrical fails from that flight "
+                                     "time on (repeatable)");
+}
+
+std::optional<FlightEnvironment> EnvironmentFlags::environment(std::string& error) const {
+  FlightEnvironment env;
+  if (!origin.empty()) {
+    double v[3];
+    std::string_view rest = origin;
+    for (int i = 0; i < 3; ++i) {
+      const std::size_t comma = rest.find(',');
+      const std::string_view part = rest.substr(0, comma);
+      if ((i < 2) == (comma == std::string_view::npos) || !parse_number(part, v[i])) {
+        error = "--origin '" + origin + "' is not LAT,LON,ELEV_M (e.g. 47.26,11.35,581)";
+        return std::nullopt;
+      }
+      rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+    }
+    env.origin_lat_deg = v[0];
+    env.origin_lon_deg = v[1];
+    env.field_elevation_m = v[2];
+  }
+  env.qnh_hpa = qnh_hpa;
+  env.isa_dev_c = isa_dev_c;
+  env.kollsman_hpa = kollsman;
+  env.variation_deg = variation;
+  env.dip_deg = dip;
+  for (const std::string& spec : failures) {
+    std::string why;
+    const std::optional<Failure> f = parse_failure_spec(spec, &why);
+    if (!f) {
+      error = "--fail '" + spec + "': " + why;
+      return std::nullopt;
+    }
+    env.failures.push_back(*f);
+  }
+  for (const EnvironmentProblem& p : validate_environment(env))
+    if (p.severity == Severity::Error) {
+      error = p.message;
+      return std::nullopt;
+    }
+  return env;
+}
+
+InstrumentMode EnvironmentFlags::mode() const {
+  return parse_instrument_mode(instruments).value_or(InstrumentMode::Real);
+}
+
+}  // namespace gyropanel::cli
