@@ -9,29 +9,13 @@
 namespace gyropanel {
 namespace {
 
-constexpr double kMinAltitude_m = -5000.0;
-constexpr double kMaxAltitude_m = 47000.0;
+using isa::kLayers;
+using isa::kMaxAltitude_m;
+using isa::kMinAltitude_m;
+using isa::Layer;
 
-struct Layer {
-  double base_m;
-  double lapse_K_per_m;  // dT/dh
-};
-
-// The troposphere's layer also covers -5000..0 m (its lapse rate extended downwards).
-constexpr std::array<Layer, 4> kLayers{{
-    {0.0, -0.0065},
-    {11000.0, 0.0},
-    {20000.0, 0.0010},
-    {32000.0, 0.0028},
-}};
-
-// Pressure at altitude h within a layer whose base has temperature tb and pressure pb.
 double layer_pressure(const Layer& layer, double tb_K, double pb_Pa, double h_m) {
-  const double dh = h_m - layer.base_m;
-  if (layer.lapse_K_per_m == 0.0)  // isothermal: exponential decay
-    return pb_Pa * std::exp(-isa::kG0_mps2 * dh / (isa::kR_JkgK * tb_K));
-  const double t = tb_K + layer.lapse_K_per_m * dh;  // power law
-  return pb_Pa * std::pow(t / tb_K, -isa::kG0_mps2 / (layer.lapse_K_per_m * isa::kR_JkgK));
+  return isa::layer_pressure(layer, tb_K, pb_Pa, h_m, isa::kR_JkgK);
 }
 
 struct LayerBase {

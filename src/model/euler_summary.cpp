@@ -59,15 +59,6 @@ bool add_heading_crossings(std::vector<std::int64_t>& ks, const detail::Segment&
   return true;
 }
 
-void widen(Extents& e, const Vec3& p) {
-  e.x_min_m = std::min(e.x_min_m, p.x_m);
-  e.x_max_m = std::max(e.x_max_m, p.x_m);
-  e.y_min_m = std::min(e.y_min_m, p.y_m);
-  e.y_max_m = std::max(e.y_max_m, p.y_m);
-  e.z_min_m = std::min(e.z_min_m, p.z_m);
-  e.z_max_m = std::max(e.z_max_m, p.z_m);
-}
-
 // sum_{k=1..n} (a + b k / n)^2, exactly as a polynomial in n.
 double sum_of_squares(double a, double b, std::int64_t n) {
   const double nd = double(n);
@@ -102,7 +93,7 @@ std::optional<FlightSummary> summarize_euler_closed_form(const FlightPlan& plan,
     ks.erase(std::unique(ks.begin(), ks.end()), ks.end());
     for (const std::int64_t k : ks) {
       const Vec3 d = k == n ? whole.displacement : prefix_displacement(s, k, n);
-      widen(summary.extents, Vec3{start.x_m + d.x_m, start.y_m + d.y_m, start.z_m + d.z_m});
+      summary.extents.widen_to(Vec3{start.x_m + d.x_m, start.y_m + d.y_m, start.z_m + d.z_m});
     }
 
     // The fuel model's integral of TAS^2, by the same end-of-step rule.

@@ -7,26 +7,14 @@
 namespace gyropanel::air {
 namespace {
 
-constexpr double kMinH_m = -5000.0;
-constexpr double kMaxH_m = 47000.0;
+constexpr double kMinH_m = isa::kMinAltitude_m;
+constexpr double kMaxH_m = isa::kMaxAltitude_m;
+using isa::Layer;
+constexpr const auto& kIsaLayers = isa::kLayers;
 
-struct Layer {
-  double base_m;
-  double lapse_Kpm;  // dT/dH
-};
-// US Standard Atmosphere 1976 to 47 km; the first layer also covers -5000..0 m.
-constexpr std::array<Layer, 4> kIsaLayers{{
-    {0.0, -0.0065},
-    {11000.0, 0.0},
-    {20000.0, 0.0010},
-    {32000.0, 0.0028},
-}};
-
+// The standard's layer law with the unrounded gas constant.
 double layer_pressure(const Layer& layer, double tb_K, double pb_Pa, double h_m) {
-  const double dh = h_m - layer.base_m;
-  if (layer.lapse_Kpm == 0.0) return pb_Pa * std::exp(-isa::kG0_mps2 * dh / (kR_JkgK * tb_K));
-  const double t = tb_K + layer.lapse_Kpm * dh;
-  return pb_Pa * std::pow(t / tb_K, -isa::kG0_mps2 / (layer.lapse_Kpm * kR_JkgK));
+  return isa::layer_pressure(layer, tb_K, pb_Pa, h_m, kR_JkgK);
 }
 
 std::size_t layer_index(double h_m) {
@@ -60,7 +48,7 @@ DayAtmosphere::DayAtmosphere(double qnh_hpa, double isa_dev_c) : qnh_hpa_(qnh_hp
     const Layer& below = kIsaLayers[i - 1];
     const double top = kIsaLayers[i].base_m;
     base_pressure_pa_[i] = layer_pressure(below, base_temperature_k_[i - 1], base_pressure_pa_[i - 1], top);
-    t_isa += below.lapse_Kpm * (top - below.base_m);
+    t_isa += below.lapse_K_per_m * (top - below.base_m);
     base_temperature_k_[i] = t_isa + isa_dev_c;
   }
 }
@@ -70,7 +58,7 @@ IsaState DayAtmosphere::at_geopotential(double h_m) const {
   const std::size_t i = layer_index(h);
   const Layer& layer = kIsaLayers[i];
   IsaState s;
-  s.temperature_k = base_temperature_k_[i] + layer.lapse_Kpm * (h - layer.base_m);
+  s.temperature_k = base_temperature_k_[i] + layer.lapse_K_per_m * (h - layer.base_m);
   s.pressure_pa = layer_pressure(layer, base_temperature_k_[i], base_pressure_pa_[i], h);
   s.density_kgm3 = s.pressure_pa / (kR_JkgK * s.temperature_k);
   s.speed_of_sound_mps = std::sqrt(isa::kGamma * kR_JkgK * s.temperature_k);
@@ -100,9 +88,9 @@ double standard_pressure_altitude_m(double static_pa) {
   while (i + 1 < kIsaLayers.size() && static_pa <= bases[i + 1].pressure_pa) ++i;
   const Layer& layer = kIsaLayers[i];
   const double tb = bases[i].temperature_k, pb = bases[i].pressure_pa;
-  if (layer.lapse_Kpm == 0.0) return layer.base_m + kR_JkgK * tb / isa::kG0_mps2 * std::log(pb / static_pa);
-  const double t = tb * std::pow(static_pa / pb, -layer.lapse_Kpm * kR_JkgK / isa::kG0_mps2);
-  return layer.base_m + (t - tb) / layer.lapse_Kpm;
+  if (layer.lapse_K_per_m == 0.0) return layer.base_m + kR_JkgK * tb / isa::kG0_mps2 * std::log(pb / static_pa);
+  const double t = tb * std::pow(static_pa / pb, -layer.lapse_K_per_m * kR_JkgK / isa::kG0_mps2);
+  return layer.base_m + (t - tb) / layer.lapse_K_per_m;
 }
 
 double altimeter_indicated_m(double static_pa, double kollsman_hpa) {

@@ -20,15 +20,6 @@ double fuel_used_kg(const AircraftProfile& p, double dt_s, double tas_squared_dt
   return idle_kgps * dt_s + extra_kgps * tas_squared_dt / (v_cruise_mps * v_cruise_mps);
 }
 
-void widen(Extents& e, const Vec3& p) {
-  e.x_min_m = std::min(e.x_min_m, p.x_m);
-  e.x_max_m = std::max(e.x_max_m, p.x_m);
-  e.y_min_m = std::min(e.y_min_m, p.y_m);
-  e.y_max_m = std::max(e.y_max_m, p.y_m);
-  e.z_min_m = std::min(e.z_min_m, p.z_m);
-  e.z_max_m = std::max(e.z_max_m, p.z_m);
-}
-
 // Walks the step grid once, handing every sample to on_sample; the stored trajectory and the
 // sample-free summary share this loop so they cannot disagree.
 template <typename OnSample>
@@ -52,7 +43,7 @@ FlightSummary walk(const FlightPlan& plan, const AircraftProfile& profile, const
       cur.fuel_used_kg += fuel_used_kg(profile, seg.duration_s / n, d.tas_squared_dt);
       cur.t_s = start_s + seg.duration_s * (double(k) / n);  // no drift from summing dt
       on_sample(cur);
-      widen(summary.extents, cur.position);
+      summary.extents.widen_to(cur.position);
     }
     maneuver_start_s[std::size_t(m) + 1] = start_s + seg.duration_s;
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The full simulated flight: samples on the fixed-dt grid plus the summary of the seed's
 // Table 2 (final position, path length, extents), and the state at any time for replay.
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <vector>
@@ -22,6 +23,15 @@ struct Extents {  // Eqs 19-21
   double x_min_m = 0.0, x_max_m = 0.0;
   double y_min_m = 0.0, y_max_m = 0.0;
   double z_min_m = 0.0, z_max_m = 0.0;
+
+  void widen_to(const Vec3& p) {
+    x_min_m = std::min(x_min_m, p.x_m);
+    x_max_m = std::max(x_max_m, p.x_m);
+    y_min_m = std::min(y_min_m, p.y_m);
+    y_max_m = std::max(y_max_m, p.y_m);
+    z_min_m = std::min(z_min_m, p.z_m);
+    z_max_m = std::max(z_max_m, p.z_m);
+  }
 };
 
 struct ManeuverAcceleration {  // Eqs 11-13, per maneuver
