@@ -1,6 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The test programs and their shared header are compiled with the compiler's default code
+# model: a header precompiled as position-independent (-fPIC, as the module's libraries are)
+# is refused by -fPIE programs.
+set(CMAKE_POSITION_INDEPENDENT_CODE OFF)
+
 # GoogleTest's headers, precompiled once and shared by every test program.
 add_library(gyropanel_test_pch OBJECT support/pch_anchor.cpp)
 target_link_libraries(gyropanel_test_pch PRIVATE GTest::gtest GTest::gmock Threads::Threads)
