@@ -40,7 +40,7 @@ void print_csv(const ConvergenceStudy& s) {
   out.reserve(out.size() + s.rows.size() * 112);
   for (const ConvergenceRow& r : s.rows) {
     out += std::to_string(r.steps);
-    for (const double v : {r.result.position.x_m, r.result.position.y_m, r.result.position.z_m, r.result.path_length_m}) {
+    for (const double v : {r.result.position.x, r.result.position.y, r.result.position.z, r.result.path_length_m}) {
       out += ',';
       append_g(out, v, 17);
     }
@@ -56,16 +56,16 @@ void print_csv(const ConvergenceStudy& s) {
 void print_json(const std::string& flight, const ConvergenceStudy& s) {
   std::string out = "{\"file\": " + json_string(flight) + ", \"integrator\": " +
                     json_string(integrator_name(s.integrator));
-  out += ", \"exact\": {\"x_m\": " + json_number(s.exact.position.x_m) + ", \"y_m\": " +
-         json_number(s.exact.position.y_m) + ", \"z_m\": " + json_number(s.exact.position.z_m) +
+  out += ", \"exact\": {\"x_m\": " + json_number(s.exact.position.x) + ", \"y_m\": " +
+         json_number(s.exact.position.y) + ", \"z_m\": " + json_number(s.exact.position.z) +
          ", \"path_length_m\": " + json_number(s.exact.path_length_m) + "}";
   out += ", \"observed_order\": " + (s.observed_order ? json_number(*s.observed_order) : "null");
   out += ", \"rows\": [";
   for (std::size_t i = 0; i < s.rows.size(); ++i) {
     const ConvergenceRow& r = s.rows[i];
     out += (i ? ", " : "") + std::string("{\"steps\": ") + std::to_string(r.steps) +
-           ", \"x_m\": " + json_number(r.result.position.x_m) + ", \"y_m\": " +
-           json_number(r.result.position.y_m) + ", \"z_m\": " + json_number(r.result.position.z_m) +
+           ", \"x_m\": " + json_number(r.result.position.x) + ", \"y_m\": " +
+           json_number(r.result.position.y) + ", \"z_m\": " + json_number(r.result.position.z) +
            ", \"path_length_m\": " + json_number(r.result.path_length_m) +
            ", \"error_m\": " + json_number(r.error_m) +
            ", \"order\": " + (r.order ? json_number(*r.order) : "null") + "}";
@@ -76,12 +76,12 @@ void print_json(const std::string& flight, const ConvergenceStudy& s) {
 void print_text(const std::string& flight, const ConvergenceStudy& s) {
   std::printf("%s: convergence of %s against the closed form\n", flight.c_str(), integrator_name(s.integrator));
   std::printf("exact            x %14.4f m   y %14.4f m   z %12.4f m   path %14.4f m\n",
-              s.exact.position.x_m, s.exact.position.y_m, s.exact.position.z_m, s.exact.path_length_m);
+              s.exact.position.x, s.exact.position.y, s.exact.position.z, s.exact.path_length_m);
   std::printf("%10s %16s %16s %14s %16s %12s %7s\n", "steps", "x_m", "y_m", "z_m", "path_length_m",
               "error_m", "order");
   for (const ConvergenceRow& r : s.rows)
-    std::printf("%10d %16.4f %16.4f %14.4f %16.4f %12.4g %7s\n", r.steps, r.result.position.x_m,
-                r.result.position.y_m, r.result.position.z_m, r.result.path_length_m, r.error_m,
+    std::printf("%10d %16.4f %16.4f %14.4f %16.4f %12.4g %7s\n", r.steps, r.result.position.x,
+                r.result.position.y, r.result.position.z, r.result.path_length_m, r.error_m,
                 order_text(r.order).c_str());
   if (s.observed_order)
     std::printf("observed order of convergence: %.3f\n", *s.observed_order);

@@ -48,8 +48,8 @@ void print_text(const std::string& flight, const Run& t) {
   std::printf("%s: %s, n_p = %d (%lld steps), duration %.1f s (%s)\n", flight.c_str(),
               integrator_name(s.integrator), t.options.steps_per_maneuver, s.steps, s.duration_s,
               clock_text(s.duration_s).c_str());
-  std::printf("final position   x %12.3f m   y %12.3f m   z %12.3f m\n", s.final_position.x_m,
-              s.final_position.y_m, s.final_position.z_m);
+  std::printf("final position   x %12.3f m   y %12.3f m   z %12.3f m\n", s.final_position.x,
+              s.final_position.y, s.final_position.z);
   std::printf("path length      %12.3f m\n", s.path_length_m);
   std::printf("extents          x [%.3f, %.3f] m   y [%.3f, %.3f] m   z [%.3f, %.3f] m\n", e.x_min_m,
               e.x_max_m, e.y_min_m, e.y_max_m, e.z_min_m, e.z_max_m);
@@ -73,9 +73,9 @@ void print_json(const std::string& flight, const Run& t) {
   out += ", \"total_steps\": " + std::to_string(s.steps);
   out += ", \"maneuvers\": " + std::to_string(t.in.plan.maneuver_count());
   out += ", \"duration_s\": " + json_number(s.duration_s);
-  out += ", \"final\": {\"x_m\": " + json_number(s.final_position.x_m) +
-         ", \"y_m\": " + json_number(s.final_position.y_m) +
-         ", \"z_m\": " + json_number(s.final_position.z_m) + "}";
+  out += ", \"final\": {\"x_m\": " + json_number(s.final_position.x) +
+         ", \"y_m\": " + json_number(s.final_position.y) +
+         ", \"z_m\": " + json_number(s.final_position.z) + "}";
   out += ", \"path_length_m\": " + json_number(s.path_length_m);
   out += ", \"extents\": {\"x_min_m\": " + json_number(e.x_min_m) + ", \"x_max_m\": " + json_number(e.x_max_m) +
          ", \"y_min_m\": " + json_number(e.y_min_m) + ", \"y_max_m\": " + json_number(e.y_max_m) +

@@ -43,7 +43,7 @@ std::string trace_row(const FlightState& s, const Readings& r, const RealReading
   for (int i = 0; i < r.tank_count; ++i) fuel_kg += r.fuel_kg[std::size_t(i)];
   std::string row;
   append_format(row, "%.3f,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.3f,%.6f,%.4f,%.4f,%.6f,",
-                s.t_s, s.maneuver, s.position.x_m, s.position.y_m, s.position.z_m,
+                s.t_s, s.maneuver, s.position.x, s.position.y, s.position.z,
                 units::mps_to_kmh(s.v_hor_mps), units::mps_to_kmh(s.v_vert_mps), s.heading_deg,
                 r.compass.heading_deg, r.attitude.pitch_deg, r.attitude.roll_deg, s.turn_rate_dps,
                 r.turn_slip.ball, r.rpm, r.airspeed_kt, r.vsi_fpm, r.altimeter.altitude_ft, r.mach,

@@ -272,9 +272,9 @@ FinalPosition euler_final_closed_form(const FlightPlan& plan, int steps_per_mane
   long double x = 0.0L, y = 0.0L, z = 0.0L, path = 0.0L;  // a few digits more across maneuvers
   for (int m = 1; m <= plan.maneuver_count(); ++m) {
     const EulerManeuverSum r = euler_maneuver_closed_form(detail::segment_of(plan, m), n);
-    x += r.displacement.x_m;
-    y += r.displacement.y_m;
-    z += r.displacement.z_m;
+    x += r.displacement.x;
+    y += r.displacement.y;
+    z += r.displacement.z;
     path += r.path_length_m;
   }
   return FinalPosition{Vec3{double(x), double(y), double(z)}, double(path)};

@@ -93,7 +93,7 @@ std::optional<FlightSummary> summarize_euler_closed_form(const FlightPlan& plan,
     ks.erase(std::unique(ks.begin(), ks.end()), ks.end());
     for (const std::int64_t k : ks) {
       const Vec3 d = k == n ? whole.displacement : prefix_displacement(s, k, n);
-      summary.extents.widen_to(Vec3{start.x_m + d.x_m, start.y_m + d.y_m, start.z_m + d.z_m});
+      summary.extents.widen_to(Vec3{start.x + d.x, start.y + d.y, start.z + d.z});
     }
 
     // The fuel model's integral of TAS^2, by the same end-of-step rule.
@@ -102,8 +102,8 @@ std::optional<FlightSummary> summarize_euler_closed_form(const FlightPlan& plan,
                                  sum_of_squares(s.v_vert0_mps, s.v_vert1_mps - s.v_vert0_mps, n));
     summary.fuel_used_kg += idle_kgps * s.duration_s + extra_kgps * tas2_dt / (v_cruise_mps * v_cruise_mps);
 
-    start = Vec3{start.x_m + whole.displacement.x_m, start.y_m + whole.displacement.y_m,
-                 start.z_m + whole.displacement.z_m};
+    start = Vec3{start.x + whole.displacement.x, start.y + whole.displacement.y,
+                 start.z + whole.displacement.z};
     summary.path_length_m += whole.path_length_m;
     summary.duration_s += s.duration_s;
   }

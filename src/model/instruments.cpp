@@ -16,13 +16,6 @@ constexpr double kBallGain = 1.0 / kBallFullScaleLateralRatio;
 
 }  // namespace
 
-double wrap_360(double deg) {
-  double r = std::fmod(deg, 360.0);  // exact, in (-360, 360)
-  if (r < 0.0) r += 360.0;           // may round up to exactly 360 for tiny negatives
-  if (r >= 360.0) r = 0.0;
-  return r + 0.0;                    // turns -0 into +0
-}
-
 CompassReading read_compass(double heading_deg) {
   CompassReading c;
   c.heading_deg = wrap_360(heading_deg);
@@ -91,7 +84,7 @@ Readings read_instruments(const FlightState& state, const AircraftProfile& profi
   r.turn_slip = read_turn_slip(state.turn_rate_dps, state.lateral_accel_mps2,
                                state.normal_accel_mps2);
   r.rpm = state.rpm;
-  r.altimeter = read_altimeter(state.position.z_m);
+  r.altimeter = read_altimeter(state.position.z);
   r.vsi_fpm = units::mps_to_fpm(state.v_vert_mps);
   r.airspeed_kt = units::mps_to_kt(state.tas_mps);
   r.airspeed_kmh = units::mps_to_kmh(state.tas_mps);
@@ -107,7 +100,7 @@ Readings read_instruments(const FlightState& state, const AircraftProfile& profi
 
   r.oat_c = units::kelvin_to_celsius(state.air.temperature_k);
   r.pressure_hpa = units::pa_to_hpa(state.air.pressure_pa);
-  r.altitude_m = state.position.z_m;
+  r.altitude_m = state.position.z;
   r.vertical_speed_mps = state.v_vert_mps;
   return r;
 }

@@ -76,9 +76,9 @@ void euler_segment(const Segment& s, int n, FinalPosition& out) {
     z += sum_w;
     path += sum_speed;
   }
-  out.position.x_m += x * dt;
-  out.position.y_m += y * dt;
-  out.position.z_m += z * dt;
+  out.position.x += x * dt;
+  out.position.y += y * dt;
+  out.position.z += z * dt;
   out.path_length_m += path * dt;
 }
 
@@ -101,18 +101,18 @@ FinalPosition integrate_final_stepped(const FlightPlan& plan, const SimOptions& 
         break;
       case Integrator::Exact: {
         const detail::SegmentIntegral i = detail::integrate_exact(s);
-        out.position.x_m += i.dx_m;
-        out.position.y_m += i.dy_m;
-        out.position.z_m += i.dz_m;
+        out.position.x += i.dx_m;
+        out.position.y += i.dy_m;
+        out.position.z += i.dz_m;
         out.path_length_m += i.path_m;
         break;
       }
       case Integrator::Rk4:
         for (int k = 1; k <= n; ++k) {
           const detail::StepIncrement d = detail::rk4_step(s, k, n);
-          out.position.x_m += d.dx_m;
-          out.position.y_m += d.dy_m;
-          out.position.z_m += d.dz_m;
+          out.position.x += d.dx_m;
+          out.position.y += d.dy_m;
+          out.position.z += d.dz_m;
           out.path_length_m += d.dpath_m;
         }
         break;
@@ -127,9 +127,9 @@ FinalPosition integrate_final_direct(const FlightPlan& plan, const SimOptions& o
   for (const detail::Segment& s : detail::segments_of(plan)) {
     for (int k = 1; k <= n; ++k) {
       const detail::StepIncrement d = detail::step(options.integrator, s, k, n);
-      out.position.x_m += d.dx_m;
-      out.position.y_m += d.dy_m;
-      out.position.z_m += d.dz_m;
+      out.position.x += d.dx_m;
+      out.position.y += d.dy_m;
+      out.position.z += d.dz_m;
       out.path_length_m += d.dpath_m;
     }
   }

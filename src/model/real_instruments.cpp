@@ -52,6 +52,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gyropanel/model/angles.hpp"
 #include "gyropanel/model/instruments.hpp"
 #include "gyropanel/model/units.hpp"
 
@@ -63,22 +64,6 @@ using detail::RealDynState;
 constexpr double kG = isa::kG0_mps2;
 constexpr double kEarthRate_dph = 15.041067;  // 360 deg per sidereal day (23.934 h)
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double wrap180(double deg) {
-  double r = std::fmod(deg + 180.0, 360.0);
-  if (r < 0.0) r += 360.0;
-  return r - 180.0;
-}
-
-struct V3 {
-  double x = 0.0, y = 0.0, z = 0.0;
-};
-V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
-double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-double norm(V3 a) { return std::sqrt(dot(a, a)); }
 
 // First-order lag over dt: x -> u with time constant tau (exact for a constant u).
 void lag(double& x, double u, double dt, double tau) {
@@ -96,9 +81,9 @@ void spin_toward(double& spin, double power, double dt, const RealInstrumentPara
 
 // Body axes and the specific force in the local (north, east, down) frame and in body axes.
 struct Frames {
-  V3 f_ned;   // specific force a - g
-  V3 f_body;  // x forward, y right wing, z down
-  V3 x_body;  // the nose, in the local frame
+  Vec3 f_ned;   // specific force a - g
+  Vec3 f_body;  // x forward, y right wing, z down
+  Vec3 x_body;  // the nose, in the local frame
 };
 
 }  // namespace
@@ -121,15 +106,15 @@ Frames frames_of(double heading_deg, double pitch_deg, double bank_deg, double v
   const double cps = std::cos(psi), sps = std::sin(psi);
   const double cth = std::cos(th), sth = std::sin(th);
   const double cph = std::cos(ph), sph = std::sin(ph);
-  const V3 along{cps, sps, 0.0};
-  const V3 right{-sps, cps, 0.0};
+  const Vec3 along{cps, sps, 0.0};
+  const Vec3 right{-sps, cps, 0.0};
   const double omega = units::deg_to_rad(turn_rate_dps);
-  const V3 a = a_hor * along + (v_hor_mps * omega) * right + V3{0.0, 0.0, -a_vert};
+  const Vec3 a = a_hor * along + (v_hor_mps * omega) * right + Vec3{0.0, 0.0, -a_vert};
   Frames f;
-  f.f_ned = a - V3{0.0, 0.0, kG};
-  const V3 xb{cth * cps, cth * sps, -sth};
-  const V3 yb{sph * sth * cps - cph * sps, sph * sth * sps + cph * cps, sph * cth};
-  const V3 zb{cph * sth * cps + sph * sps, cph * sth * sps - sph * cps, cph * cth};
+  f.f_ned = a - Vec3{0.0, 0.0, kG};
+  const Vec3 xb{cth * cps, cth * sps, -sth};
+  const Vec3 yb{sph * sth * cps - cph * sps, sph * sth * sps + cph * cps, sph * cth};
+  const Vec3 zb{cph * sth * cps + sph * sps, cph * sth * sps - sph * cps, cph * cth};
   f.f_body = {dot(xb, f.f_ned), dot(yb, f.f_ned), dot(zb, f.f_ned)};
   f.x_body = xb;
   return f;
@@ -138,11 +123,11 @@ Frames frames_of(double heading_deg, double pitch_deg, double bank_deg, double v
 // The compass card's target reading (deg): the card's plane is normal to the apparent gravity.
 double compass_target_deg(const Frames& fr, double variation_deg, double dip_deg) {
   const double fn = norm(fr.f_ned);
-  const V3 down = fn > 1e-9 ? (-1.0 / fn) * fr.f_ned : V3{0.0, 0.0, 1.0};
+  const Vec3 down = fn > 1e-9 ? (-1.0 / fn) * fr.f_ned : Vec3{0.0, 0.0, 1.0};
   const double mu = units::deg_to_rad(dip_deg), dec = units::deg_to_rad(variation_deg);
-  const V3 b{std::cos(mu) * std::cos(dec), std::cos(mu) * std::sin(dec), std::sin(mu)};
-  const V3 m = b - dot(b, down) * down;
-  const V3 n = fr.x_body - dot(fr.x_body, down) * down;
+  const Vec3 b{std::cos(mu) * std::cos(dec), std::cos(mu) * std::sin(dec), std::sin(mu)};
+  const Vec3 m = b - dot(b, down) * down;
+  const Vec3 n = fr.x_body - dot(fr.x_body, down) * down;
   return wrap_360(units::rad_to_deg(std::atan2(dot(cross(m, n), down), dot(m, n))));
 }
 
@@ -222,7 +207,7 @@ RealInstruments::Inputs RealInstruments::inputs_at(double t_s) const {
   const ProfilePoint pp = profile_at(trajectory_->plan(), in.t_s);
   in.a_hor_mps2 = pp.a_hor_mps2;
   in.a_vert_mps2 = pp.a_vert_mps2;
-  in.air = day_.at_geometric(env_.field_elevation_m + in.fs.position.z_m);
+  in.air = day_.at_geometric(env_.field_elevation_m + in.fs.position.z);
   in.failures = active_failures(env_, t_s);
   return in;
 }
@@ -270,12 +255,12 @@ RealDynState RealInstruments::initial_state() const {
                               in.a_hor_mps2, in.a_vert_mps2);
   s.ball = ball_target(fr, p.ball_full_scale_ratio);
   s.needle_dps = in.fs.turn_rate_dps;
-  s.ai_beyond_limits = std::abs(wrap180(s.bank_deg)) > p.ai_bank_limit_deg || std::abs(in.fs.pitch_deg) > p.ai_pitch_limit_deg;
+  s.ai_beyond_limits = std::abs(wrap_180(s.bank_deg)) > p.ai_bank_limit_deg || std::abs(in.fs.pitch_deg) > p.ai_pitch_limit_deg;
   // Before the flight the compass has settled on the aircraft at rest and the heading
   // indicator was set to it.
   const Frames at_rest = frames_of(in.fs.heading_deg, in.fs.pitch_deg, s.bank_deg, 0.0, 0.0, 0.0, 0.0);
   s.card_deg = compass_target_deg(at_rest, variation_deg_, dip_deg_);
-  s.hi_err_deg = wrap180(s.card_deg - (in.fs.heading_deg - variation_deg_));
+  s.hi_err_deg = wrap_180(s.card_deg - (in.fs.heading_deg - variation_deg_));
   s.vsi_case_alt_m = s.vsi_static_alt_m = air::standard_pressure_altitude_m(measured_static_pa(in));
   apply_actions(s, 0.0, in.fs.pitch_deg, in.fs.heading_deg - variation_deg_);
   s.fuel_kg = initial_fuel_kg_;
@@ -306,12 +291,12 @@ void RealInstruments::apply_actions(RealDynState& s, double t_s, double pitch_de
       case PilotAction::Kind::UncageAttitude:
         if (s.ai_caged) {
           s.ai_caged = false;
-          s.ai_err_roll_deg = wrap180(-s.bank_deg);
+          s.ai_err_roll_deg = wrap_180(-s.bank_deg);
           s.ai_err_pitch_deg = -pitch_deg;
         }
         break;
       case PilotAction::Kind::SetHeadingIndicator:
-        s.hi_err_deg = wrap180((std::isnan(a.value) ? s.card_deg : a.value) - magnetic_heading_deg);
+        s.hi_err_deg = wrap_180((std::isnan(a.value) ? s.card_deg : a.value) - magnetic_heading_deg);
         break;
       case PilotAction::Kind::SetKollsman:
         if (std::isfinite(a.value)) s.kollsman_hpa = a.value;
@@ -393,25 +378,25 @@ void RealInstruments::step(RealDynState& s, double t_from, double t_to, long lon
   spin_toward(s.hi_spin, suction, dt, p);
 
   // Attitude indicator.
-  const bool beyond = std::abs(wrap180(s.bank_deg)) > p.ai_bank_limit_deg || std::abs(pitch) > p.ai_pitch_limit_deg;
+  const bool beyond = std::abs(wrap_180(s.bank_deg)) > p.ai_bank_limit_deg || std::abs(pitch) > p.ai_pitch_limit_deg;
   if (s.ai_caged) {
     s.ai_err_roll_deg = s.ai_err_pitch_deg = 0.0;
   } else {
     if (beyond && !s.ai_beyond_limits) {
       s.ai_tumbled = true;
-      s.ai_err_roll_deg = wrap180(s.ai_err_roll_deg + (s.bank_deg >= 0.0 ? 1.0 : -1.0) * p.ai_tumble_roll_kick_deg);
+      s.ai_err_roll_deg = wrap_180(s.ai_err_roll_deg + (s.bank_deg >= 0.0 ? 1.0 : -1.0) * p.ai_tumble_roll_kick_deg);
       s.ai_err_pitch_deg += (pitch >= 0.0 ? 1.0 : -1.0) * p.ai_tumble_pitch_kick_deg;
     }
     // The apparent vertical, as the attitude it would give.
-    const V3 g_app = -1.0 * fr.f_body;
+    const Vec3 g_app = -1.0 * fr.f_body;
     const double app_roll = units::rad_to_deg(std::atan2(g_app.y, g_app.z));
     const double app_pitch = units::rad_to_deg(std::atan2(-g_app.x, std::hypot(g_app.y, g_app.z)));
-    const double d_roll = wrap180(wrap180(app_roll - s.bank_deg) - s.ai_err_roll_deg);
+    const double d_roll = wrap_180(wrap_180(app_roll - s.bank_deg) - s.ai_err_roll_deg);
     const double d_pitch = (app_pitch - pitch) - s.ai_err_pitch_deg;
     const double rate_dps = (s.ai_tumbled ? p.ai_tumbled_erection_rate_dpm : p.ai_erection_rate_dpm) / 60.0 *
                             std::min(s.ai_spin, suction);
     const auto erect = [&](double d) { return std::clamp(d / p.ai_erection_tau_s, -rate_dps, rate_dps) * dt; };
-    s.ai_err_roll_deg = wrap180(s.ai_err_roll_deg + erect(d_roll));
+    s.ai_err_roll_deg = wrap_180(s.ai_err_roll_deg + erect(d_roll));
     s.ai_err_pitch_deg += erect(d_pitch);
     if (s.ai_tumbled && std::abs(d_roll) < 2.0 && std::abs(d_pitch) < 2.0) s.ai_tumbled = false;
   }
@@ -423,13 +408,13 @@ void RealInstruments::step(RealDynState& s, double t_from, double t_to, long lon
     const double drift_dps = (-kEarthRate_dph * std::sin(lat) + p.hi_mechanical_drift_dph) / units::kSecondsPerHour +
                              p.hi_underspin_wander_dpm / units::kSecondsPerMinute * (1.0 - s.hi_spin);
     const double dragged = s.hi_spin < p.hi_stick_spin ? (p.hi_stick_spin - s.hi_spin) / p.hi_stick_spin : 0.0;
-    s.hi_err_deg = wrap180(s.hi_err_deg + (drift_dps - dragged * in.fs.turn_rate_dps) * dt);
+    s.hi_err_deg = wrap_180(s.hi_err_deg + (drift_dps - dragged * in.fs.turn_rate_dps) * dt);
   }
 
   // Magnetic compass card: c'' + 2 zeta wn c' + wn^2 c = wn^2 target (semi-implicit Euler).
   {
     const double wn = 2.0 * units::kPi / p.compass_period_s;
-    const double e = wrap180(compass_target_deg(fr, variation_deg_, dip_deg_) - s.card_deg);
+    const double e = wrap_180(compass_target_deg(fr, variation_deg_, dip_deg_) - s.card_deg);
     s.card_rate_dps += (wn * wn * e - 2.0 * p.compass_damping * wn * s.card_rate_dps) * dt;
     s.card_deg = wrap_360(s.card_deg + s.card_rate_dps * dt);
   }
@@ -517,12 +502,12 @@ RealReadings RealInstruments::query(RealDynState& cursor, double t_s, long long&
 
 RealReadings RealInstruments::readings_at(double t_s) {
   last_query_steps_ = 0;
-  if (mode_ == InstrumentMode::Ideal) return ideal_readings(t_s);
+  if (mode_ == InstrumentMode::Ideal) return ideal_readings(*trajectory_, env_, t_s);
   return query(cursor_, t_s, last_query_steps_);
 }
 
 RealReadings RealInstruments::evaluate_at(double t_s) const {
-  if (mode_ == InstrumentMode::Ideal) return ideal_readings(t_s);
+  if (mode_ == InstrumentMode::Ideal) return ideal_readings(*trajectory_, env_, t_s);
   RealDynState cursor;
   cursor.k = -1;
   long long steps = 0;
@@ -556,7 +541,7 @@ RealReadings RealInstruments::output(const RealDynState& s, double t_s) const {
       const double x = (p.ai_underspin_spin - s.ai_spin) / p.ai_underspin_spin;
       under = x * x;
     }
-    r.ai_roll_deg = -wrap180(-(s.bank_deg + s.ai_err_roll_deg + under * p.ai_underspin_roll_deg));  // (-180, 180]
+    r.ai_roll_deg = -wrap_180(-(s.bank_deg + s.ai_err_roll_deg + under * p.ai_underspin_roll_deg));  // (-180, 180]
     r.ai_pitch_deg = std::clamp(in.fs.pitch_deg + s.ai_err_pitch_deg + under * p.ai_underspin_pitch_deg, -90.0, 90.0);
   }
   r.turn_ind_dps = std::clamp(s.needle_dps, -p.turn_needle_stop_dps, p.turn_needle_stop_dps);
@@ -586,43 +571,6 @@ RealReadings RealInstruments::output(const RealDynState& s, double t_s) const {
   r.ai_spin = s.ai_spin;
   r.hi_spin = s.hi_spin;
   r.tc_spin = s.tc_spin;
-  return r;
-}
-
-// The seed's instruments (instruments.cpp), field for field; failures are listed but change
-// nothing, and the engine never stops.
-RealReadings RealInstruments::ideal_readings(double t_s) const {
-  const FlightState fs = trajectory_->state_at(t_s);
-  const AircraftProfile& prof = trajectory_->profile();
-  const Readings rd = read_instruments(fs, prof);
-  RealReadings r;
-  r.t_s = rd.t_s;
-  r.maneuver = rd.maneuver;
-  r.ias_kt = rd.airspeed_kt;
-  r.tas_kt = rd.airspeed_kt;
-  r.altimeter_ft = rd.altimeter.altitude_ft;
-  r.kollsman_hpa = effective_kollsman_hpa(env_);
-  r.vsi_ind_fpm = rd.vsi_fpm;
-  r.compass_ind_deg = rd.compass.heading_deg;
-  r.heading_ind_deg = rd.compass.heading_deg;
-  r.ai_pitch_deg = rd.attitude.pitch_deg;
-  r.ai_roll_deg = rd.attitude.roll_deg;
-  r.turn_ind_dps = fs.turn_rate_dps;
-  r.ball_ind = rd.turn_slip.ball;
-  r.oat_ind_c = rd.oat_c;
-  r.rpm_ind = rd.rpm;
-  const double v_cruise = units::kmh_to_mps(prof.cruise_speed_kmh);
-  const double ratio = v_cruise > 0.0 ? fs.tas_mps / v_cruise : 0.0;
-  r.fuel_flow_kgph = prof.burn_idle_kg_per_h + (prof.burn_cruise_kg_per_h - prof.burn_idle_kg_per_h) * ratio * ratio;
-  r.tank_count = rd.tank_count;
-  for (int i = 0; i < rd.tank_count; ++i) {
-    r.tank_fuel_kg[std::size_t(i)] = rd.fuel_kg[std::size_t(i)];
-    r.fuel_ind_kg += rd.fuel_kg[std::size_t(i)];
-  }
-  r.failures = active_failures(env_, fs.t_s);
-  r.bank_deg = fs.roll_deg;
-  r.static_pressure_hpa = rd.pressure_hpa;
-  r.mach = rd.mach;
   return r;
 }
 

@@ -25,9 +25,9 @@ double fuel_used_kg(const AircraftProfile& p, double dt_s, double tas_squared_dt
 void advance(Sample& cur, const detail::Segment& seg, double start_s, int k, int n, Integrator integrator,
              const AircraftProfile& profile) {
   const detail::StepIncrement d = detail::step(integrator, seg, k, n);
-  cur.position.x_m += d.dx_m;
-  cur.position.y_m += d.dy_m;
-  cur.position.z_m += d.dz_m;
+  cur.position.x += d.dx_m;
+  cur.position.y += d.dy_m;
+  cur.position.z += d.dz_m;
   cur.path_length_m += d.dpath_m;
   cur.fuel_used_kg += fuel_used_kg(profile, seg.duration_s / n, d.tas_squared_dt);
   cur.t_s = start_s + seg.duration_s * (double(k) / n);  // no drift from summing dt
@@ -158,8 +158,8 @@ FlightState Trajectory::state_at(double t_s) const {
     const Sample a = grid_point(m, kb - 1), b = grid_point(m, kb);
     const double f = (b.t_s > a.t_s) ? std::clamp((t_s - a.t_s) / (b.t_s - a.t_s), 0.0, 1.0) : 1.0;
     auto lerp = [f](double u, double v) { return u + (v - u) * f; };
-    s.position = Vec3{lerp(a.position.x_m, b.position.x_m), lerp(a.position.y_m, b.position.y_m),
-                      lerp(a.position.z_m, b.position.z_m)};
+    s.position = Vec3{lerp(a.position.x, b.position.x), lerp(a.position.y, b.position.y),
+                      lerp(a.position.z, b.position.z)};
     s.path_length_m = lerp(a.path_length_m, b.path_length_m);
     s.fuel_used_kg = lerp(a.fuel_used_kg, b.fuel_used_kg);
   }
@@ -198,7 +198,7 @@ FlightState Trajectory::state_at(double t_s) const {
   for (int i = 0; i < s.tank_count; ++i)
     s.fuel_kg[std::size_t(i)] = profile_.tanks[std::size_t(i)].initial_kg * remaining_fraction;
 
-  s.air = isa_at(s.position.z_m);
+  s.air = isa_at(s.position.z);
   s.mach = s.air.speed_of_sound_mps > 0.0 ? s.tas_mps / s.air.speed_of_sound_mps : 0.0;
   return s;
 }

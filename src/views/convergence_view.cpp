@@ -16,9 +16,9 @@ struct AxisInfo {
 };
 
 const AxisInfo kAxes[3] = {
-    {"x (north)", "x", colour::kNorth, [](const FinalPosition& f) { return f.position.x_m; }, &ConvergenceSeries::x_m},
-    {"y (east)", "y", colour::kEast, [](const FinalPosition& f) { return f.position.y_m; }, &ConvergenceSeries::y_m},
-    {"z (up)", "z", colour::kUp, [](const FinalPosition& f) { return f.position.z_m; }, &ConvergenceSeries::z_m},
+    {"x (north)", "x", colour::kNorth, [](const FinalPosition& f) { return f.position.x; }, &ConvergenceSeries::x_m},
+    {"y (east)", "y", colour::kEast, [](const FinalPosition& f) { return f.position.y; }, &ConvergenceSeries::y_m},
+    {"z (up)", "z", colour::kUp, [](const FinalPosition& f) { return f.position.z; }, &ConvergenceSeries::z_m},
 };
 
 void refresh_cache(const ConvergenceViewInput& in, ConvergenceViewState& state) {
@@ -44,9 +44,9 @@ ConvergenceSeries make_convergence_series(const ConvergenceStudy& study) {
     const ConvergenceRow& r = study.rows[i];
     if (!n_p->empty() && n_p->back() == double(r.steps)) continue;  // a repeated n_p
     n_p->push_back(double(r.steps));
-    x.push_back(r.result.position.x_m);
-    y.push_back(r.result.position.y_m);
-    z.push_back(r.result.position.z_m);
+    x.push_back(r.result.position.x);
+    y.push_back(r.result.position.y);
+    z.push_back(r.result.position.z);
   }
   ConvergenceSeries s;
   s.n_p = n_p;

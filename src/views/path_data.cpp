@@ -124,12 +124,12 @@ PlotSpec side_view_spec(const PathData& d, bool against_north) {
 
 ImVec2 top_view_point(const PlotLayout& l, const PathData& d, const Vec3& p) {
   const double per = metres_per(d.horizontal_unit);
-  return l.to_screen(p.y_m / per, p.x_m / per);  // east right, north up
+  return l.to_screen(p.y / per, p.x / per);  // east right, north up
 }
 
 ImVec2 side_view_point(const PlotLayout& l, const PathData& d, const Vec3& p, bool against_north) {
   const double per_h = metres_per(d.horizontal_unit), per_a = metres_per(d.altitude_unit);
-  return l.to_screen((against_north ? p.x_m : p.y_m) / per_h, p.z_m / per_a);
+  return l.to_screen((against_north ? p.x : p.y) / per_h, p.z / per_a);
 }
 
 double vertical_scale_of(const PathViewInput& in) {

@@ -83,7 +83,7 @@ void draw_3d_view(ImDrawList* dl, const Rect& r, const PathViewInput& in, const 
   thread_local std::vector<Vector3d> pts;
   const std::size_t flown = detail::flown_count(d, in.aircraft);
   pts.clear();
-  for (const Vec3& p : d.points) pts.emplace_back(p.y_m, p.x_m, 0.0);
+  for (const Vec3& p : d.points) pts.emplace_back(p.y, p.x, 0.0);
   polyline_3d(dl, proj, pts, with_alpha(colour::kPath, 45), 1.0f);
   pts.clear();
   for (std::size_t i = 0; i < flown; ++i) pts.push_back(to_scene(d.points[i], vs));

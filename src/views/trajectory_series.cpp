@@ -38,9 +38,9 @@ FlightSeries make_flight_series(const Trajectory& trajectory, std::optional<Dist
     vn[i] = units::mps_to_kmh(p.v_hor_mps * std::cos(h));
     ve[i] = units::mps_to_kmh(p.v_hor_mps * std::sin(h));
     vu[i] = units::mps_to_kmh(p.v_vert_mps);
-    xn[i] = s.position.x_m * per;
-    ye[i] = s.position.y_m * per;
-    zu[i] = s.position.z_m * per;
+    xn[i] = s.position.x * per;
+    ye[i] = s.position.y * per;
+    zu[i] = s.position.z * per;
   }
   fs.t_min = t;
   fs.v_north_kmh = SampledSeries(t, std::move(vn));

@@ -25,7 +25,7 @@ TEST(Convergence, ThreadCountDoesNotChangeTheResult) {
   const ConvergenceStudy two = run_convergence(plan, Integrator::Euler, steps, 2);
   for (std::size_t i = 0; i < steps.size(); ++i) {
     EXPECT_EQ(one.rows[i].steps, steps[i]);
-    EXPECT_EQ(one.rows[i].result.position.x_m, two.rows[i].result.position.x_m);
+    EXPECT_EQ(one.rows[i].result.position.x, two.rows[i].result.position.x);
     EXPECT_EQ(one.rows[i].result.path_length_m, two.rows[i].result.path_length_m);
   }
 }

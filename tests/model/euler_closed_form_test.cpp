@@ -152,17 +152,17 @@ double exact_path_m(const FlightPlan& plan) { return integrate_final(plan, {1, I
 // ---- comparisons ----------------------------------------------------------------------
 
 double distance(const Vec3& a, const LongResult& b) {
-  return double(std::hypot(std::hypot(a.x_m - b.x, a.y_m - b.y), a.z_m - b.z));
+  return double(std::hypot(std::hypot(a.x - b.x, a.y - b.y), a.z - b.z));
 }
 
 // Largest component difference, relative to scale_m.
 double relative_gap(const Vec3& p, double path_m, const LongResult& ref, double scale_m) {
-  const double gaps[4] = {double(std::fabs(p.x_m - ref.x)), double(std::fabs(p.y_m - ref.y)),
-                          double(std::fabs(p.z_m - ref.z)), double(std::fabs(path_m - ref.path))};
+  const double gaps[4] = {double(std::fabs(p.x - ref.x)), double(std::fabs(p.y - ref.y)),
+                          double(std::fabs(p.z - ref.z)), double(std::fabs(path_m - ref.path))};
   return *std::max_element(gaps, gaps + 4) / scale_m;
 }
 double relative_gap(const FinalPosition& a, const FinalPosition& b, double scale_m) {
-  const LongResult ref{b.position.x_m, b.position.y_m, b.position.z_m, b.path_length_m};
+  const LongResult ref{b.position.x, b.position.y, b.position.z, b.path_length_m};
   return relative_gap(a.position, a.path_length_m, ref, scale_m);
 }
 
@@ -340,7 +340,7 @@ TEST_P(EulerClosedFormShippedFlight, IsTheSumOfItsManeuvers) {
     LongResult sum;
     for (const Segment& s : detail::segments_of(plan)) {
       const EulerManeuverSum m = euler_maneuver_closed_form(s, n);
-      sum += LongResult{m.displacement.x_m, m.displacement.y_m, m.displacement.z_m, m.path_length_m};
+      sum += LongResult{m.displacement.x, m.displacement.y, m.displacement.z, m.path_length_m};
     }
     const FinalPosition c = euler_final_closed_form(plan, n);
     EXPECT_LT(relative_gap(c.position, c.path_length_m, sum, exact_path_m(plan)), 1e-15) << "n = " << n;
@@ -437,9 +437,9 @@ TEST(EulerClosedFormAliasing, TurnsOfWholeFractionsOfATurnPerStep) {
 TEST(EulerClosedForm, OneStepTakesTheEndValues) {
   const Segment s{20, 80, -4, 6, 0.25, 1.75, 90};
   const EulerManeuverSum c = euler_maneuver_closed_form(s, 1);
-  EXPECT_NEAR(c.displacement.x_m, 90 * 80 * std::cos(1.75), 1e-11);
-  EXPECT_NEAR(c.displacement.y_m, 90 * 80 * std::sin(1.75), 1e-11);
-  EXPECT_NEAR(c.displacement.z_m, 90 * 6, 1e-11);
+  EXPECT_NEAR(c.displacement.x, 90 * 80 * std::cos(1.75), 1e-11);
+  EXPECT_NEAR(c.displacement.y, 90 * 80 * std::sin(1.75), 1e-11);
+  EXPECT_NEAR(c.displacement.z, 90 * 6, 1e-11);
   EXPECT_NEAR(c.path_length_m, 90 * std::hypot(80.0, 6.0), 1e-11);
 }
 
@@ -447,9 +447,9 @@ TEST(EulerClosedForm, TwoStepsTakeTheMidAndEndValues) {
   const Segment s{20, 80, -4, 6, 0.25, 1.75, 90};
   const EulerManeuverSum c = euler_maneuver_closed_form(s, 2);
   // Step 1 ends at half way: 50 m/s, 1 m/s, heading 1.0; step 2 at the end.
-  EXPECT_NEAR(c.displacement.x_m, 45 * (50 * std::cos(1.0) + 80 * std::cos(1.75)), 1e-11);
-  EXPECT_NEAR(c.displacement.y_m, 45 * (50 * std::sin(1.0) + 80 * std::sin(1.75)), 1e-11);
-  EXPECT_NEAR(c.displacement.z_m, 45 * (1 + 6), 1e-11);
+  EXPECT_NEAR(c.displacement.x, 45 * (50 * std::cos(1.0) + 80 * std::cos(1.75)), 1e-11);
+  EXPECT_NEAR(c.displacement.y, 45 * (50 * std::sin(1.0) + 80 * std::sin(1.75)), 1e-11);
+  EXPECT_NEAR(c.displacement.z, 45 * (1 + 6), 1e-11);
   EXPECT_NEAR(c.path_length_m, 45 * (std::hypot(50.0, 1.0) + std::hypot(80.0, 6.0)), 1e-11);
 }
 
@@ -458,8 +458,8 @@ TEST(EulerClosedForm, FullTurnAtConstantSpeedEndsWhereItStarted) {
   for (std::int64_t n : std::initializer_list<std::int64_t>{2, 3, 7, 1000, 1'000'000'000, std::int64_t(1) << 40}) {
     const Segment s{50, 50, 0, 0, 0.3, 0.3 + kTwoPi, 120};
     const Vec3 d = euler_displacement_closed_form(s, n);
-    EXPECT_NEAR(d.x_m, 0.0, 1e-15 * 6000) << "n = " << n;
-    EXPECT_NEAR(d.y_m, 0.0, 1e-15 * 6000) << "n = " << n;
+    EXPECT_NEAR(d.x, 0.0, 1e-15 * 6000) << "n = " << n;
+    EXPECT_NEAR(d.y, 0.0, 1e-15 * 6000) << "n = " << n;
     EXPECT_NEAR(euler_path_length_closed_form(s, n), 6000.0, 1e-15 * 6000) << "n = " << n;
   }
 }
@@ -467,11 +467,11 @@ TEST(EulerClosedForm, FullTurnAtConstantSpeedEndsWhereItStarted) {
 TEST(EulerClosedForm, HeadingIsClockwiseFromNorth) {
   // x north, y east: heading 90 degrees flies east, 180 south.
   const Vec3 east = euler_displacement_closed_form(Segment{10, 10, 0, 0, kPi / 2, kPi / 2, 100}, 10);
-  EXPECT_NEAR(east.x_m, 0.0, 1e-12);
-  EXPECT_NEAR(east.y_m, 1000.0, 1e-12);
+  EXPECT_NEAR(east.x, 0.0, 1e-12);
+  EXPECT_NEAR(east.y, 1000.0, 1e-12);
   const Vec3 south = euler_displacement_closed_form(Segment{10, 10, 0, 0, kPi, kPi, 100}, 10);
-  EXPECT_NEAR(south.x_m, -1000.0, 1e-12);
-  EXPECT_NEAR(south.y_m, 0.0, 1e-12);
+  EXPECT_NEAR(south.x, -1000.0, 1e-12);
+  EXPECT_NEAR(south.y, 0.0, 1e-12);
 }
 
 TEST(EulerClosedForm, PlanEdgesAsTheKernel) {
@@ -480,7 +480,7 @@ TEST(EulerClosedForm, PlanEdgesAsTheKernel) {
   start_only.maneuvers.resize(1);
   start_only.maneuvers[0].v_hor_mps = 50;
   const FinalPosition none = euler_final_closed_form(start_only, 100);
-  EXPECT_EQ(none.position.x_m, 0.0);
+  EXPECT_EQ(none.position.x, 0.0);
   EXPECT_EQ(none.path_length_m, 0.0);
   EXPECT_EQ(euler_final_closed_form(FlightPlan{}, 100).path_length_m, 0.0);
   const FlightPlan plan = bundled_flight("flight1.csv");
@@ -545,19 +545,19 @@ TEST_P(EulerClosedFormErrorLaw, DistanceToExactIsCOverNOutTo1e9) {
   const FinalPosition exact = integrate_final(plan, {1, Integrator::Exact});
   auto error_vector = [&](int n) {
     const FinalPosition c = euler_final_closed_form(plan, n);
-    return Vec3{c.position.x_m - exact.position.x_m, c.position.y_m - exact.position.y_m,
-                c.position.z_m - exact.position.z_m};
+    return Vec3{c.position.x - exact.position.x, c.position.y - exact.position.y,
+                c.position.z - exact.position.z};
   };
   // error(n) = C/n + C2/n^2 + ...: n error(n) = C + C2/n, so Richardson on n = 1e4 and 1e5
   // removes C2 (left: C3 / 1e9, relative).
   const Vec3 e4 = error_vector(10'000), e5 = error_vector(100'000);
-  const Vec3 c{(1e6 * e5.x_m - 1e4 * e4.x_m) / 9, (1e6 * e5.y_m - 1e4 * e4.y_m) / 9,
-               (1e6 * e5.z_m - 1e4 * e4.z_m) / 9};
-  const double c_m = std::hypot(std::hypot(c.x_m, c.y_m), c.z_m);
+  const Vec3 c{(1e6 * e5.x - 1e4 * e4.x) / 9, (1e6 * e5.y - 1e4 * e4.y) / 9,
+               (1e6 * e5.z - 1e4 * e4.z) / 9};
+  const double c_m = std::hypot(std::hypot(c.x, c.y), c.z);
   ASSERT_GT(c_m, 1.0);
   for (int n : {100'000'000, 1'000'000'000}) {
     const Vec3 e = error_vector(n);
-    const double ratio = std::hypot(std::hypot(e.x_m, e.y_m), e.z_m) / (c_m / n);
+    const double ratio = std::hypot(std::hypot(e.x, e.y), e.z) / (c_m / n);
     std::printf("%s: C = %.6f m, n = %d: |closed form - exact| / (C/n) - 1 = %.2e\n", GetParam(), c_m, n,
                 ratio - 1);
     EXPECT_NEAR(ratio, 1.0, 0.01) << "n = " << n;
@@ -585,7 +585,7 @@ TEST(EulerClosedFormTiming, WellUnderAMicrosecondPerManeuver) {
       for (int r = 0; r < kRepeats; ++r)
         for (const Segment& s : segments) {
           const EulerManeuverSum c = euler_maneuver_closed_form(s, n);
-          sink = sink + c.displacement.x_m + c.path_length_m;
+          sink = sink + c.displacement.x + c.path_length_m;
         }
       const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
       best_ns = std::min(best_ns, ns / (kRepeats * double(segments.size())));

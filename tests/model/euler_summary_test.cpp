@@ -15,9 +15,9 @@ namespace {
 void expect_same_summary(const FlightSummary& closed, const FlightSummary& stepped, const std::string& what) {
   const double scale = std::max(1.0, stepped.path_length_m);
   const double tol = 1e-9 * scale;
-  EXPECT_NEAR(closed.final_position.x_m, stepped.final_position.x_m, tol) << what;
-  EXPECT_NEAR(closed.final_position.y_m, stepped.final_position.y_m, tol) << what;
-  EXPECT_NEAR(closed.final_position.z_m, stepped.final_position.z_m, tol) << what;
+  EXPECT_NEAR(closed.final_position.x, stepped.final_position.x, tol) << what;
+  EXPECT_NEAR(closed.final_position.y, stepped.final_position.y, tol) << what;
+  EXPECT_NEAR(closed.final_position.z, stepped.final_position.z, tol) << what;
   EXPECT_NEAR(closed.path_length_m, stepped.path_length_m, tol) << what;
   const Extents &a = closed.extents, &b = stepped.extents;
   EXPECT_NEAR(a.x_min_m, b.x_min_m, tol) << what;
@@ -66,11 +66,11 @@ TEST(EulerSummary, TheDefaultCallIsTheClosedFormForEulerAndSteppedOtherwise) {
   const AircraftProfile profile = default_aircraft_profile();
   const FlightSummary euler = summarize_flight(plan, profile, {5000, Integrator::Euler});
   const FlightSummary closed = *summarize_euler_closed_form(plan, profile, 5000);
-  EXPECT_EQ(euler.final_position.x_m, closed.final_position.x_m);
+  EXPECT_EQ(euler.final_position.x, closed.final_position.x);
   EXPECT_EQ(euler.extents.y_max_m, closed.extents.y_max_m);
   const FlightSummary rk4 = summarize_flight(plan, profile, {500, Integrator::Rk4});
   const FlightSummary rk4_stepped = summarize_flight_stepped(plan, profile, {500, Integrator::Rk4});
-  EXPECT_EQ(rk4.final_position.x_m, rk4_stepped.final_position.x_m);
+  EXPECT_EQ(rk4.final_position.x, rk4_stepped.final_position.x);
   EXPECT_EQ(rk4.extents.x_max_m, rk4_stepped.extents.x_max_m);
 }
 
@@ -89,8 +89,8 @@ TEST(EulerSummary, AtOneBillionStepsTheFiguresFollowTheFirstOrderLaw) {
       const double predicted = (a6 - a5) * (1e-9 - 1e-6) / (1e-6 - 1e-5);
       EXPECT_NEAR(a9 - a6, predicted, 0.02 * step + 1e-9 * std::max(1.0, std::fabs(a6))) << name << " " << what;
     };
-    check(s5.final_position.x_m, s6.final_position.x_m, s9.final_position.x_m, "x");
-    check(s5.final_position.y_m, s6.final_position.y_m, s9.final_position.y_m, "y");
+    check(s5.final_position.x, s6.final_position.x, s9.final_position.x, "x");
+    check(s5.final_position.y, s6.final_position.y, s9.final_position.y, "y");
     check(s5.path_length_m, s6.path_length_m, s9.path_length_m, "path");
     check(s5.extents.x_max_m, s6.extents.x_max_m, s9.extents.x_max_m, "x max");
     check(s5.extents.y_min_m, s6.extents.y_min_m, s9.extents.y_min_m, "y min");

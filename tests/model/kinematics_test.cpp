@@ -15,8 +15,8 @@ using test::bundled_flight;
 using test::make_plan;
 
 double error_m(const FinalPosition& a, const FinalPosition& b) {
-  return std::hypot(a.position.x_m - b.position.x_m, a.position.y_m - b.position.y_m,
-                    a.position.z_m - b.position.z_m);
+  return std::hypot(a.position.x - b.position.x, a.position.y - b.position.y,
+                    a.position.z - b.position.z);
 }
 
 FinalPosition exact_final(const FlightPlan& plan) { return integrate_final(plan, {1, Integrator::Exact}); }
@@ -68,9 +68,9 @@ TEST_P(ShippedFlight, FastEulerAgreesWithTheDirectFormula) {
     const double scale = direct.path_length_m;
     for (const FinalPosition& fast :
          {integrate_final(plan, {n, Integrator::Euler}), integrate_final_stepped(plan, {n, Integrator::Euler})}) {
-      EXPECT_NEAR(fast.position.x_m, direct.position.x_m, 1e-9 * scale) << "n = " << n;
-      EXPECT_NEAR(fast.position.y_m, direct.position.y_m, 1e-9 * scale) << "n = " << n;
-      EXPECT_NEAR(fast.position.z_m, direct.position.z_m, 1e-9 * scale) << "n = " << n;
+      EXPECT_NEAR(fast.position.x, direct.position.x, 1e-9 * scale) << "n = " << n;
+      EXPECT_NEAR(fast.position.y, direct.position.y, 1e-9 * scale) << "n = " << n;
+      EXPECT_NEAR(fast.position.z, direct.position.z, 1e-9 * scale) << "n = " << n;
       EXPECT_NEAR(fast.path_length_m, direct.path_length_m, 1e-9 * scale) << "n = " << n;
     }
   }
@@ -80,7 +80,7 @@ TEST_P(ShippedFlight, Rk4FastAndDirectAreTheSameLoop) {
   const FlightPlan plan = bundled_flight(GetParam());
   const FinalPosition a = integrate_final(plan, {37, Integrator::Rk4});
   const FinalPosition b = integrate_final_direct(plan, {37, Integrator::Rk4});
-  EXPECT_DOUBLE_EQ(a.position.x_m, b.position.x_m);
+  EXPECT_DOUBLE_EQ(a.position.x, b.position.x);
   EXPECT_DOUBLE_EQ(a.path_length_m, b.path_length_m);
 }
 
@@ -104,19 +104,19 @@ TEST(Kinematics, EulerUsesTheEndOfEachStep) {
   // One step of an acceleration from 0 to 100 km/h over 1 min: Euler takes the end speed.
   const FlightPlan plan = make_plan({{0, 0, 0, 0}, {100, 0, 0, 1}});
   const FinalPosition r = integrate_final(plan, {1, Integrator::Euler});
-  EXPECT_NEAR(r.position.x_m, units::kmh_to_mps(100) * 60, 1e-9);
+  EXPECT_NEAR(r.position.x, units::kmh_to_mps(100) * 60, 1e-9);
   // Exact: the mean speed.
-  EXPECT_NEAR(exact_final(plan).position.x_m, units::kmh_to_mps(50) * 60, 1e-9);
+  EXPECT_NEAR(exact_final(plan).position.x, units::kmh_to_mps(50) * 60, 1e-9);
 }
 
 TEST(Kinematics, SeedHeadingConventionTurnsLeftFromMinus180ToMinus360) {
   // Decreasing heading turns counter-clockwise: from south through -270 (= east) to north,
   // so the path lies east of the start (y > 0). Increasing it would go through west.
   const FinalPosition left = exact_final(make_plan({{100, 0, -180, 0}, {100, 0, -360, 2}}));
-  EXPECT_GT(left.position.y_m, 1000.0);
-  EXPECT_NEAR(left.position.x_m, 0.0, 1e-6);
+  EXPECT_GT(left.position.y, 1000.0);
+  EXPECT_NEAR(left.position.x, 0.0, 1e-6);
   const FinalPosition right = exact_final(make_plan({{100, 0, -180, 0}, {100, 0, 0, 2}}));
-  EXPECT_LT(right.position.y_m, -1000.0);
+  EXPECT_LT(right.position.y, -1000.0);
 }
 
 TEST(Kinematics, HeadingsDifferingBy360AreTheSameDirection) {
@@ -134,18 +134,18 @@ TEST(Kinematics, MirroredHeadingsMirrorTheFlight) {
   for (Integrator s : {Integrator::Euler, Integrator::Rk4, Integrator::Exact}) {
     const FinalPosition a = integrate_final(plan, {500, s});
     const FinalPosition b = integrate_final(mirrored, {500, s});
-    EXPECT_NEAR(a.position.x_m, b.position.x_m, 1e-8);
-    EXPECT_NEAR(a.position.y_m, -b.position.y_m, 1e-8);
-    EXPECT_NEAR(a.position.z_m, b.position.z_m, 1e-8);
+    EXPECT_NEAR(a.position.x, b.position.x, 1e-8);
+    EXPECT_NEAR(a.position.y, -b.position.y, 1e-8);
+    EXPECT_NEAR(a.position.z, b.position.z, 1e-8);
   }
 }
 
 TEST(Kinematics, ClimbFlightEndsAtExactly3000m) {
   const FlightPlan plan = bundled_flight("climb-3000m.csv");
   ASSERT_GT(plan.maneuver_count(), 0);
-  EXPECT_NEAR(exact_final(plan).position.z_m, 3000.0, 1e-9);
+  EXPECT_NEAR(exact_final(plan).position.z, 3000.0, 1e-9);
   // Simpson is exact for a linear vertical speed.
-  EXPECT_NEAR(integrate_final(plan, {3, Integrator::Rk4}).position.z_m, 3000.0, 1e-9);
+  EXPECT_NEAR(integrate_final(plan, {3, Integrator::Rk4}).position.z, 3000.0, 1e-9);
 }
 
 TEST(Kinematics, ProfileAtInterpolatesWithinTheManeuver) {

@@ -166,11 +166,11 @@ TEST(RealInstrumentsAirData, ClimbTo3000mReads83Point8KnotsAt180KmhTas) {
   RealInstruments real(traj, FlightEnvironment{});
   const double t = traj->duration_s() - 60.0;  // level cruise at 3000 m, 180 km/h
   const FlightState s = traj->state_at(t);
-  ASSERT_NEAR(s.position.z_m, 3000.0, 0.5);
+  ASSERT_NEAR(s.position.z, 3000.0, 0.5);
   const RealReadings r = real.readings_at(t);
   EXPECT_NEAR(r.ias_kt, 83.8, 0.05);
   EXPECT_NEAR(r.tas_kt, 180.0 / 3.6 / kKt, 1e-9);
-  const double z = s.position.z_m;
+  const double z = s.position.z;
   const double p = isa_pressure(z);
   EXPECT_NEAR(r.ias_kt, cas_of_qc(impact(50.0, p, isa_temperature(z))) / kKt, 1e-5);
   // A standard day, set to 1013.25: the altimeter shows the geopotential height, 1.4 m less.
@@ -257,7 +257,7 @@ TEST(RealInstrumentsVsi, StepTo1000FpmReadsBetween300And850After6Seconds) {
   EXPECT_LT(six, 850.0);
   EXPECT_LT(real.readings_at(t_step + 1.0).vsi_ind_fpm, 300.0);  // it lags from the start
   // Settled: a standard day's pressure-altitude rate, (r / (r + z))^2 of the geometric one.
-  const double z = traj->state_at(t_step + 100.0).position.z_m;
+  const double z = traj->state_at(t_step + 100.0).position.z;
   const double factor = std::pow(kEarthR / (kEarthR + z), 2.0);
   EXPECT_NEAR(real.readings_at(t_step + 100.0).vsi_ind_fpm, 1000.0 * factor, 0.5);
 }
@@ -620,7 +620,7 @@ TEST(RealInstrumentsFailure, StaticFreezesAltimeterZeroesVsiAndFalsifiesAirspeed
     EXPECT_GT(std::abs(healthy.readings_at(250.0).vsi_ind_fpm), 700.0);
     EXPECT_EQ(later.failure_names(), "static");
     // IAS from the true total pressure less the trapped static one, 10 s on.
-    const double z1 = 2000.0 + traj->state_at(100.0).position.z_m, z2 = 2000.0 + traj->state_at(110.0).position.z_m;
+    const double z1 = 2000.0 + traj->state_at(100.0).position.z, z2 = 2000.0 + traj->state_at(110.0).position.z;
     const double tas = traj->state_at(110.0).tas_mps;
     const double qc = isa_pressure(z2) + impact(tas, isa_pressure(z2), isa_temperature(z2)) - isa_pressure(z1);
     const RealReadings soon = real.readings_at(110.0);
@@ -641,7 +641,7 @@ TEST(RealInstrumentsFailure, PitotBlockedAirspeedBehavesLikeAnAltimeter) {
   const double a = real.readings_at(100.0).ias_kt, b = real.readings_at(200.0).ias_kt, c = real.readings_at(300.0).ias_kt;
   EXPECT_GT(b, a + 5.0);  // climbing at a constant TAS, the airspeed rises
   EXPECT_GT(c, b + 5.0);
-  const double z1 = traj->state_at(100.0).position.z_m, z3 = traj->state_at(300.0).position.z_m;
+  const double z1 = traj->state_at(100.0).position.z, z3 = traj->state_at(300.0).position.z;
   const double p_total = isa_pressure(z1) + impact(std::hypot(150.0 / 3.6, 4.0), isa_pressure(z1), isa_temperature(z1));
   EXPECT_NEAR(c, cas_of_qc(p_total - isa_pressure(z3)) / kKt, 1e-4);
   auto down = fly(steady(-4.0));

@@ -46,18 +46,18 @@ TEST(Trajectory, AgreesWithTheFastFinalPositionForEveryScheme) {
       const Trajectory t(plan, test_profile(), o);
       const FinalPosition fast = integrate_final(plan, o);
       const double tol = 1e-9 * fast.path_length_m;
-      EXPECT_NEAR(t.summary().final_position.x_m, fast.position.x_m, tol) << name;
-      EXPECT_NEAR(t.summary().final_position.y_m, fast.position.y_m, tol) << name;
-      EXPECT_NEAR(t.summary().final_position.z_m, fast.position.z_m, tol) << name;
+      EXPECT_NEAR(t.summary().final_position.x, fast.position.x, tol) << name;
+      EXPECT_NEAR(t.summary().final_position.y, fast.position.y, tol) << name;
+      EXPECT_NEAR(t.summary().final_position.z, fast.position.z, tol) << name;
       EXPECT_NEAR(t.summary().path_length_m, fast.path_length_m, tol) << name;
       // The stepped summary walks the very loop the trajectory does; summarize_flight (for
       // Euler the closed form, tested in euler_summary_test.cpp) agrees to rounding.
       const FlightSummary streamed = summarize_flight_stepped(plan, test_profile(), o);
-      EXPECT_DOUBLE_EQ(streamed.final_position.x_m, t.summary().final_position.x_m);
+      EXPECT_DOUBLE_EQ(streamed.final_position.x, t.summary().final_position.x);
       EXPECT_DOUBLE_EQ(streamed.fuel_used_kg, t.summary().fuel_used_kg);
       EXPECT_DOUBLE_EQ(streamed.extents.y_min_m, t.summary().extents.y_min_m);
       const FlightSummary summary = summarize_flight(plan, test_profile(), o);
-      EXPECT_NEAR(summary.final_position.x_m, t.summary().final_position.x_m, tol) << name;
+      EXPECT_NEAR(summary.final_position.x, t.summary().final_position.x, tol) << name;
       EXPECT_NEAR(summary.fuel_used_kg, t.summary().fuel_used_kg, 1e-9 * t.summary().fuel_used_kg) << name;
       EXPECT_NEAR(summary.extents.y_min_m, t.summary().extents.y_min_m, tol) << name;
     }
@@ -68,10 +68,10 @@ TEST(Trajectory, ExtentsBoundEverySample) {
   const Trajectory t(bundled_flight("flight3.csv"), test_profile(), {200, Integrator::Euler});
   const Extents& e = t.summary().extents;
   for (const Sample& s : t.samples()) {
-    EXPECT_GE(s.position.x_m, e.x_min_m);
-    EXPECT_LE(s.position.x_m, e.x_max_m);
-    EXPECT_GE(s.position.y_m, e.y_min_m);
-    EXPECT_LE(s.position.y_m, e.y_max_m);
+    EXPECT_GE(s.position.x, e.x_min_m);
+    EXPECT_LE(s.position.x, e.x_max_m);
+    EXPECT_GE(s.position.y, e.y_min_m);
+    EXPECT_LE(s.position.y, e.y_max_m);
   }
   // Flight 3 flies south of its start and back north past it (the seed's Figure 13c).
   EXPECT_LT(e.x_min_m, -1000.0);
@@ -83,21 +83,21 @@ TEST(Trajectory, PathLengthNeverShrinksAndIsAtLeastTheDisplacement) {
   for (std::size_t i = 1; i < t.samples().size(); ++i)
     ASSERT_GE(t.samples()[i].path_length_m, t.samples()[i - 1].path_length_m);
   const Vec3& f = t.summary().final_position;
-  EXPECT_GE(t.summary().path_length_m, std::sqrt(f.x_m * f.x_m + f.y_m * f.y_m + f.z_m * f.z_m));
+  EXPECT_GE(t.summary().path_length_m, std::sqrt(f.x * f.x + f.y * f.y + f.z * f.z));
 }
 
 TEST(Trajectory, StateAtASampleTimeIsThatSample) {
   const Trajectory t(bundled_flight("flight2.csv"), test_profile(), {100, Integrator::Euler});
   const Sample& s = t.samples()[321];
   const FlightState st = t.state_at(s.t_s);
-  EXPECT_DOUBLE_EQ(st.position.x_m, s.position.x_m);
-  EXPECT_DOUBLE_EQ(st.position.y_m, s.position.y_m);
+  EXPECT_DOUBLE_EQ(st.position.x, s.position.x);
+  EXPECT_DOUBLE_EQ(st.position.y, s.position.y);
   EXPECT_DOUBLE_EQ(st.path_length_m, s.path_length_m);
   // Half way between two samples: the mean of the two.
   const Sample& a = t.samples()[400];
   const Sample& b = t.samples()[401];
   const FlightState mid = t.state_at(0.5 * (a.t_s + b.t_s));
-  EXPECT_NEAR(mid.position.x_m, 0.5 * (a.position.x_m + b.position.x_m), 1e-6);
+  EXPECT_NEAR(mid.position.x, 0.5 * (a.position.x + b.position.x), 1e-6);
 }
 
 TEST(Trajectory, StateIsClampedToTheFlight) {
@@ -167,7 +167,7 @@ TEST(Trajectory, RpmFollowsSpeedBetweenIdleAndMax) {
 TEST(Trajectory, AtmosphereAndMachFollowAltitude) {
   const Trajectory t(bundled_flight("climb-3000m.csv"), test_profile(), {100, Integrator::Exact});
   const FlightState top = t.state_at(t.duration_s());
-  EXPECT_NEAR(top.position.z_m, 3000, 1e-6);
+  EXPECT_NEAR(top.position.z, 3000, 1e-6);
   EXPECT_NEAR(top.air.temperature_k, 288.15 - 6.5 * 3.0, 1e-6);
   EXPECT_NEAR(top.mach, top.tas_mps / top.air.speed_of_sound_mps, 1e-12);
 }
@@ -206,13 +206,13 @@ TEST(TrajectoryMemory, AThinnedGridGivesTheFullGridsStatesBitForBit) {
     for (double t = 0.3; t < full.duration_s(); t += 7.77) times.push_back(t);
     for (double t : times) {
       const FlightState a = full.state_at(t), b = thin.state_at(t);
-      ASSERT_EQ(a.position.x_m, b.position.x_m) << integrator_name(integrator) << " t = " << t;
-      ASSERT_EQ(a.position.y_m, b.position.y_m) << t;
-      ASSERT_EQ(a.position.z_m, b.position.z_m) << t;
+      ASSERT_EQ(a.position.x, b.position.x) << integrator_name(integrator) << " t = " << t;
+      ASSERT_EQ(a.position.y, b.position.y) << t;
+      ASSERT_EQ(a.position.z, b.position.z) << t;
       ASSERT_EQ(a.path_length_m, b.path_length_m) << t;
       ASSERT_EQ(a.fuel_used_kg, b.fuel_used_kg) << t;
     }
-    EXPECT_EQ(thin.summary().final_position.x_m, full.summary().final_position.x_m);
+    EXPECT_EQ(thin.summary().final_position.x, full.summary().final_position.x);
     EXPECT_LT(thin.memory_bytes() * 5, full.memory_bytes());
   }
 }
@@ -230,13 +230,13 @@ TEST(TrajectoryMemory, AFullGridInterpolatesBetweenTheSamplesAroundT) {
       if (it == samples.end()) --it;
       const Sample &a = *(it - 1), &b = *it;
       const double f = std::clamp((time - a.t_s) / (b.t_s - a.t_s), 0.0, 1.0);
-      want = {a.position.x_m + (b.position.x_m - a.position.x_m) * f, a.position.y_m + (b.position.y_m - a.position.y_m) * f,
-              a.position.z_m + (b.position.z_m - a.position.z_m) * f};
+      want = {a.position.x + (b.position.x - a.position.x) * f, a.position.y + (b.position.y - a.position.y) * f,
+              a.position.z + (b.position.z - a.position.z) * f};
     }
     const Vec3 got = t.state_at(time).position;
-    ASSERT_EQ(got.x_m, want.x_m) << time;
-    ASSERT_EQ(got.y_m, want.y_m) << time;
-    ASSERT_EQ(got.z_m, want.z_m) << time;
+    ASSERT_EQ(got.x, want.x) << time;
+    ASSERT_EQ(got.y, want.y) << time;
+    ASSERT_EQ(got.z, want.z) << time;
   }
 }
 

@@ -225,9 +225,9 @@ TEST_F(RenderView, AnImportedTablesRecordedFixesAreDrawnOverItsPath) {
   const auto fixes = interop::recorded_fixes_in_frame(t.plan->settings, table, &why);
   ASSERT_TRUE(fixes) << why;
   ASSERT_EQ(fixes->size(), 41u);
-  EXPECT_NEAR(fixes->back().x_m, 0.02 * 110574.3, 1.0);  // a degree of latitude at the equator is 110 574 m
-  EXPECT_NEAR(fixes->back().y_m, 0.0, 1e-6);
-  EXPECT_NEAR(fixes->back().z_m, 0.0, 1e-9);
+  EXPECT_NEAR(fixes->back().x, 0.02 * 110574.3, 1.0);  // a degree of latitude at the equator is 110 574 m
+  EXPECT_NEAR(fixes->back().y, 0.0, 1e-6);
+  EXPECT_NEAR(fixes->back().z, 0.0, 1e-9);
   auto traj = std::make_shared<const Trajectory>(*t.plan, default_aircraft_profile(), SimOptions{});
   const ViewData data = make_view_data(*traj);
   const auto draw = [&](const std::vector<Vec3>* recorded) {

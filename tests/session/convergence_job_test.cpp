@@ -14,16 +14,16 @@ namespace {
 
 void expect_same_study(const ConvergenceStudy& a, const ConvergenceStudy& b) {
   EXPECT_EQ(a.integrator, b.integrator);
-  EXPECT_EQ(a.exact.position.x_m, b.exact.position.x_m);
-  EXPECT_EQ(a.exact.position.y_m, b.exact.position.y_m);
-  EXPECT_EQ(a.exact.position.z_m, b.exact.position.z_m);
+  EXPECT_EQ(a.exact.position.x, b.exact.position.x);
+  EXPECT_EQ(a.exact.position.y, b.exact.position.y);
+  EXPECT_EQ(a.exact.position.z, b.exact.position.z);
   ASSERT_EQ(a.rows.size(), b.rows.size());
   for (std::size_t i = 0; i < a.rows.size(); ++i) {
     const ConvergenceRow &r = a.rows[i], &s = b.rows[i];
     ASSERT_EQ(r.steps, s.steps) << i;
-    EXPECT_EQ(r.result.position.x_m, s.result.position.x_m) << i;
-    EXPECT_EQ(r.result.position.y_m, s.result.position.y_m) << i;
-    EXPECT_EQ(r.result.position.z_m, s.result.position.z_m) << i;
+    EXPECT_EQ(r.result.position.x, s.result.position.x) << i;
+    EXPECT_EQ(r.result.position.y, s.result.position.y) << i;
+    EXPECT_EQ(r.result.position.z, s.result.position.z) << i;
     EXPECT_EQ(r.result.path_length_m, s.result.path_length_m) << i;
     EXPECT_EQ(r.error_m, s.error_m) << i;
     EXPECT_EQ(r.order.has_value(), s.order.has_value()) << i;
@@ -110,7 +110,7 @@ TEST(ConvergenceJob, CancelStopsAfterTheCurrentRun) {
   EXPECT_EQ(snap->rows.size(), s.rows_done);
   EXPECT_FALSE(snap->observed_order);
   const FinalPosition want = integrate_final(test::bundled_flight("flight1.csv"), SimOptions{heavy_steps()[0], Integrator::Rk4});
-  for (const ConvergenceRow& r : snap->rows) EXPECT_EQ(r.result.position.x_m, want.position.x_m);
+  for (const ConvergenceRow& r : snap->rows) EXPECT_EQ(r.result.position.x, want.position.x);
 }
 
 TEST(ConvergenceJob, RestartAndDestroyWhileRunning) {

@@ -82,7 +82,7 @@ TEST_F(EditorSessionTest, EditResimulatesInTheBackgroundAndTheReplayKeepsItsTime
   adopt_result(std::move(edited), session, clock, ed.name());
   EXPECT_NE(session->trajectory, before);
   EXPECT_DOUBLE_EQ(session->plan().maneuvers[1].v_hor_mps, 200.0 / 3.6);
-  EXPECT_NE(session->trajectory->summary().final_position.x_m, before->summary().final_position.x_m);
+  EXPECT_NE(session->trajectory->summary().final_position.x, before->summary().final_position.x);
   EXPECT_DOUBLE_EQ(clock.time(), 600.0);  // the replay kept its place
   EXPECT_TRUE(clock.playing());
   EXPECT_DOUBLE_EQ(session->duration_s(), duration);

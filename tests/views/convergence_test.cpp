@@ -28,8 +28,8 @@ TEST(ConvergenceSeries, SortedByStepsWithoutRepeats) {
   const ConvergenceStudy s = run_convergence(plan, Integrator::Euler, {100, 10, 1000, 10});
   const ConvergenceSeries cs = make_convergence_series(s);
   EXPECT_EQ(*cs.n_p, (std::vector<double>{10, 100, 1000}));
-  EXPECT_EQ(cs.x_m.y()[2], s.rows[2].result.position.x_m);
-  EXPECT_EQ(cs.z_m.y()[0], s.rows[1].result.position.z_m);
+  EXPECT_EQ(cs.x_m.y()[2], s.rows[2].result.position.x);
+  EXPECT_EQ(cs.z_m.y()[0], s.rows[1].result.position.z);
   EXPECT_EQ(seed_step_sweep().size(), 3000u);
   EXPECT_EQ(seed_step_sweep().back(), 3000);
 }
@@ -49,7 +49,7 @@ TEST(ConvergenceView, ExactLineLogAxisAndOrder) {
   ASSERT_EQ(layouts.size(), 3u);
   EXPECT_EQ(layouts[0].area_min.x, layouts[2].area_min.x);  // the n_p axes line up
   const auto ref = vertices_with(*dl, colour::kReference);
-  const double exact[3] = {in.study->exact.position.x_m, in.study->exact.position.y_m, in.study->exact.position.z_m};
+  const double exact[3] = {in.study->exact.position.x, in.study->exact.position.y, in.study->exact.position.z};
   const ImU32 colours[3] = {colour::kNorth, colour::kEast, colour::kUp};
   for (int i = 0; i < 3; ++i) {
     const PlotLayout& l = layouts[std::size_t(i)];

@@ -155,8 +155,8 @@ TEST(PathData, ThinnedPathKeepsEverySampleWithinTolerance) {
   for (const Sample& s : t.samples()) {
     while (k + 1 < d.t_s.size() && d.t_s[k + 1] <= s.t_s) ++k;
     const Vec3& p = d.points[k];
-    const double gap = std::sqrt(std::pow(s.position.x_m - p.x_m, 2) + std::pow(s.position.y_m - p.y_m, 2) +
-                                 std::pow(s.position.z_m - p.z_m, 2));
+    const double gap = std::sqrt(std::pow(s.position.x - p.x, 2) + std::pow(s.position.y - p.y, 2) +
+                                 std::pow(s.position.z - p.z, 2));
     ASSERT_LE(gap, d.tolerance_m) << s.t_s;
   }
   EXPECT_EQ(d.t_s.back(), t.duration_s());  // the end is kept

@@ -45,9 +45,9 @@ TEST(FlightSeries, SpeedsAndDisplacementsPerAxisOnTheSampleGrid) {
     EXPECT_NEAR(fs.v_north_kmh.y()[i], units::mps_to_kmh(s.v_hor_mps * std::cos(h)), 1e-9);
     EXPECT_NEAR(fs.v_east_kmh.y()[i], units::mps_to_kmh(s.v_hor_mps * std::sin(h)), 1e-9);
     EXPECT_NEAR(fs.v_up_kmh.y()[i], units::mps_to_kmh(s.v_vert_mps), 1e-9);
-    EXPECT_DOUBLE_EQ(fs.x_north.y()[i], samples[i].position.x_m / 1000.0);
-    EXPECT_DOUBLE_EQ(fs.y_east.y()[i], samples[i].position.y_m / 1000.0);
-    EXPECT_DOUBLE_EQ(fs.z_up.y()[i], samples[i].position.z_m / 1000.0);
+    EXPECT_DOUBLE_EQ(fs.x_north.y()[i], samples[i].position.x / 1000.0);
+    EXPECT_DOUBLE_EQ(fs.y_east.y()[i], samples[i].position.y / 1000.0);
+    EXPECT_DOUBLE_EQ(fs.z_up.y()[i], samples[i].position.z / 1000.0);
   }
   // Table 1, flight 1: 100 km/h north-ish at the end of the take-off run (heading -5 deg).
   const std::size_t end_of_run = 200;

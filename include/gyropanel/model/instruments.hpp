@@ -4,6 +4,7 @@
 #include <array>
 
 #include "gyropanel/model/aircraft_profile.hpp"
+#include "gyropanel/model/angles.hpp"
 #include "gyropanel/model/trajectory.hpp"
 
 namespace gyropanel {
@@ -67,7 +68,6 @@ struct Readings {
   double vertical_speed_mps = 0.0;
 };
 
-double wrap_360(double deg);
 CompassReading read_compass(double heading_deg);
 TurnSlipReading read_turn_slip(double turn_rate_dps, double lateral_accel_mps2,
                                double normal_accel_mps2);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gyropanel/model/flight_plan.hpp"
+#include "gyropanel/model/vec3.hpp"
 
 namespace gyropanel {
 
@@ -25,14 +26,6 @@ struct SimOptions {
   int steps_per_maneuver = 10000;  // n_p, the setting of the seed's Table 2
   Integrator integrator = Integrator::Euler;
 };
-
-struct Vec3 {
-  double x_m = 0.0, y_m = 0.0, z_m = 0.0;
-};
-inline double distance_m(const Vec3& a, const Vec3& b) {
-  const double dx = a.x_m - b.x_m, dy = a.y_m - b.y_m, dz = a.z_m - b.z_m;
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
 
 // What the convergence study needs: where the flight ends and how far it flew.
 struct FinalPosition {

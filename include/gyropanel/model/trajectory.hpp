@@ -25,12 +25,12 @@ struct Extents {  // Eqs 19-21
   double z_min_m = 0.0, z_max_m = 0.0;
 
   void widen_to(const Vec3& p) {
-    x_min_m = std::min(x_min_m, p.x_m);
-    x_max_m = std::max(x_max_m, p.x_m);
-    y_min_m = std::min(y_min_m, p.y_m);
-    y_max_m = std::max(y_max_m, p.y_m);
-    z_min_m = std::min(z_min_m, p.z_m);
-    z_max_m = std::max(z_max_m, p.z_m);
+    x_min_m = std::min(x_min_m, p.x);
+    x_max_m = std::max(x_max_m, p.x);
+    y_min_m = std::min(y_min_m, p.y);
+    y_max_m = std::max(y_max_m, p.y);
+    z_min_m = std::min(z_min_m, p.z);
+    z_max_m = std::max(z_max_m, p.z);
   }
 };
 

@@ -13,7 +13,7 @@ namespace gyropanel::views {
 
 // World (x north, y east, z up) to scene (east, north, up x vertical_scale).
 inline Eigen::Vector3d to_scene(const Vec3& p, double vertical_scale) {
-  return {p.y_m, p.x_m, p.z_m * vertical_scale};
+  return {p.y, p.x, p.z * vertical_scale};
 }
 
 class Projection3D {
