@@ -411,7 +411,7 @@ TEST_F(AtomicFile, RealReadOnlyDisk) {
 
 // ---------------------------------------------------------------- reading
 
-TEST_F(AtomicFile, ReadWholeFile) {
+TEST_F(AtomicFile, ReadsAWholeFileWithinItsLimitAndRefusesALargerOrMissingOne) {
   write_bytes(path_, std::string("a\0b", 3));
   const ReadResult ok = read_whole_file(path_, 100);
   ASSERT_TRUE(ok.ok);

@@ -79,7 +79,7 @@ TEST_F(Watch, TouchOrChmodWithoutNewBytesIsNotAChange) {
   EXPECT_EQ(w.poll(), DiskChange::None);
 }
 
-TEST_F(Watch, RemovedThenBack) {
+TEST_F(Watch, ReportsARemovedFileOnceAndItsReturnAsAChange) {
   FileWatch w(path_, 0);
   fs::remove(path_);
   EXPECT_EQ(w.poll(), DiskChange::Removed);

@@ -81,7 +81,7 @@ TEST(AtmosphereTest, PressureFallsMonotonically) {
   }
 }
 
-TEST(AtmosphereTest, HydrostaticBalance) {
+TEST(AtmosphereTest, PressureGradientBalancesTheAirsWeightAtEveryLevel) {
   // Independent of the layer formulas: dp/dh must equal -rho g0 everywhere.
   for (double h : {-3000.0, 500.0, 7000.0, 15000.0, 25000.0, 40000.0}) {
     SCOPED_TRACE(h);

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -567,33 +566,9 @@ TEST_P(EulerClosedFormErrorLaw, DistanceToExactIsCOverNOutTo1e9) {
 INSTANTIATE_TEST_SUITE_P(EulerClosedForm, EulerClosedFormErrorLaw, ::testing::ValuesIn(test::kAllFlights),
                          [](const auto& info) { return safe_name(info.param); });
 
-// ---- cost -----------------------------------------------------------------------------
-
-TEST(EulerClosedFormTiming, WellUnderAMicrosecondPerManeuver) {
-  std::vector<Segment> segments;
-  for (const char* name : test::kAllFlights)
-    for (const Segment& s : detail::segments_of(bundled_flight(name))) segments.push_back(s);
-  for (const SyntheticManeuver& m : kSynthetic) segments.push_back(m.segment);
-  ASSERT_GT(segments.size(), 40u);
-  for (std::int64_t n : {std::int64_t(10), std::int64_t(10'000), std::int64_t(1'000'000'000),
-                         std::int64_t(1) << 50}) {
-    double best_ns = 1e300;
-    volatile double sink = 0;
-    for (int round = 0; round < 5; ++round) {
-      constexpr int kRepeats = 200;
-      const auto t0 = std::chrono::steady_clock::now();
-      for (int r = 0; r < kRepeats; ++r)
-        for (const Segment& s : segments) {
-          const EulerManeuverSum c = euler_maneuver_closed_form(s, n);
-          sink = sink + c.displacement.x + c.path_length_m;
-        }
-      const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
-      best_ns = std::min(best_ns, ns / (kRepeats * double(segments.size())));
-    }
-    std::printf("n = %lld: %.0f ns per maneuver\n", static_cast<long long>(n), best_ns);
-    EXPECT_LT(best_ns, 1000.0) << "n = " << n;
-  }
-}
+// Its cost (about 100-150 ns a maneuver at any n_p) is measured by bench/kinematics_bench's
+// BM_EulerClosedForm (docs/performance.md), not asserted here: a wall-clock bound fails on a
+// loaded machine and under the sanitizers.
 
 }  // namespace
 }  // namespace gyropanel

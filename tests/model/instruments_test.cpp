@@ -15,7 +15,7 @@ constexpr double kG = 9.80665;
 
 // ---- wrap_360 and the compass ----
 
-TEST(InstrumentsTest, Wrap360) {
+TEST(InstrumentsTest, Wrap360FoldsAnyAngleIntoZeroTo360) {
   EXPECT_DOUBLE_EQ(wrap_360(0.0), 0.0);
   EXPECT_DOUBLE_EQ(wrap_360(-90.0), 270.0);
   EXPECT_DOUBLE_EQ(wrap_360(720.0), 0.0);
@@ -222,7 +222,7 @@ TEST(InstrumentsTest, BallWithoutFloorLoadRunsToTheStop) {
 
 // ---- altimeter ----
 
-TEST(InstrumentsTest, AltimeterAtZero) {
+TEST(InstrumentsTest, AltimeterHandsAllPointUpAtZeroFeet) {
   const AltimeterReading a = read_altimeter(0.0);
   EXPECT_DOUBLE_EQ(a.altitude_ft, 0.0);
   EXPECT_DOUBLE_EQ(a.hundreds_deg, 0.0);
@@ -230,7 +230,7 @@ TEST(InstrumentsTest, AltimeterAtZero) {
   EXPECT_DOUBLE_EQ(a.ten_thousands_deg, 0.0);
 }
 
-TEST(InstrumentsTest, AltimeterAt1500Feet) {
+TEST(InstrumentsTest, AltimeterHandsAt1500FeetAreHalfAndFifteenHundredthsOfATurn) {
   const AltimeterReading a = read_altimeter(units::ft_to_m(1500.0));
   EXPECT_NEAR(a.altitude_ft, 1500.0, 1e-9);
   EXPECT_NEAR(a.hundreds_deg, 180.0, 1e-9);  // 500 ft past the thousand: half a turn
@@ -238,7 +238,7 @@ TEST(InstrumentsTest, AltimeterAt1500Feet) {
   EXPECT_NEAR(a.ten_thousands_deg, 5.4, 1e-9);
 }
 
-TEST(InstrumentsTest, AltimeterAt12345Feet) {
+TEST(InstrumentsTest, AltimeterHandsAt12345FeetEachTurnByTheirOwnScale) {
   const AltimeterReading a = read_altimeter(units::ft_to_m(12345.0));
   EXPECT_NEAR(a.altitude_ft, 12345.0, 1e-9);
   EXPECT_NEAR(a.hundreds_deg, 124.2, 1e-9);    // 0.345 turn

@@ -34,7 +34,7 @@ TEST(RealEnvironment, KollsmanDefaultsToTheQnhAndExplicitValuesWin) {
   EXPECT_EQ(effective_dip_deg(env), 64.0);
 }
 
-TEST(RealEnvironment, FailureSpecs) {
+TEST(RealEnvironment, ParsesFailureSpecsAndRefusesMalformedOnes) {
   std::string why;
   auto f = parse_failure_spec("vacuum@600", &why);
   ASSERT_TRUE(f);
@@ -120,7 +120,7 @@ TEST(RealEnvironment, ValidationNamesTheField) {
 // The dipole against its own geometry, computed here from the three coefficients: the field
 // is vertical at the dipole's boreal pole, tan(dip) = 2 tan(magnetic latitude) everywhere, and
 // the horizontal field points along the great circle toward that pole.
-TEST(RealEnvironment, DipoleFieldGeometry) {
+TEST(RealEnvironment, DipolePoleLiesInTheCanadianArctic) {
   const double g10 = -29404.8, g11 = -1450.9, h11 = 4652.5;
   const double b0 = std::sqrt(g10 * g10 + g11 * g11 + h11 * h11);
   const double pole_lat = 90.0 - deg(std::acos(-g10 / b0));

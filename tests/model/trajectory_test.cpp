@@ -172,7 +172,7 @@ TEST(Trajectory, AtmosphereAndMachFollowAltitude) {
   EXPECT_NEAR(top.mach, top.tas_mps / top.air.speed_of_sound_mps, 1e-12);
 }
 
-TEST(Trajectory, AccelerationsPerManeuver) {
+TEST(Trajectory, SummaryGivesEachManeuversConstantAcceleration) {
   const Trajectory t(make_plan({{0, 0, 0, 0}, {120, 60, 0, 1}}), test_profile(), {10, Integrator::Euler});
   ASSERT_EQ(t.summary().accelerations.size(), 1u);
   EXPECT_NEAR(t.summary().accelerations[0].a_x_mps2, units::kmh_to_mps(120) / 60, 1e-12);

@@ -61,7 +61,7 @@ TEST(NiceStep, IsOneTwoOrFiveTimesAPowerOfTenNearTheTarget) {
   EXPECT_EQ(nice_step(std::nan(""), 5), 0.0);
 }
 
-TEST(LinearTicks, AssortedRanges) {
+TEST(LinearTicks, AreRoundAndCoverTinyHugeNegativeAndNarrowRanges) {
   expect_good_linear_ticks(0, 10, 5);
   expect_good_linear_ticks(0, 1, 6);
   expect_good_linear_ticks(-3.7, 12.2, 6);
@@ -221,7 +221,7 @@ TEST(AxisMap, ZeroWidthRangeMapsToTheMiddle) {
   EXPECT_DOUBLE_EQ(m.to_px(1e9), 50.0);
 }
 
-TEST(Ranges, PaddingAndRounding) {
+TEST(Ranges, ArePaddedAndAnEmptyRangeIsWidened) {
   Range r = padded_range(5, 5, 0.05);
   EXPECT_DOUBLE_EQ(r.lo, 4.5);
   EXPECT_DOUBLE_EQ(r.hi, 5.5);
