@@ -72,6 +72,10 @@ endif()
 add_test(NAME Layers.IncludesFollowTheArrows
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(Layers.IncludesFollowTheArrows PROPERTIES LABELS layers)
+# No function in src/, include/ or bench/ is over 80 lines (docs/architecture.md).
+add_test(NAME Style.NoFunctionIsOverEightyLines
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/style/check_function_length.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(Style.NoFunctionIsOverEightyLines PROPERTIES LABELS style)
 
 if(GYROPANEL_BUILD_FUZZ)
   add_subdirectory(fuzz)

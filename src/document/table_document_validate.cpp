@@ -29,14 +29,8 @@ bool written_empty(const TableRecord& r) {
   });
 }
 
-}  // namespace
-
-const Validation& TableDocument::validate() const {
-  if (validated_revision_ == revision_) return validation_;
-  std::vector<RecordSpan> spans;
-  const std::string text = DocumentLayout::write(*this, &spans);
-  TableReadResult result = read_table_text(text, display_name());
-
+// Where each record and each of its fields starts in the written text, as line and column.
+std::vector<PlacedRecord> placed_records(const std::string& text, const std::vector<RecordSpan>& spans) {
   std::vector<std::size_t> offsets;
   for (const RecordSpan& s : spans) {
     offsets.push_back(s.begin);
@@ -51,61 +45,78 @@ const Validation& TableDocument::validate() const {
     for (std::size_t f = 0; f < spans[r].field_starts.size(); ++f) placed[r].fields.push_back(at[k++]);
     placed[r].end = at[k++];
   }
+  return placed;
+}
 
-  Validation v;
-  const auto place = [&](Diagnostic d) {
-    CellDiagnostic out;
-    if (d.line > 0) {
-      const csv::Position p{d.line, d.column > 0 ? d.column : 1};
-      // The last record starting at or before p (by line alone for a whole-row message).
-      const auto it = std::upper_bound(placed.begin(), placed.end(), p, [&](csv::Position q, const PlacedRecord& r) {
-        return d.column > 0 ? !before_or_at(r.begin, q) : q.line < r.begin.line;
-      });
-      if (it != placed.begin()) {
-        const PlacedRecord& rec = *(it - 1);
-        const std::size_t index = std::size_t(it - 1 - placed.begin());
-        const bool inside = d.column > 0 ? before_or_at(p, rec.end) : p.line <= rec.end.line;
-        if (inside) {
-          out.place = index == 0 ? ProblemPlace::Header : ProblemPlace::Row;
-          if (index > 0) {
-            out.row = index - 1;
-            out.row_id = rows_[out.row].id;
-          }
-          if (d.column > 0) {
-            std::size_t field = 0;
-            while (field + 1 < rec.fields.size() && before_or_at(rec.fields[field + 1], p)) ++field;
-            out.column = field;
-          }
+// A message put on the header, a row or a cell: the last record starting at or before its
+// position (by line alone for a whole-row message), if the position is inside that record.
+CellDiagnostic place_diagnostic(Diagnostic d, const std::vector<PlacedRecord>& placed,
+                                const TableDocument& document) {
+  CellDiagnostic out;
+  if (d.line > 0) {
+    const csv::Position p{d.line, d.column > 0 ? d.column : 1};
+    const auto it = std::upper_bound(placed.begin(), placed.end(), p, [&](csv::Position q, const PlacedRecord& r) {
+      return d.column > 0 ? !before_or_at(r.begin, q) : q.line < r.begin.line;
+    });
+    if (it != placed.begin()) {
+      const PlacedRecord& rec = *(it - 1);
+      const std::size_t index = std::size_t(it - 1 - placed.begin());
+      const bool inside = d.column > 0 ? before_or_at(p, rec.end) : p.line <= rec.end.line;
+      if (inside) {
+        out.place = index == 0 ? ProblemPlace::Header : ProblemPlace::Row;
+        if (index > 0) {
+          out.row = index - 1;
+          out.row_id = document.row_id(out.row);
+        }
+        if (d.column > 0) {
+          std::size_t field = 0;
+          while (field + 1 < rec.fields.size() && before_or_at(rec.fields[field + 1], p)) ++field;
+          out.column = field;
         }
       }
     }
-    out.diagnostic = std::move(d);
-    v.diagnostics.push_back(std::move(out));
-  };
-  for (Diagnostic& d : result.diagnostics) place(std::move(d));
+  }
+  out.diagnostic = std::move(d);
+  return out;
+}
+
+// The editor's own messages merged into the reader's by line; the reader's closing "too many
+// errors" (line 0) stays last.
+std::vector<CellDiagnostic> merged_by_line(std::vector<CellDiagnostic> reader, std::vector<CellDiagnostic> editor) {
+  if (editor.empty()) return reader;
+  std::vector<CellDiagnostic> out;
+  std::size_t e = 0;
+  int last_line = 0;
+  for (CellDiagnostic& d : reader) {
+    const int line = d.diagnostic.line == 0 && last_line > 0 ? INT_MAX : d.diagnostic.line;
+    last_line = std::max(last_line, d.diagnostic.line);
+    while (e < editor.size() && editor[e].diagnostic.line < line) out.push_back(std::move(editor[e++]));
+    out.push_back(std::move(d));
+  }
+  while (e < editor.size()) out.push_back(std::move(editor[e++]));
+  return out;
+}
+
+}  // namespace
+
+const Validation& TableDocument::validate() const {
+  if (validated_revision_ == revision_) return validation_;
+  std::vector<RecordSpan> spans;
+  const std::string text = DocumentLayout::write(*this, &spans);
+  TableReadResult result = read_table_text(text, display_name());
+  const std::vector<PlacedRecord> placed = placed_records(text, spans);
+
+  std::vector<CellDiagnostic> reader;
+  for (Diagnostic& d : result.diagnostics) reader.push_back(place_diagnostic(std::move(d), placed, *this));
   // Not a reader message: the reader says nothing about a row it skips, so the editor does.
-  // Merged in by line; the reader's closing "too many errors" (line 0) stays last.
-  std::vector<CellDiagnostic> reader = std::move(v.diagnostics);
-  v.diagnostics.clear();
+  std::vector<CellDiagnostic> editor;
   for (std::size_t r = 0; r < rows_.size(); ++r)
     if (written_empty(rows_[r]))
-      place({display_name(), placed[r + 1].begin.line, 0, Severity::Warning,
-             "the row is empty, so it is skipped like a blank line; fill it in or delete it"});
-  if (!v.diagnostics.empty()) {
-    std::vector<CellDiagnostic> editor = std::move(v.diagnostics);
-    v.diagnostics.clear();
-    std::size_t e = 0;
-    int last_line = 0;
-    for (CellDiagnostic& d : reader) {
-      const int line = d.diagnostic.line == 0 && last_line > 0 ? INT_MAX : d.diagnostic.line;
-      last_line = std::max(last_line, d.diagnostic.line);
-      while (e < editor.size() && editor[e].diagnostic.line < line) v.diagnostics.push_back(std::move(editor[e++]));
-      v.diagnostics.push_back(std::move(d));
-    }
-    while (e < editor.size()) v.diagnostics.push_back(std::move(editor[e++]));
-  } else {
-    v.diagnostics = std::move(reader);
-  }
+      editor.push_back(place_diagnostic({display_name(), placed[r + 1].begin.line, 0, Severity::Warning,
+                                         "the row is empty, so it is skipped like a blank line; fill it in or delete it"},
+                                        placed, *this));
+  Validation v;
+  v.diagnostics = merged_by_line(std::move(reader), std::move(editor));
   v.ok = result.plan.has_value();
   if (v.ok) last_valid_plan_ = std::move(result.plan);
   validation_ = std::move(v);

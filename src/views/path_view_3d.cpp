@@ -41,24 +41,14 @@ void polyline_3d(ImDrawList* dl, const Projection3D& p, const std::vector<Vector
   detail::draw_screen_path(dl, run, col, t);
 }
 
-}  // namespace
-
-void draw_3d_view(ImDrawList* dl, const Rect& r, const PathViewInput& in, const PathViewState& state,
-                  const ViewStyle& style) {
-  const PathData& d = *in.data;
-  dl->PushClipRect(r.min, r.max, true);
-  dl->AddRectFilled(r.min, r.max, colour::kPlotArea);
-  const Projection3D proj = path_projection(in, state, r);
-  const double vs = proj.vertical_scale();
-  const detail::Grid g = detail::ground_grid(d.extents);
-  const double per = metres_per(d.horizontal_unit);
-
-  // Ground: a filled plane when its corners are all in front, then the grid lines.
+// The ground: a filled plane when its corners are all in front, the grid lines with their
+// distances, and which way is north and east at the grid's far edges.
+void draw_ground(ImDrawList* dl, const Projection3D& proj, const detail::Grid& g, double per, int decimals,
+                 const ViewStyle& style) {
   const Vector3d c00(g.east.lo, g.north.lo, 0), c10(g.east.hi, g.north.lo, 0), c11(g.east.hi, g.north.hi, 0),
       c01(g.east.lo, g.north.hi, 0);
   const auto q0 = proj.project(c00), q1 = proj.project(c10), q2 = proj.project(c11), q3 = proj.project(c01);
   if (q0 && q1 && q2 && q3) dl->AddQuadFilled(*q0, *q1, *q2, *q3, with_alpha(colour::kGround, 140));
-  const int decimals = std::max(0, int(-std::floor(std::log10(g.step_m / per) + 1e-9)));
   const int n_east = int(std::llround(g.east.span() / g.step_m)), n_north = int(std::llround(g.north.span() / g.step_m));
   for (int k = 0; k <= n_east; ++k) {
     const double e = g.east.lo + k * g.step_m;
@@ -72,14 +62,18 @@ void draw_3d_view(ImDrawList* dl, const Rect& r, const PathViewInput& in, const 
     if (auto p = proj.project(Vector3d(g.east.lo, n, 0)))
       draw_text(dl, style, ImVec2(p->x - 4.0f, p->y), colour::kTextDim, format_fixed(n / per, decimals), 1.0f, 0.5f);
   }
-  // Which way is north and east, at the far edges of the grid.
   const double mid_e = 0.5 * (g.east.lo + g.east.hi), mid_n = 0.5 * (g.north.lo + g.north.hi);
   if (auto p = proj.project(Vector3d(mid_e, g.north.hi, 0)))
     draw_text(dl, style, *p, colour::kNorth, "N", 0.5f, 1.0f);
   if (auto p = proj.project(Vector3d(g.east.hi, mid_n, 0)))
     draw_text(dl, style, *p, colour::kEast, "E", 0.0f, 0.5f);
+}
 
-  // The path's shadow on the ground, then the path (flown part bright, the rest dimmed).
+// The path's shadow on the ground, then the path (flown part bright, the rest dimmed), then
+// the recorded fixes.
+void draw_paths(ImDrawList* dl, const Projection3D& proj, const PathViewInput& in, const ViewStyle& style) {
+  const PathData& d = *in.data;
+  const double vs = proj.vertical_scale();
   thread_local std::vector<Vector3d> pts;
   const std::size_t flown = detail::flown_count(d, in.aircraft);
   pts.clear();
@@ -95,31 +89,51 @@ void draw_3d_view(ImDrawList* dl, const Rect& r, const PathViewInput& in, const 
     for (std::size_t i = flown; i < d.points.size(); ++i) pts.push_back(to_scene(d.points[i], vs));
     polyline_3d(dl, proj, pts, with_alpha(colour::kPath, 80), style.line_px);
   }
-
   if (in.recorded)
     for (const Vec3& f : *in.recorded)
       if (const std::optional<ImVec2> q = proj.project(to_scene(f, vs))) dl->AddCircleFilled(*q, 2.0f, colour::kRecorded, 6);
+}
 
-  // Maneuver starts, dropped to the ground (those with room for their dot).
+// Maneuver starts, dropped to the ground (those with room for their dot).
+void draw_markers(ImDrawList* dl, const Projection3D& proj, const PathData& d, const Rect& r, const ViewStyle& style) {
   MarkerPlacer placer(r);
   for (const PathMarker& m : d.markers) {
-    const Vector3d top = to_scene(m.position, vs), foot(top.x(), top.y(), 0.0);
+    const Vector3d top = to_scene(m.position, proj.vertical_scale()), foot(top.x(), top.y(), 0.0);
     const std::optional<ImVec2> p = proj.project(top);
     if (!p || !detail::draw_marker(dl, style, placer, *p, m.maneuver)) continue;
     ImVec2 a, b;
     if (proj.project_segment(top, foot, a, b)) draw_dashed_line(dl, a, b, with_alpha(colour::kMarker, 150), 1.0f, 4.0f, 3.0f);
   }
+}
 
-  // The aircraft: a drop line, and an arrow along its heading in the horizontal plane.
-  if (in.aircraft) {
-    const Vector3d at = to_scene(in.aircraft->position, vs);
-    segment(dl, proj, at, Vector3d(at.x(), at.y(), 0.0), with_alpha(colour::kAircraft, 160), 1.0f);
-    const double h = units::deg_to_rad(in.aircraft->heading_deg);
-    const Vector3d ahead = at + Vector3d(std::sin(h), std::cos(h), 0.0) * proj.radius() * 0.05;
-    const auto p = proj.project(at), q = proj.project(ahead);
-    if (p && q) detail::draw_aircraft_arrow(dl, *p, ImVec2(q->x - p->x, q->y - p->y), 11.0f);
-    else if (p) dl->AddCircleFilled(*p, 5.0f, colour::kAircraft);
-  }
+// The aircraft: a drop line, and an arrow along its heading in the horizontal plane.
+void draw_aircraft(ImDrawList* dl, const Projection3D& proj, const PathViewInput& in) {
+  const Vector3d at = to_scene(in.aircraft->position, proj.vertical_scale());
+  segment(dl, proj, at, Vector3d(at.x(), at.y(), 0.0), with_alpha(colour::kAircraft, 160), 1.0f);
+  const double h = units::deg_to_rad(in.aircraft->heading_deg);
+  const Vector3d ahead = at + Vector3d(std::sin(h), std::cos(h), 0.0) * proj.radius() * 0.05;
+  const auto p = proj.project(at), q = proj.project(ahead);
+  if (p && q) detail::draw_aircraft_arrow(dl, *p, ImVec2(q->x - p->x, q->y - p->y), 11.0f);
+  else if (p) dl->AddCircleFilled(*p, 5.0f, colour::kAircraft);
+}
+
+}  // namespace
+
+void draw_3d_view(ImDrawList* dl, const Rect& r, const PathViewInput& in, const PathViewState& state,
+                  const ViewStyle& style) {
+  const PathData& d = *in.data;
+  dl->PushClipRect(r.min, r.max, true);
+  dl->AddRectFilled(r.min, r.max, colour::kPlotArea);
+  const Projection3D proj = path_projection(in, state, r);
+  const double vs = proj.vertical_scale();
+  const detail::Grid g = detail::ground_grid(d.extents);
+  const double per = metres_per(d.horizontal_unit);
+  const int decimals = std::max(0, int(-std::floor(std::log10(g.step_m / per) + 1e-9)));
+
+  draw_ground(dl, proj, g, per, decimals, style);
+  draw_paths(dl, proj, in, style);
+  draw_markers(dl, proj, d, r, style);
+  if (in.aircraft) draw_aircraft(dl, proj, in);
 
   draw_text(dl, style, ImVec2(r.min.x + 6.0f, r.min.y + 4.0f), colour::kText,
             fit_text(style, "3D view (drag: orbit, wheel: zoom)", r.max.x - r.min.x - 12.0f));
