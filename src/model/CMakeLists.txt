@@ -1,6 +1,8 @@
 # model: the flight model. Tables and profiles in, plans, trajectories, atmosphere,
 # instruments and convergence out. No SDL, no ImGui, no file writing.
-file(GLOB model_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The real instruments' models are one file each in instrument_models/.
+file(GLOB model_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/instrument_models/*.cpp)
 add_library(gyropanel_model STATIC ${model_sources} ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)
 target_include_directories(gyropanel_model PUBLIC ${CMAKE_SOURCE_DIR}/include)
 # toml++ is compiled into the one file that reads profiles (header-only mode), so the headless

@@ -11,8 +11,9 @@
 // time, computed for the whole flight at construction, so a seek anywhere costs at most one
 // checkpoint interval of steps (200 steps by default) and continuous play only the new steps.
 //
-// Models, constants and sources: real_instrument_params.hpp, real_air_data.hpp and the
-// comments in src/model/real_instruments.cpp.
+// Models, constants and sources: real_instrument_params.hpp, real_air_data.hpp and one header
+// per instrument model in gyropanel/model/instrument_models/ (the order of a step: the
+// comments in src/model/real_instruments.cpp).
 #include <array>
 #include <cmath>
 #include <limits>
@@ -22,6 +23,9 @@
 #include <string_view>
 #include <vector>
 
+#include "gyropanel/model/instrument_models/engine.hpp"
+#include "gyropanel/model/instrument_models/instrument_state.hpp"
+#include "gyropanel/model/instrument_models/pitot_static.hpp"
 #include "gyropanel/model/instrument_readings.hpp"
 #include "gyropanel/model/real_air_data.hpp"
 #include "gyropanel/model/real_environment.hpp"
@@ -51,34 +55,6 @@ struct PilotAction {
   Kind kind = Kind::CageAttitude;
   double value = std::numeric_limits<double>::quiet_NaN();
 };
-
-namespace detail {
-// The whole dynamic state of the real instruments after step `k` (t = k * step_s).
-struct RealDynState {
-  long long k = 0;
-  std::size_t next_action = 0;  // pilot actions before this index have been applied
-  double kollsman_hpa = 1013.25;
-  // roll-in
-  double bank_deg = 0.0, roll_rate_dps = 0.0;
-  // VSI: the case's lagged pressure altitude (the blocked pressures are constants of the
-  // flight, taken at the failure's time, so they need no state)
-  double vsi_case_alt_m = 0.0;
-  double vsi_static_alt_m = 0.0;  // the static port's pressure altitude at the last step
-  // compass card
-  double card_deg = 0.0, card_rate_dps = 0.0;
-  // attitude indicator
-  double ai_spin = 1.0, ai_err_roll_deg = 0.0, ai_err_pitch_deg = 0.0;
-  bool ai_tumbled = false, ai_beyond_limits = false, ai_caged = false;
-  // heading indicator: indicated = magnetic heading + hi_err_deg
-  double hi_spin = 1.0, hi_err_deg = 0.0;
-  // turn coordinator and ball
-  double tc_spin = 1.0, needle_dps = 0.0, ball = 0.0;
-  // engine and fuel
-  double rpm = 0.0, power_w = 0.0, flow_kgph = 0.0, fuel_kg = 0.0;
-  bool engine_stopped = false;
-  double exhausted_at_s = std::numeric_limits<double>::quiet_NaN();
-};
-}  // namespace detail
 
 class RealInstruments {
  public:
@@ -116,16 +92,15 @@ class RealInstruments {
   long long steps_in_last_query() const { return last_query_steps_; }
 
  private:
-  struct Inputs;
+  using State = instrument_models::InstrumentState;
+  using Inputs = instrument_models::FlightInputs;
   Inputs inputs_at(double t_s) const;
-  detail::RealDynState initial_state() const;
-  void step(detail::RealDynState& s, double t_from, double t_to, long long& steps) const;
-  void apply_actions(detail::RealDynState& s, double t_s, double pitch_deg, double magnetic_heading_deg) const;
-  void advance(detail::RealDynState& s, long long k, long long& steps) const;
-  RealReadings output(const detail::RealDynState& s, double t_s) const;
-  double measured_static_pa(const Inputs& in) const;
-  double measured_total_pa(const Inputs& in) const;
-  RealReadings query(detail::RealDynState& cursor, double t_s, long long& steps) const;
+  State initial_state() const;
+  void step(State& s, double t_from, double t_to, long long& steps) const;
+  void apply_actions(State& s, double t_s, double pitch_deg, double magnetic_heading_deg) const;
+  void advance(State& s, long long k, long long& steps) const;
+  RealReadings output(const State& s, double t_s) const;
+  RealReadings query(State& cursor, double t_s, long long& steps) const;
   void build_checkpoints(std::size_t from_index);
   double step_time(long long k) const { return double(k) * params_.step_s; }
 
@@ -135,14 +110,15 @@ class RealInstruments {
   InstrumentMode mode_;
   std::vector<PilotAction> actions_;
   air::DayAtmosphere day_;
-  double variation_deg_ = 0.0, dip_deg_ = 0.0;
-  double prop_k_ = 0.0, prop_b_ = 0.0, idle_power_w_ = 0.0, initial_fuel_kg_ = 0.0;
-  double static_fail_s_ = 0.0, pitot_fail_s_ = 0.0;      // +inf when not set
-  double frozen_static_pa_ = 0.0, frozen_total_pa_ = 0.0;  // the pressures trapped then
-  long long total_steps_ = 0, checkpoint_steps_ = 1;
-  std::vector<detail::RealDynState> checkpoints_;
+  double variation_deg_ = 0.0;
+  double dip_deg_ = 0.0;
+  instrument_models::EngineConstants engine_;
+  instrument_models::PitotStaticPorts ports_;
+  long long total_steps_ = 0;
+  long long checkpoint_steps_ = 1;
+  std::vector<State> checkpoints_;
   std::optional<double> exhausted_at_s_;
-  detail::RealDynState cursor_;
+  State cursor_;
   long long last_query_steps_ = 0;
   bool fell_back_to_ideal_ = false;
 };
