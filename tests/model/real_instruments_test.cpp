@@ -178,7 +178,7 @@ TEST(RealInstrumentsAirData, ClimbTo3000mReads83Point8KnotsAt180KmhTas) {
   EXPECT_NEAR(r.vsi_ind_fpm, 0.0, 0.5);
 }
 
-TEST(RealInstrumentsAirData, DaysAndSettingsAtAFieldAboveSeaLevel) {
+TEST(RealInstrumentsAirData, ReadsPressureAltitudeAgainstTheSettingOnEveryDayAtAFieldAboveSeaLevel) {
   // 600 m field, 1500 m above it: cold and warm days, low and high pressure, several settings.
   auto traj = fly(plan_of({{150, 0, 0, 0}, {150, 0, 0, 600}}));
   for (double dev : {-20.0, 0.0, 20.0}) {
@@ -306,8 +306,12 @@ void check_turning_error(double dip, double north_sign) {
   }
 }
 
-TEST(RealInstrumentsCompass, NortherlyTurningErrorNorthernHemisphere) { check_turning_error(60.0, 1.0); }
-TEST(RealInstrumentsCompass, NortherlyTurningErrorSouthernHemisphereIsReversed) { check_turning_error(-60.0, -1.0); }
+TEST(RealInstrumentsCompass, LagsTurningThroughNorthAndLeadsThroughSouthInTheNorthernHemisphere) {
+  check_turning_error(60.0, 1.0);
+}
+TEST(RealInstrumentsCompass, ReversesTheNortherlyTurningErrorInTheSouthernHemisphere) {
+  check_turning_error(-60.0, -1.0);
+}
 
 TEST(RealInstrumentsCompass, CardSwingsAndSettlesAfterATurn) {
   // Roll out on east after a 90-degree turn: the card overshoots, swings, then settles.
@@ -359,10 +363,12 @@ void check_ands(double dip) {
   }
 }
 
-TEST(RealInstrumentsCompass, AccelerationErrorNorthernHemisphere) { check_ands(60.0); }
-TEST(RealInstrumentsCompass, AccelerationErrorSouthernHemisphere) { check_ands(-60.0); }
+TEST(RealInstrumentsCompass, TurnsNorthAcceleratingAndSouthDeceleratingInTheNorthernHemisphere) {
+  check_ands(60.0);
+}
+TEST(RealInstrumentsCompass, ReversesTheAccelerationErrorInTheSouthernHemisphere) { check_ands(-60.0); }
 
-TEST(RealInstrumentsCompass, ShowsMagneticHeading) {
+TEST(RealInstrumentsCompass, ShowsTheMagneticHeading) {
   FlightEnvironment env = env_with_dip(60.0);
   env.variation_deg = 12.0;  // east: magnetic = true - 12
   RealInstruments real(fly(plan_of({{150, 0, 100, 0}, {150, 0, 100, 120}})), env);
@@ -372,7 +378,7 @@ TEST(RealInstrumentsCompass, ShowsMagneticHeading) {
 
 // ---- roll-in, turn needle, ball ----
 
-TEST(RealInstrumentsTurn, RollInNeedleLagAndBall) {
+TEST(RealInstrumentsTurn, RollsInAtTheRollRateWhileTheNeedleLagsAndTheBallSkidsThenCentres) {
   auto traj = fly(three_turns());
   RealInstruments real(traj, env_with_dip(60.0));
   const RealInstrumentParams& p = real.params();
@@ -707,7 +713,7 @@ std::vector<PilotAction> busy_actions() {
           {1500.0, PilotAction::Kind::SetHeadingIndicator}};
 }
 
-TEST(RealInstrumentsDeterminism, SameReadingsHoweverReached) {
+TEST(RealInstrumentsDeterminism, GivesTheSameReadingsBitForBitHoweverTheTimeIsReached) {
   auto traj = fly(test::bundled_flight("flight1.csv"), default_aircraft_profile(), 10000);
   const double end = traj->duration_s();
   const std::vector<double> targets = {0.0, 0.05, 123.456, 599.99, 600.0, 1000.123, 1203.3, 2000.0, end};
