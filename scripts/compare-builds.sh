@@ -37,6 +37,16 @@ cases=(
   "render flights/flight1.csv --units metric --at 1 --out OUT"
   "simulate flights/flight1.csv --integrator verlet"
   "simulate flights/flight1.csv --steps 0"
+  "trace flights/standard-rate-360.csv --every 5 --instruments real"
+  "trace flights/flight1.csv --every 7.3 --instruments real --origin -35,150,300 --fail vacuum@600 --fail electrical@900"
+  "trace flights/flight2.csv --every 3 --instruments real --fail static@120 --fail pitot@300 --qnh 990 --isa-dev 15 --kollsman 1000"
+  "trace flights/climb-3000m.csv --every 2.5 --instruments real --variation 8 --dip -60"
+  "trace flights/flight3.csv --every 11 --instruments ideal"
+  "simulate flights/flight1.csv --instruments real"
+  "simulate flights/flight2.csv --instruments real --json --fail vacuum@100 --origin 60,10,0"
+  "simulate flights/flight3.csv --instruments real --integrator rk4 --isa-dev -20"
+  "export flights/flight1.csv --format csv --every 5 --instruments real --out OUT"
+  "export flights/flight2.csv --format acmi --every 2 --instruments real --fail electrical@60 --out OUT"
 )
 renders=(
   "render flights/flight1.csv --at 6:00 --out OUT"
@@ -48,6 +58,10 @@ renders=(
   "render flights/flight2.csv --view speed --out OUT"
   "render flights/flight3.csv --view displacement --at 5:00 --out OUT"
   "render flights/flight1.csv --view convergence --steps-list 1:3000:40 --out OUT"
+  "render flights/standard-rate-360.csv --at 1:30 --instruments real --out OUT"
+  "render flights/flight1.csv --at 12:34 --instruments real --fail vacuum@300 --origin -40,170,0 --out OUT"
+  "render flights/flight1.csv --at 1:02 --instrument turn-slip --instruments real --size 300x300 --out OUT"
+  "render flights/flight2.csv --at 4:10 --instrument compass --instruments real --dip 70 --size 300x300 --out OUT"
 )
 failed=0 n=0 differing=0
 compare() {  # name, then the command with OUT for an output file
