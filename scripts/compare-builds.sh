@@ -37,6 +37,10 @@ cases=(
   "render flights/flight1.csv --units metric --at 1 --out OUT"
   "simulate flights/flight1.csv --integrator verlet"
   "simulate flights/flight1.csv --steps 0"
+  "trace flights/flight1.csv --every 10 --instruments ideal"
+  "trace flights/flight2.csv --every 7 --instruments real --fail vacuum@200 --fail electrical@400"
+  "trace flights/climb-3000m.csv --every 3 --kollsman 1000 --fail static@100"
+  "trace flights/flight1.csv --every 0.1 --steps 10"
 )
 renders=(
   "render flights/flight1.csv --at 6:00 --out OUT"
@@ -48,6 +52,23 @@ renders=(
   "render flights/flight2.csv --view speed --out OUT"
   "render flights/flight3.csv --view displacement --at 5:00 --out OUT"
   "render flights/flight1.csv --view convergence --steps-list 1:3000:40 --out OUT"
+  "render flights/flight1.csv --at 6:00 --instruments ideal --out OUT"
+  "render flights/flight1.csv --at 30:00 --instruments ideal --units si --out OUT"
+  "render flights/flight2.csv --at 9:40 --fail electrical@100 --fail vacuum@200 --out OUT"
+  "render flights/climb-3000m.csv --at 5:00 --kollsman 1000 --fail pitot@60 --out OUT"
+  "render flights/flight1.csv --at 3:00 --instrument turn-slip --fail electrical@10 --size 300x300 --out OUT"
+  "render flights/flight1.csv --at 3:00 --instrument altimeter --instruments ideal --size 300x300 --out OUT"
+  "render flights/flight1.csv --at 3:00 --instrument heading-indicator --size 300x300 --out OUT"
+  "render flights/flight1.csv --at 3:00 --instrument airspeed --units si --size 300x300 --out OUT"
+  "export flights/flight1.csv --format csv --every 5 --out OUT"
+  "export flights/flight1.csv --format csv --every 5 --instruments ideal --out OUT"
+  "export flights/flight2.csv --format csv --every 2.5 --origin 47.5,-122.3,130 --fail pitot@100 --out OUT"
+  "export flights/flight1.csv --format acmi --every 3 --out OUT"
+  "export flights/flight1.csv --format acmi --every 3 --instruments ideal --out OUT"
+  "export flights/flight2.csv --format acmi --every 0.5 --origin -33.9,151.2,20 --start 2026-05-01T09:30:00Z --out OUT"
+  "export flights/flight3.csv --format gpx --every 4 --out OUT"
+  "export flights/flight3.csv --format kml --every 4 --out OUT"
+  "export flights/flight1.csv --format igc --out OUT"
 )
 failed=0 n=0 differing=0
 compare() {  # name, then the command with OUT for an output file
