@@ -24,25 +24,21 @@ struct ExportArgs {
   EnvironmentFlags environment;
 };
 
-std::string csv_text(const Trajectory& t, RealInstruments& instruments, const FlightSettings& settings,
-                     const std::vector<double>& times) {
-  const interop::LocalFrame frame = interop::frame_of(settings);
-  std::string out = std::string(kTraceColumns) + ",latitude_deg,longitude_deg,altitude_msl_m\n";
+std::string csv_text(const SimulatedFlight& flight, const std::vector<double>& times) {
+  const interop::LocalFrame frame = interop::frame_of(flight.settings);
+  const auto tables = {trace_columns(), geo_columns()};
+  std::string out = interop::column_header<TraceSample>(tables) + "\n";
   for (const double t_s : times) {
-    const FlightState s = t.state_at(t_s);
-    const RealReadings r = instruments.readings_at(t_s);
-    const interop::GeoSample g = interop::geo_of(frame, settings, interop::export_sample(s, r));
-    char geo[96];
-    std::snprintf(geo, sizeof geo, ",%.8f,%.8f,%.3f\n", g.lat_deg, g.lon_deg, g.altitude_msl_m);
-    out += trace_row(s, read_instruments(s, t.profile()), r);
-    out += geo;
+    TraceSample s = trace_sample(flight, t_s);
+    s.geo = interop::geo_of(frame, flight.settings, interop::export_sample(s.state, s.shown));
+    out += interop::column_row<TraceSample>(tables, s) + "\n";
   }
   return out;
 }
 
 std::string export_text(const std::string& format, const SimulatedFlight& flight, const std::vector<double>& times) {
   const Trajectory& t = *flight.trajectory;
-  if (format == "csv") return csv_text(t, *flight.instruments, flight.settings, times);
+  if (format == "csv") return csv_text(flight, times);
   return *interop::export_text(format, interop::build_export_flight(t, *flight.instruments, flight.settings, times));
 }
 

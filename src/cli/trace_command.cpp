@@ -37,12 +37,8 @@ CommandRegistrar trace_command() {
                              args->every_s, rows);
                 return kExitUsage;
               }
-              std::printf("%s\n", kTraceColumns);
-              const auto print_row = [&](double t_s) {
-                const FlightState s = t.state_at(t_s);
-                std::printf("%s\n",
-                            trace_row(s, read_instruments(s, t.profile()), flight->instruments->readings_at(t_s)).c_str());
-              };
+              std::printf("%s\n", trace_header().c_str());
+              const auto print_row = [&](double t_s) { std::printf("%s\n", trace_row(trace_sample(*flight, t_s)).c_str()); };
               // Not interop::grid_sample_times: that one also gives the end when i x every just
               // passes it by rounding (3 x 0.1 > 0.3), which this loop leaves out; kept as it was.
               for (long long i = 0; i <= rows; ++i) {

@@ -1,7 +1,6 @@
 // The trace's rows and the simulation behind them, shared by `trace` and `export`.
 #include "gyropanel/cli/trace_rows.hpp"
 
-#include <cstdarg>
 #include <cstdio>
 
 #include "gyropanel/model/units.hpp"
@@ -9,50 +8,75 @@
 namespace gyropanel::cli {
 namespace {
 
-// printf into a std::string, whatever the length.
-__attribute__((format(printf, 2, 3))) void append_format(std::string& out, const char* format, ...) {
-  va_list args;
-  va_start(args, format);
-  va_list again;
-  va_copy(again, args);
-  const int n = std::vsnprintf(nullptr, 0, format, args);
-  va_end(args);
-  if (n > 0) {
-    const std::size_t at = out.size();
-    out.resize(at + std::size_t(n) + 1);
-    std::vsnprintf(out.data() + at, std::size_t(n) + 1, format, again);
-    out.resize(at + std::size_t(n));
-  }
-  va_end(again);
-}
-
-}  // namespace
+using interop::ColumnFormat;
+constexpr ColumnFormat kFixed = ColumnFormat::Fixed;
+using S = TraceSample;
 
 // The columns of today's trace (the flight's state and the seed's ideal readings), then what
 // the instruments show in the chosen mode, in the order the command-line contract gives;
 // with --instruments ideal each appended column equals its counterpart, digits included.
-const char* const kTraceColumns =
-    "t_s,maneuver,x_m,y_m,z_m,v_hor_kmh,v_vert_kmh,heading_deg,compass_deg,pitch_deg,"
-    "roll_deg,turn_rate_dps,slip_ball,rpm,airspeed_kt,vsi_fpm,altitude_ft,mach,oat_c,"
-    "pressure_hpa,fuel_kg,"
-    "ias_kt,tas_kt,altimeter_ft,kollsman_hpa,vsi_ind_fpm,compass_ind_deg,heading_ind_deg,ai_pitch_deg,"
-    "ai_roll_deg,turn_ind_dps,ball_ind,oat_ind_c,rpm_ind,fuel_flow_kgph,fuel_ind_kg,failures";
+constexpr TraceColumn kTraceColumns[] = {
+    {"t_s", "s", kFixed, 3, [](const S& s) { return s.state.t_s; }},
+    {"maneuver", "", ColumnFormat::Integer, 0, [](const S& s) { return double(s.state.maneuver); }},
+    {"x_m", "m", kFixed, 6, [](const S& s) { return s.state.position.x; }},
+    {"y_m", "m", kFixed, 6, [](const S& s) { return s.state.position.y; }},
+    {"z_m", "m", kFixed, 6, [](const S& s) { return s.state.position.z; }},
+    {"v_hor_kmh", "km/h", kFixed, 6, [](const S& s) { return units::mps_to_kmh(s.state.v_hor_mps); }},
+    {"v_vert_kmh", "km/h", kFixed, 6, [](const S& s) { return units::mps_to_kmh(s.state.v_vert_mps); }},
+    {"heading_deg", "deg", kFixed, 6, [](const S& s) { return s.state.heading_deg; }},
+    {"compass_deg", "deg", kFixed, 6, [](const S& s) { return s.ideal.compass_ind_deg; }},
+    {"pitch_deg", "deg", kFixed, 6, [](const S& s) { return s.ideal.ai_pitch_deg; }},
+    {"roll_deg", "deg", kFixed, 6, [](const S& s) { return s.ideal.ai_roll_deg; }},
+    {"turn_rate_dps", "deg/s", kFixed, 6, [](const S& s) { return s.state.turn_rate_dps; }},
+    {"slip_ball", "", kFixed, 6, [](const S& s) { return s.ideal.ball_ind; }},
+    {"rpm", "rpm", kFixed, 3, [](const S& s) { return s.ideal.rpm_ind; }},
+    {"airspeed_kt", "kt", kFixed, 6, [](const S& s) { return s.ideal.ias_kt; }},
+    {"vsi_fpm", "ft/min", kFixed, 3, [](const S& s) { return s.ideal.vsi_ind_fpm; }},
+    {"altitude_ft", "ft", kFixed, 3, [](const S& s) { return s.ideal.altimeter_ft; }},
+    {"mach", "", kFixed, 6, [](const S& s) { return s.ideal.mach; }},
+    {"oat_c", "degC", kFixed, 4, [](const S& s) { return s.ideal.oat_ind_c; }},
+    {"pressure_hpa", "hPa", kFixed, 4, [](const S& s) { return s.ideal.static_pressure_hpa; }},
+    {"fuel_kg", "kg", kFixed, 6, [](const S& s) { return s.ideal.fuel_ind_kg; }},
+    {"ias_kt", "kt", kFixed, 6, [](const S& s) { return s.shown.ias_kt; }},
+    {"tas_kt", "kt", kFixed, 6, [](const S& s) { return s.shown.tas_kt; }},
+    {"altimeter_ft", "ft", kFixed, 3, [](const S& s) { return s.shown.altimeter_ft; }},
+    {"kollsman_hpa", "hPa", kFixed, 2, [](const S& s) { return s.shown.kollsman_hpa; }},
+    {"vsi_ind_fpm", "ft/min", kFixed, 3, [](const S& s) { return s.shown.vsi_ind_fpm; }},
+    {"compass_ind_deg", "deg", kFixed, 6, [](const S& s) { return s.shown.compass_ind_deg; }},
+    {"heading_ind_deg", "deg", kFixed, 6, [](const S& s) { return s.shown.heading_ind_deg; }},
+    {"ai_pitch_deg", "deg", kFixed, 6, [](const S& s) { return s.shown.ai_pitch_deg; }},
+    {"ai_roll_deg", "deg", kFixed, 6, [](const S& s) { return s.shown.ai_roll_deg; }},
+    {"turn_ind_dps", "deg/s", kFixed, 6, [](const S& s) { return s.shown.turn_ind_dps; }},
+    {"ball_ind", "", kFixed, 6, [](const S& s) { return s.shown.ball_ind; }},
+    {"oat_ind_c", "degC", kFixed, 4, [](const S& s) { return s.shown.oat_ind_c; }},
+    {"rpm_ind", "rpm", kFixed, 3, [](const S& s) { return s.shown.rpm_ind; }},
+    {"fuel_flow_kgph", "kg/h", kFixed, 4, [](const S& s) { return s.shown.fuel_flow_kgph; }},
+    {"fuel_ind_kg", "kg", kFixed, 6, [](const S& s) { return s.shown.fuel_ind_kg; }},
+    {"failures", "", ColumnFormat::Text, 0, nullptr, [](const S& s) { return s.shown.failure_names(); }},
+};
 
-std::string trace_row(const FlightState& s, const Readings& r, const RealReadings& ind) {
-  double fuel_kg = 0.0;
-  for (int i = 0; i < r.tank_count; ++i) fuel_kg += r.fuel_kg[std::size_t(i)];
-  std::string row;
-  append_format(row, "%.3f,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.3f,%.6f,%.4f,%.4f,%.6f,",
-                s.t_s, s.maneuver, s.position.x, s.position.y, s.position.z,
-                units::mps_to_kmh(s.v_hor_mps), units::mps_to_kmh(s.v_vert_mps), s.heading_deg,
-                r.compass.heading_deg, r.attitude.pitch_deg, r.attitude.roll_deg, s.turn_rate_dps,
-                r.turn_slip.ball, r.rpm, r.airspeed_kt, r.vsi_fpm, r.altimeter.altitude_ft, r.mach,
-                r.oat_c, r.pressure_hpa, fuel_kg);
-  append_format(row, "%.6f,%.6f,%.3f,%.2f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.3f,%.4f,%.6f,%s", ind.ias_kt,
-                ind.tas_kt, ind.altimeter_ft, ind.kollsman_hpa, ind.vsi_ind_fpm, ind.compass_ind_deg,
-                ind.heading_ind_deg, ind.ai_pitch_deg, ind.ai_roll_deg, ind.turn_ind_dps, ind.ball_ind, ind.oat_ind_c,
-                ind.rpm_ind, ind.fuel_flow_kgph, ind.fuel_ind_kg, ind.failure_names().c_str());
-  return row;
+constexpr TraceColumn kGeoColumns[] = {
+    {"latitude_deg", "deg", kFixed, 8, [](const S& s) { return s.geo.lat_deg; }},
+    {"longitude_deg", "deg", kFixed, 8, [](const S& s) { return s.geo.lon_deg; }},
+    {"altitude_msl_m", "m", kFixed, 3, [](const S& s) { return s.geo.altitude_msl_m; }},
+};
+
+}  // namespace
+
+std::span<const TraceColumn> trace_columns() { return kTraceColumns; }
+std::span<const TraceColumn> geo_columns() { return kGeoColumns; }
+
+std::string trace_header() { return interop::column_header<TraceSample>({trace_columns()}); }
+std::string trace_row(const TraceSample& sample) { return interop::column_row<TraceSample>({trace_columns()}, sample); }
+
+TraceSample trace_sample(const SimulatedFlight& flight, double t_s) {
+  TraceSample s;
+  s.state = flight.trajectory->state_at(t_s);
+  const RealInstruments& instruments = *flight.instruments;
+  s.ideal = ideal_readings(*flight.trajectory, instruments.environment(), t_s);
+  // In ideal mode the instruments read exactly these (ideal_readings): not computed twice.
+  s.shown = instruments.mode() == InstrumentMode::Ideal ? s.ideal : flight.instruments->readings_at(t_s);
+  return s;
 }
 
 std::optional<SimulatedFlight> simulate_for(const std::string& command, const std::string& flight_path,

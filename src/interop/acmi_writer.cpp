@@ -5,9 +5,11 @@
 // clockwise from north), its airspeeds (m/s), Mach, engine RPM and fuel (kg, kg/h), and a
 // bookmark event at each maneuver start.
 #include <cmath>
-#include <cstdio>
 
 #include "gyropanel/interop/export_flight.hpp"
+#include "gyropanel/interop/sample_columns.hpp"
+#include "gyropanel/model/angles.hpp"
+#include "gyropanel/model/number_text.hpp"
 #include "gyropanel/model/units.hpp"
 
 namespace gyropanel::interop {
@@ -25,11 +27,6 @@ std::string acmi_text(std::string_view text) {
   return out;
 }
 
-double wrapped_360(double deg) {
-  const double w = std::fmod(deg, 360.0);
-  return w < 0 ? w + 360.0 : w;
-}
-
 // The reference time is the start's whole second; frames are offsets from it in seconds,
 // written from the millisecond the other formats use, so that every time is the same.
 std::int64_t reference_ms(const FlightSettings& settings) {
@@ -40,22 +37,48 @@ std::int64_t reference_ms(const FlightSettings& settings) {
 std::string frame_line(const FlightSettings& settings, double t_s) {
   const std::int64_t offset_ms = utc_ms_of(settings, t_s) - reference_ms(settings);
   std::string line = "#";  // appended, not "#" + string: GCC 12 warns falsely (-Wrestrict) on that
-  line += trimmed_number(double(offset_ms) / 1000.0, 3);
+  line += number_text(double(offset_ms) / 1000.0, 3);
   return line + "\n";
 }
 
-std::string object_line(const ExportSample& s, const GeoSample& g, const GeoSample& reference) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "%s,T=%s|%s|%s|%s|%s|%s,IAS=%s,TAS=%s,Mach=%s,EngineRPM=%s,FuelWeight=%s,FuelFlowWeight=%s", kAircraftId,
-                trimmed_number(g.lon_deg - reference.lon_deg, 8).c_str(),
-                trimmed_number(g.lat_deg - reference.lat_deg, 8).c_str(), trimmed_number(g.altitude_msl_m, 3).c_str(),
-                trimmed_number(s.roll_deg, 3).c_str(), trimmed_number(s.pitch_deg, 3).c_str(),
-                trimmed_number(wrapped_360(s.heading_true_deg), 3).c_str(),
-                trimmed_number(units::kt_to_mps(s.ias_kt), 3).c_str(), trimmed_number(units::kt_to_mps(s.tas_kt), 3).c_str(),
-                trimmed_number(s.mach, 4).c_str(), trimmed_number(s.rpm, 1).c_str(), trimmed_number(s.fuel_kg, 3).c_str(),
-                trimmed_number(s.fuel_flow_kgph, 3).c_str());
-  return buf;
+// What one object line is written from: the sample, its place on the Earth and the reference point.
+struct AcmiSample {
+  const ExportSample* sample;
+  GeoSample geo;
+  GeoSample reference;
+};
+using AcmiColumn = Column<AcmiSample>;
+constexpr ColumnFormat kTrimmed = ColumnFormat::Trimmed;
+
+// T=Longitude|Latitude|Altitude|Roll|Pitch|Yaw, then the named properties.
+constexpr AcmiColumn kTransform[] = {
+    {"Longitude", "deg", kTrimmed, 8, [](const AcmiSample& a) { return a.geo.lon_deg - a.reference.lon_deg; }},
+    {"Latitude", "deg", kTrimmed, 8, [](const AcmiSample& a) { return a.geo.lat_deg - a.reference.lat_deg; }},
+    {"Altitude", "m", kTrimmed, 3, [](const AcmiSample& a) { return a.geo.altitude_msl_m; }},
+    {"Roll", "deg", kTrimmed, 3, [](const AcmiSample& a) { return a.sample->roll_deg; }},
+    {"Pitch", "deg", kTrimmed, 3, [](const AcmiSample& a) { return a.sample->pitch_deg; }},
+    {"Yaw", "deg", kTrimmed, 3, [](const AcmiSample& a) { return wrap_360(a.sample->heading_true_deg); }},
+};
+constexpr AcmiColumn kProperties[] = {
+    {"IAS", "m/s", kTrimmed, 3, [](const AcmiSample& a) { return units::kt_to_mps(a.sample->readings.ias_kt); }},
+    {"TAS", "m/s", kTrimmed, 3, [](const AcmiSample& a) { return units::kt_to_mps(a.sample->readings.tas_kt); }},
+    {"Mach", "", kTrimmed, 4, [](const AcmiSample& a) { return a.sample->readings.mach; }},
+    {"EngineRPM", "rpm", kTrimmed, 1, [](const AcmiSample& a) { return a.sample->readings.rpm_ind; }},
+    {"FuelWeight", "kg", kTrimmed, 3, [](const AcmiSample& a) { return a.sample->readings.fuel_ind_kg; }},
+    {"FuelFlowWeight", "kg/h", kTrimmed, 3, [](const AcmiSample& a) { return a.sample->readings.fuel_flow_kgph; }},
+};
+
+std::string object_line(const AcmiSample& a) {
+  std::string line = kAircraftId;
+  line += ",T=";
+  line += column_row<AcmiSample>({kTransform}, a, '|');
+  for (const AcmiColumn& c : kProperties) {
+    line += ',';
+    line += c.name;
+    line += '=';
+    append_cell(line, c, a);
+  }
+  return line;
 }
 
 }  // namespace
@@ -68,15 +91,15 @@ std::string write_acmi(const ExportFlight& flight) {
                             std::floor(flight.settings.environment.origin_lon_deg), 0.0};
   std::string out = "FileType=text/acmi/tacview\nFileVersion=2.2\n";
   out += "0,ReferenceTime=" + format_utc_iso(reference_ms(flight.settings)) + "\n";
-  out += "0,ReferenceLongitude=" + trimmed_number(reference.lon_deg, 0) + "\n";
-  out += "0,ReferenceLatitude=" + trimmed_number(reference.lat_deg, 0) + "\n";
+  out += "0,ReferenceLongitude=" + number_text(reference.lon_deg, 0) + "\n";
+  out += "0,ReferenceLatitude=" + number_text(reference.lat_deg, 0) + "\n";
   out += "0,DataSource=gyropanel\n0,DataRecorder=gyropanel export\n";
   out += "0,Title=" + acmi_text(flight.name) + "\n";
   std::size_t next_start = 0;
   for (std::size_t i = 0; i < flight.samples.size(); ++i) {
     const ExportSample& s = flight.samples[i];
     out += frame_line(flight.settings, s.t_s);
-    out += object_line(s, geo_of(frame, flight.settings, s), reference);
+    out += object_line({&s, geo_of(frame, flight.settings, s), reference});
     if (i == 0) out += ",Type=Air+FixedWing,Name=" + acmi_text(flight.aircraft_name);
     out += "\n";
     // Bookmarks at the frame of their own time, between the samples around them.

@@ -15,12 +15,7 @@ ExportSample export_sample(const FlightState& s, const RealReadings& r) {
   e.heading_true_deg = s.heading_deg;
   e.roll_deg = s.roll_deg;
   e.pitch_deg = s.pitch_deg;
-  e.ias_kt = r.ias_kt;
-  e.tas_kt = r.tas_kt;
-  e.mach = r.mach;
-  e.rpm = r.rpm_ind;
-  e.fuel_flow_kgph = r.fuel_flow_kgph;
-  e.fuel_kg = r.fuel_ind_kg;
+  e.readings = r;
   return e;
 }
 

@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 
 namespace gyropanel::interop {
 
@@ -40,18 +38,6 @@ std::string xml_escape(std::string_view text) {
     }
   }
   return out;
-}
-
-std::string trimmed_number(double value, int decimals) {
-  char buf[64];
-  const int written = std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  std::size_t n = written > 0 ? std::min(std::size_t(written), sizeof buf - 1) : 0;
-  if (std::memchr(buf, '.', n)) {
-    while (n > 0 && buf[n - 1] == '0') --n;
-    if (n > 0 && buf[n - 1] == '.') --n;
-  }
-  const std::string_view s(buf, n);
-  return s == "-0" ? std::string("0") : std::string(s);
 }
 
 std::vector<double> grid_sample_times(double duration_s, double every_s) {

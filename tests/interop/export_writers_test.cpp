@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "gyropanel/interop/export_flight.hpp"
+#include "gyropanel/interop/sample_columns.hpp"
 #include "support/acmi_reader.hpp"
 #include "support/geodesy_oracle.hpp"
 #include "support/gpsbabel.hpp"
@@ -45,12 +46,12 @@ ExportFlight test_flight(double every_s, std::int64_t start_ms = 1777627800000 /
     s.heading_true_deg = s.t_s < 300 ? -5 - s.t_s : 34.4;
     s.roll_deg = 25 * std::sin(s.t_s / 40);
     s.pitch_deg = 8 * std::cos(s.t_s / 50);
-    s.ias_kt = 95 + s.t_s / 100;
-    s.tas_kt = 100 + s.t_s / 100;
-    s.mach = 0.15;
-    s.rpm = 2400;
-    s.fuel_flow_kgph = 30;
-    s.fuel_kg = 150 - s.t_s / 120;
+    s.readings.ias_kt = 95 + s.t_s / 100;
+    s.readings.tas_kt = 100 + s.t_s / 100;
+    s.readings.mach = 0.15;
+    s.readings.rpm_ind = 2400;
+    s.readings.fuel_flow_kgph = 30;
+    s.readings.fuel_ind_kg = 150 - s.t_s / 120;
     f.samples.push_back(s);
   }
   for (int m : {1, 2}) {
@@ -101,11 +102,44 @@ TEST(XmlEscape, EscapesTheFiveCharactersAndDropsControlCharacters) {
   EXPECT_EQ(xml_escape("Zürich"), "Zürich");
 }
 
-TEST(TrimmedNumber, DropsTrailingZerosAndNegativeZero) {
-  EXPECT_EQ(trimmed_number(1.5000, 3), "1.5");
-  EXPECT_EQ(trimmed_number(2.0, 3), "2");
-  EXPECT_EQ(trimmed_number(-0.0001, 3), "0");
-  EXPECT_EQ(trimmed_number(-12.25, 1), "-12.2");  // printf's rounding (to even on the binary value)
+TEST(SampleColumns, TrimmedCellsDropTrailingZerosAndNegativeZero) {
+  const auto cell = [](double v, int decimals) {
+    std::string out;
+    append_number(out, ColumnFormat::Trimmed, decimals, v);
+    return out;
+  };
+  EXPECT_EQ(cell(1.5000, 3), "1.5");
+  EXPECT_EQ(cell(2.0, 3), "2");
+  EXPECT_EQ(cell(-0.0001, 3), "0");
+  EXPECT_EQ(cell(-12.25, 1), "-12.2");  // printf's rounding (to even on the binary value)
+}
+
+TEST(SampleColumns, FixedAndIntegerCellsKeepPrintfsDigits) {
+  std::string out;
+  append_number(out, ColumnFormat::Fixed, 3, 2.0);
+  out += ' ';
+  append_number(out, ColumnFormat::Fixed, 6, -0.0);
+  out += ' ';
+  append_number(out, ColumnFormat::Integer, 0, 7.0);
+  EXPECT_EQ(out, "2.000 -0.000000 7");  // %.3f, %.6f (with its -0) and %d, as the trace had
+}
+
+struct Pair {
+  double a, b;
+};
+
+TEST(SampleColumns, AColumnAddedToTheTableAppearsInTheHeaderAndInEveryRow) {
+  static constexpr Column<Pair> kTwo[] = {
+      {"a_m", "m", ColumnFormat::Fixed, 1, [](const Pair& p) { return p.a; }},
+      {"b_s", "s", ColumnFormat::Trimmed, 2, [](const Pair& p) { return p.b; }},
+  };
+  static constexpr Column<Pair> kOneMore[] = {
+      {"sum", "", ColumnFormat::Integer, 0, [](const Pair& p) { return p.a + p.b; }},
+  };
+  EXPECT_EQ(column_header<Pair>({kTwo}), "a_m,b_s");
+  EXPECT_EQ(column_row<Pair>({kTwo}, {1.25, 2.5}), "1.2,2.5");
+  EXPECT_EQ(column_header<Pair>({kTwo, kOneMore}, '|'), "a_m|b_s|sum");
+  EXPECT_EQ(column_row<Pair>({kTwo, kOneMore}, {1.25, 2.5}, '|'), "1.2|2.5|4");
 }
 
 TEST(SampleTimes, GridPlusTheEndAndWholeUtcSecondsForIgc) {
@@ -283,12 +317,13 @@ TEST(AcmiWriter, ReadsBackWithTheFormatsConventions) {
     EXPECT_NEAR(a.roll_deg, s.roll_deg, 0.0006);
     EXPECT_NEAR(a.pitch_deg, s.pitch_deg, 0.0006);
     EXPECT_NEAR(a.yaw_deg, std::fmod(s.heading_true_deg + 720, 360), 0.0006);
-    EXPECT_NEAR(std::stod(a.properties.at("IAS")), s.ias_kt * 1852 / 3600, 0.0006);
-    EXPECT_NEAR(std::stod(a.properties.at("TAS")), s.tas_kt * 1852 / 3600, 0.0006);
-    EXPECT_NEAR(std::stod(a.properties.at("Mach")), s.mach, 1e-4);
-    EXPECT_NEAR(std::stod(a.properties.at("EngineRPM")), s.rpm, 0.05);
-    EXPECT_NEAR(std::stod(a.properties.at("FuelWeight")), s.fuel_kg, 0.0006);
-    EXPECT_NEAR(std::stod(a.properties.at("FuelFlowWeight")), s.fuel_flow_kgph, 0.0006);
+    const RealReadings& r = s.readings;
+    EXPECT_NEAR(std::stod(a.properties.at("IAS")), r.ias_kt * 1852 / 3600, 0.0006);
+    EXPECT_NEAR(std::stod(a.properties.at("TAS")), r.tas_kt * 1852 / 3600, 0.0006);
+    EXPECT_NEAR(std::stod(a.properties.at("Mach")), r.mach, 1e-4);
+    EXPECT_NEAR(std::stod(a.properties.at("EngineRPM")), r.rpm_ind, 0.05);
+    EXPECT_NEAR(std::stod(a.properties.at("FuelWeight")), r.fuel_ind_kg, 0.0006);
+    EXPECT_NEAR(std::stod(a.properties.at("FuelFlowWeight")), r.fuel_flow_kgph, 0.0006);
   }
   EXPECT_GT(states[40].roll_deg, 0);  // the test flight rolls right first, then left
   EXPECT_LT(states[300].roll_deg, 0);

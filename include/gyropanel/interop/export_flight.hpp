@@ -1,6 +1,6 @@
 #pragma once
 // A computed flight as the exporters see it: plain samples in the local frame (x north, y east,
-// z up from the field) with the instrument values the formats carry, the maneuver starts, and
+// z up from the field) with the instruments' readings, the maneuver starts, and
 // the settings that place it on the Earth and in time. Built by `gyropanel export` (and the
 // window's File -> Export); each format's writer is a pure function of it (docs/interop.md).
 #include <cstdint>
@@ -10,6 +10,7 @@
 
 #include "gyropanel/interop/local_frame.hpp"
 #include "gyropanel/model/flight_settings.hpp"
+#include "gyropanel/model/instrument_readings.hpp"
 
 namespace gyropanel::interop {
 
@@ -20,10 +21,7 @@ struct ExportSample {
   double heading_true_deg = 0.0;  // clockwise from true north, not wrapped
   double roll_deg = 0.0;          // + right wing down
   double pitch_deg = 0.0;         // + nose up
-  double ias_kt = 0.0, tas_kt = 0.0, mach = 0.0;
-  double rpm = 0.0;
-  double fuel_flow_kgph = 0.0;
-  double fuel_kg = 0.0;  // total in the tanks
+  RealReadings readings;          // what the instruments show, in the chosen mode
 };
 
 // Where maneuver `maneuver` (1-based, as in the table) begins, with the table's note.
@@ -57,8 +55,6 @@ std::string utc_text_of(const FlightSettings& settings, double t_s);
 // Text for XML character data and attribute values: & < > " ' escaped, and the control
 // characters XML 1.0 forbids replaced by spaces.
 std::string xml_escape(std::string_view text);
-// A number with up to `decimals` decimals, trailing zeros (and a trailing '.') removed.
-std::string trimmed_number(double value, int decimals);
 
 // The formats, each a pure function of the flight (docs/interop.md has what each writes).
 std::string write_gpx(const ExportFlight& flight);
