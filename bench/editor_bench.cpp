@@ -19,6 +19,7 @@ namespace {
 
 using namespace gyropanel;
 using namespace gyropanel::app;
+using gyropanel::render::build_view_data;
 using namespace std::chrono_literals;
 
 struct Fixture {

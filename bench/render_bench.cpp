@@ -27,7 +27,7 @@ const app::FlightSession& session() {
 
 void panel_frames(benchmark::State& state, bool cached) {
   const int w = 1280, h = 800;
-  app::OffscreenRenderer r(w, h);
+  render::OffscreenRenderer r(w, h);
   r.painter().cache().enabled = cached;
   const auto& s = session();
   const auto layout = gauges::layout_panel(ImVec2(0, 0), ImVec2(float(w), float(h)), int(s.profile().tanks.size()));

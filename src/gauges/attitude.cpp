@@ -136,4 +136,8 @@ void draw_attitude(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& rea
   draw_attitude_indicators(dl, c, r, reading, style);
 }
 
+void draw_attitude_flags(ImDrawList* dl, ImVec2 c, float r, const RealReadings& readings, const GaugeStyle& style) {
+  if (readings.ai_caged) draw_flag(dl, style, ImVec2(c.x, c.y - r * 0.40f), flag_size_px(r), "CAGED");
+}
+
 }  // namespace gyropanel::gauges

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "gyropanel/model/units.hpp"
 
@@ -180,53 +181,71 @@ void draw_slot_face(ImDrawList* dl, const Slot& s, ImVec2 off, const GaugeStyle&
   }
 }
 
-void draw_slot_indicators(ImDrawList* dl, const Slot& s, const GaugeStyle& style,
-                          const PanelData& data) {
-  const Readings& rd = data.readings;
-  const PanelStatus& st = data.status;
+CompassReading compass_dial(const RealReadings& rd) { return read_compass(rd.compass_ind_deg); }
+
+AttitudeReading attitude_dial(const RealReadings& rd) { return {rd.ai_roll_deg, rd.ai_pitch_deg}; }
+
+TurnSlipReading turn_slip_dial(const RealReadings& rd) {
+  // The needle as the seed reads a turn rate (no lateral force: the ball is the reading's own).
+  TurnSlipReading ts = read_turn_slip(rd.turn_ind_dps, 0.0, 1.0);
+  ts.ball = rd.ball_ind;
+  return ts;
+}
+
+double altimeter_dial_m(const RealReadings& rd) { return units::ft_to_m(rd.altimeter_ft); }
+
+double vsi_dial_mps(const RealReadings& rd) { return units::ft_to_m(rd.vsi_ind_fpm) / 60.0; }
+
+double window_value(const PanelData& data, double value) {
+  return data.mode == InstrumentMode::Real ? value : std::numeric_limits<double>::quiet_NaN();
+}
+
+void draw_slot_indicators(ImDrawList* dl, const Slot& s, const GaugeStyle& style, const PanelData& data) {
+  const RealReadings& rd = data.readings;
   const ImVec2 c = s.centre;
   const float r = s.radius;
-  const float flag_px = r * 0.11f;
   switch (s.id) {
-    case InstrumentId::Compass: draw_compass_indicators(dl, c, r, rd.compass, style); break;
+    case InstrumentId::Compass: draw_compass_indicators(dl, c, r, compass_dial(rd), style); break;
     case InstrumentId::Attitude:
-      draw_attitude_indicators(dl, c, r, rd.attitude, style);
-      if (st.ai_caged) draw_flag(dl, style, ImVec2(c.x, c.y - r * 0.40f), flag_px, "CAGED");
+      draw_attitude_indicators(dl, c, r, attitude_dial(rd), style);
+      draw_attitude_flags(dl, c, r, rd, style);
       break;
     case InstrumentId::TurnSlip:
-      draw_turn_slip_indicators(dl, c, r, rd.turn_slip, style);
-      if (st.turn_off_flag) draw_flag(dl, style, ImVec2(c.x - r * 0.45f, c.y + r * 0.18f), flag_px, "OFF");
+      draw_turn_slip_indicators(dl, c, r, turn_slip_dial(rd), style);
+      draw_turn_slip_flags(dl, c, r, rd, style);
       break;
     case InstrumentId::Rpm:
-      draw_rpm_indicators(dl, c, r, rd.rpm, style);
-      if (st.engine_stopped) draw_flag(dl, style, ImVec2(c.x, c.y - r * 0.40f), flag_px, "NO FUEL");
+      draw_rpm_indicators(dl, c, r, rd.rpm_ind, style);
+      draw_rpm_flags(dl, c, r, rd, style);
       break;
-    case InstrumentId::Altimeter:
-      draw_altimeter_indicators(dl, c, r, rd.altimeter, rd.altitude_m, style);
-      draw_altimeter_kollsman_window(dl, c, r, st.kollsman_hpa, style);
+    case InstrumentId::Altimeter: {
+      const double altitude_m = altimeter_dial_m(rd);
+      draw_altimeter_indicators(dl, c, r, read_altimeter(altitude_m), altitude_m, style);
+      draw_altimeter_kollsman_window(dl, c, r, window_value(data, rd.kollsman_hpa), style);
       break;
-    case InstrumentId::Vsi:
-      draw_vsi_indicators(dl, c, r, rd.vsi_fpm, rd.vertical_speed_mps, style);
-      break;
+    }
+    case InstrumentId::Vsi: draw_vsi_indicators(dl, c, r, rd.vsi_ind_fpm, vsi_dial_mps(rd), style); break;
     case InstrumentId::Airspeed:
-      draw_airspeed_indicators(dl, c, r, rd.airspeed_kt, style);
-      draw_airspeed_tas_window(dl, c, r, st.tas_kt, style);
+      draw_airspeed_indicators(dl, c, r, rd.ias_kt, style);
+      draw_airspeed_tas_window(dl, c, r, window_value(data, rd.tas_kt), style);
       break;
     case InstrumentId::Mach: draw_mach_indicators(dl, c, r, rd.mach, style); break;
     case InstrumentId::Fuel: {
       const auto i = std::size_t(std::clamp(s.index, 0, kMaxTanks - 1));
-      draw_fuel_indicators(dl, c, r, rd.fuel_kg[i], rd.fuel_capacity_kg[i], style);
+      draw_fuel_indicators(dl, c, r, rd.tank_fuel_kg[i], data.tank_capacity_kg[i], style);
       break;
     }
-    case InstrumentId::Temperature: draw_temperature_indicators(dl, s.min, s.max, rd.oat_c, style); break;
-    case InstrumentId::Pressure: draw_pressure_indicators(dl, s.min, s.max, rd.pressure_hpa, style); break;
+    case InstrumentId::Temperature: draw_temperature_indicators(dl, s.min, s.max, rd.oat_ind_c, style); break;
+    case InstrumentId::Pressure:
+      draw_pressure_indicators(dl, s.min, s.max, rd.static_pressure_hpa, style);
+      break;
     case InstrumentId::Clock:
       draw_clock_indicators(dl, c, r, data.clock, style);
       text_centred(dl, style, r * 0.085f, ImVec2(c.x, c.y - r * 0.47f), colour::kMarkDim,
-                   st.mode == InstrumentMode::Real ? "REAL" : "IDEAL");
+                   data.mode == InstrumentMode::Real ? "REAL" : "IDEAL");
       break;
     case InstrumentId::HeadingIndicator:
-      draw_heading_indicator_indicators(dl, c, r, st.heading_indicator_deg, style);
+      draw_heading_indicator_indicators(dl, c, r, rd.heading_ind_deg, style);
       break;
   }
 }
@@ -246,12 +265,14 @@ void draw_panel(ImDrawList* dl, const PanelLayout& layout, const PanelData& data
   for (const Slot& s : layout.slots) draw_slot_indicators(dl, s, style, data);
 }
 
-PanelData panel_data_at(const Trajectory& trajectory, double t_s) {
+namespace {
+
+// The clock and the tanks: what the panel shows that is not an instrument's reading.
+PanelData panel_frame_at(const Trajectory& trajectory, double t_s) {
   PanelData d;
   const FlightState state = trajectory.state_at(t_s);
   const FlightPlan& plan = trajectory.plan();
   const AircraftProfile& profile = trajectory.profile();
-  d.readings = read_instruments(state, profile);
   d.clock.t_s = state.t_s;
   d.clock.duration_s = trajectory.duration_s();
   d.clock.maneuver = state.maneuver;
@@ -259,42 +280,25 @@ PanelData panel_data_at(const Trajectory& trajectory, double t_s) {
   const auto& ms = plan.maneuvers;
   if (state.maneuver >= 0 && std::size_t(state.maneuver) < ms.size())
     d.clock.note = ms[std::size_t(state.maneuver)].note;
-  for (std::size_t i = 0; i < profile.tanks.size() && i < d.tank_names.size(); ++i)
+  for (std::size_t i = 0; i < profile.tanks.size() && i < d.tank_names.size(); ++i) {
     d.tank_names[i] = profile.tanks[i].name;
-  d.status.heading_indicator_deg = d.readings.compass.heading_deg;
+    d.tank_capacity_kg[i] = profile.tanks[i].capacity_kg;
+  }
+  return d;
+}
+
+}  // namespace
+
+PanelData panel_data_at(const Trajectory& trajectory, double t_s) {
+  PanelData d = panel_frame_at(trajectory, t_s);
+  d.readings = ideal_readings(trajectory, FlightEnvironment{}, t_s);
   return d;
 }
 
 PanelData panel_data_at(RealInstruments& instruments, double t_s) {
-  PanelData d = panel_data_at(instruments.trajectory(), t_s);
-  d.status.mode = instruments.mode();
-  if (instruments.mode() == InstrumentMode::Ideal) return d;
-  const RealReadings real = instruments.readings_at(t_s);
-  Readings& rd = d.readings;
-  rd.compass = read_compass(real.compass_ind_deg);
-  rd.attitude = {real.ai_roll_deg, real.ai_pitch_deg};
-  rd.turn_slip.turn_rate_std = real.turn_ind_dps / kStandardRateDps;
-  rd.turn_slip.needle_deg = std::clamp(rd.turn_slip.turn_rate_std, -kTurnNeedleMaxStdRate, kTurnNeedleMaxStdRate) *
-                            kStandardRateNeedleDeg;
-  rd.turn_slip.ball = real.ball_ind;
-  rd.rpm = real.rpm_ind;
-  rd.altitude_m = units::ft_to_m(real.altimeter_ft);
-  rd.altimeter = read_altimeter(rd.altitude_m);
-  rd.vsi_fpm = real.vsi_ind_fpm;
-  rd.vertical_speed_mps = units::ft_to_m(real.vsi_ind_fpm) / 60.0;
-  rd.airspeed_kt = real.ias_kt;
-  rd.airspeed_kmh = units::mps_to_kmh(units::kt_to_mps(real.ias_kt));
-  rd.mach = real.mach;
-  for (int i = 0; i < rd.tank_count && i < kMaxTanks; ++i) rd.fuel_kg[std::size_t(i)] = real.tank_fuel_kg[std::size_t(i)];
-  rd.oat_c = real.oat_ind_c;
-  rd.pressure_hpa = real.static_pressure_hpa;
-  PanelStatus& st = d.status;
-  st.heading_indicator_deg = real.heading_ind_deg;
-  st.tas_kt = real.tas_kt;
-  st.kollsman_hpa = real.kollsman_hpa;
-  st.engine_stopped = real.engine_stopped;
-  st.ai_caged = real.ai_caged;
-  st.turn_off_flag = real.turn_off_flag;
+  PanelData d = panel_frame_at(instruments.trajectory(), t_s);
+  d.mode = instruments.mode();
+  d.readings = instruments.readings_at(t_s);
   return d;
 }
 

@@ -40,4 +40,8 @@ void draw_rpm(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& s
   draw_rpm_indicators(dl, c, r, rpm, style);
 }
 
+void draw_rpm_flags(ImDrawList* dl, ImVec2 c, float r, const RealReadings& readings, const GaugeStyle& style) {
+  if (readings.engine_stopped) draw_flag(dl, style, ImVec2(c.x, c.y - r * 0.40f), flag_size_px(r), "NO FUEL");
+}
+
 }  // namespace gyropanel::gauges

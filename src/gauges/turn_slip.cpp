@@ -96,4 +96,8 @@ void draw_turn_slip(ImDrawList* dl, ImVec2 c, float r, const TurnSlipReading& re
   draw_turn_slip_indicators(dl, c, r, reading, style);
 }
 
+void draw_turn_slip_flags(ImDrawList* dl, ImVec2 c, float r, const RealReadings& readings, const GaugeStyle& style) {
+  if (readings.turn_off_flag) draw_flag(dl, style, ImVec2(c.x - r * 0.45f, c.y + r * 0.18f), flag_size_px(r), "OFF");
+}
+
 }  // namespace gyropanel::gauges

@@ -19,5 +19,5 @@ GYROPANEL_EXPORT int gyropanel_gui_run_cockpit(const gyropanel::cli::CockpitRequ
 }
 
 GYROPANEL_EXPORT int gyropanel_gui_run_render(const gyropanel::cli::RenderRequest* request) {
-  return gyropanel::app::run_render(*request);
+  return gyropanel::render::run_render(*request);
 }

@@ -5,7 +5,7 @@
 
 #include "gyropanel/model/convergence.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::render {
 
 namespace {
 struct Named {
@@ -43,11 +43,11 @@ ViewData make_view_data(const Trajectory& trajectory) {
   return ViewData{views::make_flight_series(trajectory), views::make_path_data(trajectory)};
 }
 
-std::shared_ptr<const TrajectoryViews> build_view_data(const Trajectory& trajectory) {
+std::shared_ptr<const app::TrajectoryViews> build_view_data(const Trajectory& trajectory) {
   return std::make_shared<const ViewData>(make_view_data(trajectory));
 }
 
-const ViewData* view_data_of(const FlightSession& session) {
+const ViewData* view_data_of(const app::FlightSession& session) {
   return static_cast<const ViewData*>(session.views.get());
 }
 
@@ -104,4 +104,4 @@ void draw_analysis_view(ImDrawList* dl, ImVec2 min, ImVec2 max, AnalysisView vie
   }
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::render

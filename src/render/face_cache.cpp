@@ -6,7 +6,7 @@
 #include <imgui.h>
 #include <imgui_impl_sdlrenderer.h>
 
-namespace gyropanel::app {
+namespace gyropanel::render {
 
 SdlFaceCache::~SdlFaceCache() { clear(); }
 
@@ -98,4 +98,4 @@ void SdlFaceCache::draw_face(ImDrawList* dl, const gauges::Slot& slot, const std
   queue_blit(dl, tex, slot);
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::render

@@ -7,7 +7,7 @@
 
 #include <imgui_impl_sdlrenderer.h>
 
-namespace gyropanel::app {
+namespace gyropanel::render {
 
 namespace {
 // ASCII, the degree sign and the multiplication sign: all the panel writes.
@@ -77,4 +77,4 @@ bool FontManager::ensure(float ui_px, float lo_px, float hi_px, bool backend_rea
   return true;
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::render

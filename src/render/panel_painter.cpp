@@ -10,7 +10,7 @@
 #include <imgui_impl_sdlrenderer.h>
 #include <stb_image_write.h>
 
-namespace gyropanel::app {
+namespace gyropanel::render {
 
 void PanelPainter::prepare(const gauges::PanelLayout& layout, float ui_px, bool backend_ready) {
   float lo = 0, hi = 0;
@@ -112,7 +112,7 @@ Image OffscreenRenderer::read() const {
 }
 
 bool OffscreenRenderer::write_png(const std::string& path, std::string* error) const {
-  return app::write_png(path, read(), error);
+  return render::write_png(path, read(), error);
 }
 
 bool write_png(const std::string& path, const Image& image, std::string* error) {
@@ -124,4 +124,4 @@ bool write_png(const std::string& path, const Image& image, std::string* error) 
   return true;
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::render

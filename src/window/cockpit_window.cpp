@@ -193,7 +193,7 @@ int open_window(Cockpit& app, FrameLoop& loop) {
   ImGui::StyleColorsDark();
   ImGui_ImplSDL2_InitForSDLRenderer(app.display.window);
   ImGui_ImplSDLRenderer_Init(app.display.renderer);
-  app.display.painter = std::make_unique<PanelPainter>(app.display.renderer);
+  app.display.painter = std::make_unique<render::PanelPainter>(app.display.renderer);
   app.display.ui_scale = display_scale(app.display.window);
   ImGui::GetStyle().ScaleAllSizes(app.display.ui_scale);
 

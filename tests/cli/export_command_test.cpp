@@ -182,7 +182,7 @@ TEST_F(ExportCommand, CsvIsTheTraceWithLatitudeLongitudeAndAltitude) {
   }
 }
 
-TEST_F(ExportCommand, OptionsOverTheTablesSettings) {
+TEST_F(ExportCommand, OptionsGoOverTheTablesSettings) {
   if (!have_gpsbabel()) GTEST_SKIP() << "gpsbabel is not installed";
   const ProcessResult r =
       export_to("gpx", dir / "f.gpx", "--every 30 --origin 47.26,11.35,581 --start 2027-01-02T03:04:05Z");

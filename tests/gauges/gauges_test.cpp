@@ -24,7 +24,7 @@ TEST(DialGeometry, ValueAngleIsLinearAndClamped) {
   EXPECT_FLOAT_EQ(value_angle(1e9, 0, 100, -135, 135), 135.0f);
 }
 
-TEST(DialGeometry, NiceSteps) {
+TEST(DialGeometry, NiceStepsAreOneTwoOrFiveTimesAPowerOfTen) {
   EXPECT_DOUBLE_EQ(nice_step(200, 9), 25.0);
   EXPECT_DOUBLE_EQ(nice_step(0.5, 5), 0.1);
   EXPECT_DOUBLE_EQ(nice_step(3000, 4), 1000.0);
@@ -46,7 +46,7 @@ TEST(TurnSlip, BallMovesRightForPositiveAndStopsAtTheTubeEnds) {
   EXPECT_LT(a + t.ball_radius / t.radius * 180.0f / 3.14159265f, t.half_angle + 1e-3f);
 }
 
-TEST(Clock, Formats) {
+TEST(Clock, FormatsMinutesAndSecondsThenHoursPastAnHour) {
   EXPECT_EQ(format_clock(0), "00:00");
   EXPECT_EQ(format_clock(754.9), "12:34");
   EXPECT_EQ(format_clock(3723), "1:02:03");
@@ -94,7 +94,7 @@ TEST(Layout, PanelKeepsItsShapeAndPlacesThePaperArrangement) {
   EXPECT_GT(find(InstrumentId::Pressure).min.y, find(InstrumentId::Temperature).max.y);
 }
 
-TEST(FaceKey, ChangesWithUnitsAndSizeOnly) {
+TEST(FaceKey, ChangesWithUnitsAndSizeButNotWithTheReadings) {
   const auto a = layout_panel(ImVec2(0, 0), ImVec2(1280, 800), 3);
   const auto b = layout_panel(ImVec2(0, 0), ImVec2(1000, 625), 3);
   PanelData d;
@@ -103,7 +103,7 @@ TEST(FaceKey, ChangesWithUnitsAndSizeOnly) {
   EXPECT_EQ(face_key(a.slots[0], aviation, d), face_key(a.slots[0], aviation, d));
   EXPECT_NE(face_key(a.slots[0], aviation, d), face_key(a.slots[0], si, d));
   EXPECT_NE(face_key(a.slots[0], aviation, d), face_key(b.slots[0], aviation, d));
-  d.readings.rpm = 2500;  // readings are not part of a face
+  d.readings.rpm_ind = 2500;  // readings are not part of a face
   EXPECT_EQ(face_key(a.slots[0], aviation, PanelData{}), face_key(a.slots[0], aviation, d));
 }
 

@@ -12,33 +12,36 @@ namespace {
 
 gauges::PanelData sample_data() {
   gauges::PanelData d;
-  d.readings.compass = read_compass(123);
-  d.readings.attitude = {20, 5};
-  d.readings.turn_slip = read_turn_slip(2, 0.5, 9.8);
-  d.readings.rpm = 2100;
-  d.readings.altimeter = read_altimeter(1234);
-  d.readings.airspeed_kt = 95;
+  d.readings.compass_ind_deg = 123;
+  d.readings.heading_ind_deg = 121;
+  d.readings.ai_roll_deg = 20;
+  d.readings.ai_pitch_deg = 5;
+  d.readings.turn_ind_dps = 2;
+  d.readings.ball_ind = -0.35;
+  d.readings.rpm_ind = 2100;
+  d.readings.altimeter_ft = 1234 / 0.3048;
+  d.readings.ias_kt = 95;
   d.readings.mach = 0.15;
   d.readings.tank_count = 3;
   for (int i = 0; i < 3; ++i) {
-    d.readings.fuel_kg[std::size_t(i)] = 30 + i;
-    d.readings.fuel_capacity_kg[std::size_t(i)] = 60;
+    d.readings.tank_fuel_kg[std::size_t(i)] = 30 + i;
+    d.tank_capacity_kg[std::size_t(i)] = 60;
     d.tank_names[std::size_t(i)] = "tank" + std::to_string(i);
   }
-  d.readings.oat_c = 4;
-  d.readings.pressure_hpa = 870;
+  d.readings.oat_ind_c = 4;
+  d.readings.static_pressure_hpa = 870;
   d.clock = {754, 3000, 4, 7, "a turn"};
   return d;
 }
 
 TEST(FaceCache, FacesAreDrawnOnceAndReused) {
-  app::OffscreenRenderer r(640, 400);
+  render::OffscreenRenderer r(640, 400);
   const auto layout = gauges::layout_panel(ImVec2(0, 0), ImVec2(640, 400), 3);
   r.render(layout, sample_data(), gauges::UnitSystem::Aviation, nullptr);
   const auto first = r.painter().cache().renders();
   EXPECT_EQ(first, layout.slots.size());
   auto d = sample_data();
-  d.readings.compass = read_compass(200);
+  d.readings.compass_ind_deg = 200;
   r.render(layout, d, gauges::UnitSystem::Aviation, nullptr);
   EXPECT_EQ(r.painter().cache().renders(), first);  // nothing redrawn for new readings
   // New units: new faces (the scales differ).
@@ -46,8 +49,8 @@ TEST(FaceCache, FacesAreDrawnOnceAndReused) {
   EXPECT_GT(r.painter().cache().renders(), first);
 }
 
-TEST(FaceCache, CachedFrameMatchesADirectlyDrawnOne) {
-  app::OffscreenRenderer cached(640, 400), direct(640, 400);
+TEST(FaceCache, ACachedFrameMatchesADirectlyDrawnOne) {
+  render::OffscreenRenderer cached(640, 400), direct(640, 400);
   direct.painter().cache().enabled = false;
   const auto layout = gauges::layout_panel(ImVec2(0, 0), ImVec2(640, 400), 3);
   for (int frame = 0; frame < 2; ++frame) {

@@ -24,7 +24,7 @@ class RenderCommand : public ::testing::Test {
   std::string dir_ = tmp_.path().string();
 };
 
-TEST_F(RenderCommand, PanelAtATimeWithoutADisplay) {
+TEST_F(RenderCommand, DrawsThePanelAtATimeWithoutADisplay) {
   const std::string out = dir_ + "/panel.png";
   const ProcessResult r = run_gyropanel("render " + flight1() + " --at 12:30 --out " + out + " --size 640x400");
   ASSERT_EQ(r.exit_status, 0) << r.all();

@@ -11,19 +11,19 @@ using gauges::InstrumentId;
 
 gauges::PanelData with_attitude(double roll, double pitch) {
   gauges::PanelData d;
-  d.readings.attitude.roll_deg = roll;
-  d.readings.attitude.pitch_deg = pitch;
+  d.readings.ai_roll_deg = roll;
+  d.readings.ai_pitch_deg = pitch;
   return d;
 }
 
 gauges::PanelData with_heading(double heading) {
   gauges::PanelData d;
-  d.readings.compass = read_compass(heading);
+  d.readings.compass_ind_deg = heading;
   return d;
 }
 
 // The first row (from the top) at column x where the sphere turns from sky to ground.
-int horizon_row(const app::Image& img, int x, int y0, int y1) {
+int horizon_row(const render::Image& img, int x, int y0, int y1) {
   for (int y = y0; y < y1; ++y)
     if (is_ground(img.at(x, y))) return y;
   return -1;
@@ -153,7 +153,7 @@ TEST(CompassProbe, SmallNeedlePointsOppositeTheNose) {
 }
 
 // The dial angle of the white thing crossing the circle of radius dist, by centroid.
-double white_angle(const app::Image& img, const Dial& d, float dist, float from, float to) {
+double white_angle(const render::Image& img, const Dial& d, float dist, float from, float to) {
   double sum = 0, n = 0;
   for (float a = from; a <= to; a += 0.25f)
     if (is_white(at_polar(img, d, dist, a))) {
@@ -165,7 +165,7 @@ double white_angle(const app::Image& img, const Dial& d, float dist, float from,
 
 TEST(TurnSlipProbe, NeedleOnTheStandardRateMarkAt3DegreesPerSecond) {
   gauges::PanelData data;
-  data.readings.turn_slip = read_turn_slip(3.0, 0.0, 9.80665);
+  data.readings.turn_ind_dps = 3.0;
   const auto img = render_instrument(InstrumentId::TurnSlip, data, 400, "turn-slip-standard-rate");
   const Dial d = dial_of(InstrumentId::TurnSlip);
   const double needle = white_angle(img, d, 0.45f * d.r, -70.0f, 70.0f);
@@ -177,7 +177,7 @@ TEST(TurnSlipProbe, NeedleOnTheStandardRateMarkAt3DegreesPerSecond) {
   EXPECT_NEAR(mark, kStandardRateNeedleDeg, 1.0);
   // Straight flight: the needle is vertical.
   gauges::PanelData straight;
-  straight.readings.turn_slip = read_turn_slip(0.0, 0.0, 9.80665);
+  straight.readings.turn_ind_dps = 0.0;
   const auto img0 = render_instrument(InstrumentId::TurnSlip, straight);
   EXPECT_NEAR(white_angle(img0, d, 0.45f * d.r, -70.0f, 70.0f), 0.0, 1.0);
 }
@@ -188,7 +188,7 @@ TEST(TurnSlipProbe, BallSitsWhereTheReadingSays) {
   const auto tube = gauges::ball_tube(c, d.r);
   for (double ball : {-1.0, 0.0, 0.6}) {
     gauges::PanelData data;
-    data.readings.turn_slip.ball = ball;
+    data.readings.ball_ind = ball;
     const auto img = render_instrument(InstrumentId::TurnSlip, data);
     const ImVec2 p = gauges::ball_position(tube, ball);
     const auto px = img.at(int(p.x), int(p.y));
@@ -212,7 +212,7 @@ TEST(RoundGaugeProbe, VsiNeedleAtNineOClockWhenLevel) {
 TEST(RoundGaugeProbe, AltimeterPointersForThreeThousandFeet) {
   const Dial d = dial_of(InstrumentId::Altimeter);
   gauges::PanelData data;
-  data.readings.altimeter = read_altimeter(3000.0 * 0.3048 + 250.0 * 0.3048);  // 3 250 ft
+  data.readings.altimeter_ft = 3250.0;
   const auto img = render_instrument(InstrumentId::Altimeter, data, 400, "altimeter-3250");
   // Long pointer at 250 ft = 90 degrees; the short one at 3 250 / 10 000 of a turn = 117.
   // (At 0.765 r: beyond the digits, inside the ticks.)
@@ -228,13 +228,13 @@ namespace {
 
 gauges::PanelData with_heading_indicator(double heading) {
   gauges::PanelData d;
-  d.status.heading_indicator_deg = heading;
+  d.readings.heading_ind_deg = heading;
   return d;
 }
 
 // White pixels (the cardinal letters; the other labels are dimmer) near dial angle `angle`
 // on the card's label circle.
-int white_near(const app::Image& img, const Dial& d, float dist, float angle) {
+int white_near(const render::Image& img, const Dial& d, float dist, float angle) {
   int n = 0;
   for (float a = angle - 8; a <= angle + 8; a += 0.5f)
     for (float dd = -0.06f; dd <= 0.06f; dd += 0.01f) n += is_white(at_polar(img, d, dist + dd * d.r, a)) ? 1 : 0;
@@ -261,12 +261,42 @@ TEST(HeadingIndicatorProbe, TheCardTurnsOppositeTheHeading) {
 TEST(FlagProbe, TheTurnCoordinatorShowsOffWithoutPower) {
   const Dial d = dial_of(gauges::InstrumentId::TurnSlip);
   gauges::PanelData powered, off;
-  off.status.turn_off_flag = true;
+  off.readings.turn_off_flag = true;
   const auto a = render_instrument(gauges::InstrumentId::TurnSlip, powered, 400);
   const auto b = render_instrument(gauges::InstrumentId::TurnSlip, off, 400);
   const int x = int(d.cx - 0.45f * d.r), y = int(d.cy + 0.18f * d.r);
   EXPECT_FALSE(is_red(a.at(x - int(0.08f * d.r), y)));
   EXPECT_TRUE(is_red(b.at(x - int(0.08f * d.r), y)));
+}
+
+// Red pixels where the attitude and RPM dials put their flags: a band across the dial at
+// 0.40 of its radius above the centre.
+int red_above_centre(const render::Image& img, const Dial& d) {
+  int n = 0;
+  for (int y = int(d.cy - 0.46f * d.r); y <= int(d.cy - 0.34f * d.r); ++y)
+    for (int x = int(d.cx - 0.3f * d.r); x <= int(d.cx + 0.3f * d.r); ++x) n += is_red(img.at(x, y)) ? 1 : 0;
+  return n;
+}
+
+TEST(FlagProbe, TheAttitudeIndicatorShowsCagedWhileItsKnobIsPulled) {
+  const Dial d = dial_of(gauges::InstrumentId::Attitude);
+  gauges::PanelData free, caged;
+  caged.readings.ai_caged = true;
+  const auto a = render_instrument(gauges::InstrumentId::Attitude, free, 400);
+  const auto b = render_instrument(gauges::InstrumentId::Attitude, caged, 400, "attitude-caged");
+  // The flag's red box, above the centre.
+  EXPECT_EQ(red_above_centre(a, d), 0);
+  EXPECT_GT(red_above_centre(b, d), 200);
+}
+
+TEST(FlagProbe, TheRpmDialShowsNoFuelOnceTheEngineStopped) {
+  const Dial d = dial_of(gauges::InstrumentId::Rpm);
+  gauges::PanelData running, stopped;
+  stopped.readings.engine_stopped = true;
+  const auto a = render_instrument(gauges::InstrumentId::Rpm, running, 400);
+  const auto b = render_instrument(gauges::InstrumentId::Rpm, stopped, 400, "rpm-no-fuel");
+  EXPECT_EQ(red_above_centre(a, d), 0);
+  EXPECT_GT(red_above_centre(b, d), 200);
 }
 
 }  // namespace

@@ -20,7 +20,7 @@
 #include "support/test_support.hpp"
 #include "support/temp_dir.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::render {
 namespace {
 
 namespace fs = std::filesystem;
@@ -192,9 +192,9 @@ TEST(RenderViewPixels, ConvergenceHasItsThreePlotsAndTheExactReference) {
 }
 
 }  // namespace
-}  // namespace gyropanel::app
+}  // namespace gyropanel::render
 
-namespace gyropanel::app {
+namespace gyropanel::render {
 namespace {
 
 bool is_recorded_colour(Image::Rgb p) { return p.r >= 60 && p.r <= 110 && p.g >= 190 && p.b >= 210; }
@@ -258,4 +258,4 @@ TEST_F(RenderView, AMissingRecordedTrackIsAWarningAndThePathIsDrawn) {
 }
 
 }  // namespace
-}  // namespace gyropanel::app
+}  // namespace gyropanel::render

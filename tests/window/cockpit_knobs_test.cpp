@@ -77,7 +77,15 @@ class CockpitKnobs : public testing::Test {
     ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
     frames(1);
   }
-  gauges::PanelStatus status() { return panel().status; }
+  struct Status {  // what the knobs change, as the panel draws it
+    double kollsman_hpa;
+    bool ai_caged;
+    InstrumentMode mode;
+  };
+  Status status() {
+    const gauges::PanelData p = panel();
+    return {p.readings.kollsman_hpa, p.readings.ai_caged, p.mode};
+  }
   gauges::PanelData panel() { return gauges::panel_data_at(*app_.replay.session->instruments, app_.replay.clock.time()); }
   RealReadings readings(double t_s) { return app_.replay.session->instruments->readings_at(t_s); }
 

@@ -353,7 +353,7 @@ TEST_F(CockpitWindow, AJumpToAManeuverShowsThatManeuver) {
 TEST_F(CockpitWindow, ADisplayChangeWithANewDpiRedrawsTheFacesOnceAtTheNewScale) {
   open();
   frames(3);
-  SdlFaceCache& cache = app_.display.painter->cache();
+  render::SdlFaceCache& cache = app_.display.painter->cache();
   const std::size_t faces = cache.size();
   ASSERT_GE(faces, 12u);  // every instrument of the panel
   const std::uint64_t drawn = cache.renders();
@@ -381,7 +381,7 @@ TEST_F(CockpitWindow, ADisplayChangeWithANewDpiRedrawsTheFacesOnceAtTheNewScale)
 TEST_F(CockpitWindow, AResizeRedrawsTheFacesOnce) {
   open();
   frames(3);
-  SdlFaceCache& cache = app_.display.painter->cache();
+  render::SdlFaceCache& cache = app_.display.painter->cache();
   const std::uint64_t drawn = cache.renders();
   SDL_SetWindowSize(app_.display.window, 900, 640);
   frames(2);

@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "gyropanel/gauges/gauge_common.hpp"
+#include "gyropanel/model/instrument_readings.hpp"
 #include "gyropanel/model/instruments.hpp"
 
 namespace gyropanel::gauges {
@@ -26,6 +27,8 @@ void draw_attitude_indicators(ImDrawList* dl, ImVec2 c, float r, const AttitudeR
                               const GaugeStyle& style);
 void draw_attitude(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& reading,
                    const GaugeStyle& style);
+// The CAGED flag while the readings say the gyro is caged.
+void draw_attitude_flags(ImDrawList* dl, ImVec2 c, float r, const RealReadings& readings, const GaugeStyle& style);
 // Radius of the moving sky/ground sphere inside the roll-scale ring.
 inline float attitude_sphere_radius(float r) { return r * 0.70f; }
 
@@ -36,6 +39,8 @@ void draw_turn_slip_indicators(ImDrawList* dl, ImVec2 c, float r, const TurnSlip
                                const GaugeStyle& style);
 void draw_turn_slip(ImDrawList* dl, ImVec2 c, float r, const TurnSlipReading& reading,
                     const GaugeStyle& style);
+// The OFF flag while the readings say the turn coordinator has no power.
+void draw_turn_slip_flags(ImDrawList* dl, ImVec2 c, float r, const RealReadings& readings, const GaugeStyle& style);
 // Geometry shared with the tests: the turn needle's tip radius and the ball tube's arc.
 inline float turn_needle_length(float r) { return r * 0.70f; }
 inline float turn_scale_radius(float r) { return face_radius(r) * 0.97f; }
@@ -56,13 +61,17 @@ void draw_heading_indicator_indicators(ImDrawList* dl, ImVec2 c, float r, double
 void draw_heading_indicator(ImDrawList* dl, ImVec2 c, float r, double heading_deg, const GaugeStyle& style);
 
 // What a real instrument shows beyond its pointer: a flag or a window. A NaN window is not
-// drawn (the seed's ideal dials have none).
+// drawn (the seed's ideal dials have none). Each instrument draws its own flags
+// (draw_<name>_flags) from the readings, at flag_size_px of its radius.
 void draw_flag(ImDrawList* dl, const GaugeStyle& style, ImVec2 centre, float size_px, const char* text);
+inline float flag_size_px(float r) { return r * 0.11f; }
 
 // RPM (section 5): 5 main divisions, 5 subdivisions each.
 void draw_rpm_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
 void draw_rpm_indicators(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& style);
 void draw_rpm(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& style);
+// The NO FUEL flag once the readings say the engine stopped with the tanks dry.
+void draw_rpm_flags(ImDrawList* dl, ImVec2 c, float r, const RealReadings& readings, const GaugeStyle& style);
 
 // Altimeter: three pointers (100s, 1 000s, 10 000s of feet; of metres in SI).
 void draw_altimeter_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);

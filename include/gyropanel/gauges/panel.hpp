@@ -4,7 +4,6 @@
 // attitude, Mach) plus the flight clock, and the face cache interface.
 #include <array>
 #include <functional>
-#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -49,30 +48,31 @@ PanelLayout layout_panel(ImVec2 min, ImVec2 max, int tank_count);
 // One instrument centred and filling [min, max] (Fuel: every tank side by side).
 PanelLayout layout_single(InstrumentId id, ImVec2 min, ImVec2 max, int tank_count);
 
-// What the panel shows beyond the seed's readings: the heading indicator, the windows and
-// flags of the real instruments, and which model is shown.
-struct PanelStatus {
-  InstrumentMode mode = InstrumentMode::Ideal;
-  double heading_indicator_deg = 0.0;
-  double tas_kt = std::numeric_limits<double>::quiet_NaN();        // the airspeed's TAS window
-  double kollsman_hpa = std::numeric_limits<double>::quiet_NaN();  // the altimeter's setting window
-  bool engine_stopped = false;  // the tanks ran dry
-  bool ai_caged = false;
-  bool turn_off_flag = false;   // the turn coordinator has no power
-};
-
+// What the panel draws at a time: the instruments' readings in the mode shown (the one readings
+// type, both modes), the flight clock, and the tanks' names and capacities from the profile.
 struct PanelData {
-  Readings readings;
+  RealReadings readings;
+  InstrumentMode mode = InstrumentMode::Ideal;  // the seed's dials have no windows: drawn in Real only
   ClockReading clock;
   std::array<std::string, kMaxTanks> tank_names;
-  PanelStatus status;
+  std::array<double, kMaxTanks> tank_capacity_kg{};
 };
-// The panel's data at t (clamped to the flight): the seed's ideal instruments, read from the
-// flight's state; the heading indicator shows the compass heading.
+// The panel's data at t (clamped to the flight): the seed's ideal instruments
+// (ideal_readings, with no failures and the standard day's windows).
 PanelData panel_data_at(const Trajectory& trajectory, double t_s);
-// The panel's data from the flight's instruments: in ideal mode exactly the above, in real
-// mode what the modelled instruments read (moves the instruments' cursor: one thread only).
+// The panel's data from the flight's instruments, in their mode (moves the instruments'
+// cursor: one thread only).
 PanelData panel_data_at(RealInstruments& instruments, double t_s);
+
+// What each dial draws, derived from the readings: the one place the panel turns readings
+// into the dials' own structs.
+CompassReading compass_dial(const RealReadings& readings);
+AttitudeReading attitude_dial(const RealReadings& readings);
+TurnSlipReading turn_slip_dial(const RealReadings& readings);
+double altimeter_dial_m(const RealReadings& readings);      // the altimeter's reading in metres
+double vsi_dial_mps(const RealReadings& readings);          // the VSI's reading in m/s
+// A window's value (TAS, Kollsman): NaN, so not drawn, on the seed's ideal dials.
+double window_value(const PanelData& data, double value);
 
 // Caches dial faces. draw_face() must put the face of slot into dl: from its store when it
 // has the face for this key, otherwise by calling draw (which draws the face into the given

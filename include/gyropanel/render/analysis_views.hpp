@@ -15,22 +15,22 @@
 #include "gyropanel/views/path_view.hpp"
 #include "gyropanel/views/time_plots_view.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::render {
 
 enum class AnalysisView { Path, Speed, Displacement, Convergence };
 
 // What the analysis views draw, built once per trajectory (off the UI thread, through the
 // session's ViewsBuilder).
-struct ViewData : TrajectoryViews {
+struct ViewData : app::TrajectoryViews {
   ViewData(views::FlightSeries s, views::PathData p) : series(std::move(s)), path(std::move(p)) {}
   views::FlightSeries series;  // speed and displacement over time
   views::PathData path;        // the thinned path
 };
 ViewData make_view_data(const Trajectory& trajectory);
 // make_view_data as the session's ViewsBuilder.
-std::shared_ptr<const TrajectoryViews> build_view_data(const Trajectory& trajectory);
+std::shared_ptr<const app::TrajectoryViews> build_view_data(const Trajectory& trajectory);
 // The views' data a session carries (built by build_view_data), or null before it came.
-const ViewData* view_data_of(const FlightSession& session);
+const ViewData* view_data_of(const app::FlightSession& session);
 
 std::optional<AnalysisView> parse_analysis_view(std::string_view name);  // "path", "speed", ...
 const char* analysis_view_name(AnalysisView view);  // "path"
@@ -72,4 +72,4 @@ void draw_analysis_view(ImDrawList* dl, ImVec2 min, ImVec2 max, AnalysisView vie
                         const ViewData& data, std::optional<double> at_s, const ConvergenceStudy* study,
                         const views::ViewStyle& style, const std::vector<Vec3>* recorded = nullptr);
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::render

@@ -11,7 +11,7 @@
 struct SDL_Renderer;
 struct SDL_Texture;
 
-namespace gyropanel::app {
+namespace gyropanel::render {
 
 class SdlFaceCache final : public gauges::FaceCache {
  public:
@@ -58,4 +58,4 @@ class SdlFaceCache final : public gauges::FaceCache {
   std::uint64_t renders_ = 0;
 };
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::render

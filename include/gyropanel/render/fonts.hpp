@@ -10,7 +10,7 @@
 
 struct SDL_Renderer;
 
-namespace gyropanel::app {
+namespace gyropanel::render {
 
 // Where DejaVu Sans is looked for: $GYROPANEL_FONT, then the Debian package's path.
 std::string find_label_font();
@@ -40,4 +40,4 @@ class FontManager {
 // The range of label sizes a layout draws (what FontManager::ensure wants).
 void label_size_range(const gauges::PanelLayout& layout, float& lo_px, float& hi_px);
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::render

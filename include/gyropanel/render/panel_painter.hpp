@@ -14,7 +14,7 @@ struct SDL_Renderer;
 struct SDL_Surface;
 struct ImGuiContext;
 
-namespace gyropanel::app {
+namespace gyropanel::render {
 
 class PanelPainter {
  public:
@@ -77,4 +77,4 @@ class OffscreenRenderer {
 
 bool write_png(const std::string& path, const Image& image, std::string* error = nullptr);
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::render

@@ -27,7 +27,7 @@ namespace gyropanel::app {
 struct Display {
   SDL_Window* window = nullptr;
   SDL_Renderer* renderer = nullptr;
-  std::unique_ptr<PanelPainter> painter;
+  std::unique_ptr<render::PanelPainter> painter;
   bool software_renderer = true;  // SDL's software renderer: views drawn with crisp lines
   float ui_scale = 1.0f;
   bool fullscreen = false;

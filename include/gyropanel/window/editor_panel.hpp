@@ -8,6 +8,16 @@
 
 namespace gyropanel::app {
 
+// The analysis views the pane shows are the render layer's.
+using render::analysis_view_tab;
+using render::analysis_views;
+using render::AnalysisView;
+using render::build_view_data;
+using render::convergence_steps_for;
+using render::CrispLines;
+using render::view_data_of;
+using render::ViewData;
+
 // Draws the pane into the rectangle [min, max] of the main viewport.
 void draw_side_pane(Cockpit& app, ImVec2 min, ImVec2 max);
 // The splitter on the pane's left edge: dragging it changes the pane's width.
