@@ -25,28 +25,30 @@ constexpr int kFixes = 100'000;
 // Flight 1's exact path as GPX text with kFixes track points, `noise_m` of GPS noise.
 std::string flight1_gpx(double noise_m) {
   const FlightPlan plan = *read_table_text(*embedded_file("flights/flight1.csv"), "flight1.csv").plan;
-  const auto segments = detail::segments_of(plan);
+  const auto segments = segments_of(plan);
   const double every_s = plan.total_duration_s() / (kFixes - 1);
   const LocalFrame frame(47.26, 11.35);
   std::mt19937 rng(1);
   std::normal_distribution<double> noise(0.0, noise_m);
   std::string gpx = "<?xml version=\"1.0\"?>\n<gpx version=\"1.1\"><trk><trkseg>\n";
   std::size_t n = 0;
-  double start_s = 0, x = 0, y = 0, z = 0;
+  double start_s = 0;
+  Vec3 at_m;  // where maneuver n starts
   for (int i = 0; i < kFixes; ++i) {
     const double t = i * every_s;
     while (n + 1 < segments.size() && t > start_s + segments[n].duration_s) {
-      const auto d = detail::integrate_exact(segments[n]);
-      x += d.dx_m, y += d.dy_m, z += d.dz_m, start_s += segments[n].duration_s, ++n;
+      at_m += integrate_exact(segments[n]).displacement_m;
+      start_s += segments[n].duration_s;
+      ++n;
     }
     const double tau = std::min(t - start_s, segments[n].duration_s);
-    const auto d = tau > 0 ? detail::integrate_exact(detail::sub_segment(segments[n], 0, tau)) : detail::SegmentIntegral{};
-    const GeoPoint g = frame.to_geo(x + d.dx_m + noise(rng), y + d.dy_m + noise(rng));
+    const Vec3 d = tau > 0 ? integrate_exact(sub_segment(segments[n], 0, tau)).displacement_m : Vec3{};
+    const GeoPoint g = frame.to_geo(at_m.x + d.x + noise(rng), at_m.y + d.y + noise(rng));
     const long long ms = 1'700'000'000'000LL + std::llround(t * 1000);
     char line[256];
     std::snprintf(line, sizeof line,
                   "<trkpt lat=\"%.9f\" lon=\"%.9f\"><ele>%.2f</ele><time>%s</time></trkpt>\n", g.lat_deg, g.lon_deg,
-                  600 + z + d.dz_m + 0.5 * noise(rng), format_utc_iso(ms).c_str());
+                  600 + at_m.z + d.z + 0.5 * noise(rng), format_utc_iso(ms).c_str());
     gpx += line;
   }
   return gpx + "</trkseg></trk></gpx>\n";

@@ -37,6 +37,8 @@ cases=(
   "render flights/flight1.csv --units metric --at 1 --out OUT"
   "simulate flights/flight1.csv --integrator verlet"
   "simulate flights/flight1.csv --steps 0"
+  "trace flights/flight2.csv --integrator exact --every 30 --instruments real"
+  "import --help"
 )
 renders=(
   "render flights/flight1.csv --at 6:00 --out OUT"
@@ -49,18 +51,53 @@ renders=(
   "render flights/flight3.csv --view displacement --at 5:00 --out OUT"
   "render flights/flight1.csv --view convergence --steps-list 1:3000:40 --out OUT"
 )
+# Commands that write a file other than a PNG: EXT|COMMAND, the file compared too. TRACKS are
+# flights the old program exported, BAD are broken tracks written below.
+files=(
+  "csv|import tests/data/tracks/igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc --out OUT"
+  "csv|import tests/data/tracks/gpx_Cessna_T182T_G1000_KPVU_takeoff_2014-03-29.gpx --out OUT"
+  "csv|import tests/data/tracks/gpx_Cessna_T182T_G1000_KPVU_takeoff_2014-03-29.gpx --tolerance 10,5 --out OUT"
+  "csv|import tests/data/tracks/igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc --tolerance 60 --out OUT"
+  "csv|import TRACKS/flight1.gpx --out OUT"
+  "csv|import TRACKS/flight1.kml --out OUT"
+  "csv|import TRACKS/flight1.igc --out OUT"
+  "csv|import TRACKS/flight1.acmi --out OUT"
+  "csv|import TRACKS/flight1.csv --out OUT"
+  "csv|import TRACKS/flight2.gpx --out OUT"
+  "csv|import TRACKS/flight3.kml --out OUT"
+  "csv|import TRACKS/climb-3000m.igc --out OUT"
+  "csv|import TRACKS/standard-rate-360.acmi --out OUT"
+  "csv|import BAD/values.gpx --out OUT"
+  "csv|import BAD/garbage.gpx --out OUT"
+  "csv|import BAD/unpaired.kml --out OUT"
+  "csv|import BAD/garbage.kml --out OUT"
+  "csv|import BAD/records.igc --out OUT"
+  "csv|import BAD/garbage.igc --out OUT"
+  "csv|import BAD/not.acmi --out OUT"
+  "csv|import BAD/numbers.acmi --out OUT"
+  "csv|import BAD/columns.csv --out OUT"
+  "csv|import BAD/cells.csv --out OUT"
+  "csv|import BAD/quote.csv --out OUT"
+  "csv|import BAD/garbage.csv --out OUT"
+  "csv|import BAD/one-fix.gpx --out OUT"
+  "csv|import BAD/empty.igc --out OUT"
+  "csv|import BAD/missing.gpx --out OUT"
+  "csv|import BAD/values.gpx --format csv --out OUT"
+  "gpx|export flights/flight1.csv --format gpx --out OUT"
+  "igc|export flights/flight2.csv --format igc --integrator exact --out OUT"
+)
 failed=0 n=0 differing=0
-compare() {  # name, then the command with OUT for an output file
-  local name=$1 cmd=$2
+compare() {  # name, then the command with OUT for an output file, then that file's extension
+  local name=$1 cmd=$2 ext=${3:-png}
   for side in old new; do
-    local exe=${!side} out="$work/$side-$name.png"
+    local exe=${!side} out="$work/$side-$name.$ext"
     (cd "$PWD" && eval "\"$exe\" ${cmd//OUT/$out}" >"$work/$side-$name.stdout" 2>"$work/$side-$name.stderr")
     echo $? >"$work/$side-$name.status"
     sed -i "s#$work/$side-#OUTDIR/#g; s#$exe#GYROPANEL#g" "$work/$side-$name.stdout" "$work/$side-$name.stderr"
   done
   n=$((n + 1))
   local before=$failed
-  for part in stdout stderr status png; do
+  for part in stdout stderr status $ext; do
     [[ -e "$work/old-$name.$part" || -e "$work/new-$name.$part" ]] || continue
     if ! cmp -s "$work/old-$name.$part" "$work/new-$name.$part"; then
       echo "DIFFERENT ($part): gyropanel $cmd"
@@ -69,8 +106,42 @@ compare() {  # name, then the command with OUT for an output file
   done
   ((failed == before)) || differing=$((differing + 1))
 }
+# The inputs of the file cases: flights exported by the old program, and broken tracks.
+mkdir -p "$work/tracks" "$work/bad"
+for flight in flight1 flight2 flight3 climb-3000m standard-rate-360; do
+  for format in gpx kml igc acmi csv; do
+    "$old" export "flights/$flight.csv" --format $format --out "$work/tracks/$flight.$format" >/dev/null 2>&1
+  done
+done
+point='<ele>1</ele><time>2019-02-17T00:00:00Z</time></trkpt>'
+printf '<gpx>\n<trk><trkseg><trkpt lat="97" lon="8">%s\n<trkpt lat="47" lon="x">%s\n<trkpt lat="47" lon="8"><ele>1</ele></trkpt>\n</trkseg></trk></gpx>\n' \
+  "$point" "$point" >"$work/bad/values.gpx"
+{ echo '<gpx><trk><trkseg>'; for k in $(seq 60); do echo "<trkpt lat=\"x$k\" lon=\"1\">$point"; done; echo '</trkseg></trk></gpx>'; } \
+  >"$work/bad/garbage.gpx"
+printf '<gpx><trk><trkseg>\n<trkpt lat="1" lon="2"><ele>3</ele><time>2019-02-17T00:00:00Z</time></trkpt></trkseg></trk></gpx>\n' \
+  >"$work/bad/one-fix.gpx"
+printf '<kml><Document><gx:Track>\n<when>2019-02-17T00:00:00Z</when>\n<when>2019-02-17T00:00:01Z</when>\n<gx:coord>8 47 500</gx:coord>\n</gx:Track></Document></kml>\n' \
+  >"$work/bad/unpaired.kml"
+{ echo '<kml><Placemark>'; for k in $(seq 60); do echo "<Point><coordinates>x$k,1,1</coordinates></Point>"; done; echo '</Placemark></kml>'; } \
+  >"$work/bad/garbage.kml"
+printf 'HFDTE170219\nB120000\nB12XX000000000N000000000EA0000000000\nB1200004700000N00800000EA0000000000\nB1200014760000N00800000EA0000000000\nB1200024700000N00800000EAxxxxx00000\n' \
+  >"$work/bad/records.igc"
+{ echo HFDTE170219; for k in $(seq 60); do echo "B12XX${k}000000000N000000000EA0000000000"; done; } >"$work/bad/garbage.igc"
+: >"$work/bad/empty.igc"
+printf 'hello\nFileType=text/acmi/tacview\n' >"$work/bad/not.acmi"
+printf 'FileType=text/acmi/tacview\nFileVersion=3.0\n0,ReferenceTime=2019-02-17T00:00:00Z,ReferenceLongitude=y\n#x\n1,T=a|1|1\nnocomma\n' \
+  >"$work/bad/numbers.acmi"
+printf 'time,lat,lon\n0,1,2\n' >"$work/bad/columns.csv"
+printf 'time,lat,lon,alt\n0,91,2,3\n1,1,2,x\nnot-a-time,1,2,3\n2,1,200,3\n3,1\n4,a,b,c\n' >"$work/bad/cells.csv"
+printf 'time,lat,lon,alt\n0,1,2,3\n"4,1,2,3\n' >"$work/bad/quote.csv"
+{ echo time,lat,lon,alt; for k in $(seq 60); do echo "$k,x,y,z"; done; } >"$work/bad/garbage.csv"
 i=0
 for c in "${cases[@]}"; do compare "case$i" "$c"; i=$((i + 1)); done
 for c in "${renders[@]}"; do compare "render$i" "$c"; i=$((i + 1)); done
+for c in "${files[@]}"; do
+  cmd=${c#*|} cmd=${cmd//TRACKS/$work/tracks} cmd=${cmd//BAD/$work/bad}
+  compare "file$i" "$cmd" "${c%%|*}"
+  i=$((i + 1))
+done
 echo "$n commands compared: $((n - differing)) identical, $differing different"
 ((failed == 0))

@@ -13,8 +13,6 @@
 namespace gyropanel {
 namespace {
 
-using detail::trim;
-
 const std::string kEmpty;
 
 std::size_t cell_bytes(const Cell& c) { return sizeof(Cell) + c.text.capacity() + c.raw.capacity(); }

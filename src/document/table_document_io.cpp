@@ -5,18 +5,14 @@
 #include <algorithm>
 #include <utility>
 
-#include "gyropanel/model/csv.hpp"
 #include "gyropanel/document/table_layout.hpp"
+#include "gyropanel/model/csv.hpp"
+#include "gyropanel/model/table_writer.hpp"
 #include "gyropanel/model/text_util.hpp"
+#include "gyropanel/model/units.hpp"
 
 namespace gyropanel {
 namespace {
-
-using detail::is_blank;
-using detail::is_break;
-using detail::is_continuation;
-using detail::kUtf8Bom;
-using detail::trim;
 
 // Byte offsets of the line starts, counted the way csv::parse counts (LF, CR LF, lone CR).
 std::vector<std::size_t> line_starts(std::string_view text, std::size_t from) {
@@ -102,6 +98,25 @@ std::string written_cell(const Cell& cell, bool first, bool alone) {
     if (cell.text.empty() || !out.starts_with('"')) out = '"' + out + '"';
   }
   return out;
+}
+
+// A new flight, valid as it is: take-off, climb to 250 m, level off, a standard-rate quarter
+// turn. Written by the table writer, so its header is the one every written table has.
+FlightPlan template_plan() {
+  const auto row = [](double v_hor_kmh, double v_vert_kmh, double heading_deg, double duration_min, const char* note) {
+    Maneuver m;
+    m.v_hor_mps = units::kmh_to_mps(v_hor_kmh);
+    m.v_vert_mps = units::kmh_to_mps(v_vert_kmh);
+    m.heading_deg = heading_deg;
+    m.duration_s = duration_min * units::kSecondsPerMinute;
+    m.note = note;
+    return m;
+  };
+  FlightPlan plan;
+  plan.maneuvers = {row(0, 0, 0, 0, "Lined up on the runway"), row(120, 0, 0, 0.5, "Take-off roll"),
+                    row(180, 12, 0, 1.5, "Climb"), row(180, 0, 0, 1, "Level off"),
+                    row(180, 0, 90, 0.5, "Standard-rate turn right to heading 090")};
+  return plan;
 }
 
 }  // namespace
@@ -245,16 +260,9 @@ TableDocument TableDocument::from_text(std::string_view text, std::string file_p
 std::string TableDocument::serialize() const { return DocumentLayout::write(*this, nullptr); }
 
 TableDocument TableDocument::new_from_template() {
-  // Valid as it is: take-off, climb to 250 m, level off, a standard-rate quarter turn.
-  return from_text(
-      "# A new flight. Row 0 is where the aircraft starts (duration 0); each later row is\n"
-      "# reached smoothly from the one before, over duration_min minutes.\n"
-      "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min,note\n"
-      "0,0,0,0,0,Lined up on the runway\n"
-      "1,120,0,0,0.5,Take-off roll\n"
-      "2,180,12,0,1.5,Climb\n"
-      "3,180,0,0,1,Level off\n"
-      "4,180,0,90,0.5,Standard-rate turn right to heading 090\n");
+  return from_text(format_table_text(template_plan(),
+                                     {"A new flight. Row 0 is where the aircraft starts (duration 0); each later row is",
+                                      "reached smoothly from the one before, over duration_min minutes."}));
 }
 
 }  // namespace gyropanel

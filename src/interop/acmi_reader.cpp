@@ -7,12 +7,12 @@
 #include <optional>
 
 #include "gyropanel/interop/track.hpp"
+#include "gyropanel/interop/reader_diagnostics.hpp"
 #include "gyropanel/interop/track_text.hpp"
+#include "gyropanel/model/text_util.hpp"
 
 namespace gyropanel::interop {
 namespace {
-
-using detail::error_at;
 
 // The properties of an object line, split at commas that are not escaped with a backslash.
 std::vector<std::string_view> split_properties(std::string_view line) {
@@ -20,7 +20,10 @@ std::vector<std::string_view> split_properties(std::string_view line) {
   std::size_t start = 0;
   for (std::size_t i = 0; i < line.size(); ++i) {
     if (line[i] == '\\') ++i;
-    else if (line[i] == ',') parts.push_back(line.substr(start, i - start)), start = i + 1;
+    else if (line[i] == ',') {
+      parts.push_back(line.substr(start, i - start));
+      start = i + 1;
+    }
   }
   parts.push_back(line.substr(start));
   return parts;
@@ -37,12 +40,12 @@ std::vector<std::string_view> split_bars(std::string_view value) {
 
 class AcmiReader {
  public:
-  AcmiReader(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+  AcmiReader(std::string_view text, const std::string& file) : text_(text), issues_(file) {}
 
   TrackReadResult read() {
     if (text_.substr(0, 3) == "\xEF\xBB\xBF") text_.remove_prefix(3);
     int number = 0;
-    for (std::size_t at = 0; at < text_.size() && errors_ < detail::kMaxReaderErrors;) {
+    for (std::size_t at = 0; at < text_.size() && !issues_.full();) {
       // A line ending in a backslash goes on on the next one (multi-line text properties).
       const int first_line = number + 1;
       std::string joined;
@@ -60,38 +63,36 @@ class AcmiReader {
         joined.append(piece);
         break;
       }
-      line(detail::trim_space(joined), first_line);
+      line(trim_space(joined), first_line);
     }
-    if (errors_ == 0 && !saw_type_) error(1, 1, "not a Tacview ACMI text file: no FileType=text/acmi/tacview line");
+    if (!issues_.any() && !saw_type_) error(1, 1, "not a Tacview ACMI text file: no FileType=text/acmi/tacview line");
+    r_.diagnostics = issues_.take();
     return std::move(r_);
   }
 
  private:
-  void error(int line, int column, std::string message) {
-    r_.diagnostics.push_back(error_at(file_, line, column, std::move(message)));
-    ++errors_;
-  }
+  void error(int line, int column, std::string message) { issues_.error(line, column, std::move(message)); }
 
   void line(std::string_view s, int number) {
     if (s.empty() || s.substr(0, 2) == "//") return;
     if (!saw_type_) {
       if (s != "FileType=text/acmi/tacview") {
         error(number, 1, "not a Tacview ACMI text file: the first line must be FileType=text/acmi/tacview, got " +
-                             detail::shown(s));
-        errors_ = detail::kMaxReaderErrors;  // one message is enough: nothing after it is ACMI
+                             quoted(s));
+        issues_.stop();  // one message is enough: nothing after it is ACMI
         return;
       }
       saw_type_ = true;
       return;
     }
     if (s.substr(0, 12) == "FileVersion=") {
-      if (s.substr(12, 2) != "2.") error(number, 13, "only ACMI FileVersion 2.x is read, got " + detail::shown(s.substr(12)));
+      if (s.substr(12, 2) != "2.") error(number, 13, "only ACMI FileVersion 2.x is read, got " + quoted(s.substr(12)));
       return;
     }
     if (s[0] == '#') return frame(s, number);
     if (s[0] == '-') return;  // an object leaves the battlefield
     const std::size_t comma = s.find(',');
-    if (comma == std::string_view::npos) return error(number, 1, "expected id,property=value, got " + detail::shown(s));
+    if (comma == std::string_view::npos) return error(number, 1, "expected id,property=value, got " + quoted(s));
     const std::string_view id = s.substr(0, comma);
     const std::vector<std::string_view> properties = split_properties(s.substr(comma + 1));
     if (id == "0") return global(properties, number, int(comma) + 2);
@@ -100,8 +101,8 @@ class AcmiReader {
   }
 
   void frame(std::string_view s, int number) {
-    const auto seconds = detail::parse_number(s.substr(1));
-    if (!seconds) return error(number, 2, "a frame's time must be a number of seconds, got " + detail::shown(s.substr(1)));
+    const auto seconds = parse_number(s.substr(1));
+    if (!seconds) return error(number, 2, "a frame's time must be a number of seconds, got " + quoted(s.substr(1)));
     if (std::abs(*seconds) > 1e9) return error(number, 2, "a frame's time must be within 10^9 s of the reference time");
     frame_s_ = *seconds;
   }
@@ -113,10 +114,10 @@ class AcmiReader {
       const std::string_view key = p.substr(0, eq), value = p.substr(eq + 1);
       if (key == "ReferenceTime") {
         reference_ms_ = parse_iso_time_ms(value);
-        if (!reference_ms_) error(number, column, "ReferenceTime must be an ISO 8601 date and time, got " + detail::shown(value));
+        if (!reference_ms_) error(number, column, "ReferenceTime must be an ISO 8601 date and time, got " + quoted(value));
       } else if (key == "ReferenceLongitude" || key == "ReferenceLatitude") {
-        const auto v = detail::parse_number(value);
-        if (!v) error(number, column, std::string(key) + " must be a number, got " + detail::shown(value));
+        const auto v = parse_number(value);
+        if (!v) error(number, column, std::string(key) + " must be a number, got " + quoted(value));
         else (key == "ReferenceLongitude" ? ref_lon_ : ref_lat_) = *v;
       }
     }
@@ -131,22 +132,21 @@ class AcmiReader {
     static const char* names[] = {"longitude", "latitude", "altitude"};
     std::optional<double>* known[] = {&lon_, &lat_, &alt_};
     for (int i = 0; i < 3; ++i) {
-      if (detail::trim_space(fields[std::size_t(i)]).empty()) continue;  // unchanged
-      const auto v = detail::parse_number(fields[std::size_t(i)]);
-      if (!v) return error(number, column, std::string("T ") + names[i] + " must be a number, got " + detail::shown(fields[std::size_t(i)]));
+      if (trim_space(fields[std::size_t(i)]).empty()) continue;  // unchanged
+      const auto v = parse_number(fields[std::size_t(i)]);
+      if (!v) return error(number, column, std::string("T ") + names[i] + " must be a number, got " + quoted(fields[std::size_t(i)]));
       *known[i] = *v;
     }
     if (!lon_ || !lat_ || !alt_) return;
     if (!reference_ms_) return error(number, 1, "a position before 0,ReferenceTime= (the fixes' time is unknown)");
     const double lat = ref_lat_ + *lat_, lon = ref_lon_ + *lon_;
-    if (const auto why = detail::check_lat_lon(lat, lon)) return error(number, column, *why);
+    if (const auto why = check_lat_lon(lat, lon)) return error(number, column, *why);
     r_.fixes.push_back(Fix{*reference_ms_ + std::int64_t(std::llround(frame_s_ * 1000.0)), lat, lon, *alt_, number});
   }
 
   std::string_view text_;
-  const std::string& file_;
+  ReaderDiagnostics issues_;
   TrackReadResult r_{{}, {}, "ACMI altitude"};
-  int errors_ = 0;
   bool saw_type_ = false;
   std::optional<std::int64_t> reference_ms_;
   double ref_lon_ = 0.0, ref_lat_ = 0.0, frame_s_ = 0.0;

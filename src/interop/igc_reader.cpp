@@ -6,13 +6,13 @@
 #include <optional>
 
 #include "gyropanel/interop/track.hpp"
-#include "gyropanel/model/civil_time.hpp"
+#include "gyropanel/interop/reader_diagnostics.hpp"
 #include "gyropanel/interop/track_text.hpp"
+#include "gyropanel/model/civil_time.hpp"
+#include "gyropanel/model/text_util.hpp"
 
 namespace gyropanel::interop {
 namespace {
-
-using detail::error_at;
 
 struct BRecord {
   int line = 0;
@@ -34,11 +34,11 @@ bool read_altitude(std::string_view s, std::size_t at, int& value) {
 
 class IgcReader {
  public:
-  IgcReader(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+  IgcReader(std::string_view text, const std::string& file) : text_(text), issues_(file) {}
 
   TrackReadResult read() {
     int line_number = 0;
-    for (std::size_t at = 0; at < text_.size() && errors_ < detail::kMaxReaderErrors;) {
+    for (std::size_t at = 0; at < text_.size() && !issues_.full();) {
       const std::size_t end = std::min(text_.find('\n', at), text_.size());
       std::string_view line = text_.substr(at, end - at);
       if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
@@ -51,10 +51,7 @@ class IgcReader {
   }
 
  private:
-  void error(int line, int column, std::string message) {
-    r_.diagnostics.push_back(error_at(file_, line, column, std::move(message)));
-    ++errors_;
-  }
+  void error(int line, int column, std::string message) { issues_.error(line, column, std::move(message)); }
 
   void date_record(std::string_view line, int number) {
     std::size_t at = 5;
@@ -62,7 +59,7 @@ class IgcReader {
     int day, month, year;
     if (!read_fixed_digits(line, at, 2, day) || !read_fixed_digits(line, at + 2, 2, month) || !read_fixed_digits(line, at + 4, 2, year) ||
         day < 1 || day > 31 || month < 1 || month > 12)
-      return error(number, int(at) + 1, "HFDTE must give the date as DDMMYY, got " + detail::shown(line.substr(at)));
+      return error(number, int(at) + 1, "HFDTE must give the date as DDMMYY, got " + quoted(line.substr(at)));
     year += year < 80 ? 2000 : 1900;
     date_days_ = days_from_civil(year, unsigned(month), unsigned(day));
   }
@@ -74,26 +71,26 @@ class IgcReader {
     int hh, mm, ss, lat_d, lat_m, lon_d, lon_m;
     if (!read_fixed_digits(line, 1, 2, hh) || !read_fixed_digits(line, 3, 2, mm) || !read_fixed_digits(line, 5, 2, ss) || hh > 23 ||
         mm > 59 || ss > 59)
-      return error(number, 2, "B record time must be HHMMSS, got " + detail::shown(line.substr(1, 6)));
+      return error(number, 2, "B record time must be HHMMSS, got " + quoted(line.substr(1, 6)));
     if (!read_fixed_digits(line, 7, 2, lat_d) || !read_fixed_digits(line, 9, 5, lat_m) || (line[14] != 'N' && line[14] != 'S'))
-      return error(number, 8, "B record latitude must be DDMMmmm then N or S, got " + detail::shown(line.substr(7, 8)));
+      return error(number, 8, "B record latitude must be DDMMmmm then N or S, got " + quoted(line.substr(7, 8)));
     if (!read_fixed_digits(line, 15, 3, lon_d) || !read_fixed_digits(line, 18, 5, lon_m) || (line[23] != 'E' && line[23] != 'W'))
-      return error(number, 16, "B record longitude must be DDDMMmmm then E or W, got " + detail::shown(line.substr(15, 9)));
+      return error(number, 16, "B record longitude must be DDDMMmmm then E or W, got " + quoted(line.substr(15, 9)));
     if (lat_m >= 60000 || lon_m >= 60000)
       return error(number, lat_m >= 60000 ? 10 : 19, "B record minutes must be below 60");
     if (!read_altitude(line, 25, b.pressure_alt_m))
-      return error(number, 26, "B record pressure altitude must be 5 digits, got " + detail::shown(line.substr(25, 5)));
+      return error(number, 26, "B record pressure altitude must be 5 digits, got " + quoted(line.substr(25, 5)));
     if (!read_altitude(line, 30, b.gnss_alt_m))
-      return error(number, 31, "B record GNSS altitude must be 5 digits, got " + detail::shown(line.substr(30, 5)));
+      return error(number, 31, "B record GNSS altitude must be 5 digits, got " + quoted(line.substr(30, 5)));
     b.time_of_day_s = hh * 3600 + mm * 60 + ss;
     b.lat_deg = (lat_d + lat_m / 60000.0) * (line[14] == 'S' ? -1 : 1);
     b.lon_deg = (lon_d + lon_m / 60000.0) * (line[23] == 'W' ? -1 : 1);
-    if (const auto why = detail::check_lat_lon(b.lat_deg, b.lon_deg)) return error(number, 8, *why);
+    if (const auto why = check_lat_lon(b.lat_deg, b.lon_deg)) return error(number, 8, *why);
     records_.push_back(b);
   }
 
   TrackReadResult finish() {
-    if (errors_ > 0) return std::move(r_);
+    if (issues_.any()) return result();
     if (!records_.empty() && !date_days_)
       error(records_.front().line, 1, "B record before any HFDTE date record (the fixes' date is unknown)");
     bool any_gnss = false;
@@ -107,12 +104,16 @@ class IgcReader {
       const std::int64_t ms = (day * 86400 + b.time_of_day_s) * 1000;
       r_.fixes.push_back(Fix{ms, b.lat_deg, b.lon_deg, double(any_gnss ? b.gnss_alt_m : b.pressure_alt_m), b.line});
     }
+    return result();
+  }
+
+  TrackReadResult result() {
+    r_.diagnostics = issues_.take();
     return std::move(r_);
   }
 
   std::string_view text_;
-  const std::string& file_;
-  int errors_ = 0;
+  ReaderDiagnostics issues_;
   std::optional<std::int64_t> date_days_;
   std::vector<BRecord> records_;
   TrackReadResult r_;

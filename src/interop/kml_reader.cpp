@@ -4,13 +4,13 @@
 #include <sstream>
 
 #include "gyropanel/interop/track.hpp"
+#include "gyropanel/interop/reader_diagnostics.hpp"
 #include "gyropanel/interop/track_text.hpp"
 #include "gyropanel/interop/xml_events.hpp"
+#include "gyropanel/model/text_util.hpp"
 
 namespace gyropanel::interop {
 namespace {
-
-using detail::error_at;
 
 struct Position {
   double lon = 0, lat = 0, alt = 0;
@@ -18,7 +18,7 @@ struct Position {
 
 class KmlHandler : public XmlHandler {
  public:
-  explicit KmlHandler(const std::string& file) : file_(file) {}
+  explicit KmlHandler(const std::string& file) : issues_(file) {}
 
   void start(std::string_view name, const std::vector<XmlAttribute>&, int line, int column) override {
     if (stack_.empty() && name != "kml") error(line, column, "not a KML file: the root element is <" + std::string(name) + ">, not <kml>");
@@ -51,13 +51,13 @@ class KmlHandler : public XmlHandler {
     }
   }
 
-  bool should_stop() const override { return errors_ >= detail::kMaxReaderErrors; }
-  std::vector<Diagnostic>& diagnostics() { return diagnostics_; }
+  bool should_stop() const override { return issues_.full(); }
+  std::vector<Diagnostic>& diagnostics() { return issues_.list(); }
 
   TrackReadResult result() && {
     TrackReadResult r;
     r.fixes = std::move(tracks_.empty() ? placemarks_ : tracks_);
-    r.diagnostics = std::move(diagnostics_);
+    r.diagnostics = issues_.take();
     r.altitude_source = "KML altitude";
     return r;
   }
@@ -83,42 +83,39 @@ class KmlHandler : public XmlHandler {
     int line = 0, column = 0;
   };
 
-  void error(int line, int column, std::string message) {
-    diagnostics_.push_back(error_at(file_, line, column, std::move(message)));
-    ++errors_;
-  }
+  void error(int line, int column, std::string message) { issues_.error(line, column, std::move(message)); }
 
   std::optional<std::int64_t> time(std::string_view text, int line, int column) {
     const auto ms = parse_iso_time_ms(text);
-    if (!ms) error(line, column, "when must be an ISO 8601 date and time, got " + detail::shown(text));
+    if (!ms) error(line, column, "when must be an ISO 8601 date and time, got " + quoted(text));
     return ms;
   }
 
   // "lon lat alt" (gx:coord) or "lon,lat,alt" (coordinates).
   std::optional<Position> position(std::string_view text, char separator, int line, int column) {
     std::vector<std::string_view> parts;
-    std::string_view rest = detail::trim_space(text);
+    std::string_view rest = trim_space(text);
     while (!rest.empty()) {
       const std::size_t at = separator == ' ' ? rest.find_first_of(" \t\r\n") : rest.find(separator);
-      parts.push_back(detail::trim_space(rest.substr(0, at)));
+      parts.push_back(trim_space(rest.substr(0, at)));
       if (at == std::string_view::npos) break;
-      rest = separator == ' ' ? detail::trim_space(rest.substr(at)) : rest.substr(at + 1);
+      rest = separator == ' ' ? trim_space(rest.substr(at)) : rest.substr(at + 1);
     }
     if (parts.size() != 3) {
-      error(line, column, "a position must be longitude, latitude and altitude, got " + detail::shown(text));
+      error(line, column, "a position must be longitude, latitude and altitude, got " + quoted(text));
       return std::nullopt;
     }
     double v[3];
     for (int i = 0; i < 3; ++i) {
-      const auto n = detail::parse_number(parts[std::size_t(i)]);
+      const auto n = parse_number(parts[std::size_t(i)]);
       if (!n) {
         static const char* names[] = {"longitude", "latitude", "altitude"};
-        error(line, column, std::string(names[i]) + " must be a number, got " + detail::shown(parts[std::size_t(i)]));
+        error(line, column, std::string(names[i]) + " must be a number, got " + quoted(parts[std::size_t(i)]));
         return std::nullopt;
       }
       v[i] = *n;
     }
-    if (const auto why = detail::check_lat_lon(v[1], v[0])) {
+    if (const auto why = check_lat_lon(v[1], v[0])) {
       error(line, column, *why);
       return std::nullopt;
     }
@@ -140,13 +137,11 @@ class KmlHandler : public XmlHandler {
                               t.positions[i].line});
   }
 
-  const std::string& file_;
-  int errors_ = 0;
+  ReaderDiagnostics issues_;
   std::vector<std::string> stack_;
   std::optional<Track> track_;
   std::optional<Placemark> placemark_;
   std::vector<Fix> tracks_, placemarks_;
-  std::vector<Diagnostic> diagnostics_;
 };
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include <GeographicLib/Geodesic.hpp>
 
+#include "gyropanel/interop/reader_diagnostics.hpp"
 #include "gyropanel/interop/track_text.hpp"
 #include "gyropanel/model/civil_time.hpp"
 #include "gyropanel/model/table_reader.hpp"
@@ -30,7 +31,7 @@ const char* track_format_name(TrackFormat format) {
 }
 
 std::optional<TrackFormat> parse_track_format(std::string_view name) {
-  const std::string n = gyropanel::detail::lower(name);
+  const std::string n = lower(name);
   for (TrackFormat f : {TrackFormat::Gpx, TrackFormat::Igc, TrackFormat::Kml, TrackFormat::Acmi, TrackFormat::Csv})
     if (n == track_format_name(f)) return f;
   return std::nullopt;
@@ -44,7 +45,7 @@ std::optional<TrackFormat> track_format_of_path(std::string_view path) {
 }
 
 std::optional<std::int64_t> parse_iso_time_ms(std::string_view text) {
-  const std::string_view s = detail::trim_space(text);
+  const std::string_view s = trim_space(text);
   int y, mo, d, h, mi, se;
   if (!read_fixed_digits(s, 0, 4, y) || s.size() < 19 || s[4] != '-' || !read_fixed_digits(s, 5, 2, mo) || s[7] != '-' ||
       !read_fixed_digits(s, 8, 2, d) || (s[10] != 'T' && s[10] != ' ') || !read_fixed_digits(s, 11, 2, h) || s[13] != ':' ||
@@ -80,8 +81,6 @@ std::optional<std::int64_t> parse_iso_time_ms(std::string_view text) {
   return (seconds - offset_min * 60) * 1000 + std::int64_t(std::llround(fraction * 1000));
 }
 
-namespace detail {
-
 std::string_view trim_space(std::string_view s) {
   auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
   while (!s.empty() && space(s.front())) s.remove_prefix(1);
@@ -107,14 +106,10 @@ std::optional<std::string> check_lat_lon(double lat_deg, double lon_deg) {
   return why.str();
 }
 
-std::string shown(std::string_view text) { return gyropanel::detail::quoted(text); }
-
-}  // namespace detail
-
 TrackReadResult read_track_text(std::string_view text, TrackFormat format, const std::string& file_name) {
   if (text.empty()) {
     TrackReadResult r;
-    r.diagnostics.push_back(detail::error_at(file_name, 0, 0, "file is empty"));
+    r.diagnostics.push_back(reader_error(file_name, 0, 0, "file is empty"));
     return r;
   }
   if (std::optional<Diagnostic> not_text = find_not_text(text, file_name)) {
@@ -133,12 +128,11 @@ TrackReadResult read_track_text(std::string_view text, TrackFormat format, const
   if (has_errors(r.diagnostics)) return r;
   const int last_line = 1 + int(std::count(text.begin(), text.end(), '\n')) - (text.back() == '\n');
   if (r.fixes.empty())
-    r.diagnostics.push_back(detail::error_at(file_name, last_line, 0,
-                                             std::string("no fixes: the end of the file came before any timed ") +
-                                                 track_format_name(format) + " position"));
+    r.diagnostics.push_back(reader_error(file_name, last_line, 0,
+                                         std::string("no fixes: the end of the file came before any timed ") +
+                                             track_format_name(format) + " position"));
   else if (r.fixes.size() == 1)
-    r.diagnostics.push_back(detail::error_at(file_name, r.fixes[0].line, 0,
-                                             "only one fix; a flight needs two or more"));
+    r.diagnostics.push_back(reader_error(file_name, r.fixes[0].line, 0, "only one fix; a flight needs two or more"));
   return r;
 }
 
@@ -146,7 +140,7 @@ TrackReadResult read_track_file(const std::string& path, TrackFormat format) {
   TrackReadResult r;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    r.diagnostics.push_back(detail::error_at(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno)));
+    r.diagnostics.push_back(reader_error(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno)));
     return r;
   }
   std::string text;
@@ -154,12 +148,12 @@ TrackReadResult read_track_file(const std::string& path, TrackFormat format) {
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
     text.append(buffer, std::size_t(in.gcount()));
     if (text.size() > kMaxTrackFileBytes) {
-      r.diagnostics.push_back(detail::error_at(path, 0, 0, "file is too large for a track (more than 256 MiB)"));
+      r.diagnostics.push_back(reader_error(path, 0, 0, "file is too large for a track (more than 256 MiB)"));
       return r;
     }
   }
   if (in.bad()) {
-    r.diagnostics.push_back(detail::error_at(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno)));
+    r.diagnostics.push_back(reader_error(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno)));
     return r;
   }
   return read_track_text(text, format, path);

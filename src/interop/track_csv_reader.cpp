@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "gyropanel/interop/track.hpp"
+#include "gyropanel/interop/reader_diagnostics.hpp"
 #include "gyropanel/interop/track_text.hpp"
 #include "gyropanel/model/csv.hpp"
 #include "gyropanel/model/flight_settings.hpp"
@@ -15,8 +16,6 @@
 
 namespace gyropanel::interop {
 namespace {
-
-using detail::error_at;
 
 enum Column { kTime, kLat, kLon, kAlt, kColumns };
 
@@ -38,9 +37,80 @@ const char* column_word(int c) {
 
 std::optional<std::int64_t> parse_time(std::string_view text, std::int64_t epoch_ms) {
   if (const auto ms = parse_iso_time_ms(text)) return ms;
-  const auto seconds = detail::parse_number(text);
+  const auto seconds = parse_number(text);
   if (!seconds || std::abs(*seconds) > 1e11) return std::nullopt;
   return epoch_ms + std::int64_t(std::llround(*seconds * 1000.0));
+}
+
+// The columns a header names (-1 for one it lacks), each missing one reported.
+std::array<int, kColumns> find_columns(const csv::Record& header, ReaderDiagnostics& issues) {
+  std::array<int, kColumns> index;
+  index.fill(-1);
+  for (std::size_t f = 0; f < header.fields.size(); ++f) {
+    const std::string name = lower(trim_space(header.fields[f].text));
+    for (int c = 0; c < kColumns; ++c)
+      for (const std::string& known : column_names()[std::size_t(c)])
+        if (name == known && index[std::size_t(c)] < 0) index[std::size_t(c)] = int(f);
+  }
+  for (int c = 0; c < kColumns; ++c)
+    if (index[std::size_t(c)] < 0)
+      issues.error(header.line, 0,
+                   std::string("the header has no ") + column_word(c) + " column (one of " +
+                       column_names()[std::size_t(c)][0] + ", " + column_names()[std::size_t(c)][1] + ", ...)");
+  return index;
+}
+
+// One row's fix, or nothing when the row is reported.
+std::optional<Fix> read_row(const csv::Record& rec, const csv::Record& header, const std::array<int, kColumns>& index,
+                            std::int64_t epoch_ms, ReaderDiagnostics& issues) {
+  if (rec.fields.size() != header.fields.size()) {
+    issues.error(rec.line, 0,
+                 "row has " + std::to_string(rec.fields.size()) + " fields, header has " +
+                     std::to_string(header.fields.size()));
+    return std::nullopt;
+  }
+  const auto field = [&](int c) -> const csv::Field& { return rec.fields[std::size_t(index[std::size_t(c)])]; };
+  const auto bad = [&](int c, const char* what) {
+    issues.error(field(c).start.line, field(c).start.column,
+                 std::string(column_word(c)) + " must be " + what + ", got " + quoted(field(c).text));
+  };
+  const auto time_ms = parse_time(field(kTime).text, epoch_ms);
+  if (!time_ms) {
+    bad(kTime, "an ISO 8601 time or a number of seconds");
+    return std::nullopt;
+  }
+  std::optional<double> v[kColumns];
+  bool ok = true;
+  for (int c = kLat; c <= kAlt; ++c) {
+    v[c] = parse_number(field(c).text);
+    if (!v[c]) {
+      bad(c, "a number");
+      ok = false;
+    }
+  }
+  if (!ok) return std::nullopt;
+  if (const auto why = check_lat_lon(*v[kLat], *v[kLon])) {
+    const int c = (*v[kLat] >= -90 && *v[kLat] <= 90) ? kLon : kLat;
+    issues.error(field(c).start.line, field(c).start.column, *why);
+    return std::nullopt;
+  }
+  return Fix{*time_ms, *v[kLat], *v[kLon], *v[kAlt], rec.line};
+}
+
+void read_rows(const csv::Document& doc, ReaderDiagnostics& issues, std::vector<Fix>& fixes) {
+  for (const csv::Problem& p : doc.problems) {
+    issues.error(p.at.line, p.at.column, p.message);
+    if (issues.full()) return;
+  }
+  if (issues.any() || doc.records.empty()) return;
+  const csv::Record& header = doc.records.front();
+  const std::array<int, kColumns> index = find_columns(header, issues);
+  if (issues.any()) return;
+  const std::string time_name = lower(trim_space(header.fields[std::size_t(index[kTime])].text));
+  const std::int64_t epoch_ms = time_name == "t_s" || time_name == "time_s" ? kDefaultStartTimeUnixMs : 0;
+  // The cap is checked a row at a time: a row reports all of its bad cells.
+  for (std::size_t row = 1; row < doc.records.size() && !issues.full(); ++row)
+    if (const std::optional<Fix> fix = read_row(doc.records[row], header, index, epoch_ms, issues)) fixes.push_back(*fix);
 }
 
 }  // namespace
@@ -48,59 +118,9 @@ std::optional<std::int64_t> parse_time(std::string_view text, std::int64_t epoch
 TrackReadResult read_track_csv(std::string_view text, const std::string& file_name) {
   TrackReadResult r;
   r.altitude_source = "the altitude column";
-  const csv::Document doc = csv::parse(text);
-  for (const csv::Problem& p : doc.problems) {
-    r.diagnostics.push_back(error_at(file_name, p.at.line, p.at.column, p.message));
-    if (int(r.diagnostics.size()) >= detail::kMaxReaderErrors) return r;
-  }
-  if (!r.diagnostics.empty() || doc.records.empty()) return r;
-  const csv::Record& header = doc.records.front();
-  std::array<int, kColumns> index;
-  index.fill(-1);
-  for (std::size_t f = 0; f < header.fields.size(); ++f) {
-    const std::string name = gyropanel::detail::lower(detail::trim_space(header.fields[f].text));
-    for (int c = 0; c < kColumns; ++c)
-      for (const std::string& known : column_names()[std::size_t(c)])
-        if (name == known && index[std::size_t(c)] < 0) index[std::size_t(c)] = int(f);
-  }
-  for (int c = 0; c < kColumns; ++c)
-    if (index[std::size_t(c)] < 0)
-      r.diagnostics.push_back(error_at(file_name, header.line, 0,
-                                       std::string("the header has no ") + column_word(c) + " column (one of " +
-                                           column_names()[std::size_t(c)][0] + ", " + column_names()[std::size_t(c)][1] +
-                                           ", ...)"));
-  if (!r.diagnostics.empty()) return r;
-  const std::string time_name = gyropanel::detail::lower(detail::trim_space(header.fields[std::size_t(index[kTime])].text));
-  const std::int64_t epoch_ms = time_name == "t_s" || time_name == "time_s" ? kDefaultStartTimeUnixMs : 0;
-
-  for (std::size_t row = 1; row < doc.records.size() && int(r.diagnostics.size()) < detail::kMaxReaderErrors; ++row) {
-    const csv::Record& rec = doc.records[row];
-    if (rec.fields.size() != header.fields.size()) {
-      r.diagnostics.push_back(error_at(file_name, rec.line, 0,
-                                       "row has " + std::to_string(rec.fields.size()) + " fields, header has " +
-                                           std::to_string(header.fields.size())));
-      continue;
-    }
-    const auto field = [&](int c) -> const csv::Field& { return rec.fields[std::size_t(index[std::size_t(c)])]; };
-    const auto bad = [&](int c, const char* what) {
-      r.diagnostics.push_back(error_at(file_name, field(c).start.line, field(c).start.column,
-                                       std::string(column_word(c)) + " must be " + what + ", got " +
-                                           detail::shown(field(c).text)));
-    };
-    const auto time_ms = parse_time(field(kTime).text, epoch_ms);
-    if (!time_ms) { bad(kTime, "an ISO 8601 time or a number of seconds"); continue; }
-    std::optional<double> v[kColumns];
-    bool ok = true;
-    for (int c = kLat; c <= kAlt; ++c)
-      if (!(v[c] = detail::parse_number(field(c).text))) bad(c, "a number"), ok = false;
-    if (!ok) continue;
-    if (const auto why = detail::check_lat_lon(*v[kLat], *v[kLon])) {
-      const int c = (*v[kLat] >= -90 && *v[kLat] <= 90) ? kLon : kLat;
-      r.diagnostics.push_back(error_at(file_name, field(c).start.line, field(c).start.column, *why));
-      continue;
-    }
-    r.fixes.push_back(Fix{*time_ms, *v[kLat], *v[kLon], *v[kAlt], rec.line});
-  }
+  ReaderDiagnostics issues(file_name);
+  read_rows(csv::parse(text), issues, r.fixes);
+  r.diagnostics = issues.take();
   return r;
 }
 

@@ -15,26 +15,26 @@
 #include "gyropanel/interop/track_fit.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
+#include "gyropanel/interop/fit_notes.hpp"
+#include "gyropanel/interop/fit_rows.hpp"
 #include "gyropanel/interop/local_frame.hpp"
-#include "gyropanel/model/csv.hpp"
+#include "gyropanel/interop/track_smoothing.hpp"
 #include "gyropanel/model/segment.hpp"
+#include "gyropanel/model/table_writer.hpp"
 #include "gyropanel/model/units.hpp"
 
 namespace gyropanel::interop {
 namespace {
 
-using gyropanel::detail::integrate_exact;
-using gyropanel::detail::Segment;
-using gyropanel::detail::sub_segment;
+using fit::displacement_after;
+using fit::Knot;
+using fit::rounded;
+using fit::segment_between;
+using fit::SmoothedVelocity;
 
 constexpr double kTwoPi = 2.0 * units::kPi;
-constexpr double kVelocityHalfWindowS = 4.0;  // smoothing of the velocity the fit leans on
-constexpr double kStillSpeedMps = 1.0;        // below this the course is noise: hold it
 constexpr int kMaxFittedFixes = 24;           // fixes per maneuver a least-squares fit uses (evenly spread)
 // The new row's own fix counts this much more (in the residual): the next window starts from
 // that row, and starting near the track lets it reach further (the glider: 544 maneuvers, 669
@@ -43,96 +43,9 @@ constexpr double kEndWeight = 3.0;
 constexpr double kPriorSpeedWeight = 2.0;     // metres of residual per m/s off the smoothed speed
 constexpr double kPriorHeadingWeight = 5.0;   // metres per radian
 constexpr double kPriorClimbWeight = 2.0;     // metres per m/s
-constexpr double kMinFieldElevationM = -500.0, kMaxFieldElevationM = 9000.0;  // validate_environment's range
+constexpr double kMinFieldElevationM = -500.0;  // validate_environment's range
+constexpr double kMaxFieldElevationM = 9000.0;
 constexpr double kPinWeight = 1e6;  // a prior this strong holds a value where it is
-
-// The values a table row holds, rounded as the table is written (km/h and degrees to 0.001).
-struct RowValues {
-  double v_hor_mps = 0.0, v_vert_mps = 0.0, heading_deg = 0.0;
-};
-
-// v to 3 decimals, as the double that its 3-decimal text reads back as (so that the table
-// written with the shortest round-trip text shows "123.456", not "123.45600000000002").
-double round3(double v) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.3f", v);
-  return std::strtod(text, nullptr);
-}
-
-RowValues rounded(double v_hor_mps, double v_vert_mps, double heading_rad) {
-  RowValues r;
-  if (!std::isfinite(v_hor_mps) || !std::isfinite(v_vert_mps) || !std::isfinite(heading_rad)) return r;
-  // Standing still is 0 and 0: a noise-sized climb rate at no speed would show as the nose
-  // pointing straight up (pitch = atan2(v_vert, v_hor)).
-  if (v_hor_mps < kStillSpeedMps && std::abs(v_vert_mps) < 0.5) v_vert_mps = 0.0;
-  if (v_hor_mps < 0.3) v_hor_mps = 0.0;
-  r.v_hor_mps = units::kmh_to_mps(std::max(0.0, round3(units::mps_to_kmh(v_hor_mps))));
-  r.v_vert_mps = units::kmh_to_mps(round3(units::mps_to_kmh(v_vert_mps)));
-  r.heading_deg = round3(units::rad_to_deg(heading_rad));
-  return r;
-}
-
-// A row of the table being built: where the simulation is at that instant, and its values.
-struct Knot {
-  int fix = 0;  // the fix at the row's time
-  double t_s = 0.0;
-  double x_m = 0.0, y_m = 0.0, z_m = 0.0;
-  RowValues values;
-};
-
-Segment segment_between(const RowValues& a, const RowValues& b, double duration_s) {
-  return Segment{a.v_hor_mps, b.v_hor_mps, a.v_vert_mps, b.v_vert_mps,
-                 units::deg_to_rad(a.heading_deg), units::deg_to_rad(b.heading_deg), duration_s};
-}
-
-// The displacement after tau seconds of segment s, by the exact scheme.
-gyropanel::detail::SegmentIntegral displacement(const Segment& s, double tau_s) {
-  return integrate_exact(tau_s >= s.duration_s ? s : sub_segment(s, 0.0, tau_s));
-}
-
-// The track's velocity at each fix: local linear regression over a few seconds either side
-// (at least one fix either side), and the course unwrapped along the track.
-struct SmoothedVelocity {
-  std::vector<double> v_hor_mps, v_vert_mps, course_rad;
-};
-
-SmoothedVelocity smooth_velocity(const std::vector<LocalFix>& f) {
-  const std::size_t n = f.size();
-  SmoothedVelocity s;
-  s.v_hor_mps.resize(n);
-  s.v_vert_mps.resize(n);
-  s.course_rad.resize(n);
-  std::vector<double> vx(n), vy(n);
-  std::size_t lo = 0, hi = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    while (f[i].t_s - f[lo].t_s > kVelocityHalfWindowS) ++lo;
-    while (hi + 1 < n && f[hi + 1].t_s - f[i].t_s <= kVelocityHalfWindowS) ++hi;
-    const std::size_t a = std::min(lo, i > 0 ? i - 1 : 0), b = std::max(hi, std::min(i + 1, n - 1));
-    double tm = 0, xm = 0, ym = 0, zm = 0;
-    for (std::size_t k = a; k <= b; ++k) tm += f[k].t_s, xm += f[k].x_north_m, ym += f[k].y_east_m, zm += f[k].z_m;
-    const double count = double(b - a + 1);
-    tm /= count, xm /= count, ym /= count, zm /= count;
-    double stt = 0, stx = 0, sty = 0, stz = 0;
-    for (std::size_t k = a; k <= b; ++k) {
-      const double dt = f[k].t_s - tm;
-      stt += dt * dt, stx += dt * (f[k].x_north_m - xm), sty += dt * (f[k].y_east_m - ym), stz += dt * (f[k].z_m - zm);
-    }
-    vx[i] = stt > 0 ? stx / stt : 0.0;
-    vy[i] = stt > 0 ? sty / stt : 0.0;
-    s.v_vert_mps[i] = stt > 0 ? stz / stt : 0.0;
-    s.v_hor_mps[i] = std::hypot(vx[i], vy[i]);
-  }
-  // Unwrapped course; held while (nearly) still, the first moving course back to the start.
-  std::size_t first_moving = n;
-  for (std::size_t i = 0; i < n && first_moving == n; ++i)
-    if (s.v_hor_mps[i] >= kStillSpeedMps) first_moving = i;
-  double course = first_moving < n ? std::atan2(vy[first_moving], vx[first_moving]) : 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (s.v_hor_mps[i] >= kStillSpeedMps) course += std::remainder(std::atan2(vy[i], vx[i]) - course, kTwoPi);
-    s.course_rad[i] = course;
-  }
-  return s;
-}
 
 // The window the fit works on: the last row that stays as it is (none at the start of the
 // track), the row after it, whose values are fitted again, and the new row at fix `end_fix`.
@@ -153,7 +66,7 @@ struct WindowValues {
 class Fitter {
  public:
   Fitter(const std::vector<LocalFix>& fixes, const FitTolerance& tolerance)
-      : fixes_(fixes), tolerance_(tolerance), prior_(smooth_velocity(fixes)) {}
+      : fixes_(fixes), tolerance_(tolerance), prior_(fit::smooth_velocity(fixes)) {}
 
   std::vector<Knot> fit() {
     std::vector<Knot> knots{start_knot()};
@@ -188,7 +101,8 @@ class Fitter {
       const Try pinned = try_window({fixed, middle, middle.fix + 1}, 0.01, true);
       return pinned.within ? std::pair{pinned.middle, pinned.end} : std::pair{best.middle, best.end};
     }
-    int good = middle.fix + 1, bad = -1;
+    int good = middle.fix + 1;
+    int bad = -1;
     // Start from the length of the maneuver before: neighbours are alike.
     int step = std::max(2, fixed ? middle.fix - fixed->fix : 2);
     for (; good < last; step *= 2) {
@@ -198,20 +112,26 @@ class Fitter {
         bad = j;
         break;
       }
-      best = t, good = j;
+      best = t;
+      good = j;
     }
     while (bad > good + 1) {
       const int mid = good + (bad - good) / 2;
       Try t = try_window({fixed, middle, mid}, 1.0);
-      if (t.within) best = t, good = mid;
-      else bad = mid;
+      if (t.within) {
+        best = t;
+        good = mid;
+      } else {
+        bad = mid;
+      }
     }
     return {best.middle, best.end};
   }
 
   // The fixes a least-squares fit of (from, to] uses: all, or kMaxFittedFixes spread evenly.
   void add_fitted_fixes(int from, int to, std::vector<int>& idx) const {
-    const int count = to - from, used = std::min(count, kMaxFittedFixes);
+    const int count = to - from;
+    const int used = std::min(count, kMaxFittedFixes);
     for (int k = 1; k <= used; ++k) idx.push_back(from + int(std::lround(double(k) * count / used)));
   }
 
@@ -229,19 +149,18 @@ class Fitter {
     if (pin_middle) t.middle.values = w.middle.values;
     if (w.fixed) {
       const Segment a = segment_between(w.fixed->values, t.middle.values, w.middle.t_s - w.fixed->t_s);
-      const auto d = integrate_exact(a);
-      t.middle.x_m = w.fixed->x_m + d.dx_m, t.middle.y_m = w.fixed->y_m + d.dy_m, t.middle.z_m = w.fixed->z_m + d.dz_m;
+      t.middle.position_m = w.fixed->position_m + integrate_exact(a).displacement_m;
       within = within_tolerance(*w.fixed, w.middle.fix, a);
     }
     const Segment b = segment_between(t.middle.values, t.end.values, t.end.t_s - w.middle.t_s);
-    const auto d = integrate_exact(b);
-    t.end.x_m = t.middle.x_m + d.dx_m, t.end.y_m = t.middle.y_m + d.dy_m, t.end.z_m = t.middle.z_m + d.dz_m;
+    t.end.position_m = t.middle.position_m + integrate_exact(b).displacement_m;
     t.within = within && within_tolerance(t.middle, w.end_fix, b);
     return t;
   }
 
   WindowValues fit_values(const Window& w, double prior_scale, bool pin_middle) const {
-    const std::size_t k = std::size_t(w.middle.fix), j = std::size_t(w.end_fix);
+    const std::size_t k = std::size_t(w.middle.fix);
+    const std::size_t j = std::size_t(w.end_fix);
     WindowValues v;
     v.v_mid_mps = prior_.v_hor_mps[k];
     v.h_mid_rad = units::deg_to_rad(w.middle.values.heading_deg);
@@ -264,27 +183,60 @@ class Fitter {
   // Where the simulation is at fix i, horizontally, for the window's values p = (v_mid, h_mid,
   // v_end, h_end); fixes before the middle row lie in the maneuver from the fixed row.
   struct Horizontal {
-    double x, y;
+    double x, y;  // metres north and east
   };
   Horizontal horizontal_at(const Window& w, const double p[4], int i, const Horizontal& middle_xy) const {
     const LocalFix& f = fixes_[std::size_t(i)];
     if (i <= w.middle.fix) {
       const Segment a{w.fixed->values.v_hor_mps, p[0], 0.0, 0.0, units::deg_to_rad(w.fixed->values.heading_deg), p[1],
                       w.middle.t_s - w.fixed->t_s};
-      const auto d = displacement(a, f.t_s - w.fixed->t_s);
-      return {w.fixed->x_m + d.dx_m, w.fixed->y_m + d.dy_m};
+      const Vec3 d = displacement_after(a, f.t_s - w.fixed->t_s).displacement_m;
+      return {w.fixed->position_m.x + d.x, w.fixed->position_m.y + d.y};
     }
     const Segment b{p[0], p[2], 0.0, 0.0, p[1], p[3], fixes_[std::size_t(w.end_fix)].t_s - w.middle.t_s};
-    const auto d = displacement(b, f.t_s - w.middle.t_s);
-    return {middle_xy.x + d.dx_m, middle_xy.y + d.dy_m};
+    const Vec3 d = displacement_after(b, f.t_s - w.middle.t_s).displacement_m;
+    return {middle_xy.x + d.x, middle_xy.y + d.y};
   }
 
   Horizontal middle_at(const Window& w, const double p[4]) const {
     if (!w.fixed) return {0.0, 0.0};
     const Segment a{w.fixed->values.v_hor_mps, p[0], 0.0, 0.0, units::deg_to_rad(w.fixed->values.heading_deg), p[1],
                     w.middle.t_s - w.fixed->t_s};
-    const auto d = integrate_exact(a);
-    return {w.fixed->x_m + d.dx_m, w.fixed->y_m + d.dy_m};
+    const Vec3 d = integrate_exact(a).displacement_m;
+    return {w.fixed->position_m.x + d.x, w.fixed->position_m.y + d.y};
+  }
+
+  // The fixes a horizontal fit uses, before and after the middle row, and their residuals
+  // (metres north and east, the end fix weighted up) for the window's values p.
+  void horizontal_residuals(const Window& w, const std::vector<int>& idx, const double p[4],
+                            std::vector<double>& r) const {
+    const Horizontal m = middle_at(w, p);
+    for (std::size_t n = 0; n < idx.size(); ++n) {
+      const Horizontal h = horizontal_at(w, p, idx[n], m);
+      const double sw = idx[n] == w.end_fix ? kEndWeight : 1.0;
+      r[2 * n] = sw * (h.x - fixes_[std::size_t(idx[n])].position_m.x);
+      r[2 * n + 1] = sw * (h.y - fixes_[std::size_t(idx[n])].position_m.y);
+    }
+  }
+
+  // One Gauss-Newton step's normal equations a delta = g, from the Jacobian's columns and the
+  // residuals r0, with the prior's pull towards `prior`.
+  static void normal_equations(const std::vector<double>& jac, const std::vector<double>& r0, const double weight[4],
+                               const double p[4], const double prior[4], double a[4][4], double g[4]) {
+    for (int c = 0; c < 4; ++c) {
+      const double* jc = &jac[std::size_t(c) * r0.size()];
+      for (int e = c; e < 4; ++e) {
+        const double* je = &jac[std::size_t(e) * r0.size()];
+        double sum = 0;
+        for (std::size_t n = 0; n < r0.size(); ++n) sum += jc[n] * je[n];
+        a[c][e] = sum;
+        a[e][c] = sum;
+      }
+      double sum = 0;
+      for (std::size_t n = 0; n < r0.size(); ++n) sum += jc[n] * r0[n];
+      g[c] = sum + weight[c] * weight[c] * (p[c] - prior[c]);
+      a[c][c] += weight[c] * weight[c] + 1e-9;
+    }
   }
 
   // Gauss-Newton on the two rows' speeds and headings (Jacobian by differences), from the
@@ -300,37 +252,17 @@ class Fitter {
     std::vector<int> idx = before;
     idx.insert(idx.end(), after.begin(), after.end());
     std::vector<double> r0(2 * idx.size()), r1(2 * idx.size()), jac(4 * 2 * idx.size());
-    const auto residuals = [&](const double q[4], std::vector<double>& r) {
-      const Horizontal m = middle_at(w, q);
-      for (std::size_t n = 0; n < idx.size(); ++n) {
-        const Horizontal h = horizontal_at(w, q, idx[n], m);
-        const double sw = idx[n] == w.end_fix ? kEndWeight : 1.0;
-        r[2 * n] = sw * (h.x - fixes_[std::size_t(idx[n])].x_north_m);
-        r[2 * n + 1] = sw * (h.y - fixes_[std::size_t(idx[n])].y_east_m);
-      }
-    };
     for (int iteration = 0; iteration < 6; ++iteration) {
-      residuals(p, r0);
+      horizontal_residuals(w, idx, p, r0);
       for (int c = 0; c < 4; ++c) {
         double q[4] = {p[0], p[1], p[2], p[3]};
         q[c] += step[c];
-        residuals(q, r1);
+        horizontal_residuals(w, idx, q, r1);
         for (std::size_t n = 0; n < r0.size(); ++n) jac[std::size_t(c) * r0.size() + n] = (r1[n] - r0[n]) / step[c];
       }
-      double a[4][4] = {}, g[4] = {};
-      for (int c = 0; c < 4; ++c) {
-        const double* jc = &jac[std::size_t(c) * r0.size()];
-        for (int e = c; e < 4; ++e) {
-          const double* je = &jac[std::size_t(e) * r0.size()];
-          double sum = 0;
-          for (std::size_t n = 0; n < r0.size(); ++n) sum += jc[n] * je[n];
-          a[c][e] = a[e][c] = sum;
-        }
-        double sum = 0;
-        for (std::size_t n = 0; n < r0.size(); ++n) sum += jc[n] * r0[n];
-        g[c] = sum + weight[c] * weight[c] * (p[c] - prior[c]);
-        a[c][c] += weight[c] * weight[c] + 1e-9;
-      }
+      double a[4][4] = {};
+      double g[4] = {};
+      normal_equations(jac, r0, weight, p, prior, a, g);
       double delta[4];
       if (!solve4(a, g, delta)) break;
       // A step is at most a quarter turn: the linearisation holds no further.
@@ -343,7 +275,10 @@ class Fitter {
     }
     for (const double value : p)
       if (!std::isfinite(value)) return;  // diverged: keep the track's own values
-    v.v_mid_mps = p[0], v.h_mid_rad = p[1], v.v_end_mps = p[2], v.h_end_rad = p[3];
+    v.v_mid_mps = p[0];
+    v.h_mid_rad = p[1];
+    v.v_end_mps = p[2];
+    v.h_end_rad = p[3];
   }
 
   // Gaussian elimination with partial pivoting on a 4x4 system a x = b.
@@ -378,7 +313,11 @@ class Fitter {
     // Normal equations of rows z_i - base = c_mid vz_mid + c_end vz_end.
     double s11 = wz_mid * wz_mid, s12 = 0, s22 = wz * wz, b1 = wz_mid * wz_mid * prior_mid, b2 = wz * wz * prior_end;
     const auto add = [&](double c1, double c2, double rest) {
-      s11 += c1 * c1, s12 += c1 * c2, s22 += c2 * c2, b1 += c1 * rest, b2 += c2 * rest;
+      s11 += c1 * c1;
+      s12 += c1 * c2;
+      s22 += c2 * c2;
+      b1 += c1 * rest;
+      b2 += c2 * rest;
     };
     const double t_b = fixes_[std::size_t(w.end_fix)].t_s - w.middle.t_s;
     double base_mid = 0.0, c_mid_of_mid = 0.0;  // z of the middle row = base_mid + c_mid_of_mid vz_mid
@@ -386,15 +325,15 @@ class Fitter {
       const double t_a = w.middle.t_s - w.fixed->t_s, c = w.fixed->values.v_vert_mps;
       for (int i : before) {
         const double tau = fixes_[std::size_t(i)].t_s - w.fixed->t_s, g = tau * tau / (2.0 * t_a);
-        add(g, 0.0, fixes_[std::size_t(i)].z_m - (w.fixed->z_m + c * tau - c * g));
+        add(g, 0.0, fixes_[std::size_t(i)].position_m.z - (w.fixed->position_m.z + c * tau - c * g));
       }
-      base_mid = w.fixed->z_m + c * t_a / 2.0;
+      base_mid = w.fixed->position_m.z + c * t_a / 2.0;
       c_mid_of_mid = t_a / 2.0;
     }
     for (int i : after) {
       const double tau = fixes_[std::size_t(i)].t_s - w.middle.t_s, g = tau * tau / (2.0 * t_b);
       const double sw = i == w.end_fix ? kEndWeight : 1.0;
-      add(sw * (c_mid_of_mid + tau - g), sw * g, sw * (fixes_[std::size_t(i)].z_m - base_mid));
+      add(sw * (c_mid_of_mid + tau - g), sw * g, sw * (fixes_[std::size_t(i)].position_m.z - base_mid));
     }
     const double det = s11 * s22 - s12 * s12;
     const double vz_mid = (b1 * s22 - b2 * s12) / det, vz_end = (s11 * b2 - s12 * b1) / det;
@@ -407,9 +346,9 @@ class Fitter {
   bool within_tolerance(const Knot& a, int j, const Segment& s) const {
     for (int i = a.fix + 1; i <= j; ++i) {
       const LocalFix& f = fixes_[std::size_t(i)];
-      const auto p = displacement(s, f.t_s - a.t_s);
-      if (std::abs(a.z_m + p.dz_m - f.z_m) > tolerance_.vertical_m) return false;
-      if (std::hypot(a.x_m + p.dx_m - f.x_north_m, a.y_m + p.dy_m - f.y_east_m) > tolerance_.horizontal_m) return false;
+      const Vec3 at_m = a.position_m + displacement_after(s, f.t_s - a.t_s).displacement_m;
+      if (std::abs(at_m.z - f.position_m.z) > tolerance_.vertical_m) return false;
+      if (std::hypot(at_m.x - f.position_m.x, at_m.y - f.position_m.y) > tolerance_.horizontal_m) return false;
     }
     return true;
   }
@@ -418,68 +357,6 @@ class Fitter {
   FitTolerance tolerance_;
   SmoothedVelocity prior_;
 };
-
-// "climb, left turn 270°", "level, straight", "still on the ground": what the maneuver does.
-std::string note_for(const Knot& a, const Knot& b) {
-  const double duration_s = b.t_s - a.t_s;
-  const double mean_speed_mps = 0.5 * (a.values.v_hor_mps + b.values.v_hor_mps);
-  const double mean_climb_mps = (b.z_m - a.z_m) / duration_s;
-  const double turn_deg = b.values.heading_deg - a.values.heading_deg;
-  const bool low = std::max(a.z_m, b.z_m) < 15.0;
-  if (mean_speed_mps < 1.0 && std::abs(mean_climb_mps) < 0.5) return low ? "still on the ground" : "hovering";
-  std::string note;
-  if (low && mean_speed_mps < 15.0 && std::abs(mean_climb_mps) < 0.5) note = "taxi";
-  else if (low && mean_climb_mps > 0.5) note = "take-off, climb";
-  else if (mean_climb_mps > 0.5) note = "climb";
-  else if (mean_climb_mps < -0.5) note = low ? "descent to the ground" : "descent";
-  else note = low && mean_speed_mps >= 15.0 ? "ground roll" : "level";
-  if (std::abs(turn_deg) >= 10.0) {
-    char turn[64];
-    std::snprintf(turn, sizeof turn, ", %s turn %.0f°", turn_deg > 0 ? "right" : "left", std::abs(turn_deg));
-    note += turn;
-  } else if (!low || mean_speed_mps >= 15.0) {
-    note += ", straight";
-  }
-  const double dv_kmh = units::mps_to_kmh(b.values.v_hor_mps - a.values.v_hor_mps);
-  if (std::abs(dv_kmh) >= 20.0) note += dv_kmh > 0 ? ", speeding up" : ", slowing down";
-  return note;
-}
-
-FlightPlan plan_of(const std::vector<Knot>& knots) {
-  FlightPlan plan;
-  for (std::size_t k = 0; k < knots.size(); ++k) {
-    Maneuver m;
-    m.v_hor_mps = knots[k].values.v_hor_mps;
-    m.v_vert_mps = knots[k].values.v_vert_mps;
-    m.heading_deg = knots[k].values.heading_deg;
-    if (k > 0) {
-      m.duration_s = knots[k].t_s - knots[k - 1].t_s;
-      m.note = note_for(knots[k - 1], knots[k]);
-    } else {
-      m.note = "start of the track";
-    }
-    plan.maneuvers.push_back(m);
-  }
-  return plan;
-}
-
-// The ground's altitude: the median while the track starts still (at least 10 s of it, at
-// most the first 2 minutes); else the first fix's altitude.
-double field_elevation_m(const std::vector<Fix>& fixes, const SmoothedVelocity& v, const std::vector<LocalFix>& local) {
-  std::vector<double> still;
-  for (std::size_t i = 0; i < fixes.size() && local[i].t_s <= 120.0 && v.v_hor_mps[i] < 2.0; ++i)
-    still.push_back(fixes[i].altitude_msl_m);
-  if (still.size() < 2 || local[still.size() - 1].t_s < 10.0) return fixes.front().altitude_msl_m;
-  std::nth_element(still.begin(), still.begin() + std::ptrdiff_t(still.size() / 2), still.end());
-  return still[still.size() / 2];
-}
-
-std::string number_text(double v) {
-  if (v == 0.0) v = 0.0;  // no "-0"
-  char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return ec == std::errc() ? std::string(buffer, end) : std::string("0");
-}
 
 }  // namespace
 
@@ -490,71 +367,25 @@ TrackFit fit_track(const std::vector<Fix>& fixes, const FitTolerance& tolerance)
   fit.fixes.reserve(fixes.size());
   for (const Fix& f : fixes) {
     const LocalPoint p = frame.to_local(f.lat_deg, f.lon_deg);
-    fit.fixes.push_back(LocalFix{double(f.time_unix_ms - first.time_unix_ms) / 1000.0, p.x_north_m, p.y_east_m,
-                                 f.altitude_msl_m - first.altitude_msl_m, f.line});
+    const Vec3 position_m{p.x_north_m, p.y_east_m, f.altitude_msl_m - first.altitude_msl_m};
+    fit.fixes.push_back(LocalFix{double(f.time_unix_ms - first.time_unix_ms) / 1000.0, position_m, f.line});
   }
   // Within the range a table's field_elevation_m may have: a track that starts higher (in
   // flight above 9 000 m) starts that much below its first fix.
   const double elevation_m =
-      std::clamp(field_elevation_m(fixes, smooth_velocity(fit.fixes), fit.fixes), kMinFieldElevationM, kMaxFieldElevationM);
-  for (std::size_t i = 0; i < fixes.size(); ++i) fit.fixes[i].z_m = fixes[i].altitude_msl_m - elevation_m;
+      std::clamp(fit::field_elevation_m(fixes, fit::smooth_velocity(fit.fixes), fit.fixes), kMinFieldElevationM, kMaxFieldElevationM);
+  for (std::size_t i = 0; i < fixes.size(); ++i) fit.fixes[i].position_m.z = fixes[i].altitude_msl_m - elevation_m;
 
-  fit.plan = plan_of(Fitter(fit.fixes, tolerance).fit());
+  fit.plan = fit::plan_of(Fitter(fit.fixes, tolerance).fit());
   fit.plan.settings.environment.origin_lat_deg = first.lat_deg;
   fit.plan.settings.environment.origin_lon_deg = first.lon_deg;
-  fit.plan.settings.environment.field_elevation_m = round3(elevation_m);
+  fit.plan.settings.environment.field_elevation_m = round_to_3_decimals(elevation_m);
   fit.plan.settings.start_time_unix_ms = first.time_unix_ms;
   // The fixes measured against the field elevation the table says.
   for (std::size_t i = 0; i < fixes.size(); ++i)
-    fit.fixes[i].z_m = fixes[i].altitude_msl_m - fit.plan.settings.environment.field_elevation_m;
+    fit.fixes[i].position_m.z = fixes[i].altitude_msl_m - fit.plan.settings.environment.field_elevation_m;
   fit.deviation = measure_deviation(fit.plan, fit.fixes, tolerance);
   return fit;
-}
-
-FitDeviation measure_deviation(const FlightPlan& plan, const std::vector<LocalFix>& fixes,
-                               const FitTolerance& tolerance) {
-  FitDeviation d;
-  if (fixes.empty()) return d;
-  const std::vector<Segment> segments = gyropanel::detail::segments_of(plan);
-  std::size_t n = 0;  // the maneuver in progress, 0-based
-  double start_s = 0.0, x = 0.0, y = 0.0, z = 0.0;
-  double sum_h2 = 0.0, sum_v2 = 0.0;
-  for (const LocalFix& f : fixes) {
-    while (n < segments.size() && f.t_s > start_s + segments[n].duration_s) {
-      const auto whole = integrate_exact(segments[n]);
-      x += whole.dx_m, y += whole.dy_m, z += whole.dz_m;
-      start_s += segments[n].duration_s;
-      ++n;
-    }
-    double px = x, py = y, pz = z;
-    if (n < segments.size() && f.t_s > start_s) {
-      const auto part = displacement(segments[n], f.t_s - start_s);
-      px += part.dx_m, py += part.dy_m, pz += part.dz_m;
-    }
-    const double h = std::hypot(px - f.x_north_m, py - f.y_east_m), v = std::abs(pz - f.z_m);
-    sum_h2 += h * h, sum_v2 += v * v;
-    if (h > d.max_horizontal_m) d.max_horizontal_m = h, d.worst_horizontal_line = f.line;
-    if (v > d.max_vertical_m) d.max_vertical_m = v, d.worst_vertical_line = f.line;
-    // A hair over the tolerance is rounding between the fit and the table read back.
-    d.fixes_outside += h > tolerance.horizontal_m + 1e-6 || v > tolerance.vertical_m + 1e-6;
-  }
-  d.rms_horizontal_m = std::sqrt(sum_h2 / double(fixes.size()));
-  d.rms_vertical_m = std::sqrt(sum_v2 / double(fixes.size()));
-  return d;
-}
-
-std::string format_table_text(const FlightPlan& plan, const std::vector<std::string>& comment_lines) {
-  std::string out;
-  for (const std::string& c : comment_lines) out += "# " + c + "\n";
-  out += format_setting_lines(plan.settings);
-  out += "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min,note\n";
-  for (std::size_t k = 0; k < plan.maneuvers.size(); ++k) {
-    const Maneuver& m = plan.maneuvers[k];
-    out += std::to_string(k) + ',' + number_text(round3(units::mps_to_kmh(m.v_hor_mps))) + ',' +
-           number_text(round3(units::mps_to_kmh(m.v_vert_mps))) + ',' + number_text(m.heading_deg) + ',' +
-           number_text(m.duration_s / units::kSecondsPerMinute) + ',' + csv::escape_field(m.note) + '\n';
-  }
-  return out;
 }
 
 }  // namespace gyropanel::interop

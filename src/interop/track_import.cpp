@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "gyropanel/model/table_reader.hpp"
+#include "gyropanel/model/table_writer.hpp"
 
 namespace gyropanel::interop {
 

@@ -18,7 +18,7 @@ const ColumnInfo& column_info(ColumnKind kind) {
 }
 
 ColumnKind column_kind_of(std::string_view header_text) {
-  const std::string_view name = detail::trim(header_text);
+  const std::string_view name = trim(header_text);
   for (const ColumnInfo& c : kKnownColumns)
     if (c.name == name) return c.kind;
   return ColumnKind::Unknown;

@@ -8,11 +8,6 @@
 namespace gyropanel::csv {
 namespace {
 
-using detail::is_blank;
-using detail::is_break;
-using detail::is_continuation;
-using detail::kUtf8Bom;
-
 std::string pos_text(Position p) {
   return "line " + std::to_string(p.line) + " col " + std::to_string(p.column);
 }

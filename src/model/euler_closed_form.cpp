@@ -237,7 +237,7 @@ double speed_sum(double v0_mps, double w0_mps, double dv_mps, double dw_mps, std
 
 }  // namespace detail
 
-Vec3 euler_displacement_closed_form(const detail::Segment& s, std::int64_t steps) {
+Vec3 euler_displacement_closed_form(const Segment& s, std::int64_t steps) {
   const std::int64_t n = std::max<std::int64_t>(1, steps);
   const double duration_s = s.duration_s;
   const double dv_mps = s.v_hor1_mps - s.v_hor0_mps;
@@ -254,7 +254,7 @@ Vec3 euler_displacement_closed_form(const detail::Segment& s, std::int64_t steps
               duration_s * (s.v_vert0_mps + dw_mps * mid_weight)};
 }
 
-double euler_path_length_closed_form(const detail::Segment& s, std::int64_t steps) {
+double euler_path_length_closed_form(const Segment& s, std::int64_t steps) {
   const std::int64_t n = std::max<std::int64_t>(1, steps);
   const double steps_d = double(n);
   const double sum = detail::speed_sum(s.v_hor0_mps, s.v_vert0_mps, (s.v_hor1_mps - s.v_hor0_mps) / steps_d,
@@ -262,7 +262,7 @@ double euler_path_length_closed_form(const detail::Segment& s, std::int64_t step
   return sum * (s.duration_s / steps_d);
 }
 
-EulerManeuverSum euler_maneuver_closed_form(const detail::Segment& segment, std::int64_t steps) {
+EulerManeuverSum euler_maneuver_closed_form(const Segment& segment, std::int64_t steps) {
   return EulerManeuverSum{euler_displacement_closed_form(segment, steps),
                           euler_path_length_closed_form(segment, steps)};
 }
@@ -271,7 +271,7 @@ FinalPosition euler_final_closed_form(const FlightPlan& plan, int steps_per_mane
   const std::int64_t n = std::max(1, steps_per_maneuver);
   long double x = 0.0L, y = 0.0L, z = 0.0L, path = 0.0L;  // a few digits more across maneuvers
   for (int m = 1; m <= plan.maneuver_count(); ++m) {
-    const EulerManeuverSum r = euler_maneuver_closed_form(detail::segment_of(plan, m), n);
+    const EulerManeuverSum r = euler_maneuver_closed_form(segment_of(plan, m), n);
     x += r.displacement.x;
     y += r.displacement.y;
     z += r.displacement.z;

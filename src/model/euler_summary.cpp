@@ -25,11 +25,11 @@ namespace {
 constexpr std::size_t kMaxCandidates = 2'000'000;
 
 // Where the first k of a maneuver's n Euler steps have taken it.
-Vec3 prefix_displacement(const detail::Segment& s, std::int64_t k, std::int64_t n) {
+Vec3 prefix_displacement(const Segment& s, std::int64_t k, std::int64_t n) {
   if (k <= 0) return {};
   if (k >= n) return euler_displacement_closed_form(s, n);
   const double f = double(k) / double(n);
-  const detail::Segment prefix{s.v_hor0_mps,   s.v_hor0_mps + (s.v_hor1_mps - s.v_hor0_mps) * f,
+  const Segment prefix{s.v_hor0_mps,   s.v_hor0_mps + (s.v_hor1_mps - s.v_hor0_mps) * f,
                                s.v_vert0_mps,  s.v_vert0_mps + (s.v_vert1_mps - s.v_vert0_mps) * f,
                                s.heading0_rad, s.heading0_rad + (s.heading1_rad - s.heading0_rad) * f,
                                s.duration_s * f};
@@ -48,7 +48,7 @@ void add_crossing(std::vector<std::int64_t>& ks, double g0, double g1, double ta
 }
 
 // Every crossing of heading = offset + m * pi for the headings of steps 1 ... n.
-bool add_heading_crossings(std::vector<std::int64_t>& ks, const detail::Segment& s, double offset_rad,
+bool add_heading_crossings(std::vector<std::int64_t>& ks, const Segment& s, double offset_rad,
                            std::int64_t n) {
   const double h0 = s.heading0_rad, h1 = s.heading1_rad;
   if (h1 == h0) return true;
@@ -81,7 +81,7 @@ std::optional<FlightSummary> summarize_euler_closed_form(const FlightPlan& plan,
   Vec3 start;
   std::vector<std::int64_t> ks;
   for (int m = 1; m <= plan.maneuver_count(); ++m) {
-    const detail::Segment s = detail::segment_of(plan, m);
+    const Segment s = segment_of(plan, m);
     const EulerManeuverSum whole = euler_maneuver_closed_form(s, n);
 
     ks.assign({n});

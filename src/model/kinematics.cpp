@@ -94,16 +94,14 @@ FinalPosition integrate_final(const FlightPlan& plan, const SimOptions& options)
 FinalPosition integrate_final_stepped(const FlightPlan& plan, const SimOptions& options) {
   FinalPosition out;
   const int n = std::max(1, options.steps_per_maneuver);
-  for (const detail::Segment& s : detail::segments_of(plan)) {
+  for (const Segment& s : segments_of(plan)) {
     switch (options.integrator) {
       case Integrator::Euler:
         detail::euler_segment(s, n, out);
         break;
       case Integrator::Exact: {
-        const detail::SegmentIntegral i = detail::integrate_exact(s);
-        out.position.x += i.dx_m;
-        out.position.y += i.dy_m;
-        out.position.z += i.dz_m;
+        const SegmentIntegral i = integrate_exact(s);
+        out.position += i.displacement_m;
         out.path_length_m += i.path_m;
         break;
       }
@@ -124,7 +122,7 @@ FinalPosition integrate_final_stepped(const FlightPlan& plan, const SimOptions& 
 FinalPosition integrate_final_direct(const FlightPlan& plan, const SimOptions& options) {
   FinalPosition out;
   const int n = std::max(1, options.steps_per_maneuver);
-  for (const detail::Segment& s : detail::segments_of(plan)) {
+  for (const Segment& s : segments_of(plan)) {
     for (int k = 1; k <= n; ++k) {
       const detail::StepIncrement d = detail::step(options.integrator, s, k, n);
       out.position.x += d.dx_m;

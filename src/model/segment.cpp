@@ -8,7 +8,7 @@
 
 #include "gyropanel/model/units.hpp"
 
-namespace gyropanel::detail {
+namespace gyropanel {
 namespace {
 
 // integral_0^1 cos(u s) ds and integral_0^1 sin(u s) ds
@@ -103,9 +103,9 @@ SegmentIntegral integrate_exact(const Segment& s) {
   const double ix0 = ch * c0 - sh * s0, iy0 = sh * c0 + ch * s0;
   const double ix1 = ch * c1 - sh * s1, iy1 = sh * c1 + ch * s1;
   SegmentIntegral r{};
-  r.dx_m = T * a * ix0 + T * T * b * ix1;
-  r.dy_m = T * a * iy0 + T * T * b * iy1;
-  r.dz_m = 0.5 * (s.v_vert0_mps + s.v_vert1_mps) * T;
+  r.displacement_m.x = T * a * ix0 + T * T * b * ix1;
+  r.displacement_m.y = T * a * iy0 + T * T * b * iy1;
+  r.displacement_m.z = 0.5 * (s.v_vert0_mps + s.v_vert1_mps) * T;
   r.path_m = speed_integral(a, b, c, d, T);
   // integral of (a + b t)^2 + (c + d t)^2
   r.tas_squared_integral = (a * a + c * c) * T + (a * b + c * d) * T * T +
@@ -113,4 +113,4 @@ SegmentIntegral integrate_exact(const Segment& s) {
   return r;
 }
 
-}  // namespace gyropanel::detail
+}  // namespace gyropanel

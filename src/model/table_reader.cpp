@@ -23,14 +23,9 @@ namespace {
 
 // The text, number and column helpers are in text_util, table_number and column_suggestions.
 using detail::got;
-using detail::hex_byte;
-using detail::kUtf8Bom;
 using detail::number_error_message;
 using detail::parse_number;
-using detail::quoted;
-using detail::trim;
 using detail::unknown_column_message;
-using detail::utf8_length;
 using detail::Number;
 using detail::NumberError;
 

@@ -3,7 +3,7 @@
 
 #include <cstdio>
 
-namespace gyropanel::detail {
+namespace gyropanel {
 
 std::string lower(std::string_view s) {
   std::string out(s);
@@ -39,4 +39,4 @@ std::string quoted(std::string_view s) {
   return out + "\"";
 }
 
-}  // namespace gyropanel::detail
+}  // namespace gyropanel

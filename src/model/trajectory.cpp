@@ -22,7 +22,7 @@ double fuel_used_kg(const AircraftProfile& p, double dt_s, double tas_squared_dt
 
 // Grid step k (1..n) of a maneuver starting at start_s: the stored trajectory, the summary and
 // the replay of a thinned grid all advance through this one function, so they agree bit for bit.
-void advance(Sample& cur, const detail::Segment& seg, double start_s, int k, int n, Integrator integrator,
+void advance(Sample& cur, const Segment& seg, double start_s, int k, int n, Integrator integrator,
              const AircraftProfile& profile) {
   const detail::StepIncrement d = detail::step(integrator, seg, k, n);
   cur.position.x += d.dx_m;
@@ -45,7 +45,7 @@ FlightSummary walk(const FlightPlan& plan, const AircraftProfile& profile, const
   Sample cur{};
   on_sample(cur, 0, 0);
   for (int m = 1; m <= maneuvers; ++m) {
-    const detail::Segment seg = detail::segment_of(plan, m);
+    const Segment seg = segment_of(plan, m);
     const double start_s = maneuver_start_s[std::size_t(m)];
     for (int k = 1; k <= n; ++k) {
       advance(cur, seg, start_s, k, n, options.integrator, profile);
@@ -121,7 +121,7 @@ Sample Trajectory::grid_point(int m, int k) const {
   Sample cur = samples_[first_sample_[std::size_t(m)] + std::size_t(k0 / stride_)];
   if (k0 == k) return cur;
   // The same steps, in the same order, as the walk that built the grid: the same bits.
-  const detail::Segment seg = detail::segment_of(plan_, m);
+  const Segment seg = segment_of(plan_, m);
   for (int j = k0 + 1; j <= k; ++j)
     advance(cur, seg, maneuver_start_s_[std::size_t(m)], j, n, options_.integrator, profile_);
   return cur;

@@ -12,6 +12,7 @@
 #include "gyropanel/interop/track.hpp"
 #include "gyropanel/interop/track_fit.hpp"
 #include "gyropanel/model/table_reader.hpp"
+#include "gyropanel/model/table_writer.hpp"
 
 namespace {
 

@@ -9,6 +9,7 @@
 #include "gyropanel/interop/local_frame.hpp"
 #include "gyropanel/model/segment.hpp"
 #include "gyropanel/model/table_reader.hpp"
+#include "gyropanel/model/table_writer.hpp"
 #include "gyropanel/model/units.hpp"
 
 namespace gyropanel::interop {
@@ -31,24 +32,24 @@ std::vector<Fix> fixes_of(const FlightPlan& plan, double every_s, double noise_m
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, noise_m > 0 ? noise_m : 1.0);
   std::vector<Fix> fixes;
-  double start_s = 0, x = 0, y = 0, z = 0;
-  const auto segments = detail::segments_of(plan);
+  double start_s = 0;
+  Vec3 at_m;  // where the maneuver in progress starts
+  const auto segments = segments_of(plan);
   int line = 1;
   for (const auto& s : segments) {
     for (double tau = (fixes.empty() ? 0.0 : every_s - std::fmod(start_s, every_s)); tau < s.duration_s - 1e-9;
          tau += every_s) {
-      const auto d = tau > 0 ? detail::integrate_exact(detail::sub_segment(s, 0, tau)) : detail::SegmentIntegral{};
+      const Vec3 d = tau > 0 ? integrate_exact(sub_segment(s, 0, tau)).displacement_m : Vec3{};
       const double e = noise_m > 0 ? noise(rng) : 0.0, n = noise_m > 0 ? noise(rng) : 0.0;
-      const GeoPoint g = frame.to_geo(x + d.dx_m + n, y + d.dy_m + e);
+      const GeoPoint g = frame.to_geo(at_m.x + d.x + n, at_m.y + d.y + e);
       fixes.push_back(Fix{kStartMs + std::llround((start_s + tau) * 1000), g.lat_deg, g.lon_deg,
-                          elevation_m + z + d.dz_m + (noise_m > 0 ? 0.5 * noise(rng) : 0.0), line++});
+                          elevation_m + at_m.z + d.z + (noise_m > 0 ? 0.5 * noise(rng) : 0.0), line++});
     }
-    const auto whole = detail::integrate_exact(s);
-    x += whole.dx_m, y += whole.dy_m, z += whole.dz_m;
+    at_m += integrate_exact(s).displacement_m;
     start_s += s.duration_s;
   }
-  const GeoPoint g = frame.to_geo(x, y);
-  fixes.push_back(Fix{kStartMs + std::llround(start_s * 1000), g.lat_deg, g.lon_deg, elevation_m + z, line});
+  const GeoPoint g = frame.to_geo(at_m.x, at_m.y);
+  fixes.push_back(Fix{kStartMs + std::llround(start_s * 1000), g.lat_deg, g.lon_deg, elevation_m + at_m.z, line});
   return fixes;
 }
 

@@ -25,7 +25,6 @@
 namespace gyropanel {
 namespace {
 
-using detail::Segment;
 using test::bundled_flight;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -130,23 +129,23 @@ LongResult reference(const Segment& s, std::int64_t n) {
 
 LongResult reference_plan(const FlightPlan& plan, std::int64_t n) {
   LongResult total;
-  for (const Segment& s : detail::segments_of(plan)) total += reference(s, n);
+  for (const Segment& s : segments_of(plan)) total += reference(s, n);
   return total;
 }
 LongResult reference_plan_plain(const FlightPlan& plan, std::int64_t n) {
   LongResult total;
-  for (const Segment& s : detail::segments_of(plan)) total += reference_steps(s, n);
+  for (const Segment& s : segments_of(plan)) total += reference_steps(s, n);
   return total;
 }
 LongResult reference_plan_blocked(const FlightPlan& plan, std::int64_t n) {
   LongResult total;
-  for (const Segment& s : detail::segments_of(plan)) total += reference_steps_blocked(s, n);
+  for (const Segment& s : segments_of(plan)) total += reference_steps_blocked(s, n);
   return total;
 }
 
 // The yardstick of "relative to the path length": the exact path length, which does not
 // vanish with n (one step of a deceleration to rest flies no path at all).
-double exact_path_m(const Segment& s) { return detail::integrate_exact(s).path_m; }
+double exact_path_m(const Segment& s) { return integrate_exact(s).path_m; }
 double exact_path_m(const FlightPlan& plan) { return integrate_final(plan, {1, Integrator::Exact}).path_length_m; }
 
 // ---- comparisons ----------------------------------------------------------------------
@@ -338,7 +337,7 @@ TEST_P(EulerClosedFormShippedFlight, IsTheSumOfItsManeuvers) {
   ASSERT_GT(plan.maneuver_count(), 0);
   for (int n : {1, 10, 1'000'000'000}) {
     LongResult sum;
-    for (const Segment& s : detail::segments_of(plan)) {
+    for (const Segment& s : segments_of(plan)) {
       const EulerManeuverSum m = euler_maneuver_closed_form(s, n);
       sum += LongResult{m.displacement.x, m.displacement.y, m.displacement.z, m.path_length_m};
     }
@@ -572,7 +571,7 @@ INSTANTIATE_TEST_SUITE_P(EulerClosedForm, EulerClosedFormErrorLaw, ::testing::Va
 TEST(EulerClosedFormTiming, WellUnderAMicrosecondPerManeuver) {
   std::vector<Segment> segments;
   for (const char* name : test::kAllFlights)
-    for (const Segment& s : detail::segments_of(bundled_flight(name))) segments.push_back(s);
+    for (const Segment& s : segments_of(bundled_flight(name))) segments.push_back(s);
   for (const SyntheticManeuver& m : kSynthetic) segments.push_back(m.segment);
   ASSERT_GT(segments.size(), 40u);
   for (std::int64_t n : {std::int64_t(10), std::int64_t(10'000), std::int64_t(1'000'000'000),

@@ -8,7 +8,7 @@
 
 #include "gyropanel/model/units.hpp"
 
-namespace gyropanel::detail {
+namespace gyropanel {
 namespace {
 
 using units::deg_to_rad;
@@ -22,9 +22,9 @@ SegmentIntegral brute_force(const Segment& s, int n = 2'000'000) {
     const double v = s.v_hor0_mps + (s.v_hor1_mps - s.v_hor0_mps) * f;
     const double w = s.v_vert0_mps + (s.v_vert1_mps - s.v_vert0_mps) * f;
     const double h = s.heading0_rad + (s.heading1_rad - s.heading0_rad) * f;
-    r.dx_m += v * std::cos(h) * dt;
-    r.dy_m += v * std::sin(h) * dt;
-    r.dz_m += w * dt;
+    r.displacement_m.x += v * std::cos(h) * dt;
+    r.displacement_m.y += v * std::sin(h) * dt;
+    r.displacement_m.z += w * dt;
     r.path_m += std::sqrt(v * v + w * w) * dt;
     r.tas_squared_integral += (v * v + w * w) * dt;
   }
@@ -34,17 +34,17 @@ SegmentIntegral brute_force(const Segment& s, int n = 2'000'000) {
 TEST(SegmentExact, StraightLineAtConstantSpeed) {
   const Segment s{50, 50, 3, 3, deg_to_rad(30), deg_to_rad(30), 100};
   const SegmentIntegral r = integrate_exact(s);
-  EXPECT_NEAR(r.dx_m, 5000 * std::cos(deg_to_rad(30)), 1e-9);
-  EXPECT_NEAR(r.dy_m, 5000 * std::sin(deg_to_rad(30)), 1e-9);
-  EXPECT_NEAR(r.dz_m, 300, 1e-12);
+  EXPECT_NEAR(r.displacement_m.x, 5000 * std::cos(deg_to_rad(30)), 1e-9);
+  EXPECT_NEAR(r.displacement_m.y, 5000 * std::sin(deg_to_rad(30)), 1e-9);
+  EXPECT_NEAR(r.displacement_m.z, 300, 1e-12);
   EXPECT_NEAR(r.path_m, 100 * std::sqrt(50.0 * 50 + 9), 1e-9);
 }
 
 TEST(SegmentExact, AcceleratingStraightLineCoversTheMeanSpeed) {
   const Segment s{0, 60, 0, 0, 0, 0, 120};
   const SegmentIntegral r = integrate_exact(s);
-  EXPECT_NEAR(r.dx_m, 30.0 * 120, 1e-9);
-  EXPECT_NEAR(r.dy_m, 0.0, 1e-12);
+  EXPECT_NEAR(r.displacement_m.x, 30.0 * 120, 1e-9);
+  EXPECT_NEAR(r.displacement_m.y, 0.0, 1e-12);
   EXPECT_NEAR(r.path_m, 30.0 * 120, 1e-9);
 }
 
@@ -52,30 +52,30 @@ TEST(SegmentExact, ConstantRateTurnIsACircleArc) {
   // Quarter circle from north to east at 60 m/s in 30 s: radius v / omega.
   const double omega = deg_to_rad(90) / 30.0, radius = 60 / omega;
   const SegmentIntegral r = integrate_exact(Segment{60, 60, 0, 0, 0, deg_to_rad(90), 30});
-  EXPECT_NEAR(r.dx_m, radius, 1e-9);
-  EXPECT_NEAR(r.dy_m, radius, 1e-9);
+  EXPECT_NEAR(r.displacement_m.x, radius, 1e-9);
+  EXPECT_NEAR(r.displacement_m.y, radius, 1e-9);
   EXPECT_NEAR(r.path_m, 60 * 30, 1e-9);
 }
 
 TEST(SegmentExact, FullCircleReturnsToTheStart) {
   const SegmentIntegral r = integrate_exact(Segment{50, 50, 0, 0, deg_to_rad(-5), deg_to_rad(355), 120});
-  EXPECT_NEAR(r.dx_m, 0.0, 1e-9);
-  EXPECT_NEAR(r.dy_m, 0.0, 1e-9);
+  EXPECT_NEAR(r.displacement_m.x, 0.0, 1e-9);
+  EXPECT_NEAR(r.displacement_m.y, 0.0, 1e-9);
   EXPECT_NEAR(r.path_m, 6000, 1e-9);
 }
 
 TEST(SegmentExact, LeftTurnMirrorsRightTurn) {
   const SegmentIntegral right = integrate_exact(Segment{30, 55, 1, 4, 0, deg_to_rad(135), 200});
   const SegmentIntegral left = integrate_exact(Segment{30, 55, 1, 4, 0, deg_to_rad(-135), 200});
-  EXPECT_NEAR(left.dx_m, right.dx_m, 1e-9);
-  EXPECT_NEAR(left.dy_m, -right.dy_m, 1e-9);
+  EXPECT_NEAR(left.displacement_m.x, right.displacement_m.x, 1e-9);
+  EXPECT_NEAR(left.displacement_m.y, -right.displacement_m.y, 1e-9);
   EXPECT_NEAR(left.path_m, right.path_m, 1e-9);
 }
 
 TEST(SegmentExact, VerticalSpeedThroughZeroCountsBothHalvesOfThePath) {
   // Hovering climb reversal: |w| integrates to two triangles.
   const SegmentIntegral r = integrate_exact(Segment{0, 0, -10, 10, 0, 0, 10});
-  EXPECT_NEAR(r.dz_m, 0.0, 1e-12);
+  EXPECT_NEAR(r.displacement_m.z, 0.0, 1e-12);
   EXPECT_NEAR(r.path_m, 50.0, 1e-9);
 }
 
@@ -92,9 +92,9 @@ TEST(SegmentExact, AgreesWithBruteForceOnGeneralSegments) {
   for (const Segment& s : cases) {
     const SegmentIntegral exact = integrate_exact(s), brute = brute_force(s);
     const double scale = brute.path_m;
-    EXPECT_NEAR(exact.dx_m, brute.dx_m, 1e-9 * scale);
-    EXPECT_NEAR(exact.dy_m, brute.dy_m, 1e-9 * scale);
-    EXPECT_NEAR(exact.dz_m, brute.dz_m, 1e-9 * scale);
+    EXPECT_NEAR(exact.displacement_m.x, brute.displacement_m.x, 1e-9 * scale);
+    EXPECT_NEAR(exact.displacement_m.y, brute.displacement_m.y, 1e-9 * scale);
+    EXPECT_NEAR(exact.displacement_m.z, brute.displacement_m.z, 1e-9 * scale);
     EXPECT_NEAR(exact.path_m, brute.path_m, 1e-9 * scale);
     EXPECT_NEAR(exact.tas_squared_integral, brute.tas_squared_integral, 1e-9 * brute.tas_squared_integral);
   }
@@ -105,8 +105,8 @@ TEST(SegmentExact, SeriesAndClosedFormAgreeAtTheSwitchOver) {
   for (double u : {0.4999999, 0.5000001, 0.99e-4, 1.01e-4}) {
     const SegmentIntegral a = integrate_exact(Segment{20, 80, 0, 0, 0.3, 0.3 + u, 100});
     const SegmentIntegral b = brute_force(Segment{20, 80, 0, 0, 0.3, 0.3 + u, 100}, 200000);
-    EXPECT_NEAR(a.dx_m, b.dx_m, 1e-8 * b.path_m) << "u = " << u;
-    EXPECT_NEAR(a.dy_m, b.dy_m, 1e-8 * b.path_m) << "u = " << u;
+    EXPECT_NEAR(a.displacement_m.x, b.displacement_m.x, 1e-8 * b.path_m) << "u = " << u;
+    EXPECT_NEAR(a.displacement_m.y, b.displacement_m.y, 1e-8 * b.path_m) << "u = " << u;
   }
 }
 
@@ -116,14 +116,14 @@ TEST(SegmentExact, SubSegmentsAddUpToTheWhole) {
   SegmentIntegral sum{};
   for (int i = 0; i < 7; ++i) {
     const SegmentIntegral part = integrate_exact(sub_segment(s, s.duration_s * i / 7, s.duration_s * (i + 1) / 7));
-    sum.dx_m += part.dx_m;
-    sum.dy_m += part.dy_m;
+    sum.displacement_m.x += part.displacement_m.x;
+    sum.displacement_m.y += part.displacement_m.y;
     sum.path_m += part.path_m;
   }
-  EXPECT_NEAR(sum.dx_m, whole.dx_m, 1e-9);
-  EXPECT_NEAR(sum.dy_m, whole.dy_m, 1e-9);
+  EXPECT_NEAR(sum.displacement_m.x, whole.displacement_m.x, 1e-9);
+  EXPECT_NEAR(sum.displacement_m.y, whole.displacement_m.y, 1e-9);
   EXPECT_NEAR(sum.path_m, whole.path_m, 1e-9);
 }
 
 }  // namespace
-}  // namespace gyropanel::detail
+}  // namespace gyropanel

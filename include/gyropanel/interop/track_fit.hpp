@@ -1,11 +1,15 @@
 #pragma once
 // Fitting a maneuver table to a recorded track: the fewest maneuvers whose path, flown by the
 // exact scheme (the closed form of model/segment.hpp), stays within a tolerance of every fix.
+// The solver is track_fit.cpp, with the track's smoothing (track_smoothing), the rows' notes
+// (fit_notes) and the deviation measure (fit_deviation.cpp); the table's text is written by
+// the model's table_writer.
 #include <string>
 #include <vector>
 
 #include "gyropanel/interop/track.hpp"
 #include "gyropanel/model/flight_plan.hpp"
+#include "gyropanel/model/vec3.hpp"
 
 namespace gyropanel::interop {
 
@@ -13,7 +17,7 @@ namespace gyropanel::interop {
 // from the origin (the first fix) at field elevation.
 struct LocalFix {
   double t_s = 0.0;
-  double x_north_m = 0.0, y_east_m = 0.0, z_m = 0.0;
+  Vec3 position_m;  // x north, y east, z up
   int line = 0;
 };
 
@@ -42,9 +46,5 @@ TrackFit fit_track(const std::vector<Fix>& fixes, const FitTolerance& tolerance)
 // fix's time (after the end of the flight: from where it ends).
 FitDeviation measure_deviation(const FlightPlan& plan, const std::vector<LocalFix>& fixes,
                                const FitTolerance& tolerance);
-
-// The plan as a maneuver table's text: `comment` lines (each given "# "), the setting lines,
-// then the header and one row per maneuver (numbers written so that they read back exactly).
-std::string format_table_text(const FlightPlan& plan, const std::vector<std::string>& comment_lines);
 
 }  // namespace gyropanel::interop

@@ -32,9 +32,9 @@ struct EulerManeuverSum {
 
 // Maneuver `segment` in `steps` Euler steps (1 <= steps <= 2^53): what integrate_final's
 // Euler kernel adds for it, up to rounding, in constant time.
-EulerManeuverSum euler_maneuver_closed_form(const detail::Segment& segment, std::int64_t steps);
-Vec3 euler_displacement_closed_form(const detail::Segment& segment, std::int64_t steps);
-double euler_path_length_closed_form(const detail::Segment& segment, std::int64_t steps);
+EulerManeuverSum euler_maneuver_closed_form(const Segment& segment, std::int64_t steps);
+Vec3 euler_displacement_closed_form(const Segment& segment, std::int64_t steps);
+double euler_path_length_closed_form(const Segment& segment, std::int64_t steps);
 
 // integrate_final(plan, SimOptions{steps_per_maneuver, Integrator::Euler}): from the origin,
 // maneuvers 1 ... N (row 0 is the starting state only), steps below 1 taken as 1.

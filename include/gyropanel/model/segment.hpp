@@ -1,10 +1,12 @@
 #pragma once
-// One maneuver as linear profiles over [0, T]: the shared input of every integration scheme.
+// One maneuver as linear profiles over [0, T]: the shared input of every integration scheme,
+// and of the track fit (interop), which flies its candidate maneuvers with the closed form.
 #include <vector>
 
 #include "gyropanel/model/flight_plan.hpp"
+#include "gyropanel/model/vec3.hpp"
 
-namespace gyropanel::detail {
+namespace gyropanel {
 
 struct Segment {
   double v_hor0_mps, v_hor1_mps;    // horizontal speed at the start and the end
@@ -22,9 +24,10 @@ Segment sub_segment(const Segment& s, double a_s, double b_s);
 
 // Closed-form integrals over the whole segment (the `exact` scheme's oracle).
 struct SegmentIntegral {
-  double dx_m, dy_m, dz_m, path_m;
+  Vec3 displacement_m;  // north, east, up
+  double path_m;
   double tas_squared_integral;  // integral of (v_hor^2 + v_vert^2) dt, for the fuel model
 };
 SegmentIntegral integrate_exact(const Segment& s);
 
-}  // namespace gyropanel::detail
+}  // namespace gyropanel

@@ -55,7 +55,8 @@ inline StepIncrement rk4_step(const Segment& s, int k, int n) {
 inline StepIncrement exact_step(const Segment& s, int k, int n) {
   const double a = s.duration_s * (k - 1.0) / n, b = s.duration_s * double(k) / n;
   const SegmentIntegral i = integrate_exact(sub_segment(s, a, b));
-  return StepIncrement{i.dx_m, i.dy_m, i.dz_m, i.path_m, i.tas_squared_integral};
+  const Vec3 d = i.displacement_m;
+  return StepIncrement{d.x, d.y, d.z, i.path_m, i.tas_squared_integral};
 }
 
 inline StepIncrement step(Integrator scheme, const Segment& s, int k, int n) {

@@ -1,11 +1,11 @@
 #pragma once
-// Small text helpers shared by the CSV layer, the table reader and the table document:
-// blanks, UTF-8 sequences, and cell text made safe to show inside a message.
+// Small text helpers shared by the CSV layer, the table reader, the table document and the
+// track readers: blanks, UTF-8 sequences, and cell text made safe to show inside a message.
 #include <cstddef>
 #include <string>
 #include <string_view>
 
-namespace gyropanel::detail {
+namespace gyropanel {
 
 // The UTF-8 byte-order mark spreadsheets write at the start of a CSV file.
 inline constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
@@ -54,4 +54,4 @@ inline std::size_t utf8_length(std::string_view s, std::size_t i) {
 // bytes escaped, long text cut, so a junk file cannot garble the terminal.
 std::string quoted(std::string_view s);
 
-}  // namespace gyropanel::detail
+}  // namespace gyropanel
