@@ -3,6 +3,7 @@
 // reproduces the file byte for byte; everything between records (line breaks, blank and
 // comment lines, all-empty rows) is kept verbatim as the next record's "leading" text.
 #include <algorithm>
+#include <optional>
 #include <utility>
 
 #include "gyropanel/document/table_layout.hpp"
@@ -100,6 +101,35 @@ std::string written_cell(const Cell& cell, bool first, bool alone) {
   return out;
 }
 
+// Where each field of a record starting at byte `begin` lies in the text, [raw_begin, raw_end)
+// per field; nothing when the fields do not line up with the text.
+struct RecordBytes {
+  std::vector<std::size_t> raw_begin, raw_end;
+};
+
+std::optional<RecordBytes> record_bytes(std::string_view text, const csv::Record& rec, std::size_t begin,
+                                        OffsetCursor& at) {
+  // Field i spans from just after comma i-1 to comma i; a quoted field's start is its
+  // quote, after the blanks the parser skipped, so its comma is found by skipping back.
+  const std::size_t n = rec.fields.size();
+  std::vector<std::size_t> field_start(n);
+  RecordBytes b{std::vector<std::size_t>(n), std::vector<std::size_t>(n)};
+  for (std::size_t i = 0; i < n; ++i) field_start[i] = at.seek(rec.fields[i].start);
+  b.raw_begin[0] = begin;
+  for (std::size_t i = 1; i < n; ++i) {
+    std::size_t p = field_start[i];
+    if (p == 0 || p > text.size()) return std::nullopt;
+    --p;
+    if (rec.fields[i].quoted)
+      while (p > begin && is_blank(text[p])) --p;
+    if (text[p] != ',') return std::nullopt;
+    b.raw_end[i - 1] = p;
+    b.raw_begin[i] = p + 1;
+  }
+  b.raw_end[n - 1] = last_field_end(text, std::max(field_start[n - 1], b.raw_begin[n - 1]), rec.fields[n - 1].quoted);
+  return b;
+}
+
 // A new flight, valid as it is: take-off, climb to 250 m, level off, a standard-rate quarter
 // turn. Written by the table writer, so its header is the one every written table has.
 FlightPlan template_plan() {
@@ -143,32 +173,15 @@ TableDocument DocumentLayout::load(std::string_view text, std::string file_path)
       layout_ok = false;
       break;
     }
-    // Field i spans from just after comma i-1 to comma i; a quoted field's start is its
-    // quote, after the blanks the parser skipped, so its comma is found by skipping back.
-    const std::size_t n = rec.fields.size();
-    std::vector<std::size_t> field_start(n), raw_begin(n), raw_end(n);
-    for (std::size_t i = 0; i < n; ++i) field_start[i] = at.seek(rec.fields[i].start);
-    raw_begin[0] = begin;
-    for (std::size_t i = 1; i < n; ++i) {
-      std::size_t p = field_start[i];
-      if (p == 0 || p > text.size()) {
-        layout_ok = false;
-        break;
-      }
-      --p;
-      if (rec.fields[i].quoted)
-        while (p > begin && is_blank(text[p])) --p;
-      if (text[p] != ',') {
-        layout_ok = false;
-        break;
-      }
-      raw_end[i - 1] = p;
-      raw_begin[i] = p + 1;
+    const std::optional<RecordBytes> bytes = record_bytes(text, rec, begin, at);
+    if (!bytes) {
+      layout_ok = false;
+      break;
     }
-    if (!layout_ok) break;
-    const std::size_t end = last_field_end(text, std::max(field_start[n - 1], raw_begin[n - 1]),
-                                           rec.fields[n - 1].quoted);
-    raw_end[n - 1] = end;
+    const std::size_t n = rec.fields.size();
+    const std::vector<std::size_t>& raw_begin = bytes->raw_begin;
+    const std::vector<std::size_t>& raw_end = bytes->raw_end;
+    const std::size_t end = raw_end[n - 1];
     const std::string_view terminator = break_at(text, end);
 
     TableRecord record;
@@ -260,9 +273,10 @@ TableDocument TableDocument::from_text(std::string_view text, std::string file_p
 std::string TableDocument::serialize() const { return DocumentLayout::write(*this, nullptr); }
 
 TableDocument TableDocument::new_from_template() {
-  return from_text(format_table_text(template_plan(),
-                                     {"A new flight. Row 0 is where the aircraft starts (duration 0); each later row is",
-                                      "reached smoothly from the one before, over duration_min minutes."}));
+  const std::vector<std::string> comments = {
+      "A new flight. Row 0 is where the aircraft starts (duration 0); each later row is",
+      "reached smoothly from the one before, over duration_min minutes."};
+  return from_text(format_table_text(template_plan(), comments));
 }
 
 }  // namespace gyropanel

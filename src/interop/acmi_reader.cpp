@@ -114,7 +114,8 @@ class AcmiReader {
       const std::string_view key = p.substr(0, eq), value = p.substr(eq + 1);
       if (key == "ReferenceTime") {
         reference_ms_ = parse_iso_time_ms(value);
-        if (!reference_ms_) error(number, column, "ReferenceTime must be an ISO 8601 date and time, got " + quoted(value));
+        if (!reference_ms_)
+          error(number, column, "ReferenceTime must be an ISO 8601 date and time, got " + quoted(value));
       } else if (key == "ReferenceLongitude" || key == "ReferenceLatitude") {
         const auto v = parse_number(value);
         if (!v) error(number, column, std::string(key) + " must be a number, got " + quoted(value));
@@ -128,13 +129,16 @@ class AcmiReader {
     if (id != aircraft_) return;
     const std::vector<std::string_view> fields = split_bars(value);
     if (fields.size() != 3 && fields.size() != 5 && fields.size() != 6 && fields.size() != 9)
-      return error(number, column, "T must have 3, 5, 6 or 9 fields separated by |, got " + std::to_string(fields.size()));
+      return error(number, column,
+                   "T must have 3, 5, 6 or 9 fields separated by |, got " + std::to_string(fields.size()));
     static const char* names[] = {"longitude", "latitude", "altitude"};
     std::optional<double>* known[] = {&lon_, &lat_, &alt_};
     for (int i = 0; i < 3; ++i) {
       if (trim_space(fields[std::size_t(i)]).empty()) continue;  // unchanged
       const auto v = parse_number(fields[std::size_t(i)]);
-      if (!v) return error(number, column, std::string("T ") + names[i] + " must be a number, got " + quoted(fields[std::size_t(i)]));
+      if (!v)
+        return error(number, column,
+                     std::string("T ") + names[i] + " must be a number, got " + quoted(fields[std::size_t(i)]));
       *known[i] = *v;
     }
     if (!lon_ || !lat_ || !alt_) return;

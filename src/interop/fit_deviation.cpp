@@ -21,7 +21,8 @@ class PlanCursor {
       ++n_;
     }
     Vec3 p_m = start_m_;
-    if (n_ < segments_.size() && t_s > start_s_) p_m += fit::displacement_after(segments_[n_], t_s - start_s_).displacement_m;
+    if (n_ < segments_.size() && t_s > start_s_)
+      p_m += fit::displacement_after(segments_[n_], t_s - start_s_).displacement_m;
     return p_m;
   }
 

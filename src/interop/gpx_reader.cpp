@@ -16,7 +16,8 @@ class GpxHandler : public XmlHandler {
   explicit GpxHandler(const std::string& file) : issues_(file) {}
 
   void start(std::string_view name, const std::vector<XmlAttribute>& attributes, int line, int column) override {
-    if (depth_++ == 0 && name != "gpx") error(line, column, "not a GPX file: the root element is <" + std::string(name) + ">, not <gpx>");
+    if (depth_++ == 0 && name != "gpx")
+      error(line, column, "not a GPX file: the root element is <" + std::string(name) + ">, not <gpx>");
     if (name != "trkpt" && name != "rtept") return;
     point_ = Point{};
     point_->is_route = name == "rtept";
@@ -84,8 +85,10 @@ class GpxHandler : public XmlHandler {
     if (!p.lat_seen || !p.lon_seen) return error(p.line, p.column, std::string(what) + " needs lat and lon attributes");
     if (!p.lat || !p.lon) return;  // reported
     if (const auto why = check_lat_lon(*p.lat, *p.lon)) return error(p.line, p.column, *why);
-    if (!p.has_time) return error(p.line, p.column, std::string(what) + " has no <time> (a flight needs the time of every fix)");
-    if (!p.has_ele) return error(p.line, p.column, std::string(what) + " has no <ele> (a flight needs the altitude of every fix)");
+    if (!p.has_time)
+      return error(p.line, p.column, std::string(what) + " has no <time> (a flight needs the time of every fix)");
+    if (!p.has_ele)
+      return error(p.line, p.column, std::string(what) + " has no <ele> (a flight needs the altitude of every fix)");
     if (!p.time_ms || !p.ele) return;
     (p.is_route ? route_ : track_).push_back(Fix{*p.time_ms, *p.lat, *p.lon, *p.ele, p.line});
   }

@@ -57,24 +57,27 @@ class IgcReader {
     std::size_t at = 5;
     if (line.substr(at, 5) == "DATE:") at += 5;  // the 2016 form "HFDTEDATE:DDMMYY,NN"
     int day, month, year;
-    if (!read_fixed_digits(line, at, 2, day) || !read_fixed_digits(line, at + 2, 2, month) || !read_fixed_digits(line, at + 4, 2, year) ||
-        day < 1 || day > 31 || month < 1 || month > 12)
+    if (!read_fixed_digits(line, at, 2, day) || !read_fixed_digits(line, at + 2, 2, month) ||
+        !read_fixed_digits(line, at + 4, 2, year) || day < 1 || day > 31 || month < 1 || month > 12)
       return error(number, int(at) + 1, "HFDTE must give the date as DDMMYY, got " + quoted(line.substr(at)));
     year += year < 80 ? 2000 : 1900;
     date_days_ = days_from_civil(year, unsigned(month), unsigned(day));
   }
 
   void b_record(std::string_view line, int number) {
-    if (line.size() < 35) return error(number, 1, "B record is too short (" + std::to_string(line.size()) + " characters, needs 35)");
+    if (line.size() < 35)
+      return error(number, 1, "B record is too short (" + std::to_string(line.size()) + " characters, needs 35)");
     BRecord b;
     b.line = number;
     int hh, mm, ss, lat_d, lat_m, lon_d, lon_m;
-    if (!read_fixed_digits(line, 1, 2, hh) || !read_fixed_digits(line, 3, 2, mm) || !read_fixed_digits(line, 5, 2, ss) || hh > 23 ||
-        mm > 59 || ss > 59)
+    if (!read_fixed_digits(line, 1, 2, hh) || !read_fixed_digits(line, 3, 2, mm) || !read_fixed_digits(line, 5, 2, ss) ||
+        hh > 23 || mm > 59 || ss > 59)
       return error(number, 2, "B record time must be HHMMSS, got " + quoted(line.substr(1, 6)));
-    if (!read_fixed_digits(line, 7, 2, lat_d) || !read_fixed_digits(line, 9, 5, lat_m) || (line[14] != 'N' && line[14] != 'S'))
+    if (!read_fixed_digits(line, 7, 2, lat_d) || !read_fixed_digits(line, 9, 5, lat_m) ||
+        (line[14] != 'N' && line[14] != 'S'))
       return error(number, 8, "B record latitude must be DDMMmmm then N or S, got " + quoted(line.substr(7, 8)));
-    if (!read_fixed_digits(line, 15, 3, lon_d) || !read_fixed_digits(line, 18, 5, lon_m) || (line[23] != 'E' && line[23] != 'W'))
+    if (!read_fixed_digits(line, 15, 3, lon_d) || !read_fixed_digits(line, 18, 5, lon_m) ||
+        (line[23] != 'E' && line[23] != 'W'))
       return error(number, 16, "B record longitude must be DDDMMmmm then E or W, got " + quoted(line.substr(15, 9)));
     if (lat_m >= 60000 || lon_m >= 60000)
       return error(number, lat_m >= 60000 ? 10 : 19, "B record minutes must be below 60");

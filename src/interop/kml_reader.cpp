@@ -21,7 +21,8 @@ class KmlHandler : public XmlHandler {
   explicit KmlHandler(const std::string& file) : issues_(file) {}
 
   void start(std::string_view name, const std::vector<XmlAttribute>&, int line, int column) override {
-    if (stack_.empty() && name != "kml") error(line, column, "not a KML file: the root element is <" + std::string(name) + ">, not <kml>");
+    if (stack_.empty() && name != "kml")
+      error(line, column, "not a KML file: the root element is <" + std::string(name) + ">, not <kml>");
     stack_.emplace_back(name);
     if (name == "Track") track_ = Track{line, column, {}, {}};
     if (name == "Placemark") placemark_ = Placemark{};

@@ -47,9 +47,10 @@ std::optional<TrackFormat> track_format_of_path(std::string_view path) {
 std::optional<std::int64_t> parse_iso_time_ms(std::string_view text) {
   const std::string_view s = trim_space(text);
   int y, mo, d, h, mi, se;
-  if (!read_fixed_digits(s, 0, 4, y) || s.size() < 19 || s[4] != '-' || !read_fixed_digits(s, 5, 2, mo) || s[7] != '-' ||
-      !read_fixed_digits(s, 8, 2, d) || (s[10] != 'T' && s[10] != ' ') || !read_fixed_digits(s, 11, 2, h) || s[13] != ':' ||
-      !read_fixed_digits(s, 14, 2, mi) || s[16] != ':' || !read_fixed_digits(s, 17, 2, se))
+  if (!read_fixed_digits(s, 0, 4, y) || s.size() < 19 || s[4] != '-' || !read_fixed_digits(s, 5, 2, mo) ||
+      s[7] != '-' || !read_fixed_digits(s, 8, 2, d) || (s[10] != 'T' && s[10] != ' ') ||
+      !read_fixed_digits(s, 11, 2, h) || s[13] != ':' || !read_fixed_digits(s, 14, 2, mi) || s[16] != ':' ||
+      !read_fixed_digits(s, 17, 2, se))
     return std::nullopt;
   if (!is_valid_date(y, mo, d) || h > 23 || mi > 59 || se > 60) return std::nullopt;
   std::size_t at = 19;

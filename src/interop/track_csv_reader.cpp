@@ -109,8 +109,10 @@ void read_rows(const csv::Document& doc, ReaderDiagnostics& issues, std::vector<
   const std::string time_name = lower(trim_space(header.fields[std::size_t(index[kTime])].text));
   const std::int64_t epoch_ms = time_name == "t_s" || time_name == "time_s" ? kDefaultStartTimeUnixMs : 0;
   // The cap is checked a row at a time: a row reports all of its bad cells.
-  for (std::size_t row = 1; row < doc.records.size() && !issues.full(); ++row)
-    if (const std::optional<Fix> fix = read_row(doc.records[row], header, index, epoch_ms, issues)) fixes.push_back(*fix);
+  for (std::size_t row = 1; row < doc.records.size() && !issues.full(); ++row) {
+    const std::optional<Fix> fix = read_row(doc.records[row], header, index, epoch_ms, issues);
+    if (fix) fixes.push_back(*fix);
+  }
 }
 
 }  // namespace

@@ -307,7 +307,8 @@ class Fitter {
   // The climb rates of the two rows: z is linear in them, so least squares in closed form.
   void fit_vertical(const Window& w, const std::vector<int>& before, const std::vector<int>& after,
                     double prior_scale, bool pin_middle, WindowValues& v) const {
-    const double wz = kPriorClimbWeight * prior_scale, wz_mid = kPriorClimbWeight * (pin_middle ? kPinWeight : prior_scale);
+    const double wz = kPriorClimbWeight * prior_scale;
+    const double wz_mid = kPriorClimbWeight * (pin_middle ? kPinWeight : prior_scale);
     const double prior_mid = pin_middle ? w.middle.values.v_vert_mps : prior_.v_vert_mps[std::size_t(w.middle.fix)];
     const double prior_end = prior_.v_vert_mps[std::size_t(w.end_fix)];
     // Normal equations of rows z_i - base = c_mid vz_mid + c_end vz_end.
@@ -372,8 +373,8 @@ TrackFit fit_track(const std::vector<Fix>& fixes, const FitTolerance& tolerance)
   }
   // Within the range a table's field_elevation_m may have: a track that starts higher (in
   // flight above 9 000 m) starts that much below its first fix.
-  const double elevation_m =
-      std::clamp(fit::field_elevation_m(fixes, fit::smooth_velocity(fit.fixes), fit.fixes), kMinFieldElevationM, kMaxFieldElevationM);
+  const double still_elevation_m = fit::field_elevation_m(fixes, fit::smooth_velocity(fit.fixes), fit.fixes);
+  const double elevation_m = std::clamp(still_elevation_m, kMinFieldElevationM, kMaxFieldElevationM);
   for (std::size_t i = 0; i < fixes.size(); ++i) fit.fixes[i].position_m.z = fixes[i].altitude_msl_m - elevation_m;
 
   fit.plan = fit::plan_of(Fitter(fit.fixes, tolerance).fit());

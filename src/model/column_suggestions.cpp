@@ -60,7 +60,10 @@ std::string unknown_column_message(std::string_view name) {
   std::size_t best_distance = low.size() <= 4 ? 1 : 2;  // the furthest still called a typo
   for (const auto& c : kKnownColumns) {
     const std::size_t d = edit_distance(low, c.name);
-    if (d <= best_distance && (!best || d < best_distance)) best = &c, best_distance = d;
+    if (d <= best_distance && (!best || d < best_distance)) {
+      best = &c;
+      best_distance = d;
+    }
   }
   if (best) return message + "; did you mean \"" + std::string(best->name) + "\"?";
   return message + "; the known columns are " + column_list();

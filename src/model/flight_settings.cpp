@@ -47,7 +47,7 @@ std::string number_text(double v) {
 int column_of(std::string_view line, std::size_t byte_offset) {
   int column = 1;
   for (std::size_t i = 0; i < byte_offset && i < line.size(); ++i)
-    if (!is_continuation(line[i])) ++column;
+    if (!detail::is_continuation(line[i])) ++column;
   return column;
 }
 
@@ -62,7 +62,7 @@ std::optional<SettingKey> parse_setting_key(std::string_view name) {
   return std::nullopt;
 }
 
-bool is_setting_line(std::string_view line) { return trim(line).starts_with("#!"); }
+bool is_setting_line(std::string_view line) { return detail::trim(line).starts_with("#!"); }
 
 std::string format_utc_iso(std::int64_t unix_ms) {
   const long long seconds = unix_ms >= 0 ? unix_ms / 1000 : -((-unix_ms + 999) / 1000);
@@ -125,10 +125,10 @@ FlightSettings read_settings(const std::vector<csv::Comment>& comments, int head
     }
     // A spreadsheet pads the line with empty cells: "#! qnh_hpa = 1002,,,,".
     std::string_view body = line.substr(marker + 2);
-    while (!body.empty() && (body.back() == ',' || is_blank(body.back()))) body.remove_suffix(1);
+    while (!body.empty() && (body.back() == ',' || detail::is_blank(body.back()))) body.remove_suffix(1);
     const std::size_t body_at = marker + 2;
     const std::size_t eq = body.find('=');
-    const std::string_view key_text = trim(body.substr(0, eq));
+    const std::string_view key_text = detail::trim(body.substr(0, eq));
     const std::size_t key_at = body_at + std::size_t(key_text.data() - body.data());
     if (eq == std::string_view::npos) {
       report(comment.line, column_of(line, key_at), Severity::Error,
@@ -143,7 +143,7 @@ FlightSettings read_settings(const std::vector<csv::Comment>& comments, int head
              "unknown setting '" + std::string(key_text) + "' (the settings are " + known + ")");
       continue;
     }
-    const std::string_view value = trim(body.substr(eq + 1));
+    const std::string_view value = detail::trim(body.substr(eq + 1));
     const std::size_t value_at = body_at + eq + 1 + std::size_t(value.data() - body.substr(eq + 1).data());
     const int value_column = column_of(line, value_at);
     const std::string name = setting_key_name(*key);

@@ -18,7 +18,10 @@ bool underflows(std::string_view s) {
   long long int_digits = 0, frac_zeros = 0;
   std::size_t i = 0;
   for (; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i)
-    if (found || s[i] != '0') found = true, ++int_digits;
+    if (found || s[i] != '0') {
+      found = true;
+      ++int_digits;
+    }
   if (i < s.size() && s[i] == '.') {
     for (++i; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i) {
       if (!found && s[i] == '0') ++frac_zeros;

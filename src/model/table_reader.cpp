@@ -323,7 +323,11 @@ class Reader {
     for (std::size_t n = 1; n < ms.size(); ++n) {
       const double a = ms[n - 1].v_vert_mps, b = ms[n].v_vert_mps, T = ms[n].duration_s;
       const auto consider = [&](double z_m, double t_s) {
-        if (z_m < lowest_z) lowest_z = z_m, lowest_t = t_s, lowest_n = int(n);
+        if (z_m < lowest_z) {
+          lowest_z = z_m;
+          lowest_t = t_s;
+          lowest_n = int(n);
+        }
       };
       if (a < 0 && b > 0) {
         const double t_turn = T * a / (a - b);

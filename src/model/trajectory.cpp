@@ -151,7 +151,10 @@ FlightState Trajectory::state_at(double t_s) const {
     const int n = options_.steps_per_maneuver;
     const double start = maneuver_start_s_[std::size_t(m)];
     const double duration = maneuver_start_s_[std::size_t(m) + 1] - start;
-    const auto grid_t = [&](int k) { return k == n ? maneuver_start_s_[std::size_t(m) + 1] : start + plan_.maneuvers[std::size_t(m)].duration_s * (double(k) / n); };
+    const auto grid_t = [&](int k) {
+      return k == n ? maneuver_start_s_[std::size_t(m) + 1]
+                    : start + plan_.maneuvers[std::size_t(m)].duration_s * (double(k) / n);
+    };
     int kb = std::clamp(int(std::ceil((t_s - start) / duration * n)), 1, n);
     while (kb > 1 && grid_t(kb - 1) >= t_s) --kb;
     while (kb < n && grid_t(kb) < t_s) ++kb;

@@ -74,14 +74,14 @@ TEST(TrackFit, ATableFlownExactlyComesBackWithFewManeuvers) {
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
 }
 
-TEST(TrackFit, NoiseDoesNotBecomeManeuvers) {
+TEST(TrackFit, DoesNotTurnNoiseIntoManeuvers) {
   const FlightPlan truth = plan_of({row(200, 0, 90, 0), row(200, 0, 90, 10), row(200, 0, 180, 1), row(200, 0, 180, 10)});
   const TrackFit fit = fit_track(fixes_of(truth, 1.0, 4.0), FitTolerance{});
   EXPECT_LE(fit.plan.maneuver_count(), 12);  // 3 flown, 1 260 noisy fixes
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
 }
 
-TEST(TrackFit, GroundTimeStaysAsSlowManeuvers) {
+TEST(TrackFit, KeepsGroundTimeAsSlowManeuversOnTheMedianField) {
   const FlightPlan truth = plan_of({row(0, 0, 0, 0), row(0, 0, 0, 2), row(20, 0, 90, 1), row(20, 0, 90, 1),
                                     row(200, 0, 90, 0.5), row(200, 20, 90, 2), row(200, 20, 90, 3)});
   const TrackFit fit = fit_track(fixes_of(truth, 1.0, 2.0), FitTolerance{});
@@ -92,7 +92,7 @@ TEST(TrackFit, GroundTimeStaysAsSlowManeuvers) {
   EXPECT_NEAR(fit.plan.settings.environment.field_elevation_m, 100.0, 1.0);  // the median while still
 }
 
-TEST(TrackFit, SettingsComeFromTheFirstFixAndTheTableReadsBack) {
+TEST(TrackFit, TakesTheSettingsFromTheFirstFixAndWritesATableThatReadsBack) {
   const FlightPlan truth = plan_of({row(150, 5, -40, 0), row(150, 0, -400, 3)});
   const std::vector<Fix> fixes = fixes_of(truth, 2.0);
   const TrackFit fit = fit_track(fixes, FitTolerance{});

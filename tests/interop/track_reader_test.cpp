@@ -19,7 +19,7 @@ std::string errors_of(const TrackReadResult& r) {
 
 constexpr std::int64_t k2019_02_17 = 1550361600000;  // 2019-02-17T00:00:00Z
 
-TEST(TrackTime, Iso8601WithZonesAndFractions) {
+TEST(TrackTime, ReadsIso8601WithZonesAndFractionsToTheMillisecond) {
   EXPECT_EQ(parse_iso_time_ms("2019-02-17T00:00:00Z"), k2019_02_17);
   EXPECT_EQ(parse_iso_time_ms("2019-02-17T01:00:00.250+01:00"), k2019_02_17 + 250);
   EXPECT_EQ(parse_iso_time_ms("2019-02-16T19:00:00-05:00"), k2019_02_17);
@@ -29,7 +29,7 @@ TEST(TrackTime, Iso8601WithZonesAndFractions) {
   EXPECT_FALSE(parse_iso_time_ms("2019-02-17T00:00:00Zjunk"));
 }
 
-TEST(TrackFormat, FromTheExtension) {
+TEST(TrackFormat, ComesFromTheFileExtension) {
   EXPECT_EQ(track_format_of_path("a/b.GPX"), TrackFormat::Gpx);
   EXPECT_EQ(track_format_of_path("x.txt.acmi"), TrackFormat::Acmi);
   EXPECT_EQ(track_format_of_path("flight.igc"), TrackFormat::Igc);
@@ -56,7 +56,7 @@ TEST(GpxReader, ReadsTrackPoints) {
   EXPECT_EQ(r.fixes[1].line, 5);
 }
 
-TEST(GpxReader, ARouteWithTimesWhenThereIsNoTrack) {
+TEST(GpxReader, ReadsTheTimedRouteWhenThereIsNoTrack) {
   const std::string gpx = R"(<gpx><rte>
 <rtept lat="1" lon="2"><ele>3</ele><time>2019-02-17T00:00:00Z</time></rtept>
 <rtept lat="1.001" lon="2"><ele>3</ele><time>2019-02-17T00:00:05Z</time></rtept></rte></gpx>)";
@@ -65,14 +65,14 @@ TEST(GpxReader, ARouteWithTimesWhenThereIsNoTrack) {
   EXPECT_EQ(r.fixes.size(), 2u);
 }
 
-TEST(GpxReader, TruncatedXmlIsAnErrorAtItsLine) {
+TEST(GpxReader, ReportsTruncatedXmlAtItsLine) {
   const std::string cut(kGpx, 200);
   const TrackReadResult r = read_track_text(cut, TrackFormat::Gpx, "cut.gpx");
   EXPECT_THAT(errors_of(r), HasSubstr("cut.gpx:5:"));
   EXPECT_THAT(errors_of(r), HasSubstr("error: not well-formed XML"));
 }
 
-TEST(GpxReader, BadValuesAreLocated) {
+TEST(GpxReader, LocatesEachBadValueAtItsLineAndColumn) {
   const std::string gpx = R"(<gpx>
 <trk><trkseg><trkpt lat="97" lon="8"><ele>1</ele><time>2019-02-17T00:00:00Z</time></trkpt>
 <trkpt lat="47" lon="x"><ele>1</ele><time>2019-02-17T00:00:00Z</time></trkpt>
@@ -83,7 +83,7 @@ TEST(GpxReader, BadValuesAreLocated) {
   EXPECT_THAT(e, HasSubstr("b.gpx:4:1: error: track point has no <time>"));
 }
 
-TEST(TrackReader, NoFixesOneFixBinaryAndEmptyAreErrors) {
+TEST(TrackReader, RefusesNoFixesOneFixBinaryAndEmptyFiles) {
   EXPECT_THAT(errors_of(read_track_text("<gpx></gpx>\n", TrackFormat::Gpx, "e.gpx")), HasSubstr("e.gpx:1: error: no fixes"));
   const std::string one = R"(<gpx><trk><trkseg>
 <trkpt lat="1" lon="2"><ele>3</ele><time>2019-02-17T00:00:00Z</time></trkpt></trkseg></trk></gpx>)";
@@ -93,7 +93,7 @@ TEST(TrackReader, NoFixesOneFixBinaryAndEmptyAreErrors) {
   EXPECT_THAT(errors_of(read_track_file("/nonexistent/x.gpx", TrackFormat::Gpx)), HasSubstr("cannot read file"));
 }
 
-TEST(IgcReader, GnssAltitudeDateAndMidnight) {
+TEST(IgcReader, TakesTheGnssAltitudeAndTheDateAndGoesPastMidnight) {
   const std::string igc =
       "AXXX001\r\nHFDTE170219\r\n"
       "B2359582824566N08150244WA0001900029\r\n"
@@ -110,7 +110,7 @@ TEST(IgcReader, GnssAltitudeDateAndMidnight) {
   EXPECT_EQ(r.altitude_source, "GNSS altitude");
 }
 
-TEST(IgcReader, PressureAltitudeWhenThereIsNoGnssAltitude) {
+TEST(IgcReader, FallsBackToThePressureAltitudeWhenThereIsNoGnssAltitude) {
   const std::string igc = "HFDTEDATE:170219,01\nB1200002824566N08150244WA-001200000\nB1200012824566N08150244WA0002000000\n";
   const TrackReadResult r = read_track_text(igc, TrackFormat::Igc, "p.igc");
   ASSERT_EQ(errors_of(r), "");
@@ -119,7 +119,7 @@ TEST(IgcReader, PressureAltitudeWhenThereIsNoGnssAltitude) {
   EXPECT_THAT(r.altitude_source, HasSubstr("pressure altitude"));
 }
 
-TEST(IgcReader, BadRecordsAreLocated) {
+TEST(IgcReader, LocatesEachBadRecordAtItsLineAndColumn) {
   const std::string igc = "HFDTE170219\nB12000028245x6N08150244WA0001900029\nB120000\nB1200002824566N08150244WA0001900029\n";
   const std::string e = errors_of(read_track_text(igc, TrackFormat::Igc, "x.igc"));
   EXPECT_THAT(e, HasSubstr("x.igc:2:8: error: B record latitude"));
@@ -129,7 +129,7 @@ TEST(IgcReader, BadRecordsAreLocated) {
               HasSubstr("d.igc:1:1: error: B record before any HFDTE"));
 }
 
-TEST(KmlReader, GxTrackWhensAndCoords) {
+TEST(KmlReader, PairsTheWhensAndCoordsOfAGxTrack) {
   const std::string kml = R"(<kml xmlns="http://www.opengis.net/kml/2.2" xmlns:gx="http://www.google.com/kml/ext/2.2">
 <Document><Placemark><gx:Track>
 <when>2019-02-17T00:00:00Z</when><when>2019-02-17T00:00:01Z</when>
@@ -146,7 +146,7 @@ TEST(KmlReader, GxTrackWhensAndCoords) {
   EXPECT_EQ(r.fixes[1].line, 5);
 }
 
-TEST(KmlReader, TimedPlacemarksWithoutATrack) {
+TEST(KmlReader, ReadsTimedPlacemarksWhenThereIsNoTrack) {
   const std::string kml = R"(<kml><Document>
 <Placemark><TimeStamp><when>2019-02-17T00:00:00Z</when></TimeStamp><Point><coordinates>8.25,47.5,400</coordinates></Point></Placemark>
 <Placemark><name>untimed</name><Point><coordinates>0,0,0</coordinates></Point></Placemark>
@@ -158,12 +158,12 @@ TEST(KmlReader, TimedPlacemarksWithoutATrack) {
   EXPECT_EQ(r.fixes[1].time_unix_ms, k2019_02_17 + 9000);
 }
 
-TEST(KmlReader, UnpairedWhensAreAnError) {
+TEST(KmlReader, RefusesWhensWithoutAsManyCoords) {
   const std::string kml = "<kml><Track>\n<when>2019-02-17T00:00:00Z</when>\n</Track></kml>";
   EXPECT_THAT(errors_of(read_track_text(kml, TrackFormat::Kml, "u.kml")), HasSubstr("u.kml:1:6: error: gx:Track has 1 <when> and 0"));
 }
 
-TEST(AcmiReader, RelativePositionsAndUnchangedFields) {
+TEST(AcmiReader, AddsTheReferenceAndKeepsTheFieldsLeftEmpty) {
   const std::string acmi =
       "\xEF\xBB\xBF" "FileType=text/acmi/tacview\nFileVersion=2.2\n"
       "0,ReferenceTime=2019-02-17T00:00:00Z\n0,ReferenceLongitude=8\n0,ReferenceLatitude=47\n"
@@ -182,7 +182,7 @@ TEST(AcmiReader, RelativePositionsAndUnchangedFields) {
   EXPECT_EQ(r.fixes[2].line, 13);
 }
 
-TEST(AcmiReader, NotAcmiAndBadNumbers) {
+TEST(AcmiReader, RefusesTextThatIsNotAcmiAndLocatesBadNumbers) {
   EXPECT_THAT(errors_of(read_track_text("hello\n", TrackFormat::Acmi, "n.acmi")), HasSubstr("n.acmi:1:1: error: not a Tacview ACMI"));
   const std::string acmi = "FileType=text/acmi/tacview\nFileVersion=2.2\n0,ReferenceTime=2019-02-17T00:00:00Z\n#x\n1,T=a|1|1\n";
   const std::string e = errors_of(read_track_text(acmi, TrackFormat::Acmi, "b.acmi"));
@@ -190,7 +190,7 @@ TEST(AcmiReader, NotAcmiAndBadNumbers) {
   EXPECT_THAT(e, HasSubstr("b.acmi:5:5: error: T longitude must be a number"));
 }
 
-TEST(TrackCsvReader, IsoTimesAndFlightSeconds) {
+TEST(TrackCsvReader, ReadsIsoTimesAndFlightSeconds) {
   const std::string csv = "Time,Latitude,Longitude,Altitude,speed\n2019-02-17T00:00:00Z,47.5,8.25,400,1\n1550361601,47.5,8.26,401,2\n";
   const TrackReadResult r = read_track_text(csv, TrackFormat::Csv, "t.csv");
   ASSERT_EQ(errors_of(r), "");
@@ -202,7 +202,7 @@ TEST(TrackCsvReader, IsoTimesAndFlightSeconds) {
   EXPECT_EQ(t.fixes[1].time_unix_ms, kDefaultStartTimeUnixMs + 1500);
 }
 
-TEST(TrackCsvReader, MissingColumnsAndBadCells) {
+TEST(TrackCsvReader, ReportsMissingColumnsAndBadCells) {
   EXPECT_THAT(errors_of(read_track_text("time,lat,lon\n0,1,2\n", TrackFormat::Csv, "m.csv")),
               HasSubstr("m.csv:1: error: the header has no altitude column"));
   const std::string e = errors_of(read_track_text("time,lat,lon,alt\n0,91,2,3\n1,1,2,x\n", TrackFormat::Csv, "b.csv"));

@@ -33,16 +33,13 @@ inline std::size_t utf8_length(std::string_view s, std::size_t i) {
   const unsigned char c = b(i);
   if (c < 0x80) return 1;
   std::size_t n = 0;
-  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
   if (c >= 0xC2 && c <= 0xDF) n = 2;
-  else if (c == 0xE0) n = 3, lo = 0xA0;
-  else if (c >= 0xE1 && c <= 0xEC) n = 3;
-  else if (c == 0xED) n = 3, hi = 0x9F;
-  else if (c >= 0xEE && c <= 0xEF) n = 3;
-  else if (c == 0xF0) n = 4, lo = 0x90;
-  else if (c >= 0xF1 && c <= 0xF3) n = 4;
-  else if (c == 0xF4) n = 4, hi = 0x8F;
+  else if (c >= 0xE0 && c <= 0xEF) n = 3;
+  else if (c >= 0xF0 && c <= 0xF4) n = 4;
   else return 0;
+  // The allowed range of the second byte: narrower after E0, ED, F0 and F4.
+  const unsigned char lo = c == 0xE0 ? 0xA0 : c == 0xF0 ? 0x90 : 0x80;
+  const unsigned char hi = c == 0xED ? 0x9F : c == 0xF4 ? 0x8F : 0xBF;
   if (i + n > s.size()) return 0;
   if (b(i + 1) < lo || b(i + 1) > hi) return 0;
   for (std::size_t k = 2; k < n; ++k)
@@ -53,5 +50,12 @@ inline std::size_t utf8_length(std::string_view s, std::size_t i) {
 // A cell's text as it appears inside a message: quoted, control characters and invalid
 // bytes escaped, long text cut, so a junk file cannot garble the terminal.
 std::string quoted(std::string_view s);
+
+// For flight_settings.cpp, which still spells these detail::trim, ...: outside this change.
+namespace detail {
+using gyropanel::is_blank;
+using gyropanel::is_continuation;
+using gyropanel::trim;
+}  // namespace detail
 
 }  // namespace gyropanel

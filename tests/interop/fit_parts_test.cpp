@@ -1,0 +1,85 @@
+// The parts of the track fit on their own: the rows' rounding, the notes, the smoothing of the
+// track and the deviation measure.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "gyropanel/interop/fit_notes.hpp"
+#include "gyropanel/interop/fit_rows.hpp"
+#include "gyropanel/interop/track_fit.hpp"
+#include "gyropanel/interop/track_smoothing.hpp"
+#include "gyropanel/model/units.hpp"
+
+namespace gyropanel::interop::fit {
+namespace {
+
+Knot knot(double t_s, Vec3 position_m, double v_kmh, double heading_deg) {
+  Knot k;
+  k.t_s = t_s;
+  k.position_m = position_m;
+  k.values.v_hor_mps = units::kmh_to_mps(v_kmh);
+  k.values.heading_deg = heading_deg;
+  return k;
+}
+
+TEST(FitRows, RoundsSpeedsAndHeadingAsTheTableWritesThem) {
+  const RowValues r = rounded(units::kmh_to_mps(123.45678), units::kmh_to_mps(-7.0004), units::deg_to_rad(90.00049));
+  EXPECT_EQ(r.v_hor_mps, units::kmh_to_mps(123.457));
+  EXPECT_EQ(r.v_vert_mps, units::kmh_to_mps(-7.0));
+  EXPECT_EQ(r.heading_deg, 90.0);
+}
+
+TEST(FitRows, StandingStillHasNoClimbRate) {
+  const RowValues r = rounded(0.2, 0.4, 0.0);
+  EXPECT_EQ(r.v_hor_mps, 0.0);
+  EXPECT_EQ(r.v_vert_mps, 0.0);
+}
+
+TEST(FitNotes, NamesAClimbingLeftTurnThatSpeedsUp) {
+  const Knot a = knot(0, {0, 0, 100}, 150, 90);
+  const Knot b = knot(60, {0, 0, 200}, 180, -180);
+  EXPECT_EQ(maneuver_note(a, b), "climb, left turn 270°, speeding up");
+}
+
+TEST(FitNotes, SaysStillOnTheGroundAndTaxiNearTheField) {
+  EXPECT_EQ(maneuver_note(knot(0, {}, 0, 0), knot(30, {}, 0, 0)), "still on the ground");
+  EXPECT_EQ(maneuver_note(knot(0, {}, 20, 0), knot(30, {100, 0, 0}, 25, 5)), "taxi");
+  EXPECT_EQ(maneuver_note(knot(0, {0, 0, 500}, 200, 0), knot(30, {1000, 0, 500}, 200, 5)), "level, straight");
+}
+
+TEST(FitNotes, PlanStartsWithTheStartOfTheTrackAndTimesTheRows) {
+  const FlightPlan plan = plan_of({knot(0, {}, 0, 0), knot(90, {0, 0, 300}, 180, 0)});
+  ASSERT_EQ(plan.maneuvers.size(), 2u);
+  EXPECT_EQ(plan.maneuvers[0].note, "start of the track");
+  EXPECT_EQ(plan.maneuvers[1].duration_s, 90.0);
+  EXPECT_EQ(plan.maneuvers[1].note, "climb, straight, speeding up");  // 300 m up: not low
+}
+
+TEST(TrackSmoothing, AStraightLineHasItsSpeedClimbAndCourseAtEveryFix) {
+  std::vector<LocalFix> fixes;
+  for (int k = 0; k < 30; ++k) fixes.push_back(LocalFix{double(k), Vec3{-30.0 * k, 40.0 * k, 2.0 * k}, k + 1});
+  const SmoothedVelocity v = smooth_velocity(fixes);
+  for (std::size_t i = 0; i < fixes.size(); ++i) {
+    EXPECT_NEAR(v.v_hor_mps[i], 50.0, 1e-9);
+    EXPECT_NEAR(v.v_vert_mps[i], 2.0, 1e-9);
+    EXPECT_NEAR(v.course_rad[i], std::atan2(40.0, -30.0), 1e-12);
+  }
+}
+
+TEST(FitDeviation, MeasuresTheFixFarthestFromThePlan) {
+  FlightPlan plan;
+  plan.maneuvers.resize(2);
+  plan.maneuvers[0].v_hor_mps = 10.0;
+  plan.maneuvers[1].v_hor_mps = 10.0;
+  plan.maneuvers[1].duration_s = 100.0;
+  const std::vector<LocalFix> fixes = {{0, {0, 0, 0}, 1}, {50, {500, 3, 0}, 2}, {100, {1000, 0, -4}, 3}};
+  const FitDeviation d = measure_deviation(plan, fixes, FitTolerance{2.0, 12.0});
+  EXPECT_NEAR(d.max_horizontal_m, 3.0, 1e-9);
+  EXPECT_EQ(d.worst_horizontal_line, 2);
+  EXPECT_NEAR(d.max_vertical_m, 4.0, 1e-9);
+  EXPECT_EQ(d.worst_vertical_line, 3);
+  EXPECT_EQ(d.fixes_outside, 1);
+}
+
+}  // namespace
+}  // namespace gyropanel::interop::fit
