@@ -47,9 +47,16 @@ add_executable(track_reader_fuzz
   ${CMAKE_SOURCE_DIR}/src/interop/igc_reader.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/acmi_reader.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/track_csv_reader.cpp
+  ${CMAKE_SOURCE_DIR}/src/interop/reader_diagnostics.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/track_fit.cpp
+  ${CMAKE_SOURCE_DIR}/src/interop/track_smoothing.cpp
+  ${CMAKE_SOURCE_DIR}/src/interop/fit_rows.cpp
+  ${CMAKE_SOURCE_DIR}/src/interop/fit_notes.cpp
+  ${CMAKE_SOURCE_DIR}/src/interop/fit_deviation.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/local_frame.cpp
   ${CMAKE_SOURCE_DIR}/src/model/segment.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/table_writer.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/number_text.cpp
   ${table_reader_sources})
 target_include_directories(track_reader_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/include)
 target_compile_options(track_reader_fuzz PRIVATE ${fuzz_flags} -g -fno-omit-frame-pointer)
