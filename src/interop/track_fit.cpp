@@ -35,14 +35,14 @@ using fit::segment_between;
 using fit::SmoothedVelocity;
 
 constexpr double kTwoPi = 2.0 * units::kPi;
-constexpr int kMaxFittedFixes = 24;           // fixes per maneuver a least-squares fit uses (evenly spread)
+constexpr int kMaxFittedFixes = 24;  // fixes per maneuver a least-squares fit uses (evenly spread)
 // The new row's own fix counts this much more (in the residual): the next window starts from
 // that row, and starting near the track lets it reach further (the glider: 544 maneuvers, 669
 // without).
 constexpr double kEndWeight = 3.0;
-constexpr double kPriorSpeedWeight = 2.0;     // metres of residual per m/s off the smoothed speed
-constexpr double kPriorHeadingWeight = 5.0;   // metres per radian
-constexpr double kPriorClimbWeight = 2.0;     // metres per m/s
+constexpr double kPriorSpeedWeight = 2.0;    // metres of residual per m/s off the smoothed speed
+constexpr double kPriorHeadingWeight = 5.0;  // metres per radian
+constexpr double kPriorClimbWeight = 2.0;    // metres per m/s
 constexpr double kMinFieldElevationM = -500.0;  // validate_environment's range
 constexpr double kMaxFieldElevationM = 9000.0;
 constexpr double kPinWeight = 1e6;  // a prior this strong holds a value where it is
