@@ -22,7 +22,7 @@ double fuel_used_kg(const AircraftProfile& p, double dt_s, double tas_squared_dt
 
 // Grid step k (1..n) of a maneuver starting at start_s: the stored trajectory, the summary and
 // the replay of a thinned grid all advance through this one function, so they agree bit for bit.
-void advance(Sample& cur, const detail::Segment& seg, double start_s, int k, int n, Integrator integrator,
+void advance(Sample& cur, const Segment& seg, double start_s, int k, int n, Integrator integrator,
              const AircraftProfile& profile) {
   const detail::StepIncrement d = detail::step(integrator, seg, k, n);
   cur.position.x += d.dx_m;
@@ -45,7 +45,7 @@ FlightSummary walk(const FlightPlan& plan, const AircraftProfile& profile, const
   Sample cur{};
   on_sample(cur, 0, 0);
   for (int m = 1; m <= maneuvers; ++m) {
-    const detail::Segment seg = detail::segment_of(plan, m);
+    const Segment seg = segment_of(plan, m);
     const double start_s = maneuver_start_s[std::size_t(m)];
     for (int k = 1; k <= n; ++k) {
       advance(cur, seg, start_s, k, n, options.integrator, profile);
@@ -121,7 +121,7 @@ Sample Trajectory::grid_point(int m, int k) const {
   Sample cur = samples_[first_sample_[std::size_t(m)] + std::size_t(k0 / stride_)];
   if (k0 == k) return cur;
   // The same steps, in the same order, as the walk that built the grid: the same bits.
-  const detail::Segment seg = detail::segment_of(plan_, m);
+  const Segment seg = segment_of(plan_, m);
   for (int j = k0 + 1; j <= k; ++j)
     advance(cur, seg, maneuver_start_s_[std::size_t(m)], j, n, options_.integrator, profile_);
   return cur;
@@ -151,7 +151,10 @@ FlightState Trajectory::state_at(double t_s) const {
     const int n = options_.steps_per_maneuver;
     const double start = maneuver_start_s_[std::size_t(m)];
     const double duration = maneuver_start_s_[std::size_t(m) + 1] - start;
-    const auto grid_t = [&](int k) { return k == n ? maneuver_start_s_[std::size_t(m) + 1] : start + plan_.maneuvers[std::size_t(m)].duration_s * (double(k) / n); };
+    const auto grid_t = [&](int k) {
+      return k == n ? maneuver_start_s_[std::size_t(m) + 1]
+                    : start + plan_.maneuvers[std::size_t(m)].duration_s * (double(k) / n);
+    };
     int kb = std::clamp(int(std::ceil((t_s - start) / duration * n)), 1, n);
     while (kb > 1 && grid_t(kb - 1) >= t_s) --kb;
     while (kb < n && grid_t(kb) < t_s) ++kb;

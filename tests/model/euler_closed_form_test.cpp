@@ -24,7 +24,6 @@
 namespace gyropanel {
 namespace {
 
-using detail::Segment;
 using test::bundled_flight;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -129,23 +128,23 @@ LongResult reference(const Segment& s, std::int64_t n) {
 
 LongResult reference_plan(const FlightPlan& plan, std::int64_t n) {
   LongResult total;
-  for (const Segment& s : detail::segments_of(plan)) total += reference(s, n);
+  for (const Segment& s : segments_of(plan)) total += reference(s, n);
   return total;
 }
 LongResult reference_plan_plain(const FlightPlan& plan, std::int64_t n) {
   LongResult total;
-  for (const Segment& s : detail::segments_of(plan)) total += reference_steps(s, n);
+  for (const Segment& s : segments_of(plan)) total += reference_steps(s, n);
   return total;
 }
 LongResult reference_plan_blocked(const FlightPlan& plan, std::int64_t n) {
   LongResult total;
-  for (const Segment& s : detail::segments_of(plan)) total += reference_steps_blocked(s, n);
+  for (const Segment& s : segments_of(plan)) total += reference_steps_blocked(s, n);
   return total;
 }
 
 // The yardstick of "relative to the path length": the exact path length, which does not
 // vanish with n (one step of a deceleration to rest flies no path at all).
-double exact_path_m(const Segment& s) { return detail::integrate_exact(s).path_m; }
+double exact_path_m(const Segment& s) { return integrate_exact(s).path_m; }
 double exact_path_m(const FlightPlan& plan) { return integrate_final(plan, {1, Integrator::Exact}).path_length_m; }
 
 // ---- comparisons ----------------------------------------------------------------------
@@ -337,7 +336,7 @@ TEST_P(EulerClosedFormShippedFlight, IsTheSumOfItsManeuvers) {
   ASSERT_GT(plan.maneuver_count(), 0);
   for (int n : {1, 10, 1'000'000'000}) {
     LongResult sum;
-    for (const Segment& s : detail::segments_of(plan)) {
+    for (const Segment& s : segments_of(plan)) {
       const EulerManeuverSum m = euler_maneuver_closed_form(s, n);
       sum += LongResult{m.displacement.x, m.displacement.y, m.displacement.z, m.path_length_m};
     }
