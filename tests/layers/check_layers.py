@@ -14,8 +14,9 @@ ALLOWED = {
     "model": set(),
     "document": {"model"},
     "interop": {"model"},
+    "lesson": {"model"},
     "session": {"document", "model"},
-    "cli": {"interop", "document", "model"},  # document: its atomic save, for export and import
+    "cli": {"interop", "lesson", "document", "model"},  # document: its atomic save, for export and import
     "gauges": {"model"},
     "views": {"model"},
     "render": {"gauges", "views", "session", "document", "interop", "model", "cli"},
@@ -33,7 +34,7 @@ LIBRARIES = [
     (re.compile(r"^CLI/"), {"src/cli/parser.cpp"}, "CLI11"),
     (re.compile(r"^GeographicLib/"), {"interop"}, "GeographicLib"),
     (re.compile(r"^expat"), {"interop"}, "expat"),
-    (re.compile(r"^toml\+\+/"), {"src/model/aircraft_profile.cpp"}, "toml++"),
+    (re.compile(r"^toml\+\+/"), {"src/model/aircraft_profile.cpp", "src/lesson/lesson_reader.cpp"}, "toml++"),
 ]
 INCLUDE = re.compile(r'^\s*#\s*include\s+([<"])([^>"]+)[>"]')
 
