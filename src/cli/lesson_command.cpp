@@ -19,15 +19,6 @@ void print_diagnostics(const std::vector<Diagnostic>& diagnostics) {
   for (const Diagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
 }
 
-std::string time_text(double t_s) {
-  const long long tenths = std::llround(t_s * 10.0);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%lld:%02lld", tenths / 600, (tenths / 10) % 60);
-  std::string out = buf;
-  if (tenths % 10) out += "." + std::to_string(tenths % 10);
-  return out;
-}
-
 // The key as JSON: a number, the failed systems, the two attitude words, the choice.
 std::string expected_json(const Question& q, const Answer& a) {
   switch (q.kind) {
@@ -88,14 +79,14 @@ void print_key(const Lesson& lesson, const AnswerKey& key, bool json) {
   }
   std::printf("%s: ok, \"%s\", %zu questions (%s points), flight %s (%s), %s instruments\n", lesson.file.c_str(),
               lesson.title.c_str(), lesson.questions.size(), number_text(total_points(lesson)).c_str(),
-              lesson.flight_path.c_str(), time_text(key.flight.trajectory->duration_s()).c_str(),
+              lesson.flight_path.c_str(), flight_time_text(key.flight.trajectory->duration_s()).c_str(),
               instrument_mode_name(key.flight.instruments->mode()));
   for (std::size_t i = 0; i < lesson.questions.size(); ++i) {
     const Question& q = lesson.questions[i];
     std::string what = question_kind_name(q.kind);
-    if (q.instrument) what += " " + instrument_phrase(*q.instrument);
-    if (q.when_s) what += " at " + time_text(*q.when_s);
-    std::printf("  %-4s at %-7s %-52s = %s\n", q.id.c_str(), time_text(q.at_s).c_str(), what.c_str(),
+    if (q.instrument) what.append(" ").append(instrument_phrase(*q.instrument));
+    if (q.when_s) what.append(" at ").append(flight_time_text(*q.when_s));
+    std::printf("  %-4s at %-7s %-52s = %s\n", q.id.c_str(), flight_time_text(q.at_s).c_str(), what.c_str(),
                 expected_text(q, key.answers[i]).c_str());
   }
 }

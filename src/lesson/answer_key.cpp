@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "gyropanel/lesson/lesson_reader.hpp"
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/table_reader.hpp"
 #include "gyropanel/model/units.hpp"
@@ -11,33 +12,25 @@
 namespace gyropanel::lesson {
 namespace {
 
-std::string time_text(double t_s) {
-  const long long tenths = std::llround(t_s * 10.0);
-  char buf[32];
-  if (tenths % 10 == 0) std::snprintf(buf, sizeof buf, "%lld:%02lld", tenths / 600, (tenths / 10) % 60);
-  else std::snprintf(buf, sizeof buf, "%lld:%02lld.%lld", tenths / 600, (tenths / 10) % 60, tenths % 10);
-  return buf;
-}
-
 Diagnostic error_at(const Lesson& lesson, SourcePlace place, std::string message) {
   return {lesson.file, place.line, place.column, Severity::Error, std::move(message)};
 }
 
 // What needs the flight's length: every question and cover inside the flight.
 void check_times(const Lesson& lesson, double duration_s, std::vector<Diagnostic>& out) {
-  const std::string end = " is past the end of the flight (" + time_text(duration_s) + ")";
+  const std::string end = " is past the end of the flight (" + flight_time_text(duration_s) + ")";
   for (const Question& q : lesson.questions) {
-    if (q.at_s > duration_s) out.push_back(error_at(lesson, q.place, "question " + q.id + ": at " + time_text(q.at_s) + end));
+    if (q.at_s > duration_s) out.push_back(error_at(lesson, q.place, "question " + q.id + ": at " + flight_time_text(q.at_s) + end));
     if (q.when_s && *q.when_s > duration_s)
-      out.push_back(error_at(lesson, q.place, "question " + q.id + ": when " + time_text(*q.when_s) + end));
+      out.push_back(error_at(lesson, q.place, "question " + q.id + ": when " + flight_time_text(*q.when_s) + end));
   }
   for (const Cover& c : lesson.covers)
-    if (c.from_s > duration_s) out.push_back(error_at(lesson, c.place, "cover: from " + time_text(c.from_s) + end));
+    if (c.from_s > duration_s) out.push_back(error_at(lesson, c.place, "cover: from " + flight_time_text(c.from_s) + end));
   if (lesson.settings.failures)
     for (const Failure& f : *lesson.settings.failures)
       if (f.from_s > duration_s)
         out.push_back(error_at(lesson, lesson.flight_place,
-                               std::string(failure_name(f.kind)) + " fails at " + time_text(f.from_s) + end));
+                               std::string(failure_name(f.kind)) + " fails at " + flight_time_text(f.from_s) + end));
 }
 
 std::optional<LessonFlight> fly(const Lesson& lesson, std::vector<Diagnostic>& out) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -381,6 +382,14 @@ std::optional<double> parse_flight_time(std::string_view text) {
     text.remove_prefix(colon + 1);
   }
   return total;
+}
+
+std::string flight_time_text(double t_s) {
+  const long long tenths = std::llround(t_s * 10.0);
+  char buf[48];
+  if (tenths % 10 == 0) std::snprintf(buf, sizeof buf, "%lld:%02lld", tenths / 600, (tenths / 10) % 60);
+  else std::snprintf(buf, sizeof buf, "%lld:%02lld.%lld", tenths / 600, (tenths / 10) % 60, tenths % 10);
+  return buf;
 }
 
 LessonReadResult read_lesson_text(std::string_view text, const std::string& file_name) {

@@ -26,5 +26,7 @@ LessonReadResult read_lesson_file(const std::string& path);
 
 // "5:30", "1:02:03", "90" or "12.5" (seconds) as seconds; nullopt if it is none of these.
 std::optional<double> parse_flight_time(std::string_view text);
+// A flight time as the messages write it: "5:30", "0:12.5", "75:00".
+std::string flight_time_text(double t_s);
 
 }  // namespace gyropanel::lesson
