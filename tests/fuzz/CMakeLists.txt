@@ -73,3 +73,26 @@ add_custom_target(run_track_reader_fuzz
   DEPENDS track_reader_fuzz
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   USES_TERMINAL)
+
+# The lesson and answers readers (src/lesson), instrumented; the model they call (the settings
+# lines' reader, the instrument mode's name) linked from its library.
+add_executable(lesson_reader_fuzz
+  lesson_reader_fuzz.cpp
+  ${CMAKE_SOURCE_DIR}/src/lesson/lesson_reader.cpp
+  ${CMAKE_SOURCE_DIR}/src/lesson/lesson_instruments.cpp
+  ${CMAKE_SOURCE_DIR}/src/lesson/json_reader.cpp
+  ${CMAKE_SOURCE_DIR}/src/lesson/grading.cpp)
+target_include_directories(lesson_reader_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/include ${TOMLPP_INCLUDE_DIRS})
+target_compile_definitions(lesson_reader_fuzz PRIVATE TOML_HEADER_ONLY=1)  # as src/lesson has it
+target_compile_options(lesson_reader_fuzz PRIVATE ${fuzz_flags} -g -fno-omit-frame-pointer)
+target_link_options(lesson_reader_fuzz PRIVATE ${fuzz_flags})
+target_link_libraries(lesson_reader_fuzz PRIVATE gyropanel_model)
+
+set(LESSON_FUZZ_SECONDS 20 CACHE STRING "How long run_lesson_reader_fuzz runs")
+add_custom_target(run_lesson_reader_fuzz
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/lesson_corpus
+  COMMAND lesson_reader_fuzz -max_total_time=${LESSON_FUZZ_SECONDS} -max_len=4096
+          ${CMAKE_CURRENT_BINARY_DIR}/lesson_corpus ${CMAKE_CURRENT_SOURCE_DIR}/lesson_corpus
+  DEPENDS lesson_reader_fuzz
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  USES_TERMINAL)
