@@ -148,7 +148,10 @@ Projection3D path_projection(const PathViewInput& in, const PathViewState& state
   // Fitted to the flight and its ground grid, so the grid's edges stay in view too.
   Extents e = in.data ? in.data->extents : Extents{};
   const detail::Grid g = detail::ground_grid(e);
-  e.y_min_m = g.east.lo, e.y_max_m = g.east.hi, e.x_min_m = g.north.lo, e.x_max_m = g.north.hi;
+  e.y_min_m = g.east.lo;
+  e.y_max_m = g.east.hi;
+  e.x_min_m = g.north.lo;
+  e.x_max_m = g.north.hi;
   return Projection3D(state.camera, e, vertical_scale_of(in), r.min, r.max);
 }
 
