@@ -11,6 +11,7 @@ packages=(
   libexpat1-dev  # the XML parser of the GPX and KML track readers (gyropanel import)
   gpsbabel  # reads the exports back in the interop tests
   clang libclang-rt-14-dev
+  clang-format  # scripts/check-format.sh, run by .ci/run
   fonts-dejavu-core
   xvfb xauth xdotool python3-xlib  # the live drag-and-drop test (tests/live/)
 )
