@@ -26,6 +26,7 @@ struct ImportArgs {
   std::string out;
   std::string tolerance;
   std::string format;
+  std::string altitude = "auto";
 };
 
 // "H" or "H,V" in metres; one value keeps the default ratio of vertical to horizontal.
@@ -95,8 +96,9 @@ int run_import(const ImportArgs& args) {
                          "give --format gpx|igc|kml|acmi|csv\n", args.track.c_str());
     return kExitUsage;
   }
+  const TrackReadOptions options{parse_altitude_choice(args.altitude).value_or(AltitudeChoice::Auto)};
   const TrackImport r = import_track(args.track, *format, *tolerance, track_relative_to(args.track, args.out),
-                                     args.out, "gyropanel import");
+                                     args.out, "gyropanel import", options);
   print_diagnostics(r.diagnostics);
   switch (r.failure) {
     case TrackImport::Failure::None: break;
@@ -131,6 +133,9 @@ CommandRegistrar import_command() {
                        "(default 25,12; H alone scales V with it)");
             cmd.option("--format", args->format, "The track's format when its extension does not say")
                 .one_of({"gpx", "igc", "kml", "acmi", "csv"});
+            cmd.option("--altitude", args->altitude,
+                       "IGC: the GNSS or the pressure altitude (auto: GNSS where the recorder wrote it)")
+                .one_of({"auto", "gnss", "pressure"});
             cmd.on_run([args]() -> int { return run_import(*args); });
           }};
 }

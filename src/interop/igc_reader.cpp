@@ -1,8 +1,12 @@
 // IGC (the FAI's flight recorder format): the date from the HFDTE record, the fixes from the
-// B records. Altitudes are the GNSS ones; a recorder that writes none (all zero) gives its
-// pressure altitude instead. The time of day rolls over at midnight UTC: a time more than
-// 12 h before the last one is the next day.
+// B records, the aircraft and pilot from the H records. A B record whose validity byte is V
+// (no 3-D GPS fix; its GNSS altitude is 0) is left out and counted. Altitudes are the GNSS ones
+// by default; a recorder that writes none (all zero) gives its pressure altitude instead, and
+// `--altitude pressure` takes the pressure altitude moved to the GNSS altitude at the first
+// valid fix. The time of day rolls over at midnight UTC: a time more than 12 h before the last
+// one is the next day.
 #include <cstdint>
+#include <iterator>
 #include <optional>
 
 #include "gyropanel/interop/track.hpp"
@@ -21,6 +25,15 @@ struct BRecord {
   int pressure_alt_m = 0, gnss_alt_m = 0;
 };
 
+// The H records' names for what the table's first comment says of the flight.
+struct HeaderField {
+  std::string_view prefix;  // the record up to its colon, without the source letter (F, O, P)
+  const char* label;        // "" for the glider's type, written first
+};
+constexpr HeaderField kHeaderFields[] = {
+    {"GTYGLIDERTYPE:", ""}, {"GIDGLIDERID:", ""}, {"PLTPILOTINCHARGE:", "pilot "}, {"PLTPILOT:", "pilot "}};
+
+
 // Five characters of altitude in metres, a leading '-' allowed.
 bool read_altitude(std::string_view s, std::size_t at, int& value) {
   if (at + 5 > s.size()) return false;
@@ -34,7 +47,8 @@ bool read_altitude(std::string_view s, std::size_t at, int& value) {
 
 class IgcReader {
  public:
-  IgcReader(std::string_view text, const std::string& file) : text_(text), issues_(file) {}
+  IgcReader(std::string_view text, const std::string& file, const TrackReadOptions& options)
+      : text_(text), issues_(file), options_(options) {}
 
   TrackReadResult read() {
     int line_number = 0;
@@ -44,6 +58,7 @@ class IgcReader {
       if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
       ++line_number;
       if (line.substr(0, 5) == "HFDTE") date_record(line, line_number);
+      else if (line.size() > 2 && line[0] == 'H') header_record(line.substr(2));
       else if (!line.empty() && line[0] == 'B') b_record(line, line_number);
       at = end + 1;
     }
@@ -62,6 +77,24 @@ class IgcReader {
       return error(number, int(at) + 1, "HFDTE must give the date as DDMMYY, got " + quoted(line.substr(at)));
     year += year < 80 ? 2000 : 1900;
     date_days_ = days_from_civil(year, unsigned(month), unsigned(day));
+  }
+
+  // "HFGTYGLIDERTYPE:Discus 2c" and the like, the first of each kind (an empty value is none).
+  void header_record(std::string_view rest) {
+    for (std::size_t i = 0; i < std::size(kHeaderFields); ++i)
+      if (rest.substr(0, kHeaderFields[i].prefix.size()) == kHeaderFields[i].prefix && header_[i].empty())
+        header_[i] = std::string(trim(rest.substr(kHeaderFields[i].prefix.size())));
+  }
+
+  std::string aircraft_text() const {
+    std::string out;
+    for (std::size_t i = 0; i < std::size(kHeaderFields); ++i) {
+      if (header_[i].empty() || (i == 3 && !header_[2].empty())) continue;  // one pilot line
+      if (!out.empty()) out += i >= 2 ? ", " : " ";
+      out += kHeaderFields[i].label;
+      out += header_[i];
+    }
+    return out;
   }
 
   void b_record(std::string_view line, int number) {
@@ -85,6 +118,12 @@ class IgcReader {
       return error(number, 26, "B record pressure altitude must be 5 digits, got " + quoted(line.substr(25, 5)));
     if (!read_altitude(line, 30, b.gnss_alt_m))
       return error(number, 31, "B record GNSS altitude must be 5 digits, got " + quoted(line.substr(30, 5)));
+    if (line[24] != 'A' && line[24] != 'V')
+      return error(number, 25, "B record validity must be A (3-D fix) or V (no GPS fix), got " + quoted(line.substr(24, 1)));
+    if (line[24] == 'V') {  // no GPS fix: its position may be stale and its GNSS altitude is 0
+      ++r_.no_gps_fix;
+      return;
+    }
     b.time_of_day_s = hh * 3600 + mm * 60 + ss;
     b.lat_deg = (lat_d + lat_m / 60000.0) * (line[14] == 'S' ? -1 : 1);
     b.lon_deg = (lon_d + lon_m / 60000.0) * (line[23] == 'W' ? -1 : 1);
@@ -92,20 +131,43 @@ class IgcReader {
     records_.push_back(b);
   }
 
+  // The altitude every fix takes, and what the report says it is.
+  bool choose_altitude() {
+    const BRecord* first_gnss = nullptr;
+    for (const BRecord& b : records_)
+      if (b.gnss_alt_m != 0 && !first_gnss) first_gnss = &b;
+    const AltitudeChoice choice = options_.altitude;
+    if (choice == AltitudeChoice::Gnss && !first_gnss && !records_.empty()) {
+      error(records_.front().line, 31, "--altitude gnss: the recorder wrote no GNSS altitude (0 in every valid B record)");
+      return false;
+    }
+    use_gnss_ = first_gnss && choice != AltitudeChoice::Pressure;
+    if (use_gnss_) {
+      r_.altitude_source = "GNSS altitude";
+    } else if (first_gnss) {
+      pressure_offset_m_ = first_gnss->gnss_alt_m - first_gnss->pressure_alt_m;
+      r_.altitude_source = "pressure altitude, moved by " + std::to_string(pressure_offset_m_) +
+                           " m to the GNSS altitude at line " + std::to_string(first_gnss->line);
+    } else {
+      r_.altitude_source = "pressure altitude (the recorder wrote no GNSS altitude)";
+    }
+    return true;
+  }
+
   TrackReadResult finish() {
+    r_.aircraft = aircraft_text();
     if (issues_.any()) return result();
     if (!records_.empty() && !date_days_)
       error(records_.front().line, 1, "B record before any HFDTE date record (the fixes' date is unknown)");
-    bool any_gnss = false;
-    for (const BRecord& b : records_) any_gnss = any_gnss || b.gnss_alt_m != 0;
-    r_.altitude_source = any_gnss ? "GNSS altitude" : "pressure altitude (the recorder wrote no GNSS altitude)";
+    if (!choose_altitude()) return result();
     std::int64_t day = date_days_.value_or(0);
     int last_s = -1;
     for (const BRecord& b : records_) {
       if (last_s >= 0 && b.time_of_day_s < last_s - 12 * 3600) ++day;  // past midnight
       last_s = b.time_of_day_s;
       const std::int64_t ms = (day * 86400 + b.time_of_day_s) * 1000;
-      r_.fixes.push_back(Fix{ms, b.lat_deg, b.lon_deg, double(any_gnss ? b.gnss_alt_m : b.pressure_alt_m), b.line});
+      const double altitude_m = use_gnss_ ? b.gnss_alt_m : b.pressure_alt_m + pressure_offset_m_;
+      r_.fixes.push_back(Fix{ms, b.lat_deg, b.lon_deg, altitude_m, b.line});
     }
     return result();
   }
@@ -117,6 +179,10 @@ class IgcReader {
 
   std::string_view text_;
   ReaderDiagnostics issues_;
+  TrackReadOptions options_;
+  std::string header_[std::size(kHeaderFields)];
+  bool use_gnss_ = false;
+  int pressure_offset_m_ = 0;
   std::optional<std::int64_t> date_days_;
   std::vector<BRecord> records_;
   TrackReadResult r_;
@@ -124,8 +190,8 @@ class IgcReader {
 
 }  // namespace
 
-TrackReadResult read_igc(std::string_view text, const std::string& file_name) {
-  return IgcReader(text, file_name).read();
+TrackReadResult read_igc(std::string_view text, const std::string& file_name, const TrackReadOptions& options) {
+  return IgcReader(text, file_name, options).read();
 }
 
 }  // namespace gyropanel::interop

@@ -107,7 +107,23 @@ std::optional<std::string> check_lat_lon(double lat_deg, double lon_deg) {
   return why.str();
 }
 
-TrackReadResult read_track_text(std::string_view text, TrackFormat format, const std::string& file_name) {
+const char* altitude_choice_name(AltitudeChoice choice) {
+  switch (choice) {
+    case AltitudeChoice::Auto: return "auto";
+    case AltitudeChoice::Gnss: return "gnss";
+    case AltitudeChoice::Pressure: return "pressure";
+  }
+  return "auto";
+}
+
+std::optional<AltitudeChoice> parse_altitude_choice(std::string_view name) {
+  for (AltitudeChoice c : {AltitudeChoice::Auto, AltitudeChoice::Gnss, AltitudeChoice::Pressure})
+    if (name == altitude_choice_name(c)) return c;
+  return std::nullopt;
+}
+
+TrackReadResult read_track_text(std::string_view text, TrackFormat format, const std::string& file_name,
+                                const TrackReadOptions& options) {
   if (text.empty()) {
     TrackReadResult r;
     r.diagnostics.push_back(reader_error(file_name, 0, 0, "file is empty"));
@@ -122,13 +138,17 @@ TrackReadResult read_track_text(std::string_view text, TrackFormat format, const
   switch (format) {
     case TrackFormat::Gpx: r = read_gpx(text, file_name); break;
     case TrackFormat::Kml: r = read_kml(text, file_name); break;
-    case TrackFormat::Igc: r = read_igc(text, file_name); break;
+    case TrackFormat::Igc: r = read_igc(text, file_name, options); break;
     case TrackFormat::Acmi: r = read_acmi(text, file_name); break;
     case TrackFormat::Csv: r = read_track_csv(text, file_name); break;
   }
   if (has_errors(r.diagnostics)) return r;
   const int last_line = 1 + int(std::count(text.begin(), text.end(), '\n')) - (text.back() == '\n');
-  if (r.fixes.empty())
+  if (r.fixes.empty() && r.no_gps_fix > 0)
+    r.diagnostics.push_back(reader_error(file_name, last_line, 0,
+                                         "no fixes: all " + std::to_string(r.no_gps_fix) +
+                                             " B records have validity V (the recorder had no GPS fix)"));
+  else if (r.fixes.empty())
     r.diagnostics.push_back(reader_error(file_name, last_line, 0,
                                          std::string("no fixes: the end of the file came before any timed ") +
                                              track_format_name(format) + " position"));
@@ -137,7 +157,7 @@ TrackReadResult read_track_text(std::string_view text, TrackFormat format, const
   return r;
 }
 
-TrackReadResult read_track_file(const std::string& path, TrackFormat format) {
+TrackReadResult read_track_file(const std::string& path, TrackFormat format, const TrackReadOptions& options) {
   TrackReadResult r;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -157,7 +177,7 @@ TrackReadResult read_track_file(const std::string& path, TrackFormat format) {
     r.diagnostics.push_back(reader_error(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno)));
     return r;
   }
-  return read_track_text(text, format, path);
+  return read_track_text(text, format, path, options);
 }
 
 namespace {

@@ -9,9 +9,9 @@ namespace gyropanel::interop {
 
 TrackImport import_track(const std::string& track_path, TrackFormat format, const FitTolerance& tolerance,
                          const std::string& track_setting, const std::string& table_name,
-                         const std::string& importer) {
+                         const std::string& importer, const TrackReadOptions& options) {
   TrackImport r;
-  TrackReadResult read = read_track_file(track_path, format);
+  TrackReadResult read = read_track_file(track_path, format, options);
   r.diagnostics = std::move(read.diagnostics);
   r.fixes_read = read.fixes.size();
   r.altitude_source = read.altitude_source;
@@ -21,6 +21,7 @@ TrackImport import_track(const std::string& track_path, TrackFormat format, cons
   }
   const CleanTrack clean = clean_track(std::move(read.fixes));
   r.dropped = clean.dropped;
+  r.dropped.no_gps_fix = read.no_gps_fix;
   r.fixes_kept = clean.fixes.size();
   if (clean.fixes.size() < 2) {
     r.failure = TrackImport::Failure::TooFewFixes;
@@ -28,9 +29,10 @@ TrackImport import_track(const std::string& track_path, TrackFormat format, cons
   }
   TrackFit fit = fit_track(clean.fixes, tolerance);
   fit.plan.settings.track = track_setting;
-  r.table_text = format_table_text(
-      fit.plan, {"Imported by " + importer + " from " + std::filesystem::path(track_path).filename().string() + " (" +
-                 track_format_name(format) + ", " + std::to_string(clean.fixes.size()) + " fixes)."});
+  std::string comment = "Imported by " + importer + " from " + std::filesystem::path(track_path).filename().string() +
+                        " (" + track_format_name(format) + ", " + std::to_string(clean.fixes.size()) + " fixes)";
+  if (!read.aircraft.empty()) comment.append(": ").append(read.aircraft);
+  r.table_text = format_table_text(fit.plan, {comment + "."});
   TableReadResult back = read_table_text(r.table_text, table_name);
   if (!back.plan) {
     r.diagnostics = std::move(back.diagnostics);
@@ -44,7 +46,9 @@ TrackImport import_track(const std::string& track_path, TrackFormat format, cons
 
 std::string dropped_text(const DroppedFixes& d) {
   if (d.total() == 0) return "none dropped";
-  return std::to_string(d.total()) + " dropped (" + std::to_string(d.duplicates) + " duplicates, " +
+  const std::string no_fix = std::to_string(d.no_gps_fix) + " with no GPS fix (validity V)";
+  if (d.total() == d.no_gps_fix) return std::to_string(d.total()) + " dropped: no GPS fix (validity V)";
+  return std::to_string(d.total()) + " dropped (" + (d.no_gps_fix ? no_fix + ", " : std::string()) + std::to_string(d.duplicates) + " duplicates, " +
          std::to_string(d.time_backwards) + " with the time going backwards, " + std::to_string(d.impossible_jumps) +
          " impossible jumps)";
 }

@@ -30,6 +30,21 @@ struct TrackReadResult {
   std::vector<Fix> fixes;              // in file order, not yet cleaned (clean_track)
   std::vector<Diagnostic> diagnostics; // errors stop the import
   std::string altitude_source;         // what the altitudes are, for the report ("GNSS altitude")
+  int no_gps_fix = 0;                  // fixes left out: the recorder had no GPS fix (IGC validity V)
+  std::string aircraft;                // what the file says of the aircraft and pilot ("Discus 2c CGCFP, pilot ...")
+};
+
+// Which of an IGC file's two altitudes the fixes take (other formats have one).
+enum class AltitudeChoice {
+  Auto,      // GNSS where the recorder wrote it, else pressure
+  Gnss,      // the GNSS altitude (an error if the recorder wrote none)
+  Pressure,  // the pressure altitude, moved to the GNSS altitude at the first valid fix that has one
+};
+const char* altitude_choice_name(AltitudeChoice choice);  // "auto", "gnss", "pressure"
+std::optional<AltitudeChoice> parse_altitude_choice(std::string_view name);
+
+struct TrackReadOptions {
+  AltitudeChoice altitude = AltitudeChoice::Auto;
 };
 
 // Bigger files are refused (100 000 GPX track points are about 10 MB).
@@ -37,15 +52,16 @@ inline constexpr std::size_t kMaxTrackFileBytes = std::size_t(256) << 20;
 
 // Parses a track already in memory; file_name is used in the diagnostics only. A track with
 // fewer than two fixes is an error.
-TrackReadResult read_track_text(std::string_view text, TrackFormat format, const std::string& file_name);
+TrackReadResult read_track_text(std::string_view text, TrackFormat format, const std::string& file_name,
+                                const TrackReadOptions& options = {});
 // Reads and parses a file; an unreadable file is an error diagnostic, never an exception.
-TrackReadResult read_track_file(const std::string& path, TrackFormat format);
+TrackReadResult read_track_file(const std::string& path, TrackFormat format, const TrackReadOptions& options = {});
 
 // The readers, one per format (src/interop/*_reader.cpp). They report the problems they find
 // but not "too few fixes", which read_track_text adds.
 TrackReadResult read_gpx(std::string_view text, const std::string& file_name);
 TrackReadResult read_kml(std::string_view text, const std::string& file_name);
-TrackReadResult read_igc(std::string_view text, const std::string& file_name);
+TrackReadResult read_igc(std::string_view text, const std::string& file_name, const TrackReadOptions& options = {});
 TrackReadResult read_acmi(std::string_view text, const std::string& file_name);
 TrackReadResult read_track_csv(std::string_view text, const std::string& file_name);
 
@@ -55,10 +71,11 @@ std::optional<std::int64_t> parse_iso_time_ms(std::string_view text);
 
 // What clean_track dropped, by reason.
 struct DroppedFixes {
+  int no_gps_fix = 0;       // the recorder had no GPS fix (IGC validity V), left out by the reader
   int duplicates = 0;       // the same time as the fix before
   int time_backwards = 0;   // earlier than the fix before
   int impossible_jumps = 0; // a spike faster than kMaxTrackSpeedMps there and back
-  int total() const { return duplicates + time_backwards + impossible_jumps; }
+  int total() const { return no_gps_fix + duplicates + time_backwards + impossible_jumps; }
 };
 
 // Faster than any aircraft a trainee replays, and than any recorder's honest fix (m/s).

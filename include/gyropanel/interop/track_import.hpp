@@ -36,9 +36,10 @@ struct TrackImport {
 // comment says it was imported by `importer`, and `table_name` names it in read-back messages.
 TrackImport import_track(const std::string& track_path, TrackFormat format, const FitTolerance& tolerance,
                          const std::string& track_setting, const std::string& table_name,
-                         const std::string& importer);
+                         const std::string& importer, const TrackReadOptions& options = {});
 
-// "none dropped", or "3 dropped (1 duplicates, 2 with the time going backwards, 0 impossible jumps)".
+// "none dropped", "8 dropped: no GPS fix (validity V)", or "3 dropped (1 duplicates, 2 with the
+// time going backwards, 0 impossible jumps)" (with the fixes without a GPS fix first, if any).
 std::string dropped_text(const DroppedFixes& dropped);
 
 // FILE: error: only N fix left once ...; a flight needs two or more.
