@@ -1,40 +1,181 @@
 // Reads and validates aircraft profiles (assets/aircraft/*.toml, schema in
-// docs/aircraft-profile.md). Every key is required except the airspeed arcs, so that a
-// forgotten line never silently draws a wrong dial; every problem found is reported.
+// docs/aircraft-profile.md). Every key is required except the airspeed arcs and the
+// [instruments] table, so that a forgotten line never silently draws a wrong dial; every
+// problem found is reported. Each table's keys are listed once (the k...Keys below): the
+// reader, the unknown-key check and the "missing table" message all walk that list.
 #include "gyropanel/model/aircraft_profile.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <initializer_list>
+#include <iterator>
+#include <map>
 #include <optional>
 #include <sstream>
-#include <string_view>
 
 #include <toml++/toml.h>
 
 #include "gyropanel/model/edit_distance.hpp"
 #include "gyropanel/model/embedded.hpp"
+#include "gyropanel/model/number_text.hpp"
 
 namespace gyropanel {
+
+bool KeyBound::accepts(double v) const {
+  switch (kind) {
+    case Kind::Any: return true;
+    case Kind::Positive: return v > 0.0;
+    case Kind::NonNegative: return v >= 0.0;
+    case Kind::Within: return v >= lo && v <= hi;
+  }
+  return true;
+}
+
+std::string KeyBound::text() const {
+  switch (kind) {
+    case Kind::Any: return "";
+    case Kind::Positive: return "> 0";
+    case Kind::NonNegative: return ">= 0";
+    case Kind::Within: return "in " + number_text(lo) + " .. " + number_text(hi);
+  }
+  return "";
+}
+
 namespace {
 
 using namespace std::string_view_literals;
 
-std::string format_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
-  return std::string(buf, res.ptr);
+constexpr KeyBound kAny{};
+constexpr KeyBound kPositive{KeyBound::Kind::Positive};
+constexpr KeyBound kNonNegative{KeyBound::Kind::NonNegative};
+constexpr KeyBound within(double lo, double hi) { return {KeyBound::Kind::Within, lo, hi}; }
+
+template <class Into>
+constexpr ProfileKey<Into> number_key(std::string_view name, std::string_view what, KeyBound bound,
+                                      double Into::*into) {
+  return {name, KeyKind::Number, what, bound, into, false};
 }
+template <class Into>
+constexpr ProfileKey<Into> text_key(std::string_view name) {
+  return {name, KeyKind::Text, "a string", kAny, nullptr, false};
+}
+template <class Into>
+constexpr ProfileKey<Into> table_key(std::string_view name, bool optional = false) {
+  return {name, KeyKind::Table, "a table", kAny, nullptr, optional};
+}
+template <class Into>
+constexpr ProfileKey<Into> tables_key(std::string_view name, std::string_view what, bool optional) {
+  return {name, KeyKind::Tables, what, kAny, nullptr, optional};
+}
+// An optional [instruments] key: named as its RealInstrumentParams field.
+constexpr ProfileKey<RealInstrumentParams> param_key(std::string_view name, std::string_view what, double lo,
+                                                     double hi, double RealInstrumentParams::*into) {
+  return {name, KeyKind::Number, what, within(lo, hi), into, true};
+}
+
+using P = AircraftProfile;
+using Q = RealInstrumentParams;
+
+// ---- the schema, one list per table ----
+
+const ProfileKey<P> kRootKeys[] = {
+    text_key<P>("name"),       table_key<P>("airspeed"), table_key<P>("altimeter"),
+    table_key<P>("vsi"),       table_key<P>("mach"),     table_key<P>("rpm"),
+    table_key<P>("oat"),       table_key<P>("pressure"), table_key<P>("fuel"),
+    table_key<P>("instruments", true),
+};
+const ProfileKey<P> kAirspeedKeys[] = {
+    number_key("max_kt", "knots", kPositive, &P::airspeed_max_kt),
+    tables_key<P>("arc", "[[airspeed.arc]] tables", true),  // the one optional part of a profile
+};
+const ProfileKey<SpeedArc> kArcKeys[] = {
+    number_key("from_kt", "knots", kNonNegative, &SpeedArc::from_kt),
+    number_key("to_kt", "knots", kAny, &SpeedArc::to_kt),  // > from_kt, <= max_kt: read_arcs
+    text_key<SpeedArc>("colour"),
+};
+const ProfileKey<P> kAltimeterKeys[] = {number_key("max_ft", "feet", kPositive, &P::altimeter_max_ft)};
+const ProfileKey<P> kVsiKeys[] = {number_key("max_fpm", "feet per minute", kPositive, &P::vsi_max_fpm)};
+const ProfileKey<P> kMachKeys[] = {number_key("max", "Mach number", kPositive, &P::mach_max)};
+const ProfileKey<P> kRpmKeys[] = {
+    number_key("dial_max", "revolutions per minute", kPositive, &P::rpm_max_dial),
+    number_key("idle", "revolutions per minute", kNonNegative, &P::rpm_idle),
+    number_key("max", "revolutions per minute", kAny, &P::rpm_max),  // > idle, <= dial_max: read_rpm
+    number_key("full_speed_kmh", "km/h", kPositive, &P::rpm_full_speed_kmh),
+};
+const ProfileKey<P> kOatKeys[] = {
+    number_key("min_c", "degrees Celsius", kAny, &P::oat_min_c),
+    number_key("max_c", "degrees Celsius", kAny, &P::oat_max_c),  // > min_c
+};
+const ProfileKey<P> kPressureKeys[] = {
+    number_key("min_hpa", "hectopascals", kNonNegative, &P::pressure_min_hpa),
+    number_key("max_hpa", "hectopascals", kAny, &P::pressure_max_hpa),  // > min_hpa
+};
+const ProfileKey<P> kFuelKeys[] = {
+    number_key("burn_idle_kg_per_h", "kg/h", kNonNegative, &P::burn_idle_kg_per_h),
+    number_key("burn_cruise_kg_per_h", "kg/h", kAny, &P::burn_cruise_kg_per_h),  // >= burn_idle_kg_per_h
+    number_key("cruise_speed_kmh", "km/h", kPositive, &P::cruise_speed_kmh),
+    tables_key<P>("tank", "1 to 4 [[fuel.tank]] tables", false),
+};
+const ProfileKey<FuelTank> kTankKeys[] = {
+    text_key<FuelTank>("name"),  // unique: read_tanks
+    number_key("capacity_kg", "kilograms", kPositive, &FuelTank::capacity_kg),
+    number_key("initial_kg", "kilograms", kNonNegative, &FuelTank::initial_kg),  // <= capacity_kg
+};
+
+// Every RealInstrumentParams field, in the struct's order. The ranges keep each model sane
+// (a positive time constant, a fraction in 0 .. 1, a step small against the lags) rather
+// than plausible for one aircraft.
+const ProfileKey<Q> kInstrumentKeys[] = {
+    param_key("step_s", "seconds", 0.005, 0.1, &Q::step_s),
+    param_key("checkpoint_interval_s", "seconds", 1, 600, &Q::checkpoint_interval_s),
+    param_key("mass_kg", "kilograms", 100, 600000, &Q::mass_kg),
+    param_key("wing_area_m2", "square metres", 1, 1000, &Q::wing_area_m2),
+    param_key("cd0", "zero-lift drag coefficient", 0.005, 0.2, &Q::cd0),
+    param_key("induced_drag_k", "1 / (pi e AR)", 0.005, 0.5, &Q::induced_drag_k),
+    param_key("cl_max", "lift coefficient", 0.5, 4, &Q::cl_max),
+    param_key("rolling_friction", "rolling friction coefficient", 0, 0.5, &Q::rolling_friction),
+    param_key("max_power_kw", "kilowatts at sea level", 1, 100000, &Q::max_power_kw),
+    param_key("static_rpm_full_power", "revolutions per minute", 100, 10000, &Q::static_rpm_full_power),
+    param_key("full_power_rpm_max_speed_kt", "knots", 10, 600, &Q::full_power_rpm_max_speed_kt),
+    param_key("prop_efficiency", "thrust power / shaft power", 0.2, 0.95, &Q::prop_efficiency),
+    param_key("bsfc_kg_per_kwh", "kg per kWh", 0.05, 1.0, &Q::bsfc_kg_per_kwh),
+    param_key("rpm_lag_s", "seconds", 0.05, 10, &Q::rpm_lag_s),
+    param_key("roll_rate_dps", "degrees per second", 1, 180, &Q::roll_rate_dps),
+    param_key("turn_lag_s", "seconds", 0.1, 10, &Q::turn_lag_s),
+    param_key("turn_roll_rate_gain", "needle deg/s per deg/s of roll rate", 0, 1, &Q::turn_roll_rate_gain),
+    param_key("turn_needle_stop_dps", "degrees per second", 1, 30, &Q::turn_needle_stop_dps),
+    param_key("ball_lag_s", "seconds", 0.05, 10, &Q::ball_lag_s),
+    param_key("ball_full_scale_ratio", "lateral / normal specific force", 0.01, 1, &Q::ball_full_scale_ratio),
+    param_key("gyro_spin_up_per_s", "spin per second at full power", 0.01, 10, &Q::gyro_spin_up_per_s),
+    param_key("gyro_spin_down_per_s", "spin per second without power", 0.0001, 1, &Q::gyro_spin_down_per_s),
+    param_key("vacuum_full_suction_rpm", "revolutions per minute", 1, 10000, &Q::vacuum_full_suction_rpm),
+    param_key("ai_bank_limit_deg", "degrees", 30, 180, &Q::ai_bank_limit_deg),
+    param_key("ai_pitch_limit_deg", "degrees", 20, 90, &Q::ai_pitch_limit_deg),
+    param_key("ai_erection_rate_dpm", "degrees per minute", 0.1, 60, &Q::ai_erection_rate_dpm),
+    param_key("ai_erection_tau_s", "seconds", 1, 600, &Q::ai_erection_tau_s),
+    param_key("ai_tumbled_erection_rate_dpm", "degrees per minute", 0.1, 120, &Q::ai_tumbled_erection_rate_dpm),
+    param_key("ai_tumble_roll_kick_deg", "degrees", 0, 180, &Q::ai_tumble_roll_kick_deg),
+    param_key("ai_tumble_pitch_kick_deg", "degrees", 0, 90, &Q::ai_tumble_pitch_kick_deg),
+    param_key("ai_underspin_roll_deg", "degrees", 0, 180, &Q::ai_underspin_roll_deg),
+    param_key("ai_underspin_pitch_deg", "degrees", 0, 90, &Q::ai_underspin_pitch_deg),
+    param_key("ai_underspin_spin", "gyro spin, 0 .. 1", 0.05, 1, &Q::ai_underspin_spin),
+    param_key("hi_mechanical_drift_dph", "degrees per hour, + clockwise", -60, 60, &Q::hi_mechanical_drift_dph),
+    param_key("hi_stick_spin", "gyro spin, 0 .. 1", 0, 1, &Q::hi_stick_spin),
+    param_key("hi_underspin_wander_dpm", "degrees per minute", 0, 60, &Q::hi_underspin_wander_dpm),
+    param_key("vsi_lag_s", "seconds", 0.5, 30, &Q::vsi_lag_s),
+    param_key("compass_period_s", "seconds", 1, 60, &Q::compass_period_s),
+    param_key("compass_damping", "damping ratio", 0.05, 2, &Q::compass_damping),
+    param_key("oat_recovery_factor", "ram rise recovered, 0 .. 1", 0, 1, &Q::oat_recovery_factor),
+};
+// Every field has its key: RealInstrumentParams holds doubles only.
+static_assert(std::size(kInstrumentKeys) * sizeof(double) == sizeof(RealInstrumentParams));
+
+// ---- reading ----
 
 const char* type_name(const toml::node& n) {
   switch (n.type()) {
@@ -53,17 +194,23 @@ const char* type_name(const toml::node& n) {
 
 // How a value is quoted back to the user in "got ..." messages.
 std::string describe(const toml::node& n) {
-  if (n.is_number()) return format_number(n.value<double>().value_or(0.0));
+  if (n.is_number()) return number_text(n.value<double>().value_or(0.0));
   if (const auto* s = n.as_string()) return "\"" + s->get() + "\"";
   if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
   return type_name(n);
 }
 
-std::string join(std::initializer_list<std::string_view> keys) {
+// Every list below is a std::span of a fixed or a dynamic extent.
+template <class Into, std::size_t N>
+using Keys = std::span<const ProfileKey<Into>, N>;
+
+template <class Into, std::size_t N>
+std::string join_names(Keys<Into, N> keys, bool mark_optional) {
   std::string out;
-  for (auto k : keys) {
+  for (const ProfileKey<Into>& k : keys) {
     if (!out.empty()) out += ", ";
-    out += k;
+    out += k.name;
+    if (mark_optional && k.optional) out += " (optional)";
   }
   return out;
 }
@@ -76,6 +223,22 @@ struct Number {  // a validated finite number and where it came from
   double v = 0.0;
   const toml::node* node = nullptr;
   std::string path;
+};
+
+// What a table's keys read as: the numbers and strings that read, by key name.
+struct Values {
+  const toml::table* table = nullptr;  // null when the table is missing or not a table
+  std::map<std::string_view, Number> numbers;
+  std::map<std::string_view, std::string> texts;
+
+  const Number* number(std::string_view key) const {
+    const auto it = numbers.find(key);
+    return it == numbers.end() ? nullptr : &it->second;
+  }
+  const std::string* text(std::string_view key) const {
+    const auto it = texts.find(key);
+    return it == texts.end() ? nullptr : &it->second;
+  }
 };
 
 class ProfileParser {
@@ -94,22 +257,25 @@ class ProfileParser {
   }
 
   // Unknown keys are errors: a misspelt key would otherwise be ignored silently.
-  void check_keys(const toml::table& t, const std::string& path,
-                  std::initializer_list<std::string_view> allowed) {
+  template <class Into, std::size_t N>
+  void check_keys(const toml::table& t, const std::string& path, Keys<Into, N> allowed) {
     for (auto&& [key, node] : t) {
       const std::string_view k = key.str();
-      if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
+      const auto known = [&](const ProfileKey<Into>& a) { return a.name == k; };
+      if (std::any_of(allowed.begin(), allowed.end(), known)) continue;
       std::string_view best;
       std::size_t best_d = std::string_view::npos;
-      for (auto a : allowed) {
-        const std::size_t d = edit_distance(k, a, LetterCase::Ignored);
-        if (d < best_d) best_d = d, best = a;
+      for (const ProfileKey<Into>& a : allowed) {
+        const std::size_t d = edit_distance(k, a.name, LetterCase::Ignored);
+        if (d >= best_d) continue;
+        best_d = d;
+        best = a.name;
       }
       std::string msg = "unknown key " + child_path(path, k);
       if (best_d <= std::max<std::size_t>(2, best.size() / 3))
         msg += "; did you mean " + std::string(best) + "?";
       else
-        msg += " (expected one of: " + join(allowed) + ")";
+        msg += " (expected one of: " + join_names(allowed, false) + ")";
       error_at(key.source(), std::move(msg));
     }
   }
@@ -122,11 +288,12 @@ class ProfileParser {
     return n;
   }
 
-  const toml::table* table(const toml::table& t, std::string_view key,
-                           std::initializer_list<std::string_view> keys) {
+  // The sub-table `key` of the root; a missing one is reported with the keys it needs.
+  template <class Into, std::size_t N>
+  const toml::table* table(const toml::table& t, std::string_view key, Keys<Into, N> keys) {
     const toml::node* n = t.get(key);
     if (!n) {
-      error_at(nullptr, "missing table [" + std::string(key) + "] with keys " + join(keys));
+      error_at(nullptr, "missing table [" + std::string(key) + "] with keys " + join_names(keys, true));
       return nullptr;
     }
     const toml::table* sub = n->as_table();
@@ -169,12 +336,42 @@ class ProfileParser {
 
   // "<path> must be <requirement>, got <value>" unless ok.
   void must(const Number& n, bool ok, const std::string& requirement) {
-    if (!ok) error_at(n.node, n.path + " must be " + requirement + ", got " + format_number(n.v));
+    if (!ok) error_at(n.node, n.path + " must be " + requirement + ", got " + number_text(n.v));
+  }
+  // "<path> must be <relation> <other key> (<its value>)" unless ok: a rule between two keys.
+  void must(const Number& n, bool ok, std::string_view relation, std::string_view other, double other_v) {
+    must(n, ok, std::string(relation) + " " + std::string(other) + " (" + number_text(other_v) + ")");
   }
 
-  // Stores the value when present; the profile is only handed out when there are no errors.
-  static void store(const std::optional<Number>& n, double& out) {
-    if (n) out = n->v;
+  // Checks `t`'s keys against `keys`, then reads each number (range-checked at its value,
+  // stored into `out`) and each string, in the list's order. Tables and arrays of tables are
+  // only named here: their own readers take them.
+  template <class Into, std::size_t N>
+  Values read_keys(const toml::table& t, const std::string& path, Keys<Into, N> keys, Into& out) {
+    check_keys(t, path, keys);
+    Values values;
+    values.table = &t;
+    for (const ProfileKey<Into>& k : keys) {
+      if (k.optional && !t.get(k.name)) continue;
+      if (k.kind == KeyKind::Number) {
+        std::optional<Number> n = number(t, k.name, path, k.what);
+        if (!n) continue;
+        must(*n, k.bound.accepts(n->v), k.bound.text());
+        out.*k.into = n->v;  // the profile is only handed out when there are no errors
+        values.numbers.emplace(k.name, std::move(*n));
+      } else if (k.kind == KeyKind::Text) {
+        if (std::optional<std::string> s = string(t, k.name, path)) values.texts.emplace(k.name, std::move(*s));
+      }
+    }
+    return values;
+  }
+
+  // The root's sub-table `key` read by its key list; Values::table is null when it is not there.
+  template <class Into, std::size_t N>
+  Values read_table(const toml::table& root, std::string_view key, Keys<Into, N> keys, Into& out) {
+    const toml::table* t = table(root, key, keys);
+    if (!t) return {};
+    return read_keys(*t, std::string(key), keys, out);
   }
 
  private:
@@ -190,35 +387,30 @@ std::optional<SpeedArc::Colour> parse_colour(std::string_view s) {
   return std::nullopt;
 }
 
-void read_airspeed(ProfileParser& p, const toml::table& root, AircraftProfile& out) {
-  const toml::table* t = p.table(root, "airspeed", {"max_kt", "arc (optional)"});
-  if (!t) return;
-  p.check_keys(*t, "airspeed", {"max_kt", "arc"});
-  const auto max_kt = p.number(*t, "max_kt", "airspeed", "knots");
-  if (max_kt) p.must(*max_kt, max_kt->v > 0.0, "> 0");
-  ProfileParser::store(max_kt, out.airspeed_max_kt);
-
-  const toml::node* arcs = t->get("arc");
-  if (!arcs) return;  // arcs are the one optional part of a profile
-  const toml::array* list = arcs->as_array();
+// An array of tables under `key` ([[airspeed.arc]], [[fuel.tank]]); null (reported) when it
+// is something else.
+const toml::array* table_array(ProfileParser& p, const toml::node& n, const std::string& path) {
+  const toml::array* list = n.as_array();
   if (!list || (!list->empty() && !list->is_array_of_tables())) {
-    p.error_at(arcs, "airspeed.arc must be an array of tables ([[airspeed.arc]]), got " + describe(*arcs));
-    return;
+    p.error_at(&n, path + " must be an array of tables ([[" + path + "]]), got " + describe(n));
+    return nullptr;
   }
+  return list;
+}
+
+void read_arcs(ProfileParser& p, const toml::node& arcs, const Number* max_kt, AircraftProfile& out) {
+  const toml::array* list = table_array(p, arcs, "airspeed.arc");
+  if (!list) return;
   for (std::size_t i = 0; i < list->size(); ++i) {
     const toml::table& a = *list->get(i)->as_table();
     const std::string path = "airspeed.arc[" + std::to_string(i) + "]";
-    p.check_keys(a, path, {"from_kt", "to_kt", "colour"});
     SpeedArc arc;
-    const auto from = p.number(a, "from_kt", path, "knots");
-    const auto to = p.number(a, "to_kt", path, "knots");
-    if (from) p.must(*from, from->v >= 0.0, ">= 0");
-    if (from && to) p.must(*to, to->v > from->v, "> from_kt (" + format_number(from->v) + ")");
-    if (to && max_kt && max_kt->v > 0.0)
-      p.must(*to, to->v <= max_kt->v, "<= airspeed.max_kt (" + format_number(max_kt->v) + ")");
-    ProfileParser::store(from, arc.from_kt);
-    ProfileParser::store(to, arc.to_kt);
-    if (const auto name = p.string(a, "colour", path)) {
+    const Values v = p.read_keys(a, path, std::span(kArcKeys), arc);
+    const Number* from = v.number("from_kt");
+    const Number* to = v.number("to_kt");
+    if (from && to) p.must(*to, to->v > from->v, ">", "from_kt", from->v);
+    if (to && max_kt && max_kt->v > 0.0) p.must(*to, to->v <= max_kt->v, "<=", "airspeed.max_kt", max_kt->v);
+    if (const std::string* name = v.text("colour")) {
       if (const auto c = parse_colour(*name))
         arc.colour = *c;
       else
@@ -228,59 +420,35 @@ void read_airspeed(ProfileParser& p, const toml::table& root, AircraftProfile& o
   }
 }
 
-// A table holding one "max" style key that must be positive.
-void read_single_max(ProfileParser& p, const toml::table& root, std::string_view table,
-                     std::string_view key, std::string_view what, double& out) {
-  const toml::table* t = p.table(root, table, {key});
-  if (!t) return;
-  p.check_keys(*t, std::string(table), {key});
-  const auto v = p.number(*t, key, std::string(table), what);
-  if (v) p.must(*v, v->v > 0.0, "> 0");
-  ProfileParser::store(v, out);
+void read_airspeed(ProfileParser& p, const toml::table& root, AircraftProfile& out) {
+  const Values v = p.read_table(root, "airspeed", std::span(kAirspeedKeys), out);
+  if (!v.table) return;
+  if (const toml::node* arcs = v.table->get("arc")) read_arcs(p, *arcs, v.number("max_kt"), out);
 }
 
+// A table of a lower and an upper value, the upper above the lower ([oat], [pressure]).
 void read_range(ProfileParser& p, const toml::table& root, std::string_view table,
-                std::string_view min_key, std::string_view max_key, std::string_view what,
-                bool non_negative, double& min_out, double& max_out) {
-  const toml::table* t = p.table(root, table, {min_key, max_key});
-  if (!t) return;
-  const std::string path(table);
-  p.check_keys(*t, path, {min_key, max_key});
-  const auto lo = p.number(*t, min_key, path, what);
-  const auto hi = p.number(*t, max_key, path, what);
-  if (lo && non_negative) p.must(*lo, lo->v >= 0.0, ">= 0");
-  if (lo && hi) p.must(*hi, hi->v > lo->v, "> " + std::string(min_key) + " (" + format_number(lo->v) + ")");
-  ProfileParser::store(lo, min_out);
-  ProfileParser::store(hi, max_out);
+                std::span<const ProfileKey<AircraftProfile>> keys, AircraftProfile& out) {
+  const Values v = p.read_table(root, table, keys, out);
+  const Number* lo = v.number(keys[0].name);
+  const Number* hi = v.number(keys[1].name);
+  if (lo && hi) p.must(*hi, hi->v > lo->v, ">", keys[0].name, lo->v);
 }
 
 void read_rpm(ProfileParser& p, const toml::table& root, AircraftProfile& out) {
-  const toml::table* t = p.table(root, "rpm", {"dial_max", "idle", "max", "full_speed_kmh"});
-  if (!t) return;
-  p.check_keys(*t, "rpm", {"dial_max", "idle", "max", "full_speed_kmh"});
-  const auto dial = p.number(*t, "dial_max", "rpm", "revolutions per minute");
-  const auto idle = p.number(*t, "idle", "rpm", "revolutions per minute");
-  const auto max = p.number(*t, "max", "rpm", "revolutions per minute");
-  const auto full = p.number(*t, "full_speed_kmh", "rpm", "km/h");
-  if (dial) p.must(*dial, dial->v > 0.0, "> 0");
-  if (idle) p.must(*idle, idle->v >= 0.0, ">= 0");
-  if (idle && max) p.must(*max, max->v > idle->v, "> idle (" + format_number(idle->v) + ")");
-  if (max && dial) p.must(*max, max->v <= dial->v, "<= dial_max (" + format_number(dial->v) + ")");
-  if (full) p.must(*full, full->v > 0.0, "> 0");
-  ProfileParser::store(dial, out.rpm_max_dial);
-  ProfileParser::store(idle, out.rpm_idle);
-  ProfileParser::store(max, out.rpm_max);
-  ProfileParser::store(full, out.rpm_full_speed_kmh);
+  const Values v = p.read_table(root, "rpm", std::span(kRpmKeys), out);
+  const Number* idle = v.number("idle");
+  const Number* max = v.number("max");
+  const Number* dial = v.number("dial_max");
+  if (idle && max) p.must(*max, max->v > idle->v, ">", "idle", idle->v);
+  if (max && dial) p.must(*max, max->v <= dial->v, "<=", "dial_max", dial->v);
 }
 
 void read_tanks(ProfileParser& p, const toml::table& fuel, AircraftProfile& out) {
   const toml::node* n = p.require(fuel, "tank", "fuel", "1 to 4 [[fuel.tank]] tables");
   if (!n) return;
-  const toml::array* list = n->as_array();
-  if (!list || (!list->empty() && !list->is_array_of_tables())) {
-    p.error_at(n, "fuel.tank must be an array of tables ([[fuel.tank]]), got " + describe(*n));
-    return;
-  }
+  const toml::array* list = table_array(p, *n, "fuel.tank");
+  if (!list) return;
   if (list->empty() || list->size() > std::size_t(kMaxTanks)) {
     const toml::node* where = list->empty() ? n : list->get(kMaxTanks);
     p.error_at(where, "fuel.tank must list 1 to " + std::to_string(kMaxTanks) + " tanks, got " +
@@ -289,101 +457,58 @@ void read_tanks(ProfileParser& p, const toml::table& fuel, AircraftProfile& out)
   for (std::size_t i = 0; i < list->size(); ++i) {
     const toml::table& t = *list->get(i)->as_table();
     const std::string path = "fuel.tank[" + std::to_string(i) + "]";
-    p.check_keys(t, path, {"name", "capacity_kg", "initial_kg"});
     FuelTank tank;
-    if (auto name = p.string(t, "name", path)) {
+    const Values v = p.read_keys(t, path, std::span(kTankKeys), tank);
+    if (const std::string* name = v.text("name")) {
       const bool duplicate = std::any_of(out.tanks.begin(), out.tanks.end(),
                                          [&](const FuelTank& o) { return o.name == *name; });
       if (duplicate) p.error_at(t.get("name"), path + ".name must be unique, got \"" + *name + "\" twice");
-      tank.name = std::move(*name);
+      tank.name = *name;
     }
-    const auto cap = p.number(t, "capacity_kg", path, "kilograms");
-    const auto init = p.number(t, "initial_kg", path, "kilograms");
-    if (cap) p.must(*cap, cap->v > 0.0, "> 0");
-    if (init) p.must(*init, init->v >= 0.0, ">= 0");
-    if (init && cap && cap->v > 0.0)
-      p.must(*init, init->v <= cap->v, "<= capacity_kg (" + format_number(cap->v) + ")");
-    ProfileParser::store(cap, tank.capacity_kg);
-    ProfileParser::store(init, tank.initial_kg);
+    const Number* cap = v.number("capacity_kg");
+    const Number* init = v.number("initial_kg");
+    if (init && cap && cap->v > 0.0) p.must(*init, init->v <= cap->v, "<=", "capacity_kg", cap->v);
     out.tanks.push_back(std::move(tank));
   }
 }
 
 void read_fuel(ProfileParser& p, const toml::table& root, AircraftProfile& out) {
-  const toml::table* t = p.table(root, "fuel", {"burn_idle_kg_per_h", "burn_cruise_kg_per_h", "cruise_speed_kmh", "tank"});
-  if (!t) return;
-  p.check_keys(*t, "fuel", {"burn_idle_kg_per_h", "burn_cruise_kg_per_h", "cruise_speed_kmh", "tank"});
-  const auto idle = p.number(*t, "burn_idle_kg_per_h", "fuel", "kg/h");
-  const auto cruise = p.number(*t, "burn_cruise_kg_per_h", "fuel", "kg/h");
-  const auto speed = p.number(*t, "cruise_speed_kmh", "fuel", "km/h");
-  if (idle) p.must(*idle, idle->v >= 0.0, ">= 0");
-  if (idle && cruise)
-    p.must(*cruise, cruise->v >= idle->v, ">= burn_idle_kg_per_h (" + format_number(idle->v) + ")");
-  if (speed) p.must(*speed, speed->v > 0.0, "> 0");
-  ProfileParser::store(idle, out.burn_idle_kg_per_h);
-  ProfileParser::store(cruise, out.burn_cruise_kg_per_h);
-  ProfileParser::store(speed, out.cruise_speed_kmh);
-  read_tanks(p, *t, out);
+  const Values v = p.read_table(root, "fuel", std::span(kFuelKeys), out);
+  if (!v.table) return;
+  const Number* idle = v.number("burn_idle_kg_per_h");
+  const Number* cruise = v.number("burn_cruise_kg_per_h");
+  if (idle && cruise) p.must(*cruise, cruise->v >= idle->v, ">=", "burn_idle_kg_per_h", idle->v);
+  read_tanks(p, *v.table, out);
 }
 
 // The optional [instruments] table: each key overrides one RealInstrumentParams default.
 void read_instruments(ProfileParser& p, const toml::table& root, AircraftProfile& out) {
   const toml::node* n = root.get("instruments");
   if (!n) return;
-  const toml::table* t = n->as_table();
-  if (!t) {
-    p.table(root, "instruments", {});  // reports "must be a table"
-    return;
-  }
-  RealInstrumentParams& q = out.instrument_params;
-  struct Key {
-    std::string_view name, what;
-    double* into;
-    double lo, hi;  // accepted range, inclusive
-  };
-  const Key keys[] = {
-      {"mass_kg", "kilograms", &q.mass_kg, 100, 600000},
-      {"wing_area_m2", "square metres", &q.wing_area_m2, 1, 1000},
-      {"cd0", "zero-lift drag coefficient", &q.cd0, 0.005, 0.2},
-      {"induced_drag_k", "1 / (pi e AR)", &q.induced_drag_k, 0.005, 0.5},
-      {"max_power_kw", "kilowatts at sea level", &q.max_power_kw, 1, 100000},
-      {"bsfc_kg_per_kwh", "kg per kWh", &q.bsfc_kg_per_kwh, 0.05, 1.0},
-      {"prop_efficiency", "thrust power / shaft power", &q.prop_efficiency, 0.2, 0.95},
-      {"roll_rate_dps", "degrees per second", &q.roll_rate_dps, 1, 180},
-      {"ai_bank_limit_deg", "degrees", &q.ai_bank_limit_deg, 30, 180},
-      {"ai_pitch_limit_deg", "degrees", &q.ai_pitch_limit_deg, 20, 90},
-      {"hi_mechanical_drift_dph", "degrees per hour, + clockwise", &q.hi_mechanical_drift_dph, -60, 60},
-      {"vsi_lag_s", "seconds", &q.vsi_lag_s, 0.5, 30},
-  };
-  p.check_keys(*t, "instruments",
-               {"mass_kg", "wing_area_m2", "cd0", "induced_drag_k", "max_power_kw", "bsfc_kg_per_kwh",
-                "prop_efficiency", "roll_rate_dps", "ai_bank_limit_deg", "ai_pitch_limit_deg",
-                "hi_mechanical_drift_dph", "vsi_lag_s"});
-  for (const Key& k : keys) {
-    if (!t->get(k.name)) continue;
-    const auto v = p.number(*t, k.name, "instruments", k.what);
-    if (!v) continue;
-    p.must(*v, v->v >= k.lo && v->v <= k.hi, "in " + format_number(k.lo) + " .. " + format_number(k.hi));
-    ProfileParser::store(v, *k.into);
-  }
+  const std::span keys(kInstrumentKeys);
+  if (const toml::table* t = n->as_table())
+    p.read_keys(*t, "instruments", keys, out.instrument_params);
+  else
+    p.table(root, "instruments", keys);  // reports "must be a table"
 }
 
 void read_profile(ProfileParser& p, const toml::table& root, AircraftProfile& out) {
-  p.check_keys(root, "", {"name", "airspeed", "altimeter", "vsi", "mach", "rpm", "oat", "pressure", "fuel", "instruments"});
-  if (auto name = p.string(root, "name", "")) out.name = std::move(*name);
+  const Values v = p.read_keys(root, "", std::span(kRootKeys), out);
+  if (const std::string* name = v.text("name")) out.name = *name;
   read_airspeed(p, root, out);
-  read_single_max(p, root, "altimeter", "max_ft", "feet", out.altimeter_max_ft);
-  read_single_max(p, root, "vsi", "max_fpm", "feet per minute", out.vsi_max_fpm);
-  read_single_max(p, root, "mach", "max", "Mach number", out.mach_max);
+  p.read_table(root, "altimeter", std::span(kAltimeterKeys), out);
+  p.read_table(root, "vsi", std::span(kVsiKeys), out);
+  p.read_table(root, "mach", std::span(kMachKeys), out);
   read_rpm(p, root, out);
-  read_range(p, root, "oat", "min_c", "max_c", "degrees Celsius", false, out.oat_min_c, out.oat_max_c);
-  read_range(p, root, "pressure", "min_hpa", "max_hpa", "hectopascals", true, out.pressure_min_hpa,
-             out.pressure_max_hpa);
+  read_range(p, root, "oat", kOatKeys, out);
+  read_range(p, root, "pressure", kPressureKeys, out);
   read_fuel(p, root, out);
   read_instruments(p, root, out);
 }
 
 }  // namespace
+
+std::span<const ProfileKey<RealInstrumentParams>> instrument_profile_keys() { return kInstrumentKeys; }
 
 ProfileReadResult read_aircraft_profile_text(std::string_view text, const std::string& file_name) {
   ProfileReadResult result;

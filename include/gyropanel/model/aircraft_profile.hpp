@@ -1,11 +1,12 @@
 #pragma once
 // An aircraft profile (assets/aircraft/*.toml): gauge ranges, the RPM model and the fuel model.
+#include <span>
 #include <string>
-
-#include "gyropanel/model/real_instrument_params.hpp"
+#include <string_view>
 #include <vector>
 
 #include "gyropanel/model/diagnostic.hpp"
+#include "gyropanel/model/real_instrument_params.hpp"
 
 namespace gyropanel {
 
@@ -71,6 +72,36 @@ struct ProfileReadResult {
   AircraftProfile profile;
   std::vector<Diagnostic> diagnostics;
 };
+
+// ---- the schema: each table's keys are written once, and the reader, the unknown-key check
+// and the "missing table" message all follow that list ----
+
+// What a number key accepts besides being finite.
+struct KeyBound {
+  enum class Kind { Any, Positive, NonNegative, Within } kind = Kind::Any;
+  double lo = 0.0, hi = 0.0;  // Within: inclusive
+  bool accepts(double v) const;
+  std::string text() const;  // the end of "... must be ...": "> 0", ">= 0", "in 1 .. 180"
+};
+
+enum class KeyKind { Number, Text, Table, Tables };
+
+// One key of a table whose values go into an `Into` (the profile, a tank, an arc, the
+// instrument constants). Text, table and array keys have no field: their table's reader
+// takes them by name (a tank's name must be unique, an arc's colour is one of four).
+template <class Into>
+struct ProfileKey {
+  std::string_view name;
+  KeyKind kind = KeyKind::Number;
+  std::string_view what;  // the unit or the meaning, in the messages ("knots", "a string")
+  KeyBound bound;
+  double Into::*into = nullptr;  // a Number's field
+  bool optional = false;
+};
+
+// The optional [instruments] table: one optional key per RealInstrumentParams field, named as
+// the field, each with its accepted range (docs/instruments.md lists them).
+std::span<const ProfileKey<RealInstrumentParams>> instrument_profile_keys();
 
 ProfileReadResult read_aircraft_profile_text(std::string_view text, const std::string& file_name);
 ProfileReadResult read_aircraft_profile_file(const std::string& path);
