@@ -1,47 +1,19 @@
 // A flight's settings as `#! key = value` lines above a table's header (flight_settings.hpp).
+// The keys, their kinds and ranges are setting_key_table() (real_environment.cpp).
 #include "gyropanel/model/flight_settings.hpp"
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 
 #include "gyropanel/model/civil_time.hpp"
+#include "gyropanel/model/number_text.hpp"
 #include "gyropanel/model/table_number.hpp"
 #include "gyropanel/model/text_util.hpp"
 
 namespace gyropanel {
 namespace {
-
-struct KeyInfo {
-  SettingKey key;
-  const char* name;
-  const char* help;
-};
-constexpr std::array<KeyInfo, kSettingKeyCount> kKeys = {{
-    {SettingKey::OriginLat, "origin_lat_deg", "latitude of the field the flight starts from, deg, + north"},
-    {SettingKey::OriginLon, "origin_lon_deg", "longitude of that field, deg, + east"},
-    {SettingKey::FieldElevation, "field_elevation_m", "the field's elevation above mean sea level, m"},
-    {SettingKey::StartTime, "start_time_utc", "when the flight starts, UTC, as 2026-05-01T09:30:00Z"},
-    {SettingKey::Qnh, "qnh_hpa", "sea-level pressure of the day, hPa"},
-    {SettingKey::IsaDev, "isa_dev_c", "temperature deviation from the ISA, deg C"},
-    {SettingKey::Kollsman, "kollsman_hpa", "the altimeter setting at the start, hPa (default: the QNH)"},
-    {SettingKey::Variation, "variation_deg", "magnetic variation, deg, east + (default: from the origin)"},
-    {SettingKey::Dip, "dip_deg", "magnetic dip, deg, + down (default: from the origin)"},
-    {SettingKey::Fail, "fail", "a failure from a flight time on, NAME@SECONDS (vacuum, pitot, static, electrical)"},
-    {SettingKey::Track, "track", "the recorded track this table was fitted to, a path relative to the table"},
-}};
-
-// The shortest text that reads back as v, in plain decimals when they fit in 20 characters
-// (1000 is "1000", where the shortest %g gives "1e+03"; 0.0001 "0.0001"), else with an exponent.
-std::string number_text(double v) {
-  char buf[40];
-  if (const auto r = std::to_chars(buf, buf + 20, v, std::chars_format::fixed); r.ec == std::errc())
-    return std::string(buf, r.ptr);
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 // Columns count characters, as the reader's do.
 int column_of(std::string_view line, std::size_t byte_offset) {
@@ -51,18 +23,112 @@ int column_of(std::string_view line, std::size_t byte_offset) {
   return column;
 }
 
+// A line that is one quoted CSV field, unquoted: the text and, for each of its bytes (and one
+// past the end), the byte of the written line it came from.
+struct Unquoted {
+  std::string text;
+  std::vector<std::size_t> at;
+};
+
+std::optional<Unquoted> unquote_line(std::string_view line) {
+  std::size_t i = 0;
+  while (i < line.size() && detail::is_blank(line[i])) ++i;
+  if (i >= line.size() || line[i] != '"') return std::nullopt;
+  Unquoted u;
+  for (++i;; ++i) {
+    if (i >= line.size()) return std::nullopt;  // no closing quote
+    if (line[i] != '"') {
+      u.text.push_back(line[i]);
+      u.at.push_back(i);
+    } else if (i + 1 < line.size() && line[i + 1] == '"') {
+      u.text.push_back('"');
+      u.at.push_back(i++);
+    } else {
+      break;
+    }
+  }
+  u.at.push_back(i);
+  // After the closing quote only the empty cells a spreadsheet pads the row with.
+  for (std::size_t j = i + 1; j < line.size(); ++j)
+    if (line[j] != ',' && !detail::is_blank(line[j])) return std::nullopt;
+  return u;
+}
+
+// `text` trimmed, as [begin, end) offsets into it.
+std::pair<std::size_t, std::size_t> trimmed_range(std::string_view text, std::size_t begin, std::size_t end) {
+  while (begin < end && detail::is_blank(text[begin])) ++begin;
+  while (end > begin && detail::is_blank(text[end - 1])) --end;
+  return {begin, end};
+}
+
+// Splits `text` (the line, or the quoted line's unquoted text) after its "#!"; offsets into
+// `text`, mapped to the written line by `written`.
+template <class Map>
+SettingLineParts split_body(std::string_view text, bool padded, Map written) {
+  SettingLineParts parts;
+  const std::size_t marker = text.find("#!");
+  parts.marker_at = written(marker);
+  std::size_t end = text.size();
+  // A spreadsheet pads an unquoted line with empty cells: "#! qnh_hpa = 1002,,,,".
+  while (end > marker + 2 && ((padded && text[end - 1] == ',') || detail::is_blank(text[end - 1]))) --end;
+  const std::size_t eq = text.find('=', marker + 2);
+  parts.has_equals = eq != std::string_view::npos && eq < end;
+  const auto [key_begin, key_end] = trimmed_range(text, marker + 2, parts.has_equals ? eq : end);
+  parts.key = std::string(text.substr(key_begin, key_end - key_begin));
+  parts.key_at = written(key_begin);
+  if (!parts.has_equals) return parts;
+  const auto [value_begin, value_end] = trimmed_range(text, eq + 1, end);
+  parts.value = std::string(text.substr(value_begin, value_end - value_begin));
+  parts.value_begin = written(value_begin);
+  parts.value_end = written(value_end);
+  return parts;
+}
+
+// A quoted line's number may have a decimal comma (the spreadsheet's locale wrote it; that is
+// why it quoted the line): "7,25" reads as 7.25.
+std::string with_decimal_point(const SettingLineParts& parts) {
+  std::string v = parts.value;
+  if (parts.quoted && std::count(v.begin(), v.end(), ',') == 1 && v.find('.') == std::string::npos)
+    std::replace(v.begin(), v.end(), ',', '.');
+  return v;
+}
+
 }  // namespace
 
-const char* setting_key_name(SettingKey key) { return kKeys[int(key)].name; }
-const char* setting_key_help(SettingKey key) { return kKeys[int(key)].help; }
+const char* setting_key_name(SettingKey key) { return setting_key_info(key).name; }
+const char* setting_key_help(SettingKey key) { return setting_key_info(key).help; }
 
 std::optional<SettingKey> parse_setting_key(std::string_view name) {
-  for (const KeyInfo& k : kKeys)
+  for (const SettingKeyInfo& k : setting_key_table())
     if (name == k.name) return k.key;
   return std::nullopt;
 }
 
-bool is_setting_line(std::string_view line) { return detail::trim(line).starts_with("#!"); }
+bool is_setting_line(std::string_view line) { return split_setting_line(line).has_value(); }
+
+std::optional<SettingLineParts> split_setting_line(std::string_view line) {
+  if (detail::trim(line).starts_with("#!"))
+    return split_body(line, true, [](std::size_t i) { return i; });
+  const std::optional<Unquoted> u = unquote_line(line);
+  if (!u || !detail::trim(u->text).starts_with("#!")) return std::nullopt;
+  SettingLineParts parts = split_body(u->text, false, [&](std::size_t i) { return u->at[i]; });
+  parts.quoted = true;
+  return parts;
+}
+
+std::string setting_value_as_written(const SettingLineParts& parts, std::string_view value) {
+  std::string out(value);
+  const bool decimal_comma = parts.quoted && parts.value.find(',') != std::string::npos &&
+                             parts.value.find('.') == std::string::npos;
+  if (decimal_comma && std::count(out.begin(), out.end(), '.') == 1) std::replace(out.begin(), out.end(), '.', ',');
+  if (!parts.quoted) return out;
+  std::string escaped;
+  for (const char c : out) {
+    if (c == '"') escaped.push_back('"');
+    escaped.push_back(c);
+  }
+  return escaped;
+}
 
 std::string format_utc_iso(std::int64_t unix_ms) {
   const long long seconds = unix_ms >= 0 ? unix_ms / 1000 : -((-unix_ms + 999) / 1000);
@@ -102,127 +168,134 @@ std::optional<std::int64_t> parse_utc_iso(std::string_view s) {
   return seconds * 1000 + std::llround(fraction * 1000);
 }
 
-FlightSettings read_settings(const std::vector<csv::Comment>& comments, int header_line,
-                             const std::string& file_name, std::vector<Diagnostic>& diagnostics) {
-  FlightSettings settings;
-  FlightEnvironment& env = settings.environment;
-  // Where each setting's value was written, to put validate_environment's findings on it.
-  std::array<std::pair<int, int>, kSettingKeyCount> where{};
-  std::vector<std::pair<int, int>> failure_where;
-  const auto report = [&](int line, int column, Severity severity, std::string message) {
-    diagnostics.push_back({file_name, line, column, severity, std::move(message)});
-  };
+namespace {
 
-  for (const csv::Comment& comment : comments) {
+// Reads the setting lines one by one into a SettingsRead, reporting each problem at the key's
+// or the value's column, then puts validate_environment's findings where the values were.
+class SettingsReader {
+ public:
+  SettingsReader(int header_line, const std::string& file_name, std::vector<Diagnostic>& diagnostics)
+      : header_line_(header_line), file_name_(file_name), diagnostics_(diagnostics) {}
+
+  void read_line(const csv::Comment& comment) {
+    const std::optional<SettingLineParts> parts = split_setting_line(comment.text);
+    if (!parts) return;
     const std::string_view line = comment.text;
-    if (!is_setting_line(line)) continue;
-    const std::size_t marker = line.find("#!");
-    if (header_line > 0 && comment.line > header_line) {
-      report(comment.line, column_of(line, marker), Severity::Error,
-             "settings go above the header line (line " + std::to_string(header_line) +
+    line_ = comment.line;
+    if (header_line_ > 0 && comment.line > header_line_) {
+      report(column_of(line, parts->marker_at), Severity::Error,
+             "settings go above the header line (line " + std::to_string(header_line_) +
                  "), with the others; move this line up");
-      continue;
+      return;
     }
-    // A spreadsheet pads the line with empty cells: "#! qnh_hpa = 1002,,,,".
-    std::string_view body = line.substr(marker + 2);
-    while (!body.empty() && (body.back() == ',' || detail::is_blank(body.back()))) body.remove_suffix(1);
-    const std::size_t body_at = marker + 2;
-    const std::size_t eq = body.find('=');
-    const std::string_view key_text = detail::trim(body.substr(0, eq));
-    const std::size_t key_at = body_at + std::size_t(key_text.data() - body.data());
-    if (eq == std::string_view::npos) {
-      report(comment.line, column_of(line, key_at), Severity::Error,
+    const int key_column = column_of(line, parts->key_at);
+    if (!parts->has_equals) {
+      report(key_column, Severity::Error,
              "a setting line is '#! key = value', e.g. '#! qnh_hpa = 1002'; this one has no '='");
-      continue;
+      return;
     }
-    const std::optional<SettingKey> key = parse_setting_key(key_text);
+    const std::optional<SettingKey> key = parse_setting_key(parts->key);
     if (!key) {
       std::string known;
-      for (const KeyInfo& k : kKeys) known += std::string(known.empty() ? "" : ", ") + k.name;
-      report(comment.line, column_of(line, key_at), Severity::Error,
-             "unknown setting '" + std::string(key_text) + "' (the settings are " + known + ")");
-      continue;
+      for (const SettingKeyInfo& k : setting_key_table()) known += std::string(known.empty() ? "" : ", ") + k.name;
+      report(key_column, Severity::Error, "unknown setting '" + parts->key + "' (the settings are " + known + ")");
+      return;
     }
-    const std::string_view value = detail::trim(body.substr(eq + 1));
-    const std::size_t value_at = body_at + eq + 1 + std::size_t(value.data() - body.substr(eq + 1).data());
-    const int value_column = column_of(line, value_at);
-    const std::string name = setting_key_name(*key);
-    if (value.empty()) {
-      report(comment.line, value_column, Severity::Error, name + " has no value");
-      continue;
+    const SettingKeyInfo& info = setting_key_info(*key);
+    const int value_column = column_of(line, parts->value_begin);
+    if (parts->value.empty()) {
+      report(value_column, Severity::Error, std::string(info.name) + " has no value");
+      return;
     }
-    if (*key != SettingKey::Fail && where[int(*key)].first != 0) {
-      report(comment.line, column_of(line, key_at), Severity::Error,
-             name + " is set twice (first on line " + std::to_string(where[int(*key)].first) + ")");
-      continue;
+    const int first = read_.line_of[std::size_t(*key)];
+    if (info.kind != SettingKind::Failures && first != 0) {
+      report(key_column, Severity::Error,
+             std::string(info.name) + " is set twice (first on line " + std::to_string(first) + ")");
+      return;
     }
-    if (*key == SettingKey::Fail) {
-      std::string why;
-      const std::optional<Failure> f = parse_failure_spec(value, &why);
-      if (!f) {
-        report(comment.line, value_column, Severity::Error, "fail: " + why);
-        continue;
-      }
-      env.failures.push_back(*f);
-      failure_where.push_back({comment.line, value_column});
-      continue;
-    }
-    if (*key == SettingKey::StartTime) {
-      const std::optional<std::int64_t> t = parse_utc_iso(value);
-      if (!t) {
-        report(comment.line, value_column, Severity::Error,
-               "start_time_utc '" + std::string(value) + "' is not a UTC time like 2026-05-01T09:30:00Z");
-        continue;
-      }
-      settings.start_time_unix_ms = *t;
-      where[int(*key)] = {comment.line, value_column};
-      continue;
-    }
-    if (*key == SettingKey::Track) {
-      settings.track = std::string(value);
-      where[int(*key)] = {comment.line, value_column};
-      continue;
-    }
-    const detail::Number n = detail::parse_number(value);
-    if (n.error != detail::NumberError::None) {
-      report(comment.line, value_column, Severity::Error, detail::number_error_message(name, value, n.error));
-      continue;
-    }
-    where[int(*key)] = {comment.line, value_column};
-    switch (*key) {
-      case SettingKey::OriginLat: env.origin_lat_deg = n.value; break;
-      case SettingKey::OriginLon: env.origin_lon_deg = n.value; break;
-      case SettingKey::FieldElevation: env.field_elevation_m = n.value; break;
-      case SettingKey::Qnh: env.qnh_hpa = n.value; break;
-      case SettingKey::IsaDev: env.isa_dev_c = n.value; break;
-      case SettingKey::Kollsman: env.kollsman_hpa = n.value; break;
-      case SettingKey::Variation: env.variation_deg = n.value; break;
-      case SettingKey::Dip: env.dip_deg = n.value; break;
-      case SettingKey::StartTime:
-      case SettingKey::Fail:
-      case SettingKey::Track: break;
+    if (!read_value(info, *parts, value_column)) return;
+    if (info.kind == SettingKind::Failures) {
+      read_.failure_lines.push_back(comment.line);
+      failure_columns_.push_back(value_column);
+    } else {
+      read_.line_of[std::size_t(*key)] = comment.line;
+      value_columns_[std::size_t(*key)] = value_column;
     }
   }
 
-  for (const EnvironmentProblem& p : validate_environment(env)) {
-    std::pair<int, int> at{0, 0};
-    switch (p.field) {
-      case EnvironmentField::Latitude: at = where[int(SettingKey::OriginLat)]; break;
-      case EnvironmentField::Longitude: at = where[int(SettingKey::OriginLon)]; break;
-      case EnvironmentField::Elevation: at = where[int(SettingKey::FieldElevation)]; break;
-      case EnvironmentField::Qnh: at = where[int(SettingKey::Qnh)]; break;
-      case EnvironmentField::IsaDev: at = where[int(SettingKey::IsaDev)]; break;
-      case EnvironmentField::Kollsman: at = where[int(SettingKey::Kollsman)]; break;
-      case EnvironmentField::Variation: at = where[int(SettingKey::Variation)]; break;
-      case EnvironmentField::Dip: at = where[int(SettingKey::Dip)]; break;
-      case EnvironmentField::FailureTime:
-        if (p.index >= 0 && std::size_t(p.index) < failure_where.size()) at = failure_where[std::size_t(p.index)];
-        break;
+  // validate_environment's findings, at the values they are about (defaults are not in the file).
+  SettingsRead finish() {
+    for (const EnvironmentProblem& p : validate_environment(read_.settings.environment)) {
+      const bool failure = p.field == SettingKey::Fail;
+      if (failure && (p.index < 0 || std::size_t(p.index) >= read_.failure_lines.size())) continue;
+      line_ = failure ? read_.failure_lines[std::size_t(p.index)] : read_.line_of[std::size_t(p.field)];
+      if (line_ == 0) continue;
+      report(failure ? failure_columns_[std::size_t(p.index)] : value_columns_[std::size_t(p.field)], p.severity,
+             p.message);
     }
-    if (at.first == 0) continue;  // a default value: nothing in the file to point at
-    report(at.first, at.second, p.severity, p.message);
+    return std::move(read_);
   }
-  return settings;
+
+ private:
+  void report(int column, Severity severity, std::string message) {
+    diagnostics_.push_back({file_name_, line_, column, severity, std::move(message)});
+  }
+
+  // Stores the value by its key's kind; false (reported) when it does not read.
+  bool read_value(const SettingKeyInfo& info, const SettingLineParts& parts, int column) {
+    FlightSettings& settings = read_.settings;
+    const std::string_view value = parts.value;
+    switch (info.kind) {
+      case SettingKind::Failures: {
+        std::string why;
+        const std::optional<Failure> f = parse_failure_spec(value, &why);
+        if (!f) report(column, Severity::Error, "fail: " + why);
+        if (f) settings.environment.failures.push_back(*f);
+        return f.has_value();
+      }
+      case SettingKind::Time: {
+        const std::optional<std::int64_t> t = parse_utc_iso(value);
+        if (!t)
+          report(column, Severity::Error,
+                 "start_time_utc '" + std::string(value) + "' is not a UTC time like 2026-05-01T09:30:00Z");
+        settings.start_time_unix_ms = t ? t : settings.start_time_unix_ms;
+        return t.has_value();
+      }
+      case SettingKind::Text: settings.track = std::string(value); return true;
+      case SettingKind::Number:
+      case SettingKind::OptionalNumber: break;
+    }
+    const detail::Number n = detail::parse_number(with_decimal_point(parts));
+    if (n.error != detail::NumberError::None) {
+      report(column, Severity::Error, detail::number_error_message(info.name, value, n.error));
+      return false;
+    }
+    if (info.kind == SettingKind::Number) settings.environment.*info.number = n.value;
+    else settings.environment.*info.optional = n.value;
+    return true;
+  }
+
+  int header_line_;
+  const std::string& file_name_;
+  std::vector<Diagnostic>& diagnostics_;
+  int line_ = 0;  // the line being read or reported
+  SettingsRead read_;
+  std::array<int, kSettingKeyCount> value_columns_{};
+  std::vector<int> failure_columns_;
+};
+
+}  // namespace
+
+SettingsRead read_setting_lines(const std::vector<csv::Comment>& comments, int header_line,
+                                const std::string& file_name, std::vector<Diagnostic>& diagnostics) {
+  SettingsReader reader(header_line, file_name, diagnostics);
+  for (const csv::Comment& comment : comments) reader.read_line(comment);
+  return reader.finish();
+}
+
+FlightSettings read_settings(const std::vector<csv::Comment>& comments, int header_line,
+                             const std::string& file_name, std::vector<Diagnostic>& diagnostics) {
+  return read_setting_lines(comments, header_line, file_name, diagnostics).settings;
 }
 
 FlightSettings SettingsOverride::applied_to(FlightSettings settings) const {
@@ -243,30 +316,24 @@ FlightSettings SettingsOverride::applied_to(FlightSettings settings) const {
 }
 
 std::vector<std::string> setting_values(const FlightSettings& settings, SettingKey key) {
+  const SettingKeyInfo& info = setting_key_info(key);
   const FlightEnvironment& env = settings.environment;
   const FlightEnvironment defaults;
   std::vector<std::string> out;
-  const auto number_if = [&](bool present, double v) {
-    if (present) out.push_back(number_text(v));
-  };
-  switch (key) {
-    case SettingKey::OriginLat: number_if(env.origin_lat_deg != defaults.origin_lat_deg, env.origin_lat_deg); break;
-    case SettingKey::OriginLon: number_if(env.origin_lon_deg != defaults.origin_lon_deg, env.origin_lon_deg); break;
-    case SettingKey::FieldElevation:
-      number_if(env.field_elevation_m != defaults.field_elevation_m, env.field_elevation_m);
+  switch (info.kind) {
+    case SettingKind::Number:
+      if (env.*info.number != defaults.*info.number) out.push_back(number_text(env.*info.number));
       break;
-    case SettingKey::StartTime:
+    case SettingKind::OptionalNumber:
+      if (env.*info.optional) out.push_back(number_text(*(env.*info.optional)));
+      break;
+    case SettingKind::Time:
       if (settings.start_time_unix_ms) out.push_back(format_utc_iso(*settings.start_time_unix_ms));
       break;
-    case SettingKey::Qnh: number_if(env.qnh_hpa != defaults.qnh_hpa, env.qnh_hpa); break;
-    case SettingKey::IsaDev: number_if(env.isa_dev_c != defaults.isa_dev_c, env.isa_dev_c); break;
-    case SettingKey::Kollsman: number_if(env.kollsman_hpa.has_value(), env.kollsman_hpa.value_or(0)); break;
-    case SettingKey::Variation: number_if(env.variation_deg.has_value(), env.variation_deg.value_or(0)); break;
-    case SettingKey::Dip: number_if(env.dip_deg.has_value(), env.dip_deg.value_or(0)); break;
-    case SettingKey::Fail:
+    case SettingKind::Failures:
       for (const Failure& f : env.failures) out.push_back(std::string(failure_name(f.kind)) + "@" + number_text(f.from_s));
       break;
-    case SettingKey::Track:
+    case SettingKind::Text:
       if (!settings.track.empty()) out.push_back(settings.track);
       break;
   }
@@ -275,7 +342,7 @@ std::vector<std::string> setting_values(const FlightSettings& settings, SettingK
 
 std::string format_setting_lines(const FlightSettings& settings, std::string_view line_break) {
   std::string text;
-  for (const KeyInfo& k : kKeys)
+  for (const SettingKeyInfo& k : setting_key_table())
     for (const std::string& value : setting_values(settings, k.key))
       text.append("#! ").append(k.name).append(" = ").append(value).append(line_break);
   return text;

@@ -3,8 +3,8 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 
+#include "gyropanel/model/number_text.hpp"
 #include "gyropanel/model/units.hpp"
 
 namespace gyropanel {
@@ -17,12 +17,6 @@ constexpr FailureKind kAllFailures[kFailureKindCount] = {FailureKind::Vacuum, Fa
 constexpr double kG10_nT = -29404.8;
 constexpr double kG11_nT = -1450.9;
 constexpr double kH11_nT = 4652.5;
-
-std::string number_text(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -112,56 +106,84 @@ FailureMask active_failures(const FlightEnvironment& env, double t_s) {
   return m;
 }
 
-const char* environment_field_name(EnvironmentField field) {
-  switch (field) {
-    case EnvironmentField::Latitude:
-    case EnvironmentField::Longitude:
-    case EnvironmentField::Elevation: return "origin";
-    case EnvironmentField::Qnh: return "qnh";
-    case EnvironmentField::IsaDev: return "isa-dev";
-    case EnvironmentField::Kollsman: return "kollsman";
-    case EnvironmentField::Variation: return "variation";
-    case EnvironmentField::Dip: return "dip";
-    case EnvironmentField::FailureTime: return "fail";
-  }
-  return "?";
+const std::array<SettingKeyInfo, kSettingKeyCount>& setting_key_table() {
+  using K = SettingKey;
+  using S = SettingKind;
+  using E = FlightEnvironment;
+  constexpr double kAny = 0.0;  // the range of a key that has none
+  static const std::array<SettingKeyInfo, kSettingKeyCount> table = {{
+      {K::OriginLat, "origin_lat_deg", S::Number, -90.0, 90.0, "latitude", " deg", "origin",
+       "latitude of the field the flight starts from, deg, + north", &E::origin_lat_deg},
+      {K::OriginLon, "origin_lon_deg", S::Number, -180.0, 180.0, "longitude", " deg", "origin",
+       "longitude of that field, deg, + east", &E::origin_lon_deg},
+      {K::FieldElevation, "field_elevation_m", S::Number, -500.0, 9000.0, "field elevation", " m", "origin",
+       "the field's elevation above mean sea level, m", &E::field_elevation_m},
+      {K::StartTime, "start_time_utc", S::Time, kAny, kAny, "start time", "", "start",
+       "when the flight starts, UTC, as 2026-05-01T09:30:00Z"},
+      {K::Qnh, "qnh_hpa", S::Number, 850.0, 1100.0, "QNH", " hPa", "qnh", "sea-level pressure of the day, hPa",
+       &E::qnh_hpa},
+      {K::IsaDev, "isa_dev_c", S::Number, -80.0, 60.0, "ISA deviation", " C", "isa-dev",
+       "temperature deviation from the ISA, deg C", &E::isa_dev_c},
+      // 28.00-31.00 inHg, a real altimeter's setting window.
+      {K::Kollsman, "kollsman_hpa", S::OptionalNumber, 948.0, 1050.0, "altimeter setting", " hPa", "kollsman",
+       "the altimeter setting at the start, hPa (default: the QNH)", nullptr, &E::kollsman_hpa},
+      {K::Variation, "variation_deg", S::OptionalNumber, -180.0, 180.0, "variation", " deg", "variation",
+       "magnetic variation, deg, east + (default: from the origin)", nullptr, &E::variation_deg},
+      {K::Dip, "dip_deg", S::OptionalNumber, -90.0, 90.0, "dip", " deg", "dip",
+       "magnetic dip, deg, + down (default: from the origin)", nullptr, &E::dip_deg},
+      {K::Fail, "fail", S::Failures, 0.0, kAny, "failure time", " s", "fail",
+       "a failure from a flight time on, NAME@SECONDS (vacuum, pitot, static, electrical)"},
+      {K::Track, "track", S::Text, kAny, kAny, "track", "", "track",
+       "the recorded track this table was fitted to, a path relative to the table"},
+  }};
+  return table;
 }
 
-std::vector<EnvironmentProblem> validate_environment(const FlightEnvironment& env) {
-  std::vector<EnvironmentProblem> out;
-  const auto range = [&](EnvironmentField field, double v, double lo, double hi, const char* what,
-                         const char* unit) {
-    if (std::isfinite(v) && v >= lo && v <= hi) return;
-    out.push_back({field, -1, Severity::Error,
-                   std::string(what) + " " + number_text(v) + unit + " is outside " + number_text(lo) + " .. " +
-                       number_text(hi) + unit});
-  };
-  range(EnvironmentField::Latitude, env.origin_lat_deg, -90.0, 90.0, "latitude", " deg");
-  range(EnvironmentField::Longitude, env.origin_lon_deg, -180.0, 180.0, "longitude", " deg");
-  range(EnvironmentField::Elevation, env.field_elevation_m, -500.0, 9000.0, "field elevation", " m");
-  range(EnvironmentField::Qnh, env.qnh_hpa, 850.0, 1100.0, "QNH", " hPa");
-  range(EnvironmentField::IsaDev, env.isa_dev_c, -80.0, 60.0, "ISA deviation", " C");
-  if (env.kollsman_hpa) {
-    range(EnvironmentField::Kollsman, *env.kollsman_hpa, 948.0, 1050.0, "altimeter setting", " hPa");
-  } else if (std::isfinite(env.qnh_hpa) && (env.qnh_hpa < 948.0 || env.qnh_hpa > 1050.0)) {
-    out.push_back({EnvironmentField::Qnh, -1, Severity::Warning,
-                   "QNH " + number_text(env.qnh_hpa) +
-                       " hPa is outside an altimeter's setting window (948 .. 1050 hPa); give the altimeter setting (--kollsman, or kollsman_hpa in the file)"});
-  }
-  if (env.variation_deg) range(EnvironmentField::Variation, *env.variation_deg, -180.0, 180.0, "variation", " deg");
-  if (env.dip_deg) range(EnvironmentField::Dip, *env.dip_deg, -90.0, 90.0, "dip", " deg");
+const SettingKeyInfo& setting_key_info(SettingKey key) { return setting_key_table()[std::size_t(key)]; }
+
+const char* environment_field_name(SettingKey field) { return setting_key_info(field).option; }
+
+namespace {
+
+// "<what> <v><unit> is outside <lo> .. <hi><unit>" unless v is finite and in the key's range.
+void check_range(const SettingKeyInfo& k, double v, std::vector<EnvironmentProblem>& out) {
+  if (std::isfinite(v) && v >= k.lo && v <= k.hi) return;
+  out.push_back({k.key, -1, Severity::Error,
+                 std::string(k.what) + " " + number_text(v) + k.unit + " is outside " + number_text(k.lo) + " .. " +
+                     number_text(k.hi) + k.unit});
+}
+
+void check_failures(const FlightEnvironment& env, std::vector<EnvironmentProblem>& out) {
   FailureMask seen = 0;
   for (std::size_t i = 0; i < env.failures.size(); ++i) {
     const Failure& f = env.failures[i];
-    if (!std::isfinite(f.from_s) || f.from_s < 0.0)
-      out.push_back({EnvironmentField::FailureTime, int(i), Severity::Error,
+    if (!std::isfinite(f.from_s) || f.from_s < setting_key_info(SettingKey::Fail).lo)
+      out.push_back({SettingKey::Fail, int(i), Severity::Error,
                      std::string(failure_name(f.kind)) + " failure time " + number_text(f.from_s) +
                          " s must be 0 or more seconds"});
     if (seen & failure_bit(f.kind))
-      out.push_back({EnvironmentField::FailureTime, int(i), Severity::Warning,
+      out.push_back({SettingKey::Fail, int(i), Severity::Warning,
                      std::string(failure_name(f.kind)) + " failure given more than once; the earliest counts"});
     seen |= failure_bit(f.kind);
   }
+}
+
+}  // namespace
+
+std::vector<EnvironmentProblem> validate_environment(const FlightEnvironment& env) {
+  std::vector<EnvironmentProblem> out;
+  const SettingKeyInfo& kollsman = setting_key_info(SettingKey::Kollsman);
+  for (const SettingKeyInfo& k : setting_key_table()) {
+    if (k.kind == SettingKind::Number) check_range(k, env.*k.number, out);
+    if (k.kind == SettingKind::OptionalNumber && env.*k.optional) check_range(k, *(env.*k.optional), out);
+    if (k.key != SettingKey::Kollsman || env.kollsman_hpa) continue;
+    // No altimeter setting given: the altimeter is set to the QNH, which its window must hold.
+    if (std::isfinite(env.qnh_hpa) && (env.qnh_hpa < kollsman.lo || env.qnh_hpa > kollsman.hi))
+      out.push_back({SettingKey::Qnh, -1, Severity::Warning,
+                     "QNH " + number_text(env.qnh_hpa) +
+                         " hPa is outside an altimeter's setting window (948 .. 1050 hPa); give the altimeter setting (--kollsman, or kollsman_hpa in the file)"});
+  }
+  check_failures(env, out);
   return out;
 }
 

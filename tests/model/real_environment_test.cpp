@@ -67,54 +67,54 @@ TEST(RealEnvironment, FailuresActiveFromTheirTimeAndListedInOrder) {
 }
 
 TEST(RealEnvironment, ValidationNamesTheField) {
-  const auto only = [](const FlightEnvironment& env, EnvironmentField field, Severity severity) {
+  const auto only = [](const FlightEnvironment& env, SettingKey field, Severity severity) {
     const auto problems = validate_environment(env);
     return problems.size() == 1 && problems[0].field == field && problems[0].severity == severity;
   };
   FlightEnvironment env;
   env.origin_lat_deg = 91.0;
-  EXPECT_TRUE(only(env, EnvironmentField::Latitude, Severity::Error));
+  EXPECT_TRUE(only(env, SettingKey::OriginLat, Severity::Error));
   env = {};
   env.origin_lon_deg = -181.0;
-  EXPECT_TRUE(only(env, EnvironmentField::Longitude, Severity::Error));
+  EXPECT_TRUE(only(env, SettingKey::OriginLon, Severity::Error));
   env = {};
   env.field_elevation_m = NAN;
-  EXPECT_TRUE(only(env, EnvironmentField::Elevation, Severity::Error));
+  EXPECT_TRUE(only(env, SettingKey::FieldElevation, Severity::Error));
   env = {};
   env.qnh_hpa = 849.0;
   env.kollsman_hpa = 1000.0;
-  EXPECT_TRUE(only(env, EnvironmentField::Qnh, Severity::Error));
+  EXPECT_TRUE(only(env, SettingKey::Qnh, Severity::Error));
   env.qnh_hpa = 1101.0;
-  EXPECT_TRUE(only(env, EnvironmentField::Qnh, Severity::Error));
+  EXPECT_TRUE(only(env, SettingKey::Qnh, Severity::Error));
   env.qnh_hpa = 1100.0;
   EXPECT_TRUE(validate_environment(env).empty());
   env = {};
   env.qnh_hpa = 940.0;  // fine as weather, but no altimeter can be set to it
-  EXPECT_TRUE(only(env, EnvironmentField::Qnh, Severity::Warning));
+  EXPECT_TRUE(only(env, SettingKey::Qnh, Severity::Warning));
   env = {};
   env.kollsman_hpa = 947.0;
-  EXPECT_TRUE(only(env, EnvironmentField::Kollsman, Severity::Error));
+  EXPECT_TRUE(only(env, SettingKey::Kollsman, Severity::Error));
   env = {};
   env.isa_dev_c = 61.0;
-  EXPECT_TRUE(only(env, EnvironmentField::IsaDev, Severity::Error));
+  EXPECT_TRUE(only(env, SettingKey::IsaDev, Severity::Error));
   env = {};
   env.variation_deg = 190.0;
-  EXPECT_TRUE(only(env, EnvironmentField::Variation, Severity::Error));
+  EXPECT_TRUE(only(env, SettingKey::Variation, Severity::Error));
   env = {};
   env.dip_deg = -91.0;
-  EXPECT_TRUE(only(env, EnvironmentField::Dip, Severity::Error));
+  EXPECT_TRUE(only(env, SettingKey::Dip, Severity::Error));
   env = {};
   env.failures = {{FailureKind::Pitot, -1.0}};
   auto problems = validate_environment(env);
   ASSERT_EQ(problems.size(), 1u);
-  EXPECT_EQ(problems[0].field, EnvironmentField::FailureTime);
+  EXPECT_EQ(problems[0].field, SettingKey::Fail);
   EXPECT_EQ(problems[0].index, 0);
   env.failures = {{FailureKind::Pitot, 10.0}, {FailureKind::Pitot, 20.0}};
   problems = validate_environment(env);
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0].severity, Severity::Warning);
   EXPECT_EQ(problems[0].index, 1);
-  EXPECT_STREQ(environment_field_name(EnvironmentField::Latitude), "origin");
+  EXPECT_STREQ(environment_field_name(SettingKey::OriginLat), "origin");
 }
 
 // The dipole against its own geometry, computed here from the three coefficients: the field

@@ -8,6 +8,8 @@
 //
 // One line per setting, `#!` then `key = value`; a table without them flies as the seed's
 // world (FlightEnvironment's defaults). docs/file-format.md is the contract.
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -44,19 +46,47 @@ struct SettingsOverride {
   bool operator==(const SettingsOverride&) const = default;
 };
 
-// The keys, in the order they are written: origin_lat_deg, origin_lon_deg, field_elevation_m,
-// start_time_utc, qnh_hpa, isa_dev_c, kollsman_hpa, variation_deg, dip_deg, fail, track.
-enum class SettingKey {
-  OriginLat, OriginLon, FieldElevation, StartTime, Qnh, IsaDev, Kollsman, Variation, Dip, Fail, Track,
-};
-inline constexpr int kSettingKeyCount = 11;
+// The keys (SettingKey and setting_key_table(), real_environment.hpp), in the order they are
+// written: origin_lat_deg, origin_lon_deg, field_elevation_m, start_time_utc, qnh_hpa,
+// isa_dev_c, kollsman_hpa, variation_deg, dip_deg, fail, track.
 const char* setting_key_name(SettingKey key);
 std::optional<SettingKey> parse_setting_key(std::string_view name);
 // What the key means and its unit, for the editor and the messages ("sea-level pressure, hPa").
 const char* setting_key_help(SettingKey key);
 
-// The setting line marker: a comment whose first non-blank characters are "#!".
+// The setting line marker: a comment whose first non-blank characters are "#!", or such a
+// line that a spreadsheet has quoted as one CSV field ("#! origin_lon_deg = 7,25", maybe
+// padded with empty cells) because the line holds a comma.
 bool is_setting_line(std::string_view line);
+
+// A setting line taken apart. The texts are trimmed (and unquoted for a quoted line); the
+// offsets are bytes of the line as written, for the columns of the messages and for an editor
+// that rewrites one value in place.
+struct SettingLineParts {
+  std::size_t marker_at = 0;  // the "#!"
+  std::string key;
+  std::size_t key_at = 0;
+  bool has_equals = false;
+  std::string value;
+  std::size_t value_begin = 0, value_end = 0;  // the value as written
+  bool quoted = false;                         // the whole line is one quoted CSV field
+};
+// Nothing when `line` is no setting line.
+std::optional<SettingLineParts> split_setting_line(std::string_view line);
+
+// `value` as it replaces a setting's value in `parts`'s line: quotes doubled in a quoted line,
+// and a decimal comma kept where the line had one.
+std::string setting_value_as_written(const SettingLineParts& parts, std::string_view value);
+
+// read_settings, and the line each setting was read from (0 = not in the file), so that an
+// editor rewrites only the lines whose setting changed.
+struct SettingsRead {
+  FlightSettings settings;
+  std::array<int, kSettingKeyCount> line_of{};  // every key but Fail
+  std::vector<int> failure_lines;               // one per settings.environment.failures
+};
+SettingsRead read_setting_lines(const std::vector<csv::Comment>& comments, int header_line,
+                                const std::string& file_name, std::vector<Diagnostic>& diagnostics);
 
 // The settings of a table from its comment lines (csv::Document::comments). Lines after
 // header_line (the header's line; 0 = no header) are errors: settings go above the header.

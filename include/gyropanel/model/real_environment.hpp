@@ -3,6 +3,7 @@
 // of the day, the magnetic field, the altimeter setting and the failures an instructor sets.
 // A default-constructed FlightEnvironment is the seed's world: a field at sea level (z is
 // height above it), a standard day, the altimeter set to 1013.25 hPa, no failures.
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -72,14 +73,46 @@ double effective_kollsman_hpa(const FlightEnvironment& env);
 // Failures of `env` active at flight time t.
 FailureMask active_failures(const FlightEnvironment& env, double t_s);
 
+// The flight's settings, one enum for all of them: the `#!` keys of a table file (in the
+// order they are written), the fields validate_environment names and the command line's
+// options. setting_key_table() says each one's name, kind and accepted range.
+enum class SettingKey {
+  OriginLat, OriginLon, FieldElevation, StartTime, Qnh, IsaDev, Kollsman, Variation, Dip, Fail, Track,
+};
+inline constexpr int kSettingKeyCount = 11;
+
+enum class SettingKind {
+  Number,          // a FlightEnvironment double; absent = its default
+  OptionalNumber,  // a FlightEnvironment std::optional<double>; absent = derived
+  Time,            // a UTC time (FlightSettings::start_time_unix_ms)
+  Failures,        // NAME@SECONDS, one line per failure
+  Text,            // the rest of the line (FlightSettings::track)
+};
+
+struct SettingKeyInfo {
+  SettingKey key;
+  const char* name;  // the file's key: "origin_lat_deg"
+  SettingKind kind;
+  double lo, hi;        // accepted values, inclusive (a failure's time: from lo)
+  const char* what;     // in the messages: "latitude"
+  const char* unit;     // after a value in the messages: " deg"
+  const char* option;   // the command line's option: "origin", "qnh", ...
+  const char* help;     // what it means and its unit, for the editor
+  double FlightEnvironment::*number = nullptr;                   // Number
+  std::optional<double> FlightEnvironment::*optional = nullptr;  // OptionalNumber
+};
+
+// In SettingKey's order.
+const std::array<SettingKeyInfo, kSettingKeyCount>& setting_key_table();
+const SettingKeyInfo& setting_key_info(SettingKey key);
+
 // A problem with one setting. `field` names it so that a caller that knows where each
 // setting was written can turn it into FILE:LINE:COL; `index` is the failure's position in
-// env.failures for the failure fields, else -1.
-enum class EnvironmentField { Latitude, Longitude, Elevation, Qnh, IsaDev, Kollsman, Variation, Dip, FailureTime };
-const char* environment_field_name(EnvironmentField field);  // the option's name: "origin", "qnh", ...
+// env.failures for SettingKey::Fail, else -1.
+const char* environment_field_name(SettingKey field);  // the option's name: "origin", "qnh", ...
 
 struct EnvironmentProblem {
-  EnvironmentField field = EnvironmentField::Latitude;
+  SettingKey field = SettingKey::OriginLat;
   int index = -1;
   Severity severity = Severity::Error;
   std::string message;
