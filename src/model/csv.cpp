@@ -17,6 +17,24 @@ std::string pos_text(Position p) {
   return "line " + std::to_string(p.line) + " col " + std::to_string(p.column);
 }
 
+// A setting line that a spreadsheet quoted because it holds a comma: one quoted field whose
+// text starts with "#!", on one line, then only the empty cells the spreadsheet pads with.
+// `rest` starts at the opening quote; the scan stops at the line's end.
+bool is_quoted_setting_line(std::string_view rest) {
+  std::size_t i = 1;
+  while (i < rest.size() && is_blank(rest[i])) ++i;
+  if (rest.substr(i, 2) != "#!") return false;
+  for (; i < rest.size() && !is_break(rest[i]); ++i) {
+    if (rest[i] != '"') continue;
+    if (i + 1 >= rest.size() || rest[i + 1] != '"') break;  // the closing quote
+    ++i;
+  }
+  if (i >= rest.size() || is_break(rest[i])) return false;  // not closed on this line
+  for (++i; i < rest.size() && !is_break(rest[i]); ++i)
+    if (rest[i] != ',' && !is_blank(rest[i])) return false;
+  return true;
+}
+
 class Parser {
  public:
   explicit Parser(std::string_view text) : text_(text) {
@@ -35,7 +53,7 @@ class Parser {
         consume_break();
         continue;
       }
-      if (cur() == '#') {
+      if (cur() == '#' || (cur() == '"' && is_quoted_setting_line(text_.substr(cursor_.pos)))) {
         read_comment(line_start);
         continue;
       }

@@ -6,7 +6,9 @@
 // Dialect: comma-separated; fields may be quoted with "" as the escaped quote; line
 // breaks are LF, CRLF or a lone CR, mixed freely; a UTF-8 byte-order mark at the very
 // start is skipped; blank lines (only spaces/tabs) are ignored; a line whose first
-// non-blank character is '#' at the start of a record is a comment. Spaces and tabs
+// non-blank character is '#' at the start of a record is a comment, and so is a line that is
+// one quoted field starting with "#!" followed only by empty fields (a setting line that a
+// spreadsheet quoted because it holds a comma: "#! origin_lon_deg = 7,25",,,). Spaces and tabs
 // around a quoted field are allowed and dropped; in an unquoted field they are kept.
 //
 // Positions are 1-based. A column counts characters (UTF-8 code points), not bytes.
