@@ -1,7 +1,9 @@
 #include "gyropanel/cli/output.hpp"
 
-#include <charconv>
 #include <cmath>
+#include <cstdio>
+
+#include "gyropanel/model/number_text.hpp"
 
 namespace gyropanel::cli {
 
@@ -27,12 +29,8 @@ std::string json_string(std::string_view text) {
   return out + "\"";
 }
 
-std::string json_number(double value) {
-  if (!std::isfinite(value)) return "null";
-  char buf[32];
-  const auto result = std::to_chars(buf, buf + sizeof buf, value);
-  return std::string(buf, result.ptr);
-}
+// JSON has no NaN or infinity: those are null.
+std::string json_number(double value) { return std::isfinite(value) ? number_text(value) : "null"; }
 
 std::string clock_text(double t_s) {
   const long long tenths = std::llround(t_s * 10.0);
