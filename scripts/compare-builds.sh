@@ -37,6 +37,16 @@ cases=(
   "render flights/flight1.csv --units metric --at 1 --out OUT"
   "simulate flights/flight1.csv --integrator verlet"
   "simulate flights/flight1.csv --steps 0"
+  "check tests/data/tables/bad-settings.csv"
+  "check flights/flight1.csv --aircraft tests/data/aircraft/missing-keys.toml"
+  "check flights/flight1.csv --aircraft tests/data/aircraft/overfull-tank.toml"
+  "check flights/flight1.csv --aircraft tests/data/aircraft/syntax-error.toml"
+  "check flights/flight1.csv --aircraft tests/data/aircraft/too-many-tanks.toml"
+  "simulate flights/flight2.csv --aircraft assets/aircraft/fast-trainer.toml --json"
+  "trace flights/flight1.csv --every 60 --instruments real"
+  "trace flights/flight2.csv --every 30 --instruments real --origin 47.26,11.34,581 --qnh 1002 --fail vacuum@300"
+  "simulate flights/flight1.csv --qnh 5000"
+  "converge flights/flight2.csv --steps 10:100000:9 --json"
 )
 renders=(
   "render flights/flight1.csv --at 6:00 --out OUT"
