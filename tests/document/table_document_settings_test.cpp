@@ -29,7 +29,7 @@ TEST(TableDocumentSettings, ReadsTheSettingLinesAboveTheHeader) {
   EXPECT_DOUBLE_EQ(s.environment.failures[0].from_s, 600.0);
 }
 
-TEST(TableDocumentSettings, RewritesTheBlockWhereTheFirstSettingWasKeepingTheComments) {
+TEST(TableDocumentSettings, NewSettingsGoAfterTheirNeighboursAndEveryOtherLineStaysWhereItWas) {
   TableDocument doc = doc_of(kTable);
   FlightSettings s = doc.settings();
   s.environment.isa_dev_c = -15.0;
@@ -41,14 +41,82 @@ TEST(TableDocumentSettings, RewritesTheBlockWhereTheFirstSettingWasKeepingTheCom
             "# Flight over Innsbruck\n"
             "#! qnh_hpa = 1002\n"
             "#! isa_dev_c = -15\n"
+            "# the day's weather\n"
             "#! fail = vacuum@600\n"
             "#! fail = pitot@900\n"
-            "# the day's weather\n"
             "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n"
             "0,0,0,0,0\n"
             "1,100,0,0,2.50\n");
   EXPECT_EQ(doc.settings(), s);
   EXPECT_TRUE(doc.validate().ok);
+}
+
+TEST(TableDocumentSettings, AChangedValueKeepsItsLinesSpacingAndTheUnchangedLinesStayByteForByte) {
+  const std::string text =
+      "#!  origin_lat_deg=47.26   \n"
+      "#!qnh_hpa  =  1002,,,,\n"
+      "#! fail = vacuum@600\n"
+      "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n";
+  TableDocument doc = doc_of(text);
+  FlightSettings s = doc.settings();
+  s.environment.qnh_hpa = 995.5;
+  doc.set_settings(s);
+  EXPECT_EQ(doc.serialize(),
+            "#!  origin_lat_deg=47.26   \n"
+            "#!qnh_hpa  =  995.5,,,,\n"
+            "#! fail = vacuum@600\n"
+            "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n");
+  EXPECT_EQ(doc.settings(), s);
+}
+
+TEST(TableDocumentSettings, AMalformedSettingLineStaysAsWrittenAndIsReportedAtItsColumn) {
+  const std::string text =
+      "#! qnh_hpa 1002\n"
+      "#! wind = 270@15\n"
+      "#! isa_dev_c = cold\n"
+      "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n";
+  TableDocument doc = doc_of(text);
+  FlightSettings s = doc.settings();
+  s.environment.isa_dev_c = -5.0;
+  s.environment.qnh_hpa = 1020.0;
+  ASSERT_FALSE(doc.set_settings(s).empty());
+  // A line of its key that does not read comes first (the new one is not "set twice");
+  // with none and no key before it in the file, a new line goes above the first setting line.
+  EXPECT_EQ(doc.serialize(),
+            "#! qnh_hpa = 1020\n"
+            "#! qnh_hpa 1002\n"
+            "#! wind = 270@15\n"
+            "#! isa_dev_c = cold\n"
+            "#! isa_dev_c = -5\n"
+            "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n");
+  const Validation& v = doc.validate();
+  EXPECT_FALSE(v.ok);
+  ASSERT_EQ(v.diagnostics.size(), 3u);
+  EXPECT_EQ(v.diagnostics[0].diagnostic.line, 2);
+  EXPECT_EQ(v.diagnostics[0].diagnostic.column, 4);  // the key of a line without '='
+  EXPECT_EQ(v.diagnostics[1].diagnostic.line, 3);
+  EXPECT_EQ(v.diagnostics[1].diagnostic.column, 4);  // the unknown key
+  EXPECT_EQ(v.diagnostics[2].diagnostic.line, 4);
+  EXPECT_EQ(v.diagnostics[2].diagnostic.column, 16);  // the value that is no number
+}
+
+TEST(TableDocumentSettings, ASpreadsheetsQuotedSettingLineIsReadAndRewrittenInTheSameQuotedForm) {
+  const std::string text =
+      "\"#! origin_lon_deg = 7,25\",,,\n"
+      "\"#! qnh_hpa = 1002\",,,\n"
+      "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n";
+  TableDocument doc = doc_of(text);
+  FlightSettings s = doc.settings();
+  EXPECT_DOUBLE_EQ(s.environment.origin_lon_deg, 7.25);
+  EXPECT_DOUBLE_EQ(s.environment.qnh_hpa, 1002.0);
+  EXPECT_TRUE(doc.validate().ok);
+  s.environment.origin_lon_deg = 7.5;
+  doc.set_settings(s);
+  EXPECT_EQ(doc.serialize(),
+            "\"#! origin_lon_deg = 7,5\",,,\n"
+            "\"#! qnh_hpa = 1002\",,,\n"
+            "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n");
+  EXPECT_EQ(doc.settings(), s);
 }
 
 TEST(TableDocumentSettings, WithoutSettingsTheBlockGoesJustAboveTheHeader) {

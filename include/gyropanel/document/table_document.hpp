@@ -194,9 +194,11 @@ class TableDocument {
   // The flight settings: the `#! key = value` lines above the header (in the whole text when
   // there is no header). Settings that do not read are left out; validate() reports them.
   FlightSettings settings() const;
-  // Rewrites those lines with format_setting_lines, in the document's line break, as one
-  // step ("Change flight settings"): every other comment line keeps its place, the block goes
-  // where the first old setting line was, or just above the header when there was none.
+  // Rewrites the lines of the settings that changed, as one step ("Change flight settings"):
+  // a changed value is replaced in its line (its spacing, quotes and padding kept), a removed
+  // setting loses its line, a new one goes after the line of the key before it (else above the
+  // first setting line, else just above the header), in the document's line break. Every other
+  // line stays byte for byte; a setting line that does not read stays too (validate() reports it).
   Change set_settings(const FlightSettings& settings);
 
   // Applies a Change (an undo or a redo) and returns its inverse.
