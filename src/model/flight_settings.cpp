@@ -160,7 +160,10 @@ std::optional<std::int64_t> parse_utc_iso(std::string_view s) {
   if (s[i] == '.') {
     ++i;
     const std::size_t first = i;
-    for (; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i, scale /= 10) fraction += (s[i] - '0') * scale;
+    for (; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i) {
+      fraction += (s[i] - '0') * scale;
+      scale /= 10;
+    }
     if (i == first) return std::nullopt;
   }
   if (i + 1 != s.size() || s[i] != 'Z') return std::nullopt;
@@ -331,7 +334,8 @@ std::vector<std::string> setting_values(const FlightSettings& settings, SettingK
       if (settings.start_time_unix_ms) out.push_back(format_utc_iso(*settings.start_time_unix_ms));
       break;
     case SettingKind::Failures:
-      for (const Failure& f : env.failures) out.push_back(std::string(failure_name(f.kind)) + "@" + number_text(f.from_s));
+      for (const Failure& f : env.failures)
+        out.push_back(std::string(failure_name(f.kind)) + "@" + number_text(f.from_s));
       break;
     case SettingKind::Text:
       if (!settings.track.empty()) out.push_back(settings.track);

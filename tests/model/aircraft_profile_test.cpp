@@ -5,9 +5,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "gyropanel/model/embedded.hpp"
+#include "gyropanel/model/number_text.hpp"
 #include "gyropanel/model/units.hpp"
 #include "support/test_support.hpp"
 
@@ -304,7 +307,7 @@ TEST(AircraftProfileTest, MissingKeysAreErrorsNotDefaults) {
   }
 }
 
-TEST(AircraftProfileTest, AtMostFourTanks) {
+TEST(AircraftProfileTest, AFifthTankIsAnErrorAtItsLine) {
   const ProfileReadResult r = read_bad("too-many-tanks.toml");
   EXPECT_FALSE(r.ok);
   ASSERT_EQ(r.diagnostics.size(), 1u) << all_messages(r);
@@ -373,7 +376,7 @@ TEST(AircraftProfileTest, WrongTypesAreNamed) {
   EXPECT_NE(find_diag(u, "vsi.max_fpm must be a finite number, got inf"), nullptr);
 }
 
-TEST(AircraftProfileTest, TankRules) {
+TEST(AircraftProfileTest, TanksMustBeListedNamedOnceAndHoldNoMoreThanTheirCapacity) {
   std::string no_tanks = kValid;
   no_tanks.erase(no_tanks.find("[[fuel.tank]]"));
   const ProfileReadResult missing = parse(no_tanks);
@@ -396,7 +399,7 @@ TEST(AircraftProfileTest, TankRules) {
   EXPECT_NE(find_diag(zero_cap, "fuel.tank[0].capacity_kg must be > 0, got 0"), nullptr);
 }
 
-TEST(AircraftProfileTest, RpmRules) {
+TEST(AircraftProfileTest, MaximumRpmMustBeAboveIdle) {
   const ProfileReadResult r = parse(valid_with("idle = 650", "idle = 2800"));
   EXPECT_FALSE(r.ok);
   EXPECT_NE(find_diag(r, "rpm.max must be > idle (2800), got 2750"), nullptr);
@@ -408,6 +411,55 @@ TEST(AircraftProfileTest, FailedReadHandsOutNoHalfProfile) {
   EXPECT_TRUE(r.profile.tanks.empty());
   EXPECT_TRUE(r.profile.name.empty());
   for (const auto& d : r.diagnostics) EXPECT_EQ(d.file, "test.toml");
+}
+
+// ---- the [instruments] schema: a new key is one line in kInstrumentKeys ----
+
+TEST(AircraftProfileTest, EveryInstrumentParameterIsAKeyWhoseDefaultIsInItsRange) {
+  const auto keys = instrument_profile_keys();
+  EXPECT_EQ(keys.size() * sizeof(double), sizeof(RealInstrumentParams));  // no field left out
+  const RealInstrumentParams defaults;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    SCOPED_TRACE(std::string(keys[i].name));
+    EXPECT_TRUE(keys[i].optional);
+    EXPECT_TRUE(keys[i].bound.accepts(defaults.*keys[i].into));
+    EXPECT_LT(keys[i].bound.lo, keys[i].bound.hi);
+    for (std::size_t j = 0; j < i; ++j) {
+      EXPECT_NE(keys[i].name, keys[j].name);
+      EXPECT_NE(keys[i].into, keys[j].into);
+    }
+  }
+}
+
+TEST(AircraftProfileTest, EveryInstrumentKeyReadsRangeChecksAtItsLineAndRoundTrips) {
+  const std::string profile = std::string(kValid) + "\n[instruments]\n";
+  const int table_line = int(std::count(profile.begin(), profile.end(), '\n'));
+  for (const ProfileKey<RealInstrumentParams>& k : instrument_profile_keys()) {
+    SCOPED_TRACE(std::string(k.name));
+    const double inside = 0.25 * k.bound.lo + 0.75 * k.bound.hi;
+    const ProfileReadResult r = parse(profile + std::string(k.name) + " = " + number_text(inside) + "\n");
+    ASSERT_TRUE(r.ok) << all_messages(r);
+    EXPECT_EQ(r.profile.instrument_params.*k.into, inside);
+    RealInstrumentParams others = r.profile.instrument_params;
+    others.*k.into = RealInstrumentParams{}.*k.into;
+    EXPECT_EQ(std::memcmp(&others, &default_aircraft_profile().instrument_params, sizeof others), 0)
+        << "the key set another field too";
+
+    const double below = k.bound.lo - (k.bound.hi - k.bound.lo);
+    const ProfileReadResult bad = parse(profile + "\n" + std::string(k.name) + " = " + number_text(below) + "\n");
+    ASSERT_EQ(bad.diagnostics.size(), 1u) << all_messages(bad);
+    EXPECT_EQ(bad.diagnostics[0].line, table_line + 2);
+    EXPECT_EQ(bad.diagnostics[0].column, int(k.name.size()) + 4);  // the value, after "name = "
+    EXPECT_EQ(bad.diagnostics[0].message, "instruments." + std::string(k.name) + " must be in " +
+                                              number_text(k.bound.lo) + " .. " + number_text(k.bound.hi) +
+                                              ", got " + number_text(below));
+  }
+}
+
+TEST(AircraftProfileTest, AMisspeltInstrumentKeyIsNamedWithTheClosestOne) {
+  const ProfileReadResult r = parse(std::string(kValid) + "\n[instruments]\ncompass_dampng = 0.4\n");
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(find_diag(r, "unknown key instruments.compass_dampng; did you mean compass_damping?"), nullptr);
 }
 
 TEST(AircraftProfileTest, GarbageNeverThrows) {

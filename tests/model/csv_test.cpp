@@ -110,6 +110,16 @@ TEST(CsvParse, BlankLinesAndCommentsAreNotRecords) {
   EXPECT_EQ(doc.comments[2].text, "#last");
 }
 
+TEST(CsvParse, ASettingLineQuotedAsOneFieldIsACommentKeptAsWritten) {
+  const Document d = parse("\"#! origin_lon_deg = 7,25\",,,\na,b\n\"#! x = 1\",b\n");
+  ASSERT_EQ(d.comments.size(), 1u);
+  EXPECT_EQ(d.comments[0].line, 1);
+  EXPECT_EQ(d.comments[0].text, "\"#! origin_lon_deg = 7,25\",,,");
+  ASSERT_EQ(d.records.size(), 2u);  // with a cell after it, the quoted field is a record's
+  EXPECT_EQ(d.records[1].fields[0].text, "#! x = 1");
+  EXPECT_TRUE(d.problems.empty());
+}
+
 TEST(CsvParse, HashInsideAQuotedFieldSpanningLinesIsNotAComment) {
   const Document doc = parse("\"a\n# still a\",b\n");
   ASSERT_EQ(doc.records.size(), 1u);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
 
 #include "gyropanel/model/table_reader.hpp"
@@ -79,6 +80,35 @@ TEST(FlightSettings, SpreadsheetPaddingIsAccepted) {
   const TableReadResult r = read("#! qnh_hpa = 1002,,,\n" + std::string(kTable));
   ASSERT_TRUE(r.plan);
   EXPECT_DOUBLE_EQ(r.plan->settings.environment.qnh_hpa, 1002);
+}
+
+TEST(FlightSettings, ALineASpreadsheetQuotedIsReadWithItsDecimalComma) {
+  const TableReadResult r = read("\"#! origin_lon_deg = 7,25\",,,\n\"#! fail = pitot@90\",,,\n" + std::string(kTable));
+  ASSERT_TRUE(r.plan) << (r.diagnostics.empty() ? "" : format_diagnostic(r.diagnostics.front()));
+  EXPECT_TRUE(r.diagnostics.empty());
+  EXPECT_DOUBLE_EQ(r.plan->settings.environment.origin_lon_deg, 7.25);
+  ASSERT_EQ(r.plan->settings.environment.failures.size(), 1u);
+  EXPECT_EQ(r.plan->settings.environment.failures[0].kind, FailureKind::Pitot);
+}
+
+TEST(FlightSettings, AQuotedLinesErrorsCountTheQuoteInTheirColumn) {
+  EXPECT_EQ(only_message("\"#! qnh_hpa = 10o2\",,\n" + std::string(kTable)).substr(0, 24), "t.csv:1:15: error: qnh_h");
+  EXPECT_EQ(only_message("  \"#! qnh = 1002\"\n" + std::string(kTable)).substr(0, 40),
+            "t.csv:1:7: error: unknown setting 'qnh' ");
+}
+
+TEST(FlightSettings, SplittingAQuotedLineGivesTheValueUnquotedAndWhereItIsWritten) {
+  const std::string line = "\"#! track = a\"\"b,c.gpx \",,";
+  const std::optional<SettingLineParts> parts = split_setting_line(line);
+  ASSERT_TRUE(parts);
+  EXPECT_TRUE(parts->quoted);
+  EXPECT_EQ(parts->key, "track");
+  EXPECT_EQ(parts->value, "a\"b,c.gpx");
+  EXPECT_EQ(line.substr(parts->value_begin, parts->value_end - parts->value_begin), "a\"\"b,c.gpx");
+  EXPECT_EQ(setting_value_as_written(*parts, "x\"y.gpx"), "x\"\"y.gpx");
+  EXPECT_FALSE(split_setting_line("\"#! qnh_hpa = 1002\",x"));  // a cell after it: a record
+  EXPECT_FALSE(split_setting_line("\"# a note, not a setting\""));
+  EXPECT_FALSE(split_setting_line("\"#! qnh_hpa = 1002"));  // not closed on its line
 }
 
 TEST(FlightSettings, ErrorsNameTheLineAndTheColumnOfTheKeyOrTheValue) {

@@ -98,7 +98,7 @@ TEST(TableReaderFlights, NotesAreRead) {
   EXPECT_DOUBLE_EQ(r.plan->maneuvers[6].duration_s, 120.0);
 }
 
-TEST(TableReaderGood, ByteOrderMarkCrlfAndQuotedNotes) {
+TEST(TableReaderGood, ReadsAByteOrderMarkCrlfAndQuotedNotes) {
   const std::string text =
       "\xEF\xBB\xBFv_hor_kmh,v_vert_kmh,heading_deg,duration_min,note\r\n"
       "0,0,0,0,\"Start, on the \"\"ramp\"\"\"\r\n"
@@ -120,14 +120,25 @@ TEST(TableReaderGood, ByteOrderMarkCrlfAndQuotedNotes) {
   EXPECT_DOUBLE_EQ(ms[2].duration_s, 150.0);
 }
 
-TEST(TableReaderGood, SampleFileWithBomAndCrlf) {
+TEST(TableReaderGood, ReadsTheSettingLinesASpreadsheetQuotedAboveTheHeader) {
+  const TableReadResult r = read_table_file(source_path("tests/data/tables/good-quoted-settings.csv"));
+  ASSERT_TRUE(r.plan.has_value());
+  EXPECT_TRUE(r.diagnostics.empty());
+  EXPECT_DOUBLE_EQ(r.plan->settings.environment.origin_lat_deg, 47.2603);
+  EXPECT_DOUBLE_EQ(r.plan->settings.environment.origin_lon_deg, 11.3439);
+  ASSERT_EQ(r.plan->settings.environment.failures.size(), 1u);
+  EXPECT_EQ(r.plan->maneuvers.size(), 2u);
+  EXPECT_EQ(r.plan->maneuvers[1].note, "Climb, then level");
+}
+
+TEST(TableReaderGood, ReadsTheSampleFileWithBomAndCrlf) {
   const TableReadResult r = read_table_file(source_path("tests/data/tables/good-bom-crlf.csv"));
   ASSERT_TRUE(r.plan.has_value()) << ::testing::PrintToString(formatted(r));
   EXPECT_EQ(r.plan->maneuvers[0].note, "Start, on the \"ramp\"");
   EXPECT_EQ(r.plan->maneuvers[2].note, "two\r\nlines");
 }
 
-TEST(TableReaderGood, ColumnsInAnyOrderWithRollPitchAndSpaces) {
+TEST(TableReaderGood, ReadsColumnsInAnyOrderWithRollPitchAndSpaces) {
   const TableReadResult r = read_table_file(source_path("tests/data/tables/good-all-columns.csv"));
   ASSERT_TRUE(r.plan.has_value()) << ::testing::PrintToString(formatted(r));
   const FlightPlan& p = *r.plan;
@@ -217,7 +228,7 @@ TEST(TableReaderNumbers, QuotedNumbersAreNumbers) {
   EXPECT_DOUBLE_EQ(r.plan->maneuvers[1].duration_s, 60.0);
 }
 
-TEST(TableReaderNumbers, ValuesThatOverflowWhenConverted) {
+TEST(TableReaderNumbers, ValuesThatOverflowWhenConvertedAreErrors) {
   const Diagnostic d = only_error(std::string(kHeader) + "0,0,0,0\n100,0,0,1e307\n");
   EXPECT_EQ(d.message, "duration_min is too large, got 1e307");
   EXPECT_EQ(d.column, 9);
@@ -233,14 +244,14 @@ TEST(TableReaderNumbers, JunkIsQuotedSafelyInMessages) {
 
 // ---------------------------------------------------------------- ranges and rows
 
-TEST(TableReaderRows, NegativeHorizontalSpeed) {
+TEST(TableReaderRows, ANegativeHorizontalSpeedIsAnError) {
   const Diagnostic d = only_error(std::string(kHeader) + "0,0,0,0\n-3,0,0,1\n");
   EXPECT_EQ(d.message, "v_hor_kmh must be >= 0, got -3");
   EXPECT_EQ(d.line, 3);
   EXPECT_EQ(d.column, 1);
 }
 
-TEST(TableReaderRows, DurationsOfFirstAndLaterRows) {
+TEST(TableReaderRows, TheFirstRowLastsZeroAndEveryLaterRowMoreThanZero) {
   const Diagnostic first = only_error(std::string(kHeader) + "0,0,0,2.5\n100,0,0,1\n");
   EXPECT_EQ(first.message, "the first row is the initial state and must have duration_min 0, got 2.5");
   EXPECT_EQ(first.line, 2);
@@ -296,7 +307,7 @@ TEST(TableReaderRows, ManeuverNumbersMustCountUp) {
   EXPECT_EQ(first.message, "maneuver must be 0 (rows are numbered in order), got 1");
 }
 
-TEST(TableReaderRows, HeaderWithoutRows) {
+TEST(TableReaderRows, AHeaderWithoutRowsIsAnError) {
   const Diagnostic d = only_error(std::string("# a comment\n") + kHeader + "\n,,,\n");
   EXPECT_EQ(d.message, "the table has a header but no rows");
   EXPECT_EQ(d.line, 2);
@@ -348,7 +359,7 @@ TEST(TableReaderHeader, MisspelledRequiredColumnIsAlsoMissing) {
                           }));
 }
 
-TEST(TableReaderHeader, DuplicateColumn) {
+TEST(TableReaderHeader, ADuplicateColumnNamesWhereTheFirstOneIs) {
   const Diagnostic d =
       only_error("v_hor_kmh,v_vert_kmh,note,heading_deg,duration_min, note \n0,0,,0,0,\n1,0,,0,1,\n");
   EXPECT_EQ(d.message, "duplicate column \"note\" (first at column 3)");
@@ -365,13 +376,13 @@ TEST(TableReaderHeader, EveryMissingRequiredColumnIsNamed) {
                           }));
 }
 
-TEST(TableReaderHeader, NamelessColumn) {
+TEST(TableReaderHeader, AColumnWithoutANameIsAnError) {
   const Diagnostic d = only_error("v_hor_kmh,v_vert_kmh,heading_deg,duration_min,\n0,0,0,0,\n1,0,0,1,\n");
   EXPECT_EQ(d.message, "column 5 of the header has no name");
   EXPECT_EQ(d.column, 47);
 }
 
-TEST(TableReaderHeader, NumbersInsteadOfAHeader) {
+TEST(TableReaderHeader, ARowOfNumbersInsteadOfAHeaderIsAnError) {
   const Diagnostic d = only_error("0,0,0,-5,0\n1,100,0,-5,2.50\n");
   EXPECT_EQ(d.message,
             "the first row must be the header naming the columns (e.g. "
@@ -382,7 +393,7 @@ TEST(TableReaderHeader, NumbersInsteadOfAHeader) {
 
 // ---------------------------------------------------------------- whole-file problems
 
-TEST(TableReaderFile, EmptyAndCommentOnlyFiles) {
+TEST(TableReaderFile, EmptyAndCommentOnlyFilesAreErrors) {
   EXPECT_EQ(only_error("").message, "file is empty");
   EXPECT_EQ(only_error("\xEF\xBB\xBF").message, "file is empty");
   const Diagnostic d = only_error("# nothing here\n\n   \n");
@@ -390,7 +401,7 @@ TEST(TableReaderFile, EmptyAndCommentOnlyFiles) {
   EXPECT_EQ(d.line, 0);
 }
 
-TEST(TableReaderFile, WrongEncodings) {
+TEST(TableReaderFile, Utf16AndUtf32FilesAreRefusedWholesale) {
   using namespace std::string_literals;
   EXPECT_EQ(only_error("\xFF\xFEv\0_\0"s).message,
             "file looks like UTF-16 (byte-order mark FF FE); save it as UTF-8");
@@ -465,7 +476,7 @@ TEST(TableReaderFile, ManyErrorsAtOnceInFileOrder) {
             }));
 }
 
-TEST(TableReaderFile, DiagnosticsAreCapped) {
+TEST(TableReaderFile, DiagnosticsAreCappedWithACountOfAll) {
   std::string text = std::string(kHeader) + "0,0,0,0\n";
   for (int i = 0; i < 300; ++i) text += "x,0,0,1\n";
   text += "\"a\"b,0,0,1\n";  // one syntax problem at the very end
@@ -477,7 +488,7 @@ TEST(TableReaderFile, DiagnosticsAreCapped) {
             "t.csv: error: too many errors; showing the first 100 of 302");
 }
 
-TEST(TableReaderFile, HundredThousandRows) {
+TEST(TableReaderFile, ReadsAHundredThousandRows) {
   std::string text = "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min,note\n0,0,0,0,0,start\n";
   constexpr int kRows = 100'000;
   for (int i = 1; i <= kRows; ++i)
@@ -490,7 +501,7 @@ TEST(TableReaderFile, HundredThousandRows) {
   EXPECT_EQ(r.plan->maneuvers.back().source_line, kRows + 2);
 }
 
-TEST(TableReaderFile, UnreadableFiles) {
+TEST(TableReaderFile, AnUnreadableFileIsADiagnosticNotAThrow) {
   const TableReadResult missing = read_table_file("/nonexistent/dir/x.csv");
   EXPECT_FALSE(missing.plan.has_value());
   ASSERT_EQ(missing.diagnostics.size(), 1u);
@@ -519,7 +530,7 @@ TEST(TableReaderAltitude, LowestPointInsideAManeuverIsFound) {
   EXPECT_FALSE(has_errors(r.diagnostics));
 }
 
-TEST(TableReaderAltitude, DescentAfterAClimb) {
+TEST(TableReaderAltitude, ADescentAfterAClimbWarnsAtItsLowestPoint) {
   // +1000 m in 10 min at 6 km/h, level on average while the rate reverses over 2 min,
   // then -2000 m in 20 min: the lowest point is the end of maneuver 3.
   const TableReadResult r =
