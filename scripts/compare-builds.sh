@@ -47,6 +47,9 @@ cases=(
   "trace flights/flight2.csv --every 30 --instruments real --origin 47.26,11.34,581 --qnh 1002 --fail vacuum@300"
   "simulate flights/flight1.csv --qnh 5000"
   "converge flights/flight2.csv --steps 10:100000:9 --json"
+  "export flights/flight1.csv --format csv --every 60 --out OUT"
+  "export flights/flight2.csv --format gpx --every 30 --start 2026-05-01T09:30:00Z --out OUT"
+  "import tests/data/tracks/gpx_Cessna_T182T_G1000_KPVU_takeoff_2014-03-29.gpx --out OUT"
 )
 renders=(
   "render flights/flight1.csv --at 6:00 --out OUT"
