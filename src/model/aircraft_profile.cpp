@@ -48,8 +48,6 @@ std::string KeyBound::text() const {
 
 namespace {
 
-using namespace std::string_view_literals;
-
 constexpr KeyBound kAny{};
 constexpr KeyBound kPositive{KeyBound::Kind::Positive};
 constexpr KeyBound kNonNegative{KeyBound::Kind::NonNegative};

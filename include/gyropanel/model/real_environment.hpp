@@ -118,7 +118,7 @@ struct EnvironmentProblem {
   std::string message;
 };
 
-// Accepted ranges (errors outside them): latitude [-90, 90], longitude [-180, 180], field
+// Accepted ranges (setting_key_table(); errors outside them): latitude [-90, 90], longitude [-180, 180], field
 // elevation [-500, 9000] m, QNH [850, 1100] hPa, ISA deviation [-80, 60] C, Kollsman
 // [948, 1050] hPa (28.00-31.00 inHg, a real altimeter's setting window), variation
 // [-180, 180], dip [-90, 90], failure time finite and >= 0; every number finite. Warnings:
