@@ -1,8 +1,11 @@
 // The track readers: each format's fixes, its errors at FILE:LINE, and the cleaning.
 #include "gyropanel/interop/track.hpp"
+#include "gyropanel/interop/track_import.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include "gyropanel/model/flight_settings.hpp"
 
@@ -127,6 +130,74 @@ TEST(IgcReader, LocatesEachBadRecordAtItsLineAndColumn) {
   EXPECT_THAT(errors_of(read_track_text("B1200002824566N08150244WA0001900029\nB1200012824566N08150244WA0001900029\n",
                                         TrackFormat::Igc, "d.igc")),
               HasSubstr("d.igc:1:1: error: B record before any HFDTE"));
+}
+
+// A B record at 12:00:ss, 28°24.566'N 81°50.244'W, with its validity, pressure and GNSS altitudes.
+std::string b_record(int second, char validity, int pressure_m, int gnss_m) {
+  char line[64];
+  std::snprintf(line, sizeof line, "B1200%02d2824566N08150244W%c%05d%05d\n", second, validity, pressure_m, gnss_m);
+  return line;
+}
+
+TEST(IgcReader, LeavesOutAndCountsTheFixesWithoutAGpsFix) {
+  // A logger's first records before its GPS has a fix (V, GNSS altitude 0), then one more V
+  // between valid ones.
+  std::string igc = "HFDTE170219\n";
+  for (int s = 0; s < 8; ++s) igc += b_record(s, 'V', 100, 0);
+  igc += b_record(8, 'A', 100, 130) + b_record(9, 'V', 101, 0) + b_record(10, 'A', 102, 132);
+  const TrackReadResult r = read_track_text(igc, TrackFormat::Igc, "v.igc");
+  ASSERT_EQ(errors_of(r), "");
+  EXPECT_EQ(r.no_gps_fix, 9);
+  ASSERT_EQ(r.fixes.size(), 2u);
+  EXPECT_EQ(r.fixes[0].line, 10);
+  EXPECT_EQ(r.fixes[0].altitude_msl_m, 130);  // GNSS: the V records' zeros do not count
+  EXPECT_EQ(r.fixes[1].altitude_msl_m, 132);
+  EXPECT_EQ(r.altitude_source, "GNSS altitude");
+  DroppedFixes dropped;
+  dropped.no_gps_fix = r.no_gps_fix;
+  EXPECT_EQ(dropped_text(dropped), "9 dropped: no GPS fix (validity V)");
+  dropped.duplicates = 2;
+  EXPECT_EQ(dropped_text(dropped), "11 dropped (9 with no GPS fix (validity V), 2 duplicates, 0 with the time going "
+                                   "backwards, 0 impossible jumps)");
+}
+
+TEST(IgcReader, ATrackWithNoGpsFixAtAllIsAnError) {
+  const std::string igc = "HFDTE170219\n" + b_record(0, 'V', 100, 0) + b_record(1, 'V', 100, 0);
+  EXPECT_THAT(errors_of(read_track_text(igc, TrackFormat::Igc, "n.igc")),
+              HasSubstr("n.igc:3: error: no fixes: all 2 B records have validity V"));
+  EXPECT_THAT(errors_of(read_track_text("HFDTE170219\nB1200002824566N08150244WX0010000130\n" + b_record(1, 'A', 1, 1),
+                                        TrackFormat::Igc, "x.igc")),
+              HasSubstr("x.igc:2:25: error: B record validity must be A (3-D fix) or V"));
+}
+
+TEST(IgcReader, PressureAltitudeIsMovedToTheGnssAltitudeAtTheFirstValidFix) {
+  const std::string igc = "HFDTE170219\n" + b_record(0, 'V', 90, 0) + b_record(1, 'A', 100, 130) +
+                          b_record(2, 'A', 110, 145) + b_record(3, 'A', 120, 148);
+  const TrackReadResult r = read_track_text(igc, TrackFormat::Igc, "p.igc", {AltitudeChoice::Pressure});
+  ASSERT_EQ(errors_of(r), "");
+  ASSERT_EQ(r.fixes.size(), 3u);
+  EXPECT_EQ(r.fixes[0].altitude_msl_m, 130);  // 100 + 30
+  EXPECT_EQ(r.fixes[1].altitude_msl_m, 140);  // the pressure altitude's climb, not the GNSS's
+  EXPECT_EQ(r.fixes[2].altitude_msl_m, 150);
+  EXPECT_EQ(r.altitude_source, "pressure altitude, moved by 30 m to the GNSS altitude at line 3");
+  EXPECT_EQ(read_track_text(igc, TrackFormat::Igc, "p.igc", {AltitudeChoice::Gnss}).fixes[1].altitude_msl_m, 145);
+}
+
+TEST(IgcReader, AskingForTheGnssAltitudeOfARecorderThatWroteNoneIsAnError) {
+  const std::string igc = "HFDTE170219\n" + b_record(0, 'A', 100, 0) + b_record(1, 'A', 110, 0);
+  EXPECT_THAT(errors_of(read_track_text(igc, TrackFormat::Igc, "g.igc", {AltitudeChoice::Gnss})),
+              HasSubstr("g.igc:2:31: error: --altitude gnss: the recorder wrote no GNSS altitude"));
+  const TrackReadResult automatic = read_track_text(igc, TrackFormat::Igc, "g.igc");
+  ASSERT_EQ(errors_of(automatic), "");
+  EXPECT_EQ(automatic.fixes[1].altitude_msl_m, 110);
+}
+
+TEST(IgcReader, NamesTheGliderAndThePilotFromTheHeader) {
+  const std::string igc = "HFDTE170219\nHFPLTPILOTINCHARGE: Ann Smith \nHFGTYGLIDERTYPE:ASK 21\nHFGIDGLIDERID:D-1234\n" +
+                          b_record(0, 'A', 1, 1) + b_record(1, 'A', 1, 1);
+  EXPECT_EQ(read_track_text(igc, TrackFormat::Igc, "h.igc").aircraft, "ASK 21 D-1234, pilot Ann Smith");
+  EXPECT_EQ(read_track_text("HFDTE170219\n" + b_record(0, 'A', 1, 1) + b_record(1, 'A', 1, 1), TrackFormat::Igc,
+                            "h.igc").aircraft, "");
 }
 
 TEST(KmlReader, PairsTheWhensAndCoordsOfAGxTrack) {
