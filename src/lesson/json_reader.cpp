@@ -198,7 +198,7 @@ class Parser {
       skip_blanks();
       std::optional<Value> member = value(depth + 1);
       if (!member) return std::nullopt;
-      v.members.emplace_back(std::move(key), std::move(*member));
+      v.members.push_back(Member{std::move(key), std::move(*member)});
       skip_blanks();
       if (take('}')) return v;
       if (!take(',')) return fail("expected , or } in the object");

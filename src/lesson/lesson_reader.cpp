@@ -15,6 +15,7 @@
 #include "gyropanel/model/edit_distance.hpp"
 #include "gyropanel/model/flight_settings.hpp"
 #include "gyropanel/model/number_text.hpp"
+#include "gyropanel/model/toml_guard.hpp"
 
 namespace gyropanel::lesson {
 namespace {
@@ -397,6 +398,10 @@ LessonReadResult read_lesson_text(std::string_view text, const std::string& file
   Reader r(file_name);
   Lesson lesson;
   lesson.file = file_name;
+  if (std::optional<Diagnostic> d = find_non_ascii_outside_toml_strings(text, file_name)) {
+    result.diagnostics.push_back(std::move(*d));  // never handed to toml++ (toml_guard.hpp)
+    return result;
+  }
   try {
 #if TOML_EXCEPTIONS
     const toml::table root = toml::parse(text, file_name);

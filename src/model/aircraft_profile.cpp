@@ -22,6 +22,7 @@
 
 #include "gyropanel/model/edit_distance.hpp"
 #include "gyropanel/model/embedded.hpp"
+#include "gyropanel/model/toml_guard.hpp"
 #include "gyropanel/model/number_text.hpp"
 
 namespace gyropanel {
@@ -510,6 +511,10 @@ std::span<const ProfileKey<RealInstrumentParams>> instrument_profile_keys() { re
 
 ProfileReadResult read_aircraft_profile_text(std::string_view text, const std::string& file_name) {
   ProfileReadResult result;
+  if (std::optional<Diagnostic> d = find_non_ascii_outside_toml_strings(text, file_name)) {
+    result.diagnostics.push_back(std::move(*d));  // never handed to toml++ (toml_guard.hpp)
+    return result;
+  }
   ProfileParser parser(file_name);
   try {
 #if TOML_EXCEPTIONS

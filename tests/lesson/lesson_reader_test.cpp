@@ -105,6 +105,11 @@ TEST(LessonReader, ReportsATomlSyntaxErrorAtItsPlace) {
   EXPECT_THAT(only_error("title = \"t\"\nflight = \n"), HasSubstr("TOML syntax error"));
 }
 
+TEST(LessonReader, RefusesANonAsciiCharacterOutsideAStringBeforeTomlSeesIt) {
+  EXPECT_THAT(only_error("title = \"Virages \xc3\xa0 cap\"\nflight = \"f.csv\"\nexpliqu\xc3\xa9 = 1\n"),
+              HasSubstr("lessons/x.toml:3:8: error: a character outside ASCII outside a string"));
+}
+
 TEST(LessonReader, SuggestsTheKeyAMisspeltKeyMeant) {
   EXPECT_EQ(only_error("title = \"t\"\nflight = \"f.csv\"\nsumary = \"s\"\n"),
             "lessons/x.toml:3:1: error: unknown key sumary; did you mean summary?");

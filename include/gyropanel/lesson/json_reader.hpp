@@ -1,7 +1,6 @@
 #pragma once
 // A small JSON reader that keeps where each value was written (line and column), which the
 // answers file's messages need and the usual JSON libraries do not keep. Used by the lesson layer.
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -9,6 +8,8 @@
 #include <vector>
 
 namespace gyropanel::lesson::json {
+
+struct Member;
 
 struct Value {
   enum class Type { Null, Bool, Number, String, Array, Object };
@@ -18,15 +19,22 @@ struct Value {
   bool is_integer = false;  // written without a fraction or an exponent
   std::string string;
   std::vector<Value> items;                             // Array
-  std::vector<std::pair<std::string, Value>> members;   // Object, in the file's order
+  std::vector<Member> members;  // Object, in the file's order
   int line = 0, column = 0;
 
-  const Value* member(std::string_view key) const {
-    for (const auto& [k, v] : members)
-      if (k == key) return &v;
-    return nullptr;
-  }
+  const Value* member(std::string_view key) const;
 };
+
+struct Member {
+  std::string key;
+  Value value;
+};
+
+inline const Value* Value::member(std::string_view key) const {
+  for (const Member& m : members)
+    if (m.key == key) return &m.value;
+  return nullptr;
+}
 
 struct ParseError {
   int line = 0, column = 0;
