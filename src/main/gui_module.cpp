@@ -15,7 +15,7 @@ GYROPANEL_EXPORT const char* gyropanel_gui_abi() {
 }
 
 GYROPANEL_EXPORT int gyropanel_gui_run_cockpit(const gyropanel::cli::CockpitRequest* request) {
-  return gyropanel::app::run_cockpit(*request);
+  return gyropanel::window::run_cockpit(*request);
 }
 
 GYROPANEL_EXPORT int gyropanel_gui_run_render(const gyropanel::cli::RenderRequest* request) {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 
 int steps_within_budget(int maneuvers, int requested, long long max_samples) {
   requested = std::max(1, requested);
@@ -119,4 +119,4 @@ void BackgroundSimulator::work(const SimJob& job, std::uint64_t g, std::chrono::
   }
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

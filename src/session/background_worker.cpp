@@ -1,6 +1,6 @@
 #include "gyropanel/session/background_worker.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 
 BackgroundWorker::BackgroundWorker() : thread_([this] { loop(); }) {}
 
@@ -69,4 +69,4 @@ void BackgroundWorker::loop() {
   }
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

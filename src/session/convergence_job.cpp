@@ -5,7 +5,7 @@
 #include <cmath>
 #include <thread>
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 namespace {
 
 std::int64_t now_ns() {
@@ -114,4 +114,4 @@ void ConvergenceJob::publish(bool final) {
   version_.fetch_add(1, std::memory_order_release);
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

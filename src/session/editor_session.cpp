@@ -6,7 +6,7 @@
 #include "gyropanel/model/embedded.hpp"
 #include "gyropanel/model/table_reader.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 
 namespace {
 
@@ -338,4 +338,4 @@ void adopt_result(SimResult&& result, std::optional<FlightSession>& session, Rep
   if (keep_time) clock.seek(std::min(t, clock.duration()));
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

@@ -9,7 +9,7 @@
 #include "gyropanel/model/instruments.hpp"
 #include "gyropanel/model/table_reader.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 
 std::shared_ptr<RealInstruments> make_instruments(std::shared_ptr<const Trajectory> trajectory,
                                                   const InstrumentSetup& setup) {
@@ -108,4 +108,4 @@ std::optional<FrameRange> parse_frames(std::string_view text) {
   return FrameRange{*from, *to, *step};
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

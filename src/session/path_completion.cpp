@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 
 namespace fs = std::filesystem;
 
@@ -48,4 +48,4 @@ Completion complete_path(const std::string& typed) {
   return c;
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 
 void ReplayClock::reset(double duration_s, std::vector<double> sample_times) {
   duration_s_ = std::max(0.0, duration_s);
@@ -107,4 +107,4 @@ const char* speed_label(double speed, bool max_mode) {
   return buf;
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

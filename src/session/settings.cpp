@@ -12,7 +12,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 
 namespace fs = std::filesystem;
 
@@ -154,4 +154,4 @@ void add_recent_file(Settings& s, const std::string& path) {
   if (r.size() > kMaxRecentFiles) r.resize(kMaxRecentFiles);
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

@@ -7,7 +7,7 @@
 
 #include <SDL.h>
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 
 void Cockpit::set_units(gauges::UnitSystem u) {
   if (u == prefs.units) return;
@@ -71,4 +71,4 @@ void Cockpit::apply(KeyAction a) {
   }
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

@@ -13,7 +13,7 @@
 #include "gyropanel/window/cockpit.hpp"
 #include "gyropanel/window/path_box.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 
 // ---------------------------------------------------------------- operations
 
@@ -374,4 +374,4 @@ void draw_editor_dialogs(Cockpit& app) {
   disk_dialogs(app);
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

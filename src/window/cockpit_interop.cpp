@@ -12,7 +12,7 @@
 #include "gyropanel/window/cockpit.hpp"
 #include "gyropanel/window/path_box.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 
 namespace fs = std::filesystem;
 
@@ -182,4 +182,4 @@ void export_dialog(Cockpit& app) {
   ImGui::EndPopup();
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

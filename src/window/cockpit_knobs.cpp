@@ -10,7 +10,7 @@
 
 #include "gyropanel/window/cockpit.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 
 namespace {
 
@@ -116,4 +116,4 @@ bool Cockpit::wheel_at(float x, float y, int notches) {
   return false;
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

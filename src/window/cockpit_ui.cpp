@@ -12,7 +12,7 @@
 #include "gyropanel/model/embedded.hpp"
 #include "gyropanel/window/path_box.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 
 namespace {
 
@@ -343,4 +343,4 @@ void Cockpit::draw_ui() {
   error_dialog(*this);
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

@@ -18,7 +18,7 @@
 #include "gyropanel/window/editor_panel.hpp"
 #include "gyropanel/model/diagnostic.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 
 namespace {
 
@@ -385,4 +385,4 @@ int run_cockpit(const cli::CockpitRequest& request) {
 }
 
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

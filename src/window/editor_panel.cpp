@@ -16,7 +16,7 @@
 #include "gyropanel/window/cockpit.hpp"
 #include "gyropanel/model/diagnostic.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 
 namespace {
 
@@ -648,4 +648,4 @@ void draw_side_pane(Cockpit& app, ImVec2 min, ImVec2 max) {
   ImGui::End();
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

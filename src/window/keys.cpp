@@ -2,7 +2,7 @@
 
 #include <SDL.h>
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 
 KeyAction key_action(std::int32_t key, std::uint16_t mod) {
   const bool shift = mod & KMOD_SHIFT;
@@ -83,4 +83,4 @@ const std::vector<ShortcutHelp>& shortcut_help() {
   return kHelp;
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

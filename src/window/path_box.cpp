@@ -3,7 +3,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 
 namespace {
 
@@ -39,4 +39,4 @@ bool path_box(std::string& path, Completion& completion, std::size_t max_listed)
   return enter;
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

@@ -19,7 +19,7 @@
 #include "gyropanel/model/diagnostic.hpp"
 #include "gyropanel/window/editor_panel.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 
 namespace {
 
@@ -171,4 +171,4 @@ void draw_settings_tab(Cockpit& app) {
   ImGui::EndChild();
 }
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

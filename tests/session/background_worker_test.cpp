@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 namespace {
 
 using namespace std::chrono_literals;
@@ -86,4 +86,4 @@ TEST(BackgroundWorker, DestroyingItStopsTheRunningTask) {
 }
 
 }  // namespace
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

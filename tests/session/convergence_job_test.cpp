@@ -9,7 +9,7 @@
 #include "gyropanel/session/convergence_job.hpp"
 #include "support/plan_builders.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 namespace {
 
 void expect_same_study(const ConvergenceStudy& a, const ConvergenceStudy& b) {
@@ -131,4 +131,4 @@ TEST(ConvergenceJob, RestartAndDestroyWhileRunning) {
 }
 
 }  // namespace
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

@@ -11,7 +11,7 @@
 #include "support/temp_dir.hpp"
 #include "support/test_support.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 namespace {
 
 namespace fs = std::filesystem;
@@ -92,4 +92,4 @@ TEST_F(EditorSessionSettings, ANewInstrumentModeSimulatesTheSameTableAgain) {
 }
 
 }  // namespace
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

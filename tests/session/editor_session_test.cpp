@@ -22,7 +22,7 @@
 #include "support/test_support.hpp"
 #include "support/temp_dir.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 namespace {
 
 namespace fs = std::filesystem;
@@ -515,4 +515,4 @@ TEST_F(EditorSessionTest, AThousandManeuverTableGetsACoarseTrajectoryFirstThenTh
 }
 
 }  // namespace
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

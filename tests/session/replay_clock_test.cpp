@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 namespace {
 
 ReplayClock clock_over(double duration, int samples) {
@@ -124,4 +124,4 @@ TEST(ReplayClock, SpeedLabels) {
 }
 
 }  // namespace
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

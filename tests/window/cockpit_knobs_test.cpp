@@ -14,7 +14,7 @@
 #include "support/temp_dir.hpp"
 #include "support/scoped_env.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 namespace {
 
 using test::ScopedEnv;
@@ -188,4 +188,4 @@ TEST_F(CockpitKnobs, TheFlightSettingsTabShowsTheTablesFailures) {
 }
 
 }  // namespace
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

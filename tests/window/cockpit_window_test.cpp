@@ -21,12 +21,14 @@
 #include "support/temp_dir.hpp"
 #include "support/scoped_env.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 namespace {
 
 namespace fs = std::filesystem;
 
 using test::ScopedEnv;
+using session::read_flight;
+using app::SdlFaceCache;  // render's, still in gyropanel::app
 
 double flight_duration_s(const std::string& path) {
   std::vector<Diagnostic> diagnostics;
@@ -425,4 +427,4 @@ TEST_F(CockpitWindow, ClosingTheWindowQuitsAndRemembersItsSize) {
 }
 
 }  // namespace
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

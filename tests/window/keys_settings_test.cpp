@@ -13,10 +13,13 @@
 #include "gyropanel/session/settings.hpp"
 #include "support/temp_dir.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The settings file, path completion and time parsing are the session's.
+using namespace gyropanel::session;
 
 TEST(Keys, TheIssueShortcuts) {
   EXPECT_EQ(key_action(SDLK_SPACE, 0).action, Action::TogglePlay);
@@ -179,4 +182,4 @@ TEST(TimeParsing, SecondsAndMinutesSeconds) {
 }
 
 }  // namespace
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

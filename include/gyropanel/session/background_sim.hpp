@@ -17,8 +17,9 @@
 #include "gyropanel/model/trajectory.hpp"
 #include "gyropanel/session/background_worker.hpp"
 #include "gyropanel/session/flight_session.hpp"
+#include "gyropanel/session/app_namespace.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 
 // While editing, a trajectory holds at most this many samples: n_p is lowered for big tables
 // (1000 maneuvers at n_p = 10 000 would be 10 million samples, seconds to build).
@@ -98,4 +99,4 @@ class BackgroundSimulator {
   BackgroundWorker worker_;      // last: its thread stops before the rest goes
 };
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

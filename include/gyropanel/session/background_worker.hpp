@@ -11,7 +11,9 @@
 #include <optional>
 #include <thread>
 
-namespace gyropanel::app {
+#include "gyropanel/session/app_namespace.hpp"
+
+namespace gyropanel::session {
 
 class BackgroundWorker {
  public:
@@ -48,4 +50,4 @@ class BackgroundWorker {
   std::thread thread_;             // last: started once the rest exists
 };
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

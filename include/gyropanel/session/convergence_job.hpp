@@ -11,8 +11,9 @@
 #include "gyropanel/model/convergence.hpp"
 #include "gyropanel/model/flight_plan.hpp"
 #include "gyropanel/session/background_worker.hpp"
+#include "gyropanel/session/app_namespace.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 
 class ConvergenceJob {
  public:
@@ -62,4 +63,4 @@ class ConvergenceJob {
   BackgroundWorker worker_;          // last: its thread stops before the rest goes
 };
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

@@ -26,8 +26,9 @@
 #include "gyropanel/document/recovery.hpp"
 #include "gyropanel/document/table_document.hpp"
 #include "gyropanel/session/replay_clock.hpp"
+#include "gyropanel/session/app_namespace.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 
 class EditorSession {
  public:
@@ -205,4 +206,4 @@ class EditorSession {
 void adopt_result(SimResult&& result, std::optional<FlightSession>& session, ReplayClock& clock,
                   const std::string& source);
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

@@ -13,8 +13,9 @@
 #include "gyropanel/model/flight_settings.hpp"
 #include "gyropanel/model/real_instruments.hpp"
 #include "gyropanel/model/trajectory.hpp"
+#include "gyropanel/session/app_namespace.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 
 inline constexpr const char* kBuiltinFlight = "flights/flight1.csv";
 
@@ -73,4 +74,4 @@ struct FrameRange {
 };
 std::optional<FrameRange> parse_frames(std::string_view text);
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

@@ -3,7 +3,9 @@
 #include <string>
 #include <vector>
 
-namespace gyropanel::app {
+#include "gyropanel/session/app_namespace.hpp"
+
+namespace gyropanel::session {
 
 struct Completion {
   std::string completed;                // the text extended by the longest common prefix
@@ -14,4 +16,4 @@ struct Completion {
 // and *.csv files are offered; "~/" means $HOME.
 Completion complete_path(const std::string& typed);
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

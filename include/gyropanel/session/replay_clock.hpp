@@ -4,7 +4,9 @@
 #include <array>
 #include <vector>
 
-namespace gyropanel::app {
+#include "gyropanel/session/app_namespace.hpp"
+
+namespace gyropanel::session {
 
 class ReplayClock {
  public:
@@ -53,4 +55,4 @@ class ReplayClock {
 // "1x", "0.25x", "64x", "max".
 const char* speed_label(double speed, bool max_mode);
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

@@ -6,7 +6,9 @@
 #include <string_view>
 #include <vector>
 
-namespace gyropanel::app {
+#include "gyropanel/session/app_namespace.hpp"
+
+namespace gyropanel::session {
 
 struct Settings {
   int window_width = 1280;
@@ -38,4 +40,4 @@ bool save_settings(const std::string& path, const Settings& s, std::string* erro
 // Puts path (made absolute) first in the recent list, without duplicates, at most kMaxRecentFiles.
 void add_recent_file(Settings& s, const std::string& path);
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

@@ -16,12 +16,13 @@
 #include "gyropanel/session/replay_clock.hpp"
 #include "gyropanel/session/settings.hpp"
 #include "gyropanel/window/keys.hpp"
+#include "gyropanel/window/layer_names.hpp"
 #include "gyropanel/window/pane_states.hpp"
 
 struct SDL_Window;
 struct SDL_Renderer;
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 
 // The SDL window and what paints into it.
 struct Display {
@@ -195,4 +196,4 @@ struct Cockpit {
   void draw_ui();
 };
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

@@ -11,7 +11,7 @@
 
 #include "gyropanel/window/cockpit.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 
 // What the frame loop carries from one frame to the next.
 struct FrameLoop {
@@ -63,4 +63,4 @@ void run_frame(Cockpit& app, FrameLoop& loop);
 // Saves the settings (window size, layout, units, replay) and shuts ImGui and SDL down.
 void close_window(Cockpit& app, FrameLoop& loop);
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

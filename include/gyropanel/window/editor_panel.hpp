@@ -6,7 +6,7 @@
 #include "gyropanel/render/analysis_views.hpp"
 #include "gyropanel/window/cockpit.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 
 // Draws the pane into the rectangle [min, max] of the main viewport.
 void draw_side_pane(Cockpit& app, ImVec2 min, ImVec2 max);
@@ -23,4 +23,4 @@ void export_dialog(Cockpit& app);
 // A recorded track by its extension (.gpx, .igc, .kml, .acmi): a .csv is a maneuver table.
 bool is_track_file(const std::string& path);
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

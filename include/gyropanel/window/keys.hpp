@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 
 enum class Action {
   None, TogglePlay, StepBack, StepForward, Back10s, Forward10s, Home, End, Faster, Slower,
@@ -32,4 +32,4 @@ struct ShortcutHelp {
 };
 const std::vector<ShortcutHelp>& shortcut_help();
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

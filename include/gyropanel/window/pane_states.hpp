@@ -12,8 +12,9 @@
 #include "gyropanel/document/table_document.hpp"
 #include "gyropanel/render/analysis_views.hpp"
 #include "gyropanel/session/convergence_job.hpp"
+#include "gyropanel/window/layer_names.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 
 // What the table widget keeps between frames.
 struct TablePanelState {
@@ -69,4 +70,4 @@ struct AnalysisPaneState {
   std::string recorded_note;                     // why a track setting draws no dots
 };
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window
