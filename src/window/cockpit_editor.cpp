@@ -128,7 +128,13 @@ void Replay::adopt(SimResult&& r, const std::string& flight_name) {
 
 void Cockpit::update_editor() {
   editor_pane.editor->tick(std::chrono::steady_clock::now());
-  if (std::optional<SimResult> r = editor_pane.editor->take_result()) replay.adopt(std::move(*r), editor_pane.editor->name());
+  if (std::optional<SimResult> r = editor_pane.editor->take_result()) {
+    const RealInstruments* before = replay.session ? replay.session->instruments.get() : nullptr;
+    const bool same_table = r->tag == EditorSession::kEdit;
+    replay.adopt(std::move(*r), editor_pane.editor->name());
+    if (replay.session && replay.session->instruments.get() != before) instruments_replaced(same_table);
+  }
+  update_instruments();
   if (editor_pane.editor->take_reloaded()) editor_pane.set_status(editor_pane.editor->name() + " was changed on disk: reloaded");
   display.set_title(editor_pane.editor->window_title());
 }

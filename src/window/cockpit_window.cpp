@@ -246,7 +246,10 @@ void handle_event(Cockpit& app, FrameLoop& loop, const SDL_Event& e) {
   }
 }
 
-void run_frame(Cockpit& app, FrameLoop& loop) {
+namespace {
+
+// The releases held back from the last frame, then every event waiting.
+void poll_events(Cockpit& app, FrameLoop& loop) {
   loop.motion_this_frame = false;
   std::vector<SDL_Event> releases;
   releases.swap(loop.deferred_releases);
@@ -263,6 +266,29 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
     handle_event(app, loop, e);
     if (e.type == SDL_DROPFILE) SDL_free(e.drop.file);
   }
+}
+
+// The frame's own time (events, update, drawing; not the pacing), kept in the loop.
+void time_frame(FrameLoop& loop, Uint64 started) {
+  loop.frame_ms = double(SDL_GetPerformanceCounter() - started) * 1000.0 / loop.freq;
+  loop.worst_frame_ms = std::max(loop.worst_frame_ms, loop.frame_ms);
+}
+
+// At 60 frames per second (a no-op when vsync already holds us back).
+void pace(const Cockpit& app, FrameLoop& loop) {
+  if (app.replay.clock.as_fast_as_possible()) return;
+  constexpr double kFramePeriod = 1.0 / 60.0;
+  loop.next_frame += kFramePeriod;
+  const double t = double(SDL_GetPerformanceCounter()) / loop.freq;
+  if (loop.next_frame > t) SDL_Delay(Uint32((loop.next_frame - t) * 1000.0));
+  else if (t - loop.next_frame > kFramePeriod) loop.next_frame = t;  // behind: don't try to catch up
+}
+
+}  // namespace
+
+void run_frame(Cockpit& app, FrameLoop& loop) {
+  const Uint64 started = SDL_GetPerformanceCounter();
+  poll_events(app, loop);
   const Uint64 now = SDL_GetPerformanceCounter();
   const double dt = double(now - loop.last) / loop.freq;
   loop.last = now;
@@ -270,6 +296,7 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
   app.replay.clock.advance(dt);
   if (app.quit) return;
   if (loop.minimized || (SDL_GetWindowFlags(app.display.window) & SDL_WINDOW_MINIMIZED)) {
+    time_frame(loop, started);
     SDL_WaitEventTimeout(nullptr, 100);  // nothing to draw: sleep until something happens
     return;
   }
@@ -305,8 +332,11 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
   ImGui::NewFrame();
   app.draw_ui();
   app.dialogs.key_escape = app.dialogs.key_enter = false;
-  app.display.painter->paint(ImGui::GetBackgroundDrawList(), layout, gauges::panel_data_at(*app.replay.session->instruments, app.replay.clock.time()),
-                     app.prefs.units, &app.replay.session->profile());
+  // The editor's profile, not the trajectory's copy of it: the faces are cached by the
+  // profile's address, and a new trajectory (every edit, a failure) would draw them all again.
+  app.display.painter->paint(ImGui::GetBackgroundDrawList(), layout,
+                             gauges::panel_data_at(*app.replay.session->instruments, app.replay.clock.time()),
+                             app.prefs.units, &app.editor_pane.editor->profile());
   ImGui::Render();
   const ImU32 bg = gauges::colour::kPanel;
   SDL_SetRenderDrawColor(app.display.renderer, bg & 0xFF, (bg >> 8) & 0xFF, (bg >> 16) & 0xFF, 255);
@@ -316,14 +346,8 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
   if (++loop.frames == 1 && loop.trace_startup)
     std::fprintf(stderr, "gyropanel: first frame after %.1f ms (renderer %s%s)\n", ms_since_start(),
                  loop.renderer_name.c_str(), loop.vsync ? ", vsync" : "");
-  // Pace at 60 frames per second (a no-op when vsync already holds us back).
-  if (!app.replay.clock.as_fast_as_possible()) {
-    constexpr double kFramePeriod = 1.0 / 60.0;
-    loop.next_frame += kFramePeriod;
-    const double t = double(SDL_GetPerformanceCounter()) / loop.freq;
-    if (loop.next_frame > t) SDL_Delay(Uint32((loop.next_frame - t) * 1000.0));
-    else if (t - loop.next_frame > kFramePeriod) loop.next_frame = t;  // behind: don't try to catch up
-  }
+  time_frame(loop, started);
+  pace(app, loop);
 }
 
 void close_window(Cockpit& app, FrameLoop& loop) {

@@ -4,12 +4,18 @@
 // "Fail vacuum now" writes a `#! fail` line into the table that undo takes out again.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <optional>
+#include <fstream>
 #include <string>
+#include <thread>
+#include <vector>
 
+#include "gyropanel/session/flight_session.hpp"
 #include "gyropanel/window/cockpit_window.hpp"
 #include "support/temp_dir.hpp"
 #include "support/scoped_env.hpp"
@@ -23,14 +29,16 @@ class CockpitKnobs : public testing::Test {
  protected:
   static constexpr double kAt = 600.04;  // mid-flight, between two tenths of a second
 
-  void SetUp() override {
+  void SetUp() override { open_at("", kAt); }
+  // Opens `flight` ("": the built-in flight 1) with the real instruments, paused at t_s.
+  void open_at(const std::string& flight, double t_s) {
     app_.prefs.settings_file = (tmp_.path() / "config" / "settings.toml").string();
     app_.replay.sim.steps_per_maneuver = 200;
-    ASSERT_EQ(load_first_flight(app_, ""), 0);  // the built-in flight 1, real instruments
+    ASSERT_EQ(load_first_flight(app_, flight), 0);
     ASSERT_EQ(open_window(app_, loop_), 0) << SDL_GetError();
     frames(2);
     app_.replay.clock.pause();
-    app_.replay.clock.seek(kAt);
+    app_.replay.clock.seek(t_s);
     frames(1);
   }
   void TearDown() override {
@@ -38,12 +46,16 @@ class CockpitKnobs : public testing::Test {
     app_.editor_pane.editor.reset();
   }
 
+  void frame() {
+    run_frame(app_, loop_);
+    frame_ms_.push_back(loop_.frame_ms);
+  }
   void frames(int n) {
-    for (int i = 0; i < n; ++i) run_frame(app_, loop_);
+    for (int i = 0; i < n; ++i) frame();
   }
   bool frames_until(const std::function<bool()>& done, int limit = 600) {
     for (int i = 0; i < limit; ++i) {
-      run_frame(app_, loop_);
+      frame();
       if (done()) return true;
     }
     return false;
@@ -77,9 +89,23 @@ class CockpitKnobs : public testing::Test {
     ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
     frames(1);
   }
+  // Frames until the instruments recomputed after the knobs are on the panel.
+  void settle() {
+    while (app_.replay.recompute.pending() || !app_.replay.heading_turns.empty()) {
+      if (app_.replay.recompute.pending()) ASSERT_TRUE(app_.replay.recompute.wait(std::chrono::minutes(1)));
+      frames(1);
+    }
+  }
+  // The panel once the knobs' recompute has arrived.
   gauges::PanelStatus status() { return panel().status; }
-  gauges::PanelData panel() { return gauges::panel_data_at(*app_.replay.session->instruments, app_.replay.clock.time()); }
-  RealReadings readings(double t_s) { return app_.replay.session->instruments->readings_at(t_s); }
+  gauges::PanelData panel() {
+    settle();
+    return gauges::panel_data_at(*app_.replay.session->instruments, app_.replay.clock.time());
+  }
+  RealReadings readings(double t_s) {
+    settle();
+    return app_.replay.session->instruments->readings_at(t_s);
+  }
 
   ScopedEnv driver_{"SDL_VIDEODRIVER", "dummy"};
   ScopedEnv scale_{"GYROPANEL_UI_SCALE", "1"};
@@ -88,6 +114,7 @@ class CockpitKnobs : public testing::Test {
   test::TempDir tmp_{"knobs"};
   Cockpit app_;
   FrameLoop loop_;
+  std::vector<double> frame_ms_;  // the window's frame timer, frame by frame
 };
 
 TEST_F(CockpitKnobs, TheWheelOverTheAltimeterTurnsItsKollsmanKnobAndTheKeysToo) {
@@ -185,6 +212,114 @@ TEST_F(CockpitKnobs, TheFlightSettingsTabShowsTheTablesFailures) {
   ASSERT_EQ(f.size(), 1u);
   EXPECT_EQ(f[0].kind, FailureKind::Static);
   EXPECT_DOUBLE_EQ(f[0].from_s, 600.0);
+}
+
+TEST_F(CockpitKnobs, AKnobLeavesThePanelsInstrumentsAsTheyAreUntilTheWorkerHasRecomputedThem) {
+  const auto before = app_.replay.session->instruments;
+  app_.turn_kollsman(2);  // no frame yet: whatever the UI thread did, it did here
+  EXPECT_TRUE(app_.replay.recompute.pending());
+  EXPECT_EQ(app_.replay.session->instruments, before);
+  EXPECT_TRUE(before->pilot_actions().empty());  // not stepped again on this thread
+  settle();
+  EXPECT_NE(app_.replay.session->instruments, before);
+  EXPECT_EQ(app_.replay.session->instruments->pilot_actions().size(), 1u);
+  EXPECT_NE(app_.replay.instruments_stepped_on, std::thread::id());
+  EXPECT_NE(app_.replay.instruments_stepped_on, std::this_thread::get_id());
+}
+
+TEST_F(CockpitKnobs, QuickTurnsBeforeTheRecomputeArrivesCountEveryNotch) {
+  const double before_hpa = std::round(status().kollsman_hpa);
+  const bool caged = status().ai_caged;
+  for (int i = 0; i < 5; ++i) app_.turn_kollsman(1);  // within one frame
+  app_.toggle_attitude_cage();
+  app_.toggle_attitude_cage();
+  app_.toggle_attitude_cage();
+  EXPECT_DOUBLE_EQ(status().kollsman_hpa, before_hpa + 5);
+  EXPECT_EQ(status().ai_caged, !caged);
+  EXPECT_EQ(app_.editor_pane.status, "Attitude indicator caged");
+}
+
+TEST_F(CockpitKnobs, QuickHeadingTurnsGiveTheSameActionsAsTurnsOneAtATime) {
+  // What turning one notch at a time, each on the instruments of the last, gives.
+  RealInstruments one_at_a_time = *app_.replay.session->instruments;
+  std::vector<PilotAction> expected;
+  for (int i = 0; i < 3; ++i) {
+    const double deg = std::fmod(one_at_a_time.readings_at(kAt).heading_ind_deg + 1 + 360.0, 360.0);
+    expected = {{kAt, PilotAction::Kind::SetHeadingIndicator, deg}};
+    one_at_a_time.set_pilot_actions(expected);
+  }
+  app_.turn_kollsman(1);  // a recompute on its way: the heading turns wait for it
+  for (int i = 0; i < 3; ++i) app_.turn_heading_indicator(1);
+  EXPECT_EQ(app_.replay.heading_turns.size(), 3u);
+  settle();
+  const std::vector<PilotAction>& got = app_.replay.session->instruments->pilot_actions();
+  ASSERT_EQ(got.size(), 2u);
+  const PilotAction& heading = got[0].kind == PilotAction::Kind::SetHeadingIndicator ? got[0] : got[1];
+  EXPECT_EQ(heading.value, expected[0].value);  // bit for bit
+  EXPECT_EQ(readings(kAt + 60.0).heading_ind_deg, one_at_a_time.readings_at(kAt + 60.0).heading_ind_deg);
+}
+
+TEST_F(CockpitKnobs, AKnobTurnedWhileAnEditSimulatesStaysOnTheEditedFlight) {
+  const double before_hpa = std::round(status().kollsman_hpa);
+  const auto old = app_.replay.session->trajectory;
+  ASSERT_TRUE(app_.editor_pane.editor->set_cell(1, 1, "110"));  // simulated without the knob
+  app_.turn_kollsman(4);
+  ASSERT_TRUE(frames_until([&] { return app_.replay.session->trajectory != old; }));
+  EXPECT_DOUBLE_EQ(status().kollsman_hpa, before_hpa + 4);
+}
+
+// A 10-hour flight: after a knob the real instruments step again from its time to the end
+// (about a third of a second from mid-flight), which once froze the window for every notch.
+class CockpitKnobsOnATenHourFlight : public CockpitKnobs {
+ protected:
+  static constexpr double kMidFlight = 5.0 * 3600.0 + 0.04;
+
+  void SetUp() override {
+    const std::string path = (tmp_.path() / "ten_hours.csv").string();
+    std::ofstream table(path);
+    table << "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0,0\n1,150,300,20,5\n";
+    for (int m = 2; m <= 11; ++m) table << m << ",160,0," << m * 30 << "," << (m == 11 ? 55 : 60) << "\n";
+    table.close();
+    open_at(path, kMidFlight);
+  }
+};
+
+TEST_F(CockpitKnobsOnATenHourFlight, KnobsKeysAndAFailureLeaveTheRecomputeToTheWorker) {
+  ASSERT_NEAR(app_.replay.session->duration_s(), 10.0 * 3600.0, 1.0);
+  const auto first = app_.replay.session->instruments;
+  loop_.worst_frame_ms = 0.0;
+  frame_ms_.clear();
+  wheel_over(gauges::InstrumentId::Altimeter, 1);
+  EXPECT_EQ(app_.replay.session->instruments, first);  // the notch's frame showed the old ones
+  for (int i = 0; i < 19; ++i) wheel_over(gauges::InstrumentId::Altimeter, 1);  // a quick spin
+  key(SDLK_c);
+  key(SDLK_h);
+  wheel_over(gauges::InstrumentId::HeadingIndicator, 3);
+  settle();
+  EXPECT_NE(app_.replay.instruments_stepped_on, std::this_thread::get_id());
+  const auto old = app_.replay.session->trajectory;
+  app_.fail_now(FailureKind::Vacuum);
+  ASSERT_TRUE(frames_until([&] { return app_.replay.session->trajectory != old; }, 100000));
+  settle();
+  std::vector<double> sorted = frame_ms_;
+  std::sort(sorted.begin(), sorted.end());
+  std::printf("[ measured ] 10-hour flight, 20 notches, cage, H, 3 heading notches, a failure: %zu frames, "
+              "median %.1f ms, worst %.1f ms\n", sorted.size(), sorted[sorted.size() / 2], loop_.worst_frame_ms);
+
+  // What the panel shows is what instruments built at once with the same actions show.
+  const session::FlightSession& s = *app_.replay.session;
+  EXPECT_EQ(s.instruments->pilot_actions().size(), 3u);
+  const auto direct = session::make_instruments(s.trajectory, app_.editor_pane.editor->instrument_setup());
+  for (double t : {kMidFlight - 100.0, kMidFlight, kMidFlight + 0.5, kMidFlight + 3600.0, 36000.0}) {
+    const RealReadings a = s.instruments->readings_at(t), b = direct->evaluate_at(t);
+    EXPECT_EQ(a.kollsman_hpa, b.kollsman_hpa) << t;
+    EXPECT_EQ(a.altimeter_ft, b.altimeter_ft) << t;
+    EXPECT_EQ(a.heading_ind_deg, b.heading_ind_deg) << t;
+    EXPECT_EQ(a.ai_roll_deg, b.ai_roll_deg) << t;
+    EXPECT_EQ(a.ai_caged, b.ai_caged) << t;
+  }
+  EXPECT_DOUBLE_EQ(s.instruments->readings_at(kMidFlight).kollsman_hpa,
+                   std::round(first->readings_at(kMidFlight).kollsman_hpa) + 20);
 }
 
 }  // namespace

@@ -6,12 +6,14 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "gyropanel/model/kinematics.hpp"
 #include "gyropanel/render/panel_painter.hpp"
 #include "gyropanel/session/editor_session.hpp"
 #include "gyropanel/session/flight_session.hpp"
+#include "gyropanel/session/instrument_recompute.hpp"
 #include "gyropanel/session/path_completion.hpp"
 #include "gyropanel/session/replay_clock.hpp"
 #include "gyropanel/session/settings.hpp"
@@ -54,9 +56,22 @@ struct Replay {
   InstrumentSetup instruments;  // --instruments and the environment options, for every table opened
   std::optional<FlightSession> session;  // what the panel flies: the last valid table
   ReplayClock clock;
+  // After a knob the real instruments are recomputed off the UI thread; the panel shows the
+  // instruments it has until the new ones are ready (cockpit_knobs.cpp).
+  session::InstrumentRecompute recompute;
+  // Heading indicator knob turns that read the dial while a recompute was on its way: each is
+  // resolved against the instruments it brings, in order, as a synchronous turn would be.
+  struct HeadingTurn {
+    double t_s = 0.0;
+    int notches = 0;  // 0: set to the compass (H)
+  };
+  std::vector<HeadingTurn> heading_turns;
+  std::thread::id instruments_stepped_on;  // the thread that recomputed the panel's instruments last
 
   // Swaps in a new trajectory from the background simulation; a new table plays from 0.
   void adopt(SimResult&& r, const std::string& flight_name);
+  // The pilot's actions as the pilot has left them: those being recomputed, else the panel's.
+  const std::vector<PilotAction>& pilot_actions() const;
 };
 
 // The table editor in the side pane.
@@ -169,6 +184,11 @@ struct Cockpit {
   void redo();
   // Every frame before drawing: recovery file, the watch, new trajectories, the title.
   void update_editor();
+  // Every frame: the instruments recomputed after a knob onto the panel once they are ready.
+  void update_instruments();
+  // A simulation put new instruments on the panel: a recompute for the old ones is dropped,
+  // and the knobs of an edited table carry over.
+  void instruments_replaced(bool same_table);
   void apply(KeyAction a);
   // The pilot's knobs and the instructor's failures, at the replay's time (cockpit_knobs.cpp).
   // A knob is a PilotAction for the live instruments and every later simulation.

@@ -25,6 +25,10 @@ struct FrameLoop {
   std::string renderer_name;
   int last_w = 0, last_h = 0;  // the renderer's output size the faces were drawn for
   long long frames = 0;  // drawn so far (0: the first is still to come)
+  // The frame timer: the last frame's own time (events, update, drawing, not the wait for the
+  // next one), and the longest since the window opened.
+  double frame_ms = 0.0;
+  double worst_frame_ms = 0.0;
   // The pointer as the motion events give it. ImGui's SDL backend reads SDL's global mouse
   // state, which SDL 2.26 on X11 refreshes from XInput2 raw events only: pointer motion
   // injected with XTest (VNC, xdotool) is not seen until the next button press, so a click
