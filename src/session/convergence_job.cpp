@@ -114,4 +114,17 @@ void ConvergenceJob::publish(bool final) {
   version_.fetch_add(1, std::memory_order_release);
 }
 
+bool FlightConvergence::stale(const std::shared_ptr<const Trajectory>& trajectory, Integrator integrator) const {
+  return studied_.lock() != trajectory || integrator_ != int(integrator);
+}
+
+void FlightConvergence::follow(const std::shared_ptr<const Trajectory>& trajectory, bool preview,
+                               Integrator integrator, const StepsFor& steps_for) {
+  if (!trajectory || preview || !stale(trajectory, integrator)) return;
+  job_.start(trajectory->plan(), integrator, steps_for(trajectory->plan(), integrator), 1);
+  studied_ = trajectory;
+  integrator_ = int(integrator);
+  ++starts_;
+}
+
 }  // namespace gyropanel::session

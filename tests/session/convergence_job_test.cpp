@@ -6,6 +6,7 @@
 #include <cmath>
 #include <thread>
 
+#include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/session/convergence_job.hpp"
 #include "support/plan_builders.hpp"
 
@@ -113,7 +114,7 @@ TEST(ConvergenceJob, CancelStopsAfterTheCurrentRun) {
   for (const ConvergenceRow& r : snap->rows) EXPECT_EQ(r.result.position.x, want.position.x);
 }
 
-TEST(ConvergenceJob, RestartAndDestroyWhileRunning) {
+TEST(ConvergenceJob, CanBeRestartedAndDestroyedWhileRunning) {
   const FlightPlan plan = test::bundled_flight("flight2.csv");
   {
     ConvergenceJob job;
@@ -128,6 +129,46 @@ TEST(ConvergenceJob, RestartAndDestroyWhileRunning) {
   EXPECT_FALSE(idle.snapshot());
   idle.cancel();
   idle.wait();  // nothing to wait for
+}
+
+std::vector<int> few_steps(const FlightPlan&, Integrator) { return {1, 2, 4, 8}; }
+
+std::shared_ptr<const Trajectory> flight1_trajectory() {
+  return std::make_shared<const Trajectory>(test::bundled_flight("flight1.csv"), default_aircraft_profile(),
+                                            SimOptions{10});
+}
+
+TEST(FlightConvergence, StartsOnceForAFlightAndSchemeAndAgainWhenEitherChanges) {
+  FlightConvergence study;
+  const auto flight = flight1_trajectory();
+  study.follow(flight, false, Integrator::Euler, few_steps);
+  study.follow(flight, false, Integrator::Euler, few_steps);  // the next frame
+  EXPECT_EQ(study.starts(), 1u);
+  study.wait();
+  EXPECT_EQ(study.poll().state, ConvergenceJob::State::Done);
+  EXPECT_EQ(study.snapshot()->rows.size(), 4u);
+  study.follow(flight, false, Integrator::Rk4, few_steps);
+  EXPECT_EQ(study.starts(), 2u);
+  EXPECT_EQ(study.snapshot()->integrator, Integrator::Rk4);
+  const auto edited = flight1_trajectory();  // an edit: a new trajectory
+  EXPECT_TRUE(study.stale(edited, Integrator::Rk4));
+  study.follow(edited, false, Integrator::Rk4, few_steps);
+  EXPECT_EQ(study.starts(), 3u);
+  EXPECT_FALSE(study.stale(edited, Integrator::Rk4));
+}
+
+TEST(FlightConvergence, LeavesACoarsePreviewAloneAndRunsAgainWhenAsked) {
+  FlightConvergence study;
+  const auto flight = flight1_trajectory();
+  study.follow(flight, false, Integrator::Euler, few_steps);
+  study.wait();
+  const auto preview = flight1_trajectory();
+  study.follow(preview, true, Integrator::Euler, few_steps);
+  EXPECT_EQ(study.starts(), 1u);  // the full trajectory follows: the last study stays on show
+  EXPECT_EQ(study.snapshot()->rows.size(), 4u);
+  study.run_again();
+  study.follow(flight, false, Integrator::Euler, few_steps);
+  EXPECT_EQ(study.starts(), 2u);
 }
 
 }  // namespace

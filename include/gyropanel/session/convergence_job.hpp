@@ -4,12 +4,14 @@
 // the rows finished so far. The finished study equals gyropanel::run_convergence's.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <vector>
 
 #include "gyropanel/model/convergence.hpp"
 #include "gyropanel/model/flight_plan.hpp"
+#include "gyropanel/model/trajectory.hpp"
 #include "gyropanel/session/background_worker.hpp"
 #include "gyropanel/session/app_namespace.hpp"
 
@@ -61,6 +63,34 @@ class ConvergenceJob {
   std::shared_ptr<const ConvergenceStudy> snapshot_;
   std::int64_t last_publish_ns_ = 0;
   BackgroundWorker worker_;          // last: its thread stops before the rest goes
+};
+
+// The convergence study of the flight on show, for a view that follows the replay: its
+// lifecycle lives here, not in the drawing code. follow() starts the study for a trajectory
+// and scheme it has not studied (cancelling the one running), leaves a coarse preview alone
+// (the full trajectory follows), and keeps the last study on show until a new one has rows.
+class FlightConvergence {
+ public:
+  using StepsFor = std::function<std::vector<int>(const FlightPlan&, Integrator)>;
+
+  // Every frame the study is shown: a new trajectory or scheme starts it again.
+  void follow(const std::shared_ptr<const Trajectory>& trajectory, bool preview, Integrator integrator,
+              const StepsFor& steps_for);
+  // The study is out of date for this trajectory and scheme (follow() would start it).
+  bool stale(const std::shared_ptr<const Trajectory>& trajectory, Integrator integrator) const;
+  void cancel() { job_.cancel(); }
+  // Forgets the study: the next follow() starts it again.
+  void run_again() { studied_.reset(); }
+  void wait() { job_.wait(); }
+  ConvergenceProgress poll() const { return job_.poll(); }
+  std::shared_ptr<const ConvergenceStudy> snapshot() const { return job_.snapshot(); }
+  std::uint64_t starts() const { return starts_; }
+
+ private:
+  ConvergenceJob job_;
+  std::weak_ptr<const Trajectory> studied_;  // the trajectory the job was started for
+  int integrator_ = -1;                      // as Integrator, -1 before the first start
+  std::uint64_t starts_ = 0;
 };
 
 }  // namespace gyropanel::session

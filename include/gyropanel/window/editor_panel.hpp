@@ -1,5 +1,6 @@
 #pragma once
-// The side pane right of the panel: the table editor (tab "Table") over EditorSession, and the
+// The side pane right of the panel, one file per tab: the table editor (table_tab.cpp), the
+// flight settings (settings_panel.cpp), the analysis views (analysis_tabs.cpp); and the
 // editor's dialogs (unsaved changes, Save As, recovery, a file changed on disk).
 #include <imgui.h>
 
@@ -12,6 +13,8 @@ namespace gyropanel::window {
 void draw_side_pane(Cockpit& app, ImVec2 min, ImVec2 max);
 // The splitter on the pane's left edge: dragging it changes the pane's width.
 void draw_pane_splitter(Cockpit& app, ImVec2 min, ImVec2 max);
+// The tab "Table": the maneuver-table editor over the EditorSession.
+void draw_table_tab(Cockpit& app);
 // The tab "Flight settings": the table's `#!` settings, edited through the EditorSession.
 void draw_settings_tab(Cockpit& app);
 // A tab of analysis views (Path, Speed, Displacement, Convergence) for the flight flown.

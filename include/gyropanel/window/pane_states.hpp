@@ -59,9 +59,7 @@ struct AnalysisPaneState {
   views::PathViewState path;
   bool path_3d_only = false;
   // The convergence study runs in the background for the flight being shown.
-  ConvergenceJob job;
-  std::weak_ptr<const Trajectory> job_for;  // the trajectory the job was started for
-  int job_integrator = -1;              // as Integrator, -1 before the first start
+  session::FlightConvergence study;
   views::ConvergenceViewState convergence;
   int integrator = -1;                  // the scheme chosen in the tab; -1: the app's --integrator
   // The imported track's fixes on the Path tab, read when the track or the origin changes.
