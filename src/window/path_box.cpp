@@ -22,8 +22,11 @@ int complete_callback(ImGuiInputTextCallbackData* data) {
 bool path_box(std::string& path, Completion& completion, std::size_t max_listed) {
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 36.0f);
+  // Selected whole each time the box takes the keyboard, as the table's cells are: the text
+  // left from the last time is replaced by typing, not added to.
   const bool enter = ImGui::InputText("##path", &path,
-                                      ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackCompletion,
+                                      ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackCompletion |
+                                          ImGuiInputTextFlags_AutoSelectAll,
                                       complete_callback, &completion);
   if (completion.candidates.size() > 1) {
     ImGui::TextDisabled("%zu matches:", completion.candidates.size());

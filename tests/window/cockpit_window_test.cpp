@@ -301,6 +301,32 @@ TEST_F(CockpitWindow, ExportWritesTheFlightAsReplayedInTheFormatOfTheExtension) 
   EXPECT_FALSE(app_.dialogs.export_box.error.empty());
 }
 
+TEST_F(CockpitWindow, TheOpenBoxHoldsLastTimesTextSelectedSoTypingReplacesIt) {
+  open();
+  frames(2);
+  for (const char* name : {"flight2.csv", "flight1.csv"}) {
+    key(SDLK_o, KMOD_LCTRL);
+    ASSERT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
+    type(path(name));
+    EXPECT_EQ(app_.dialogs.open.path, path(name));
+    key(SDLK_RETURN);
+    ASSERT_TRUE(frames_until([&] { return flying(name); }));
+  }
+}
+
+TEST_F(CockpitWindow, TheSaveAsBoxHoldsLastTimesTextSelectedSoTypingReplacesIt) {
+  open();
+  frames(2);
+  for (const char* typed : {"first.csv", "second.csv"}) {
+    key(SDLK_s, KMOD_LCTRL | KMOD_LSHIFT);
+    ASSERT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
+    type(typed);
+    EXPECT_EQ(app_.dialogs.save_as.path, typed);
+    key(SDLK_ESCAPE);
+    ASSERT_FALSE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
+  }
+}
+
 TEST_F(CockpitWindow, TheOpenBoxCompletesWithTabAndOpensWithEnter) {
   open();
   frames(2);
