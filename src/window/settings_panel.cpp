@@ -4,6 +4,8 @@
 // edit, not four; the edit goes through EditorSession like a cell's (undo, recovery, the mark
 // of unsaved changes, a new simulation). Values out of range are written all the same: the
 // table's validation reports them at FILE:LINE:COL like any cell's problem.
+#include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cfloat>
 #include <cmath>
@@ -11,6 +13,7 @@
 #include <cstdlib>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include <imgui.h>
@@ -24,6 +27,11 @@ namespace gyropanel::window {
 namespace {
 
 const ImVec4 kErrorText(1.0f, 0.42f, 0.38f, 1.0f);
+const ImVec4 kWarnText(1.0f, 0.8f, 0.3f, 1.0f);
+// As the table's bad cells.
+constexpr ImU32 kBadBox = IM_COL32(140, 32, 32, 255);
+constexpr ImU32 kBadBoxHovered = IM_COL32(170, 45, 45, 255);
+constexpr ImU32 kWarnBox = IM_COL32(120, 95, 20, 255);
 
 constexpr SettingKey kTextKeys[] = {
     SettingKey::OriginLat, SettingKey::OriginLon, SettingKey::FieldElevation, SettingKey::StartTime,
@@ -41,6 +49,11 @@ std::optional<double> read_number(const std::string& text) {
   return v;
 }
 
+bool fail(std::string* error, const char* why) {
+  *error = why;
+  return false;
+}
+
 // Puts the box's text into `s`; false (and *error) when it is no value for the key. An empty
 // box removes the setting: the flight then uses the default.
 bool apply_text(FlightSettings& s, SettingKey key, const std::string& text, std::string* error) {
@@ -53,11 +66,11 @@ bool apply_text(FlightSettings& s, SettingKey key, const std::string& text, std:
   if (key == SettingKey::StartTime) {
     if (text.empty()) s.start_time_unix_ms.reset();
     else if (const auto t = parse_utc_iso(text)) s.start_time_unix_ms = *t;
-    else return *error = "not a UTC time like 2026-05-01T09:30:00Z", false;
+    else return fail(error, "not a UTC time like 2026-05-01T09:30:00Z");
     return true;
   }
   const std::optional<double> v = read_number(text);
-  if (!text.empty() && !v) return *error = "not a number", false;
+  if (!text.empty() && !v) return fail(error, "not a number");
   switch (key) {
     case SettingKey::OriginLat: env.origin_lat_deg = v.value_or(defaults.origin_lat_deg); break;
     case SettingKey::OriginLon: env.origin_lon_deg = v.value_or(defaults.origin_lon_deg); break;
@@ -72,6 +85,24 @@ bool apply_text(FlightSettings& s, SettingKey key, const std::string& text, std:
   return true;
 }
 
+// The box's text read when it loses the keyboard: a new setting, or why it is none.
+void read_box(Cockpit& app, const FlightSettings& settings, SettingKey key, const std::string& shown,
+              std::optional<std::string>& typing) {
+  SettingsPanelState& ui = app.editor_pane.settings_ui;
+  const int k = int(key);
+  const std::string typed = *std::exchange(typing, std::nullopt);
+  if (typed == shown) return;  // nothing typed: the line stays as written
+  FlightSettings changed = settings;
+  std::string why;
+  if (!apply_text(changed, key, typed, &why)) {
+    ui.error_key = k;
+    ui.error = why + ": \"" + typed + "\"";
+    return;
+  }
+  if (ui.error_key == k) ui.error_key = -1;
+  app.editor_pane.editor->set_settings(changed);
+}
+
 void setting_box(Cockpit& app, const FlightSettings& settings, SettingKey key) {
   SettingsPanelState& ui = app.editor_pane.settings_ui;
   const int k = int(key);
@@ -79,28 +110,26 @@ void setting_box(Cockpit& app, const FlightSettings& settings, SettingKey key) {
   std::string shown = values.empty() ? std::string() : values.front();
   std::optional<std::string>& typing = ui.typing[std::size_t(k)];
   std::string& text = typing ? *typing : shown;
+  // Marked as a bad cell is: the text typed could not be read, or the table's check finds
+  // the value written wrong (out of range).
+  const std::optional<SettingProblem> problem = setting_problem(*app.editor_pane.editor, key);
+  const bool typed_wrong = ui.error_key == k;
+  const bool error = typed_wrong || (problem && problem->error);
   ImGui::PushID(k);
   ImGui::TextUnformatted(setting_key_name(key));
   ImGui::SameLine();
   ImGui::TextDisabled("%s", setting_key_help(key));
   ImGui::SetNextItemWidth(-FLT_MIN);
-  ImGui::InputTextWithHint("##v", "default", &text);
-  if (ImGui::IsItemActivated()) typing = shown;
-  if (ImGui::IsItemDeactivated() && typing) {
-    const std::string typed = *std::exchange(typing, std::nullopt);
-    FlightSettings changed = settings;
-    std::string why;
-    if (typed == shown) {
-      // nothing typed: the line stays as written
-    } else if (!apply_text(changed, key, typed, &why)) {
-      ui.error_key = k;
-      ui.error = why + ": \"" + typed + "\"";
-    } else {
-      if (ui.error_key == k) ui.error_key = -1;
-      app.editor_pane.editor->set_settings(changed);
-    }
+  if (typed_wrong || problem) {
+    ImGui::PushStyleColor(ImGuiCol_FrameBg, error ? kBadBox : kWarnBox);
+    ImGui::PushStyleColor(ImGuiCol_FrameBgHovered, kBadBoxHovered);
   }
+  ImGui::InputTextWithHint("##v", "default", &text);
+  if (typed_wrong || problem) ImGui::PopStyleColor(2);
+  if (ImGui::IsItemActivated()) typing = shown;
+  if (ImGui::IsItemDeactivated() && typing) read_box(app, settings, key, shown, typing);
   if (ui.error_key == k) ImGui::TextColored(kErrorText, "%s", ui.error.c_str());
+  else if (problem) ImGui::TextColored(problem->error ? kErrorText : kWarnText, "%s", problem->message.c_str());
   ImGui::PopID();
 }
 
@@ -145,18 +174,80 @@ int header_line(const TableDocument& doc) {
   return line;
 }
 
+// The file line of each setting's `#!` line above the header (0: not written there).
+std::array<int, kSettingKeyCount> setting_lines(const TableDocument& doc) {
+  std::array<int, kSettingKeyCount> lines{};
+  if (!doc.has_header()) return lines;
+  const std::string& leading = doc.header().leading;
+  int line = 1;
+  for (std::size_t at = 0; at < leading.size(); ++line) {
+    const std::size_t end = std::min(leading.find('\n', at), leading.size());
+    const std::string_view text(leading.data() + at, end - at);
+    at = end + 1;
+    if (!is_setting_line(text)) continue;
+    std::string_view body = text.substr(text.find("#!") + 2);
+    body = body.substr(0, body.find('='));
+    while (!body.empty() && (body.front() == ' ' || body.front() == '\t')) body.remove_prefix(1);
+    while (!body.empty() && (body.back() == ' ' || body.back() == '\t')) body.remove_suffix(1);
+    if (const std::optional<SettingKey> key = parse_setting_key(body); key && !lines[std::size_t(*key)])
+      lines[std::size_t(*key)] = line;
+  }
+  return lines;
+}
+
+// The setting written on `line`, or SettingKey::Fail when it is none of the boxes'.
+SettingKey setting_at(const std::array<int, kSettingKeyCount>& lines, int line) {
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    if (lines[k] == line && SettingKey(k) != SettingKey::Fail) return SettingKey(k);
+  return SettingKey::Fail;
+}
+
+// The problems with setting lines no box shows (a line that is no setting, a failure's time).
 void settings_problems(const EditorSession& ed) {
   const int header = header_line(ed.doc());
+  const std::array<int, kSettingKeyCount> boxes = setting_lines(ed.doc());
   for (const CellDiagnostic& d : ed.validation().diagnostics) {
     if (d.diagnostic.line <= 0 || d.diagnostic.line >= header) continue;
+    if (std::find(std::begin(kTextKeys), std::end(kTextKeys), setting_at(boxes, d.diagnostic.line)) !=
+        std::end(kTextKeys))
+      continue;  // under its box
+    Diagnostic shown = d.diagnostic;
+    shown.message = in_tab_words(shown.message);
     const bool error = d.diagnostic.severity == Severity::Error;
-    ImGui::PushStyleColor(ImGuiCol_Text, error ? kErrorText : ImVec4(1.0f, 0.8f, 0.3f, 1.0f));
-    ImGui::TextWrapped("%s", format_diagnostic(d.diagnostic).c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, error ? kErrorText : kWarnText);
+    ImGui::TextWrapped("%s", format_diagnostic(shown).c_str());
     ImGui::PopStyleColor();
   }
 }
 
 }  // namespace
+
+std::string in_tab_words(const std::string& message) {
+  // "(--kollsman, or kollsman_hpa in the file)": the tab has the boxes, not the options.
+  std::string out = message;
+  for (std::size_t open = out.find("(--"); open != std::string::npos; open = out.find("(--", open + 1)) {
+    const std::size_t or_at = out.find(", or ", open);
+    const std::size_t close = out.find(" in the file)", open);
+    if (or_at == std::string::npos || close == std::string::npos || or_at > close) continue;
+    out = out.substr(0, open) + "(the " + out.substr(or_at + 5, close - or_at - 5) + " box)" +
+          out.substr(close + std::string(" in the file)").size());
+  }
+  return out;
+}
+
+std::optional<SettingProblem> setting_problem(const EditorSession& ed, SettingKey key) {
+  const int line = setting_lines(ed.doc())[std::size_t(key)];
+  if (line == 0) return std::nullopt;
+  std::optional<SettingProblem> found;
+  for (const CellDiagnostic& d : ed.validation().diagnostics) {
+    if (d.diagnostic.line != line) continue;
+    if (!found) found.emplace();
+    if (!found->message.empty()) found->message += "\n";
+    found->message += std::string(setting_key_name(key)) + ": " + in_tab_words(d.diagnostic.message);
+    found->error = found->error || d.diagnostic.severity == Severity::Error;
+  }
+  return found;
+}
 
 void draw_settings_tab(Cockpit& app) {
   EditorSession& ed = *app.editor_pane.editor;

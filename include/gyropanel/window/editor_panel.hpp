@@ -2,6 +2,9 @@
 // The side pane right of the panel, one file per tab: the table editor (table_tab.cpp), the
 // flight settings (settings_panel.cpp), the analysis views (analysis_tabs.cpp); and the
 // editor's dialogs (unsaved changes, Save As, recovery, a file changed on disk).
+#include <optional>
+#include <string>
+
 #include <imgui.h>
 
 #include "gyropanel/render/analysis_views.hpp"
@@ -17,6 +20,16 @@ void draw_pane_splitter(Cockpit& app, ImVec2 min, ImVec2 max);
 void draw_table_tab(Cockpit& app);
 // The tab "Flight settings": the table's `#!` settings, edited through the EditorSession.
 void draw_settings_tab(Cockpit& app);
+// What the tab shows under a setting's box, marking it as the table marks a bad cell: the
+// table's problems with that setting's line, named by its key and in the tab's words.
+struct SettingProblem {
+  std::string message;  // "kollsman_hpa: altimeter setting 2000 hPa is outside 948 .. 1050 hPa"
+  bool error = false;   // else a warning
+};
+std::optional<SettingProblem> setting_problem(const EditorSession& ed, SettingKey key);
+// A check's message with the command line's words ("--kollsman, or kollsman_hpa in the file")
+// put as the tab says them ("the kollsman_hpa box").
+std::string in_tab_words(const std::string& message);
 // A tab of analysis views (Path, Speed, Displacement, Convergence) for the flight flown.
 void draw_analysis_tab(Cockpit& app, AnalysisView view);
 // The modal questions of the editor; call once per frame after the other windows.
