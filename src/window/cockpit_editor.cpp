@@ -10,6 +10,7 @@
 #include <ctime>
 #include <filesystem>
 
+#include "gyropanel/model/diagnostic.hpp"
 #include "gyropanel/window/cockpit.hpp"
 #include "gyropanel/window/path_box.hpp"
 
@@ -36,12 +37,21 @@ bool Cockpit::open_flight(const std::string& path, bool remember, bool builtin) 
   if (!editor_pane.editor->has_valid_plan()) {
     prefs.settings.show_side_pane = true;
     pane_tab_request = "Table";
-    editor_pane.set_status(editor_pane.editor->name() + " has errors: fix them in the table (the panel keeps the previous flight)");
+    editor_pane.set_status(not_flown_note() + ": fix the table to fly it");
   } else {
     editor_pane.set_status("Opened " + editor_pane.editor->name());
   }
   if (remember && editor_pane.editor->has_file()) add_recent_file(prefs.settings, editor_pane.editor->doc().file_path());
   return true;
+}
+
+std::string Cockpit::not_flown_note() const {
+  const EditorSession& ed = *editor_pane.editor;
+  if (ed.has_flown() || ed.has_valid_plan() || !replay.session) return {};
+  int errors = 0;
+  for (const CellDiagnostic& d : ed.validation().diagnostics) errors += d.diagnostic.severity == Severity::Error;
+  return ed.name() + " is not flown (" + std::to_string(errors) + (errors == 1 ? " error" : " errors") +
+         "); the panel flies " + replay.session->source;
 }
 
 void Cockpit::guarded(Pending p) {
@@ -71,6 +81,27 @@ void Cockpit::run(const Pending& p) {
   }
 }
 
+namespace {
+
+// Saved with errors (nothing the instructor wrote is lost), but said: how many, and where the
+// first one is, as the table's list shows it.
+std::string errors_note(const EditorSession& ed) {
+  int errors = 0;
+  const Diagnostic* first = nullptr;
+  for (const CellDiagnostic& d : ed.validation().diagnostics) {
+    if (d.diagnostic.severity != Severity::Error) continue;
+    ++errors;
+    if (!first) first = &d.diagnostic;
+  }
+  if (!first) return {};
+  std::string where = first->line > 0 ? "line " + std::to_string(first->line) : std::string("the file");
+  if (first->line > 0 && first->column > 0) where += ", column " + std::to_string(first->column);
+  return "; it has " + std::to_string(errors) + (errors == 1 ? " error" : " errors") + ", the first at " + where +
+         ": " + first->message + (ed.has_valid_plan() ? " (the panel flies the last valid table)" : "");
+}
+
+}  // namespace
+
 bool Cockpit::save(const Pending& then) {
   if (!editor_pane.editor->has_file()) {  // the built-in flight or a new one: choose a file
     dialogs.save_as.then = then;
@@ -85,7 +116,8 @@ bool Cockpit::save(const Pending& then) {
   }
   const auto base = [](const std::string& p) { return std::filesystem::path(p).filename().string(); };
   editor_pane.set_status("Saved " + base(r.saved_path) +
-             (r.backup_path.empty() ? "" : " (the previous version is " + base(r.backup_path) + ")"));
+                         (r.backup_path.empty() ? "" : " (the previous version is " + base(r.backup_path) + ")") +
+                         errors_note(*editor_pane.editor));
   run(then);
   return true;
 }
@@ -99,7 +131,7 @@ bool Cockpit::save_as(const std::string& path) {
   }
   dialogs.save_as.error.clear();
   add_recent_file(prefs.settings, path);
-  editor_pane.set_status("Saved " + r.saved_path);
+  editor_pane.set_status("Saved " + r.saved_path + errors_note(*editor_pane.editor));
   const Pending then = std::exchange(dialogs.save_as.then, Pending{});
   run(then);
   return true;
@@ -136,7 +168,8 @@ void Cockpit::update_editor() {
   }
   update_instruments();
   if (editor_pane.editor->take_reloaded()) editor_pane.set_status(editor_pane.editor->name() + " was changed on disk: reloaded");
-  display.set_title(editor_pane.editor->window_title());
+  const std::string note = not_flown_note();
+  display.set_title(editor_pane.editor->window_title() + (note.empty() ? "" : " - " + note));
 }
 
 float Cockpit::side_pane_width(float ww) const {

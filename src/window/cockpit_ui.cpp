@@ -220,10 +220,14 @@ void menu_bar(Cockpit& app) {
     if (ImGui::MenuItem("Keyboard shortcuts", "F1")) app.dialogs.show_help = true;
     ImGui::EndMenu();
   }
-  // The table being edited, with a mark while it has unsaved changes (ASCII: the UI font).
-  const std::string title = app.editor_pane.editor->name() + (app.editor_pane.editor->dirty() ? " *" : "");
+  // The table being edited, with a mark while it has unsaved changes (ASCII: the UI font),
+  // and what the panel flies instead while it cannot fly.
+  const std::string note = app.not_flown_note();
+  const std::string title = note.empty() ? app.editor_pane.editor->name() + (app.editor_pane.editor->dirty() ? " *" : "")
+                                         : note;
   ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 20);
-  ImGui::TextDisabled("%s", title.c_str());
+  if (note.empty()) ImGui::TextDisabled("%s", title.c_str());
+  else ImGui::TextColored(ImVec4(1.0f, 0.42f, 0.38f, 1.0f), "%s", title.c_str());
   ImGui::EndMainMenuBar();
 }
 
@@ -298,6 +302,16 @@ void error_dialog(Cockpit& app) {
   ImGui::EndPopup();
 }
 
+// A line of text in a dark box over the panel, its top left corner at `at`.
+void label_over_panel(const Cockpit& app, ImVec2 at, const std::string& text, ImU32 colour) {
+  const float pad = std::round(4.0f * app.display.ui_scale);
+  const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  dl->AddRectFilled(ImVec2(at.x - pad, at.y - pad), ImVec2(at.x + size.x + pad, at.y + size.y + pad),
+                    IM_COL32(20, 20, 22, 220), pad);
+  dl->AddText(at, colour, text.c_str());
+}
+
 // The editor's status line ("Altimeter set to 1002 hPa") over the panel's bottom left corner
 // while the pane that shows it is closed or on another tab: a knob turned is always answered.
 void status_over_panel(const Cockpit& app) {
@@ -306,12 +320,19 @@ void status_over_panel(const Cockpit& app) {
   if (app.prefs.settings.show_side_pane && app.prefs.settings.side_pane_tab == "Table") return;
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float pad = std::round(4.0f * app.display.ui_scale);
-  const ImVec2 size = ImGui::CalcTextSize(pane.status.c_str());
-  const ImVec2 at(vp->Pos.x + 2.0f * pad, vp->Pos.y + vp->Size.y - app.controls_height() - size.y - 2.0f * pad);
-  ImDrawList* dl = ImGui::GetForegroundDrawList();
-  dl->AddRectFilled(ImVec2(at.x - pad, at.y - pad), ImVec2(at.x + size.x + pad, at.y + size.y + pad),
-                    IM_COL32(20, 20, 22, 220), pad);
-  dl->AddText(at, IM_COL32(235, 235, 235, 255), pane.status.c_str());
+  const float h = ImGui::CalcTextSize(pane.status.c_str()).y;
+  label_over_panel(app, ImVec2(vp->Pos.x + 2.0f * pad, vp->Pos.y + vp->Size.y - app.controls_height() - h - 2.0f * pad),
+                   pane.status, IM_COL32(235, 235, 235, 255));
+}
+
+// Over the panel's top left corner while the table open cannot fly: which flight it shows.
+void not_flown_over_panel(const Cockpit& app) {
+  const std::string note = app.not_flown_note();
+  if (note.empty()) return;
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float pad = std::round(4.0f * app.display.ui_scale);
+  label_over_panel(app, ImVec2(vp->Pos.x + 2.0f * pad, vp->Pos.y + app.menu_height() + 2.0f * pad), note,
+                   IM_COL32(255, 107, 97, 255));
 }
 
 }  // namespace
@@ -336,6 +357,7 @@ void Cockpit::draw_ui() {
     draw_side_pane(*this, ImVec2(x0 + splitter, top), ImVec2(vp->Pos.x + vp->Size.x, bottom));
   }
   status_over_panel(*this);
+  not_flown_over_panel(*this);
   help_overlay(*this);
   open_dialog(*this);
   draw_editor_dialogs(*this);

@@ -202,8 +202,9 @@ void status_line(Cockpit& app) {
     colour = ImGui::GetStyleColorVec4(ImGuiCol_Text);
     tip = app.editor_pane.status;
   } else if (!ed.has_valid_plan()) {
-    std::snprintf(line, sizeof line, "%d error%s: this table cannot fly yet; the panel shows the previous flight",
-                  errors, errors == 1 ? "" : "s");
+    const std::string flown = app.replay.session ? app.replay.session->source : std::string("nothing");
+    std::snprintf(line, sizeof line, "%d error%s: this table cannot fly yet; the panel flies %s", errors,
+                  errors == 1 ? "" : "s", ed.has_flown() ? "its last valid version" : flown.c_str());
     colour = kErrorText;
   } else if (errors) {
     std::snprintf(line, sizeof line, "%d error%s: the panel flies the last valid table until %s fixed", errors,

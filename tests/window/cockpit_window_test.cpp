@@ -183,6 +183,37 @@ TEST_F(CockpitWindow, ADroppedTableWithErrorsOpensInTheEditorAndThePanelKeepsIts
   EXPECT_TRUE(app_.prefs.settings.show_side_pane);      // the table, with its errors, is shown
 }
 
+TEST_F(CockpitWindow, ATableWithErrorsOpenedSaysInTheTitleAndTheStatusThatThePanelFliesAnother) {
+  open();
+  frames(2);
+  std::ofstream(path("broken.csv")) << "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n100,0,90,-2\n";
+  drop(path("broken.csv"));
+  frames(3);
+  const std::string note = "broken.csv is not flown (1 error); the panel flies flight1.csv (built-in)";
+  EXPECT_EQ(app_.not_flown_note(), note);
+  EXPECT_EQ(title(), "gyropanel - broken.csv - " + note);
+  EXPECT_EQ(app_.editor_pane.status, note + ": fix the table to fly it");
+  // Fixed, it flies: the three agree again.
+  ASSERT_TRUE(app_.editor_pane.editor->set_cell(1, 3, "2"));
+  ASSERT_TRUE(frames_until([&] { return flying("broken.csv"); }));
+  frames(1);
+  EXPECT_EQ(app_.not_flown_note(), "");
+  EXPECT_EQ(title(), "gyropanel - broken.csv *");
+}
+
+TEST_F(CockpitWindow, SavingATableWithErrorsSaysHowManyAndWhereTheFirstIs) {
+  std::ofstream(path("broken.csv")) << "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n100,0,90,2\n";
+  open(path("broken.csv"));
+  frames(2);
+  ASSERT_TRUE(app_.editor_pane.editor->set_cell(1, 3, "-2"));
+  ASSERT_TRUE(app_.editor_pane.editor->set_cell(1, 0, "x"));
+  key(SDLK_s, KMOD_LCTRL);
+  EXPECT_FALSE(app_.editor_pane.editor->dirty());  // saved all the same: nothing typed is lost
+  const std::string& status = app_.editor_pane.status;
+  EXPECT_EQ(status.rfind("Saved broken.csv", 0), 0u) << status;
+  EXPECT_NE(status.find("it has 2 errors, the first at line 3, column 1"), std::string::npos) << status;
+}
+
 TEST_F(CockpitWindow, DroppingOverUnsavedEditsAsksFirstAndKeepsThem) {
   open(path("flight1.csv"));
   frames(2);

@@ -84,6 +84,9 @@ class EditorSession {
   const TableDocument& doc() const { return doc_; }
   const Validation& validation() const { return doc_.validate(); }
   bool has_valid_plan() const { return doc_.last_valid_plan().has_value(); }
+  // False from opening a table until its first trajectory is taken: until then the cockpit
+  // still flies the table before it (for good, while the new one has errors).
+  bool has_flown() const { return !fresh_table_; }
   bool dirty() const { return history_.dirty(); }
   bool has_file() const { return !doc_.file_path().empty(); }  // false: Save is Save As
   bool is_builtin() const { return !builtin_name_.empty(); }

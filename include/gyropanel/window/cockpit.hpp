@@ -162,6 +162,10 @@ struct Cockpit {
   // that cannot be read keeps the current table and says why; a table with errors opens in
   // the editor while the panel keeps the previous flight.
   bool open_flight(const std::string& path, bool remember = true, bool builtin = false);
+  // "broken.csv is not flown (2 errors); the panel flies flight1.csv (built-in)" while the
+  // table open has errors and has never flown, so the panel still shows the flight before it;
+  // "" otherwise. The title, the menu bar and the panel say it.
+  std::string not_flown_note() const;
   // Runs p now, or asks first when the table has unsaved edits.
   void guarded(Pending p);
   void run(const Pending& p);
