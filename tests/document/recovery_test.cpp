@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "gyropanel/document/atomic_file.hpp"
@@ -113,14 +112,26 @@ TEST_F(Recovery, SavedOrCleanDocumentsLeaveNothing) {
   for (const auto& e : fs::directory_iterator(dir_)) ADD_FAILURE() << "left behind: " << e.path();
 }
 
+// The file's time set on the clock of the recovery's "written" line (file times may be
+// coarser than that clock, so no waiting orders them).
+void set_file_time(const std::string& path, std::int64_t unix_ns) {
+  const std::chrono::sys_time<std::chrono::nanoseconds> at{std::chrono::nanoseconds(unix_ns)};
+  fs::last_write_time(path, std::chrono::file_clock::from_sys(at));
+}
+
 TEST_F(Recovery, EditsOlderThanTheFileOnDiskAreNotOffered) {
   { RecoveryStore gone(dir_); ASSERT_TRUE(gone.write_now(edited())); }  // ended without discard
+  std::int64_t written_ns = 0;
   {
     const RecoveryStore next(dir_);
-    EXPECT_EQ(next.find_recoverable().size(), 1u);
+    const std::vector<RecoveryEntry> found = next.find_recoverable();
+    ASSERT_EQ(found.size(), 1u);
+    written_ns = found[0].written_unix_ns;
   }
-  std::this_thread::sleep_for(20ms);  // file times are coarser than the clock
   ASSERT_TRUE(save_file_atomically(flight_, "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n2,0,0,1\n").ok);
+  set_file_time(flight_, written_ns - 1'000'000'000);  // a file older than the edits: they are offered
+  EXPECT_EQ(RecoveryStore(dir_).find_recoverable().size(), 1u);
+  set_file_time(flight_, written_ns + 1'000'000'000);  // saved a second after them
   const RecoveryStore later(dir_);
   EXPECT_TRUE(later.find_recoverable().empty());  // saved (e.g. from a spreadsheet) since
   for (const auto& e : fs::directory_iterator(dir_))  // and of no use: removed
@@ -185,7 +196,7 @@ TEST_F(Recovery, DamagedFilesAreIgnored) {
   EXPECT_TRUE(next.find_recoverable().empty());
 }
 
-TEST(RecoveryDir, XdgStateHomeThenHome) {
+TEST(RecoveryDir, IsUnderXdgStateHomeElseUnderHome) {
   const char* old_state = std::getenv("XDG_STATE_HOME");
   const char* old_home = std::getenv("HOME");
   const std::string saved_state = old_state ? old_state : "", saved_home = old_home ? old_home : "";

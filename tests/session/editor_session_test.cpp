@@ -10,9 +10,11 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -134,10 +136,50 @@ TEST_F(EditorSessionTest, OnlyTheNewestEditsResultArrives) {
   for (int i = 0; i < 20; ++i) ASSERT_TRUE(ed.set_cell(1, 1, std::to_string(150 + i)));
   SimResult r = next_result(ed);
   EXPECT_DOUBLE_EQ(r.trajectory->plan().maneuvers[1].v_hor_mps, 169.0 / 3.6);
-  EXPECT_FALSE(ed.take_result());  // nothing older comes after it
-  std::this_thread::sleep_for(50ms);
-  EXPECT_FALSE(ed.take_result());
+  EXPECT_FALSE(ed.take_result());  // once
   EXPECT_EQ(ed.history().undo_count(), 1u);  // typing in one cell is one undo step
+}
+
+// The simulation of an edit is held inside its views' builder until a newer edit has been
+// asked for: its result then comes after the newer request, and must never be handed over.
+TEST_F(EditorSessionTest, AResultOvertakenByANewerEditIsDroppedAndNeverHandedOver) {
+  EditorSession ed(config());
+  ASSERT_TRUE(ed.open(flight_).ok);
+  (void)next_result(ed);
+  struct Views : TrajectoryViews {
+    const Trajectory* from = nullptr;
+  };
+  std::mutex m;
+  std::condition_variable cv;
+  bool held = false, released = false;
+  ed.want_view_data([&](const Trajectory& t) {
+    std::unique_lock lock(m);
+    if (!held) {  // the first build waits for the newer edit
+      held = true;
+      cv.notify_all();
+      cv.wait(lock, [&] { return released; });
+    }
+    auto v = std::make_shared<Views>();
+    v->from = &t;
+    return std::shared_ptr<const TrajectoryViews>(std::move(v));
+  });
+  {
+    std::unique_lock lock(m);
+    ASSERT_TRUE(cv.wait_for(lock, 10s, [&] { return held; }));
+  }
+  ASSERT_TRUE(ed.set_cell(1, 1, "150"));  // while the first is held
+  EXPECT_FALSE(ed.take_result());  // the held one's trajectory is out of date already
+  {
+    std::lock_guard lock(m);
+    released = true;
+  }
+  cv.notify_all();
+  SimResult r = next_result(ed);
+  EXPECT_DOUBLE_EQ(r.trajectory->plan().maneuvers[1].v_hor_mps, 150.0 / 3.6);
+  ASSERT_TRUE(r.views);
+  EXPECT_EQ(static_cast<const Views&>(*r.views).from, r.trajectory.get());
+  EXPECT_EQ(ed.dropped_results(), 1u);  // the held one, once it had finished
+  EXPECT_FALSE(ed.take_result());
 }
 
 TEST_F(EditorSessionTest, AnInvalidCellIsMarkedAndTheFlightKeepsTheLastValidTable) {

@@ -117,7 +117,7 @@ TEST(ReplayClock, SeekIsClamped) {
   EXPECT_DOUBLE_EQ(c.time(), 40.0);
 }
 
-TEST(ReplayClock, SpeedLabels) {
+TEST(ReplayClock, LabelsASpeedAsAFactorOrMax) {
   EXPECT_STREQ(speed_label(0.25, false), "0.25x");
   EXPECT_STREQ(speed_label(64, false), "64x");
   EXPECT_STREQ(speed_label(1, true), "max");

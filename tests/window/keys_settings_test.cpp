@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 // The settings file, path completion and time parsing are the session's.
 using namespace gyropanel::session;
 
-TEST(Keys, TheIssueShortcuts) {
+TEST(Keys, EachReplayKeyMapsToItsAction) {
   EXPECT_EQ(key_action(SDLK_SPACE, 0).action, Action::TogglePlay);
   EXPECT_EQ(key_action(SDLK_LEFT, 0).action, Action::StepBack);
   EXPECT_EQ(key_action(SDLK_RIGHT, 0).action, Action::StepForward);
@@ -47,7 +47,7 @@ TEST(Keys, TheIssueShortcuts) {
   EXPECT_FALSE(shortcut_help().empty());
 }
 
-TEST(Keys, EditorShortcutsAndWhatActsWhileTyping) {
+TEST(Keys, EditorShortcutsMapToTheirActionsAndOnlySomeActWhileTyping) {
   EXPECT_EQ(key_action(SDLK_z, KMOD_LCTRL).action, Action::Undo);
   EXPECT_EQ(key_action(SDLK_z, KMOD_LCTRL | KMOD_LSHIFT).action, Action::Redo);
   EXPECT_EQ(key_action(SDLK_y, KMOD_RCTRL).action, Action::Redo);
@@ -164,7 +164,7 @@ TEST_F(Completion, CompletesCsvFilesAndDirectories) {
   EXPECT_EQ(c.completed, dir_ + "/no");
 }
 
-TEST(TimeParsing, SecondsAndMinutesSeconds) {
+TEST(TimeParsing, ReadsSecondsAndMinutesSecondsAndRefusesTheRest) {
   EXPECT_DOUBLE_EQ(*parse_time("90"), 90.0);
   EXPECT_DOUBLE_EQ(*parse_time("12.5"), 12.5);
   EXPECT_DOUBLE_EQ(*parse_time("1:30"), 90.0);

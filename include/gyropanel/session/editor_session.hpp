@@ -153,6 +153,8 @@ class EditorSession {
   std::optional<SimResult> take_result();
   bool simulating() const { return sim_.busy(); }
   bool wait_for_simulation(std::chrono::milliseconds timeout) const { return sim_.wait(timeout); }
+  // Simulations whose results were thrown away because a newer edit came first.
+  std::uint64_t dropped_results() const { return sim_.dropped(); }
   // n_p of the newest request (lowered for big tables) and what was asked.
   int steps_used() const { return steps_used_; }
   int steps_requested() const { return config_.sim.steps_per_maneuver; }
