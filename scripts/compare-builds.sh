@@ -37,6 +37,8 @@ cases=(
   "render flights/flight1.csv --units metric --at 1 --out OUT"
   "simulate flights/flight1.csv --integrator verlet"
   "simulate flights/flight1.csv --steps 0"
+  "flights/flight1.csv"
+  "flights/no-such-flight.csv"
 )
 renders=(
   "render flights/flight1.csv --at 6:00 --out OUT"
@@ -48,6 +50,9 @@ renders=(
   "render flights/flight2.csv --view speed --out OUT"
   "render flights/flight3.csv --view displacement --at 5:00 --out OUT"
   "render flights/flight1.csv --view convergence --steps-list 1:3000:40 --out OUT"
+  "render flights/flight1.csv --at 12:00 --instruments real --kollsman 1020 --out OUT"
+  "render flights/flight2.csv --at 4:00 --instruments ideal --out OUT"
+  "render flights/flight3.csv --view convergence --integrator rk4 --steps-list 1:500:25 --out OUT"
 )
 failed=0 n=0 differing=0
 compare() {  # name, then the command with OUT for an output file

@@ -177,6 +177,7 @@ void Cockpit::update_instruments() {
     if (&r->instruments->trajectory() == replay.session->trajectory.get()) {
       replay.session->instruments = std::move(r->instruments);
       replay.instruments_stepped_on = r->computed_on;
+      replay.slowest_recompute_ms = std::max(replay.slowest_recompute_ms, r->compute_ms);
     }
   }
   if (replay.recompute.pending() || replay.heading_turns.empty()) return;

@@ -304,7 +304,8 @@ TEST_F(CockpitKnobsOnATenHourFlight, KnobsKeysAndAFailureLeaveTheRecomputeToTheW
   std::vector<double> sorted = frame_ms_;
   std::sort(sorted.begin(), sorted.end());
   std::printf("[ measured ] 10-hour flight, 20 notches, cage, H, 3 heading notches, a failure: %zu frames, "
-              "median %.1f ms, worst %.1f ms\n", sorted.size(), sorted[sorted.size() / 2], loop_.worst_frame_ms);
+              "median %.1f ms, worst %.1f ms; the slowest recompute, on the worker: %.0f ms\n",
+              sorted.size(), sorted[sorted.size() / 2], loop_.worst_frame_ms, app_.replay.slowest_recompute_ms);
 
   // What the panel shows is what instruments built at once with the same actions show.
   const session::FlightSession& s = *app_.replay.session;

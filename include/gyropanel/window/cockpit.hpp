@@ -67,6 +67,7 @@ struct Replay {
   };
   std::vector<HeadingTurn> heading_turns;
   std::thread::id instruments_stepped_on;  // the thread that recomputed the panel's instruments last
+  double slowest_recompute_ms = 0.0;       // the longest of those recomputes, on that thread
 
   // Swaps in a new trajectory from the background simulation; a new table plays from 0.
   void adopt(SimResult&& r, const std::string& flight_name);
