@@ -111,11 +111,13 @@ void turn_heading_indicator_at(Cockpit& app, double t_s, int notches) {
 }
 
 // The heading indicator reads a dynamic state: while a recompute is on its way, a turn waits
-// for it (as do the turns after it, so they stay in order).
+// for it (as does whatever is done to the heading indicator after it, so it stays in order).
+// Setting it to the compass reads nothing.
 void heading_turn(Cockpit& app, int notches) {
   if (!app.replay.session) return;
   const double t_s = app.replay.clock.time();
-  if (app.replay.recompute.pending() || !app.replay.heading_turns.empty()) {
+  const bool reads_the_dial = notches != 0 && app.replay.recompute.pending();
+  if (reads_the_dial || !app.replay.heading_turns.empty()) {
     app.replay.heading_turns.push_back({t_s, notches});
     return;
   }
