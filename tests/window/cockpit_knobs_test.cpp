@@ -297,13 +297,17 @@ TEST_F(CockpitKnobsOnATenHourFlight, KnobsKeysAndAFailureLeaveTheRecomputeToTheW
   wheel_over(gauges::InstrumentId::HeadingIndicator, 3);
   settle();
   EXPECT_NE(app_.replay.instruments_stepped_on, std::this_thread::get_id());
+  key(SDLK_i);  // the ideal instruments, simulated again, and back to the real ones
+  ASSERT_TRUE(frames_until([&] { return status().mode == InstrumentMode::Ideal; }, 100000));
+  key(SDLK_i);
+  ASSERT_TRUE(frames_until([&] { return status().mode == InstrumentMode::Real; }, 100000));
   const auto old = app_.replay.session->trajectory;
   app_.fail_now(FailureKind::Vacuum);
   ASSERT_TRUE(frames_until([&] { return app_.replay.session->trajectory != old; }, 100000));
   settle();
   std::vector<double> sorted = frame_ms_;
   std::sort(sorted.begin(), sorted.end());
-  std::printf("[ measured ] 10-hour flight, 20 notches, cage, H, 3 heading notches, a failure: %zu frames, "
+  std::printf("[ measured ] 10-hour flight, 20 notches, C, H, 3 heading notches, I twice, a failure: %zu frames, "
               "median %.1f ms, worst %.1f ms; the slowest recompute, on the worker: %.0f ms\n",
               sorted.size(), sorted[sorted.size() / 2], loop_.worst_frame_ms, app_.replay.slowest_recompute_ms);
 
