@@ -223,8 +223,8 @@ void menu_bar(Cockpit& app) {
   // The table being edited, with a mark while it has unsaved changes (ASCII: the UI font),
   // and what the panel flies instead while it cannot fly.
   const std::string note = app.not_flown_note();
-  const std::string title = note.empty() ? app.editor_pane.editor->name() + (app.editor_pane.editor->dirty() ? " *" : "")
-                                         : note;
+  const EditorSession& ed = *app.editor_pane.editor;
+  const std::string title = note.empty() ? ed.name() + (ed.dirty() ? " *" : "") : note;
   ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 20);
   if (note.empty()) ImGui::TextDisabled("%s", title.c_str());
   else ImGui::TextColored(ImVec4(1.0f, 0.42f, 0.38f, 1.0f), "%s", title.c_str());

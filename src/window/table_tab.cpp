@@ -88,7 +88,8 @@ void file_buttons(Cockpit& app) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("A new flight from a template (Ctrl+N)");
   ImGui::SameLine();
   if (ImGui::Button("Save")) app.save();
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip(ed.has_file() ? "Ctrl+S" : "Ctrl+S (this table has no file yet: Save As)");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(ed.has_file() ? "Ctrl+S" : "Ctrl+S (this table has no file yet: Save As)");
   ImGui::SameLine();
   if (ImGui::Button("Save As...")) {
     app.dialogs.save_as.then = {};

@@ -231,12 +231,11 @@ TEST_F(CockpitKnobs, QuickTurnsBeforeTheRecomputeArrivesCountEveryNotch) {
   const double before_hpa = std::round(status().kollsman_hpa);
   const bool caged = status().ai_caged;
   for (int i = 0; i < 5; ++i) app_.turn_kollsman(1);  // within one frame
+  app_.toggle_attitude_cage();  // caged, and at once uncaged again
   app_.toggle_attitude_cage();
-  app_.toggle_attitude_cage();
-  app_.toggle_attitude_cage();
+  EXPECT_EQ(app_.editor_pane.status, "Attitude indicator uncaged");
   EXPECT_DOUBLE_EQ(status().kollsman_hpa, before_hpa + 5);
-  EXPECT_EQ(status().ai_caged, !caged);
-  EXPECT_EQ(app_.editor_pane.status, "Attitude indicator caged");
+  EXPECT_EQ(status().ai_caged, caged);
 }
 
 TEST_F(CockpitKnobs, QuickHeadingTurnsGiveTheSameActionsAsTurnsOneAtATime) {

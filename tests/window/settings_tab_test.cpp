@@ -49,7 +49,8 @@ TEST_F(SettingsTab, AWarningSaysWhichBoxToFillInsteadOfWhichOption) {
 
 TEST(SettingsTabWords, LeaveAMessageWithoutTheCommandLinesWordsAsItIs) {
   EXPECT_EQ(in_tab_words("latitude 95 deg is outside -90 .. 90 deg"), "latitude 95 deg is outside -90 .. 90 deg");
-  EXPECT_EQ(in_tab_words("give it (--kollsman, or kollsman_hpa in the file); then"), "give it (the kollsman_hpa box); then");
+  EXPECT_EQ(in_tab_words("give it (--kollsman, or kollsman_hpa in the file); then"),
+            "give it (the kollsman_hpa box); then");
 }
 
 }  // namespace
