@@ -18,7 +18,7 @@
 namespace {
 
 using namespace gyropanel;
-using namespace gyropanel::app;
+using namespace gyropanel::session;
 using gyropanel::render::build_view_data;
 using namespace std::chrono_literals;
 

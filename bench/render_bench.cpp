@@ -16,11 +16,11 @@ namespace {
 
 using namespace gyropanel;
 
-const app::FlightSession& session() {
-  static const app::FlightSession s = [] {
+const session::FlightSession& session() {
+  static const session::FlightSession s = [] {
     std::vector<Diagnostic> d;
-    auto plan = app::read_flight(app::kBuiltinFlight, &d);
-    return *app::make_session(std::move(*plan), default_aircraft_profile(), SimOptions{}, "flight1", nullptr);
+    auto plan = session::read_flight(session::kBuiltinFlight, &d);
+    return *session::make_session(std::move(*plan), default_aircraft_profile(), SimOptions{}, "flight1", nullptr);
   }();
   return s;
 }

@@ -66,6 +66,8 @@ cases=(
   "export flights/flight1.csv --format csv --every 60 --out OUT"
   "export flights/flight2.csv --format gpx --every 30 --start 2026-05-01T09:30:00Z --out OUT"
   "import tests/data/tracks/gpx_Cessna_T182T_G1000_KPVU_takeoff_2014-03-29.gpx --out OUT"
+  "flights/flight1.csv"
+  "flights/no-such-flight.csv"
 )
 renders=(
   "render flights/flight1.csv --at 6:00 --out OUT"
@@ -133,6 +135,9 @@ files=(
   "csv|import BAD/values.gpx --format csv --out OUT"
   "gpx|export flights/flight1.csv --format gpx --out OUT"
   "igc|export flights/flight2.csv --format igc --integrator exact --out OUT"
+  "render flights/flight1.csv --at 12:00 --instruments real --kollsman 1020 --out OUT"
+  "render flights/flight2.csv --at 4:00 --instruments ideal --out OUT"
+  "render flights/flight3.csv --view convergence --integrator rk4 --steps-list 1:500:25 --out OUT"
 )
 failed=0 n=0 differing=0
 compare() {  # name, then the command with OUT for an output file, then that file's extension

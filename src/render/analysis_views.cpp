@@ -43,11 +43,11 @@ ViewData make_view_data(const Trajectory& trajectory) {
   return ViewData{views::make_flight_series(trajectory), views::make_path_data(trajectory)};
 }
 
-std::shared_ptr<const app::TrajectoryViews> build_view_data(const Trajectory& trajectory) {
+std::shared_ptr<const session::TrajectoryViews> build_view_data(const Trajectory& trajectory) {
   return std::make_shared<const ViewData>(make_view_data(trajectory));
 }
 
-const ViewData* view_data_of(const app::FlightSession& session) {
+const ViewData* view_data_of(const session::FlightSession& session) {
   return static_cast<const ViewData*>(session.views.get());
 }
 

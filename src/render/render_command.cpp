@@ -36,7 +36,7 @@ struct RenderOptions {
   std::optional<AnalysisView> view;
   std::optional<std::vector<int>> steps_list;
   std::optional<double> at_s;
-  std::optional<app::FrameRange> frames;
+  std::optional<session::FrameRange> frames;
   gauges::UnitSystem units = gauges::UnitSystem::Aviation;
 };
 
@@ -70,18 +70,18 @@ std::optional<int> check_time(const RenderRequest& a, RenderOptions& o) {
   if (o.view && a.at.empty()) return std::nullopt;  // a view needs no time: without --at it has no replay cursor
   if (!a.frames.empty()) {
     if (!a.at.empty()) return usage_error("give either --at or --frames, not both");
-    o.frames = app::parse_frames(a.frames);
+    o.frames = session::parse_frames(a.frames);
     if (!o.frames) return usage_error("--frames '" + a.frames + "' is not FROM:TO:STEP in seconds (e.g. 0:600:2)");
     return std::nullopt;
   }
   if (a.at.empty()) return usage_error("--at SECONDS|MM:SS (or --frames FROM:TO:STEP) is required");
-  o.at_s = app::parse_time(a.at);
+  o.at_s = session::parse_time(a.at);
   if (!o.at_s) return usage_error("--at '" + a.at + "' is not a time: use SECONDS (90, 12.5) or MM:SS (1:30)");
   return std::nullopt;
 }
 
 std::optional<int> check_options(const RenderRequest& a, RenderOptions& o) {
-  const auto size = app::parse_size(a.size);
+  const auto size = session::parse_size(a.size);
   if (!size) return usage_error("--size '" + a.size + "' is not WxH (e.g. 1280x800, 16 to 16384 each)");
   o.width = size->first;
   o.height = size->second;
@@ -121,7 +121,7 @@ bool write_png_or_say(const OffscreenRenderer& renderer, const std::string& path
 }
 
 // --view: one analysis view, with the replay cursor at --at if given.
-int render_view(const RenderRequest& a, const RenderOptions& o, const app::FlightSession& session) {
+int render_view(const RenderRequest& a, const RenderOptions& o, const session::FlightSession& session) {
   const AnalysisView view = *o.view;
   // The view's data and the study are made before the renderer: a bad case costs nothing.
   const ViewData data = make_view_data(*session.trajectory);
@@ -154,7 +154,7 @@ int render_view(const RenderRequest& a, const RenderOptions& o, const app::Fligh
 }
 
 // The panel or one instrument laid out in the image, at --at or as the --frames sequence.
-int render_layout(const RenderRequest& a, const RenderOptions& o, app::FlightSession& session,
+int render_layout(const RenderRequest& a, const RenderOptions& o, session::FlightSession& session,
                   const gauges::PanelLayout& layout) {
   const std::unique_ptr<OffscreenRenderer> renderer = make_renderer(o);
   if (!renderer) return cli::kExitBadInput;
@@ -174,7 +174,7 @@ int render_layout(const RenderRequest& a, const RenderOptions& o, app::FlightSes
     std::fprintf(stderr, "gyropanel render: cannot create directory %s: %s\n", a.out.c_str(), ec.message().c_str());
     return cli::kExitBadInput;
   }
-  const app::FrameRange& f = *o.frames;
+  const session::FrameRange& f = *o.frames;
   const double to = std::min(f.to_s, session.duration_s());
   const long long count = (long long)std::floor((to - f.from_s) / f.step_s + 1e-9) + 1;
   for (long long i = 0; i < count; ++i) {
@@ -193,13 +193,13 @@ int render_layout(const RenderRequest& a, const RenderOptions& o, app::FlightSes
 ImVec2 image_max(const RenderOptions& o) { return ImVec2(float(o.width), float(o.height)); }
 
 // The whole panel of the seed's Figure 10.
-int render_panel(const RenderRequest& a, const RenderOptions& o, app::FlightSession& session) {
+int render_panel(const RenderRequest& a, const RenderOptions& o, session::FlightSession& session) {
   const int tanks = int(session.profile().tanks.size());
   return render_layout(a, o, session, gauges::layout_panel(ImVec2(0, 0), image_max(o), tanks));
 }
 
 // --instrument: one instrument filling the image.
-int render_instrument(const RenderRequest& a, const RenderOptions& o, app::FlightSession& session) {
+int render_instrument(const RenderRequest& a, const RenderOptions& o, session::FlightSession& session) {
   const int tanks = int(session.profile().tanks.size());
   return render_layout(a, o, session, gauges::layout_single(*o.instrument, ImVec2(0, 0), image_max(o), tanks));
 }
@@ -212,8 +212,8 @@ int run_render(const RenderRequest& a) {
   auto inputs = cli::load_inputs(a.flight, a.aircraft_path);
   if (!inputs) return cli::kExitBadInput;
   std::string error;
-  auto session = app::make_session(std::move(inputs->plan), std::move(inputs->profile), a.sim, a.flight, &error,
-                                   app::InstrumentSetup{a.instruments, a.settings, {}});
+  auto session = session::make_session(std::move(inputs->plan), std::move(inputs->profile), a.sim, a.flight, &error,
+                                   session::InstrumentSetup{a.instruments, a.settings, {}});
   if (!session) return usage_error(error);
   if (auto bad = check_times_in_flight(a, o, session->duration_s())) return *bad;
   if (o.view) return render_view(a, o, *session);

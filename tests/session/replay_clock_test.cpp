@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 namespace {
 
 ReplayClock clock_over(double duration, int samples) {
@@ -117,11 +117,11 @@ TEST(ReplayClock, SeekIsClamped) {
   EXPECT_DOUBLE_EQ(c.time(), 40.0);
 }
 
-TEST(ReplayClock, SpeedLabels) {
+TEST(ReplayClock, LabelsASpeedAsAFactorOrMax) {
   EXPECT_STREQ(speed_label(0.25, false), "0.25x");
   EXPECT_STREQ(speed_label(64, false), "64x");
   EXPECT_STREQ(speed_label(1, true), "max");
 }
 
 }  // namespace
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

@@ -13,7 +13,7 @@
 namespace gyropanel::views {
 namespace {
 
-using app::ConvergenceJob;
+using session::ConvergenceJob;
 
 using testing::bounds;
 using testing::ImGuiHarness;

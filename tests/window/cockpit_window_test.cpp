@@ -21,12 +21,14 @@
 #include "support/temp_dir.hpp"
 #include "support/scoped_env.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::window {
 namespace {
 
 namespace fs = std::filesystem;
 
 using test::ScopedEnv;
+using session::read_flight;
+using render::SdlFaceCache;
 
 double flight_duration_s(const std::string& path) {
   std::vector<Diagnostic> diagnostics;
@@ -181,6 +183,37 @@ TEST_F(CockpitWindow, ADroppedTableWithErrorsOpensInTheEditorAndThePanelKeepsIts
   EXPECT_TRUE(app_.prefs.settings.show_side_pane);      // the table, with its errors, is shown
 }
 
+TEST_F(CockpitWindow, ATableWithErrorsOpenedSaysInTheTitleAndTheStatusThatThePanelFliesAnother) {
+  open();
+  frames(2);
+  std::ofstream(path("broken.csv")) << "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n100,0,90,-2\n";
+  drop(path("broken.csv"));
+  frames(3);
+  const std::string note = "broken.csv is not flown (1 error); the panel flies flight1.csv (built-in)";
+  EXPECT_EQ(app_.not_flown_note(), note);
+  EXPECT_EQ(title(), "gyropanel - broken.csv - " + note);
+  EXPECT_EQ(app_.editor_pane.status, note + ": fix the table to fly it");
+  // Fixed, it flies: the three agree again.
+  ASSERT_TRUE(app_.editor_pane.editor->set_cell(1, 3, "2"));
+  ASSERT_TRUE(frames_until([&] { return flying("broken.csv"); }));
+  frames(1);
+  EXPECT_EQ(app_.not_flown_note(), "");
+  EXPECT_EQ(title(), "gyropanel - broken.csv *");
+}
+
+TEST_F(CockpitWindow, SavingATableWithErrorsSaysHowManyAndWhereTheFirstIs) {
+  std::ofstream(path("broken.csv")) << "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n100,0,90,2\n";
+  open(path("broken.csv"));
+  frames(2);
+  ASSERT_TRUE(app_.editor_pane.editor->set_cell(1, 3, "-2"));
+  ASSERT_TRUE(app_.editor_pane.editor->set_cell(1, 0, "x"));
+  key(SDLK_s, KMOD_LCTRL);
+  EXPECT_FALSE(app_.editor_pane.editor->dirty());  // saved all the same: nothing typed is lost
+  const std::string& status = app_.editor_pane.status;
+  EXPECT_EQ(status.rfind("Saved broken.csv", 0), 0u) << status;
+  EXPECT_NE(status.find("it has 2 errors, the first at line 3, column 1"), std::string::npos) << status;
+}
+
 TEST_F(CockpitWindow, DroppingOverUnsavedEditsAsksFirstAndKeepsThem) {
   open(path("flight1.csv"));
   frames(2);
@@ -297,6 +330,32 @@ TEST_F(CockpitWindow, ExportWritesTheFlightAsReplayedInTheFormatOfTheExtension) 
   EXPECT_FALSE(fs::exists(path("out.txt")));
   EXPECT_FALSE(app_.export_flight(path("no-such-folder/out.gpx")));
   EXPECT_FALSE(app_.dialogs.export_box.error.empty());
+}
+
+TEST_F(CockpitWindow, TheOpenBoxHoldsLastTimesTextSelectedSoTypingReplacesIt) {
+  open();
+  frames(2);
+  for (const char* name : {"flight2.csv", "flight1.csv"}) {
+    key(SDLK_o, KMOD_LCTRL);
+    ASSERT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
+    type(path(name));
+    EXPECT_EQ(app_.dialogs.open.path, path(name));
+    key(SDLK_RETURN);
+    ASSERT_TRUE(frames_until([&] { return flying(name); }));
+  }
+}
+
+TEST_F(CockpitWindow, TheSaveAsBoxHoldsLastTimesTextSelectedSoTypingReplacesIt) {
+  open();
+  frames(2);
+  for (const char* typed : {"first.csv", "second.csv"}) {
+    key(SDLK_s, KMOD_LCTRL | KMOD_LSHIFT);
+    ASSERT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
+    type(typed);
+    EXPECT_EQ(app_.dialogs.save_as.path, typed);
+    key(SDLK_ESCAPE);
+    ASSERT_FALSE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
+  }
 }
 
 TEST_F(CockpitWindow, TheOpenBoxCompletesWithTabAndOpensWithEnter) {
@@ -425,4 +484,4 @@ TEST_F(CockpitWindow, ClosingTheWindowQuitsAndRemembersItsSize) {
 }
 
 }  // namespace
-}  // namespace gyropanel::app
+}  // namespace gyropanel::window

@@ -21,16 +21,16 @@ enum class AnalysisView { Path, Speed, Displacement, Convergence };
 
 // What the analysis views draw, built once per trajectory (off the UI thread, through the
 // session's ViewsBuilder).
-struct ViewData : app::TrajectoryViews {
+struct ViewData : session::TrajectoryViews {
   ViewData(views::FlightSeries s, views::PathData p) : series(std::move(s)), path(std::move(p)) {}
   views::FlightSeries series;  // speed and displacement over time
   views::PathData path;        // the thinned path
 };
 ViewData make_view_data(const Trajectory& trajectory);
 // make_view_data as the session's ViewsBuilder.
-std::shared_ptr<const app::TrajectoryViews> build_view_data(const Trajectory& trajectory);
+std::shared_ptr<const session::TrajectoryViews> build_view_data(const Trajectory& trajectory);
 // The views' data a session carries (built by build_view_data), or null before it came.
-const ViewData* view_data_of(const app::FlightSession& session);
+const ViewData* view_data_of(const session::FlightSession& session);
 
 std::optional<AnalysisView> parse_analysis_view(std::string_view name);  // "path", "speed", ...
 const char* analysis_view_name(AnalysisView view);  // "path"

@@ -11,7 +11,8 @@
 #include <optional>
 #include <thread>
 
-namespace gyropanel::app {
+
+namespace gyropanel::session {
 
 class BackgroundWorker {
  public:
@@ -48,4 +49,4 @@ class BackgroundWorker {
   std::thread thread_;             // last: started once the rest exists
 };
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

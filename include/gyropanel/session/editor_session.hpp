@@ -27,7 +27,7 @@
 #include "gyropanel/document/table_document.hpp"
 #include "gyropanel/session/replay_clock.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 
 class EditorSession {
  public:
@@ -83,6 +83,9 @@ class EditorSession {
   const TableDocument& doc() const { return doc_; }
   const Validation& validation() const { return doc_.validate(); }
   bool has_valid_plan() const { return doc_.last_valid_plan().has_value(); }
+  // False from opening a table until its first trajectory is taken: until then the cockpit
+  // still flies the table before it (for good, while the new one has errors).
+  bool has_flown() const { return !fresh_table_; }
   bool dirty() const { return history_.dirty(); }
   bool has_file() const { return !doc_.file_path().empty(); }  // false: Save is Save As
   bool is_builtin() const { return !builtin_name_.empty(); }
@@ -149,6 +152,8 @@ class EditorSession {
   std::optional<SimResult> take_result();
   bool simulating() const { return sim_.busy(); }
   bool wait_for_simulation(std::chrono::milliseconds timeout) const { return sim_.wait(timeout); }
+  // Simulations whose results were thrown away because a newer edit came first.
+  std::uint64_t dropped_results() const { return sim_.dropped(); }
   // n_p of the newest request (lowered for big tables) and what was asked.
   int steps_used() const { return steps_used_; }
   int steps_requested() const { return config_.sim.steps_per_maneuver; }
@@ -205,4 +210,4 @@ class EditorSession {
 void adopt_result(SimResult&& result, std::optional<FlightSession>& session, ReplayClock& clock,
                   const std::string& source);
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

@@ -14,7 +14,7 @@
 #include "gyropanel/model/real_instruments.hpp"
 #include "gyropanel/model/trajectory.hpp"
 
-namespace gyropanel::app {
+namespace gyropanel::session {
 
 inline constexpr const char* kBuiltinFlight = "flights/flight1.csv";
 
@@ -73,4 +73,4 @@ struct FrameRange {
 };
 std::optional<FrameRange> parse_frames(std::string_view text);
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

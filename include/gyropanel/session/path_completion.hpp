@@ -3,7 +3,8 @@
 #include <string>
 #include <vector>
 
-namespace gyropanel::app {
+
+namespace gyropanel::session {
 
 struct Completion {
   std::string completed;                // the text extended by the longest common prefix
@@ -14,4 +15,4 @@ struct Completion {
 // and *.csv files are offered; "~/" means $HOME.
 Completion complete_path(const std::string& typed);
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session

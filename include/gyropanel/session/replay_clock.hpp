@@ -4,7 +4,8 @@
 #include <array>
 #include <vector>
 
-namespace gyropanel::app {
+
+namespace gyropanel::session {
 
 class ReplayClock {
  public:
@@ -53,4 +54,4 @@ class ReplayClock {
 // "1x", "0.25x", "64x", "max".
 const char* speed_label(double speed, bool max_mode);
 
-}  // namespace gyropanel::app
+}  // namespace gyropanel::session
