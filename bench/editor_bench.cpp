@@ -11,9 +11,9 @@
 #include <string>
 #include <thread>
 
+#include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/render/analysis_views.hpp"
 #include "gyropanel/session/editor_session.hpp"
-#include "gyropanel/model/aircraft_profile.hpp"
 
 namespace {
 

@@ -104,9 +104,7 @@ void draw_frames(benchmark::State& state, const PlotSpec& spec) {
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void BM_DrawPlot10M_1280px(benchmark::State& state) {
-  draw_frames(state, spec_of({&data().a}));
-}
+void BM_DrawPlot10M_1280px(benchmark::State& state) { draw_frames(state, spec_of({&data().a})); }
 BENCHMARK(BM_DrawPlot10M_1280px)->Unit(benchmark::kMillisecond);
 
 void BM_DrawPlot3x10M_1280px(benchmark::State& state) {

@@ -4,13 +4,13 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <vector>
 
-#include "gyropanel/session/flight_session.hpp"
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/render/panel_painter.hpp"
+#include "gyropanel/session/flight_session.hpp"
 
 namespace {
 
@@ -31,7 +31,8 @@ void panel_frames(benchmark::State& state, bool cached) {
   r.painter().cache().enabled = cached;
   const auto& s = session();
   const auto layout = gauges::layout_panel(ImVec2(0, 0), ImVec2(float(w), float(h)), int(s.profile().tanks.size()));
-  r.render(layout, gauges::panel_data_at(*s.trajectory, 0.0), gauges::UnitSystem::Aviation, &s.profile());  // faces, fonts
+  r.render(layout, gauges::panel_data_at(*s.trajectory, 0.0), gauges::UnitSystem::Aviation,
+           &s.profile());  // faces, fonts
   std::vector<double> ms;
   double t = 0.0;
   for (auto _ : state) {

@@ -46,9 +46,8 @@ std::string flight1_gpx(double noise_m) {
     const GeoPoint g = frame.to_geo(at_m.x + d.x + noise(rng), at_m.y + d.y + noise(rng));
     const long long ms = 1'700'000'000'000LL + std::llround(t * 1000);
     char line[256];
-    std::snprintf(line, sizeof line,
-                  "<trkpt lat=\"%.9f\" lon=\"%.9f\"><ele>%.2f</ele><time>%s</time></trkpt>\n", g.lat_deg, g.lon_deg,
-                  600 + at_m.z + d.z + 0.5 * noise(rng), format_utc_iso(ms).c_str());
+    std::snprintf(line, sizeof line, "<trkpt lat=\"%.9f\" lon=\"%.9f\"><ele>%.2f</ele><time>%s</time></trkpt>\n",
+                  g.lat_deg, g.lon_deg, 600 + at_m.z + d.z + 0.5 * noise(rng), format_utc_iso(ms).c_str());
     gpx += line;
   }
   return gpx + "</trkseg></trk></gpx>\n";

@@ -11,12 +11,15 @@ namespace gyropanel::cli {
 namespace {
 
 // A warning when the real engine model runs the tanks dry during the flight.
-std::optional<Diagnostic> fuel_warning(const std::string& file, const FlightPlan& plan, const AircraftProfile& profile) {
+std::optional<Diagnostic> fuel_warning(const std::string& file, const FlightPlan& plan,
+                                       const AircraftProfile& profile) {
   const EngineRun run = run_engine(plan, profile, SimOptions{}, plan.settings.environment);
   if (!run.ran) {
     char buf[200];
-    std::snprintf(buf, sizeof buf, "the fuel is not checked: the flight lasts more than the %.0f hours the real "
-                  "engine model is run for", kMaxRealInstrumentsFlightS / 3600.0);
+    std::snprintf(buf, sizeof buf,
+                  "the fuel is not checked: the flight lasts more than the %.0f hours the real "
+                  "engine model is run for",
+                  kMaxRealInstrumentsFlightS / 3600.0);
     return Diagnostic{file, 0, 0, Severity::Warning, buf};
   }
   if (!run.exhausted_at_s) return std::nullopt;

@@ -13,7 +13,7 @@ namespace {
 
 std::vector<CommandRegistrar> all_commands(const Frontends& frontends) {
   std::vector<CommandRegistrar> commands{simulate_command(), converge_command(), trace_command(), export_command(),
-                                         check_command(), import_command(), lesson_command()};
+                                         check_command(),    import_command(),   lesson_command()};
   if (frontends.render) commands.push_back(render_command(frontends.render));
   return commands;
 }
@@ -71,7 +71,8 @@ int run_command_line(int argc, char** argv, const Frontends& frontends) {
     for (const CommandRegistrar& c : commands) names += (names.empty() ? "" : ", ") + c.name;
     std::fprintf(stderr,
                  "gyropanel: this build has no cockpit (built with GYROPANEL_BUILD_APP=OFF); "
-                 "use a headless command: %s (see --help)\n", names.c_str());
+                 "use a headless command: %s (see --help)\n",
+                 names.c_str());
     return kExitUsage;
   }
   CockpitParse parsed = parse_cockpit_command_line(argc, argv);

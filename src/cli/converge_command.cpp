@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "gyropanel/cli/commands.hpp"
-#include "gyropanel/model/convergence.hpp"
 #include "gyropanel/cli/output.hpp"
+#include "gyropanel/model/convergence.hpp"
 
 namespace gyropanel::cli {
 namespace {
@@ -54,20 +54,19 @@ void print_csv(const ConvergenceStudy& s) {
 }
 
 void print_json(const std::string& flight, const ConvergenceStudy& s) {
-  std::string out = "{\"file\": " + json_string(flight) + ", \"integrator\": " +
-                    json_string(integrator_name(s.integrator));
-  out += ", \"exact\": {\"x_m\": " + json_number(s.exact.position.x) + ", \"y_m\": " +
-         json_number(s.exact.position.y) + ", \"z_m\": " + json_number(s.exact.position.z) +
+  std::string out =
+      "{\"file\": " + json_string(flight) + ", \"integrator\": " + json_string(integrator_name(s.integrator));
+  out += ", \"exact\": {\"x_m\": " + json_number(s.exact.position.x) + ", \"y_m\": " + json_number(s.exact.position.y) +
+         ", \"z_m\": " + json_number(s.exact.position.z) +
          ", \"path_length_m\": " + json_number(s.exact.path_length_m) + "}";
   out += ", \"observed_order\": " + (s.observed_order ? json_number(*s.observed_order) : "null");
   out += ", \"rows\": [";
   for (std::size_t i = 0; i < s.rows.size(); ++i) {
     const ConvergenceRow& r = s.rows[i];
     out += (i ? ", " : "") + std::string("{\"steps\": ") + std::to_string(r.steps) +
-           ", \"x_m\": " + json_number(r.result.position.x) + ", \"y_m\": " +
-           json_number(r.result.position.y) + ", \"z_m\": " + json_number(r.result.position.z) +
-           ", \"path_length_m\": " + json_number(r.result.path_length_m) +
-           ", \"error_m\": " + json_number(r.error_m) +
+           ", \"x_m\": " + json_number(r.result.position.x) + ", \"y_m\": " + json_number(r.result.position.y) +
+           ", \"z_m\": " + json_number(r.result.position.z) +
+           ", \"path_length_m\": " + json_number(r.result.path_length_m) + ", \"error_m\": " + json_number(r.error_m) +
            ", \"order\": " + (r.order ? json_number(*r.order) : "null") + "}";
   }
   std::printf("%s]}\n", out.c_str());
@@ -75,14 +74,12 @@ void print_json(const std::string& flight, const ConvergenceStudy& s) {
 
 void print_text(const std::string& flight, const ConvergenceStudy& s) {
   std::printf("%s: convergence of %s against the closed form\n", flight.c_str(), integrator_name(s.integrator));
-  std::printf("exact            x %14.4f m   y %14.4f m   z %12.4f m   path %14.4f m\n",
-              s.exact.position.x, s.exact.position.y, s.exact.position.z, s.exact.path_length_m);
-  std::printf("%10s %16s %16s %14s %16s %12s %7s\n", "steps", "x_m", "y_m", "z_m", "path_length_m",
-              "error_m", "order");
+  std::printf("exact            x %14.4f m   y %14.4f m   z %12.4f m   path %14.4f m\n", s.exact.position.x,
+              s.exact.position.y, s.exact.position.z, s.exact.path_length_m);
+  std::printf("%10s %16s %16s %14s %16s %12s %7s\n", "steps", "x_m", "y_m", "z_m", "path_length_m", "error_m", "order");
   for (const ConvergenceRow& r : s.rows)
-    std::printf("%10d %16.4f %16.4f %14.4f %16.4f %12.4g %7s\n", r.steps, r.result.position.x,
-                r.result.position.y, r.result.position.z, r.result.path_length_m, r.error_m,
-                order_text(r.order).c_str());
+    std::printf("%10d %16.4f %16.4f %14.4f %16.4f %12.4g %7s\n", r.steps, r.result.position.x, r.result.position.y,
+                r.result.position.z, r.result.path_length_m, r.error_m, order_text(r.order).c_str());
   if (s.observed_order)
     std::printf("observed order of convergence: %.3f\n", *s.observed_order);
   else
@@ -92,12 +89,14 @@ void print_text(const std::string& flight, const ConvergenceStudy& s) {
 }  // namespace
 
 CommandRegistrar converge_command() {
-  return {"converge", "Final position for many step counts n_p, and the observed order of convergence", [](CommandBuilder& cmd) {
+  return {"converge", "Final position for many step counts n_p, and the observed order of convergence",
+          [](CommandBuilder& cmd) {
             auto args = std::make_shared<ConvergeArgs>();
             cmd.option("FLIGHT", args->flight, "Maneuver table (CSV)").required();
             args->sim.add_to(cmd, /*with_steps=*/false);
             cmd.option("--steps", args->steps,
-                            "Step counts: a list 10,100,1000; A:B:K for K log-spaced values; A..B for all").show_default();
+                       "Step counts: a list 10,100,1000; A:B:K for K log-spaced values; A..B for all")
+                .show_default();
             cmd.option("--threads", args->threads, "Worker threads (0 = one per core)").in_range(0u, 256u);
             const OptionRef csv = cmd.flag("--csv", args->csv, "CSV: steps,x_m,y_m,z_m,path_length_m,error_m,order");
             cmd.flag("--json", args->json, "One JSON object").excludes(csv);

@@ -15,7 +15,8 @@ EngineRun run_engine(const FlightPlan& plan, const AircraftProfile& profile, con
   // coarser grid changes its figures by far less than they are printed to.
   SimOptions grid = options;
   const long long maneuvers = std::max(1, plan.maneuver_count());
-  grid.steps_per_maneuver = int(std::min<long long>(options.steps_per_maneuver, std::max(1LL, kEngineRunMaxSamples / maneuvers)));
+  grid.steps_per_maneuver =
+      int(std::min<long long>(options.steps_per_maneuver, std::max(1LL, kEngineRunMaxSamples / maneuvers)));
   const auto trajectory = std::make_shared<const Trajectory>(plan, profile, grid);
   RealInstruments instruments(trajectory, environment, profile.instrument_params, InstrumentMode::Real);
   EngineRun run;

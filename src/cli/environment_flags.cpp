@@ -18,22 +18,29 @@ bool parse_number(std::string_view text, double& out) {
 }  // namespace
 
 void EnvironmentFlags::add_to(CommandBuilder& command) {
-  command.option("--instruments", instruments, "ideal (the seed's instrument model) or real (pitot-static, "
-                                               "magnetic and gyroscopic models with their errors)")
+  command
+      .option("--instruments", instruments,
+              "ideal (the seed's instrument model) or real (pitot-static, "
+              "magnetic and gyroscopic models with their errors)")
       .one_of({"ideal", "real"})
       .show_default();
-  command.option("--origin", origin, "LAT,LON,ELEV_M: where the flight starts (degrees, metres above sea "
-                                     "level); z is height above that field. Default: the flight's settings, else 0,0,0");
-  command.option("--qnh", qnh_hpa, "Sea-level pressure of the day, hPa (default: the flight's qnh_hpa "
-                                   "setting, else 1013.25)");
-  command.option("--isa-dev", isa_dev_c, "Temperature deviation from the ISA, deg C (default: the flight's "
-                                         "isa_dev_c setting, else 0)");
+  command.option("--origin", origin,
+                 "LAT,LON,ELEV_M: where the flight starts (degrees, metres above sea "
+                 "level); z is height above that field. Default: the flight's settings, else 0,0,0");
+  command.option("--qnh", qnh_hpa,
+                 "Sea-level pressure of the day, hPa (default: the flight's qnh_hpa "
+                 "setting, else 1013.25)");
+  command.option("--isa-dev", isa_dev_c,
+                 "Temperature deviation from the ISA, deg C (default: the flight's "
+                 "isa_dev_c setting, else 0)");
   command.option("--kollsman", kollsman, "The altimeter setting, hPa (default: the QNH)");
-  command.option("--variation", variation, "Magnetic variation, deg, east + (magnetic = true - variation); "
-                                           "default: from the origin (tilted dipole)");
+  command.option("--variation", variation,
+                 "Magnetic variation, deg, east + (magnetic = true - variation); "
+                 "default: from the origin (tilted dipole)");
   command.option("--dip", dip, "Magnetic dip, deg, negative in the southern hemisphere; default: from the origin");
-  command.option("--fail", failures, "NAME@SECONDS: vacuum, pitot, static or electrical fails from that flight "
-                                     "time on (repeatable; added to the flight's own fail settings)");
+  command.option("--fail", failures,
+                 "NAME@SECONDS: vacuum, pitot, static or electrical fails from that flight "
+                 "time on (repeatable; added to the flight's own fail settings)");
 }
 
 std::optional<SettingsOverride> EnvironmentFlags::override_given(std::string& error) const {
@@ -80,7 +87,7 @@ std::optional<SettingsOverride> EnvironmentFlags::override_given(std::string& er
 }
 
 std::optional<FlightSettings> EnvironmentFlags::settings_for(const FlightSettings& from_file,
-                                                            std::string& error) const {
+                                                             std::string& error) const {
   const std::optional<SettingsOverride> o = override_given(error);
   if (!o) return std::nullopt;
   FlightSettings settings = o->applied_to(from_file);

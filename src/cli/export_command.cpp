@@ -7,8 +7,8 @@
 #include <memory>
 
 #include "gyropanel/cli/commands.hpp"
-#include "gyropanel/document/atomic_file.hpp"
 #include "gyropanel/cli/trace_rows.hpp"
+#include "gyropanel/document/atomic_file.hpp"
 #include "gyropanel/interop/export_build.hpp"
 
 namespace gyropanel::cli {

@@ -3,15 +3,15 @@
 // fitted said on stdout. docs/interop.md describes the fit.
 #include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <memory>
 
 #include "gyropanel/cli/commands.hpp"
-#include "gyropanel/document/atomic_file.hpp"
 #include "gyropanel/cli/output.hpp"
+#include "gyropanel/document/atomic_file.hpp"
 #include "gyropanel/interop/track.hpp"
 #include "gyropanel/interop/track_import.hpp"
 
@@ -73,12 +73,15 @@ void print_report(const ImportArgs& args, TrackFormat format, const TrackImport&
   std::printf("%s: %d maneuvers written, %s of flight from %s\n", args.out.c_str(), plan.maneuver_count(),
               clock_text(plan.total_duration_s()).c_str(),
               format_utc_iso(plan.settings.start_or_default_unix_ms()).c_str());
-  std::printf("deviation from the %zu fixes: horizontal max %.1f m (line %d), RMS %.1f m; vertical max %.1f m "
-              "(line %d), RMS %.1f m; tolerance %g m and %g m\n",
-              r.fixes_kept, d.max_horizontal_m, d.worst_horizontal_line, d.rms_horizontal_m, d.max_vertical_m,
-              d.worst_vertical_line, d.rms_vertical_m, tol.horizontal_m, tol.vertical_m);
+  std::printf(
+      "deviation from the %zu fixes: horizontal max %.1f m (line %d), RMS %.1f m; vertical max %.1f m "
+      "(line %d), RMS %.1f m; tolerance %g m and %g m\n",
+      r.fixes_kept, d.max_horizontal_m, d.worst_horizontal_line, d.rms_horizontal_m, d.max_vertical_m,
+      d.worst_vertical_line, d.rms_vertical_m, tol.horizontal_m, tol.vertical_m);
   if (d.fixes_outside > 0)
-    std::fprintf(stderr, "%s: warning: %d fixes are beyond the tolerance (the track moves faster than a maneuver between two fixes can follow)\n",
+    std::fprintf(stderr,
+                 "%s: warning: %d fixes are beyond the tolerance (the track moves faster than a maneuver between two "
+                 "fixes can follow)\n",
                  args.track.c_str(), d.fixes_outside);
 }
 
@@ -92,13 +95,15 @@ int run_import(const ImportArgs& args) {
   const std::optional<TrackFormat> format =
       args.format.empty() ? track_format_of_path(args.track) : parse_track_format(args.format);
   if (!format) {
-    std::fprintf(stderr, "gyropanel import: cannot tell the format of %s from its extension; "
-                         "give --format gpx|igc|kml|acmi|csv\n", args.track.c_str());
+    std::fprintf(stderr,
+                 "gyropanel import: cannot tell the format of %s from its extension; "
+                 "give --format gpx|igc|kml|acmi|csv\n",
+                 args.track.c_str());
     return kExitUsage;
   }
   const TrackReadOptions options{parse_altitude_choice(args.altitude).value_or(AltitudeChoice::Auto)};
-  const TrackImport r = import_track(args.track, *format, *tolerance, track_relative_to(args.track, args.out),
-                                     args.out, "gyropanel import", options);
+  const TrackImport r = import_track(args.track, *format, *tolerance, track_relative_to(args.track, args.out), args.out,
+                                     "gyropanel import", options);
   print_diagnostics(r.diagnostics);
   switch (r.failure) {
     case TrackImport::Failure::None: break;
@@ -113,7 +118,8 @@ int run_import(const ImportArgs& args) {
   // The document layer's save: a temporary file synced and renamed over TABLE, the folder synced.
   const SaveResult saved = save_file_atomically(args.out, r.table_text, {.keep_backup = false});
   if (!saved.ok) {
-    std::fprintf(stderr, "%s: error: cannot write the table: %s\n", args.out.c_str(), std::strerror(saved.error_number));
+    std::fprintf(stderr, "%s: error: cannot write the table: %s\n", args.out.c_str(),
+                 std::strerror(saved.error_number));
     return kExitBadInput;
   }
   print_report(args, *format, r, *tolerance);

@@ -55,8 +55,8 @@ std::string question_json(const Question& q, const Answer& a) {
   if (q.when_s) out += ", \"when_s\": " + json_number(*q.when_s);
   out += ", \"kind\": " + json_string(question_kind_name(q.kind));
   if (q.instrument)
-    out += ", \"instrument\": " + json_string(dial_name(q.instrument->dial)) + ", \"reading\": " +
-           json_string(trace_column(*q.instrument));
+    out += ", \"instrument\": " + json_string(dial_name(q.instrument->dial)) +
+           ", \"reading\": " + json_string(trace_column(*q.instrument));
   out += ", \"answer\": " + expected_json(q, a);
   if (q.instrument) out += ", \"unit\": " + json_string(a.unit) + ", \"tolerance\": " + json_number(a.tolerance);
   return out + ", \"points\": " + json_number(q.points) + "}";
@@ -106,10 +106,11 @@ void print_grade(const Lesson& lesson, const AnswerKey& key, const Grade& grade,
                 json_number(grade.score).c_str(), json_number(grade.max).c_str());
     for (std::size_t i = 0; i < grade.questions.size(); ++i) {
       const QuestionGrade& g = grade.questions[i];
-      std::printf("%s{\"id\": %s, \"correct\": %s, \"expected\": %s, \"given\": %s, \"points\": %s, \"max_points\": %s}",
-                  i ? ", " : "", json_string(g.id).c_str(), g.correct ? "true" : "false",
-                  expected_json(lesson.questions[i], key.answers[i]).c_str(), given_json(g.given).c_str(),
-                  json_number(g.points).c_str(), json_number(g.max_points).c_str());
+      std::printf(
+          "%s{\"id\": %s, \"correct\": %s, \"expected\": %s, \"given\": %s, \"points\": %s, \"max_points\": %s}",
+          i ? ", " : "", json_string(g.id).c_str(), g.correct ? "true" : "false",
+          expected_json(lesson.questions[i], key.answers[i]).c_str(), given_json(g.given).c_str(),
+          json_number(g.points).c_str(), json_number(g.max_points).c_str());
     }
     std::printf("]}\n");
     return;

@@ -63,9 +63,10 @@ void CommandBuilder::on_run(std::function<int()> run) {
 }
 
 int run_headless(int argc, char** argv, const std::vector<CommandRegistrar>& commands) {
-  CLI::App app{"gyropanel: replays a flight from a maneuver table on aircraft instruments.\n"
-               "Without a command it opens the cockpit window: gyropanel [FLIGHT.csv] [--aircraft FILE]",
-               "gyropanel"};
+  CLI::App app{
+      "gyropanel: replays a flight from a maneuver table on aircraft instruments.\n"
+      "Without a command it opens the cockpit window: gyropanel [FLIGHT.csv] [--aircraft FILE]",
+      "gyropanel"};
   app.set_version_flag("--version", std::string("gyropanel ") + GYROPANEL_VERSION);
   app.require_subcommand(1);
   int exit_status = kExitOk;
@@ -102,7 +103,9 @@ CockpitParse parse_cockpit_command_line(int argc, char** argv) {
   CommandBuilder command(&cli_app, &unused_status);
   SimulationFlags sim;
   EnvironmentFlags environment;
-  command.option("FLIGHT", parsed.request.flight, "Maneuver table (CSV), or a recorded track (.gpx, .igc, .kml, .acmi) to import; default: the built-in flight 1");
+  command.option(
+      "FLIGHT", parsed.request.flight,
+      "Maneuver table (CSV), or a recorded track (.gpx, .igc, .kml, .acmi) to import; default: the built-in flight 1");
   sim.add_to(command);
   environment.add_to(command);
   command.option("--units", parsed.request.units, "aviation or si (default: as last time)").one_of({"aviation", "si"});

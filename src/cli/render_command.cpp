@@ -17,18 +17,20 @@ CommandRegistrar render_command(std::function<int(const RenderRequest&)> render)
             cmd.option("--out", args->out, "Output PNG (with --frames: a directory)").required();
             cmd.option("--size", args->size, "Image size WxH").show_default();
             cmd.option("--instrument", args->instrument,
-                            "Draw one instrument: compass, attitude, turn-slip, rpm, altimeter, vsi, "
-                            "airspeed, mach, fuel, temperature, pressure, clock, heading-indicator");
+                       "Draw one instrument: compass, attitude, turn-slip, rpm, altimeter, vsi, "
+                       "airspeed, mach, fuel, temperature, pressure, clock, heading-indicator");
             cmd.option("--frames", args->frames,
-                            "FROM:TO:STEP in seconds: a numbered PNG sequence in the --out directory");
+                       "FROM:TO:STEP in seconds: a numbered PNG sequence in the --out directory");
             cmd.option("--view", args->view,
-                            "Draw an analysis view instead of the panel: path (Figure 13), speed (Figure 11), "
-                            "displacement (Figure 12) or convergence (Figures 15-17); --at puts the replay "
-                            "cursor and the aircraft there");
+                       "Draw an analysis view instead of the panel: path (Figure 13), speed (Figure 11), "
+                       "displacement (Figure 12) or convergence (Figures 15-17); --at puts the replay "
+                       "cursor and the aircraft there");
             cmd.option("--steps-list", args->steps_list,
-                            "With --view convergence: the n_p to run, \"10,100,1000\", \"A:B:K\" (log-spaced) "
-                            "or \"A..B\"; default 1..3000 (fewer, log-spaced, for big tables with rk4 or exact)");
-            cmd.option("--units", args->units, "aviation (kt, ft, fpm) or si (km/h, m, m/s)").one_of({"aviation", "si"}).show_default();
+                       "With --view convergence: the n_p to run, \"10,100,1000\", \"A:B:K\" (log-spaced) "
+                       "or \"A..B\"; default 1..3000 (fewer, log-spaced, for big tables with rk4 or exact)");
+            cmd.option("--units", args->units, "aviation (kt, ft, fpm) or si (km/h, m, m/s)")
+                .one_of({"aviation", "si"})
+                .show_default();
             sim->add_to(cmd);
             environment->add_to(cmd);
             cmd.on_run([render, args, sim, environment]() -> int {

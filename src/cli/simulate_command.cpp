@@ -45,14 +45,13 @@ const char* method(const FlightSummary& s) {
 void print_text(const std::string& flight, const Run& t) {
   const FlightSummary& s = t.summary;
   const Extents& e = s.extents;
-  std::printf("%s: %s, n_p = %d (%lld steps), duration %.1f s (%s)\n", flight.c_str(),
-              integrator_name(s.integrator), t.options.steps_per_maneuver, s.steps, s.duration_s,
-              clock_text(s.duration_s).c_str());
-  std::printf("final position   x %12.3f m   y %12.3f m   z %12.3f m\n", s.final_position.x,
-              s.final_position.y, s.final_position.z);
+  std::printf("%s: %s, n_p = %d (%lld steps), duration %.1f s (%s)\n", flight.c_str(), integrator_name(s.integrator),
+              t.options.steps_per_maneuver, s.steps, s.duration_s, clock_text(s.duration_s).c_str());
+  std::printf("final position   x %12.3f m   y %12.3f m   z %12.3f m\n", s.final_position.x, s.final_position.y,
+              s.final_position.z);
   std::printf("path length      %12.3f m\n", s.path_length_m);
-  std::printf("extents          x [%.3f, %.3f] m   y [%.3f, %.3f] m   z [%.3f, %.3f] m\n", e.x_min_m,
-              e.x_max_m, e.y_min_m, e.y_max_m, e.z_min_m, e.z_max_m);
+  std::printf("extents          x [%.3f, %.3f] m   y [%.3f, %.3f] m   z [%.3f, %.3f] m\n", e.x_min_m, e.x_max_m,
+              e.y_min_m, e.y_max_m, e.z_min_m, e.z_max_m);
   std::printf("max altitude     %12.3f m\n", e.z_max_m);
   std::printf("fuel used        %12.3f kg of %.1f kg\n", s.fuel_used_kg, t.in.profile.total_initial_fuel_kg());
   std::printf("(all figures are those of the %lld-step grid, %s)\n", s.steps, method(s));
@@ -73,8 +72,7 @@ void print_json(const std::string& flight, const Run& t) {
   out += ", \"total_steps\": " + std::to_string(s.steps);
   out += ", \"maneuvers\": " + std::to_string(t.in.plan.maneuver_count());
   out += ", \"duration_s\": " + json_number(s.duration_s);
-  out += ", \"final\": {\"x_m\": " + json_number(s.final_position.x) +
-         ", \"y_m\": " + json_number(s.final_position.y) +
+  out += ", \"final\": {\"x_m\": " + json_number(s.final_position.x) + ", \"y_m\": " + json_number(s.final_position.y) +
          ", \"z_m\": " + json_number(s.final_position.z) + "}";
   out += ", \"path_length_m\": " + json_number(s.path_length_m);
   out += ", \"extents\": {\"x_min_m\": " + json_number(e.x_min_m) + ", \"x_max_m\": " + json_number(e.x_max_m) +
@@ -89,8 +87,8 @@ void print_json(const std::string& flight, const Run& t) {
   } else if (t.engine) {
     const EngineRun& g = *t.engine;
     out += ", \"real_engine\": {\"fuel_used_kg\": " + json_number(g.fuel_used_kg) +
-           ", \"fuel_left_kg\": " + json_number(g.fuel_left_kg) + ", \"fuel_exhausted_s\": " +
-           (g.exhausted_at_s ? json_number(*g.exhausted_at_s) : std::string("null")) +
+           ", \"fuel_left_kg\": " + json_number(g.fuel_left_kg) +
+           ", \"fuel_exhausted_s\": " + (g.exhausted_at_s ? json_number(*g.exhausted_at_s) : std::string("null")) +
            ", \"steps\": " + std::to_string(g.steps_per_maneuver) + "}";
   }
   out += "}";
@@ -100,8 +98,10 @@ void print_json(const std::string& flight, const Run& t) {
 }  // namespace
 
 CommandRegistrar simulate_command() {
-  return {"simulate", "Integrate a flight and print the seed's Table 2 line "
-                                                           "(final x, y, z, path length, extents, fuel)", [](CommandBuilder& cmd) {
+  return {"simulate",
+          "Integrate a flight and print the seed's Table 2 line "
+          "(final x, y, z, path length, extents, fuel)",
+          [](CommandBuilder& cmd) {
             auto args = std::make_shared<SimulateArgs>();
             cmd.option("FLIGHT", args->flight, "Maneuver table (CSV)").required();
             args->sim.add_to(cmd);
@@ -113,7 +113,8 @@ CommandRegistrar simulate_command() {
                 return kExitBadInput;
               }
               std::string error;
-              const std::optional<FlightSettings> settings = args->environment.settings_for(inputs->plan.settings, error);
+              const std::optional<FlightSettings> settings =
+                  args->environment.settings_for(inputs->plan.settings, error);
               if (!settings) {
                 std::fprintf(stderr, "gyropanel simulate: %s\n", error.c_str());
                 return kExitUsage;

@@ -5,8 +5,12 @@ namespace gyropanel::cli {
 void SimulationFlags::add_to(CommandBuilder& command, bool with_steps) {
   command.option("--aircraft", aircraft_path, "Aircraft profile (TOML); default: the built-in one");
   if (with_steps)
-    command.option("--steps", steps_per_maneuver, "Steps per maneuver n_p (dt = T / n_p)").in_range(1, 100'000'000).show_default();
-  command.option("--integrator", integrator, "Integration scheme: euler (the seed's), rk4 or exact").one_of({"euler", "rk4", "exact"}).show_default();
+    command.option("--steps", steps_per_maneuver, "Steps per maneuver n_p (dt = T / n_p)")
+        .in_range(1, 100'000'000)
+        .show_default();
+  command.option("--integrator", integrator, "Integration scheme: euler (the seed's), rk4 or exact")
+      .one_of({"euler", "rk4", "exact"})
+      .show_default();
 }
 
 SimOptions SimulationFlags::options() const {

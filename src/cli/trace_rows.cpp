@@ -100,20 +100,22 @@ std::optional<SimulatedFlight> simulate_for(const std::string& command, const st
     std::fprintf(stderr,
                  "gyropanel %s: %d maneuvers x %d steps = %lld samples is more than the %lld %s "
                  "%s keeps in memory; use fewer --steps\n",
-                 command.c_str(), inputs->plan.maneuver_count(), options.steps_per_maneuver, samples,
-                 kMaxStoredSamples, command == "export" ? "an" : "a", command.c_str());
+                 command.c_str(), inputs->plan.maneuver_count(), options.steps_per_maneuver, samples, kMaxStoredSamples,
+                 command == "export" ? "an" : "a", command.c_str());
     exit_status = kExitUsage;
     return std::nullopt;
   }
   SimulatedFlight flight;
   flight.settings = *settings;
   flight.trajectory = std::make_shared<const Trajectory>(std::move(inputs->plan), std::move(inputs->profile), options);
-  flight.instruments = std::make_unique<RealInstruments>(flight.trajectory, flight.settings.environment,
-                                                         flight.trajectory->profile().instrument_params, environment.mode());
+  flight.instruments =
+      std::make_unique<RealInstruments>(flight.trajectory, flight.settings.environment,
+                                        flight.trajectory->profile().instrument_params, environment.mode());
   if (flight.instruments->fell_back_to_ideal())
-    std::fprintf(stderr, "gyropanel %s: warning: the flight lasts more than %.0f hours, the longest the real "
-                 "instruments are run for; the instrument columns are the ideal ones\n", command.c_str(),
-                 kMaxRealInstrumentsFlightS / 3600.0);
+    std::fprintf(stderr,
+                 "gyropanel %s: warning: the flight lasts more than %.0f hours, the longest the real "
+                 "instruments are run for; the instrument columns are the ideal ones\n",
+                 command.c_str(), kMaxRealInstrumentsFlightS / 3600.0);
   return flight;
 }
 

@@ -121,26 +121,46 @@ class Saver {
   bool check_target() {
     struct stat st {};
     if (::stat(target_.path.c_str(), &st) == 0) {
-      if (S_ISDIR(st.st_mode)) { fail(SaveError::IsFolder, EISDIR, ""); return false; }
-      if (!S_ISREG(st.st_mode)) { fail(SaveError::Other, EINVAL, "checking it is a regular file"); return false; }
+      if (S_ISDIR(st.st_mode)) {
+        fail(SaveError::IsFolder, EISDIR, "");
+        return false;
+      }
+      if (!S_ISREG(st.st_mode)) {
+        fail(SaveError::Other, EINVAL, "checking it is a regular file");
+        return false;
+      }
       old_exists_ = true;
       old_mode_ = st.st_mode & 07777;
       old_uid_ = st.st_uid;
       old_gid_ = st.st_gid;
       // No write bit at all is read-only even for root, who could otherwise write anything.
-      if ((old_mode_ & 0222) == 0) { fail(SaveError::ReadOnlyFile, EACCES, ""); return false; }
+      if ((old_mode_ & 0222) == 0) {
+        fail(SaveError::ReadOnlyFile, EACCES, "");
+        return false;
+      }
       if (::access(target_.path.c_str(), W_OK) != 0) {
         const int err = errno;
-        if (err == EROFS) { fail(SaveError::ReadOnlyDisk, err, ""); return false; }
-        if (err == EACCES || err == EPERM) { fail(SaveError::ReadOnlyFile, err, ""); return false; }
+        if (err == EROFS) {
+          fail(SaveError::ReadOnlyDisk, err, "");
+          return false;
+        }
+        if (err == EACCES || err == EPERM) {
+          fail(SaveError::ReadOnlyFile, err, "");
+          return false;
+        }
       }
       return true;
     }
     const int err = errno;
-    if (err != ENOENT) { fail(SaveError::Other, err, "looking at the file"); return false; }
+    if (err != ENOENT) {
+      fail(SaveError::Other, err, "looking at the file");
+      return false;
+    }
     struct stat dir {};
-    if (::stat(target_.folder.c_str(), &dir) != 0 || !S_ISDIR(dir.st_mode))
-      { fail(SaveError::NoFolder, ENOENT, ""); return false; }
+    if (::stat(target_.folder.c_str(), &dir) != 0 || !S_ISDIR(dir.st_mode)) {
+      fail(SaveError::NoFolder, ENOENT, "");
+      return false;
+    }
     return true;
   }
 
@@ -183,10 +203,14 @@ class Saver {
       }
       const int err = errno;
       if (err == EEXIST) continue;
-      if (err == EACCES || err == EPERM) fail(SaveError::ReadOnlyFolder, err, "");
-      else if (err == EROFS) fail(SaveError::ReadOnlyDisk, err, "");
-      else if (is_disk_full(err)) fail(SaveError::DiskFull, err, "");
-      else fail(SaveError::Other, err, "creating a temporary file next to it");
+      if (err == EACCES || err == EPERM)
+        fail(SaveError::ReadOnlyFolder, err, "");
+      else if (err == EROFS)
+        fail(SaveError::ReadOnlyDisk, err, "");
+      else if (is_disk_full(err))
+        fail(SaveError::DiskFull, err, "");
+      else
+        fail(SaveError::Other, err, "creating a temporary file next to it");
       return -1;
     }
     fail(SaveError::Other, EEXIST, "creating a temporary file next to it");
@@ -197,7 +221,10 @@ class Saver {
     while (!bytes.empty()) {
       const ssize_t n = io_.write(fd, bytes.data(), bytes.size());
       if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) { fail_io(n < 0 ? errno : EIO, "writing it"); return false; }
+      if (n <= 0) {
+        fail_io(n < 0 ? errno : EIO, "writing it");
+        return false;
+      }
       bytes.remove_prefix(std::size_t(n));
     }
     return true;
@@ -207,22 +234,32 @@ class Saver {
   // copy saved the same safe way where the file system has no hard links.
   bool keep_backup() {
     const std::string bak = backup_path_for(target_.path);
-    if (::unlink(bak.c_str()) != 0 && errno != ENOENT)
-      { fail(SaveError::Other, errno, "replacing the old backup " + bak); return false; }
+    if (::unlink(bak.c_str()) != 0 && errno != ENOENT) {
+      fail(SaveError::Other, errno, "replacing the old backup " + bak);
+      return false;
+    }
     if (io_.link(target_.path.c_str(), bak.c_str()) == 0) {
       result_.backup_path = bak;
       return true;
     }
     const int err = errno;
-    if (err != EPERM && err != ENOTSUP && err != EOPNOTSUPP && err != EMLINK && err != EXDEV)
-      { fail_io(err, "keeping the previous version as " + bak); return false; }
+    if (err != EPERM && err != ENOTSUP && err != EOPNOTSUPP && err != EMLINK && err != EXDEV) {
+      fail_io(err, "keeping the previous version as " + bak);
+      return false;
+    }
     const ReadResult old = read_whole_file(target_.path, std::size_t(-1));
-    if (!old.ok) { fail_io(old.error_number, "reading the previous version for " + bak); return false; }
+    if (!old.ok) {
+      fail_io(old.error_number, "reading the previous version for " + bak);
+      return false;
+    }
     SaveOptions copy_options;
     copy_options.keep_backup = false;
     copy_options.io = options_.io;
     const SaveResult copy = save_file_atomically(bak, old.bytes, copy_options);
-    if (!copy.ok) { fail_io(copy.error_number, "keeping the previous version as " + bak); return false; }
+    if (!copy.ok) {
+      fail_io(copy.error_number, "keeping the previous version as " + bak);
+      return false;
+    }
     result_.backup_path = bak;
     return true;
   }
@@ -256,12 +293,13 @@ class Saver {
   SaveResult fail(SaveError kind, int err, const std::string& step) {
     const std::string& file = result_.saved_path;
     const std::string reason = std::strerror(err);
-    const std::string kept = std::string("; your edits are kept") +
-                             (old_exists_ ? " and " + file + " is unchanged" : "");
+    const std::string kept =
+        std::string("; your edits are kept") + (old_exists_ ? " and " + file + " is unchanged" : "");
     std::string m;
     switch (kind) {
       case SaveError::DiskFull:
-        m = "disk full while saving " + file + ": " + reason + kept + " (free some space and save again, or use Save As)";
+        m = "disk full while saving " + file + ": " + reason + kept +
+            " (free some space and save again, or use Save As)";
         break;
       case SaveError::ReadOnlyFile:
         m = "cannot save " + file + ": the file is read-only" + kept + " (make it writable, or use Save As)";
@@ -271,7 +309,8 @@ class Saver {
             kept + " (use Save As to save it elsewhere)";
         break;
       case SaveError::ReadOnlyDisk:
-        m = "cannot save " + file + ": the disk is read-only (" + reason + ")" + kept + " (use Save As to save it elsewhere)";
+        m = "cannot save " + file + ": the disk is read-only (" + reason + ")" + kept +
+            " (use Save As to save it elsewhere)";
         break;
       case SaveError::IsFolder:
         m = "cannot save " + file + ": it is a folder, not a file" + kept + " (use Save As)";

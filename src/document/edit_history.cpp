@@ -46,8 +46,10 @@ void EditHistory::trim_to_budget() {
     bytes_ -= undo_.front().bytes;
     undo_.pop_front();
     if (saved_depth_) {
-      if (*saved_depth_ == 0) saved_depth_.reset();
-      else --*saved_depth_;
+      if (*saved_depth_ == 0)
+        saved_depth_.reset();
+      else
+        --*saved_depth_;
     }
   }
 }

@@ -44,9 +44,8 @@ std::optional<std::uint64_t> hash_of_file(const std::string& path) {
 
 bool recently_modified(const FileStamp& s) {
   constexpr std::int64_t kWindowNs = 3'000'000'000;
-  const std::int64_t now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                  std::chrono::system_clock::now().time_since_epoch())
-                                  .count();
+  const std::int64_t now_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
   return now_ns - s.mtime_ns < kWindowNs;
 }
 
@@ -67,9 +66,7 @@ FileStamp stamp_of(const std::string& path) {
   return s;
 }
 
-FileWatch::FileWatch(std::string path, int settle_polls) : settle_polls_(settle_polls) {
-  watch(std::move(path));
-}
+FileWatch::FileWatch(std::string path, int settle_polls) : settle_polls_(settle_polls) { watch(std::move(path)); }
 
 void FileWatch::watch(std::string path) {
   path_ = std::move(path);

@@ -31,8 +31,7 @@ constexpr std::string_view kSuffix = ".recovery";
 constexpr std::size_t kMaxRecoveryBytes = std::size_t(80) << 20;
 
 std::int64_t unix_ns_now() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();
 }
 
@@ -99,8 +98,8 @@ RecoveryStore::RecoveryStore(std::string dir, std::chrono::milliseconds interval
   std::error_code ec;
   fs::create_directories(dir_, ec);
   fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::replace, ec);  // edits are private
-  session_ = std::to_string(::getpid()) + "-" +
-             std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
+  session_ =
+      std::to_string(::getpid()) + "-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
   file_ = dir_ + "/" + session_ + std::string(kSuffix);
   lock_file_ = dir_ + "/" + session_ + ".lock";
   lock_fd_ = ::open(lock_file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
@@ -197,9 +196,8 @@ std::vector<RecoveryEntry> RecoveryStore::find_recoverable() const {
     const auto written = fs::last_write_time(lock, ec);
     if (!ec && now - written > kStartingLockAge) ::unlink(lock.c_str());
   }
-  std::sort(found.begin(), found.end(), [](const RecoveryEntry& a, const RecoveryEntry& b) {
-    return a.written_unix_ns > b.written_unix_ns;
-  });
+  std::sort(found.begin(), found.end(),
+            [](const RecoveryEntry& a, const RecoveryEntry& b) { return a.written_unix_ns > b.written_unix_ns; });
   return found;
 }
 

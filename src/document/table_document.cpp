@@ -31,11 +31,14 @@ std::size_t Change::memory_bytes() const {
     std::visit(
         [&](const auto& step) {
           using T = std::decay_t<decltype(step)>;
-          if constexpr (std::is_same_v<T, table_edit::SetCell>) n += cell_bytes(step.cell);
+          if constexpr (std::is_same_v<T, table_edit::SetCell>)
+            n += cell_bytes(step.cell);
           else if constexpr (std::is_same_v<T, table_edit::SetCells>)
             for (const Cell& c : step.cells) n += cell_bytes(c);
-          else if constexpr (std::is_same_v<T, table_edit::SetLeading>) n += step.text.capacity();
-          else if constexpr (std::is_same_v<T, table_edit::InsertRow>) n += record_bytes(step.row);
+          else if constexpr (std::is_same_v<T, table_edit::SetLeading>)
+            n += step.text.capacity();
+          else if constexpr (std::is_same_v<T, table_edit::InsertRow>)
+            n += record_bytes(step.row);
           else if constexpr (std::is_same_v<T, table_edit::InsertColumn>) {
             n += cell_bytes(step.header);
             for (const auto& c : step.cells) n += c ? cell_bytes(*c) : sizeof(c);

@@ -41,9 +41,7 @@ std::optional<double> number_in(std::string_view text) {
   return v;
 }
 
-bool reads_as(const Cell& cell, long long number) {
-  return cell.raw.empty() && cell.text == std::to_string(number);
-}
+bool reads_as(const Cell& cell, long long number) { return cell.raw.empty() && cell.text == std::to_string(number); }
 
 Cell number_cell(long long n) { return Cell{std::to_string(n), {}}; }
 
@@ -70,9 +68,12 @@ void add_column_steps(ChangeBuilder& b, ColumnKind kind) {
   step.cells.resize(doc.row_count());
   for (std::size_t r = 0; r < doc.row_count(); ++r) {
     if (doc.row(r).cells.size() < at) continue;  // a short row of a broken file
-    if (kind == ColumnKind::Maneuver) step.cells[r] = number_cell(static_cast<long long>(r));
-    else if (column_info(kind).numeric) step.cells[r] = Cell{"0", {}};
-    else step.cells[r] = Cell{};
+    if (kind == ColumnKind::Maneuver)
+      step.cells[r] = number_cell(static_cast<long long>(r));
+    else if (column_info(kind).numeric)
+      step.cells[r] = Cell{"0", {}};
+    else
+      step.cells[r] = Cell{};
   }
   b.run(std::move(step));
 }
@@ -120,10 +121,14 @@ Change TableDocument::insert_row(std::size_t at) {
   row.id = next_id();
   for (std::size_t c = 0; c < column_count(); ++c) {
     const ColumnKind kind = column_kind(c);
-    if (kind == ColumnKind::Maneuver) row.cells.push_back(number_cell(static_cast<long long>(at)));
-    else if (kind == ColumnKind::Note) row.cells.emplace_back();
-    else if (source && c < source->cells.size()) row.cells.push_back(source->cells[c]);
-    else row.cells.push_back(Cell{column_info(kind).numeric ? "0" : "", {}});
+    if (kind == ColumnKind::Maneuver)
+      row.cells.push_back(number_cell(static_cast<long long>(at)));
+    else if (kind == ColumnKind::Note)
+      row.cells.emplace_back();
+    else if (source && c < source->cells.size())
+      row.cells.push_back(source->cells[c]);
+    else
+      row.cells.push_back(Cell{column_info(kind).numeric ? "0" : "", {}});
   }
   if (at > 0) ensure_positive_duration(*this, row.cells);
   ChangeBuilder b(*this, row_label("Insert", at));
@@ -168,8 +173,10 @@ Change TableDocument::move_row(std::size_t from, std::size_t to) {
   ChangeBuilder b(*this, "Move row " + std::to_string(from) + " to " + std::to_string(to));
   b.run(MoveRow{from, to});
   if (col) {  // the rows in between shifted by one
-    if (from < to) b.run(Renumber{*col, from, to, +1, 0, {}});
-    else b.run(Renumber{*col, to + 1, from + 1, -1, 0, {}});
+    if (from < to)
+      b.run(Renumber{*col, from, to, +1, 0, {}});
+    else
+      b.run(Renumber{*col, to + 1, from + 1, -1, 0, {}});
     if (renumber_moved) b.run(SetCell{to, *col, number_cell(static_cast<long long>(to))});
   }
   return b.finish();

@@ -20,8 +20,7 @@ std::vector<std::size_t> line_starts(std::string_view text, std::size_t from) {
   std::vector<std::size_t> starts{0, from};  // index 0 unused: lines are 1-based
   for (std::size_t i = from; i < text.size(); ++i) {
     const char c = text[i];
-    if (c == '\n' || (c == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n')))
-      starts.push_back(i + 1);
+    if (c == '\n' || (c == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n'))) starts.push_back(i + 1);
   }
   return starts;
 }
@@ -213,8 +212,7 @@ TableDocument DocumentLayout::load(std::string_view text, std::string file_path)
     }
   }
   if (layout_ok) {
-    const TableRecord* last = doc.rows_.empty() ? (doc.has_header_ ? &doc.header_ : nullptr)
-                                                : &doc.rows_.back();
+    const TableRecord* last = doc.rows_.empty() ? (doc.has_header_ ? &doc.header_ : nullptr) : &doc.rows_.back();
     doc.trailing_newline_ = !last || !last->terminator.empty();
     doc.trailer_ = std::move(pending);
     doc.trailer_.append(text.substr(std::min(cursor, text.size())));

@@ -22,8 +22,10 @@ std::vector<std::string_view> split_lines_keeping_breaks(std::string_view text) 
   std::size_t at = 0;
   while (at < text.size()) {
     std::size_t end = text.find_first_of("\r\n", at);
-    if (end == std::string_view::npos) end = text.size();
-    else end += text.compare(end, 2, "\r\n") == 0 ? 2 : 1;
+    if (end == std::string_view::npos)
+      end = text.size();
+    else
+      end += text.compare(end, 2, "\r\n") == 0 ? 2 : 1;
     lines.push_back(text.substr(at, end - at));
     at = end;
   }
@@ -62,8 +64,10 @@ class SettingsRewrite {
 
   std::string apply(const FlightSettings& settings) {
     for (const SettingKeyInfo& k : setting_key_table()) {
-      if (k.kind == SettingKind::Failures) rewrite_failures(settings);
-      else rewrite_key(k, settings);
+      if (k.kind == SettingKind::Failures)
+        rewrite_failures(settings);
+      else
+        rewrite_key(k, settings);
     }
     return assemble();
   }
@@ -93,8 +97,10 @@ class SettingsRewrite {
     for (const Failure& f : now) {
       std::size_t i = 0;
       while (i < was.size() && (kept[i] || !(was[i] == f))) ++i;
-      if (i < was.size()) kept[i] = true;
-      else added.push_back(f);
+      if (i < was.size())
+        kept[i] = true;
+      else
+        added.push_back(f);
     }
     for (std::size_t i = 0; i < was.size(); ++i)
       if (!kept[i]) edits_.remove.insert(old_.failure_lines[i]);
@@ -148,8 +154,10 @@ class SettingsRewrite {
       if (line == first_setting_line_) out += inserted(0);
       if (edits_.remove.count(line)) continue;
       const auto replaced = edits_.replace.find(line);
-      if (replaced == edits_.replace.end()) out += lines_[i];
-      else out += replaced->second + std::string(lines_[i].substr(without_break(lines_[i]).size()));
+      if (replaced == edits_.replace.end())
+        out += lines_[i];
+      else
+        out += replaced->second + std::string(lines_[i].substr(without_break(lines_[i]).size()));
       const std::string after = inserted(line);
       if (!after.empty() && without_break(lines_[i]).size() == lines_[i].size()) out += line_break_;
       out += after;

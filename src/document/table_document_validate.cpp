@@ -4,9 +4,9 @@
 #include <climits>
 #include <utility>
 
+#include "gyropanel/document/table_layout.hpp"
 #include "gyropanel/model/csv.hpp"
 #include "gyropanel/model/table_reader.hpp"
-#include "gyropanel/document/table_layout.hpp"
 
 namespace gyropanel {
 namespace {
@@ -50,8 +50,7 @@ std::vector<PlacedRecord> placed_records(const std::string& text, const std::vec
 
 // A message put on the header, a row or a cell: the last record starting at or before its
 // position (by line alone for a whole-row message), if the position is inside that record.
-CellDiagnostic place_diagnostic(Diagnostic d, const std::vector<PlacedRecord>& placed,
-                                const TableDocument& document) {
+CellDiagnostic place_diagnostic(Diagnostic d, const std::vector<PlacedRecord>& placed, const TableDocument& document) {
   CellDiagnostic out;
   if (d.line > 0) {
     const csv::Position p{d.line, d.column > 0 ? d.column : 1};
@@ -112,9 +111,10 @@ const Validation& TableDocument::validate() const {
   std::vector<CellDiagnostic> editor;
   for (std::size_t r = 0; r < rows_.size(); ++r)
     if (written_empty(rows_[r]))
-      editor.push_back(place_diagnostic({display_name(), placed[r + 1].begin.line, 0, Severity::Warning,
-                                         "the row is empty, so it is skipped like a blank line; fill it in or delete it"},
-                                        placed, *this));
+      editor.push_back(
+          place_diagnostic({display_name(), placed[r + 1].begin.line, 0, Severity::Warning,
+                            "the row is empty, so it is skipped like a blank line; fill it in or delete it"},
+                           placed, *this));
   Validation v;
   v.diagnostics = merged_by_line(std::move(reader), std::move(editor));
   v.ok = result.plan.has_value();

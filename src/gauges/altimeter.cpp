@@ -23,16 +23,14 @@ void draw_altimeter_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& st
   const float fr = face_radius(r);
   ring_of_ticks(dl, c, r, 50, 5, 0.13f, 0.06f);
   for (int i = 0; i < 10; ++i)
-    text_centred(dl, style, r * 0.17f, polar(c, fr - 0.26f * r, float(i) * 36.0f), colour::kMark,
-                 std::to_string(i));
+    text_centred(dl, style, r * 0.17f, polar(c, fr - 0.26f * r, float(i) * 36.0f), colour::kMark, std::to_string(i));
   const bool si = style.units == UnitSystem::Si;
   text_centred(dl, style, r * 0.10f, ImVec2(c.x, c.y - r * 0.33f), colour::kMark, "ALT");
-  text_centred(dl, style, r * 0.08f, ImVec2(c.x, c.y - r * 0.20f), colour::kMarkDim,
-               si ? "100 M" : "100 FEET");
+  text_centred(dl, style, r * 0.08f, ImVec2(c.x, c.y - r * 0.20f), colour::kMarkDim, si ? "100 M" : "100 FEET");
 }
 
-void draw_altimeter_indicators(ImDrawList* dl, ImVec2 c, float r, const AltimeterReading& reading,
-                               double altitude_m, const GaugeStyle& style) {
+void draw_altimeter_indicators(ImDrawList* dl, ImVec2 c, float r, const AltimeterReading& reading, double altitude_m,
+                               const GaugeStyle& style) {
   const bool si = style.units == UnitSystem::Si;
   const AltimeterReading a = si ? pointers(altitude_m) : reading;
   char buf[32];
@@ -42,20 +40,17 @@ void draw_altimeter_indicators(ImDrawList* dl, ImVec2 c, float r, const Altimete
   const float lw = line_width(r);
   const float t = float(a.ten_thousands_deg);
   dl->AddLine(c, polar(c, r * 0.80f, t), colour::kMarkDim, lw * 0.8f);
-  const ImVec2 tri[] = {polar(c, r * 0.86f, t), polar(c, r * 0.76f, t + 4.0f),
-                        polar(c, r * 0.76f, t - 4.0f)};
+  const ImVec2 tri[] = {polar(c, r * 0.86f, t), polar(c, r * 0.76f, t + 4.0f), polar(c, r * 0.76f, t - 4.0f)};
   dl->AddTriangleFilled(tri[0], tri[1], tri[2], colour::kMarkDim);
   // Thousands: short and wide.
-  pointer(dl, c, r * 0.50f, r * 0.08f, std::max(2.0f, r * 0.06f), float(a.thousands_deg),
-          colour::kNeedle);
+  pointer(dl, c, r * 0.50f, r * 0.08f, std::max(2.0f, r * 0.06f), float(a.thousands_deg), colour::kNeedle);
   // Hundreds: long.
-  pointer(dl, c, r * 0.80f, r * 0.12f, std::max(1.5f, r * 0.035f), float(a.hundreds_deg),
-          colour::kNeedle);
+  pointer(dl, c, r * 0.80f, r * 0.12f, std::max(1.5f, r * 0.035f), float(a.hundreds_deg), colour::kNeedle);
   hub(dl, c, r * 0.07f);
 }
 
-void draw_altimeter(ImDrawList* dl, ImVec2 c, float r, const AltimeterReading& reading,
-                    double altitude_m, const GaugeStyle& style) {
+void draw_altimeter(ImDrawList* dl, ImVec2 c, float r, const AltimeterReading& reading, double altitude_m,
+                    const GaugeStyle& style) {
   draw_altimeter_face(dl, c, r, style);
   draw_altimeter_indicators(dl, c, r, reading, altitude_m, style);
 }

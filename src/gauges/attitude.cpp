@@ -60,15 +60,14 @@ void draw_attitude_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& sty
   for (int i = 0; i < 40; ++i) {
     const float a = float(i) * 9.0f;
     const bool main = i % 5 == 0;
-    tick(dl, c, main ? fr - 0.09f * r : fr - 0.05f * r, fr, a,
-         main ? colour::kMark : colour::kMarkDim, main ? lw * 1.4f : lw * 0.8f);
+    tick(dl, c, main ? fr - 0.09f * r : fr - 0.05f * r, fr, a, main ? colour::kMark : colour::kMarkDim,
+         main ? lw * 1.4f : lw * 0.8f);
   }
   for (int i = 0; i < 8; ++i) {
     const int dial_angle = i * 45;
     const int bank = 90 - std::abs(((dial_angle + 90) % 180) - 90);  // 90 top/bottom, 0 at sides
     const char* label = bank == 90 ? "90" : bank == 45 ? "45" : "0";
-    text_centred(dl, style, r * 0.10f, polar(c, r * 0.775f, float(dial_angle)), colour::kMark,
-                 label);
+    text_centred(dl, style, r * 0.10f, polar(c, r * 0.775f, float(dial_angle)), colour::kMark, label);
   }
 }
 
@@ -107,8 +106,8 @@ void draw_attitude_indicators(ImDrawList* dl, ImVec2 c, float r, const AttitudeR
     const double half = std::min(chord, rs * (labelled ? (a % 30 == 0 ? 0.32 : 0.22) : 0.11));
     const double mx = nx * s, my = ny * s;
     const ImU32 col = colour::kHorizon;
-    dl->AddLine(to_screen(c, mx + tx * half, my + ty * half),
-                to_screen(c, mx - tx * half, my - ty * half), col, labelled ? lw : lw * 0.7f);
+    dl->AddLine(to_screen(c, mx + tx * half, my + ty * half), to_screen(c, mx - tx * half, my - ty * half), col,
+                labelled ? lw : lw * 0.7f);
     if (labelled && half > rs * 0.2) {
       const std::string label = std::to_string(std::abs(a));
       const double off = half + rs * 0.12;
@@ -122,16 +121,13 @@ void draw_attitude_indicators(ImDrawList* dl, ImVec2 c, float r, const AttitudeR
   const float wing_in = float(rs) * 0.18f, wing_out = float(rs) * 0.60f;
   const float wt = std::max(2.0f, r * 0.035f);
   dl->AddLine(ImVec2(c.x - wing_out, c.y), ImVec2(c.x - wing_in, c.y), colour::kSymbol, wt);
-  dl->AddLine(ImVec2(c.x - wing_in, c.y), ImVec2(c.x - wing_in * 0.6f, c.y + wing_in * 0.5f),
-              colour::kSymbol, wt);
+  dl->AddLine(ImVec2(c.x - wing_in, c.y), ImVec2(c.x - wing_in * 0.6f, c.y + wing_in * 0.5f), colour::kSymbol, wt);
   dl->AddLine(ImVec2(c.x + wing_out, c.y), ImVec2(c.x + wing_in, c.y), colour::kSymbol, wt);
-  dl->AddLine(ImVec2(c.x + wing_in, c.y), ImVec2(c.x + wing_in * 0.6f, c.y + wing_in * 0.5f),
-              colour::kSymbol, wt);
+  dl->AddLine(ImVec2(c.x + wing_in, c.y), ImVec2(c.x + wing_in * 0.6f, c.y + wing_in * 0.5f), colour::kSymbol, wt);
   dl->AddCircleFilled(c, std::max(2.0f, r * 0.03f), colour::kSymbol, 16);
 }
 
-void draw_attitude(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& reading,
-                   const GaugeStyle& style) {
+void draw_attitude(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& reading, const GaugeStyle& style) {
   draw_attitude_face(dl, c, r, style);
   draw_attitude_indicators(dl, c, r, reading, style);
 }

@@ -19,8 +19,7 @@ void bar_face(ImDrawList* dl, ImVec2 min, ImVec2 max, const BarScale& s, const G
   const float w = max.x - min.x, h = max.y - min.y;
   const float lw = std::max(1.0f, h * 0.03f);
   dl->AddRectFilled(min, max, colour::kBezel, h * 0.12f);
-  dl->AddRectFilled(ImVec2(min.x + lw, min.y + lw), ImVec2(max.x - lw, max.y - lw), colour::kFace,
-                    h * 0.10f);
+  dl->AddRectFilled(ImVec2(min.x + lw, min.y + lw), ImVec2(max.x - lw, max.y - lw), colour::kFace, h * 0.10f);
   const BarTrack t = bar_track(min, max);
   dl->AddRectFilled(t.min, t.max, IM_COL32(45, 45, 50, 255));
   const double major = nice_step(s.v1 - s.v0, 8);
@@ -29,19 +28,17 @@ void bar_face(ImDrawList* dl, ImVec2 min, ImVec2 max, const BarScale& s, const G
   for (double v = std::ceil(s.v0 / minor) * minor; v <= s.v1 + 1e-9; v += minor) {
     const float x = t.min.x + float((v - s.v0) / (s.v1 - s.v0)) * (t.max.x - t.min.x);
     const bool is_major = std::fabs(std::remainder(v, major)) < 1e-6 * major;
-    dl->AddLine(ImVec2(x, t.max.y), ImVec2(x, t.max.y + h * (is_major ? 0.14f : 0.07f)),
-                colour::kMark, is_major ? lw * 1.3f : lw);
-    if (is_major)
-      text_centred(dl, style, ts, ImVec2(x, t.max.y + h * 0.30f), colour::kMark,
-                   format_number(v, 0));
+    dl->AddLine(ImVec2(x, t.max.y), ImVec2(x, t.max.y + h * (is_major ? 0.14f : 0.07f)), colour::kMark,
+                is_major ? lw * 1.3f : lw);
+    if (is_major) text_centred(dl, style, ts, ImVec2(x, t.max.y + h * 0.30f), colour::kMark, format_number(v, 0));
   }
   const float label_x = min.x + w * 0.075f;
   text_centred(dl, style, h * 0.22f, ImVec2(label_x, min.y + h * 0.36f), colour::kMark, s.title);
   text_centred(dl, style, h * 0.20f, ImVec2(label_x, min.y + h * 0.66f), colour::kMarkDim, s.unit);
 }
 
-void bar_indicator(ImDrawList* dl, ImVec2 min, ImVec2 max, double value, const BarScale& s,
-                   const GaugeStyle& style, const char* fmt) {
+void bar_indicator(ImDrawList* dl, ImVec2 min, ImVec2 max, double value, const BarScale& s, const GaugeStyle& style,
+                   const char* fmt) {
   const float w = max.x - min.x, h = max.y - min.y;
   const BarTrack t = bar_track(min, max);
   const double f = std::clamp((value - s.v0) / (s.v1 - s.v0), 0.0, 1.0);
@@ -55,7 +52,9 @@ void bar_indicator(ImDrawList* dl, ImVec2 min, ImVec2 max, double value, const B
 }
 
 BarScale temperature_scale(const GaugeStyle& style) {
-  return {style.dial().oat_min_c, style.dial().oat_max_c, "OAT", "\xC2\xB0" "C"};
+  return {style.dial().oat_min_c, style.dial().oat_max_c, "OAT",
+          "\xC2\xB0"
+          "C"};
 }
 BarScale pressure_scale(const GaugeStyle& style) {
   return {style.dial().pressure_min_hpa, style.dial().pressure_max_hpa, "PRESS", "hPa"};
@@ -71,15 +70,15 @@ BarTrack bar_track(ImVec2 min, ImVec2 max) {
 void draw_temperature_face(ImDrawList* dl, ImVec2 min, ImVec2 max, const GaugeStyle& style) {
   bar_face(dl, min, max, temperature_scale(style), style);
 }
-void draw_temperature_indicators(ImDrawList* dl, ImVec2 min, ImVec2 max, double oat_c,
-                                 const GaugeStyle& style) {
-  bar_indicator(dl, min, max, oat_c, temperature_scale(style), style, "%+.1f \xC2\xB0" "C");
+void draw_temperature_indicators(ImDrawList* dl, ImVec2 min, ImVec2 max, double oat_c, const GaugeStyle& style) {
+  bar_indicator(dl, min, max, oat_c, temperature_scale(style), style,
+                "%+.1f \xC2\xB0"
+                "C");
 }
 void draw_pressure_face(ImDrawList* dl, ImVec2 min, ImVec2 max, const GaugeStyle& style) {
   bar_face(dl, min, max, pressure_scale(style), style);
 }
-void draw_pressure_indicators(ImDrawList* dl, ImVec2 min, ImVec2 max, double pressure_hpa,
-                              const GaugeStyle& style) {
+void draw_pressure_indicators(ImDrawList* dl, ImVec2 min, ImVec2 max, double pressure_hpa, const GaugeStyle& style) {
   bar_indicator(dl, min, max, pressure_hpa, pressure_scale(style), style, "%.1f hPa");
 }
 

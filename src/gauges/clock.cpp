@@ -27,8 +27,7 @@ void draw_clock_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style)
   text_centred(dl, style, r * 0.09f, ImVec2(c.x, c.y - r * 0.30f), colour::kMarkDim, "FLIGHT TIME");
 }
 
-void draw_clock_indicators(ImDrawList* dl, ImVec2 c, float r, const ClockReading& reading,
-                           const GaugeStyle& style) {
+void draw_clock_indicators(ImDrawList* dl, ImVec2 c, float r, const ClockReading& reading, const GaugeStyle& style) {
   readout(dl, style, r * 0.14f, ImVec2(c.x, c.y + r * 0.22f), format_clock(reading.t_s));
   char buf[48];
   std::snprintf(buf, sizeof buf, "MAN %d / %d", reading.maneuver, reading.maneuver_count);
@@ -42,15 +41,14 @@ void draw_clock_indicators(ImDrawList* dl, ImVec2 c, float r, const ClockReading
     text_centred(dl, style, r * 0.09f, ImVec2(c.x, c.y + r * 0.54f), colour::kMarkDim, note);
   }
   const double minutes = reading.t_s / 60.0;
-  pointer(dl, c, r * 0.55f, r * 0.08f, std::max(1.5f, r * 0.045f),
-          float(std::fmod(minutes, 60.0) / 60.0 * 360.0), colour::kNeedle);
-  pointer(dl, c, r * 0.80f, r * 0.12f, std::max(1.0f, r * 0.02f),
-          float(std::fmod(reading.t_s, 60.0) / 60.0 * 360.0), colour::kCompassNeedle);
+  pointer(dl, c, r * 0.55f, r * 0.08f, std::max(1.5f, r * 0.045f), float(std::fmod(minutes, 60.0) / 60.0 * 360.0),
+          colour::kNeedle);
+  pointer(dl, c, r * 0.80f, r * 0.12f, std::max(1.0f, r * 0.02f), float(std::fmod(reading.t_s, 60.0) / 60.0 * 360.0),
+          colour::kCompassNeedle);
   hub(dl, c, r * 0.06f);
 }
 
-void draw_clock(ImDrawList* dl, ImVec2 c, float r, const ClockReading& reading,
-                const GaugeStyle& style) {
+void draw_clock(ImDrawList* dl, ImVec2 c, float r, const ClockReading& reading, const GaugeStyle& style) {
   draw_clock_face(dl, c, r, style);
   draw_clock_indicators(dl, c, r, reading, style);
 }

@@ -22,11 +22,9 @@ constexpr std::array<SketchPoint, 6> kWing{
     {{255, 0.55f}, {105, 0.55f}, {88, 0.55f}, {360, 0.15f}, {272, 0.55f}, {255, 0.55f}}};
 
 template <std::size_t N>
-std::array<ImVec2, N> place(const std::array<SketchPoint, N>& pts, ImVec2 c, float unit,
-                            float heading_deg) {
+std::array<ImVec2, N> place(const std::array<SketchPoint, N>& pts, ImVec2 c, float unit, float heading_deg) {
   std::array<ImVec2, N> out{};
-  for (std::size_t i = 0; i < N; ++i)
-    out[i] = polar(c, pts[i].r * unit, 180.0f - pts[i].n_deg + heading_deg);
+  for (std::size_t i = 0; i < N; ++i) out[i] = polar(c, pts[i].r * unit, 180.0f - pts[i].n_deg + heading_deg);
   return out;
 }
 
@@ -44,24 +42,23 @@ void draw_compass_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& styl
     const bool secondary = a % 10 == 0;
     const float len = main ? 0.17f * r : secondary ? 0.10f * r : 0.05f * r;
     tick(dl, c, fr - len, fr, float(a), main ? colour::kMark : colour::kMarkDim,
-         main ? lw * 1.6f : secondary ? lw : lw * 0.6f);
+         main        ? lw * 1.6f
+         : secondary ? lw
+                     : lw * 0.6f);
   }
   static const char* kCardinal[] = {"N", "E", "S", "W"};
   for (int i = 0; i < 4; ++i)
-    text_centred(dl, style, r * 0.20f, polar(c, r * 0.62f, 90.0f * float(i)), colour::kMark,
-                 kCardinal[i]);
+    text_centred(dl, style, r * 0.20f, polar(c, r * 0.62f, 90.0f * float(i)), colour::kMark, kCardinal[i]);
   for (int a = 30; a < 360; a += 30) {
     if (a % 90 == 0) continue;
-    text_centred(dl, style, r * 0.12f, polar(c, r * 0.66f, float(a)), colour::kMarkDim,
-                 std::to_string(a / 10));
+    text_centred(dl, style, r * 0.12f, polar(c, r * 0.66f, float(a)), colour::kMarkDim, std::to_string(a / 10));
   }
   // Lubber line: the fixed index at the top.
   const ImVec2 tri[] = {polar(c, fr, -4.0f), polar(c, fr, 4.0f), polar(c, fr - 0.12f * r, 0.0f)};
   dl->AddTriangleFilled(tri[0], tri[1], tri[2], colour::kSymbol);
 }
 
-void draw_compass_indicators(ImDrawList* dl, ImVec2 c, float r, const CompassReading& reading,
-                             const GaugeStyle&) {
+void draw_compass_indicators(ImDrawList* dl, ImVec2 c, float r, const CompassReading& reading, const GaugeStyle&) {
   const float lw = line_width(r);
   // The small needle, opposite the nose.
   const float nd = float(reading.needle_deg);
@@ -84,8 +81,7 @@ void draw_compass_indicators(ImDrawList* dl, ImVec2 c, float r, const CompassRea
   hub(dl, c, r * 0.05f);
 }
 
-void draw_compass(ImDrawList* dl, ImVec2 c, float r, const CompassReading& reading,
-                  const GaugeStyle& style) {
+void draw_compass(ImDrawList* dl, ImVec2 c, float r, const CompassReading& reading, const GaugeStyle& style) {
   draw_compass_face(dl, c, r, style);
   draw_compass_indicators(dl, c, r, reading, style);
 }

@@ -6,9 +6,7 @@
 
 namespace gyropanel::gauges {
 
-const char* unit_system_name(UnitSystem units) {
-  return units == UnitSystem::Si ? "si" : "aviation";
-}
+const char* unit_system_name(UnitSystem units) { return units == UnitSystem::Si ? "si" : "aviation"; }
 
 ImFont* FontSet::pick(float size_px) const {
   ImFont* best = nullptr;
@@ -54,13 +52,11 @@ float value_angle(double value, double v0, double v1, float a0, float a1) {
   return a0 + float(f) * (a1 - a0);
 }
 
-void tick(ImDrawList* dl, ImVec2 c, float r_in, float r_out, float angle_deg, ImU32 col,
-          float thickness) {
+void tick(ImDrawList* dl, ImVec2 c, float r_in, float r_out, float angle_deg, ImU32 col, float thickness) {
   dl->AddLine(polar(c, r_in, angle_deg), polar(c, r_out, angle_deg), col, thickness);
 }
 
-void ring_of_ticks(ImDrawList* dl, ImVec2 c, float r, int count, int main_every, float main_len,
-                   float minor_len) {
+void ring_of_ticks(ImDrawList* dl, ImVec2 c, float r, int count, int main_every, float main_len, float minor_len) {
   const float fr = face_radius(r), lw = line_width(r);
   for (int i = 0; i < count; ++i) {
     const bool main = i % main_every == 0;
@@ -76,8 +72,8 @@ ImVec2 text_size(const GaugeStyle& style, float size_px, std::string_view text) 
   return font->CalcTextSizeA(size, 1e30f, 0.0f, text.data(), text.data() + text.size());
 }
 
-void text_centred(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos,
-                  ImU32 col, std::string_view text) {
+void text_centred(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, ImU32 col,
+                  std::string_view text) {
   ImFont* font = style.fonts ? style.fonts->pick(size_px) : ImGui::GetFont();
   if (!font) return;
   // Draw baked fonts at their own size: exact glyph bitmaps, no resampling.
@@ -93,16 +89,14 @@ void dial_case(ImDrawList* dl, ImVec2 c, float r) {
   dl->AddCircleFilled(c, face_radius(r), colour::kFace, 96);
 }
 
-void pointer(ImDrawList* dl, ImVec2 c, float length, float tail, float half_width,
-             float angle_deg, ImU32 col) {
+void pointer(ImDrawList* dl, ImVec2 c, float length, float tail, float half_width, float angle_deg, ImU32 col) {
   const ImVec2 tip = polar(c, length, angle_deg);
   const ImVec2 l = polar(c, half_width, angle_deg - 90.0f);
   const ImVec2 r = polar(c, half_width, angle_deg + 90.0f);
   const ImVec2 shoulder_l = polar(l, length * 0.75f, angle_deg);
   const ImVec2 shoulder_r = polar(r, length * 0.75f, angle_deg);
   // Tail -> left flank -> tip -> right flank: a convex outline.
-  const ImVec2 poly[] = {polar(l, -tail, angle_deg), shoulder_l, tip, shoulder_r,
-                         polar(r, -tail, angle_deg)};
+  const ImVec2 poly[] = {polar(l, -tail, angle_deg), shoulder_l, tip, shoulder_r, polar(r, -tail, angle_deg)};
   dl->AddConvexPolyFilled(poly, 5, col);
 }
 
@@ -111,8 +105,7 @@ void hub(ImDrawList* dl, ImVec2 c, float r) {
   dl->AddCircle(c, r, colour::kBezelEdge, 24, std::max(1.0f, r * 0.15f));
 }
 
-void arc_band(ImDrawList* dl, ImVec2 c, float r_in, float r_out, float a0_deg, float a1_deg,
-              ImU32 col) {
+void arc_band(ImDrawList* dl, ImVec2 c, float r_in, float r_out, float a0_deg, float a1_deg, ImU32 col) {
   if (a1_deg < a0_deg) std::swap(a0_deg, a1_deg);
   // One thick stroke along the middle radius: no seams between slices. ImGui's arc angles
   // run clockwise on screen from +x, i.e. dial angle - 90.
@@ -121,8 +114,8 @@ void arc_band(ImDrawList* dl, ImVec2 c, float r_in, float r_out, float a0_deg, f
   dl->PathStroke(col, ImDrawFlags_None, r_out - r_in);
 }
 
-void graduate(ImDrawList* dl, ImVec2 c, float r_out, float main_len, float sub_len, float a0,
-              float a1, int n_main, int n_sub, ImU32 col, float main_thick, float sub_thick) {
+void graduate(ImDrawList* dl, ImVec2 c, float r_out, float main_len, float sub_len, float a0, float a1, int n_main,
+              int n_sub, ImU32 col, float main_thick, float sub_thick) {
   const int n = n_main * n_sub;
   for (int i = 0; i <= n; ++i) {
     const float a = a0 + (a1 - a0) * float(i) / float(n);
@@ -152,8 +145,7 @@ double nice_step(double range, int target) {
   return 10.0 * mag;
 }
 
-void draw_round_scale(ImDrawList* dl, ImVec2 c, float r, const RoundScale& s,
-                      const GaugeStyle& style) {
+void draw_round_scale(ImDrawList* dl, ImVec2 c, float r, const RoundScale& s, const GaugeStyle& style) {
   const float fr = face_radius(r);
   const float lw = line_width(r);
   const int n_minor = int(std::llround((s.v1 - s.v0) / s.minor));
@@ -164,8 +156,7 @@ void draw_round_scale(ImDrawList* dl, ImVec2 c, float r, const RoundScale& s,
     const bool major = i % per_major == 0;
     const bool half = !major && per_major % 2 == 0 && i % (per_major / 2) == 0;
     const float len = major ? 0.13f * r : half ? 0.08f * r : 0.05f * r;
-    tick(dl, c, fr - len, fr, a, major ? colour::kMark : colour::kMarkDim,
-         major ? lw * 1.3f : lw * 0.7f);
+    tick(dl, c, fr - len, fr, a, major ? colour::kMark : colour::kMarkDim, major ? lw * 1.3f : lw * 0.7f);
     if (major && !(s.skip_last_label && i == n_minor) && !(s.skip_first_label && i == 0)) {
       double shown = v / s.label_divisor;
       if (s.absolute_labels) shown = std::fabs(shown);
@@ -175,13 +166,12 @@ void draw_round_scale(ImDrawList* dl, ImVec2 c, float r, const RoundScale& s,
   }
 }
 
-void readout(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos,
-             std::string_view text) {
+void readout(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, std::string_view text) {
   const ImVec2 ts = text_size(style, size_px, text);
   const float pad = size_px * 0.25f;
   dl->AddRectFilled(ImVec2(pos.x - ts.x * 0.5f - pad, pos.y - ts.y * 0.5f - pad * 0.5f),
-                    ImVec2(pos.x + ts.x * 0.5f + pad, pos.y + ts.y * 0.5f + pad * 0.5f),
-                    IM_COL32(0, 0, 0, 255), size_px * 0.15f);
+                    ImVec2(pos.x + ts.x * 0.5f + pad, pos.y + ts.y * 0.5f + pad * 0.5f), IM_COL32(0, 0, 0, 255),
+                    size_px * 0.15f);
   text_centred(dl, style, size_px, pos, colour::kReadout, text);
 }
 

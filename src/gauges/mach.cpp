@@ -14,7 +14,12 @@ void draw_mach_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) 
   const double max = style.dial().mach_max;
   const double major = nice_step(max, 5);
   draw_round_scale(dl, c, r,
-                   {.v0 = 0.0, .v1 = max, .a0 = kA0, .a1 = kA1, .major = major, .minor = major / 5.0,
+                   {.v0 = 0.0,
+                    .v1 = max,
+                    .a0 = kA0,
+                    .a1 = kA1,
+                    .major = major,
+                    .minor = major / 5.0,
                     .label_decimals = major < 0.1 ? 2 : 1},
                    style);
   text_centred(dl, style, r * 0.14f, ImVec2(c.x, c.y - r * 0.30f), colour::kMark, "MACH");

@@ -16,12 +16,18 @@ struct Name {
   const char* name;
 };
 constexpr Name kNames[] = {
-    {InstrumentId::Compass, "compass"},     {InstrumentId::Attitude, "attitude"},
-    {InstrumentId::TurnSlip, "turn-slip"},  {InstrumentId::Rpm, "rpm"},
-    {InstrumentId::Altimeter, "altimeter"}, {InstrumentId::Vsi, "vsi"},
-    {InstrumentId::Airspeed, "airspeed"},   {InstrumentId::Mach, "mach"},
-    {InstrumentId::Fuel, "fuel"},           {InstrumentId::Temperature, "temperature"},
-    {InstrumentId::Pressure, "pressure"},   {InstrumentId::Clock, "clock"},
+    {InstrumentId::Compass, "compass"},
+    {InstrumentId::Attitude, "attitude"},
+    {InstrumentId::TurnSlip, "turn-slip"},
+    {InstrumentId::Rpm, "rpm"},
+    {InstrumentId::Altimeter, "altimeter"},
+    {InstrumentId::Vsi, "vsi"},
+    {InstrumentId::Airspeed, "airspeed"},
+    {InstrumentId::Mach, "mach"},
+    {InstrumentId::Fuel, "fuel"},
+    {InstrumentId::Temperature, "temperature"},
+    {InstrumentId::Pressure, "pressure"},
+    {InstrumentId::Clock, "clock"},
     {InstrumentId::HeadingIndicator, "heading-indicator"},
 };
 
@@ -137,8 +143,7 @@ PanelLayout layout_single(InstrumentId id, ImVec2 min, ImVec2 max, int tank_coun
     const int n = std::clamp(tank_count, 1, kMaxTanks);
     const float cell = w / float(n);
     const float r = std::min(cell, h) * 0.5f - margin;
-    for (int i = 0; i < n; ++i)
-      l.slots.push_back(round(id, ImVec2(min.x + cell * (float(i) + 0.5f), c.y), r, i));
+    for (int i = 0; i < n; ++i) l.slots.push_back(round(id, ImVec2(min.x + cell * (float(i) + 0.5f), c.y), r, i));
   } else {
     l.slots.push_back(round(id, c, std::min(w, h) * 0.5f - margin));
   }
@@ -148,17 +153,16 @@ PanelLayout layout_single(InstrumentId id, ImVec2 min, ImVec2 max, int tank_coun
 std::string face_key(const Slot& s, const GaugeStyle& style, const PanelData& data) {
   char buf[256];
   const ImVec2 local(s.centre.x - s.box_min.x, s.centre.y - s.box_min.y);
-  const std::string& tank = s.id == InstrumentId::Fuel ? data.tank_names[std::size_t(std::clamp(s.index, 0, kMaxTanks - 1))] : std::string();
-  std::snprintf(buf, sizeof buf, "%s#%d|%dx%d|%.3f,%.3f,%.3f|%.2fx%.2f|%s|%p|%p|%s",
-                instrument_name(s.id), s.index, int(s.box_max.x - s.box_min.x),
-                int(s.box_max.y - s.box_min.y), local.x, local.y, s.radius, s.max.x - s.min.x,
-                s.max.y - s.min.y, unit_system_name(style.units), (const void*)style.fonts,
+  const std::string& tank =
+      s.id == InstrumentId::Fuel ? data.tank_names[std::size_t(std::clamp(s.index, 0, kMaxTanks - 1))] : std::string();
+  std::snprintf(buf, sizeof buf, "%s#%d|%dx%d|%.3f,%.3f,%.3f|%.2fx%.2f|%s|%p|%p|%s", instrument_name(s.id), s.index,
+                int(s.box_max.x - s.box_min.x), int(s.box_max.y - s.box_min.y), local.x, local.y, s.radius,
+                s.max.x - s.min.x, s.max.y - s.min.y, unit_system_name(style.units), (const void*)style.fonts,
                 (const void*)style.profile, tank.c_str());
   return buf;
 }
 
-void draw_slot_face(ImDrawList* dl, const Slot& s, ImVec2 off, const GaugeStyle& style,
-                    const PanelData& data) {
+void draw_slot_face(ImDrawList* dl, const Slot& s, ImVec2 off, const GaugeStyle& style, const PanelData& data) {
   const ImVec2 c(s.centre.x + off.x, s.centre.y + off.y);
   const ImVec2 mn(s.min.x + off.x, s.min.y + off.y), mx(s.max.x + off.x, s.max.y + off.y);
   const float r = s.radius;
@@ -236,28 +240,23 @@ void draw_slot_indicators(ImDrawList* dl, const Slot& s, const GaugeStyle& style
       break;
     }
     case InstrumentId::Temperature: draw_temperature_indicators(dl, s.min, s.max, rd.oat_ind_c, style); break;
-    case InstrumentId::Pressure:
-      draw_pressure_indicators(dl, s.min, s.max, rd.static_pressure_hpa, style);
-      break;
+    case InstrumentId::Pressure: draw_pressure_indicators(dl, s.min, s.max, rd.static_pressure_hpa, style); break;
     case InstrumentId::Clock:
       draw_clock_indicators(dl, c, r, data.clock, style);
       text_centred(dl, style, r * 0.085f, ImVec2(c.x, c.y - r * 0.47f), colour::kMarkDim,
                    data.mode == InstrumentMode::Real ? "REAL" : "IDEAL");
       break;
-    case InstrumentId::HeadingIndicator:
-      draw_heading_indicator_indicators(dl, c, r, rd.heading_ind_deg, style);
-      break;
+    case InstrumentId::HeadingIndicator: draw_heading_indicator_indicators(dl, c, r, rd.heading_ind_deg, style); break;
   }
 }
 
-void draw_panel(ImDrawList* dl, const PanelLayout& layout, const PanelData& data,
-                const GaugeStyle& style, FaceCache* cache, bool background) {
+void draw_panel(ImDrawList* dl, const PanelLayout& layout, const PanelData& data, const GaugeStyle& style,
+                FaceCache* cache, bool background) {
   if (background) dl->AddRectFilled(layout.min, layout.max, colour::kPanel);
   for (const Slot& s : layout.slots) {
     if (cache) {
-      cache->draw_face(dl, s, face_key(s, style, data), [&](ImDrawList* target, ImVec2 offset) {
-        draw_slot_face(target, s, offset, style, data);
-      });
+      cache->draw_face(dl, s, face_key(s, style, data),
+                       [&](ImDrawList* target, ImVec2 offset) { draw_slot_face(target, s, offset, style, data); });
     } else {
       draw_slot_face(dl, s, ImVec2(0, 0), style, data);
     }

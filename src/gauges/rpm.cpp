@@ -12,17 +12,16 @@ constexpr float kA0 = -135.0f, kA1 = 135.0f;
 void draw_rpm_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
   dial_case(dl, c, r);
   const double max = style.dial().rpm_max_dial;
-  draw_round_scale(dl, c, r,
-                   {.v0 = 0.0, .v1 = max, .a0 = kA0, .a1 = kA1, .major = max / 5.0, .minor = max / 25.0,
-                    .label_divisor = 100.0},
-                   style);
+  draw_round_scale(
+      dl, c, r,
+      {.v0 = 0.0, .v1 = max, .a0 = kA0, .a1 = kA1, .major = max / 5.0, .minor = max / 25.0, .label_divisor = 100.0},
+      style);
   // The engine's normal band, idle to maximum.
   const float fr = face_radius(r);
   const AircraftProfile& p = style.dial();
   arc_band(dl, c, fr - 0.035f * r, fr, value_angle(p.rpm_idle, 0, max, kA0, kA1),
            value_angle(p.rpm_max, 0, max, kA0, kA1), colour::kArcGreen);
-  tick(dl, c, fr - 0.14f * r, fr, value_angle(p.rpm_max, 0, max, kA0, kA1), colour::kArcRed,
-       line_width(r) * 1.6f);
+  tick(dl, c, fr - 0.14f * r, fr, value_angle(p.rpm_max, 0, max, kA0, kA1), colour::kArcRed, line_width(r) * 1.6f);
   text_centred(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.24f), colour::kMark, "RPM");
   text_centred(dl, style, r * 0.09f, ImVec2(c.x, c.y + r * 0.36f), colour::kMarkDim, "x100");
 }
@@ -30,8 +29,8 @@ void draw_rpm_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
 void draw_rpm_indicators(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& style) {
   const double max = style.dial().rpm_max_dial;
   readout(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.56f), format_number(std::round(rpm), 0));
-  pointer(dl, c, r * 0.78f, r * 0.12f, std::max(1.5f, r * 0.035f),
-          value_angle(rpm, 0.0, max, kA0, kA1), colour::kNeedle);
+  pointer(dl, c, r * 0.78f, r * 0.12f, std::max(1.5f, r * 0.035f), value_angle(rpm, 0.0, max, kA0, kA1),
+          colour::kNeedle);
   hub(dl, c, r * 0.07f);
 }
 

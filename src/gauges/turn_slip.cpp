@@ -33,8 +33,7 @@ void draw_turn_slip_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& st
   const float lw = line_width(r);
   const float sr = turn_scale_radius(r);
   // 6 main divisions over the scale, 5 subdivisions in each.
-  graduate(dl, c, sr, 0.10f * r, 0.05f * r, -kScaleHalfDeg, kScaleHalfDeg, 6, 5, colour::kMark,
-           lw * 1.3f, lw * 0.7f);
+  graduate(dl, c, sr, 0.10f * r, 0.05f * r, -kScaleHalfDeg, kScaleHalfDeg, 6, 5, colour::kMark, lw * 1.3f, lw * 0.7f);
   // Standard-rate marks (the "doghouses"), where the needle stands in a 3 deg/s turn.
   for (float side : {-1.0f, 1.0f}) {
     const float a = side * float(kStandardRateNeedleDeg);
@@ -52,12 +51,11 @@ void draw_turn_slip_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& st
   for (float side : {-1.0f, 1.0f}) {
     const ImVec2 base = polar(c, r * 0.50f, side * 75.0f);
     const float x0 = base.x + side * r * 0.10f, x1 = base.x + side * r * 0.20f;
-    dl->AddTriangleFilled(ImVec2(x1, base.y), ImVec2(x0, base.y - r * 0.045f),
-                          ImVec2(x0, base.y + r * 0.045f), colour::kMarkDim);
+    dl->AddTriangleFilled(ImVec2(x1, base.y), ImVec2(x0, base.y - r * 0.045f), ImVec2(x0, base.y + r * 0.045f),
+                          colour::kMarkDim);
   }
   text_centred(dl, style, r * 0.09f, ImVec2(c.x, c.y + r * 0.27f), colour::kMarkDim, "2 MIN");
-  text_centred(dl, style, r * 0.08f, ImVec2(c.x, c.y + r * 0.76f), colour::kMarkDim,
-               "TURN & SLIP");
+  text_centred(dl, style, r * 0.08f, ImVec2(c.x, c.y + r * 0.76f), colour::kMarkDim, "TURN & SLIP");
 
   // The ball's curved glass tube, with the two centring lines.
   const BallTube t = ball_tube(c, r);
@@ -76,13 +74,11 @@ void draw_turn_slip_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& st
   const ImVec2 mid = ball_position(t, 0.0);
   for (float side : {-1.0f, 1.0f}) {
     const float x = mid.x + side * t.ball_radius * 1.15f;
-    dl->AddLine(ImVec2(x, mid.y - half * 1.2f), ImVec2(x, mid.y + half * 1.2f),
-                IM_COL32(20, 20, 20, 255), lw * 0.8f);
+    dl->AddLine(ImVec2(x, mid.y - half * 1.2f), ImVec2(x, mid.y + half * 1.2f), IM_COL32(20, 20, 20, 255), lw * 0.8f);
   }
 }
 
-void draw_turn_slip_indicators(ImDrawList* dl, ImVec2 c, float r, const TurnSlipReading& reading,
-                               const GaugeStyle&) {
+void draw_turn_slip_indicators(ImDrawList* dl, ImVec2 c, float r, const TurnSlipReading& reading, const GaugeStyle&) {
   const BallTube t = ball_tube(c, r);
   dl->AddCircleFilled(ball_position(t, reading.ball), t.ball_radius, IM_COL32(10, 10, 10, 255), 24);
   const float a = std::clamp(float(reading.needle_deg), -kScaleHalfDeg, kScaleHalfDeg);
@@ -90,8 +86,7 @@ void draw_turn_slip_indicators(ImDrawList* dl, ImVec2 c, float r, const TurnSlip
   hub(dl, c, r * 0.07f);
 }
 
-void draw_turn_slip(ImDrawList* dl, ImVec2 c, float r, const TurnSlipReading& reading,
-                    const GaugeStyle& style) {
+void draw_turn_slip(ImDrawList* dl, ImVec2 c, float r, const TurnSlipReading& reading, const GaugeStyle& style) {
   draw_turn_slip_face(dl, c, r, style);
   draw_turn_slip_indicators(dl, c, r, reading, style);
 }

@@ -10,9 +10,9 @@ namespace {
 constexpr float kZero = 270.0f, kSweep = 170.0f;
 
 struct VsiRange {
-  double max;        // full scale, in the dial's unit
+  double max;  // full scale, in the dial's unit
   double major, minor;
-  double divisor;    // labels are value / divisor
+  double divisor;  // labels are value / divisor
   const char* unit;
 };
 VsiRange range(const GaugeStyle& style) {
@@ -31,20 +31,24 @@ void draw_vsi_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
   dial_case(dl, c, r);
   const VsiRange v = range(style);
   draw_round_scale(dl, c, r,
-                   {.v0 = -v.max, .v1 = v.max, .a0 = kZero - kSweep, .a1 = kZero + kSweep, .major = v.major,
-                    .minor = v.minor, .label_divisor = v.divisor, .absolute_labels = true},
+                   {.v0 = -v.max,
+                    .v1 = v.max,
+                    .a0 = kZero - kSweep,
+                    .a1 = kZero + kSweep,
+                    .major = v.major,
+                    .minor = v.minor,
+                    .label_divisor = v.divisor,
+                    .absolute_labels = true},
                    style);
   text_centred(dl, style, r * 0.11f, ImVec2(c.x - r * 0.42f, c.y - r * 0.22f), colour::kMark, "UP");
   text_centred(dl, style, r * 0.11f, ImVec2(c.x - r * 0.42f, c.y + r * 0.22f), colour::kMark, "DN");
-  text_centred(dl, style, r * 0.10f, ImVec2(c.x + r * 0.22f, c.y - r * 0.10f), colour::kMark,
-               "VERTICAL");
+  text_centred(dl, style, r * 0.10f, ImVec2(c.x + r * 0.22f, c.y - r * 0.10f), colour::kMark, "VERTICAL");
   text_centred(dl, style, r * 0.10f, ImVec2(c.x + r * 0.22f, c.y + r * 0.02f), colour::kMark, "SPEED");
-  text_centred(dl, style, r * 0.08f, ImVec2(c.x + r * 0.22f, c.y + r * 0.14f), colour::kMarkDim,
-               v.unit);
+  text_centred(dl, style, r * 0.08f, ImVec2(c.x + r * 0.22f, c.y + r * 0.14f), colour::kMarkDim, v.unit);
 }
 
-void draw_vsi_indicators(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm,
-                         double vertical_speed_mps, const GaugeStyle& style) {
+void draw_vsi_indicators(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm, double vertical_speed_mps,
+                         const GaugeStyle& style) {
   const VsiRange v = range(style);
   const bool si = style.units == UnitSystem::Si;
   const double value = si ? vertical_speed_mps : vsi_fpm;
@@ -59,8 +63,7 @@ void draw_vsi_indicators(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm,
   hub(dl, c, r * 0.07f);
 }
 
-void draw_vsi(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm, double vertical_speed_mps,
-              const GaugeStyle& style) {
+void draw_vsi(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm, double vertical_speed_mps, const GaugeStyle& style) {
   draw_vsi_face(dl, c, r, style);
   draw_vsi_indicators(dl, c, r, vsi_fpm, vertical_speed_mps, style);
 }

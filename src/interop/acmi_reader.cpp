@@ -6,8 +6,8 @@
 #include <cmath>
 #include <optional>
 
-#include "gyropanel/interop/track.hpp"
 #include "gyropanel/interop/reader_diagnostics.hpp"
+#include "gyropanel/interop/track.hpp"
 #include "gyropanel/interop/track_text.hpp"
 #include "gyropanel/model/text_util.hpp"
 
@@ -19,7 +19,8 @@ std::vector<std::string_view> split_properties(std::string_view line) {
   std::vector<std::string_view> parts;
   std::size_t start = 0;
   for (std::size_t i = 0; i < line.size(); ++i) {
-    if (line[i] == '\\') ++i;
+    if (line[i] == '\\')
+      ++i;
     else if (line[i] == ',') {
       parts.push_back(line.substr(start, i - start));
       start = i + 1;
@@ -77,8 +78,8 @@ class AcmiReader {
     if (s.empty() || s.substr(0, 2) == "//") return;
     if (!saw_type_) {
       if (s != "FileType=text/acmi/tacview") {
-        error(number, 1, "not a Tacview ACMI text file: the first line must be FileType=text/acmi/tacview, got " +
-                             quoted(s));
+        error(number, 1,
+              "not a Tacview ACMI text file: the first line must be FileType=text/acmi/tacview, got " + quoted(s));
         issues_.stop();  // one message is enough: nothing after it is ACMI
         return;
       }
@@ -118,8 +119,10 @@ class AcmiReader {
           error(number, column, "ReferenceTime must be an ISO 8601 date and time, got " + quoted(value));
       } else if (key == "ReferenceLongitude" || key == "ReferenceLatitude") {
         const auto v = parse_number(value);
-        if (!v) error(number, column, std::string(key) + " must be a number, got " + quoted(value));
-        else (key == "ReferenceLongitude" ? ref_lon_ : ref_lat_) = *v;
+        if (!v)
+          error(number, column, std::string(key) + " must be a number, got " + quoted(value));
+        else
+          (key == "ReferenceLongitude" ? ref_lon_ : ref_lat_) = *v;
       }
     }
   }

@@ -23,8 +23,13 @@ RowValues rounded(double v_hor_mps, double v_vert_mps, double heading_rad) {
 }
 
 Segment segment_between(const RowValues& a, const RowValues& b, double duration_s) {
-  return Segment{a.v_hor_mps, b.v_hor_mps, a.v_vert_mps, b.v_vert_mps,
-                 units::deg_to_rad(a.heading_deg), units::deg_to_rad(b.heading_deg), duration_s};
+  return Segment{a.v_hor_mps,
+                 b.v_hor_mps,
+                 a.v_vert_mps,
+                 b.v_vert_mps,
+                 units::deg_to_rad(a.heading_deg),
+                 units::deg_to_rad(b.heading_deg),
+                 duration_s};
 }
 
 SegmentIntegral displacement_after(const Segment& s, double tau_s) {

@@ -2,8 +2,8 @@
 // route points (rte/rtept), each with lat and lon attributes, <ele> and <time>.
 #include <optional>
 
-#include "gyropanel/interop/track.hpp"
 #include "gyropanel/interop/reader_diagnostics.hpp"
+#include "gyropanel/interop/track.hpp"
 #include "gyropanel/interop/track_text.hpp"
 #include "gyropanel/interop/xml_events.hpp"
 #include "gyropanel/model/text_util.hpp"

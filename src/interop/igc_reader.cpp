@@ -9,8 +9,8 @@
 #include <iterator>
 #include <optional>
 
-#include "gyropanel/interop/track.hpp"
 #include "gyropanel/interop/reader_diagnostics.hpp"
+#include "gyropanel/interop/track.hpp"
 #include "gyropanel/interop/track_text.hpp"
 #include "gyropanel/model/civil_time.hpp"
 #include "gyropanel/model/text_util.hpp"
@@ -32,7 +32,6 @@ struct HeaderField {
 };
 constexpr HeaderField kHeaderFields[] = {
     {"GTYGLIDERTYPE:", ""}, {"GIDGLIDERID:", ""}, {"PLTPILOTINCHARGE:", "pilot "}, {"PLTPILOT:", "pilot "}};
-
 
 // Five characters of altitude in metres, a leading '-' allowed.
 bool read_altitude(std::string_view s, std::size_t at, int& value) {
@@ -57,9 +56,12 @@ class IgcReader {
       std::string_view line = text_.substr(at, end - at);
       if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
       ++line_number;
-      if (line.substr(0, 5) == "HFDTE") date_record(line, line_number);
-      else if (line.size() > 2 && line[0] == 'H') header_record(line.substr(2));
-      else if (!line.empty() && line[0] == 'B') b_record(line, line_number);
+      if (line.substr(0, 5) == "HFDTE")
+        date_record(line, line_number);
+      else if (line.size() > 2 && line[0] == 'H')
+        header_record(line.substr(2));
+      else if (!line.empty() && line[0] == 'B')
+        b_record(line, line_number);
       at = end + 1;
     }
     return finish();
@@ -103,8 +105,8 @@ class IgcReader {
     BRecord b;
     b.line = number;
     int hh, mm, ss, lat_d, lat_m, lon_d, lon_m;
-    if (!read_fixed_digits(line, 1, 2, hh) || !read_fixed_digits(line, 3, 2, mm) || !read_fixed_digits(line, 5, 2, ss) ||
-        hh > 23 || mm > 59 || ss > 59)
+    if (!read_fixed_digits(line, 1, 2, hh) || !read_fixed_digits(line, 3, 2, mm) ||
+        !read_fixed_digits(line, 5, 2, ss) || hh > 23 || mm > 59 || ss > 59)
       return error(number, 2, "B record time must be HHMMSS, got " + quoted(line.substr(1, 6)));
     if (!read_fixed_digits(line, 7, 2, lat_d) || !read_fixed_digits(line, 9, 5, lat_m) ||
         (line[14] != 'N' && line[14] != 'S'))
@@ -119,7 +121,8 @@ class IgcReader {
     if (!read_altitude(line, 30, b.gnss_alt_m))
       return error(number, 31, "B record GNSS altitude must be 5 digits, got " + quoted(line.substr(30, 5)));
     if (line[24] != 'A' && line[24] != 'V')
-      return error(number, 25, "B record validity must be A (3-D fix) or V (no GPS fix), got " + quoted(line.substr(24, 1)));
+      return error(number, 25,
+                   "B record validity must be A (3-D fix) or V (no GPS fix), got " + quoted(line.substr(24, 1)));
     if (line[24] == 'V') {  // no GPS fix: its position may be stale and its GNSS altitude is 0
       ++r_.no_gps_fix;
       return;
@@ -138,7 +141,8 @@ class IgcReader {
       if (b.gnss_alt_m != 0 && !first_gnss) first_gnss = &b;
     const AltitudeChoice choice = options_.altitude;
     if (choice == AltitudeChoice::Gnss && !first_gnss && !records_.empty()) {
-      error(records_.front().line, 31, "--altitude gnss: the recorder wrote no GNSS altitude (0 in every valid B record)");
+      error(records_.front().line, 31,
+            "--altitude gnss: the recorder wrote no GNSS altitude (0 in every valid B record)");
       return false;
     }
     use_gnss_ = first_gnss && choice != AltitudeChoice::Pressure;

@@ -43,7 +43,8 @@ std::string hhmmss(const std::string& iso) { return iso.substr(11, 2) + iso.subs
 
 // H record values are free text up to the line's end: no line breaks inside them.
 std::string one_line(std::string text) {
-  std::replace_if(text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+  std::replace_if(
+      text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
   return text;
 }
 
@@ -56,7 +57,7 @@ std::string header(const ExportFlight& flight, std::int64_t first_fix_ms) {
   out += "HFGIDGLIDERID:\r\n";
   out += "HFDTMGPSDATUM:WGS84\r\n";
   out += "HFFTYFRTYPE:gyropanel,export\r\n";
-  out += "HFALGALTGPS:GEO\r\n";      // GNSS altitude above mean sea level (the geoid)
+  out += "HFALGALTGPS:GEO\r\n";       // GNSS altitude above mean sea level (the geoid)
   out += "HFALPALTPRESSURE:ISA\r\n";  // pressure altitude of the ISA, 1013.25 hPa
   out += "LXXXflight " + one_line(flight.name) + "\r\n";
   return out;
@@ -76,9 +77,8 @@ std::string write_igc(const ExportFlight& flight) {
     last_second = ms / 1000;
     const GeoSample g = geo_of(frame, flight.settings, s);
     records += 'B';
-    records += hhmmss(format_utc_iso(ms)) + igc_angle(g.lat_deg, 2, 'N', 'S') +
-               igc_angle(g.lon_deg, 3, 'E', 'W') + "A" + igc_altitude(pressure_altitude_m(day, g.altitude_msl_m)) +
-               igc_altitude(g.altitude_msl_m) + "\r\n";
+    records += hhmmss(format_utc_iso(ms)) + igc_angle(g.lat_deg, 2, 'N', 'S') + igc_angle(g.lon_deg, 3, 'E', 'W') +
+               "A" + igc_altitude(pressure_altitude_m(day, g.altitude_msl_m)) + igc_altitude(g.altitude_msl_m) + "\r\n";
   }
   return header(flight, first_fix_ms) + records;
 }

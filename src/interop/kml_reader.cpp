@@ -3,8 +3,8 @@
 #include <optional>
 #include <sstream>
 
-#include "gyropanel/interop/track.hpp"
 #include "gyropanel/interop/reader_diagnostics.hpp"
+#include "gyropanel/interop/track.hpp"
 #include "gyropanel/interop/track_text.hpp"
 #include "gyropanel/interop/xml_events.hpp"
 #include "gyropanel/model/text_util.hpp"

@@ -21,14 +21,16 @@ std::string track(const ExportFlight& flight, const LocalFrame& frame) {
     whens += "      <when>" + utc_text_of(flight.settings, s.t_s) + "</when>\n";
     coords += "      <gx:coord>" + coordinates(geo_of(frame, flight.settings, s), ' ') + "</gx:coord>\n";
   }
-  return "  <Placemark><name>" + xml_escape(flight.name) + "</name>\n    <gx:Track><altitudeMode>absolute</altitudeMode>\n" +
-         whens + coords + "    </gx:Track>\n  </Placemark>\n";
+  return "  <Placemark><name>" + xml_escape(flight.name) +
+         "</name>\n    <gx:Track><altitudeMode>absolute</altitudeMode>\n" + whens + coords +
+         "    </gx:Track>\n  </Placemark>\n";
 }
 
 std::string line_string(const ExportFlight& flight, const LocalFrame& frame) {
   std::string out = "  <Placemark><name>" + xml_escape(flight.name) +
                     " (path)</name>\n    <LineString><altitudeMode>absolute</altitudeMode><coordinates>\n";
-  for (const ExportSample& s : flight.samples) out += "      " + coordinates(geo_of(frame, flight.settings, s), ',') + "\n";
+  for (const ExportSample& s : flight.samples)
+    out += "      " + coordinates(geo_of(frame, flight.settings, s), ',') + "\n";
   return out + "    </coordinates></LineString>\n  </Placemark>\n";
 }
 
@@ -47,8 +49,8 @@ std::string write_kml(const ExportFlight& flight) {
   std::string out =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<kml xmlns=\"http://www.opengis.net/kml/2.2\" xmlns:gx=\"http://www.google.com/kml/ext/2.2\">\n"
-      "<Document><name>" + xml_escape(flight.name) + "</name><description>" + xml_escape(flight.aircraft_name) +
-      "</description>\n";
+      "<Document><name>" +
+      xml_escape(flight.name) + "</name><description>" + xml_escape(flight.aircraft_name) + "</description>\n";
   out += track(flight, frame) + line_string(flight, frame);
   out += "  <Folder><name>Maneuvers</name>\n";
   for (const ManeuverStart& start : flight.maneuver_starts) out += maneuver_placemark(flight, frame, start);

@@ -24,16 +24,14 @@ LocalFrame& LocalFrame::operator=(const LocalFrame& other) {
 GeoPoint LocalFrame::to_geo(double x_north_m, double y_east_m) const {
   GeoPoint p;
   double azimuth = 0.0, reciprocal_scale = 0.0;
-  impl_->projection.Reverse(lat0_, lon0_, y_east_m, x_north_m, p.lat_deg, p.lon_deg, azimuth,
-                            reciprocal_scale);
+  impl_->projection.Reverse(lat0_, lon0_, y_east_m, x_north_m, p.lat_deg, p.lon_deg, azimuth, reciprocal_scale);
   return p;
 }
 
 LocalPoint LocalFrame::to_local(double lat_deg, double lon_deg) const {
   LocalPoint p;
   double azimuth = 0.0, reciprocal_scale = 0.0;
-  impl_->projection.Forward(lat0_, lon0_, lat_deg, lon_deg, p.y_east_m, p.x_north_m, azimuth,
-                            reciprocal_scale);
+  impl_->projection.Forward(lat0_, lon0_, lat_deg, lon_deg, p.y_east_m, p.x_north_m, azimuth, reciprocal_scale);
   return p;
 }
 

@@ -101,9 +101,12 @@ std::optional<double> parse_number(std::string_view text) {
 
 std::optional<std::string> check_lat_lon(double lat_deg, double lon_deg) {
   std::ostringstream why;
-  if (!(lat_deg >= -90.0 && lat_deg <= 90.0)) why << "latitude must be between -90 and 90, got " << lat_deg;
-  else if (!(lon_deg >= -180.0 && lon_deg <= 180.0)) why << "longitude must be between -180 and 180, got " << lon_deg;
-  else return std::nullopt;
+  if (!(lat_deg >= -90.0 && lat_deg <= 90.0))
+    why << "latitude must be between -90 and 90, got " << lat_deg;
+  else if (!(lon_deg >= -180.0 && lon_deg <= 180.0))
+    why << "longitude must be between -180 and 180, got " << lon_deg;
+  else
+    return std::nullopt;
   return why.str();
 }
 
@@ -145,13 +148,13 @@ TrackReadResult read_track_text(std::string_view text, TrackFormat format, const
   if (has_errors(r.diagnostics)) return r;
   const int last_line = 1 + int(std::count(text.begin(), text.end(), '\n')) - (text.back() == '\n');
   if (r.fixes.empty() && r.no_gps_fix > 0)
-    r.diagnostics.push_back(reader_error(file_name, last_line, 0,
-                                         "no fixes: all " + std::to_string(r.no_gps_fix) +
-                                             " B records have validity V (the recorder had no GPS fix)"));
+    r.diagnostics.push_back(reader_error(
+        file_name, last_line, 0,
+        "no fixes: all " + std::to_string(r.no_gps_fix) + " B records have validity V (the recorder had no GPS fix)"));
   else if (r.fixes.empty())
-    r.diagnostics.push_back(reader_error(file_name, last_line, 0,
-                                         std::string("no fixes: the end of the file came before any timed ") +
-                                             track_format_name(format) + " position"));
+    r.diagnostics.push_back(reader_error(
+        file_name, last_line, 0,
+        std::string("no fixes: the end of the file came before any timed ") + track_format_name(format) + " position"));
   else if (r.fixes.size() == 1)
     r.diagnostics.push_back(reader_error(file_name, r.fixes[0].line, 0, "only one fix; a flight needs two or more"));
   return r;
@@ -216,8 +219,10 @@ CleanTrack clean_track(std::vector<Fix> fixes) {
   for (std::size_t i = 0; i < ordered.size(); ++i) {
     const bool spike = !out.fixes.empty() && too_fast(out.fixes.back(), ordered[i]) &&
                        (i + 1 == ordered.size() || too_fast(ordered[i], ordered[i + 1]));
-    if (spike) ++out.dropped.impossible_jumps;
-    else out.fixes.push_back(ordered[i]);
+    if (spike)
+      ++out.dropped.impossible_jumps;
+    else
+      out.fixes.push_back(ordered[i]);
   }
   return out;
 }

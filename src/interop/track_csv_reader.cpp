@@ -7,8 +7,8 @@
 #include <cmath>
 #include <optional>
 
-#include "gyropanel/interop/track.hpp"
 #include "gyropanel/interop/reader_diagnostics.hpp"
+#include "gyropanel/interop/track.hpp"
 #include "gyropanel/interop/track_text.hpp"
 #include "gyropanel/model/csv.hpp"
 #include "gyropanel/model/flight_settings.hpp"
@@ -64,9 +64,9 @@ std::array<int, kColumns> find_columns(const csv::Record& header, ReaderDiagnost
 std::optional<Fix> read_row(const csv::Record& rec, const csv::Record& header, const std::array<int, kColumns>& index,
                             std::int64_t epoch_ms, ReaderDiagnostics& issues) {
   if (rec.fields.size() != header.fields.size()) {
-    issues.error(rec.line, 0,
-                 "row has " + std::to_string(rec.fields.size()) + " fields, header has " +
-                     std::to_string(header.fields.size()));
+    issues.error(
+        rec.line, 0,
+        "row has " + std::to_string(rec.fields.size()) + " fields, header has " + std::to_string(header.fields.size()));
     return std::nullopt;
   }
   const auto field = [&](int c) -> const csv::Field& { return rec.fields[std::size_t(index[std::size_t(c)])]; };

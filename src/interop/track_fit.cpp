@@ -40,9 +40,9 @@ constexpr int kMaxFittedFixes = 24;  // fixes per maneuver a least-squares fit u
 // that row, and starting near the track lets it reach further (the glider: 544 maneuvers, 669
 // without).
 constexpr double kEndWeight = 3.0;
-constexpr double kPriorSpeedWeight = 2.0;    // metres of residual per m/s off the smoothed speed
-constexpr double kPriorHeadingWeight = 5.0;  // metres per radian
-constexpr double kPriorClimbWeight = 2.0;    // metres per m/s
+constexpr double kPriorSpeedWeight = 2.0;       // metres of residual per m/s off the smoothed speed
+constexpr double kPriorHeadingWeight = 5.0;     // metres per radian
+constexpr double kPriorClimbWeight = 2.0;       // metres per m/s
 constexpr double kMinFieldElevationM = -500.0;  // validate_environment's range
 constexpr double kMaxFieldElevationM = 9000.0;
 constexpr double kPinWeight = 1e6;  // a prior this strong holds a value where it is
@@ -188,7 +188,7 @@ class Fitter {
   Horizontal horizontal_at(const Window& w, const double p[4], int i, const Horizontal& middle_xy) const {
     const LocalFix& f = fixes_[std::size_t(i)];
     if (i <= w.middle.fix) {
-      const Segment a{w.fixed->values.v_hor_mps, p[0], 0.0, 0.0, units::deg_to_rad(w.fixed->values.heading_deg), p[1],
+      const Segment a{w.fixed->values.v_hor_mps,  p[0], 0.0, 0.0, units::deg_to_rad(w.fixed->values.heading_deg), p[1],
                       w.middle.t_s - w.fixed->t_s};
       const Vec3 d = displacement_after(a, f.t_s - w.fixed->t_s).displacement_m;
       return {w.fixed->position_m.x + d.x, w.fixed->position_m.y + d.y};
@@ -200,7 +200,7 @@ class Fitter {
 
   Horizontal middle_at(const Window& w, const double p[4]) const {
     if (!w.fixed) return {0.0, 0.0};
-    const Segment a{w.fixed->values.v_hor_mps, p[0], 0.0, 0.0, units::deg_to_rad(w.fixed->values.heading_deg), p[1],
+    const Segment a{w.fixed->values.v_hor_mps,  p[0], 0.0, 0.0, units::deg_to_rad(w.fixed->values.heading_deg), p[1],
                     w.middle.t_s - w.fixed->t_s};
     const Vec3 d = integrate_exact(a).displacement_m;
     return {w.fixed->position_m.x + d.x, w.fixed->position_m.y + d.y};
@@ -305,8 +305,8 @@ class Fitter {
   }
 
   // The climb rates of the two rows: z is linear in them, so least squares in closed form.
-  void fit_vertical(const Window& w, const std::vector<int>& before, const std::vector<int>& after,
-                    double prior_scale, bool pin_middle, WindowValues& v) const {
+  void fit_vertical(const Window& w, const std::vector<int>& before, const std::vector<int>& after, double prior_scale,
+                    bool pin_middle, WindowValues& v) const {
     const double wz = kPriorClimbWeight * prior_scale;
     const double wz_mid = kPriorClimbWeight * (pin_middle ? kPinWeight : prior_scale);
     const double prior_mid = pin_middle ? w.middle.values.v_vert_mps : prior_.v_vert_mps[std::size_t(w.middle.fix)];

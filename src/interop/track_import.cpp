@@ -8,8 +8,8 @@
 namespace gyropanel::interop {
 
 TrackImport import_track(const std::string& track_path, TrackFormat format, const FitTolerance& tolerance,
-                         const std::string& track_setting, const std::string& table_name,
-                         const std::string& importer, const TrackReadOptions& options) {
+                         const std::string& track_setting, const std::string& table_name, const std::string& importer,
+                         const TrackReadOptions& options) {
   TrackImport r;
   TrackReadResult read = read_track_file(track_path, format, options);
   r.diagnostics = std::move(read.diagnostics);
@@ -48,9 +48,9 @@ std::string dropped_text(const DroppedFixes& d) {
   if (d.total() == 0) return "none dropped";
   const std::string no_fix = std::to_string(d.no_gps_fix) + " with no GPS fix (validity V)";
   if (d.total() == d.no_gps_fix) return std::to_string(d.total()) + " dropped: no GPS fix (validity V)";
-  return std::to_string(d.total()) + " dropped (" + (d.no_gps_fix ? no_fix + ", " : std::string()) + std::to_string(d.duplicates) + " duplicates, " +
-         std::to_string(d.time_backwards) + " with the time going backwards, " + std::to_string(d.impossible_jumps) +
-         " impossible jumps)";
+  return std::to_string(d.total()) + " dropped (" + (d.no_gps_fix ? no_fix + ", " : std::string()) +
+         std::to_string(d.duplicates) + " duplicates, " + std::to_string(d.time_backwards) +
+         " with the time going backwards, " + std::to_string(d.impossible_jumps) + " impossible jumps)";
 }
 
 std::string too_few_fixes_text(const std::string& track_path, const TrackImport& import) {

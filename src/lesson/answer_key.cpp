@@ -20,12 +20,14 @@ Diagnostic error_at(const Lesson& lesson, SourcePlace place, std::string message
 void check_times(const Lesson& lesson, double duration_s, std::vector<Diagnostic>& out) {
   const std::string end = " is past the end of the flight (" + flight_time_text(duration_s) + ")";
   for (const Question& q : lesson.questions) {
-    if (q.at_s > duration_s) out.push_back(error_at(lesson, q.place, "question " + q.id + ": at " + flight_time_text(q.at_s) + end));
+    if (q.at_s > duration_s)
+      out.push_back(error_at(lesson, q.place, "question " + q.id + ": at " + flight_time_text(q.at_s) + end));
     if (q.when_s && *q.when_s > duration_s)
       out.push_back(error_at(lesson, q.place, "question " + q.id + ": when " + flight_time_text(*q.when_s) + end));
   }
   for (const Cover& c : lesson.covers)
-    if (c.from_s > duration_s) out.push_back(error_at(lesson, c.place, "cover: from " + flight_time_text(c.from_s) + end));
+    if (c.from_s > duration_s)
+      out.push_back(error_at(lesson, c.place, "cover: from " + flight_time_text(c.from_s) + end));
   if (lesson.settings.failures)
     for (const Failure& f : *lesson.settings.failures)
       if (f.from_s > duration_s)
@@ -36,7 +38,8 @@ void check_times(const Lesson& lesson, double duration_s, std::vector<Diagnostic
 std::optional<LessonFlight> fly(const Lesson& lesson, std::vector<Diagnostic>& out) {
   TableReadResult table = read_table_file(lesson.flight_path);
   if (!table.plan) {
-    out.push_back(error_at(lesson, lesson.flight_place, "the lesson's flight " + lesson.flight_path + " cannot be flown:"));
+    out.push_back(
+        error_at(lesson, lesson.flight_place, "the lesson's flight " + lesson.flight_path + " cannot be flown:"));
     for (Diagnostic& d : table.diagnostics)
       if (d.severity == Severity::Error) out.push_back(std::move(d));
     return std::nullopt;
@@ -51,8 +54,8 @@ std::optional<LessonFlight> fly(const Lesson& lesson, std::vector<Diagnostic>& o
   AircraftProfile profile = default_aircraft_profile();
   const RealInstrumentParams params = profile.instrument_params;
   flight.trajectory = std::make_shared<const Trajectory>(std::move(plan), std::move(profile), SimOptions{});
-  flight.instruments = std::make_shared<RealInstruments>(flight.trajectory, flight.settings.environment, params,
-                                                         lesson.mode);
+  flight.instruments =
+      std::make_shared<RealInstruments>(flight.trajectory, flight.settings.environment, params, lesson.mode);
   return flight;
 }
 

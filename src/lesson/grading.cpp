@@ -7,9 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "gyropanel/lesson/json_reader.hpp"
 #include "gyropanel/model/angles.hpp"
 #include "gyropanel/model/number_text.hpp"
-#include "gyropanel/lesson/json_reader.hpp"
 
 namespace gyropanel::lesson {
 namespace {
@@ -27,13 +27,18 @@ std::optional<GivenAnswer> given_of(const json::Value& entry, std::size_t index,
   }
   for (const auto& [key, v] : entry.members)
     if (key != "id" && key != "value")
-      out.push_back(error_at(file, v.line, v.column, "unknown key \"" + key + "\" in " + which + " (expected id and value)"));
+      out.push_back(
+          error_at(file, v.line, v.column, "unknown key \"" + key + "\" in " + which + " (expected id and value)"));
   const json::Value* id = entry.member("id");
   const json::Value* value = entry.member("value");
   GivenAnswer g;
-  if (id && id->type == json::Value::Type::String) g.id = id->string;
-  else if (id && id->type == json::Value::Type::Number && id->is_integer) g.id = number_text(id->number);
-  else out.push_back(error_at(file, (id ? id : &entry)->line, (id ? id : &entry)->column, which + " needs an \"id\" (a string)"));
+  if (id && id->type == json::Value::Type::String)
+    g.id = id->string;
+  else if (id && id->type == json::Value::Type::Number && id->is_integer)
+    g.id = number_text(id->number);
+  else
+    out.push_back(
+        error_at(file, (id ? id : &entry)->line, (id ? id : &entry)->column, which + " needs an \"id\" (a string)"));
   if (!value) {
     out.push_back(error_at(file, entry.line, entry.column, which + " needs a \"value\""));
     return std::nullopt;
@@ -50,7 +55,8 @@ std::optional<GivenAnswer> given_of(const json::Value& entry, std::size_t index,
     g.type = GivenAnswer::Type::Words;
     for (const json::Value& w : value->items) g.words.push_back(w.string);
   } else {
-    out.push_back(error_at(file, value->line, value->column, which + "'s value must be a number, a string or a list of strings"));
+    out.push_back(
+        error_at(file, value->line, value->column, which + "'s value must be a number, a string or a list of strings"));
     return std::nullopt;
   }
   return g;
@@ -61,12 +67,10 @@ std::string type_problem(const Question& q, const GivenAnswer& g) {
   switch (q.kind) {
     case QuestionKind::Reading:
     case QuestionKind::Predict:
-      if (g.type != GivenAnswer::Type::Number)
-        return std::string("a number (") + unit_of(*q.instrument) + ")";
+      if (g.type != GivenAnswer::Type::Number) return std::string("a number (") + unit_of(*q.instrument) + ")";
       return "";
     case QuestionKind::Failed:
-      if (g.type != GivenAnswer::Type::Text ||
-          (g.text != "none" && !parse_failure_name(g.text)))
+      if (g.type != GivenAnswer::Type::Text || (g.text != "none" && !parse_failure_name(g.text)))
         return "one of \"vacuum\", \"pitot\", \"static\", \"electrical\" or \"none\"";
       return "";
     case QuestionKind::Attitude: {
@@ -168,19 +172,19 @@ GradeResult grade_answers(const Lesson& lesson, const AnswerKey& key, const std:
   Grade grade;
   std::vector<const GivenAnswer*> by_question(lesson.questions.size(), nullptr);
   for (const GivenAnswer& g : answers) {
-    const auto q = std::find_if(lesson.questions.begin(), lesson.questions.end(),
-                                [&](const Question& x) { return x.id == g.id; });
+    const auto q =
+        std::find_if(lesson.questions.begin(), lesson.questions.end(), [&](const Question& x) { return x.id == g.id; });
     const std::size_t i = std::size_t(q - lesson.questions.begin());
     if (q == lesson.questions.end())
-      result.diagnostics.push_back(error_at(answers_file, g.place.line, g.place.column,
-                                            "the lesson has no question \"" + g.id + "\""));
+      result.diagnostics.push_back(
+          error_at(answers_file, g.place.line, g.place.column, "the lesson has no question \"" + g.id + "\""));
     else if (by_question[i])
-      result.diagnostics.push_back(error_at(answers_file, g.place.line, g.place.column,
-                                            "question \"" + g.id + "\" is answered twice"));
+      result.diagnostics.push_back(
+          error_at(answers_file, g.place.line, g.place.column, "question \"" + g.id + "\" is answered twice"));
     else if (const std::string want = type_problem(*q, g); !want.empty())
-      result.diagnostics.push_back(error_at(answers_file, g.place.line, g.place.column,
-                                            "the answer to question \"" + g.id + "\" (" + question_kind_name(q->kind) +
-                                                ") must be " + want));
+      result.diagnostics.push_back(
+          error_at(answers_file, g.place.line, g.place.column,
+                   "the answer to question \"" + g.id + "\" (" + question_kind_name(q->kind) + ") must be " + want));
     else
       by_question[i] = &g;
   }

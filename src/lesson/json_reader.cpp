@@ -83,8 +83,8 @@ class Parser {
     const bool bad_start = text.size() <= d || !std::isdigit((unsigned char)text[d]) ||
                            (text[d] == '0' && text.size() > d + 1 && std::isdigit((unsigned char)text[d + 1]));
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v.number);
-    if (bad_start || ec != std::errc() || end != text.data() + text.size() ||
-        !std::isfinite(v.number) || text.back() == '.' || text.find(".e") != std::string_view::npos) {
+    if (bad_start || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v.number) ||
+        text.back() == '.' || text.find(".e") != std::string_view::npos) {
       i_ = start;
       if (text.empty()) return fail("expected a value (a number, a string, true, false, null, [ or {)");
       std::string message = "\"";

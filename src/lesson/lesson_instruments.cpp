@@ -32,18 +32,48 @@ struct ReadingRow {
   const char* unit;
   double default_tolerance;
   double (*value)(const RealReadings&);
-  const char* what;  // the reading, for the question text ("" = the dial's one reading)
+  const char* what;          // the reading, for the question text ("" = the dial's one reading)
   const char* trace_column;  // the trace column that gives the same value
 };
 const std::array<ReadingRow, 13> kReadings{{
     {{Dial::Airspeed, Part::Main}, "kt", 10.0, [](const RealReadings& r) { return r.ias_kt; }, "", "ias_kt"},
-    {{Dial::Altimeter, Part::Main}, "ft", 100.0, [](const RealReadings& r) { return r.altimeter_ft; }, "", "altimeter_ft"},
+    {{Dial::Altimeter, Part::Main},
+     "ft",
+     100.0,
+     [](const RealReadings& r) { return r.altimeter_ft; },
+     "",
+     "altimeter_ft"},
     {{Dial::Vsi, Part::Main}, "fpm", 100.0, [](const RealReadings& r) { return r.vsi_ind_fpm; }, "", "vsi_ind_fpm"},
-    {{Dial::Compass, Part::Main}, "deg", 10.0, [](const RealReadings& r) { return r.compass_ind_deg; }, "", "compass_ind_deg"},
-    {{Dial::HeadingIndicator, Part::Main}, "deg", 10.0, [](const RealReadings& r) { return r.heading_ind_deg; }, "", "heading_ind_deg"},
-    {{Dial::Attitude, Part::Bank}, "deg", 5.0, [](const RealReadings& r) { return r.ai_roll_deg; }, "bank", "ai_roll_deg"},
-    {{Dial::Attitude, Part::Pitch}, "deg", 5.0, [](const RealReadings& r) { return r.ai_pitch_deg; }, "pitch", "ai_pitch_deg"},
-    {{Dial::TurnSlip, Part::TurnRate}, "deg/s", 0.5, [](const RealReadings& r) { return r.turn_ind_dps; }, "turn rate", "turn_ind_dps"},
+    {{Dial::Compass, Part::Main},
+     "deg",
+     10.0,
+     [](const RealReadings& r) { return r.compass_ind_deg; },
+     "",
+     "compass_ind_deg"},
+    {{Dial::HeadingIndicator, Part::Main},
+     "deg",
+     10.0,
+     [](const RealReadings& r) { return r.heading_ind_deg; },
+     "",
+     "heading_ind_deg"},
+    {{Dial::Attitude, Part::Bank},
+     "deg",
+     5.0,
+     [](const RealReadings& r) { return r.ai_roll_deg; },
+     "bank",
+     "ai_roll_deg"},
+    {{Dial::Attitude, Part::Pitch},
+     "deg",
+     5.0,
+     [](const RealReadings& r) { return r.ai_pitch_deg; },
+     "pitch",
+     "ai_pitch_deg"},
+    {{Dial::TurnSlip, Part::TurnRate},
+     "deg/s",
+     0.5,
+     [](const RealReadings& r) { return r.turn_ind_dps; },
+     "turn rate",
+     "turn_ind_dps"},
     {{Dial::TurnSlip, Part::Ball}, "ball", 0.25, [](const RealReadings& r) { return r.ball_ind; }, "ball", "ball_ind"},
     {{Dial::Rpm, Part::Main}, "rpm", 100.0, [](const RealReadings& r) { return r.rpm_ind; }, "", "rpm_ind"},
     {{Dial::Fuel, Part::Main}, "kg", 5.0, [](const RealReadings& r) { return r.fuel_ind_kg; }, "", "fuel_ind_kg"},
@@ -96,7 +126,8 @@ std::vector<std::string> part_names(Dial dial) {
 
 std::optional<LessonInstrument> instrument_with_part(Dial dial, std::string_view part) {
   const std::vector<std::string> parts = part_names(dial);
-  if (parts.empty()) return part.empty() ? std::optional<LessonInstrument>(LessonInstrument{dial, Part::Main}) : std::nullopt;
+  if (parts.empty())
+    return part.empty() ? std::optional<LessonInstrument>(LessonInstrument{dial, Part::Main}) : std::nullopt;
   const std::string_view wanted = part.empty() ? std::string_view(parts.front()) : part;
   for (Part p : {Part::Bank, Part::Pitch, Part::TurnRate, Part::Ball})
     if (wanted == part_name(p) && reading_row({dial, p})) return LessonInstrument{dial, p};

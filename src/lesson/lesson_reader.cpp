@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -24,8 +24,8 @@ using Keys = std::vector<std::string>;
 const Keys kTopKeys = {"title", "summary", "flight", "instruments", "settings", "cover", "fail", "question"};
 const Keys kCoverKeys = {"instruments", "from", "to"};
 const Keys kFailKeys = {"system", "at"};
-const Keys kQuestionKeys = {"at", "kind", "instrument", "reading", "when", "tolerance", "ask", "explain",
-                                "points", "id", "choices", "answer"};
+const Keys kQuestionKeys = {"at",  "kind",    "instrument", "reading", "when",    "tolerance",
+                            "ask", "explain", "points",     "id",      "choices", "answer"};
 const Keys kKinds = {"reading", "predict", "failed", "attitude", "choice"};
 
 std::string joined(const std::vector<std::string>& words) {
@@ -48,7 +48,8 @@ std::string suggestion(std::string_view given, const std::vector<std::string>& a
       best = a;
     }
   }
-  if (!best.empty() && best_distance <= std::max<std::size_t>(2, best.size() / 3)) return "; did you mean " + best + "?";
+  if (!best.empty() && best_distance <= std::max<std::size_t>(2, best.size() / 3))
+    return "; did you mean " + best + "?";
   return " (expected one of: " + joined(allowed) + ")";
 }
 
@@ -60,16 +61,20 @@ class Reader {
   const std::string& file() const { return file_; }
 
   void error_at(const toml::source_region& where, std::string message) {
-    diagnostics_.push_back({file_, int(where.begin.line), int(where.begin.column), Severity::Error, std::move(message)});
+    diagnostics_.push_back(
+        {file_, int(where.begin.line), int(where.begin.column), Severity::Error, std::move(message)});
   }
   void error_at(const toml::node& where, std::string message) { error_at(where.source(), std::move(message)); }
-  void error_in_file(std::string message) { diagnostics_.push_back({file_, 0, 0, Severity::Error, std::move(message)}); }
+  void error_in_file(std::string message) {
+    diagnostics_.push_back({file_, 0, 0, Severity::Error, std::move(message)});
+  }
 
   void check_keys(const toml::table& t, const Keys& allowed, std::string_view table_name) {
     const std::vector<std::string>& names = allowed;
     for (auto&& [key, node] : t) {
       if (std::find(allowed.begin(), allowed.end(), key.str()) != allowed.end()) continue;
-      error_at(key.source(), "unknown key " + std::string(key.str()) + (table_name.empty() ? "" : " in " + std::string(table_name)) +
+      error_at(key.source(), "unknown key " + std::string(key.str()) +
+                                 (table_name.empty() ? "" : " in " + std::string(table_name)) +
                                  suggestion(key.str(), names));
     }
   }
@@ -79,8 +84,10 @@ class Reader {
     const toml::node* n = t.get(key);
     if (!n) {
       if (required) {
-        if (where.empty()) error_in_file("missing " + std::string(key));
-        else error_at(t, "missing " + std::string(key) + " in " + std::string(where));
+        if (where.empty())
+          error_in_file("missing " + std::string(key));
+        else
+          error_at(t, "missing " + std::string(key) + " in " + std::string(where));
       }
       return std::nullopt;
     }
@@ -103,8 +110,10 @@ class Reader {
     const toml::node* n = t.get(key);
     if (!n) return std::nullopt;
     std::optional<double> s;
-    if (n->is_integer() || n->is_floating_point()) s = n->value<double>();
-    else if (const auto* text = n->as_string()) s = parse_flight_time(text->get());
+    if (n->is_integer() || n->is_floating_point())
+      s = n->value<double>();
+    else if (const auto* text = n->as_string())
+      s = parse_flight_time(text->get());
     if (s && std::isfinite(*s) && *s >= 0.0) return s;
     error_at(*n, std::string(key) + " must be a flight time: seconds (330) or \"m:ss\" (\"5:30\"), not negative");
     return std::nullopt;
@@ -143,7 +152,8 @@ void read_settings_table(Reader& r, const toml::table& t, Lesson& lesson) {
   std::vector<csv::Comment> lines;
   for (auto&& [key, node] : t) {
     std::string value;
-    if (const auto* s = node.as_string()) value = s->get();
+    if (const auto* s = node.as_string())
+      value = s->get();
     else if (const auto v = node.value<double>(); v && (node.is_integer() || node.is_floating_point()))
       value = number_text(*v);
     else {
@@ -238,13 +248,16 @@ void read_choice(Reader& r, const toml::table& t, Question& q) {
     return;
   }
   for (const toml::node& c : *choices) {
-    if (const auto* s = c.as_string()) q.choices.push_back(s->get());
-    else r.error_at(c, "each choice must be a string");
+    if (const auto* s = c.as_string())
+      q.choices.push_back(s->get());
+    else
+      r.error_at(c, "each choice must be a string");
   }
   const toml::node* answer = t.get("answer");
   const std::optional<std::int64_t> n = answer ? answer->value<std::int64_t>() : std::nullopt;
   if (!answer || !answer->is_integer()) {
-    r.error_at(answer ? *answer : static_cast<const toml::node&>(t), "a choice question needs answer = N, the right choice (1-based)");
+    r.error_at(answer ? *answer : static_cast<const toml::node&>(t),
+               "a choice question needs answer = N, the right choice (1-based)");
   } else if (*n < 1 || *n > std::int64_t(choices->size())) {
     r.error_at(*answer, "answer = " + std::to_string(*n) + " is out of range: there are " +
                             std::to_string(choices->size()) + " choices");
@@ -270,8 +283,10 @@ void read_question_dial(Reader& r, const toml::table& t, Question& q) {
   if (!instrument) {
     r.error_at(t, std::string("a ") + question_kind_name(q.kind) + " question needs instrument = \"...\"");
   } else if (const auto i = read_instrument(r, *instrument, part_text, part)) {
-    if (is_readable(*i)) q.instrument = i;
-    else r.error_at(*instrument, std::string(dial_name(i->dial)) + " has no reading to ask for; it can only be covered");
+    if (is_readable(*i))
+      q.instrument = i;
+    else
+      r.error_at(*instrument, std::string(dial_name(i->dial)) + " has no reading to ask for; it can only be covered");
   }
   q.tolerance = r.number_at(t, "tolerance");
   if (q.tolerance && *q.tolerance < 0.0) r.error_at(*t.get("tolerance"), "tolerance must not be negative");
@@ -298,8 +313,10 @@ void read_question(Reader& r, const toml::table& t, std::size_t number, Lesson& 
   if (q.kind == QuestionKind::Reading || q.kind == QuestionKind::Predict) read_question_dial(r, t, q);
   if (q.kind == QuestionKind::Predict) {
     q.when_s = r.time_at(t, "when");
-    if (!t.get("when")) r.error_at(t, "a predict question needs when = \"m:ss\", the moment it asks about");
-    else if (q.when_s && at && *q.when_s <= *at) r.error_at(*t.get("when"), "when must be after at");
+    if (!t.get("when"))
+      r.error_at(t, "a predict question needs when = \"m:ss\", the moment it asks about");
+    else if (q.when_s && at && *q.when_s <= *at)
+      r.error_at(*t.get("when"), "when must be after at");
   }
   if (q.kind == QuestionKind::Choice) read_choice(r, t, q);
   if (const auto id = r.string_at(t, "id", false, "")) q.id = *id;
@@ -310,9 +327,10 @@ void read_question(Reader& r, const toml::table& t, std::size_t number, Lesson& 
     q.points = *points;
   }
   for (const Question& other : lesson.questions)
-    if (other.id == q.id) r.error_at(t.get("id") ? *t.get("id") : static_cast<const toml::node&>(t),
-                                     "question id \"" + q.id + "\" is already used by the question at line " +
-                                         std::to_string(other.place.line));
+    if (other.id == q.id)
+      r.error_at(
+          t.get("id") ? *t.get("id") : static_cast<const toml::node&>(t),
+          "question id \"" + q.id + "\" is already used by the question at line " + std::to_string(other.place.line));
   lesson.questions.push_back(std::move(q));
 }
 
@@ -321,14 +339,19 @@ void read_top(Reader& r, const toml::table& root, Lesson& lesson) {
   lesson.title = r.string_at(root, "title", true, "").value_or("");
   lesson.summary = r.string_at(root, "summary", false, "").value_or("");
   lesson.flight_file = r.string_at(root, "flight", true, "").value_or("");
-  if (const toml::node* f = root.get("flight")) lesson.flight_place = {int(f->source().begin.line), int(f->source().begin.column)};
+  if (const toml::node* f = root.get("flight"))
+    lesson.flight_place = {int(f->source().begin.line), int(f->source().begin.column)};
   if (const auto mode = r.string_at(root, "instruments", false, "")) {
-    if (const auto m = parse_instrument_mode(*mode)) lesson.mode = *m;
-    else r.error_at(*root.get("instruments"), "instruments must be \"real\" or \"ideal\"");
+    if (const auto m = parse_instrument_mode(*mode))
+      lesson.mode = *m;
+    else
+      r.error_at(*root.get("instruments"), "instruments must be \"real\" or \"ideal\"");
   }
   if (const toml::node* s = root.get("settings")) {
-    if (const toml::table* t = s->as_table()) read_settings_table(r, *t, lesson);
-    else r.error_at(*s, "settings must be a table: [settings]");
+    if (const toml::table* t = s->as_table())
+      read_settings_table(r, *t, lesson);
+    else
+      r.error_at(*s, "settings must be a table: [settings]");
   }
   const auto array_of_tables = [&](std::string_view key) -> const toml::array* {
     const toml::node* n = root.get(key);
@@ -343,8 +366,10 @@ void read_top(Reader& r, const toml::table& root, Lesson& lesson) {
     std::size_t number = 0;
     for (const toml::node& n : *a) {
       ++number;
-      if (const toml::table* t = n.as_table()) read_question(r, *t, number, lesson);
-      else r.error_at(n, "question must be a table: [[question]]");
+      if (const toml::table* t = n.as_table())
+        read_question(r, *t, number, lesson);
+      else
+        r.error_at(n, "question must be a table: [[question]]");
     }
   }
 }
@@ -388,8 +413,10 @@ std::optional<double> parse_flight_time(std::string_view text) {
 std::string flight_time_text(double t_s) {
   const long long tenths = std::llround(t_s * 10.0);
   char buf[48];
-  if (tenths % 10 == 0) std::snprintf(buf, sizeof buf, "%lld:%02lld", tenths / 600, (tenths / 10) % 60);
-  else std::snprintf(buf, sizeof buf, "%lld:%02lld.%lld", tenths / 600, (tenths / 10) % 60, tenths % 10);
+  if (tenths % 10 == 0)
+    std::snprintf(buf, sizeof buf, "%lld:%02lld", tenths / 600, (tenths / 10) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%lld:%02lld.%lld", tenths / 600, (tenths / 10) % 60, tenths % 10);
   return buf;
 }
 
@@ -410,8 +437,10 @@ LessonReadResult read_lesson_text(std::string_view text, const std::string& file
     r.error_at(e.source(), "TOML syntax error: " + std::string(e.description()));
 #else
     toml::parse_result parsed = toml::parse(text, file_name);
-    if (!parsed) r.error_at(parsed.error().source(), "TOML syntax error: " + std::string(parsed.error().description()));
-    else read_top(r, parsed.table(), lesson);
+    if (!parsed)
+      r.error_at(parsed.error().source(), "TOML syntax error: " + std::string(parsed.error().description()));
+    else
+      read_top(r, parsed.table(), lesson);
 #endif
   } catch (const std::exception& e) {  // e.g. bad_alloc: still a diagnostic, never a throw
     r.error_in_file(std::string("cannot read the lesson: ") + e.what());
@@ -432,9 +461,10 @@ LessonReadResult read_lesson_file(const std::string& path) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (ec || size > kMaxLessonFileBytes) {
-    result.diagnostics.push_back({path, 0, 0, Severity::Error,
-                                  ec ? "cannot read the lesson: " + ec.message()
-                                     : "the lesson is larger than " + std::to_string(kMaxLessonFileBytes >> 20) + " MiB"});
+    result.diagnostics.push_back(
+        {path, 0, 0, Severity::Error,
+         ec ? "cannot read the lesson: " + ec.message()
+            : "the lesson is larger than " + std::to_string(kMaxLessonFileBytes >> 20) + " MiB"});
     return result;
   }
   std::ifstream in(path, std::ios::binary);

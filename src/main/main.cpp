@@ -38,7 +38,7 @@ fs::path module_beside_program() {
 
 // Loaded once, on first use; nothing (with the reason on stderr) when it cannot be.
 const GuiModule* gui_module() {
-  static const GuiModule* loaded = [] () -> const GuiModule* {
+  static const GuiModule* loaded = []() -> const GuiModule* {
     const fs::path path = module_beside_program();
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {

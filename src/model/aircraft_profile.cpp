@@ -22,8 +22,8 @@
 
 #include "gyropanel/model/edit_distance.hpp"
 #include "gyropanel/model/embedded.hpp"
-#include "gyropanel/model/toml_guard.hpp"
 #include "gyropanel/model/number_text.hpp"
+#include "gyropanel/model/toml_guard.hpp"
 
 namespace gyropanel {
 
@@ -72,8 +72,8 @@ constexpr ProfileKey<Into> tables_key(std::string_view name, std::string_view wh
   return {name, KeyKind::Tables, what, kAny, nullptr, optional};
 }
 // An optional [instruments] key: named as its RealInstrumentParams field.
-constexpr ProfileKey<RealInstrumentParams> param_key(std::string_view name, std::string_view what, double lo,
-                                                     double hi, double RealInstrumentParams::*into) {
+constexpr ProfileKey<RealInstrumentParams> param_key(std::string_view name, std::string_view what, double lo, double hi,
+                                                     double RealInstrumentParams::*into) {
   return {name, KeyKind::Number, what, within(lo, hi), into, true};
 }
 
@@ -83,10 +83,11 @@ using Q = RealInstrumentParams;
 // ---- the schema, one list per table ----
 
 const ProfileKey<P> kRootKeys[] = {
-    text_key<P>("name"),       table_key<P>("airspeed"), table_key<P>("altimeter"),
-    table_key<P>("vsi"),       table_key<P>("mach"),     table_key<P>("rpm"),
-    table_key<P>("oat"),       table_key<P>("pressure"), table_key<P>("fuel"),
-    table_key<P>("instruments", true),
+    text_key<P>("name"),       table_key<P>("airspeed"),
+    table_key<P>("altimeter"), table_key<P>("vsi"),
+    table_key<P>("mach"),      table_key<P>("rpm"),
+    table_key<P>("oat"),       table_key<P>("pressure"),
+    table_key<P>("fuel"),      table_key<P>("instruments", true),
 };
 const ProfileKey<P> kAirspeedKeys[] = {
     number_key("max_kt", "knots", kPositive, &P::airspeed_max_kt),
@@ -247,8 +248,7 @@ class ProfileParser {
   std::vector<Diagnostic>& diagnostics() { return diags_; }
 
   void error_at(const toml::source_region& where, std::string message) {
-    diags_.push_back({file_, int(where.begin.line), int(where.begin.column), Severity::Error,
-                      std::move(message)});
+    diags_.push_back({file_, int(where.begin.line), int(where.begin.column), Severity::Error, std::move(message)});
   }
   void error_at(const toml::node* where, std::string message) {
     if (where) return error_at(where->source(), std::move(message));
@@ -450,8 +450,8 @@ void read_tanks(ProfileParser& p, const toml::table& fuel, AircraftProfile& out)
   if (!list) return;
   if (list->empty() || list->size() > std::size_t(kMaxTanks)) {
     const toml::node* where = list->empty() ? n : list->get(kMaxTanks);
-    p.error_at(where, "fuel.tank must list 1 to " + std::to_string(kMaxTanks) + " tanks, got " +
-                          std::to_string(list->size()));
+    p.error_at(where,
+               "fuel.tank must list 1 to " + std::to_string(kMaxTanks) + " tanks, got " + std::to_string(list->size()));
   }
   for (std::size_t i = 0; i < list->size(); ++i) {
     const toml::table& t = *list->get(i)->as_table();
@@ -459,8 +459,8 @@ void read_tanks(ProfileParser& p, const toml::table& fuel, AircraftProfile& out)
     FuelTank tank;
     const Values v = p.read_keys(t, path, std::span(kTankKeys), tank);
     if (const std::string* name = v.text("name")) {
-      const bool duplicate = std::any_of(out.tanks.begin(), out.tanks.end(),
-                                         [&](const FuelTank& o) { return o.name == *name; });
+      const bool duplicate =
+          std::any_of(out.tanks.begin(), out.tanks.end(), [&](const FuelTank& o) { return o.name == *name; });
       if (duplicate) p.error_at(t.get("name"), path + ".name must be unique, got \"" + *name + "\" twice");
       tank.name = *name;
     }
@@ -534,10 +534,9 @@ ProfileReadResult read_aircraft_profile_text(std::string_view text, const std::s
   }
   result.diagnostics = std::move(parser.diagnostics());
   // Top to bottom, as an editor lists them; whole-file problems (line 0) first.
-  std::stable_sort(result.diagnostics.begin(), result.diagnostics.end(),
-                   [](const Diagnostic& a, const Diagnostic& b) {
-                     return a.line != b.line ? a.line < b.line : a.column < b.column;
-                   });
+  std::stable_sort(result.diagnostics.begin(), result.diagnostics.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return a.line != b.line ? a.line < b.line : a.column < b.column;
+  });
   result.ok = !has_errors(result.diagnostics);
   if (!result.ok) result.profile = AircraftProfile{};  // never half a profile
   return result;

@@ -8,7 +8,7 @@ double wrap_360(double deg) {
   double r = std::fmod(deg, 360.0);  // exact, in (-360, 360)
   if (r < 0.0) r += 360.0;           // may round up to exactly 360 for tiny negatives
   if (r >= 360.0) r = 0.0;
-  return r + 0.0;                    // turns -0 into +0
+  return r + 0.0;  // turns -0 into +0
 }
 
 double wrap_180(double deg) {

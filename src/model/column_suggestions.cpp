@@ -46,15 +46,12 @@ std::string unknown_column_message(std::string_view name) {
   const std::string low = lower(name.substr(0, kMaxNameForDistance));
   for (const auto& c : kKnownColumns)
     if (low == c.name)
-      return message + "; did you mean \"" + std::string(c.name) +
-             "\"? (column names are case-sensitive)";
+      return message + "; did you mean \"" + std::string(c.name) + "\"? (column names are case-sensitive)";
   for (const auto& c : kKnownColumns) {
     const bool unit_missing = c.name.starts_with(low + "_");
-    const bool unit_differs = !c.unit_words.empty() && low.find('_') != std::string::npos &&
-                              stem(low) == stem(c.name);
+    const bool unit_differs = !c.unit_words.empty() && low.find('_') != std::string::npos && stem(low) == stem(c.name);
     if (unit_missing || unit_differs)
-      return message + "; did you mean \"" + std::string(c.name) + "\"? (in " +
-             std::string(c.unit_words) + ")";
+      return message + "; did you mean \"" + std::string(c.name) + "\"? (in " + std::string(c.unit_words) + ")";
   }
   const ColumnInfo* best = nullptr;
   std::size_t best_distance = low.size() <= 4 ? 1 : 2;  // the furthest still called a typo

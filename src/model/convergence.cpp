@@ -31,8 +31,8 @@ std::vector<int> seed_step_sweep() {
   return s;
 }
 
-ConvergenceStudy run_convergence(const FlightPlan& plan, Integrator integrator,
-                                 const std::vector<int>& steps, unsigned threads) {
+ConvergenceStudy run_convergence(const FlightPlan& plan, Integrator integrator, const std::vector<int>& steps,
+                                 unsigned threads) {
   ConvergenceStudy study;
   study.integrator = integrator;
   study.exact = integrate_final(plan, SimOptions{1, Integrator::Exact});
@@ -129,7 +129,8 @@ std::optional<std::vector<int>> parse_step_list(std::string_view text, std::stri
     }
     for (long long i = 0; i < *k; ++i) {
       const double f = (*k == 1) ? 0.0 : double(i) / double(*k - 1);
-      const int v = int(std::lround(std::exp(std::log(double(*a)) + f * (std::log(double(*b)) - std::log(double(*a))))));
+      const int v =
+          int(std::lround(std::exp(std::log(double(*a)) + f * (std::log(double(*b)) - std::log(double(*a))))));
       if (out.empty() || out.back() != v) out.push_back(v);
     }
     return out;

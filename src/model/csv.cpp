@@ -8,9 +8,7 @@
 namespace gyropanel::csv {
 namespace {
 
-std::string pos_text(Position p) {
-  return "line " + std::to_string(p.line) + " col " + std::to_string(p.column);
-}
+std::string pos_text(Position p) { return "line " + std::to_string(p.line) + " col " + std::to_string(p.column); }
 
 // A setting line that a spreadsheet quoted because it holds a comma: one quoted field whose
 // text starts with "#!", on one line, then only the empty cells the spreadsheet pads with.
@@ -141,8 +139,9 @@ class Parser {
     while (!at_end() && cur() != ',' && !is_break(cur())) {
       if (cur() == '"' && !reported) {
         reported = true;
-        problem(here(), "quote in the middle of an unquoted field; quote the whole field "
-                        "and write the quote as \"\"");
+        problem(here(),
+                "quote in the middle of an unquoted field; quote the whole field "
+                "and write the quote as \"\"");
       }
       advance();
     }
@@ -171,8 +170,9 @@ class Parser {
     }
     skip_blanks();
     if (!at_end() && cur() != ',' && !is_break(cur())) {
-      problem(here(), "text after the closing quote of a quoted field (a quote inside a "
-                      "quoted field is written as \"\")");
+      problem(here(),
+              "text after the closing quote of a quoted field (a quote inside a "
+              "quoted field is written as \"\")");
       read_unquoted_rest(field.text, /*reported=*/true);
     }
     return true;
@@ -220,9 +220,7 @@ std::string escape_field(std::string_view text) {
   return out;
 }
 
-Position position_of(std::string_view text, std::size_t offset) {
-  return positions_of(text, {offset}).front();
-}
+Position position_of(std::string_view text, std::size_t offset) { return positions_of(text, {offset}).front(); }
 
 std::vector<Position> positions_of(std::string_view text, const std::vector<std::size_t>& offsets) {
   std::vector<Position> out;

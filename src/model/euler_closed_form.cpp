@@ -71,7 +71,7 @@ CenteredPhasorSums centered_sums(double start_rad, double turn_rad, std::int64_t
   const double wraps = std::nearbyint(turn_rad / steps / kTwoPiHi);
   if (wraps != 0.0) turn = minus_turns(turn_rad, wraps * steps);
   const DoubleDouble half_turn{0.5 * turn.hi, 0.5 * turn.lo};  // A = n phi / 2
-  const double half_step = turn.hi / (2.0 * steps);           // b = phi / 2
+  const double half_step = turn.hi / (2.0 * steps);            // b = phi / 2
 
   CenteredPhasorSums r{};
   // Mid heading start + A + b, reduced in double-double: the unwrapped start heading and A
@@ -112,8 +112,8 @@ constexpr double kBendSteps = 24.0;
 // Euler-Maclaurin weights B_2j / (2j) for j = 1 ... 8. With every branch point of the
 // square root at least kBendSteps steps away, term j is below 2 (2j-1)! / (2 pi 24)^(2j)
 // of the local sum: 1e-18 at j = 6; two more for margin.
-constexpr double kEmWeights[8] = {1.0 / 12,  -1.0 / 120,        1.0 / 252, -1.0 / 240,
-                                  1.0 / 132, -691.0 / 32760.0,  1.0 / 12,  -3617.0 / 8160.0};
+constexpr double kEmWeights[8] = {1.0 / 12,  -1.0 / 120,       1.0 / 252, -1.0 / 240,
+                                  1.0 / 132, -691.0 / 32760.0, 1.0 / 12,  -3617.0 / 8160.0};
 constexpr int kTaylorOrder = 15;  // a_1 ... a_15: the odd ones are the EM terms
 
 struct SpeedLine {
@@ -187,19 +187,19 @@ long double em_sum(const SpeedLine& s, const SpeedShape& shape, std::int64_t fir
   double asinh_diff = 0.0;
   if (shape.width > 0.0) {
     if (ta >= 0.0) {
-      asinh_diff = std::log1p(length * shape.sqrt_q2 * (1.0 + shape.sqrt_q2 * t_sum / (fa + fb)) /
-                              (shape.sqrt_q2 * ta + fa));
+      asinh_diff =
+          std::log1p(length * shape.sqrt_q2 * (1.0 + shape.sqrt_q2 * t_sum / (fa + fb)) / (shape.sqrt_q2 * ta + fa));
     } else if (tb <= 0.0) {
-      asinh_diff = std::log1p(length * shape.sqrt_q2 * (1.0 - shape.sqrt_q2 * t_sum / (fa + fb)) /
-                              (fb - shape.sqrt_q2 * tb));
+      asinh_diff =
+          std::log1p(length * shape.sqrt_q2 * (1.0 - shape.sqrt_q2 * t_sum / (fa + fb)) / (fb - shape.sqrt_q2 * tb));
     } else {  // the least speed inside: here width >= kBendSteps
       asinh_diff = std::asinh(tb / shape.width) + std::asinh(-ta / shape.width);
     }
   }
   const double integral = 0.5 * (tf + shape.sqrt_q2 * shape.width * shape.width * asinh_diff);
   const double negligible = 1e-20 * integral;
-  const double correction = em_endpoint_terms(s, shape, double(last), negligible) -
-                            em_endpoint_terms(s, shape, double(first), negligible);
+  const double correction =
+      em_endpoint_terms(s, shape, double(last), negligible) - em_endpoint_terms(s, shape, double(first), negligible);
   return static_cast<long double>(integral) + 0.5L * (static_cast<long double>(fa) + fb) + correction;
 }
 
@@ -242,8 +242,7 @@ Vec3 euler_displacement_closed_form(const Segment& s, std::int64_t steps) {
   const double duration_s = s.duration_s;
   const double dv_mps = s.v_hor1_mps - s.v_hor0_mps;
   const double dw_mps = s.v_vert1_mps - s.v_vert0_mps;
-  const detail::CenteredPhasorSums sums =
-      detail::centered_sums(s.heading0_rad, s.heading1_rad - s.heading0_rad, n);
+  const detail::CenteredPhasorSums sums = detail::centered_sums(s.heading0_rad, s.heading1_rad - s.heading0_rad, n);
   const double mid_weight = 0.5 + 0.5 / double(n);  // (n+1) / (2n): the mean of k/n
   const double v_mid_mps = s.v_hor0_mps + dv_mps * mid_weight;
   // (1/n) sum v_k e^{i h_k} = e^{i mid} (along + i across)

@@ -29,10 +29,10 @@ Vec3 prefix_displacement(const Segment& s, std::int64_t k, std::int64_t n) {
   if (k <= 0) return {};
   if (k >= n) return euler_displacement_closed_form(s, n);
   const double f = double(k) / double(n);
-  const Segment prefix{s.v_hor0_mps,   s.v_hor0_mps + (s.v_hor1_mps - s.v_hor0_mps) * f,
-                               s.v_vert0_mps,  s.v_vert0_mps + (s.v_vert1_mps - s.v_vert0_mps) * f,
-                               s.heading0_rad, s.heading0_rad + (s.heading1_rad - s.heading0_rad) * f,
-                               s.duration_s * f};
+  const Segment prefix{s.v_hor0_mps,    s.v_hor0_mps + (s.v_hor1_mps - s.v_hor0_mps) * f,
+                       s.v_vert0_mps,   s.v_vert0_mps + (s.v_vert1_mps - s.v_vert0_mps) * f,
+                       s.heading0_rad,  s.heading0_rad + (s.heading1_rad - s.heading0_rad) * f,
+                       s.duration_s * f};
   return euler_displacement_closed_form(prefix, k);
 }
 
@@ -48,8 +48,7 @@ void add_crossing(std::vector<std::int64_t>& ks, double g0, double g1, double ta
 }
 
 // Every crossing of heading = offset + m * pi for the headings of steps 1 ... n.
-bool add_heading_crossings(std::vector<std::int64_t>& ks, const Segment& s, double offset_rad,
-                           std::int64_t n) {
+bool add_heading_crossings(std::vector<std::int64_t>& ks, const Segment& s, double offset_rad, std::int64_t n) {
   const double h0 = s.heading0_rad, h1 = s.heading1_rad;
   if (h1 == h0) return true;
   const double lo = std::min(h0, h1), hi = std::max(h0, h1);
@@ -102,8 +101,7 @@ std::optional<FlightSummary> summarize_euler_closed_form(const FlightPlan& plan,
                                  sum_of_squares(s.v_vert0_mps, s.v_vert1_mps - s.v_vert0_mps, n));
     summary.fuel_used_kg += idle_kgps * s.duration_s + extra_kgps * tas2_dt / (v_cruise_mps * v_cruise_mps);
 
-    start = Vec3{start.x + whole.displacement.x, start.y + whole.displacement.y,
-                 start.z + whole.displacement.z};
+    start = Vec3{start.x + whole.displacement.x, start.y + whole.displacement.y, start.z + whole.displacement.z};
     summary.path_length_m += whole.path_length_m;
     summary.duration_s += s.duration_s;
   }

@@ -107,8 +107,7 @@ std::optional<SettingKey> parse_setting_key(std::string_view name) {
 bool is_setting_line(std::string_view line) { return split_setting_line(line).has_value(); }
 
 std::optional<SettingLineParts> split_setting_line(std::string_view line) {
-  if (detail::trim(line).starts_with("#!"))
-    return split_body(line, true, [](std::size_t i) { return i; });
+  if (detail::trim(line).starts_with("#!")) return split_body(line, true, [](std::size_t i) { return i; });
   const std::optional<Unquoted> u = unquote_line(line);
   if (!u || !detail::trim(u->text).starts_with("#!")) return std::nullopt;
   SettingLineParts parts = split_body(u->text, false, [&](std::size_t i) { return u->at[i]; });
@@ -118,8 +117,8 @@ std::optional<SettingLineParts> split_setting_line(std::string_view line) {
 
 std::string setting_value_as_written(const SettingLineParts& parts, std::string_view value) {
   std::string out(value);
-  const bool decimal_comma = parts.quoted && parts.value.find(',') != std::string::npos &&
-                             parts.value.find('.') == std::string::npos;
+  const bool decimal_comma =
+      parts.quoted && parts.value.find(',') != std::string::npos && parts.value.find('.') == std::string::npos;
   if (decimal_comma && std::count(out.begin(), out.end(), '.') == 1) std::replace(out.begin(), out.end(), '.', ',');
   if (!parts.quoted) return out;
   std::string escaped;
@@ -140,10 +139,11 @@ std::string format_utc_iso(std::int64_t unix_ms) {
   civil_from_days(days, y, m, d);
   char buf[64];
   if (ms == 0)
-    std::snprintf(buf, sizeof buf, "%04lld-%02u-%02uT%02lld:%02lld:%02lldZ", (long long)y, m, d, sod / 3600, sod / 60 % 60, sod % 60);
+    std::snprintf(buf, sizeof buf, "%04lld-%02u-%02uT%02lld:%02lld:%02lldZ", (long long)y, m, d, sod / 3600,
+                  sod / 60 % 60, sod % 60);
   else
-    std::snprintf(buf, sizeof buf, "%04lld-%02u-%02uT%02lld:%02lld:%02lld.%03dZ", (long long)y, m, d, sod / 3600, sod / 60 % 60,
-                  sod % 60, ms);
+    std::snprintf(buf, sizeof buf, "%04lld-%02u-%02uT%02lld:%02lld:%02lld.%03dZ", (long long)y, m, d, sod / 3600,
+                  sod / 60 % 60, sod % 60, ms);
   return buf;
 }
 
@@ -151,8 +151,7 @@ std::optional<std::int64_t> parse_utc_iso(std::string_view s) {
   const auto digits = [&](std::size_t at, std::size_t n, int& out) { return read_fixed_digits(s, at, n, out); };
   int y, mo, d, h, mi, sec;
   if (!digits(0, 4, y) || s.size() < 20 || s[4] != '-' || !digits(5, 2, mo) || s[7] != '-' || !digits(8, 2, d) ||
-      s[10] != 'T' || !digits(11, 2, h) || s[13] != ':' || !digits(14, 2, mi) || s[16] != ':' ||
-      !digits(17, 2, sec))
+      s[10] != 'T' || !digits(11, 2, h) || s[13] != ':' || !digits(14, 2, mi) || s[16] != ':' || !digits(17, 2, sec))
     return std::nullopt;
   if (!is_valid_date(y, mo, d) || h > 23 || mi > 59 || sec > 59) return std::nullopt;
   std::size_t i = 19;
@@ -273,8 +272,10 @@ class SettingsReader {
       report(column, Severity::Error, detail::number_error_message(info.name, value, n.error));
       return false;
     }
-    if (info.kind == SettingKind::Number) settings.environment.*info.number = n.value;
-    else settings.environment.*info.optional = n.value;
+    if (info.kind == SettingKind::Number)
+      settings.environment.*info.number = n.value;
+    else
+      settings.environment.*info.optional = n.value;
     return true;
   }
 
@@ -296,8 +297,8 @@ SettingsRead read_setting_lines(const std::vector<csv::Comment>& comments, int h
   return reader.finish();
 }
 
-FlightSettings read_settings(const std::vector<csv::Comment>& comments, int header_line,
-                             const std::string& file_name, std::vector<Diagnostic>& diagnostics) {
+FlightSettings read_settings(const std::vector<csv::Comment>& comments, int header_line, const std::string& file_name,
+                             std::vector<Diagnostic>& diagnostics) {
   return read_setting_lines(comments, header_line, file_name, diagnostics).settings;
 }
 

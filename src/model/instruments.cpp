@@ -48,12 +48,10 @@ HorizonLine horizon_endpoints(double roll_deg, double pitch_deg, double radius) 
   return line;
 }
 
-TurnSlipReading read_turn_slip(double turn_rate_dps, double lateral_accel_mps2,
-                               double normal_accel_mps2) {
+TurnSlipReading read_turn_slip(double turn_rate_dps, double lateral_accel_mps2, double normal_accel_mps2) {
   TurnSlipReading r;
   r.turn_rate_std = turn_rate_dps / kStandardRateDps;
-  r.needle_deg = std::clamp(r.turn_rate_std, -kTurnNeedleMaxStdRate, kTurnNeedleMaxStdRate) *
-                 kStandardRateNeedleDeg;
+  r.needle_deg = std::clamp(r.turn_rate_std, -kTurnNeedleMaxStdRate, kTurnNeedleMaxStdRate) * kStandardRateNeedleDeg;
   // The ball sits where apparent gravity (minus the specific force) pushes it: opposite the
   // lateral specific force. Positive ball = right of centre.
   if (normal_accel_mps2 > 0.0) {
@@ -81,8 +79,7 @@ Readings read_instruments(const FlightState& state, const AircraftProfile& profi
   r.compass = read_compass(state.heading_deg);
   r.attitude.roll_deg = state.roll_deg;
   r.attitude.pitch_deg = std::clamp(state.pitch_deg, -90.0, 90.0);
-  r.turn_slip = read_turn_slip(state.turn_rate_dps, state.lateral_accel_mps2,
-                               state.normal_accel_mps2);
+  r.turn_slip = read_turn_slip(state.turn_rate_dps, state.lateral_accel_mps2, state.normal_accel_mps2);
   r.rpm = state.rpm;
   r.altimeter = read_altimeter(state.position.z);
   r.vsi_fpm = units::mps_to_fpm(state.v_vert_mps);

@@ -1,13 +1,13 @@
 // Integration of the maneuver table to the final position (the convergence study's hot loop).
-#include "gyropanel/model/euler_closed_form.hpp"
 #include "gyropanel/model/kinematics.hpp"
+#include "gyropanel/model/euler_closed_form.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "gyropanel/model/units.hpp"
 #include "gyropanel/model/segment.hpp"
 #include "gyropanel/model/step_schemes.hpp"
+#include "gyropanel/model/units.hpp"
 
 namespace gyropanel {
 
@@ -86,8 +86,7 @@ void euler_segment(const Segment& s, int n, FinalPosition& out) {
 }  // namespace detail
 
 FinalPosition integrate_final(const FlightPlan& plan, const SimOptions& options) {
-  if (options.integrator == Integrator::Euler)
-    return euler_final_closed_form(plan, options.steps_per_maneuver);
+  if (options.integrator == Integrator::Euler) return euler_final_closed_form(plan, options.steps_per_maneuver);
   return integrate_final_stepped(plan, options);
 }
 
@@ -96,9 +95,7 @@ FinalPosition integrate_final_stepped(const FlightPlan& plan, const SimOptions& 
   const int n = std::max(1, options.steps_per_maneuver);
   for (const Segment& s : segments_of(plan)) {
     switch (options.integrator) {
-      case Integrator::Euler:
-        detail::euler_segment(s, n, out);
-        break;
+      case Integrator::Euler: detail::euler_segment(s, n, out); break;
       case Integrator::Exact: {
         const SegmentIntegral i = integrate_exact(s);
         out.position += i.displacement_m;

@@ -10,8 +10,8 @@
 namespace gyropanel {
 namespace {
 
-constexpr FailureKind kAllFailures[kFailureKindCount] = {FailureKind::Vacuum, FailureKind::Pitot,
-                                                         FailureKind::Static, FailureKind::Electrical};
+constexpr FailureKind kAllFailures[kFailureKindCount] = {FailureKind::Vacuum, FailureKind::Pitot, FailureKind::Static,
+                                                         FailureKind::Electrical};
 
 // IGRF-13, epoch 2020.0, degree 1 (nT).
 constexpr double kG10_nT = -29404.8;
@@ -181,7 +181,8 @@ std::vector<EnvironmentProblem> validate_environment(const FlightEnvironment& en
     if (std::isfinite(env.qnh_hpa) && (env.qnh_hpa < kollsman.lo || env.qnh_hpa > kollsman.hi))
       out.push_back({SettingKey::Qnh, -1, Severity::Warning,
                      "QNH " + number_text(env.qnh_hpa) +
-                         " hPa is outside an altimeter's setting window (948 .. 1050 hPa); give the altimeter setting (--kollsman, or kollsman_hpa in the file)"});
+                         " hPa is outside an altimeter's setting window (948 .. 1050 hPa); give the altimeter setting "
+                         "(--kollsman, or kollsman_hpa in the file)"});
   }
   check_failures(env, out);
   return out;

@@ -39,14 +39,14 @@ using Inputs = FlightInputs;
 bool failed(const Inputs& in, FailureKind kind) { return (in.failures & failure_bit(kind)) != 0; }
 
 FlightPathInputs flight_path(const Inputs& in, double bank_deg) {
-  return {in.fs.heading_deg, in.fs.pitch_deg, bank_deg, in.fs.v_hor_mps, in.fs.turn_rate_dps, in.a_hor_mps2,
-          in.a_vert_mps2};
+  return {in.fs.heading_deg,   in.fs.pitch_deg, bank_deg,      in.fs.v_hor_mps,
+          in.fs.turn_rate_dps, in.a_hor_mps2,   in.a_vert_mps2};
 }
 
 AirDataInputs air_data(const Inputs& in) { return {in.t_s, in.fs.tas_mps, in.air}; }
 
 EngineInputs engine_inputs(const Inputs& in, const Frames& fr) {
-  return {in.fs.tas_mps,     in.air.density_kgm3, -fr.f_body_mps2.z, in.fs.v_hor_mps,
+  return {in.fs.tas_mps,    in.air.density_kgm3, -fr.f_body_mps2.z, in.fs.v_hor_mps,
           in.fs.v_vert_mps, in.a_hor_mps2,       in.a_vert_mps2};
 }
 
@@ -133,12 +133,8 @@ void RealInstruments::apply_actions(State& s, double t_s, double pitch_deg, doub
   while (s.next_action < actions_.size() && actions_[s.next_action].t_s <= t_s) {
     const PilotAction& a = actions_[s.next_action++];
     switch (a.kind) {
-      case PilotAction::Kind::CageAttitude:
-        attitude_gyro_cage(s.attitude);
-        break;
-      case PilotAction::Kind::UncageAttitude:
-        attitude_gyro_uncage(s.attitude, s.roll_in.bank_deg, pitch_deg);
-        break;
+      case PilotAction::Kind::CageAttitude: attitude_gyro_cage(s.attitude); break;
+      case PilotAction::Kind::UncageAttitude: attitude_gyro_uncage(s.attitude, s.roll_in.bank_deg, pitch_deg); break;
       case PilotAction::Kind::SetHeadingIndicator:
         heading_gyro_set(s.heading, std::isnan(a.value) ? s.compass.card_deg : a.value, magnetic_heading_deg);
         break;
@@ -207,8 +203,7 @@ void RealInstruments::set_pilot_actions(std::vector<PilotAction> actions) {
   std::stable_sort(sorted.begin(), sorted.end(),
                    [](const PilotAction& a, const PilotAction& b) { return a.t_s < b.t_s; });
   const auto same = [](const PilotAction& a, const PilotAction& b) {
-    return a.t_s == b.t_s && a.kind == b.kind &&
-           (a.value == b.value || (std::isnan(a.value) && std::isnan(b.value)));
+    return a.t_s == b.t_s && a.kind == b.kind && (a.value == b.value || (std::isnan(a.value) && std::isnan(b.value)));
   };
   std::size_t i = 0;
   while (i < sorted.size() && i < actions_.size() && same(sorted[i], actions_[i])) ++i;

@@ -84,9 +84,12 @@ std::vector<Segment> segments_of(const FlightPlan& plan) {
 
 Segment sub_segment(const Segment& s, double a_s, double b_s) {
   auto lerp = [&](double v0, double v1, double t) { return v0 + (v1 - v0) * (t / s.duration_s); };
-  return Segment{lerp(s.v_hor0_mps, s.v_hor1_mps, a_s),   lerp(s.v_hor0_mps, s.v_hor1_mps, b_s),
-                 lerp(s.v_vert0_mps, s.v_vert1_mps, a_s), lerp(s.v_vert0_mps, s.v_vert1_mps, b_s),
-                 lerp(s.heading0_rad, s.heading1_rad, a_s), lerp(s.heading0_rad, s.heading1_rad, b_s),
+  return Segment{lerp(s.v_hor0_mps, s.v_hor1_mps, a_s),
+                 lerp(s.v_hor0_mps, s.v_hor1_mps, b_s),
+                 lerp(s.v_vert0_mps, s.v_vert1_mps, a_s),
+                 lerp(s.v_vert0_mps, s.v_vert1_mps, b_s),
+                 lerp(s.heading0_rad, s.heading1_rad, a_s),
+                 lerp(s.heading0_rad, s.heading1_rad, b_s),
                  b_s - a_s};
 }
 
@@ -108,8 +111,7 @@ SegmentIntegral integrate_exact(const Segment& s) {
   r.displacement_m.z = 0.5 * (s.v_vert0_mps + s.v_vert1_mps) * T;
   r.path_m = speed_integral(a, b, c, d, T);
   // integral of (a + b t)^2 + (c + d t)^2
-  r.tas_squared_integral = (a * a + c * c) * T + (a * b + c * d) * T * T +
-                           (b * b + d * d) * T * T * T / 3.0;
+  r.tas_squared_integral = (a * a + c * c) * T + (a * b + c * d) * T * T + (b * b + d * d) * T * T * T / 3.0;
   return r;
 }
 

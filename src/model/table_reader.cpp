@@ -10,24 +10,24 @@
 #include <cstring>
 #include <memory>
 
+#include "gyropanel/model/column_suggestions.hpp"
 #include "gyropanel/model/csv.hpp"
 #include "gyropanel/model/flight_settings.hpp"
 #include "gyropanel/model/table_columns.hpp"
-#include "gyropanel/model/units.hpp"
-#include "gyropanel/model/column_suggestions.hpp"
 #include "gyropanel/model/table_number.hpp"
 #include "gyropanel/model/text_util.hpp"
+#include "gyropanel/model/units.hpp"
 
 namespace gyropanel {
 namespace {
 
 // The text, number and column helpers are in text_util, table_number and column_suggestions.
 using detail::got;
+using detail::Number;
 using detail::number_error_message;
+using detail::NumberError;
 using detail::parse_number;
 using detail::unknown_column_message;
-using detail::Number;
-using detail::NumberError;
 
 // The reader's index of each known column; the same order as ColumnKind.
 enum Column { kManeuver, kVHor, kVVert, kHeading, kDuration, kRoll, kPitch, kNote, kColumnCount };
@@ -61,13 +61,14 @@ std::optional<Diagnostic> find_not_text(std::string_view text, const std::string
   };
   if (text.size() >= 4 && (text.starts_with(std::string_view("\xFF\xFE\0\0", 4)) ||
                            text.starts_with(std::string_view("\0\0\xFE\xFF", 4)))) {
-    return problem(0, 0, "file looks like UTF-32 (byte-order mark " + hex_byte(byte(0)) + " " +
-                             hex_byte(byte(1)) + " " + hex_byte(byte(2)) + " " + hex_byte(byte(3)) +
-                             "); save it as UTF-8");
+    return problem(0, 0,
+                   "file looks like UTF-32 (byte-order mark " + hex_byte(byte(0)) + " " + hex_byte(byte(1)) + " " +
+                       hex_byte(byte(2)) + " " + hex_byte(byte(3)) + "); save it as UTF-8");
   }
   if (text.starts_with("\xFF\xFE") || text.starts_with("\xFE\xFF")) {
-    return problem(0, 0, "file looks like UTF-16 (byte-order mark " + hex_byte(byte(0)) + " " +
-                             hex_byte(byte(1)) + "); save it as UTF-8");
+    return problem(0, 0,
+                   "file looks like UTF-16 (byte-order mark " + hex_byte(byte(0)) + " " + hex_byte(byte(1)) +
+                       "); save it as UTF-8");
   }
   const std::size_t nul = text.find('\0');
   if (nul == std::string_view::npos) return std::nullopt;
@@ -111,18 +112,13 @@ class Reader {
     if (diagnostics_.size() > std::size_t(kMaxDiagnostics)) return;  // enough to merge and cut
     diagnostics_.push_back({file_, line, column, severity, std::move(message)});
   }
-  void error(int line, int column, std::string message) {
-    add(line, column, Severity::Error, std::move(message));
-  }
-  void error_at(const csv::Field& f, std::string message) {
-    error(f.start.line, f.start.column, std::move(message));
-  }
+  void error(int line, int column, std::string message) { add(line, column, Severity::Error, std::move(message)); }
+  void error_at(const csv::Field& f, std::string message) { error(f.start.line, f.start.column, std::move(message)); }
 
   // File-level problems that make the text unreadable as a table; false = stop here.
   bool check_encoding() {
     const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text_[i]); };
-    const std::string_view body =
-        text_.starts_with(kUtf8Bom) ? text_.substr(kUtf8Bom.size()) : text_;
+    const std::string_view body = text_.starts_with(kUtf8Bom) ? text_.substr(kUtf8Bom.size()) : text_;
     if (body.empty()) {
       error(0, 0, "file is empty");
       return false;
@@ -162,8 +158,9 @@ class Reader {
       return;
     }
     if (rows.size() == 1)
-      error(rows[0]->line, 0, "the table has only the initial state (row 0); add at least "
-                              "one maneuver row after it");
+      error(rows[0]->line, 0,
+            "the table has only the initial state (row 0); add at least "
+            "one maneuver row after it");
 
     plan_.name = file_;
     plan_.has_roll = index_[kRoll] >= 0;
@@ -182,22 +179,22 @@ class Reader {
 
   // Spreadsheets export empty rows as ",,,,"; they are skipped like blank lines.
   static bool is_empty_row(const csv::Record& r) {
-    return std::all_of(r.fields.begin(), r.fields.end(), [](const csv::Field& f) {
-      return !f.quoted && trim(f.text).empty();
-    });
+    return std::all_of(r.fields.begin(), r.fields.end(),
+                       [](const csv::Field& f) { return !f.quoted && trim(f.text).empty(); });
   }
 
   // Maps known column names to field indexes; false when no row can be read at all.
   bool read_header(const csv::Record& header) {
     header_size_ = header.fields.size();
     index_.fill(-1);
-    const bool all_numbers = std::all_of(
-        header.fields.begin(), header.fields.end(),
-        [](const csv::Field& f) { return parse_number(f.text).error == NumberError::None; });
+    const bool all_numbers = std::all_of(header.fields.begin(), header.fields.end(), [](const csv::Field& f) {
+      return parse_number(f.text).error == NumberError::None;
+    });
     if (all_numbers) {
-      error(header.line, 1, "the first row must be the header naming the columns (e.g. "
-                            "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min), "
-                            "got a row of numbers");
+      error(header.line, 1,
+            "the first row must be the header naming the columns (e.g. "
+            "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min), "
+            "got a row of numbers");
       return false;
     }
     for (std::size_t i = 0; i < header.fields.size(); ++i) {
@@ -207,16 +204,15 @@ class Reader {
         error_at(f, "column " + std::to_string(i + 1) + " of the header has no name");
         continue;
       }
-      const auto known = std::find_if(kKnownColumns.begin(), kKnownColumns.end(),
-                                      [&](const ColumnInfo& c) { return c.name == name; });
+      const auto known =
+          std::find_if(kKnownColumns.begin(), kKnownColumns.end(), [&](const ColumnInfo& c) { return c.name == name; });
       if (known == kKnownColumns.end()) {
         error_at(f, unknown_column_message(name));
         continue;
       }
       int& slot = index_[std::size_t(known - kKnownColumns.begin())];
       if (slot >= 0) {
-        error_at(f, "duplicate column " + quoted(name) + " (first at column " +
-                        std::to_string(slot + 1) + ")");
+        error_at(f, "duplicate column " + quoted(name) + " (first at column " + std::to_string(slot + 1) + ")");
         continue;
       }
       slot = int(i);
@@ -239,19 +235,19 @@ class Reader {
     return {n.value, true};
   }
 
-  const csv::Field& field(const csv::Record& row, Column c) const {
-    return row.fields[std::size_t(index_[c])];
-  }
+  const csv::Field& field(const csv::Record& row, Column c) const { return row.fields[std::size_t(index_[c])]; }
 
   void read_row(const csv::Record& row, std::size_t k, double& expected_number) {
     const double expected = expected_number;
     expected_number += 1;
     if (row.fields.size() != header_size_) {
       const std::string message = "row has " + std::to_string(row.fields.size()) +
-                                  (row.fields.size() == 1 ? " field" : " fields") +
-                                  ", header has " + std::to_string(header_size_);
-      if (row.fields.size() > header_size_) error_at(row.fields[header_size_], message);
-      else error(row.line, 0, message);
+                                  (row.fields.size() == 1 ? " field" : " fields") + ", header has " +
+                                  std::to_string(header_size_);
+      if (row.fields.size() > header_size_)
+        error_at(row.fields[header_size_], message);
+      else
+        error(row.line, 0, message);
       return;  // the cells are probably shifted; checking them would only add noise
     }
     const int errors_before = error_count_;
@@ -263,8 +259,7 @@ class Reader {
         error_at(f, "maneuver must be " + std::to_string(static_cast<long long>(expected)) +
                         " (rows are numbered in order), got " + got(f.text));
         // Renumber from here so one gap is one error, not one per later row.
-        if (n.error == NumberError::None && n.value == std::floor(n.value) &&
-            std::fabs(n.value) < 1e9)
+        if (n.error == NumberError::None && n.value == std::floor(n.value) && std::fabs(n.value) < 1e9)
           expected_number = n.value + 1;
       }
     }
@@ -278,16 +273,14 @@ class Reader {
     if (duration.ok) {
       const std::string text = got(field(row, kDuration).text);
       if (k == 0 && duration.value != 0)
-        error_at(field(row, kDuration),
-                 "the first row is the initial state and must have duration_min 0, got " + text);
+        error_at(field(row, kDuration), "the first row is the initial state and must have duration_min 0, got " + text);
       else if (k > 0 && !(duration.value > 0))
         error_at(field(row, kDuration), "duration_min must be > 0, got " + text);
     }
     const Cell roll = number(row, kRoll);
     const Cell pitch = number(row, kPitch);
     if (pitch.ok && !(pitch.value >= -90 && pitch.value <= 90))
-      error_at(field(row, kPitch),
-               "pitch_deg must be between -90 and 90, got " + got(field(row, kPitch).text));
+      error_at(field(row, kPitch), "pitch_deg must be between -90 and 90, got " + got(field(row, kPitch).text));
 
     if (error_count_ != errors_before) return;
     Maneuver m;
@@ -307,8 +300,7 @@ class Reader {
         {kVHor, m.v_hor_mps}, {kVVert, m.v_vert_mps}, {kDuration, m.duration_s}};
     for (const auto& [c, value] : converted)
       if (index_[c] >= 0 && !std::isfinite(value))
-        error_at(field(row, c), std::string(column_name(c)) + " is too large, got " +
-                                    got(field(row, c).text));
+        error_at(field(row, c), std::string(column_name(c)) + " is too large, got " + got(field(row, c).text));
     plan_.maneuvers.push_back(std::move(m));
   }
 
@@ -340,8 +332,7 @@ class Reader {
     if (lowest_n > 0)
       add(ms[std::size_t(lowest_n)].source_line, 0, Severity::Warning,
           "flight descends below the departure level: altitude " + format_metres(lowest_z) +
-              " m at t = " + format_clock(lowest_t) + " (maneuver " + std::to_string(lowest_n) +
-              ")");
+              " m at t = " + format_clock(lowest_t) + " (maneuver " + std::to_string(lowest_n) + ")");
   }
 
   TableReadResult finish() {
@@ -359,10 +350,9 @@ class Reader {
     const int total = error_count_ + syntax_error_count_;
     if (total > kMaxDiagnostics) {
       diagnostics_.resize(std::size_t(kMaxDiagnostics));
-      diagnostics_.push_back({file_, 0, 0, Severity::Error,
-                              "too many errors; showing the first " +
-                                  std::to_string(kMaxDiagnostics) + " of " +
-                                  std::to_string(total)});
+      diagnostics_.push_back(
+          {file_, 0, 0, Severity::Error,
+           "too many errors; showing the first " + std::to_string(kMaxDiagnostics) + " of " + std::to_string(total)});
     }
     result.diagnostics = std::move(diagnostics_);
     return result;
@@ -388,13 +378,11 @@ TableReadResult read_table_text(std::string_view text, const std::string& file_n
 TableReadResult read_table_file(const std::string& path) {
   const auto fail = [&](int err) {
     TableReadResult r;
-    r.diagnostics.push_back({path, 0, 0, Severity::Error,
-                             std::string("cannot read file: ") + std::strerror(err)});
+    r.diagnostics.push_back({path, 0, 0, Severity::Error, std::string("cannot read file: ") + std::strerror(err)});
     return r;
   };
   errno = 0;
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                             &std::fclose);
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!file) return fail(errno ? errno : EIO);
   std::string bytes;
   char buf[1 << 16];
@@ -403,9 +391,9 @@ TableReadResult read_table_file(const std::string& path) {
     bytes.append(buf, n);
     if (bytes.size() > kMaxTableFileBytes) {
       TableReadResult r;
-      r.diagnostics.push_back({path, 0, 0, Severity::Error,
-                               "file is too large for a maneuver table (more than " +
-                                   std::to_string(kMaxTableFileBytes >> 20) + " MiB)"});
+      r.diagnostics.push_back(
+          {path, 0, 0, Severity::Error,
+           "file is too large for a maneuver table (more than " + std::to_string(kMaxTableFileBytes >> 20) + " MiB)"});
       return r;
     }
     if (n < sizeof buf) break;

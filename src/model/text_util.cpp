@@ -28,11 +28,16 @@ std::string quoted(std::string_view s) {
     }
     const auto c = static_cast<unsigned char>(s[i]);
     const std::size_t n = utf8_length(s, i);
-    if (c == '\t') out += "\\t";
-    else if (c == '\n') out += "\\n";
-    else if (c == '\r') out += "\\r";
-    else if (c < 0x20 || c == 0x7F || n == 0) out += "\\x" + hex_byte(c);
-    else out.append(s.substr(i, n));
+    if (c == '\t')
+      out += "\\t";
+    else if (c == '\n')
+      out += "\\n";
+    else if (c == '\r')
+      out += "\\r";
+    else if (c < 0x20 || c == 0x7F || n == 0)
+      out += "\\x" + hex_byte(c);
+    else
+      out.append(s.substr(i, n));
     i += n == 0 ? 1 : n;
     ++shown;
   }

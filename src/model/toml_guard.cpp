@@ -14,12 +14,18 @@ class Scanner {
     while (i_ < s_.size()) {
       const char c = s_[i_];
       if (static_cast<unsigned char>(c) >= 0x80) return i_;
-      if (c == '#') skip_to_line_end();
-      else if (starts("\"\"\"")) skip_string("\"\"\"", true);
-      else if (starts("'''")) skip_string("'''", false);
-      else if (c == '"') skip_string("\"", true);
-      else if (c == '\'') skip_string("'", false);
-      else ++i_;
+      if (c == '#')
+        skip_to_line_end();
+      else if (starts("\"\"\""))
+        skip_string("\"\"\"", true);
+      else if (starts("'''"))
+        skip_string("'''", false);
+      else if (c == '"')
+        skip_string("\"", true);
+      else if (c == '\'')
+        skip_string("'", false);
+      else
+        ++i_;
     }
     return std::string_view::npos;
   }

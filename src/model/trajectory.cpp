@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gyropanel/model/units.hpp"
 #include "gyropanel/model/segment.hpp"
 #include "gyropanel/model/step_schemes.hpp"
+#include "gyropanel/model/units.hpp"
 
 namespace gyropanel {
 namespace {
@@ -79,8 +79,7 @@ std::vector<ManeuverAcceleration> maneuver_accelerations(const FlightPlan& plan)
   return out;
 }
 
-FlightSummary summarize_flight(const FlightPlan& plan, const AircraftProfile& profile,
-                               const SimOptions& options) {
+FlightSummary summarize_flight(const FlightPlan& plan, const AircraftProfile& profile, const SimOptions& options) {
   if (options.integrator == Integrator::Euler)
     if (std::optional<FlightSummary> s = summarize_euler_closed_form(plan, profile, options.steps_per_maneuver))
       return *s;
@@ -161,8 +160,8 @@ FlightState Trajectory::state_at(double t_s) const {
     const Sample a = grid_point(m, kb - 1), b = grid_point(m, kb);
     const double f = (b.t_s > a.t_s) ? std::clamp((t_s - a.t_s) / (b.t_s - a.t_s), 0.0, 1.0) : 1.0;
     auto lerp = [f](double u, double v) { return u + (v - u) * f; };
-    s.position = Vec3{lerp(a.position.x, b.position.x), lerp(a.position.y, b.position.y),
-                      lerp(a.position.z, b.position.z)};
+    s.position =
+        Vec3{lerp(a.position.x, b.position.x), lerp(a.position.y, b.position.y), lerp(a.position.z, b.position.z)};
     s.path_length_m = lerp(a.path_length_m, b.path_length_m);
     s.fuel_used_kg = lerp(a.fuel_used_kg, b.fuel_used_kg);
   }
@@ -176,15 +175,14 @@ FlightState Trajectory::state_at(double t_s) const {
   s.heading_deg = p.heading_deg;
   s.turn_rate_dps = p.heading_rate_dps;
   // The seed: pitch equals the flight-path angle unless the table says otherwise.
-  s.pitch_deg = p.pitch_deg ? *p.pitch_deg
-                            : (s.tas_mps > 0.0 ? units::rad_to_deg(std::atan2(p.v_vert_mps, p.v_hor_mps)) : 0.0);
+  s.pitch_deg =
+      p.pitch_deg ? *p.pitch_deg : (s.tas_mps > 0.0 ? units::rad_to_deg(std::atan2(p.v_vert_mps, p.v_hor_mps)) : 0.0);
 
   // A turn needs centripetal acceleration v_hor * omega; with no roll column the bank is the
   // coordinated one, tan(bank) = v_hor * omega / g, so the ball stays centred.
   const double omega_rps = units::deg_to_rad(p.heading_rate_dps);
   const double centripetal_mps2 = p.v_hor_mps * omega_rps;
-  s.roll_deg = p.roll_deg ? *p.roll_deg
-                          : units::rad_to_deg(std::atan2(centripetal_mps2, isa::kG0_mps2));
+  s.roll_deg = p.roll_deg ? *p.roll_deg : units::rad_to_deg(std::atan2(centripetal_mps2, isa::kG0_mps2));
   const double bank_rad = units::deg_to_rad(s.roll_deg);
   s.lateral_accel_mps2 = centripetal_mps2 * std::cos(bank_rad) - isa::kG0_mps2 * std::sin(bank_rad);
   s.normal_accel_mps2 = centripetal_mps2 * std::sin(bank_rad) + isa::kG0_mps2 * std::cos(bank_rad);

@@ -47,8 +47,7 @@ void SdlFaceCache::sweep_unused() {
   }
 }
 
-void SdlFaceCache::draw_face(ImDrawList* dl, const gauges::Slot& slot, const std::string& key,
-                             const FaceDrawer& draw) {
+void SdlFaceCache::draw_face(ImDrawList* dl, const gauges::Slot& slot, const std::string& key, const FaceDrawer& draw) {
   if (!enabled) {
     draw(dl, ImVec2(0, 0));
     return;
@@ -60,9 +59,8 @@ void SdlFaceCache::draw_face(ImDrawList* dl, const gauges::Slot& slot, const std
   }
   const int w = int(std::lround(slot.box_max.x - slot.box_min.x));
   const int h = int(std::lround(slot.box_max.y - slot.box_min.y));
-  SDL_Texture* tex = w > 0 && h > 0 ? SDL_CreateTexture(renderer_, SDL_PIXELFORMAT_ARGB8888,
-                                                        SDL_TEXTUREACCESS_TARGET, w, h)
-                                    : nullptr;
+  SDL_Texture* tex =
+      w > 0 && h > 0 ? SDL_CreateTexture(renderer_, SDL_PIXELFORMAT_ARGB8888, SDL_TEXTUREACCESS_TARGET, w, h) : nullptr;
   if (!tex) {  // no target textures on this renderer: draw the face directly
     draw(dl, ImVec2(0, 0));
     return;

@@ -12,7 +12,7 @@ namespace gyropanel::render {
 namespace {
 // ASCII, the degree sign and the multiplication sign: all the panel writes.
 const ImWchar kLabelGlyphs[] = {0x0020, 0x007E, 0x00B0, 0x00B0, 0x00D7, 0x00D7, 0};
-}
+}  // namespace
 
 std::string find_label_font() {
   if (const char* env = std::getenv("GYROPANEL_FONT"); env && *env) return env;
@@ -56,8 +56,7 @@ bool FontManager::ensure(float ui_px, float lo_px, float hi_px, bool backend_rea
     if (ui_) {
       truetype_ = true;
       for (float px : gauges::FontSet::sizes_to_bake(lo_px_, hi_px_))
-        if (ImFont* f = io.Fonts->AddFontFromFileTTF(path_.c_str(), px, &cfg, kLabelGlyphs))
-          labels_.add(px, f);
+        if (ImFont* f = io.Fonts->AddFontFromFileTTF(path_.c_str(), px, &cfg, kLabelGlyphs)) labels_.add(px, f);
     }
   }
   if (!truetype_) {

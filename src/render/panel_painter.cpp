@@ -19,9 +19,8 @@ void PanelPainter::prepare(const gauges::PanelLayout& layout, float ui_px, bool 
   cache_.begin_frame();
 }
 
-void PanelPainter::paint(ImDrawList* dl, const gauges::PanelLayout& layout,
-                         const gauges::PanelData& data, gauges::UnitSystem units,
-                         const AircraftProfile* profile, bool background) {
+void PanelPainter::paint(ImDrawList* dl, const gauges::PanelLayout& layout, const gauges::PanelData& data,
+                         gauges::UnitSystem units, const AircraftProfile* profile, bool background) {
   gauges::GaugeStyle style;
   style.fonts = &fonts_.labels();
   style.profile = profile;

@@ -10,13 +10,13 @@
 #include <memory>
 #include <stdexcept>
 
-#include "gyropanel/interop/recorded_track.hpp"
-#include "gyropanel/render/analysis_views.hpp"
 #include "gyropanel/cli/cli.hpp"
 #include "gyropanel/cli/exit_codes.hpp"
+#include "gyropanel/interop/recorded_track.hpp"
 #include "gyropanel/model/convergence.hpp"
-#include "gyropanel/session/flight_session.hpp"
+#include "gyropanel/render/analysis_views.hpp"
 #include "gyropanel/render/panel_painter.hpp"
+#include "gyropanel/session/flight_session.hpp"
 
 namespace gyropanel::render {
 
@@ -96,8 +96,8 @@ std::optional<int> check_options(const RenderRequest& a, RenderOptions& o) {
 std::optional<int> check_times_in_flight(const RenderRequest& a, const RenderOptions& o, double duration_s) {
   const auto past_end = [&](double t) { return t > duration_s + 1e-9; };
   if (o.at_s && past_end(*o.at_s))
-    return usage_error("--at " + a.at + " is past the end of the flight (" + gauges::format_clock(duration_s) +
-                       " = " + std::to_string(duration_s) + " s)");
+    return usage_error("--at " + a.at + " is past the end of the flight (" + gauges::format_clock(duration_s) + " = " +
+                       std::to_string(duration_s) + " s)");
   if (o.frames && past_end(o.frames->from_s))
     return usage_error("--frames starts past the end of the flight (" + std::to_string(duration_s) + " s)");
   return std::nullopt;
@@ -131,7 +131,8 @@ int render_view(const RenderRequest& a, const RenderOptions& o, const session::F
   if (view == AnalysisView::Path && !session.plan().settings.track.empty()) {
     std::string why;
     recorded = interop::recorded_fixes_in_frame(session.plan().settings, a.flight, &why);
-    if (!recorded) std::fprintf(stderr, "gyropanel render: warning: the recorded track is not drawn: %s\n", why.c_str());
+    if (!recorded)
+      std::fprintf(stderr, "gyropanel render: warning: the recorded track is not drawn: %s\n", why.c_str());
   }
   std::optional<ConvergenceStudy> study;
   if (view == AnalysisView::Convergence)
@@ -183,10 +184,11 @@ int render_layout(const RenderRequest& a, const RenderOptions& o, session::Fligh
     const std::string path = (std::filesystem::path(a.out) / name).string();
     if (!render_one(f.from_s + double(i) * f.step_s, path)) return cli::kExitBadInput;
   }
-  std::printf("%s: %lld frames %dx%d from %.3f s to %.3f s every %.3f s "
-              "(ffmpeg -framerate 30 -i %s/frame_%%05d.png out.mp4)\n",
-              a.out.c_str(), count, o.width, o.height, f.from_s, f.from_s + double(count - 1) * f.step_s, f.step_s,
-              a.out.c_str());
+  std::printf(
+      "%s: %lld frames %dx%d from %.3f s to %.3f s every %.3f s "
+      "(ffmpeg -framerate 30 -i %s/frame_%%05d.png out.mp4)\n",
+      a.out.c_str(), count, o.width, o.height, f.from_s, f.from_s + double(count - 1) * f.step_s, f.step_s,
+      a.out.c_str());
   return cli::kExitOk;
 }
 
@@ -213,7 +215,7 @@ int run_render(const RenderRequest& a) {
   if (!inputs) return cli::kExitBadInput;
   std::string error;
   auto session = session::make_session(std::move(inputs->plan), std::move(inputs->profile), a.sim, a.flight, &error,
-                                   session::InstrumentSetup{a.instruments, a.settings, {}});
+                                       session::InstrumentSetup{a.instruments, a.settings, {}});
   if (!session) return usage_error(error);
   if (auto bad = check_times_in_flight(a, o, session->duration_s())) return *bad;
   if (o.view) return render_view(a, o, *session);

@@ -118,8 +118,8 @@ bool FlightConvergence::stale(const std::shared_ptr<const Trajectory>& trajector
   return studied_.lock() != trajectory || integrator_ != int(integrator);
 }
 
-void FlightConvergence::follow(const std::shared_ptr<const Trajectory>& trajectory, bool preview,
-                               Integrator integrator, const StepsFor& steps_for) {
+void FlightConvergence::follow(const std::shared_ptr<const Trajectory>& trajectory, bool preview, Integrator integrator,
+                               const StepsFor& steps_for) {
   if (!trajectory || preview || !stale(trajectory, integrator)) return;
   job_.start(trajectory->plan(), integrator, steps_for(trajectory->plan(), integrator), 1);
   studied_ = trajectory;

@@ -82,8 +82,10 @@ void EditorSession::restore(const RecoveryEntry& entry) {
   loaded(TableDocument::from_text(entry.text, entry.document_path), {}, false, true);
   store_.write_now(doc_);  // ours first: a crash now still leaves the edits somewhere
   RecoveryStore::remove(entry);
-  if (entry.document_path.empty()) watch_.stop();
-  else watch_.watch(entry.document_path);
+  if (entry.document_path.empty())
+    watch_.stop();
+  else
+    watch_.watch(entry.document_path);
 }
 
 // ---------------------------------------------------------------- the table
@@ -121,21 +123,15 @@ bool EditorSession::set_note(std::size_t row, std::string text) {
 bool EditorSession::rename_column(std::size_t column, std::string name) {
   return edited(doc_.rename_column(column, std::move(name)), EditHistory::Merge::No, true);
 }
-bool EditorSession::insert_row(std::size_t at) {
-  return edited(doc_.insert_row(at), EditHistory::Merge::No, true);
-}
+bool EditorSession::insert_row(std::size_t at) { return edited(doc_.insert_row(at), EditHistory::Merge::No, true); }
 bool EditorSession::duplicate_row(std::size_t row) {
   return edited(doc_.duplicate_row(row), EditHistory::Merge::No, true);
 }
-bool EditorSession::delete_row(std::size_t row) {
-  return edited(doc_.delete_row(row), EditHistory::Merge::No, true);
-}
+bool EditorSession::delete_row(std::size_t row) { return edited(doc_.delete_row(row), EditHistory::Merge::No, true); }
 bool EditorSession::move_row(std::size_t from, std::size_t to) {
   return edited(doc_.move_row(from, to), EditHistory::Merge::No, true);
 }
-bool EditorSession::add_column(ColumnKind kind) {
-  return edited(doc_.add_column(kind), EditHistory::Merge::No, true);
-}
+bool EditorSession::add_column(ColumnKind kind) { return edited(doc_.add_column(kind), EditHistory::Merge::No, true); }
 bool EditorSession::remove_column(std::size_t column) {
   return edited(doc_.remove_column(column), EditHistory::Merge::No, true);
 }
@@ -266,8 +262,8 @@ void EditorSession::resimulate(int reason) {
   job.steps_requested = config_.sim.steps_per_maneuver;
   job.options.steps_per_maneuver =
       steps_within_budget(job.plan.maneuver_count(), config_.sim.steps_per_maneuver, config_.max_samples);
-  const long long preview = steps_within_budget(job.plan.maneuver_count(), config_.sim.steps_per_maneuver,
-                                               config_.preview_samples);
+  const long long preview =
+      steps_within_budget(job.plan.maneuver_count(), config_.sim.steps_per_maneuver, config_.preview_samples);
   const long long full_samples = (long long)job.plan.maneuver_count() * job.options.steps_per_maneuver + 1;
   if (full_samples > 2 * config_.preview_samples && preview < job.options.steps_per_maneuver)
     job.preview_steps = int(preview);

@@ -18,15 +18,13 @@ std::shared_ptr<RealInstruments> make_instruments(std::shared_ptr<const Trajecto
                                            setup.mode, setup.actions);
 }
 
-std::optional<FlightSession> make_session(FlightPlan plan, AircraftProfile profile,
-                                          SimOptions options, std::string source,
-                                          std::string* error, const InstrumentSetup& instruments) {
+std::optional<FlightSession> make_session(FlightPlan plan, AircraftProfile profile, SimOptions options,
+                                          std::string source, std::string* error, const InstrumentSetup& instruments) {
   const long long samples = (long long)plan.maneuver_count() * options.steps_per_maneuver + 1;
   if (samples > kMaxStoredSamples) {
     if (error)
-      *error = "--steps " + std::to_string(options.steps_per_maneuver) + " would store " +
-               std::to_string(samples) + " samples (at most " + std::to_string(kMaxStoredSamples) +
-               "); use fewer steps";
+      *error = "--steps " + std::to_string(options.steps_per_maneuver) + " would store " + std::to_string(samples) +
+               " samples (at most " + std::to_string(kMaxStoredSamples) + "); use fewer steps";
     return std::nullopt;
   }
   FlightSession s;
@@ -40,8 +38,10 @@ std::optional<FlightPlan> read_flight(const std::string& path, std::vector<Diagn
   std::error_code ec;
   TableReadResult r;
   if (!std::filesystem::exists(path, ec)) {
-    if (auto text = embedded_file(path)) r = read_table_text(*text, path);
-    else r = read_table_file(path);
+    if (auto text = embedded_file(path))
+      r = read_table_text(*text, path);
+    else
+      r = read_table_file(path);
   } else {
     r = read_table_file(path);
   }
@@ -88,8 +88,8 @@ std::optional<std::pair<int, int>> parse_size(std::string_view text) {
   const auto a = text.substr(0, x), b = text.substr(x + 1);
   const auto ra = std::from_chars(a.data(), a.data() + a.size(), w);
   const auto rb = std::from_chars(b.data(), b.data() + b.size(), h);
-  if (a.empty() || b.empty() || ra.ec != std::errc() || rb.ec != std::errc() ||
-      ra.ptr != a.data() + a.size() || rb.ptr != b.data() + b.size())
+  if (a.empty() || b.empty() || ra.ec != std::errc() || rb.ec != std::errc() || ra.ptr != a.data() + a.size() ||
+      rb.ptr != b.data() + b.size())
     return std::nullopt;
   if (w < 16 || h < 16 || w > 16384 || h > 16384) return std::nullopt;
   return std::pair{w, h};
@@ -99,8 +99,7 @@ std::optional<FrameRange> parse_frames(std::string_view text) {
   const auto c1 = text.find(':');
   if (c1 == std::string_view::npos) return std::nullopt;
   const auto c2 = text.find(':', c1 + 1);
-  if (c2 == std::string_view::npos || text.find(':', c2 + 1) != std::string_view::npos)
-    return std::nullopt;
+  if (c2 == std::string_view::npos || text.find(':', c2 + 1) != std::string_view::npos) return std::nullopt;
   const auto from = parse_number(text.substr(0, c1));
   const auto to = parse_number(text.substr(c1 + 1, c2 - c1 - 1));
   const auto step = parse_number(text.substr(c2 + 1));

@@ -102,8 +102,10 @@ double ReplayClock::advance(double dt_wall_s) {
 const char* speed_label(double speed, bool max_mode) {
   if (max_mode) return "max";
   static char buf[16];
-  if (speed < 1.0) std::snprintf(buf, sizeof buf, "%gx", speed);
-  else std::snprintf(buf, sizeof buf, "%.0fx", speed);
+  if (speed < 1.0)
+    std::snprintf(buf, sizeof buf, "%gx", speed);
+  else
+    std::snprintf(buf, sizeof buf, "%.0fx", speed);
   return buf;
 }
 

@@ -72,16 +72,26 @@ Settings settings_from_text(std::string_view text) {
     const std::string_view key = line.substr(0, eq), value = line.substr(eq + 1);
     int i = 0;
     double d = 0;
-    if (key == "window_width" && parse_value(value, i) && i >= 200 && i <= 16384) s.window_width = i;
-    else if (key == "window_height" && parse_value(value, i) && i >= 150 && i <= 16384) s.window_height = i;
-    else if (key == "maximized") s.maximized = value == "1";
-    else if (key == "units" && (value == "aviation" || value == "si")) s.units = std::string(value);
-    else if (key == "show_controls") s.show_controls = value != "0";
-    else if (key == "side_pane") s.show_side_pane = value == "1";
-    else if (key == "side_pane_width" && parse_value(value, i) && i >= 200 && i <= 16384) s.side_pane_width = i;
-    else if (key == "side_pane_tab" && !value.empty() && value.size() < 32) s.side_pane_tab = std::string(value);
-    else if (key == "loop") s.loop = value == "1";
-    else if (key == "speed" && parse_value(value, d) && d >= 0.1 && d <= 64) s.speed = d;
+    if (key == "window_width" && parse_value(value, i) && i >= 200 && i <= 16384)
+      s.window_width = i;
+    else if (key == "window_height" && parse_value(value, i) && i >= 150 && i <= 16384)
+      s.window_height = i;
+    else if (key == "maximized")
+      s.maximized = value == "1";
+    else if (key == "units" && (value == "aviation" || value == "si"))
+      s.units = std::string(value);
+    else if (key == "show_controls")
+      s.show_controls = value != "0";
+    else if (key == "side_pane")
+      s.show_side_pane = value == "1";
+    else if (key == "side_pane_width" && parse_value(value, i) && i >= 200 && i <= 16384)
+      s.side_pane_width = i;
+    else if (key == "side_pane_tab" && !value.empty() && value.size() < 32)
+      s.side_pane_tab = std::string(value);
+    else if (key == "loop")
+      s.loop = value == "1";
+    else if (key == "speed" && parse_value(value, d) && d >= 0.1 && d <= 64)
+      s.speed = d;
     else if (key == "recent" && !value.empty() && s.recent_files.size() < kMaxRecentFiles)
       s.recent_files.emplace_back(value);
   }

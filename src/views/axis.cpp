@@ -28,9 +28,7 @@ std::vector<double> multiples(double lo, double hi, double step) {
 
 // Values this close are one value on any axis: their difference is rounding, and ticks that
 // fine would need more digits than a double has.
-bool within_rounding(double lo, double hi) {
-  return hi - lo <= 1e-12 * std::max(std::fabs(lo), std::fabs(hi));
-}
+bool within_rounding(double lo, double hi) { return hi - lo <= 1e-12 * std::max(std::fabs(lo), std::fabs(hi)); }
 
 }  // namespace
 
@@ -40,9 +38,7 @@ AxisMap::AxisMap(double v0, double v1, double p0, double p1, AxisScale scale)
   u1_ = forward(v1);
 }
 
-double AxisMap::forward(double v) const {
-  return scale_ == AxisScale::Log10 ? std::log10(std::max(v, kTiny)) : v;
-}
+double AxisMap::forward(double v) const { return scale_ == AxisScale::Log10 ? std::log10(std::max(v, kTiny)) : v; }
 double AxisMap::inverse(double u) const { return scale_ == AxisScale::Log10 ? std::pow(10.0, u) : u; }
 
 double AxisMap::to_px(double value) const {
@@ -154,8 +150,10 @@ TickSet log_ticks(double lo, double hi) {
   for (int k = k0 - 1; k <= k1 + 1; ++k) {
     const double decade = std::pow(10.0, k);
     if (in_range(decade)) {
-      if ((k - k0) % every == 0) ts.major.push_back({decade, tick_label(decade, decade)});
-      else ts.minor.push_back(decade);
+      if ((k - k0) % every == 0)
+        ts.major.push_back({decade, tick_label(decade, decade)});
+      else
+        ts.minor.push_back(decade);
     }
     if (decades > 10) continue;  // minor ticks of a very wide range are only clutter
     for (int m = 2; m <= 9; ++m) {

@@ -26,8 +26,7 @@ double auto_vertical_scale(const Extents& e) {
   return std::clamp(horizontal / 3.0 / vertical, 1.0, 50.0);
 }
 
-Projection3D::Projection3D(const OrbitCamera& camera, const Extents& e, double vertical_scale, ImVec2 min,
-                           ImVec2 max)
+Projection3D::Projection3D(const OrbitCamera& camera, const Extents& e, double vertical_scale, ImVec2 min, ImVec2 max)
     : vertical_scale_(vertical_scale > 0.0 ? vertical_scale : 1.0) {
   // The box of the flight in scene units, the ground included.
   const Eigen::Vector3d lo(e.y_min_m, e.x_min_m, std::min(0.0, e.z_min_m) * vertical_scale_);
@@ -70,8 +69,7 @@ std::optional<ImVec2> Projection3D::project(const Eigen::Vector3d& scene) const 
   return screen(c);
 }
 
-bool Projection3D::project_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, ImVec2& pa,
-                                   ImVec2& pb) const {
+bool Projection3D::project_segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, ImVec2& pa, ImVec2& pb) const {
   Eigen::Vector3d ca = to_camera(a), cb = to_camera(b);
   const bool ina = ca.z() >= near_, inb = cb.z() >= near_;
   if (!ina && !inb) return false;

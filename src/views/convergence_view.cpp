@@ -136,8 +136,8 @@ void draw_convergence_view(ImDrawList* dl, ImVec2 min, ImVec2 max, const Converg
     std::string label = format_fixed(100.0 * s.progress, 0) + " %  (" + std::to_string(s.rows_done) + " / " +
                         std::to_string(s.rows_total) + " n_p)";
     if (s.state == ConvergenceProgress::State::Cancelled) label = "cancelled at " + label;
-    draw_text(dl, style, ImVec2(0.5f * (l.bar_min.x + l.bar_max.x), 0.5f * (l.bar_min.y + l.bar_max.y)),
-              colour::kText, label, 0.5f, 0.5f);
+    draw_text(dl, style, ImVec2(0.5f * (l.bar_min.x + l.bar_max.x), 0.5f * (l.bar_min.y + l.bar_max.y)), colour::kText,
+              label, 0.5f, 0.5f);
   }
 
   auto specs = convergence_specs(in, state);

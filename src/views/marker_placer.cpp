@@ -15,8 +15,12 @@ MarkerPlacer::MarkerPlacer(const Rect& bounds, float dot_gap_px)
   cells_.assign(std::size_t(columns_) * std::size_t(rows_), 0);
 }
 
-int MarkerPlacer::cell_x(float x) const { return std::clamp(int(std::floor((x - bounds_.min.x) / cell_px_)), 0, columns_ - 1); }
-int MarkerPlacer::cell_y(float y) const { return std::clamp(int(std::floor((y - bounds_.min.y) / cell_px_)), 0, rows_ - 1); }
+int MarkerPlacer::cell_x(float x) const {
+  return std::clamp(int(std::floor((x - bounds_.min.x) / cell_px_)), 0, columns_ - 1);
+}
+int MarkerPlacer::cell_y(float y) const {
+  return std::clamp(int(std::floor((y - bounds_.min.y) / cell_px_)), 0, rows_ - 1);
+}
 
 bool MarkerPlacer::place_dot(ImVec2 p) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;

@@ -106,8 +106,10 @@ void draw_2d_contents(ImDrawList* dl, const PlotLayout& l, const PathViewInput& 
     const ImVec2 p = to_screen(in.aircraft->position);
     const double h = units::deg_to_rad(in.aircraft->heading_deg);
     // Screen: east is +x, north is -y.
-    if (heading_arrow) draw_aircraft_arrow(dl, p, ImVec2(float(std::sin(h)), float(-std::cos(h))), 11.0f);
-    else dl->AddCircleFilled(p, 5.0f, colour::kAircraft);
+    if (heading_arrow)
+      draw_aircraft_arrow(dl, p, ImVec2(float(std::sin(h)), float(-std::cos(h))), 11.0f);
+    else
+      dl->AddCircleFilled(p, 5.0f, colour::kAircraft);
   }
   if (state.hover_point && state.hover_panel == panel && *state.hover_point < d.points.size()) {
     const ImVec2 p = to_screen(d.points[*state.hover_point]);
@@ -126,8 +128,8 @@ void draw_top_view(ImDrawList* dl, const Rect& r, const PathViewInput& in, const
   const PlotLayout l = layout_plot(spec, r.min, r.max, style);
   draw_plot_frame(dl, l, spec, style);
   if (!l.valid()) return;
-  detail::draw_2d_contents(dl, l, in, state, style, kTopPanel,
-                           [&](const Vec3& p) { return top_view_point(l, d, p); }, true);
+  detail::draw_2d_contents(
+      dl, l, in, state, style, kTopPanel, [&](const Vec3& p) { return top_view_point(l, d, p); }, true);
   if (in.recorded)
     draw_text(dl, style, ImVec2(l.area_min.x + 6.0f, l.area_max.y - 4.0f), colour::kRecorded,
               "dots: " + std::to_string(in.recorded->size()) + " recorded fixes; line: the fitted table", 0.0f, 1.0f);
@@ -144,8 +146,9 @@ void draw_side_view(ImDrawList* dl, const Rect& r, const PathViewInput& in, cons
   const PlotLayout l = layout_plot(spec, r.min, r.max, style);
   draw_plot_frame(dl, l, spec, style);
   if (!l.valid()) return;
-  detail::draw_2d_contents(dl, l, in, state, style, against_north ? kSideNorthPanel : kSideEastPanel,
-                           [&](const Vec3& p) { return side_view_point(l, d, p, against_north); }, false);
+  detail::draw_2d_contents(
+      dl, l, in, state, style, against_north ? kSideNorthPanel : kSideEastPanel,
+      [&](const Vec3& p) { return side_view_point(l, d, p, against_north); }, false);
 }
 
 void draw_path_view(ImDrawList* dl, ImVec2 min, ImVec2 max, const PathViewInput& in, const PathViewState& state,
@@ -153,8 +156,8 @@ void draw_path_view(ImDrawList* dl, ImVec2 min, ImVec2 max, const PathViewInput&
   dl->PushClipRect(min, max, true);
   dl->AddRectFilled(min, max, colour::kBackground);
   if (!in.data || in.data->points.empty()) {
-    draw_text(dl, style, ImVec2(0.5f * (min.x + max.x), 0.5f * (min.y + max.y)), colour::kTextDim, "no flight",
-              0.5f, 0.5f);
+    draw_text(dl, style, ImVec2(0.5f * (min.x + max.x), 0.5f * (min.y + max.y)), colour::kTextDim, "no flight", 0.5f,
+              0.5f);
     dl->PopClipRect();
     return;
   }

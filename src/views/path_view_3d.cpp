@@ -49,7 +49,8 @@ void draw_ground(ImDrawList* dl, const Projection3D& proj, const detail::Grid& g
       c01(g.east.lo, g.north.hi, 0);
   const auto q0 = proj.project(c00), q1 = proj.project(c10), q2 = proj.project(c11), q3 = proj.project(c01);
   if (q0 && q1 && q2 && q3) dl->AddQuadFilled(*q0, *q1, *q2, *q3, with_alpha(colour::kGround, 140));
-  const int n_east = int(std::llround(g.east.span() / g.step_m)), n_north = int(std::llround(g.north.span() / g.step_m));
+  const int n_east = int(std::llround(g.east.span() / g.step_m)),
+            n_north = int(std::llround(g.north.span() / g.step_m));
   for (int k = 0; k <= n_east; ++k) {
     const double e = g.east.lo + k * g.step_m;
     segment(dl, proj, {e, g.north.lo, 0}, {e, g.north.hi, 0}, colour::kGrid, 1.0f);
@@ -63,10 +64,8 @@ void draw_ground(ImDrawList* dl, const Projection3D& proj, const detail::Grid& g
       draw_text(dl, style, ImVec2(p->x - 4.0f, p->y), colour::kTextDim, format_fixed(n / per, decimals), 1.0f, 0.5f);
   }
   const double mid_e = 0.5 * (g.east.lo + g.east.hi), mid_n = 0.5 * (g.north.lo + g.north.hi);
-  if (auto p = proj.project(Vector3d(mid_e, g.north.hi, 0)))
-    draw_text(dl, style, *p, colour::kNorth, "N", 0.5f, 1.0f);
-  if (auto p = proj.project(Vector3d(g.east.hi, mid_n, 0)))
-    draw_text(dl, style, *p, colour::kEast, "E", 0.0f, 0.5f);
+  if (auto p = proj.project(Vector3d(mid_e, g.north.hi, 0))) draw_text(dl, style, *p, colour::kNorth, "N", 0.5f, 1.0f);
+  if (auto p = proj.project(Vector3d(g.east.hi, mid_n, 0))) draw_text(dl, style, *p, colour::kEast, "E", 0.0f, 0.5f);
 }
 
 // The path's shadow on the ground, then the path (flown part bright, the rest dimmed), then
@@ -91,7 +90,8 @@ void draw_paths(ImDrawList* dl, const Projection3D& proj, const PathViewInput& i
   }
   if (in.recorded)
     for (const Vec3& f : *in.recorded)
-      if (const std::optional<ImVec2> q = proj.project(to_scene(f, vs))) dl->AddCircleFilled(*q, 2.0f, colour::kRecorded, 6);
+      if (const std::optional<ImVec2> q = proj.project(to_scene(f, vs)))
+        dl->AddCircleFilled(*q, 2.0f, colour::kRecorded, 6);
 }
 
 // Maneuver starts, dropped to the ground (those with room for their dot).
@@ -102,7 +102,8 @@ void draw_markers(ImDrawList* dl, const Projection3D& proj, const PathData& d, c
     const std::optional<ImVec2> p = proj.project(top);
     if (!p || !detail::draw_marker(dl, style, placer, *p, m.maneuver)) continue;
     ImVec2 a, b;
-    if (proj.project_segment(top, foot, a, b)) draw_dashed_line(dl, a, b, with_alpha(colour::kMarker, 150), 1.0f, 4.0f, 3.0f);
+    if (proj.project_segment(top, foot, a, b))
+      draw_dashed_line(dl, a, b, with_alpha(colour::kMarker, 150), 1.0f, 4.0f, 3.0f);
   }
 }
 
@@ -113,8 +114,10 @@ void draw_aircraft(ImDrawList* dl, const Projection3D& proj, const PathViewInput
   const double h = units::deg_to_rad(in.aircraft->heading_deg);
   const Vector3d ahead = at + Vector3d(std::sin(h), std::cos(h), 0.0) * proj.radius() * 0.05;
   const auto p = proj.project(at), q = proj.project(ahead);
-  if (p && q) detail::draw_aircraft_arrow(dl, *p, ImVec2(q->x - p->x, q->y - p->y), 11.0f);
-  else if (p) dl->AddCircleFilled(*p, 5.0f, colour::kAircraft);
+  if (p && q)
+    detail::draw_aircraft_arrow(dl, *p, ImVec2(q->x - p->x, q->y - p->y), 11.0f);
+  else if (p)
+    dl->AddCircleFilled(*p, 5.0f, colour::kAircraft);
 }
 
 }  // namespace

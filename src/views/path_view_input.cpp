@@ -54,16 +54,17 @@ std::optional<double> handle_path_input(const PathViewLayout& l, const PointerIn
     const std::optional<Rect>* rect;
     unsigned id;
   };
-  for (const Panel& panel : {Panel{&l.top, kTopPanel}, Panel{&l.side_north, kSideNorthPanel},
-                             Panel{&l.side_east, kSideEastPanel}}) {
+  for (const Panel& panel :
+       {Panel{&l.top, kTopPanel}, Panel{&l.side_north, kSideNorthPanel}, Panel{&l.side_east, kSideEastPanel}}) {
     if (!*panel.rect || !(*panel.rect)->contains(p.pos)) continue;
     const bool top = panel.id == kTopPanel, north = panel.id == kSideNorthPanel;
     const PlotSpec spec = top ? top_view_spec(d) : side_view_spec(d, north);
     const PlotLayout pl = layout_plot(spec, (*panel.rect)->min, (*panel.rect)->max, style);
     if (!pl.in_area(p.pos)) return std::nullopt;
-    const auto i = top ? nearest_point(d, p.pos, [&](const Vec3& v) { return top_view_point(pl, d, v); }, kPickRadiusPx)
-                       : nearest_point(d, p.pos, [&](const Vec3& v) { return side_view_point(pl, d, v, north); },
-                                       kPickRadiusPx);
+    const auto i = top ? nearest_point(
+                             d, p.pos, [&](const Vec3& v) { return top_view_point(pl, d, v); }, kPickRadiusPx)
+                       : nearest_point(
+                             d, p.pos, [&](const Vec3& v) { return side_view_point(pl, d, v, north); }, kPickRadiusPx);
     if (!i) return std::nullopt;
     st.hover_point = *i;
     st.hover_panel = panel.id;

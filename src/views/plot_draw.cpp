@@ -10,9 +10,7 @@ namespace {
 // Far-off values still draw as lines leaving the area, without float overflow.
 float clamp_px(double v) { return float(std::clamp(v, -1e5, 1e5)); }
 
-int decimals_for(double step) {
-  return step > 0.0 ? std::max(0, int(-std::floor(std::log10(step) + 1e-9))) : 0;
-}
+int decimals_for(double step) { return step > 0.0 ? std::max(0, int(-std::floor(std::log10(step) + 1e-9))) : 0; }
 
 int readout_decimals(const AxisSpec& axis, const TickSet& ticks) {
   if (axis.readout_decimals >= 0) return axis.readout_decimals;
@@ -39,11 +37,13 @@ void draw_plot_frame(ImDrawList* dl, const PlotLayout& l, const PlotSpec& spec, 
   // pixels: AddLine adds the half pixel that makes a 1-pixel line crisp.
   for (double v : l.x_ticks.minor) {
     const float x = std::round(l.x.px(v));
-    if (x > l.area_min.x && x < l.area_max.x) dl->AddLine(ImVec2(x, l.area_min.y), ImVec2(x, l.area_max.y), colour::kGridMinor);
+    if (x > l.area_min.x && x < l.area_max.x)
+      dl->AddLine(ImVec2(x, l.area_min.y), ImVec2(x, l.area_max.y), colour::kGridMinor);
   }
   for (double v : l.y_ticks.minor) {
     const float y = std::round(l.y.px(v));
-    if (y > l.area_min.y && y < l.area_max.y) dl->AddLine(ImVec2(l.area_min.x, y), ImVec2(l.area_max.x, y), colour::kGridMinor);
+    if (y > l.area_min.y && y < l.area_max.y)
+      dl->AddLine(ImVec2(l.area_min.x, y), ImVec2(l.area_max.x, y), colour::kGridMinor);
   }
   for (const Tick& t : l.x_ticks.major) {
     const float x = std::round(l.x.px(t.value));
@@ -66,8 +66,8 @@ void draw_plot_frame(ImDrawList* dl, const PlotLayout& l, const PlotSpec& spec, 
   dl->AddRect(l.area_min, l.area_max, colour::kFrame);
 
   // Axis labels (with units) and the title.
-  draw_text(dl, style, ImVec2(0.5f * (l.area_min.x + l.area_max.x), l.area_max.y + 5.0f + 1.3f * fp),
-            colour::kTextDim, spec.x.label(), 0.5f, 0.0f);
+  draw_text(dl, style, ImVec2(0.5f * (l.area_min.x + l.area_max.x), l.area_max.y + 5.0f + 1.3f * fp), colour::kTextDim,
+            spec.x.label(), 0.5f, 0.0f);
   const std::string ylabel = spec.y.label();
   draw_text(dl, style, ImVec2(l.frame_min.x + 4.0f, l.area_min.y - 4.0f), colour::kTextDim, ylabel, 0.0f, 1.0f);
   if (!spec.title.empty()) {
@@ -102,8 +102,10 @@ void draw_series(ImDrawList* dl, const PlotLayout& l, const SampledSeries& s, Im
   if (i1 - std::min(i0, i1) <= std::size_t(2 * w)) {
     // Few samples per pixel: the samples themselves; NaN breaks the line.
     for (std::size_t i = a; i < b; ++i) {
-      if (std::isfinite(ys[i])) pts.push_back(to_px(xs[i], ys[i]));
-      else flush();
+      if (std::isfinite(ys[i]))
+        pts.push_back(to_px(xs[i], ys[i]));
+      else
+        flush();
     }
     flush();
     return;
@@ -202,8 +204,10 @@ void draw_plot_overlays(ImDrawList* dl, const PlotLayout& l, const PlotSpec& spe
       const Legend::Entry& e = legend.entries[i];
       const float y = legend.box.min.y + pad + row * (float(i) + 0.5f);
       const ImVec2 a(legend.box.min.x + pad, y), b(legend.box.min.x + pad + swatch, y);
-      if (e.dashed) draw_dashed_line(dl, a, b, e.col, 1.5f, 4.0f, 3.0f);
-      else dl->AddLine(a, b, e.col, 2.0f);
+      if (e.dashed)
+        draw_dashed_line(dl, a, b, e.col, 1.5f, 4.0f, 3.0f);
+      else
+        dl->AddLine(a, b, e.col, 2.0f);
       draw_text(dl, style, ImVec2(b.x + pad, y), colour::kText, *e.text, 0.0f, 0.5f);
     }
   }
@@ -227,8 +231,7 @@ ImVec2 hover_box_corner(const PlotLayout& l, const Legend& legend, float px, ImV
   bx = std::max(bx, l.frame_min.x);
   // At the top, or under the legend when it would cover it.
   float by = top;
-  if (!legend.entries.empty() && bx < legend.box.max.x && bx + size.x > legend.box.min.x)
-    by = legend.box.max.y + 4.0f;
+  if (!legend.entries.empty() && bx < legend.box.max.x && bx + size.x > legend.box.min.x) by = legend.box.max.y + 4.0f;
   return ImVec2(bx, by);
 }
 

@@ -98,8 +98,7 @@ PlotLayout layout_plot(const PlotSpec& spec, ImVec2 min, ImVec2 max, const ViewS
   l.area_max.x = std::max(l.area_max.x, l.area_min.x);
   l.area_max.y = std::max(l.area_max.y, l.area_min.y);
   const float w = l.area_max.x - l.area_min.x, h = l.area_max.y - l.area_min.y;
-  if (spec.equal_aspect && w > 0 && h > 0 && spec.x.scale == AxisScale::Linear &&
-      spec.y.scale == AxisScale::Linear)
+  if (spec.equal_aspect && w > 0 && h > 0 && spec.x.scale == AxisScale::Linear && spec.y.scale == AxisScale::Linear)
     equalise(rx, ry, w, h);
 
   l.x = AxisMap(rx.lo, rx.hi, l.area_min.x, l.area_max.x, spec.x.scale);

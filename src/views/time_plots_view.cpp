@@ -81,8 +81,8 @@ std::vector<PlotSpec> time_plot_specs(const TimePlotInput& in, const TimePlotSta
   return specs;
 }
 
-std::vector<PlotLayout> layout_time_plots(ImVec2 min, ImVec2 max, const TimePlotInput& in,
-                                          const TimePlotState& state, const ViewStyle& style) {
+std::vector<PlotLayout> layout_time_plots(ImVec2 min, ImVec2 max, const TimePlotInput& in, const TimePlotState& state,
+                                          const ViewStyle& style) {
   auto specs = time_plot_specs(in, state);
   const auto rects = plot_rects(min, max, specs.size());
   align_left_margins(specs, rects, style);
@@ -92,12 +92,12 @@ std::vector<PlotLayout> layout_time_plots(ImVec2 min, ImVec2 max, const TimePlot
   return layouts;
 }
 
-void draw_time_plot_view(ImDrawList* dl, ImVec2 min, ImVec2 max, const TimePlotInput& in,
-                         const TimePlotState& state, const ViewStyle& style) {
+void draw_time_plot_view(ImDrawList* dl, ImVec2 min, ImVec2 max, const TimePlotInput& in, const TimePlotState& state,
+                         const ViewStyle& style) {
   dl->AddRectFilled(min, max, colour::kBackground);
   if (!in.series) {
-    draw_text(dl, style, ImVec2(0.5f * (min.x + max.x), 0.5f * (min.y + max.y)), colour::kTextDim,
-              "no flight", 0.5f, 0.5f);
+    draw_text(dl, style, ImVec2(0.5f * (min.x + max.x), 0.5f * (min.y + max.y)), colour::kTextDim, "no flight", 0.5f,
+              0.5f);
     return;
   }
   auto specs = time_plot_specs(in, state);
@@ -141,13 +141,12 @@ std::optional<double> handle_time_plot_input(const std::vector<PlotLayout>& layo
     state.visible_min = Range{lo, lo + span};
     if (span >= duration) state.visible_min.reset();
   }
-  if (in.clicked || in.down)
-    return std::clamp(*x, 0.0, duration) * units::kSecondsPerMinute;
+  if (in.clicked || in.down) return std::clamp(*x, 0.0, duration) * units::kSecondsPerMinute;
   return std::nullopt;
 }
 
-std::optional<double> time_plot_widget(const char* id, ImVec2 size_px, const TimePlotInput& in,
-                                       TimePlotState& state, const ViewStyle& style) {
+std::optional<double> time_plot_widget(const char* id, ImVec2 size_px, const TimePlotInput& in, TimePlotState& state,
+                                       const ViewStyle& style) {
   ImVec2 min, max;
   const PointerInput pointer = pointer_item(id, size_px, min, max);
   const auto layouts = layout_time_plots(min, max, in, state, style);

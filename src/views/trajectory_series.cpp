@@ -11,9 +11,7 @@ namespace gyropanel::views {
 const char* unit_symbol(DistanceUnit unit) { return unit == DistanceUnit::Kilometres ? "km" : "m"; }
 double metres_per(DistanceUnit unit) { return unit == DistanceUnit::Kilometres ? 1000.0 : 1.0; }
 
-std::string flight_title(const FlightPlan& plan) {
-  return std::filesystem::path(plan.name).filename().string();
-}
+std::string flight_title(const FlightPlan& plan) { return std::filesystem::path(plan.name).filename().string(); }
 
 DistanceUnit pick_distance_unit(const Extents& e) {
   const double span_m = std::max({e.x_max_m - e.x_min_m, e.y_max_m - e.y_min_m, e.z_max_m - e.z_min_m});

@@ -35,8 +35,8 @@ std::string fit_text(const ViewStyle& style, std::string_view text, float max_wi
   return {};
 }
 
-void draw_text(ImDrawList* dl, const ViewStyle& style, ImVec2 pos, ImU32 col, std::string_view text,
-               float align_x, float align_y) {
+void draw_text(ImDrawList* dl, const ViewStyle& style, ImVec2 pos, ImU32 col, std::string_view text, float align_x,
+               float align_y) {
   ImFont* font = view_font(style);
   if (!font || text.empty()) return;
   const ImVec2 size = measure_text(style, text);
@@ -45,8 +45,7 @@ void draw_text(ImDrawList* dl, const ViewStyle& style, ImVec2 pos, ImU32 col, st
   dl->AddText(font, font_px(style), p, col, text.data(), text.data() + text.size());
 }
 
-void draw_dashed_line(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 col, float thickness, float dash_px,
-                      float gap_px) {
+void draw_dashed_line(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 col, float thickness, float dash_px, float gap_px) {
   const float dx = b.x - a.x, dy = b.y - a.y;
   const float len = std::sqrt(dx * dx + dy * dy);
   if (len <= 0.0f) return;

@@ -45,8 +45,10 @@ void Cockpit::apply(KeyAction a) {
       break;
     case Action::Fullscreen: display.toggle_fullscreen(); break;
     case Action::Quit:
-      if (dialogs.show_help) dialogs.show_help = false;
-      else request_quit();
+      if (dialogs.show_help)
+        dialogs.show_help = false;
+      else
+        request_quit();
       break;
     case Action::Help: dialogs.show_help = !dialogs.show_help; break;
     case Action::ToggleLoop: replay.clock.set_loop(!replay.clock.loop()); break;

@@ -28,7 +28,8 @@ bool Cockpit::open_flight(const std::string& path, bool remember, bool builtin) 
     return false;
   };
   if (builtin) {
-    if (!editor_pane.editor->open_builtin(path)) return failed("Cannot open " + path, {path + " is not a built-in flight"});
+    if (!editor_pane.editor->open_builtin(path))
+      return failed("Cannot open " + path, {path + " is not a built-in flight"});
   } else {
     const EditorSession::OpenResult r = editor_pane.editor->open(path);
     if (!r.ok) return failed("Cannot open " + path, {r.message});
@@ -41,7 +42,8 @@ bool Cockpit::open_flight(const std::string& path, bool remember, bool builtin) 
   } else {
     editor_pane.set_status("Opened " + editor_pane.editor->name());
   }
-  if (remember && editor_pane.editor->has_file()) add_recent_file(prefs.settings, editor_pane.editor->doc().file_path());
+  if (remember && editor_pane.editor->has_file())
+    add_recent_file(prefs.settings, editor_pane.editor->doc().file_path());
   return true;
 }
 
@@ -167,7 +169,8 @@ void Cockpit::update_editor() {
     if (replay.session && replay.session->instruments.get() != before) instruments_replaced(same_table);
   }
   update_instruments();
-  if (editor_pane.editor->take_reloaded()) editor_pane.set_status(editor_pane.editor->name() + " was changed on disk: reloaded");
+  if (editor_pane.editor->take_reloaded())
+    editor_pane.set_status(editor_pane.editor->name() + " was changed on disk: reloaded");
   const std::string note = not_flown_note();
   display.set_title(editor_pane.editor->window_title() + (note.empty() ? "" : " - " + note));
 }
@@ -188,8 +191,8 @@ bool Dialogs::escape_pressed() {
 
 bool Dialogs::enter_pressed() {
   if (ImGui::IsWindowAppearing()) return false;
-  const bool pressed = key_enter || ImGui::IsKeyPressed(SDL_SCANCODE_RETURN, false) ||
-                       ImGui::IsKeyPressed(SDL_SCANCODE_KP_ENTER, false);
+  const bool pressed =
+      key_enter || ImGui::IsKeyPressed(SDL_SCANCODE_RETURN, false) || ImGui::IsKeyPressed(SDL_SCANCODE_KP_ENTER, false);
   if (pressed) key_enter = false;
   return pressed;
 }
@@ -342,7 +345,8 @@ void recovery_dialog(Cockpit& app) {
     app.editor_pane.table_ui.reset();
     app.prefs.settings.show_side_pane = true;
     app.pane_tab_request = "Table";
-    app.editor_pane.set_status("Restored the unsaved edits of " + app.editor_pane.editor->name() + ": save them to keep them");
+    app.editor_pane.set_status("Restored the unsaved edits of " + app.editor_pane.editor->name() +
+                               ": save them to keep them");
     // The others stay on disk for the next start: restoring another would drop these edits.
     app.dialogs.recovery_offers.clear();
     ImGui::CloseCurrentPopup();

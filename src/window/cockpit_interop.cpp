@@ -34,8 +34,9 @@ std::string absolute_path(const std::string& path) {
 std::string import_summary(const interop::TrackImport& r, interop::TrackFormat format) {
   char buf[256];
   const int dropped = r.dropped.total();
-  std::snprintf(buf, sizeof buf, "%zu fixes read (%s%s), %d maneuvers, max deviation %.1f m horizontal, %.1f m vertical",
-                r.fixes_read, interop::track_format_name(format),
+  std::snprintf(buf, sizeof buf,
+                "%zu fixes read (%s%s), %d maneuvers, max deviation %.1f m horizontal, %.1f m vertical", r.fixes_read,
+                interop::track_format_name(format),
                 dropped ? (", " + std::to_string(dropped) + " dropped").c_str() : "", r.plan.maneuver_count(),
                 r.deviation.max_horizontal_m, r.deviation.max_vertical_m);
   return buf;

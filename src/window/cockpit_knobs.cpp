@@ -66,7 +66,9 @@ void pilot_action(Cockpit& app, PilotAction action) {
   give_actions(app, std::move(actions));
 }
 
-RealReadings readings_now(Cockpit& app) { return app.replay.session->instruments->readings_at(app.replay.clock.time()); }
+RealReadings readings_now(Cockpit& app) {
+  return app.replay.session->instruments->readings_at(app.replay.clock.time());
+}
 
 // The newest action of the knob `is_kind` at or before t among the wanted ones, while they are
 // being recomputed: the Kollsman window and the cage follow from their last action alone
@@ -147,7 +149,8 @@ void Cockpit::turn_kollsman(int notches) {
 void Cockpit::toggle_attitude_cage() {
   if (!replay.session) return;
   const bool caged = attitude_caged_now(*this);
-  pilot_action(*this, {replay.clock.time(), caged ? PilotAction::Kind::UncageAttitude : PilotAction::Kind::CageAttitude});
+  pilot_action(*this,
+               {replay.clock.time(), caged ? PilotAction::Kind::UncageAttitude : PilotAction::Kind::CageAttitude});
   editor_pane.set_status(caged ? "Attitude indicator uncaged" : "Attitude indicator caged");
 }
 
@@ -210,9 +213,12 @@ void Cockpit::clear_failures() {
 bool Cockpit::wheel_at(float x, float y, int notches) {
   for (const gauges::Slot& slot : display.panel_layout.slots) {
     if (is_bar(slot.id) || distance(slot.centre, x, y) > slot.radius) continue;
-    if (slot.id == gauges::InstrumentId::Altimeter) turn_kollsman(notches);
-    else if (slot.id == gauges::InstrumentId::HeadingIndicator) turn_heading_indicator(notches);
-    else return false;
+    if (slot.id == gauges::InstrumentId::Altimeter)
+      turn_kollsman(notches);
+    else if (slot.id == gauges::InstrumentId::HeadingIndicator)
+      turn_heading_indicator(notches);
+    else
+      return false;
     return true;
   }
   return false;

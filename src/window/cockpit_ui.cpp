@@ -7,9 +7,9 @@
 #include <SDL.h>
 #include <imgui.h>
 
+#include "gyropanel/model/embedded.hpp"
 #include "gyropanel/window/cockpit.hpp"
 #include "gyropanel/window/editor_panel.hpp"
-#include "gyropanel/model/embedded.hpp"
 #include "gyropanel/window/path_box.hpp"
 
 namespace gyropanel::window {
@@ -106,8 +106,10 @@ void replay_bar(Cockpit& app) {
       const bool max = s == 0;
       const bool selected = max ? c.as_fast_as_possible() : (!c.as_fast_as_possible() && s == c.speed());
       if (ImGui::Selectable(speed_label(s, max), selected)) {
-        if (max) c.set_as_fast_as_possible(true);
-        else c.set_speed(s);
+        if (max)
+          c.set_as_fast_as_possible(true);
+        else
+          c.set_speed(s);
       }
     }
     ImGui::EndCombo();
@@ -171,8 +173,7 @@ void menu_bar(Cockpit& app) {
     }
     if (ImGui::BeginMenu("Built-in flights")) {
       for (std::string_view name : embedded_file_names())
-        if (name.size() > 4 && name.substr(name.size() - 4) == ".csv" &&
-            ImGui::MenuItem(std::string(name).c_str()))
+        if (name.size() > 4 && name.substr(name.size() - 4) == ".csv" && ImGui::MenuItem(std::string(name).c_str()))
           app.guarded({Cockpit::Step::OpenBuiltin, std::string(name), false});
       ImGui::EndMenu();
     }
@@ -195,7 +196,8 @@ void menu_bar(Cockpit& app) {
     if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, h.can_undo())) app.undo();
     if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, h.can_redo())) app.redo();
     ImGui::Separator();
-    if (ImGui::MenuItem("Edit the table", "E", app.prefs.settings.show_side_pane && app.prefs.settings.side_pane_tab == "Table")) {
+    if (ImGui::MenuItem("Edit the table", "E",
+                        app.prefs.settings.show_side_pane && app.prefs.settings.side_pane_tab == "Table")) {
       app.prefs.settings.show_side_pane = true;
       app.pane_tab_request = "Table";
     }
@@ -226,16 +228,18 @@ void menu_bar(Cockpit& app) {
   const EditorSession& ed = *app.editor_pane.editor;
   const std::string title = note.empty() ? ed.name() + (ed.dirty() ? " *" : "") : note;
   ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 20);
-  if (note.empty()) ImGui::TextDisabled("%s", title.c_str());
-  else ImGui::TextColored(ImVec4(1.0f, 0.42f, 0.38f, 1.0f), "%s", title.c_str());
+  if (note.empty())
+    ImGui::TextDisabled("%s", title.c_str());
+  else
+    ImGui::TextColored(ImVec4(1.0f, 0.42f, 0.38f, 1.0f), "%s", title.c_str());
   ImGui::EndMainMenuBar();
 }
 
 void help_overlay(Cockpit& app) {
   if (!app.dialogs.show_help) return;
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.45f),
-                          ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.45f), ImGuiCond_Always,
+                          ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowBgAlpha(0.92f);
   ImGui::Begin("Keyboard shortcuts", &app.dialogs.show_help,
                ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse);
@@ -260,8 +264,8 @@ void open_dialog(Cockpit& app) {
     ImGui::OpenPopup(kOpenPopup);
   }
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.35f),
-                          ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.35f), ImGuiCond_Appearing,
+                          ImVec2(0.5f, 0.5f));
   if (!ImGui::BeginPopupModal(kOpenPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ImGui::TextUnformatted("Path of a maneuver table (Tab completes):");
   bool go = path_box(app.dialogs.open.path, app.dialogs.open.completion, 12);
@@ -275,7 +279,7 @@ void open_dialog(Cockpit& app) {
       }
   }
   ImGui::Separator();
-  if (ImGui::Button("Open") ) go = true;
+  if (ImGui::Button("Open")) go = true;
   ImGui::SameLine();
   const bool cancel = ImGui::Button("Cancel") || app.dialogs.escape_pressed();
   if (go && !app.dialogs.open.path.empty()) {
@@ -297,8 +301,7 @@ void error_dialog(Cockpit& app) {
   ImGui::TextUnformatted(app.dialogs.error.title.c_str());
   ImGui::Separator();
   for (const auto& l : app.dialogs.error.lines) ImGui::TextUnformatted(l.c_str());
-  if (ImGui::Button("OK") || app.dialogs.escape_pressed() || app.dialogs.enter_pressed())
-    ImGui::CloseCurrentPopup();
+  if (ImGui::Button("OK") || app.dialogs.escape_pressed() || app.dialogs.enter_pressed()) ImGui::CloseCurrentPopup();
   ImGui::EndPopup();
 }
 

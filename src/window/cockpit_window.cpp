@@ -14,9 +14,9 @@
 #include <imgui_impl_sdlrenderer.h>
 
 #include "gyropanel/cli/exit_codes.hpp"
+#include "gyropanel/model/diagnostic.hpp"
 #include "gyropanel/window/app_entry.hpp"
 #include "gyropanel/window/editor_panel.hpp"
-#include "gyropanel/model/diagnostic.hpp"
 
 namespace gyropanel::window {
 
@@ -50,14 +50,13 @@ bool has_gpu() {
 
 SDL_Renderer* create_renderer(SDL_Window* window) {
   const char* choice = std::getenv("GYROPANEL_RENDERER");  // "software" or "accelerated"
-  const bool software = choice && *choice ? std::strcmp(choice, "software") == 0
-                                          : (!has_gpu() && !std::getenv("SDL_RENDER_DRIVER"));
+  const bool software =
+      choice && *choice ? std::strcmp(choice, "software") == 0 : (!has_gpu() && !std::getenv("SDL_RENDER_DRIVER"));
   if (software) {
     SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
     if (SDL_Renderer* r = SDL_CreateRenderer(window, -1, SDL_RENDERER_SOFTWARE)) return r;
   }
-  if (SDL_Renderer* r = SDL_CreateRenderer(window, -1, SDL_RENDERER_ACCELERATED | SDL_RENDERER_PRESENTVSYNC))
-    return r;
+  if (SDL_Renderer* r = SDL_CreateRenderer(window, -1, SDL_RENDERER_ACCELERATED | SDL_RENDERER_PRESENTVSYNC)) return r;
   return SDL_CreateRenderer(window, -1, SDL_RENDERER_SOFTWARE);
 }
 
@@ -124,7 +123,8 @@ int load_first_flight(Cockpit& app, const std::string& flight) {
     std::fprintf(stderr, "%s\n", format_diagnostic(d.diagnostic).c_str());
   if (!app.editor_pane.editor->has_valid_plan()) return cli::kExitBadInput;  // the diagnostics are on stderr
   std::optional<SimResult> first;
-  if (app.editor_pane.editor->wait_for_simulation(std::chrono::minutes(5))) first = app.editor_pane.editor->take_result();
+  if (app.editor_pane.editor->wait_for_simulation(std::chrono::minutes(5)))
+    first = app.editor_pane.editor->take_result();
   if (!first) {
     std::fprintf(stderr, "gyropanel: the flight could not be simulated\n");
     return cli::kExitBadInput;
@@ -157,7 +157,7 @@ int open_window(Cockpit& app, FrameLoop& loop) {
   Uint32 flags = SDL_WINDOW_RESIZABLE;
   if (app.prefs.settings.maximized) flags |= SDL_WINDOW_MAXIMIZED;
   app.display.window = SDL_CreateWindow("gyropanel", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
-                                app.prefs.settings.window_width, app.prefs.settings.window_height, flags);
+                                        app.prefs.settings.window_width, app.prefs.settings.window_height, flags);
   if (!app.display.window) {
     const int status = no_display(std::string("cannot open a window: ") + SDL_GetError());
     SDL_Quit();
@@ -231,7 +231,8 @@ void handle_event(Cockpit& app, FrameLoop& loop, const SDL_Event& e) {
       }
       break;
     case SDL_DROPFILE:  // the event owns the path; the caller frees it
-      if (e.drop.file) app.guarded({is_track_file(e.drop.file) ? Cockpit::Step::Import : Cockpit::Step::Open, e.drop.file});
+      if (e.drop.file)
+        app.guarded({is_track_file(e.drop.file) ? Cockpit::Step::Import : Cockpit::Step::Open, e.drop.file});
       break;
     case SDL_KEYDOWN:
       if (ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) {  // the dialog has the keys
@@ -257,8 +258,7 @@ void poll_events(Cockpit& app, FrameLoop& loop) {
   std::vector<SDL_Scancode> pressed;  // pressed in this frame
   SDL_Event e;
   while (SDL_PollEvent(&e)) {
-    if (e.type == SDL_KEYUP &&
-        std::find(pressed.begin(), pressed.end(), e.key.keysym.scancode) != pressed.end()) {
+    if (e.type == SDL_KEYUP && std::find(pressed.begin(), pressed.end(), e.key.keysym.scancode) != pressed.end()) {
       loop.deferred_releases.push_back(e);
       continue;
     }
@@ -280,8 +280,10 @@ void pace(const Cockpit& app, FrameLoop& loop) {
   constexpr double kFramePeriod = 1.0 / 60.0;
   loop.next_frame += kFramePeriod;
   const double t = double(SDL_GetPerformanceCounter()) / loop.freq;
-  if (loop.next_frame > t) SDL_Delay(Uint32((loop.next_frame - t) * 1000.0));
-  else if (t - loop.next_frame > kFramePeriod) loop.next_frame = t;  // behind: don't try to catch up
+  if (loop.next_frame > t)
+    SDL_Delay(Uint32((loop.next_frame - t) * 1000.0));
+  else if (t - loop.next_frame > kFramePeriod)
+    loop.next_frame = t;  // behind: don't try to catch up
 }
 
 }  // namespace
@@ -324,11 +326,10 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
   ImGui_ImplSDLRenderer_NewFrame();
   ImGui_ImplSDL2_NewFrame();
   if (loop.motion_this_frame) loop.backend_pos_at_motion = io.MousePos;
-  if (loop.motion_pos && io.MousePos.x == loop.backend_pos_at_motion.x &&
-      io.MousePos.y == loop.backend_pos_at_motion.y)
+  if (loop.motion_pos && io.MousePos.x == loop.backend_pos_at_motion.x && io.MousePos.y == loop.backend_pos_at_motion.y)
     io.MousePos = *loop.motion_pos;  // the backend has not caught up with the pointer
   else
-    loop.motion_pos.reset();         // it has: trust it (also outside the window)
+    loop.motion_pos.reset();  // it has: trust it (also outside the window)
   ImGui::NewFrame();
   app.draw_ui();
   app.dialogs.key_escape = app.dialogs.key_enter = false;
@@ -400,13 +401,13 @@ int run_cockpit(const cli::CockpitRequest& request) {
   app.replay.aircraft_path = request.aircraft_path;
   app.replay.sim = request.sim;
   app.replay.instruments = InstrumentSetup{request.instruments, request.settings, {}};
-  app.prefs.units = (request.units.empty() ? app.prefs.settings.units : request.units) == "si" ? gauges::UnitSystem::Si
-                                                                   : gauges::UnitSystem::Aviation;
+  app.prefs.units = (request.units.empty() ? app.prefs.settings.units : request.units) == "si"
+                        ? gauges::UnitSystem::Si
+                        : gauges::UnitSystem::Aviation;
   app.prefs.settings.units = gauges::unit_system_name(app.prefs.units);
   app.replay.clock.set_loop(app.prefs.settings.loop);
   app.replay.clock.set_speed(app.prefs.settings.speed);
   return cockpit_main(app, request.flight);
 }
-
 
 }  // namespace gyropanel::window

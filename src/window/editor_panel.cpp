@@ -25,10 +25,12 @@ void draw_pane_splitter(Cockpit& app, ImVec2 min, ImVec2 max) {
   if (ImGui::IsItemHovered() || active) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
   if (active) {
     const float ww = ImGui::GetMainViewport()->Size.x;
-    app.prefs.settings.side_pane_width = int(std::clamp(ww - ImGui::GetIO().MousePos.x, 260.0f, std::max(260.0f, ww - 240.0f)));
+    app.prefs.settings.side_pane_width =
+        int(std::clamp(ww - ImGui::GetIO().MousePos.x, 260.0f, std::max(260.0f, ww - 240.0f)));
   }
-  const ImU32 col = active ? IM_COL32(255, 170, 30, 255)
-                           : ImGui::IsItemHovered() ? IM_COL32(140, 140, 150, 255) : IM_COL32(60, 62, 68, 255);
+  const ImU32 col = active                   ? IM_COL32(255, 170, 30, 255)
+                    : ImGui::IsItemHovered() ? IM_COL32(140, 140, 150, 255)
+                                             : IM_COL32(60, 62, 68, 255);
   const float cx = std::round((min.x + max.x) * 0.5f);
   ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(cx - 1, min.y), ImVec2(cx + 1, max.y), col);
   ImGui::End();

@@ -24,10 +24,10 @@ bool path_box(std::string& path, Completion& completion, std::size_t max_listed)
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 36.0f);
   // Selected whole each time the box takes the keyboard, as the table's cells are: the text
   // left from the last time is replaced by typing, not added to.
-  const bool enter = ImGui::InputText("##path", &path,
-                                      ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackCompletion |
-                                          ImGuiInputTextFlags_AutoSelectAll,
-                                      complete_callback, &completion);
+  const bool enter = ImGui::InputText(
+      "##path", &path,
+      ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackCompletion | ImGuiInputTextFlags_AutoSelectAll,
+      complete_callback, &completion);
   if (completion.candidates.size() > 1) {
     ImGui::TextDisabled("%zu matches:", completion.candidates.size());
     std::size_t shown = 0;

@@ -34,9 +34,8 @@ constexpr ImU32 kBadBoxHovered = IM_COL32(170, 45, 45, 255);
 constexpr ImU32 kWarnBox = IM_COL32(120, 95, 20, 255);
 
 constexpr SettingKey kTextKeys[] = {
-    SettingKey::OriginLat, SettingKey::OriginLon, SettingKey::FieldElevation, SettingKey::StartTime,
-    SettingKey::Qnh,       SettingKey::IsaDev,    SettingKey::Kollsman,       SettingKey::Variation,
-    SettingKey::Dip,       SettingKey::Track,
+    SettingKey::OriginLat, SettingKey::OriginLon, SettingKey::FieldElevation, SettingKey::StartTime, SettingKey::Qnh,
+    SettingKey::IsaDev,    SettingKey::Kollsman,  SettingKey::Variation,      SettingKey::Dip,       SettingKey::Track,
 };
 
 std::optional<double> read_number(const std::string& text) {
@@ -64,9 +63,12 @@ bool apply_text(FlightSettings& s, SettingKey key, const std::string& text, std:
     return true;
   }
   if (key == SettingKey::StartTime) {
-    if (text.empty()) s.start_time_unix_ms.reset();
-    else if (const auto t = parse_utc_iso(text)) s.start_time_unix_ms = *t;
-    else return fail(error, "not a UTC time like 2026-05-01T09:30:00Z");
+    if (text.empty())
+      s.start_time_unix_ms.reset();
+    else if (const auto t = parse_utc_iso(text))
+      s.start_time_unix_ms = *t;
+    else
+      return fail(error, "not a UTC time like 2026-05-01T09:30:00Z");
     return true;
   }
   const std::optional<double> v = read_number(text);
@@ -128,8 +130,10 @@ void setting_box(Cockpit& app, const FlightSettings& settings, SettingKey key) {
   if (typed_wrong || problem) ImGui::PopStyleColor(2);
   if (ImGui::IsItemActivated()) typing = shown;
   if (ImGui::IsItemDeactivated() && typing) read_box(app, settings, key, shown, typing);
-  if (ui.error_key == k) ImGui::TextColored(kErrorText, "%s", ui.error.c_str());
-  else if (problem) ImGui::TextColored(problem->error ? kErrorText : kWarnText, "%s", problem->message.c_str());
+  if (ui.error_key == k)
+    ImGui::TextColored(kErrorText, "%s", ui.error.c_str());
+  else if (problem)
+    ImGui::TextColored(problem->error ? kErrorText : kWarnText, "%s", problem->message.c_str());
   ImGui::PopID();
 }
 
@@ -252,8 +256,9 @@ std::optional<SettingProblem> setting_problem(const EditorSession& ed, SettingKe
 void draw_settings_tab(Cockpit& app) {
   EditorSession& ed = *app.editor_pane.editor;
   const FlightSettings settings = ed.doc().settings();
-  ImGui::TextWrapped("Saved in the table as '#! key = value' lines above the header. An empty box "
-                     "is the default.");
+  ImGui::TextWrapped(
+      "Saved in the table as '#! key = value' lines above the header. An empty box "
+      "is the default.");
   settings_problems(ed);
   ImGui::BeginChild("##settings");
   for (SettingKey key : kTextKeys) setting_box(app, settings, key);

@@ -28,8 +28,19 @@ constexpr ImU32 kCurrentRow = IM_COL32(255, 170, 30, 48);
 
 // Something the table asked for while it was being drawn, done after it.
 struct Deferred {
-  enum Kind { None, SetCell, InsertRow, DuplicateRow, DeleteRow, MoveRow, AddColumn, RemoveColumn,
-              RenameColumn, FitRow, Seek };
+  enum Kind {
+    None,
+    SetCell,
+    InsertRow,
+    DuplicateRow,
+    DeleteRow,
+    MoveRow,
+    AddColumn,
+    RemoveColumn,
+    RenameColumn,
+    FitRow,
+    Seek
+  };
   Deferred() = default;
   Deferred(Kind k, std::size_t r, std::size_t t = 0) : kind(k), row(r), to(t) {}
   Kind kind = None;
@@ -68,9 +79,7 @@ const std::string* problem_at(const TablePanelState& ui, std::size_t row, long l
   return &it->second;
 }
 
-std::string header_label(const TableDocument& doc, std::size_t c) {
-  return doc.column_name(c);
-}
+std::string header_label(const TableDocument& doc, std::size_t c) { return doc.column_name(c); }
 
 std::string fmt_count(long long n) {  // 2 000 001
   std::string s = std::to_string(n), out;
@@ -158,8 +167,7 @@ void row_buttons(const TableDocument& doc, Deferred& act, std::optional<std::siz
 
 // Columns...: the optional columns, added or removed.
 void columns_menu(const TableDocument& doc, Deferred& act) {
-  if (ImGui::Button("Columns..."))
-    ImGui::OpenPopup("##columns");
+  if (ImGui::Button("Columns...")) ImGui::OpenPopup("##columns");
   if (ImGui::BeginPopup("##columns")) {
     ImGui::TextDisabled("Optional columns");
     for (ColumnKind k : {ColumnKind::Maneuver, ColumnKind::RollDeg, ColumnKind::PitchDeg, ColumnKind::Note}) {
@@ -216,8 +224,7 @@ void status_line(Cockpit& app) {
     const bool busy = ed.simulating();
     if (r->steps_per_maneuver < r->steps_requested)
       std::snprintf(line, sizeof line, "n_p %d (of %d), %s samples, %.0f ms%s", r->steps_per_maneuver,
-                    r->steps_requested, fmt_count(samples).c_str(), r->latency_ms,
-                    busy ? "; refining..." : "");
+                    r->steps_requested, fmt_count(samples).c_str(), r->latency_ms, busy ? "; refining..." : "");
     else
       std::snprintf(line, sizeof line, "n_p %d, %s samples, simulated in %.0f ms%s", r->steps_per_maneuver,
                     fmt_count(samples).c_str(), r->latency_ms, busy ? "; simulating..." : "");
@@ -434,8 +441,8 @@ void table_header(Cockpit& app, Deferred& act) {
   for (std::size_t c = 0; c < columns; ++c) {
     ImGui::TableSetColumnIndex(int(c) + 1);
     const ColumnInfo& info = column_info(doc.column_kind(c));
-    ImGui::TextDisabled("%s", info.unit.empty() ? (info.kind == ColumnKind::Unknown ? "?" : " ")
-                                                : std::string(info.unit).c_str());
+    ImGui::TextDisabled(
+        "%s", info.unit.empty() ? (info.kind == ColumnKind::Unknown ? "?" : " ") : std::string(info.unit).c_str());
   }
 }
 
@@ -514,14 +521,15 @@ void draw_table_tab(Cockpit& app) {
 
   const float line = ImGui::GetTextLineHeightWithSpacing();
   const std::size_t n_diag = ed.validation().diagnostics.size();
-  const float diag_h = std::clamp(float(std::max<std::size_t>(n_diag, 1)), 1.0f, 6.0f) * line +
-                       2.0f * ImGui::GetStyle().WindowPadding.y;
-  const float table_h = std::max(ImGui::GetContentRegionAvail().y - diag_h - ImGui::GetStyle().ItemSpacing.y,
-                                 4.0f * line);
+  const float diag_h =
+      std::clamp(float(std::max<std::size_t>(n_diag, 1)), 1.0f, 6.0f) * line + 2.0f * ImGui::GetStyle().WindowPadding.y;
+  const float table_h =
+      std::max(ImGui::GetContentRegionAvail().y - diag_h - ImGui::GetStyle().ItemSpacing.y, 4.0f * line);
   if (!doc.has_header() || doc.column_count() == 0) {
     ImGui::BeginChild("##empty", ImVec2(0, table_h));
-    ImGui::TextWrapped("This file has no header row, so there is no table to edit. Start a new "
-                       "flight from the template (New), or fix the file in a text editor.");
+    ImGui::TextWrapped(
+        "This file has no header row, so there is no table to edit. Start a new "
+        "flight from the template (New), or fix the file in a text editor.");
     ImGui::EndChild();
   } else {
     table_grid(app, act, table_h);

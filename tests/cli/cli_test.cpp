@@ -132,7 +132,8 @@ TEST(CliConverge, CsvHasOneRowPerStepCountAndFirstOrder) {
 }
 
 TEST(CliConverge, LogSpacedRangeAndJson) {
-  const ProcessResult r = run_gyropanel("converge " + flight("flight3.csv") + " --steps 10:1000:3 --json --integrator rk4");
+  const ProcessResult r =
+      run_gyropanel("converge " + flight("flight3.csv") + " --steps 10:1000:3 --json --integrator rk4");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("\"steps\": 10,"));
   EXPECT_THAT(r.out, HasSubstr("\"steps\": 100,"));
@@ -191,12 +192,18 @@ TEST(CliTrace, IdealInstrumentsEqualTheirCounterpartsCellForCell) {
     ASSERT_EQ(r.exit_status, 0) << r.err;
     const auto rows = cells_of(r.out);
     const auto& h = rows[0];
-    for (const auto& [ind, today] : std::vector<std::pair<std::string, std::string>>{
-             {"ias_kt", "airspeed_kt"}, {"altimeter_ft", "altitude_ft"}, {"vsi_ind_fpm", "vsi_fpm"},
-             {"compass_ind_deg", "compass_deg"}, {"ai_roll_deg", "roll_deg"}, {"ai_pitch_deg", "pitch_deg"},
-             {"turn_ind_dps", "turn_rate_dps"}, {"ball_ind", "slip_ball"}, {"rpm_ind", "rpm"}}) {
+    for (const auto& [ind, today] : std::vector<std::pair<std::string, std::string>>{{"ias_kt", "airspeed_kt"},
+                                                                                     {"altimeter_ft", "altitude_ft"},
+                                                                                     {"vsi_ind_fpm", "vsi_fpm"},
+                                                                                     {"compass_ind_deg", "compass_deg"},
+                                                                                     {"ai_roll_deg", "roll_deg"},
+                                                                                     {"ai_pitch_deg", "pitch_deg"},
+                                                                                     {"turn_ind_dps", "turn_rate_dps"},
+                                                                                     {"ball_ind", "slip_ball"},
+                                                                                     {"rpm_ind", "rpm"}}) {
       const std::size_t a = column(h, ind), b = column(h, today);
-      for (std::size_t i = 1; i < rows.size(); ++i) ASSERT_EQ(rows[i][a], rows[i][b]) << name << " " << ind << " row " << i;
+      for (std::size_t i = 1; i < rows.size(); ++i)
+        ASSERT_EQ(rows[i][a], rows[i][b]) << name << " " << ind << " row " << i;
     }
   }
 }
@@ -238,7 +245,8 @@ TEST(CliTrace, ReadingsDoNotDependOnTheInterval) {
 }
 
 TEST(CliTrace, AFailureIsListedFromItsTimeOn) {
-  const ProcessResult r = run_gyropanel("trace " + flight("flight1.csv") + " --every 30 --fail vacuum@600 --fail pitot@900");
+  const ProcessResult r =
+      run_gyropanel("trace " + flight("flight1.csv") + " --every 30 --fail vacuum@600 --fail pitot@900");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const auto rows = cells_of(r.out);
   const std::size_t t = 0, f = column(rows[0], "failures");
@@ -250,9 +258,9 @@ TEST(CliTrace, AFailureIsListedFromItsTimeOn) {
 }
 
 TEST(CliTrace, BadEnvironmentOptionsAreUsageErrors) {
-  for (const std::string& bad : std::vector<std::string>{"--origin 95,0,0", "--origin 47,11", "--origin a,b,c",
-                                                         "--fail smoke@10", "--fail vacuum@-5", "--qnh 2000",
-                                                         "--instruments fancy"}) {
+  for (const std::string& bad :
+       std::vector<std::string>{"--origin 95,0,0", "--origin 47,11", "--origin a,b,c", "--fail smoke@10",
+                                "--fail vacuum@-5", "--qnh 2000", "--instruments fancy"}) {
     const ProcessResult r = run_gyropanel("trace " + flight("flight1.csv") + " " + bad);
     EXPECT_EQ(r.exit_status, 2) << bad;
     EXPECT_FALSE(r.err.empty()) << bad;
@@ -280,7 +288,8 @@ TEST(CliCheck, SummarisesValidFilesAndFailsOnABadOne) {
   EXPECT_EQ(ok.exit_status, 0) << ok.err;
   EXPECT_EQ(lines_of(ok.out).size(), 2u);
   EXPECT_THAT(ok.out, HasSubstr("flight1.csv: ok, 7 maneuvers"));
-  const std::string bad = write_temp("check-bad.csv", "v_hor_kmh,v_vert_kmh,headng_deg,duration_min\n0,0,0,0\n1,0,0,1\n");
+  const std::string bad =
+      write_temp("check-bad.csv", "v_hor_kmh,v_vert_kmh,headng_deg,duration_min\n0,0,0,0\n1,0,0,1\n");
   const ProcessResult r = run_gyropanel("check " + flight("flight1.csv") + " " + quoted(bad));
   EXPECT_EQ(r.exit_status, 1);
   EXPECT_THAT(r.out, HasSubstr("flight1.csv: ok"));

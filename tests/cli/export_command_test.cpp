@@ -220,7 +220,8 @@ TEST_F(ExportCommand, UsageErrorsExitTwoAndWriteNothing) {
     EXPECT_THAT(r.err, HasSubstr(message)) << args;
     EXPECT_FALSE(fs::exists(out)) << args;
   }
-  EXPECT_EQ(run_gyropanel("export " + test::quoted(table) + " --out " + test::quoted(out)).exit_status, 2);  // no --format
+  EXPECT_EQ(run_gyropanel("export " + test::quoted(table) + " --out " + test::quoted(out)).exit_status,
+            2);  // no --format
   EXPECT_EQ(names_in(dir.path()), std::vector<std::string>{"climb & turn.csv"});
 }
 

@@ -2,9 +2,9 @@
 // bad input (exit 1, FILE:LINE: error, nothing written, an old table left as it was).
 #include <sys/resource.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <cctype>
 #include <optional>
 
 #include <gmock/gmock.h>
@@ -119,17 +119,19 @@ TEST(CliImport, SaysWhatWasDropped) {
 TEST(CliImport, FormatFromTheOptionAndTolerance) {
   TempDir dir("import-format");
   const std::string track = dir / "track.txt";
-  ASSERT_EQ(run_gyropanel("export " + quoted(flight_path("flight1.csv")) + " --format kml --out " + quoted(track)).exit_status, 0);
+  ASSERT_EQ(run_gyropanel("export " + quoted(flight_path("flight1.csv")) + " --format kml --out " + quoted(track))
+                .exit_status,
+            0);
   const ProcessResult no_format = run_gyropanel("import " + quoted(track) + " --out " + quoted(dir / "t.csv"));
   EXPECT_EQ(no_format.exit_status, 2);
   EXPECT_THAT(no_format.err, HasSubstr("give --format gpx|igc|kml|acmi|csv"));
-  const ProcessResult loose = run_gyropanel("import " + quoted(track) + " --format kml --tolerance 100,50 --out " +
-                                            quoted(dir / "t.csv"));
+  const ProcessResult loose =
+      run_gyropanel("import " + quoted(track) + " --format kml --tolerance 100,50 --out " + quoted(dir / "t.csv"));
   ASSERT_EQ(loose.exit_status, 0) << loose.err;
   EXPECT_THAT(loose.out, HasSubstr("tolerance 100 m and 50 m"));
   EXPECT_LE(deviation_of(loose.out).max_h, 100.0);
-  const ProcessResult bad = run_gyropanel("import " + quoted(track) + " --format kml --tolerance 5,x --out " +
-                                          quoted(dir / "t.csv"));
+  const ProcessResult bad =
+      run_gyropanel("import " + quoted(track) + " --format kml --tolerance 5,x --out " + quoted(dir / "t.csv"));
   EXPECT_EQ(bad.exit_status, 2);
   EXPECT_THAT(bad.err, HasSubstr("--tolerance must be H or H,V"));
 }
@@ -172,7 +174,9 @@ TEST(CliImport, BadInputIsExitOneAtItsLineAndWritesNothing) {
 TEST(CliImport, AnUnwritableOutputIsExitOne) {
   TempDir dir("import-unwritable");
   const std::string track = dir / "t.gpx";
-  ASSERT_EQ(run_gyropanel("export " + quoted(flight_path("flight1.csv")) + " --format gpx --out " + quoted(track)).exit_status, 0);
+  ASSERT_EQ(run_gyropanel("export " + quoted(flight_path("flight1.csv")) + " --format gpx --out " + quoted(track))
+                .exit_status,
+            0);
   const ProcessResult r = run_gyropanel("import " + quoted(track) + " --out " + quoted(dir / "no/such/dir/t.csv"));
   EXPECT_EQ(r.exit_status, 1);
   EXPECT_THAT(r.err, HasSubstr("error: cannot write the table"));
@@ -194,7 +198,9 @@ TEST(CliImport, AHundredThousandFixesImportInUnderTwoSeconds) {
   TempDir dir("import-100k");
   const std::string track = dir / "big.gpx";
   ASSERT_EQ(run_gyropanel("export " + quoted(flight_path("flight1.csv")) + " --format gpx --every 0.027 --out " +
-                          quoted(track)).exit_status, 0);
+                          quoted(track))
+                .exit_status,
+            0);
   const double before_s = children_cpu_s();
   const ProcessResult r = run_gyropanel("import " + quoted(track) + " --out " + quoted(dir / "big.csv"));
   const double cpu_s = children_cpu_s() - before_s;

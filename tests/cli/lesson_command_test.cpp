@@ -63,22 +63,30 @@ at = "2:00"
 
 TEST(LessonCommand, TheKeyOfEveryReadingIsWhatTraceGivesWithTheLessonsSettings) {
   TempDir dir("lesson-key");
-  const std::vector<std::pair<std::string, std::string>> readings = {
-      {"ias_kt", "airspeed"}, {"altimeter_ft", "altimeter"}, {"vsi_ind_fpm", "vsi"},
-      {"compass_ind_deg", "compass"}, {"heading_ind_deg", "heading-indicator"},
-      {"ai_roll_deg", "attitude\"\nreading = \"bank"}, {"ai_pitch_deg", "attitude\"\nreading = \"pitch"},
-      {"turn_ind_dps", "turn-slip"}, {"ball_ind", "turn-slip\"\nreading = \"ball"}, {"rpm_ind", "rpm"},
-      {"fuel_ind_kg", "fuel"}, {"oat_ind_c", "temperature"}};
+  const std::vector<std::pair<std::string, std::string>> readings = {{"ias_kt", "airspeed"},
+                                                                     {"altimeter_ft", "altimeter"},
+                                                                     {"vsi_ind_fpm", "vsi"},
+                                                                     {"compass_ind_deg", "compass"},
+                                                                     {"heading_ind_deg", "heading-indicator"},
+                                                                     {"ai_roll_deg", "attitude\"\nreading = \"bank"},
+                                                                     {"ai_pitch_deg", "attitude\"\nreading = \"pitch"},
+                                                                     {"turn_ind_dps", "turn-slip"},
+                                                                     {"ball_ind", "turn-slip\"\nreading = \"ball"},
+                                                                     {"rpm_ind", "rpm"},
+                                                                     {"fuel_ind_kg", "fuel"},
+                                                                     {"oat_ind_c", "temperature"}};
   std::string lesson = kEveryReading;
   lesson.replace(lesson.find("FLIGHT"), 6, flight_path("standard-rate-360.csv"));
   for (const auto& [column, instrument] : readings)
     lesson += "[[question]]\nid = \"" + column + "\"\nat = \"5:15\"\nkind = \"reading\"\ninstrument = \"" + instrument +
               "\"\n";
-  lesson += "[[question]]\nid = \"later\"\nat = \"1:00\"\nwhen = \"6:20\"\nkind = \"predict\"\ninstrument = \"compass\"\n";
+  lesson +=
+      "[[question]]\nid = \"later\"\nat = \"1:00\"\nwhen = \"6:20\"\nkind = \"predict\"\ninstrument = \"compass\"\n";
   const ProcessResult key = run_gyropanel("lesson check " + quoted(write(dir, "l.toml", lesson)) + " --json");
   ASSERT_EQ(key.exit_status, 0) << key.err;
-  const ProcessResult trace = run_gyropanel("trace " + quoted(flight_path("standard-rate-360.csv")) +
-                                            " --every 5 --origin -41.3,0,0 --qnh 1003 --kollsman 1013 --fail vacuum@120");
+  const ProcessResult trace =
+      run_gyropanel("trace " + quoted(flight_path("standard-rate-360.csv")) +
+                    " --every 5 --origin -41.3,0,0 --qnh 1003 --kollsman 1013 --fail vacuum@120");
   ASSERT_EQ(trace.exit_status, 0) << trace.err;
   const auto row = trace_row_at(trace.out, 315.0);
   for (const auto& [column, instrument] : readings)
@@ -88,9 +96,10 @@ TEST(LessonCommand, TheKeyOfEveryReadingIsWhatTraceGivesWithTheLessonsSettings) 
 
 TEST(LessonCommand, FailedAndAttitudeKeysAgreeWithTrace) {
   TempDir dir("lesson-kinds");
-  std::string lesson = "title = \"t\"\nflight = \"" + flight_path("standard-rate-360.csv") +
-                       "\"\n[[fail]]\nsystem = \"pitot\"\nat = 100\n[[question]]\nat = \"2:00\"\nkind = \"failed\"\n"
-                       "[[question]]\nat = \"5:30\"\nkind = \"attitude\"\n[[question]]\nat = \"1:00\"\nkind = \"attitude\"\n";
+  std::string lesson =
+      "title = \"t\"\nflight = \"" + flight_path("standard-rate-360.csv") +
+      "\"\n[[fail]]\nsystem = \"pitot\"\nat = 100\n[[question]]\nat = \"2:00\"\nkind = \"failed\"\n"
+      "[[question]]\nat = \"5:30\"\nkind = \"attitude\"\n[[question]]\nat = \"1:00\"\nkind = \"attitude\"\n";
   const ProcessResult key = run_gyropanel("lesson check " + quoted(write(dir, "l.toml", lesson)) + " --json");
   ASSERT_EQ(key.exit_status, 0) << key.err;
   const ProcessResult trace =
@@ -130,7 +139,8 @@ TEST(LessonCommand, GradesAnswersAndPrintsTheScore) {
   EXPECT_THAT(text.out, HasSubstr("  2    wrong given 200, expected "));
   const ProcessResult json = run_gyropanel("lesson grade " + lesson + " --answers " + quoted(answers) + " --json");
   ASSERT_EQ(json.exit_status, 0) << json.err;
-  EXPECT_THAT(json.out, StartsWith("{\"title\": \"Northerly turning error\", \"score\": 3, \"max\": 7, \"questions\": ["));
+  EXPECT_THAT(json.out,
+              StartsWith("{\"title\": \"Northerly turning error\", \"score\": 3, \"max\": 7, \"questions\": ["));
   EXPECT_THAT(json.out, HasSubstr("{\"id\": \"3\", \"correct\": false, \"expected\": "));
   EXPECT_THAT(json.out, HasSubstr("\"given\": null"));
 }

@@ -59,8 +59,8 @@ TEST(CliSettings, TraceFliesTheDayWrittenInTheFile) {
   const std::string flight1 = test::read_bytes(test::flight_path("flight1.csv"));
   const std::string cold = write_temp("cold.csv", "#! isa_dev_c = -20\n#! qnh_hpa = 1000\n" + flight1);
   const ProcessResult in_file = run_gyropanel("trace " + quoted(cold) + " --every 60");
-  const ProcessResult by_options = run_gyropanel("trace " + quoted(test::flight_path("flight1.csv")) +
-                                                 " --every 60 --isa-dev -20 --qnh 1000");
+  const ProcessResult by_options =
+      run_gyropanel("trace " + quoted(test::flight_path("flight1.csv")) + " --every 60 --isa-dev -20 --qnh 1000");
   const ProcessResult standard = run_gyropanel("trace " + quoted(test::flight_path("flight1.csv")) + " --every 60");
   ASSERT_EQ(in_file.exit_status, 0) << in_file.err;
   ASSERT_EQ(by_options.exit_status, 0) << by_options.err;
@@ -76,7 +76,7 @@ TEST(CliSettings, AnOptionOverridesTheFilesSetting) {
   const ProcessResult r = run_gyropanel("trace " + quoted(cold) + " --every 60 --isa-dev 0 --fail pitot@120");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   EXPECT_EQ(trace_value(r.out, "oat_ind_c", 0), "15.0000");
-  EXPECT_EQ(trace_value(r.out, "failures", 0), "vacuum");  // the file's, from 0 s
+  EXPECT_EQ(trace_value(r.out, "failures", 0), "vacuum");        // the file's, from 0 s
   EXPECT_EQ(trace_value(r.out, "failures", 2), "vacuum;pitot");  // and the option's, from 120 s
 }
 
@@ -94,8 +94,9 @@ TEST(CliEngine, SimulateSaysWhenTheFuelIsExhausted) {
   const std::string path = write_temp("long.csv", kLongCruise);
   const ProcessResult r = run_gyropanel("simulate " + quoted(path));
   ASSERT_EQ(r.exit_status, 0) << r.err;
-  EXPECT_THAT(r.out, testing::ContainsRegex("real engine +fuel exhausted at 5:[0-9][0-9]:[0-9][0-9] \\(2[0-9]{4}\\.[0-9] s\\) "
-                                            "in maneuver 3; the engine stopped"));
+  EXPECT_THAT(r.out,
+              testing::ContainsRegex("real engine +fuel exhausted at 5:[0-9][0-9]:[0-9][0-9] \\(2[0-9]{4}\\.[0-9] s\\) "
+                                     "in maneuver 3; the engine stopped"));
   const ProcessResult json = run_gyropanel("simulate " + quoted(path) + " --json");
   EXPECT_THAT(json.out, testing::ContainsRegex("\"fuel_exhausted_s\": 2[0-9]{4}"));
   // The seed's ideal model has no engine to stop.
@@ -143,7 +144,8 @@ TEST(CliEngine, CheckWarnsAndStillSucceeds) {
   const std::string path = write_temp("long3.csv", kLongCruise);
   const ProcessResult r = run_gyropanel("check " + quoted(path));
   EXPECT_EQ(r.exit_status, 0) << r.err;
-  EXPECT_THAT(r.err, testing::ContainsRegex(":5: warning: the fuel is exhausted at 5:[0-9:]+ \\([0-9.]+ s\\), in maneuver 3"));
+  EXPECT_THAT(r.err,
+              testing::ContainsRegex(":5: warning: the fuel is exhausted at 5:[0-9:]+ \\([0-9.]+ s\\), in maneuver 3"));
   EXPECT_THAT(r.out, HasSubstr("1 warning(s)"));
   const ProcessResult ok = run_gyropanel("check " + quoted(test::flight_path("flight1.csv")));
   EXPECT_THAT(ok.err, Not(HasSubstr("exhausted")));

@@ -69,10 +69,18 @@ TEST(TraceColumns, InIdealModeEachInstrumentColumnIsItsSeedCounterpartDigitForDi
   ASSERT_TRUE(flight);
   const std::vector<std::string> names = cells(trace_header());
   const std::vector<std::pair<std::string, std::string>> pairs = {
-      {"airspeed_kt", "ias_kt"},       {"airspeed_kt", "tas_kt"},       {"altitude_ft", "altimeter_ft"},
-      {"vsi_fpm", "vsi_ind_fpm"},      {"compass_deg", "compass_ind_deg"}, {"pitch_deg", "ai_pitch_deg"},
-      {"roll_deg", "ai_roll_deg"},     {"turn_rate_dps", "turn_ind_dps"}, {"slip_ball", "ball_ind"},
-      {"oat_c", "oat_ind_c"},          {"rpm", "rpm_ind"},              {"fuel_kg", "fuel_ind_kg"},
+      {"airspeed_kt", "ias_kt"},
+      {"airspeed_kt", "tas_kt"},
+      {"altitude_ft", "altimeter_ft"},
+      {"vsi_fpm", "vsi_ind_fpm"},
+      {"compass_deg", "compass_ind_deg"},
+      {"pitch_deg", "ai_pitch_deg"},
+      {"roll_deg", "ai_roll_deg"},
+      {"turn_rate_dps", "turn_ind_dps"},
+      {"slip_ball", "ball_ind"},
+      {"oat_c", "oat_ind_c"},
+      {"rpm", "rpm_ind"},
+      {"fuel_kg", "fuel_ind_kg"},
   };
   const auto index = [&](const std::string& name) {
     for (std::size_t i = 0; i < names.size(); ++i)

@@ -25,8 +25,8 @@
 #include <vector>
 
 #include "gyropanel/model/table_reader.hpp"
-#include "support/test_support.hpp"
 #include "support/temp_dir.hpp"
+#include "support/test_support.hpp"
 
 namespace gyropanel {
 namespace {
@@ -39,7 +39,8 @@ using namespace std::chrono_literals;
 std::string table(int rows, const std::string& note) {
   std::string text = "# " + note + "\nmaneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min,note\n0,0,0,0,0,start\n";
   for (int i = 1; i < rows; ++i)
-    text += std::to_string(i) + ",180,0," + std::to_string(i * 3) + ",0.5,\"" + note + ", leg " + std::to_string(i) + "\"\n";
+    text += std::to_string(i) + ",180,0," + std::to_string(i * 3) + ",0.5,\"" + note + ", leg " + std::to_string(i) +
+            "\"\n";
   return text;
 }
 
@@ -172,7 +173,8 @@ TEST_F(AtomicFile, KilledAtRandomMomentsLeavesTheOldOrTheNewFileWhole) {
   const auto c0 = std::chrono::steady_clock::now();
   for (int i = 0; i < 6; ++i) ASSERT_TRUE(save_file_atomically(path_, i % 2 ? a : b).ok);
   const auto per_save = (std::chrono::steady_clock::now() - c0) / 6;
-  const auto max_delay_us = std::max<long long>(200, std::chrono::duration_cast<std::chrono::microseconds>(per_save * 2).count());
+  const auto max_delay_us =
+      std::max<long long>(200, std::chrono::duration_cast<std::chrono::microseconds>(per_save * 2).count());
 
   std::mt19937 rng(42);
   // 200 rounds, or as many as fit; the deadline only guards a very slow disk.
@@ -235,7 +237,9 @@ struct FailingIo : SaveIo {
   int err;
   std::size_t written = 0;
   FailingIo(What w, int e) : what(w), err(e) {}
-  int open(const char* p, int f, mode_t m) override { return what == What::Open ? (errno = err, -1) : SaveIo::open(p, f, m); }
+  int open(const char* p, int f, mode_t m) override {
+    return what == What::Open ? (errno = err, -1) : SaveIo::open(p, f, m);
+  }
   ssize_t write(int fd, const void* d, std::size_t n) override {
     if (what != What::Write) return SaveIo::write(fd, d, n);
     if (written == 0 && n > 1) {  // a partial write first, as a filling disk does
@@ -246,8 +250,12 @@ struct FailingIo : SaveIo {
     return errno = err, -1;
   }
   int fsync(int fd) override { return what == What::Fsync ? (errno = err, -1) : SaveIo::fsync(fd); }
-  int rename(const char* a, const char* b) override { return what == What::Rename ? (errno = err, -1) : SaveIo::rename(a, b); }
-  int link(const char* a, const char* b) override { return what == What::Link ? (errno = err, -1) : SaveIo::link(a, b); }
+  int rename(const char* a, const char* b) override {
+    return what == What::Rename ? (errno = err, -1) : SaveIo::rename(a, b);
+  }
+  int link(const char* a, const char* b) override {
+    return what == What::Link ? (errno = err, -1) : SaveIo::link(a, b);
+  }
 };
 
 SaveResult save_with(const std::string& path, const std::string& bytes, FailingIo io) {
@@ -264,7 +272,8 @@ TEST_F(AtomicFile, InjectedFullDiskKeepsTheOldFile) {
   expect_untouched(old, r);
   EXPECT_EQ(r.error, SaveError::DiskFull);
   EXPECT_EQ(r.error_number, ENOSPC);
-  EXPECT_TRUE(r.message.starts_with("disk full while saving " + path_ + ": No space left on device; your edits are kept"))
+  EXPECT_TRUE(
+      r.message.starts_with("disk full while saving " + path_ + ": No space left on device; your edits are kept"))
       << r.message;
   EXPECT_EQ(read_bytes(path_ + ".bak"), "older\n");
   const SaveResult quota = save_with(path_, "x", {FailingIo::What::Write, EDQUOT});
@@ -292,7 +301,8 @@ TEST_F(AtomicFile, InjectedReadOnlyFolderAndDisk) {
   const SaveResult folder = save_with(path_, "new\n", {FailingIo::What::Open, EACCES});
   expect_untouched("old\n", folder);
   EXPECT_EQ(folder.error, SaveError::ReadOnlyFolder);
-  EXPECT_NE(folder.message.find("no permission to write in the folder " + dir_.string()), std::string::npos) << folder.message;
+  EXPECT_NE(folder.message.find("no permission to write in the folder " + dir_.string()), std::string::npos)
+      << folder.message;
   const SaveResult disk = save_with(path_, "new\n", {FailingIo::What::Open, EROFS});
   expect_untouched("old\n", disk);
   EXPECT_EQ(disk.error, SaveError::ReadOnlyDisk);
@@ -369,13 +379,14 @@ struct Tmpfs {
   bool mounted = false;
   Tmpfs(std::string d, const char* options) : dir(std::move(d)) {
     fs::create_directories(dir);
-    if (::geteuid() != 0) error = "needs root to mount a tmpfs";
-    else if (::mount("tmpfs", dir.c_str(), "tmpfs", 0, options) != 0) error = std::string("mount failed: ") + std::strerror(errno);
-    else mounted = true;
+    if (::geteuid() != 0)
+      error = "needs root to mount a tmpfs";
+    else if (::mount("tmpfs", dir.c_str(), "tmpfs", 0, options) != 0)
+      error = std::string("mount failed: ") + std::strerror(errno);
+    else
+      mounted = true;
   }
-  bool remount_read_only() {
-    return ::mount("tmpfs", dir.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, nullptr) == 0;
-  }
+  bool remount_read_only() { return ::mount("tmpfs", dir.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, nullptr) == 0; }
   ~Tmpfs() {
     if (mounted) ::umount2(dir.c_str(), MNT_DETACH);
   }

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "gyropanel/model/csv.hpp"
 #include "gyropanel/document/table_document.hpp"
+#include "gyropanel/model/csv.hpp"
 
 namespace gyropanel {
 namespace {

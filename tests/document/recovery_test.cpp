@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "gyropanel/document/atomic_file.hpp"
-#include "support/test_support.hpp"
 #include "support/temp_dir.hpp"
+#include "support/test_support.hpp"
 
 namespace gyropanel {
 namespace {
@@ -120,7 +120,10 @@ void set_file_time(const std::string& path, std::int64_t unix_ns) {
 }
 
 TEST_F(Recovery, EditsOlderThanTheFileOnDiskAreNotOffered) {
-  { RecoveryStore gone(dir_); ASSERT_TRUE(gone.write_now(edited())); }  // ended without discard
+  {
+    RecoveryStore gone(dir_);
+    ASSERT_TRUE(gone.write_now(edited()));
+  }  // ended without discard
   std::int64_t written_ns = 0;
   {
     const RecoveryStore next(dir_);
@@ -133,18 +136,20 @@ TEST_F(Recovery, EditsOlderThanTheFileOnDiskAreNotOffered) {
   EXPECT_EQ(RecoveryStore(dir_).find_recoverable().size(), 1u);
   set_file_time(flight_, written_ns + 1'000'000'000);  // saved a second after them
   const RecoveryStore later(dir_);
-  EXPECT_TRUE(later.find_recoverable().empty());  // saved (e.g. from a spreadsheet) since
+  EXPECT_TRUE(later.find_recoverable().empty());      // saved (e.g. from a spreadsheet) since
   for (const auto& e : fs::directory_iterator(dir_))  // and of no use: removed
     EXPECT_NE(e.path().extension(), ".recovery") << e.path();
 }
 
 TEST_F(Recovery, IdenticalToTheFileOnDiskIsNotOffered) {
   const ReadResult disk = read_whole_file(flight_, 1 << 20);
-  { RecoveryStore gone(dir_); ASSERT_TRUE(gone.write_now(TableDocument::from_text(disk.bytes, flight_))); }
+  {
+    RecoveryStore gone(dir_);
+    ASSERT_TRUE(gone.write_now(TableDocument::from_text(disk.bytes, flight_)));
+  }
   const RecoveryStore next(dir_);
   EXPECT_TRUE(next.find_recoverable().empty());
-  for (const auto& e : fs::directory_iterator(dir_))
-    EXPECT_NE(e.path().extension(), ".recovery") << e.path();
+  for (const auto& e : fs::directory_iterator(dir_)) EXPECT_NE(e.path().extension(), ".recovery") << e.path();
 }
 
 TEST_F(Recovery, LocksOfDeadSessionsWithNothingToRecoverAreRemoved) {
@@ -180,7 +185,10 @@ TEST_F(Recovery, LocksOfDeadSessionsWithNothingToRecoverAreRemoved) {
 }
 
 TEST_F(Recovery, ANewFlightNeverSavedIsOffered) {
-  { RecoveryStore gone(dir_); ASSERT_TRUE(gone.write_now(TableDocument::new_from_template())); }
+  {
+    RecoveryStore gone(dir_);
+    ASSERT_TRUE(gone.write_now(TableDocument::new_from_template()));
+  }
   const RecoveryStore next(dir_);
   const auto found = next.find_recoverable();
   ASSERT_EQ(found.size(), 1u);
@@ -205,10 +213,14 @@ TEST(RecoveryDir, IsUnderXdgStateHomeElseUnderHome) {
   ::setenv("XDG_STATE_HOME", "relative", 1);  // the spec says to ignore relative paths
   ::setenv("HOME", "/home/i", 1);
   EXPECT_EQ(RecoveryStore::default_dir(), "/home/i/.local/state/gyropanel/recovery");
-  if (old_state) ::setenv("XDG_STATE_HOME", saved_state.c_str(), 1);
-  else ::unsetenv("XDG_STATE_HOME");
-  if (old_home) ::setenv("HOME", saved_home.c_str(), 1);
-  else ::unsetenv("HOME");
+  if (old_state)
+    ::setenv("XDG_STATE_HOME", saved_state.c_str(), 1);
+  else
+    ::unsetenv("XDG_STATE_HOME");
+  if (old_home)
+    ::setenv("HOME", saved_home.c_str(), 1);
+  else
+    ::unsetenv("HOME");
 }
 
 }  // namespace

@@ -124,7 +124,8 @@ TEST(TableDocumentSettings, WithoutSettingsTheBlockGoesJustAboveTheHeader) {
   FlightSettings s;
   s.environment.qnh_hpa = 995.0;
   doc.set_settings(s);
-  EXPECT_EQ(doc.serialize(), "# notes\n\n#! qnh_hpa = 995\nv_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n");
+  EXPECT_EQ(doc.serialize(),
+            "# notes\n\n#! qnh_hpa = 995\nv_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n");
 }
 
 TEST(TableDocumentSettings, TheSameSettingsChangeNothing) {
@@ -152,7 +153,9 @@ TEST(TableDocumentSettings, NoSettingsRemovesTheLinesAndUndoRestoresTheExactByte
 }
 
 TEST(TableDocumentSettings, ACrlfFileStaysCrlf) {
-  const std::string text = "\xEF\xBB\xBF# top\r\n#! qnh_hpa = 1002\r\nv_hor_kmh,v_vert_kmh,heading_deg,duration_min\r\n0,0,0,0\r\n1,0,0,1\r\n";
+  const std::string text =
+      "\xEF\xBB\xBF# top\r\n#! qnh_hpa = "
+      "1002\r\nv_hor_kmh,v_vert_kmh,heading_deg,duration_min\r\n0,0,0,0\r\n1,0,0,1\r\n";
   TableDocument doc = doc_of(text);
   EXPECT_EQ(doc.serialize(), text);
   FlightSettings s = doc.settings();

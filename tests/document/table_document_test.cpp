@@ -107,16 +107,16 @@ TEST(TableDocumentRoundTrip, OddEndingsAndBrokenSyntax) {
       "",
       "\xEF\xBB\xBF",
       "# only a comment",
-      "a,b",                                  // no trailing newline
-      "a,b\n1,2",                             // last row without one
+      "a,b",       // no trailing newline
+      "a,b\n1,2",  // last row without one
       "a,b\n1,2\n# end without newline",
-      "a,b\r1,2\r",                           // lone CR
-      "a,b\n1,2\r\n3,4\r5,6\n",              // mixed
-      "a,b\n1,\"x\n",                         // unterminated quote
-      "a,\"b\n1,\"x\n2,\"y\n",                // two unterminated quotes: the parser stops
-      "a,b,\n1,2,\n",                          // trailing commas
-      "a,b\n\"q\"x,2\n",                      // text after a closing quote
-      "a,b\n1,2\"3\n",                        // quote inside an unquoted field
+      "a,b\r1,2\r",              // lone CR
+      "a,b\n1,2\r\n3,4\r5,6\n",  // mixed
+      "a,b\n1,\"x\n",            // unterminated quote
+      "a,\"b\n1,\"x\n2,\"y\n",   // two unterminated quotes: the parser stops
+      "a,b,\n1,2,\n",            // trailing commas
+      "a,b\n\"q\"x,2\n",         // text after a closing quote
+      "a,b\n1,2\"3\n",           // quote inside an unquoted field
       "\"\"\n",
       "a,b\n,\n,\n1,2\n,",
       "  \t \n  a  ,  b  \n\t1,2\t\n",
@@ -131,8 +131,8 @@ TEST(TableDocumentRoundTrip, OddEndingsAndBrokenSyntax) {
 
 // Random CSV-ish text of the characters that matter to the layout: every one must come back.
 TEST(TableDocumentRoundTrip, RandomTextComesBackByteForByte) {
-  const std::vector<std::string> pieces = {",", "\"", "\"\"", "\n", "\r\n", "\r", " ", "\t", "#",
-                                           "a", "12", "2.50", "\xC3\xA9", "\xEF\xBB\xBF", ",,,"};
+  const std::vector<std::string> pieces = {",", "\"", "\"\"", "\n",   "\r\n",     "\r",           " ",  "\t",
+                                           "#", "a",  "12",   "2.50", "\xC3\xA9", "\xEF\xBB\xBF", ",,,"};
   std::mt19937 rng(1234);
   for (int i = 0; i < 3000; ++i) {
     std::string text;
@@ -255,8 +255,9 @@ TEST(TableDocumentRows, InsertAfterTheInitialStateGetsADuration) {
 }
 
 TEST(TableDocumentRows, HandNumberedRowsAreLeftAlone) {
-  TableDocument doc = doc_of("maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n"
-                             "0,0,0,0,0\n1,1,0,0,1\n07,1,0,0,1\n3,1,0,0,1\n");
+  TableDocument doc = doc_of(
+      "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n"
+      "0,0,0,0,0\n1,1,0,0,1\n07,1,0,0,1\n3,1,0,0,1\n");
   ASSERT_FALSE(doc.insert_row(1).empty());
   EXPECT_EQ(doc.cell_text(2, 0), "2");
   EXPECT_EQ(doc.cell_text(3, 0), "07");  // not what it should have been: not touched
@@ -351,7 +352,8 @@ TEST(TableDocumentColumns, NoteColumnIsAddedForTheFirstNote) {
 }
 
 TEST(TableDocumentColumns, ManeuverColumnAddedNumbered) {
-  TableDocument doc = TableDocument::from_text(read_bytes(test::source_path("tests/data/tables/good-no-maneuver-column.csv")), "g.csv");
+  TableDocument doc =
+      TableDocument::from_text(read_bytes(test::source_path("tests/data/tables/good-no-maneuver-column.csv")), "g.csv");
   ASSERT_FALSE(doc.add_column(ColumnKind::Maneuver).empty());
   EXPECT_EQ(doc.column_name(0), "maneuver");
   for (std::size_t r = 0; r < doc.row_count(); ++r) EXPECT_EQ(doc.cell_text(r, 0), std::to_string(r));
@@ -374,7 +376,8 @@ TEST(TableDocumentColumns, RemovingAColumnNeverTurnsARowIntoACommentOrABlankLine
 }
 
 TEST(TableDocumentColumns, RenameFixesAMisspeltHeader) {
-  TableDocument doc = TableDocument::from_text(read_bytes(test::source_path("tests/data/tables/bad-unknown-columns.csv")), "u.csv");
+  TableDocument doc =
+      TableDocument::from_text(read_bytes(test::source_path("tests/data/tables/bad-unknown-columns.csv")), "u.csv");
   EXPECT_FALSE(doc.validate().ok);
   ASSERT_FALSE(doc.rename_column(3, "heading_deg").empty());
   ASSERT_FALSE(doc.rename_column(4, "duration_min").empty());
@@ -439,7 +442,7 @@ TEST(TableDocumentValidate, HeaderRowAndFileProblems) {
   EXPECT_EQ(v.diagnostics[0].column, 3u);
   EXPECT_EQ(v.diagnostics[1].place, ProblemPlace::Header);  // missing heading_deg: the header
   EXPECT_FALSE(v.diagnostics[1].column);
-  EXPECT_EQ(v.diagnostics[2].place, ProblemPlace::Row);     // row has 4 fields
+  EXPECT_EQ(v.diagnostics[2].place, ProblemPlace::Row);  // row has 4 fields
   EXPECT_EQ(v.diagnostics[2].row, 1u);
   EXPECT_FALSE(v.diagnostics[2].column);
   EXPECT_EQ(v.diagnostics[2].diagnostic.message, "row has 4 fields, header has 5");

@@ -29,7 +29,8 @@ void check_lesson(std::string_view text) {
   for (const lesson::Question& q : r.lesson->questions) {
     require(q.at_s >= 0.0 && q.points > 0.0);
     require(!q.when_s || *q.when_s > q.at_s);
-    require(q.kind != lesson::QuestionKind::Choice || (q.answer_choice >= 1 && q.answer_choice <= int(q.choices.size())));
+    require(q.kind != lesson::QuestionKind::Choice ||
+            (q.answer_choice >= 1 && q.answer_choice <= int(q.choices.size())));
     require(!lesson::question_text(q).empty());
   }
 }
@@ -45,7 +46,9 @@ void check_answers(std::string_view text) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const std::string_view text(reinterpret_cast<const char*>(data) + 1, size - 1);
-  if (data[0] == 'A') check_answers(text);
-  else check_lesson(text);
+  if (data[0] == 'A')
+    check_answers(text);
+  else
+    check_lesson(text);
   return 0;
 }

@@ -38,7 +38,8 @@ TrackFormat format_of(unsigned char c) {
 
 void check_fit(const std::vector<Fix>& fixes) {
   const CleanTrack clean = clean_track(fixes);
-  for (std::size_t i = 1; i < clean.fixes.size(); ++i) require(clean.fixes[i].time_unix_ms > clean.fixes[i - 1].time_unix_ms);
+  for (std::size_t i = 1; i < clean.fixes.size(); ++i)
+    require(clean.fixes[i].time_unix_ms > clean.fixes[i - 1].time_unix_ms);
   require(int(clean.fixes.size()) + clean.dropped.total() == int(fixes.size()));
   if (clean.fixes.size() < 2 || clean.fixes.size() > 200) return;
   const TrackFit fit = fit_track(clean.fixes, FitTolerance{});

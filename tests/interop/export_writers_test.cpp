@@ -157,7 +157,8 @@ TEST(GpxWriter, GpsbabelReadsThePositionsHeightsAndTimesBack) {
   expect_track_matches(f, timed_points(read));
   ASSERT_EQ(read.waypoints.size(), 2u);
   EXPECT_EQ(read.waypoints[1].name, "Maneuver 2");
-  EXPECT_LT(test::nearby_distance_m(expected(f.samples[120]), {read.waypoints[1].lat_deg, read.waypoints[1].lon_deg}), 0.01);
+  EXPECT_LT(test::nearby_distance_m(expected(f.samples[120]), {read.waypoints[1].lat_deg, read.waypoints[1].lon_deg}),
+            0.01);
 }
 
 TEST(GpxWriter, FractionalIntervalsGiveFractionalSeconds) {
@@ -198,7 +199,8 @@ TEST(KmlWriter, HasTheGxTrackTheLineStringAndTheNotes) {
   // The same points in both geometries: lon lat alt in the track, lon,lat,alt in the line.
   const LatLon p = expected(f.samples[7]);
   char coord[128], line[128];
-  std::snprintf(coord, sizeof coord, "<gx:coord>%.8f %.8f %.3f</gx:coord>", p.lon_deg, p.lat_deg, kField_m + f.samples[7].z_up_m);
+  std::snprintf(coord, sizeof coord, "<gx:coord>%.8f %.8f %.3f</gx:coord>", p.lon_deg, p.lat_deg,
+                kField_m + f.samples[7].z_up_m);
   std::snprintf(line, sizeof line, "%.8f,%.8f,%.3f\n", p.lon_deg, p.lat_deg, kField_m + f.samples[7].z_up_m);
   // Vincenty and GeographicLib agree far below the 8th decimal's 1 mm, but a last digit may round
   // either way: compare the text up to the last decimal.
@@ -289,8 +291,8 @@ TEST(IgcWriter, GpsbabelReadsTheFixesBackAndTheDateRollsOverAtMidnight) {
   EXPECT_EQ(gnss[300].time, "2026-05-02T00:00:00Z");
   const auto pressure = timed_points(read, "PRESALTTRK");
   ASSERT_EQ(pressure.size(), f.samples.size());
-  EXPECT_NEAR(pressure[200].ele_m.value_or(NAN), expected_pressure_altitude_m(kField_m + f.samples[200].z_up_m, 1013.25, 0),
-              0.55);
+  EXPECT_NEAR(pressure[200].ele_m.value_or(NAN),
+              expected_pressure_altitude_m(kField_m + f.samples[200].z_up_m, 1013.25, 0), 0.55);
 }
 
 TEST(AcmiWriter, ReadsBackWithTheFormatsConventions) {

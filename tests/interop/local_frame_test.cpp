@@ -32,7 +32,8 @@ void vincenty_inverse(double lat1, double lon1, double lat2, double lon2, double
   const double u2 = ca2 * (a * a - b * b) / (b * b);
   const double A = 1 + u2 / 16384 * (4096 + u2 * (-768 + u2 * (320 - 175 * u2)));
   const double B = u2 / 1024 * (256 + u2 * (-128 + u2 * (74 - 47 * u2)));
-  const double dS = B * sS * (c2m + B / 4 * (cS * (-1 + 2 * c2m * c2m) - B / 6 * c2m * (-3 + 4 * sS * sS) * (-3 + 4 * c2m * c2m)));
+  const double dS =
+      B * sS * (c2m + B / 4 * (cS * (-1 + 2 * c2m * c2m) - B / 6 * c2m * (-3 + 4 * sS * sS) * (-3 + 4 * c2m * c2m)));
   s = b * A * (sig - dS);
   azi1 = std::atan2(cU2 * std::sin(lambda), cU1 * sU2 - sU1 * cU2 * std::cos(lambda)) / d2r;
 }

@@ -44,7 +44,8 @@ std::string garbage(TrackFormat format, int lines) {
   switch (format) {
     case TrackFormat::Gpx:
       text = "<gpx><trk><trkseg>\n";
-      for (int k = 0; k < lines; ++k) text += "<trkpt lat=\"x\" lon=\"1\"><ele>1</ele><time>2019-02-17T00:00:00Z</time></trkpt>\n";
+      for (int k = 0; k < lines; ++k)
+        text += "<trkpt lat=\"x\" lon=\"1\"><ele>1</ele><time>2019-02-17T00:00:00Z</time></trkpt>\n";
       return text + "</trkseg></trk></gpx>\n";
     case TrackFormat::Kml:
       text = "<kml><Placemark>\n";
@@ -71,7 +72,8 @@ TEST(ReaderDiagnostics, EveryReaderStopsAtTheSameCap) {
     const TrackReadResult r = read_track_text(garbage(f, 3 * kMaxReaderErrors), f, "g");
     EXPECT_EQ(int(r.diagnostics.size()), kMaxReaderErrors) << track_format_name(f);
     ASSERT_FALSE(r.diagnostics.empty()) << track_format_name(f);
-    EXPECT_EQ(r.diagnostics.front().line, 2) << track_format_name(f) << ": " << format_diagnostic(r.diagnostics.front());
+    EXPECT_EQ(r.diagnostics.front().line, 2)
+        << track_format_name(f) << ": " << format_diagnostic(r.diagnostics.front());
   }
 }
 

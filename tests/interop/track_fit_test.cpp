@@ -75,7 +75,8 @@ TEST(TrackFit, ATableFlownExactlyComesBackWithFewManeuvers) {
 }
 
 TEST(TrackFit, DoesNotTurnNoiseIntoManeuvers) {
-  const FlightPlan truth = plan_of({row(200, 0, 90, 0), row(200, 0, 90, 10), row(200, 0, 180, 1), row(200, 0, 180, 10)});
+  const FlightPlan truth =
+      plan_of({row(200, 0, 90, 0), row(200, 0, 90, 10), row(200, 0, 180, 1), row(200, 0, 180, 10)});
   const TrackFit fit = fit_track(fixes_of(truth, 1.0, 4.0), FitTolerance{});
   EXPECT_LE(fit.plan.maneuver_count(), 12);  // 3 flown, 1 260 noisy fixes
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
@@ -145,7 +146,7 @@ TEST(TrackFitReal, TheThermallingGliderIsManyTurnsWithinTolerance) {
 TEST(TrackFitReal, TheCessnaTaxisSlowlyThenClimbs) {
   const TrackFit fit = fit_file("gpx_Cessna_T182T_G1000_KPVU_takeoff_2014-03-29.gpx", TrackFormat::Gpx);
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
-  EXPECT_LT(fit.plan.maneuver_count(), 40);  // 19 when this was written, for 442 fixes
+  EXPECT_LT(fit.plan.maneuver_count(), 40);                             // 19 when this was written, for 442 fixes
   EXPECT_LT(units::mps_to_kmh(fit.plan.maneuvers[1].v_hor_mps), 40.0);  // taxiing
   EXPECT_GT(units::mps_to_kmh(fit.plan.maneuvers.back().v_hor_mps), 120.0);
   EXPECT_NEAR(fit.plan.settings.environment.field_elevation_m, 1377.0, 1.0);

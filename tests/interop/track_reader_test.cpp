@@ -87,7 +87,8 @@ TEST(GpxReader, LocatesEachBadValueAtItsLineAndColumn) {
 }
 
 TEST(TrackReader, RefusesNoFixesOneFixBinaryAndEmptyFiles) {
-  EXPECT_THAT(errors_of(read_track_text("<gpx></gpx>\n", TrackFormat::Gpx, "e.gpx")), HasSubstr("e.gpx:1: error: no fixes"));
+  EXPECT_THAT(errors_of(read_track_text("<gpx></gpx>\n", TrackFormat::Gpx, "e.gpx")),
+              HasSubstr("e.gpx:1: error: no fixes"));
   const std::string one = R"(<gpx><trk><trkseg>
 <trkpt lat="1" lon="2"><ele>3</ele><time>2019-02-17T00:00:00Z</time></trkpt></trkseg></trk></gpx>)";
   EXPECT_THAT(errors_of(read_track_text(one, TrackFormat::Gpx, "o.gpx")), HasSubstr("o.gpx:2: error: only one fix"));
@@ -114,7 +115,8 @@ TEST(IgcReader, TakesTheGnssAltitudeAndTheDateAndGoesPastMidnight) {
 }
 
 TEST(IgcReader, FallsBackToThePressureAltitudeWhenThereIsNoGnssAltitude) {
-  const std::string igc = "HFDTEDATE:170219,01\nB1200002824566N08150244WA-001200000\nB1200012824566N08150244WA0002000000\n";
+  const std::string igc =
+      "HFDTEDATE:170219,01\nB1200002824566N08150244WA-001200000\nB1200012824566N08150244WA0002000000\n";
   const TrackReadResult r = read_track_text(igc, TrackFormat::Igc, "p.igc");
   ASSERT_EQ(errors_of(r), "");
   EXPECT_EQ(r.fixes[0].altitude_msl_m, -12);
@@ -123,7 +125,8 @@ TEST(IgcReader, FallsBackToThePressureAltitudeWhenThereIsNoGnssAltitude) {
 }
 
 TEST(IgcReader, LocatesEachBadRecordAtItsLineAndColumn) {
-  const std::string igc = "HFDTE170219\nB12000028245x6N08150244WA0001900029\nB120000\nB1200002824566N08150244WA0001900029\n";
+  const std::string igc =
+      "HFDTE170219\nB12000028245x6N08150244WA0001900029\nB120000\nB1200002824566N08150244WA0001900029\n";
   const std::string e = errors_of(read_track_text(igc, TrackFormat::Igc, "x.igc"));
   EXPECT_THAT(e, HasSubstr("x.igc:2:8: error: B record latitude"));
   EXPECT_THAT(e, HasSubstr("x.igc:3:1: error: B record is too short"));
@@ -157,8 +160,9 @@ TEST(IgcReader, LeavesOutAndCountsTheFixesWithoutAGpsFix) {
   dropped.no_gps_fix = r.no_gps_fix;
   EXPECT_EQ(dropped_text(dropped), "9 dropped: no GPS fix (validity V)");
   dropped.duplicates = 2;
-  EXPECT_EQ(dropped_text(dropped), "11 dropped (9 with no GPS fix (validity V), 2 duplicates, 0 with the time going "
-                                   "backwards, 0 impossible jumps)");
+  EXPECT_EQ(dropped_text(dropped),
+            "11 dropped (9 with no GPS fix (validity V), 2 duplicates, 0 with the time going "
+            "backwards, 0 impossible jumps)");
 }
 
 TEST(IgcReader, ATrackWithNoGpsFixAtAllIsAnError) {
@@ -193,11 +197,14 @@ TEST(IgcReader, AskingForTheGnssAltitudeOfARecorderThatWroteNoneIsAnError) {
 }
 
 TEST(IgcReader, NamesTheGliderAndThePilotFromTheHeader) {
-  const std::string igc = "HFDTE170219\nHFPLTPILOTINCHARGE: Ann Smith \nHFGTYGLIDERTYPE:ASK 21\nHFGIDGLIDERID:D-1234\n" +
-                          b_record(0, 'A', 1, 1) + b_record(1, 'A', 1, 1);
+  const std::string igc =
+      "HFDTE170219\nHFPLTPILOTINCHARGE: Ann Smith \nHFGTYGLIDERTYPE:ASK 21\nHFGIDGLIDERID:D-1234\n" +
+      b_record(0, 'A', 1, 1) + b_record(1, 'A', 1, 1);
   EXPECT_EQ(read_track_text(igc, TrackFormat::Igc, "h.igc").aircraft, "ASK 21 D-1234, pilot Ann Smith");
-  EXPECT_EQ(read_track_text("HFDTE170219\n" + b_record(0, 'A', 1, 1) + b_record(1, 'A', 1, 1), TrackFormat::Igc,
-                            "h.igc").aircraft, "");
+  EXPECT_EQ(
+      read_track_text("HFDTE170219\n" + b_record(0, 'A', 1, 1) + b_record(1, 'A', 1, 1), TrackFormat::Igc, "h.igc")
+          .aircraft,
+      "");
 }
 
 TEST(KmlReader, PairsTheWhensAndCoordsOfAGxTrack) {
@@ -231,12 +238,14 @@ TEST(KmlReader, ReadsTimedPlacemarksWhenThereIsNoTrack) {
 
 TEST(KmlReader, RefusesWhensWithoutAsManyCoords) {
   const std::string kml = "<kml><Track>\n<when>2019-02-17T00:00:00Z</when>\n</Track></kml>";
-  EXPECT_THAT(errors_of(read_track_text(kml, TrackFormat::Kml, "u.kml")), HasSubstr("u.kml:1:6: error: gx:Track has 1 <when> and 0"));
+  EXPECT_THAT(errors_of(read_track_text(kml, TrackFormat::Kml, "u.kml")),
+              HasSubstr("u.kml:1:6: error: gx:Track has 1 <when> and 0"));
 }
 
 TEST(AcmiReader, AddsTheReferenceAndKeepsTheFieldsLeftEmpty) {
   const std::string acmi =
-      "\xEF\xBB\xBF" "FileType=text/acmi/tacview\nFileVersion=2.2\n"
+      "\xEF\xBB\xBF"
+      "FileType=text/acmi/tacview\nFileVersion=2.2\n"
       "0,ReferenceTime=2019-02-17T00:00:00Z\n0,ReferenceLongitude=8\n0,ReferenceLatitude=47\n"
       "#0\n1,T=0.25|0.5|400|0|0|90,Name=Plane\\, small\n"
       "2,T=5|5|5\n"
@@ -254,21 +263,24 @@ TEST(AcmiReader, AddsTheReferenceAndKeepsTheFieldsLeftEmpty) {
 }
 
 TEST(AcmiReader, RefusesTextThatIsNotAcmiAndLocatesBadNumbers) {
-  EXPECT_THAT(errors_of(read_track_text("hello\n", TrackFormat::Acmi, "n.acmi")), HasSubstr("n.acmi:1:1: error: not a Tacview ACMI"));
-  const std::string acmi = "FileType=text/acmi/tacview\nFileVersion=2.2\n0,ReferenceTime=2019-02-17T00:00:00Z\n#x\n1,T=a|1|1\n";
+  EXPECT_THAT(errors_of(read_track_text("hello\n", TrackFormat::Acmi, "n.acmi")),
+              HasSubstr("n.acmi:1:1: error: not a Tacview ACMI"));
+  const std::string acmi =
+      "FileType=text/acmi/tacview\nFileVersion=2.2\n0,ReferenceTime=2019-02-17T00:00:00Z\n#x\n1,T=a|1|1\n";
   const std::string e = errors_of(read_track_text(acmi, TrackFormat::Acmi, "b.acmi"));
   EXPECT_THAT(e, HasSubstr("b.acmi:4:2: error: a frame's time must be a number"));
   EXPECT_THAT(e, HasSubstr("b.acmi:5:5: error: T longitude must be a number"));
 }
 
 TEST(TrackCsvReader, ReadsIsoTimesAndFlightSeconds) {
-  const std::string csv = "Time,Latitude,Longitude,Altitude,speed\n2019-02-17T00:00:00Z,47.5,8.25,400,1\n1550361601,47.5,8.26,401,2\n";
+  const std::string csv =
+      "Time,Latitude,Longitude,Altitude,speed\n2019-02-17T00:00:00Z,47.5,8.25,400,1\n1550361601,47.5,8.26,401,2\n";
   const TrackReadResult r = read_track_text(csv, TrackFormat::Csv, "t.csv");
   ASSERT_EQ(errors_of(r), "");
   ASSERT_EQ(r.fixes.size(), 2u);
   EXPECT_EQ(r.fixes[1].time_unix_ms, k2019_02_17 + 1000);
-  const TrackReadResult t = read_track_text("t_s,latitude_deg,longitude_deg,altitude_msl_m\n0,1,2,3\n1.5,1,2,3\n",
-                                            TrackFormat::Csv, "f.csv");
+  const TrackReadResult t =
+      read_track_text("t_s,latitude_deg,longitude_deg,altitude_msl_m\n0,1,2,3\n1.5,1,2,3\n", TrackFormat::Csv, "f.csv");
   ASSERT_EQ(errors_of(t), "");
   EXPECT_EQ(t.fixes[1].time_unix_ms, kDefaultStartTimeUnixMs + 1500);
 }
@@ -285,9 +297,9 @@ Fix fix_at(double t_s, double lat, int line) { return Fix{std::int64_t(t_s * 100
 
 TEST(CleanTrack, DropsDuplicatesTimeGoingBackwardsAndSpikes) {
   const double m = 1.0 / 111000;  // about a metre of latitude
-  const CleanTrack c = clean_track({fix_at(0, 47, 1), fix_at(1, 47 + 50 * m, 2), fix_at(1, 47 + 50 * m, 3),
-                                    fix_at(0.5, 47, 4), fix_at(2, 47 + 5000 * m, 5), fix_at(3, 47 + 150 * m, 6),
-                                    fix_at(4, 47 + 200 * m, 7)});
+  const CleanTrack c =
+      clean_track({fix_at(0, 47, 1), fix_at(1, 47 + 50 * m, 2), fix_at(1, 47 + 50 * m, 3), fix_at(0.5, 47, 4),
+                   fix_at(2, 47 + 5000 * m, 5), fix_at(3, 47 + 150 * m, 6), fix_at(4, 47 + 200 * m, 7)});
   EXPECT_EQ(c.dropped.duplicates, 1);
   EXPECT_EQ(c.dropped.time_backwards, 1);
   EXPECT_EQ(c.dropped.impossible_jumps, 1);

@@ -19,9 +19,10 @@ Lesson lesson_of(const std::string& body) {
 }
 
 TEST(AnswerKey, ReadingsAreTheInstrumentModelsAtTheQuestionsTime) {
-  const Lesson l = lesson_of("[settings]\nqnh_hpa = 1003\n[[question]]\nat = \"3:00\"\nkind = \"reading\"\n"
-                             "instrument = \"altimeter\"\n[[question]]\nat = \"1:00\"\nkind = \"predict\"\n"
-                             "when = \"3:00\"\ninstrument = \"altimeter\"\n");
+  const Lesson l = lesson_of(
+      "[settings]\nqnh_hpa = 1003\n[[question]]\nat = \"3:00\"\nkind = \"reading\"\n"
+      "instrument = \"altimeter\"\n[[question]]\nat = \"1:00\"\nkind = \"predict\"\n"
+      "when = \"3:00\"\ninstrument = \"altimeter\"\n");
   const AnswerKeyResult k = make_answer_key(l);
   ASSERT_TRUE(k.key);
   // The lesson's QNH flies: a second flight of the table with that setting reads the same.
@@ -36,7 +37,8 @@ TEST(AnswerKey, TheAltimeterOverReadsOnALowPressureDayLeftAtTheStandardSetting) 
   // 10 hPa less at sea level and the altimeter left at 1013.25: it reads about 280 ft (27 ft a
   // hPa) above the aircraft's height ("high to low, look out below").
   const auto altimeter = [](const std::string& settings) {
-    const Lesson l = lesson_of(settings + "[[question]]\nat = \"4:00\"\nkind = \"reading\"\ninstrument = \"altimeter\"\n");
+    const Lesson l =
+        lesson_of(settings + "[[question]]\nat = \"4:00\"\nkind = \"reading\"\ninstrument = \"altimeter\"\n");
     return make_answer_key(l).key->answers[0].value;
   };
   const double standard = altimeter("[settings]\nqnh_hpa = 1013.25\nkollsman_hpa = 1013.25\n");
@@ -45,9 +47,10 @@ TEST(AnswerKey, TheAltimeterOverReadsOnALowPressureDayLeftAtTheStandardSetting) 
 }
 
 TEST(AnswerKey, FailedSystemsAreThoseFailedByTheQuestionsTime) {
-  const Lesson l = lesson_of("[[fail]]\nsystem = \"pitot\"\nat = 100\n[[fail]]\nsystem = \"vacuum\"\nat = 200\n"
-                             "[[question]]\nat = 50\nkind = \"failed\"\n[[question]]\nat = 150\nkind = \"failed\"\n"
-                             "[[question]]\nat = 250\nkind = \"failed\"\n");
+  const Lesson l = lesson_of(
+      "[[fail]]\nsystem = \"pitot\"\nat = 100\n[[fail]]\nsystem = \"vacuum\"\nat = 200\n"
+      "[[question]]\nat = 50\nkind = \"failed\"\n[[question]]\nat = 150\nkind = \"failed\"\n"
+      "[[question]]\nat = 250\nkind = \"failed\"\n");
   const AnswerKeyResult k = make_answer_key(l);
   ASSERT_TRUE(k.key);
   EXPECT_TRUE(k.key->answers[0].systems.empty());
@@ -58,9 +61,10 @@ TEST(AnswerKey, FailedSystemsAreThoseFailedByTheQuestionsTime) {
 TEST(AnswerKey, AttitudeIsWhatTheAircraftDoesWhateverTheGyroShows) {
   // The vacuum fails on the runway: the attitude gyro spins down and wanders; the answer is
   // still the flight's: climbing at 2:00 (656 fpm), level in the turn at 5:30, right wing down.
-  const Lesson l = lesson_of("[[fail]]\nsystem = \"vacuum\"\nat = 0\n[[question]]\nat = \"2:00\"\nkind = \"attitude\"\n"
-                             "[[question]]\nat = \"5:30\"\nkind = \"attitude\"\n[[question]]\nat = \"7:40\"\n"
-                             "kind = \"attitude\"\n");
+  const Lesson l = lesson_of(
+      "[[fail]]\nsystem = \"vacuum\"\nat = 0\n[[question]]\nat = \"2:00\"\nkind = \"attitude\"\n"
+      "[[question]]\nat = \"5:30\"\nkind = \"attitude\"\n[[question]]\nat = \"7:40\"\n"
+      "kind = \"attitude\"\n");
   const AnswerKeyResult k = make_answer_key(l);
   ASSERT_TRUE(k.key);
   EXPECT_EQ(k.key->answers[0].attitude, (std::array<std::string, 2>{"climbing", "wings-level"}));
@@ -78,7 +82,8 @@ TEST(AnswerKey, AQuestionPastTheFlightsEndIsAnErrorAtItsLine) {
   const AnswerKeyResult k = make_answer_key(lesson_of("[[question]]\nat = \"9:00\"\nkind = \"failed\"\n"));
   ASSERT_FALSE(k.key);
   ASSERT_EQ(k.diagnostics.size(), 1u);
-  EXPECT_THAT(format_diagnostic(k.diagnostics[0]), HasSubstr("lesson.toml:3:1: error: question 1: at 9:00 is past the end of the flight (7:45)"));
+  EXPECT_THAT(format_diagnostic(k.diagnostics[0]),
+              HasSubstr("lesson.toml:3:1: error: question 1: at 9:00 is past the end of the flight (7:45)"));
 }
 
 TEST(AnswerKey, AMissingFlightNamesTheLessonAndTheFlight) {

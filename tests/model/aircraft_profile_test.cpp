@@ -107,7 +107,8 @@ const Diagnostic* find_diag(const ProfileReadResult& r, const std::string& needl
 
 std::string all_messages(const ProfileReadResult& r) {
   std::string s;
-  for (const auto& d : r.diagnostics) s += std::to_string(d.line) + ":" + std::to_string(d.column) + " " + d.message + "\n";
+  for (const auto& d : r.diagnostics)
+    s += std::to_string(d.line) + ":" + std::to_string(d.column) + " " + d.message + "\n";
   return s;
 }
 
@@ -170,7 +171,9 @@ TEST(AircraftProfileTest, ArcsAreOptional) {
 }
 
 TEST(AircraftProfileTest, InlineTablesAreAccepted) {
-  std::string text = valid_with("cruise_speed_kmh = 210", "cruise_speed_kmh = 210\ntank = [{ name = \"main\", capacity_kg = 100, initial_kg = 50 }]");
+  std::string text =
+      valid_with("cruise_speed_kmh = 210",
+                 "cruise_speed_kmh = 210\ntank = [{ name = \"main\", capacity_kg = 100, initial_kg = 50 }]");
   text.erase(text.find("[[fuel.tank]]"));
   const ProfileReadResult r = parse(text);
   ASSERT_TRUE(r.ok) << all_messages(r);
@@ -194,7 +197,7 @@ TEST(AircraftProfileTest, DefaultProfileIsValidAndThreeTanked) {
   EXPECT_EQ(p.tanks[1].name, "centre");
   EXPECT_EQ(p.tanks[2].name, "right");
   for (const auto& t : p.tanks) EXPECT_DOUBLE_EQ(t.initial_kg, t.capacity_kg);  // "the fuel indicator is full"
-  EXPECT_EQ(&p, &default_aircraft_profile());  // parsed once
+  EXPECT_EQ(&p, &default_aircraft_profile());                                   // parsed once
 }
 
 TEST(AircraftProfileTest, EmbeddedDefaultMatchesTheFile) {
@@ -215,7 +218,7 @@ TEST(AircraftProfileTest, DefaultDialsSuitTheSeedFlights) {
   EXPECT_GE(p.altimeter_max_ft, units::m_to_ft(6000.0));
   EXPECT_GE(p.mach_max, 250.0 / 3.6 / 320.0);  // 250 km/h at 6 km
   EXPECT_GE(p.rpm_max_dial, p.rpm_max);
-  EXPECT_LE(p.oat_min_c, -24.0);     // ISA at 6 km: -24 C
+  EXPECT_LE(p.oat_min_c, -24.0);         // ISA at 6 km: -24 C
   EXPECT_LE(p.pressure_min_hpa, 472.0);  // ISA at 6 km: 472 hPa
   EXPECT_GE(p.pressure_max_hpa, 1013.25);
   // The longest seed flight (46 min) flown entirely at the highest burn still leaves fuel.
@@ -291,8 +294,7 @@ TEST(AircraftProfileTest, EveryProblemIsReported) {
     }
   }
   // Listed top to bottom.
-  for (std::size_t i = 1; i < r.diagnostics.size(); ++i)
-    EXPECT_LE(r.diagnostics[i - 1].line, r.diagnostics[i].line);
+  for (std::size_t i = 1; i < r.diagnostics.size(); ++i) EXPECT_LE(r.diagnostics[i - 1].line, r.diagnostics[i].line);
 }
 
 TEST(AircraftProfileTest, MissingKeysAreErrorsNotDefaults) {
@@ -451,8 +453,8 @@ TEST(AircraftProfileTest, EveryInstrumentKeyReadsRangeChecksAtItsLineAndRoundTri
     EXPECT_EQ(bad.diagnostics[0].line, table_line + 2);
     EXPECT_EQ(bad.diagnostics[0].column, int(k.name.size()) + 4);  // the value, after "name = "
     EXPECT_EQ(bad.diagnostics[0].message, "instruments." + std::string(k.name) + " must be in " +
-                                              number_text(k.bound.lo) + " .. " + number_text(k.bound.hi) +
-                                              ", got " + number_text(below));
+                                              number_text(k.bound.lo) + " .. " + number_text(k.bound.hi) + ", got " +
+                                              number_text(below));
   }
 }
 

@@ -197,8 +197,7 @@ TEST(CsvEscape, QuotesOnlyWhenNeeded) {
 }
 
 TEST(CsvEscape, WrittenRecordsParseBackIdentically) {
-  const std::vector<Texts> rows = {
-      {"#first", " padded ", "q\"uote", ""}, {"multi\r\nline", "a,b", "plain", "\t"}};
+  const std::vector<Texts> rows = {{"#first", " padded ", "q\"uote", ""}, {"multi\r\nline", "a,b", "plain", "\t"}};
   std::string text;
   for (const auto& row : rows) {
     for (std::size_t i = 0; i < row.size(); ++i) {
@@ -215,7 +214,9 @@ TEST(CsvEscape, WrittenRecordsParseBackIdentically) {
 }
 
 TEST(CsvPosition, MatchesTheParser) {
-  const std::string text = "\xEF\xBB\xBF" "ab\r\n\xC3\xA9x\rz\ny";
+  const std::string text =
+      "\xEF\xBB\xBF"
+      "ab\r\n\xC3\xA9x\rz\ny";
   EXPECT_EQ(position_of(text, 3).line, 1);
   EXPECT_EQ(position_of(text, 3).column, 1);
   EXPECT_EQ(position_of(text, 4).column, 2);
@@ -232,10 +233,12 @@ TEST(CsvPosition, MatchesTheParser) {
 
 TEST(CsvPosition, ManyOffsetsInOnePassMatchOneAtATime) {
   // BOM, CR LF, lone CR, LF, two-, three- and four-byte characters, a break at the end.
-  const std::string text = "\xEF\xBB\xBF" "a,b\r\n\xC3\xA9,\xE2\x82\xAC\rz\n\xF0\x9F\x98\x80y\r\n\r";
+  const std::string text =
+      "\xEF\xBB\xBF"
+      "a,b\r\n\xC3\xA9,\xE2\x82\xAC\rz\n\xF0\x9F\x98\x80y\r\n\r";
   std::vector<std::size_t> offsets;
   for (std::size_t i = 0; i <= text.size() + 2; ++i) offsets.push_back(i);  // and past the end
-  offsets.push_back(text.size() + 2);  // a repeated offset
+  offsets.push_back(text.size() + 2);                                       // a repeated offset
   const std::vector<Position> all = positions_of(text, offsets);
   ASSERT_EQ(all.size(), offsets.size());
   for (std::size_t k = 0; k < offsets.size(); ++k) {

@@ -173,7 +173,7 @@ std::string safe_name(std::string name) {
 // ---- the heading sums -----------------------------------------------------------------
 
 struct LoopSums {
-  long double d, e;  // sum_j cos(j phi) / n, sum_j j sin(j phi) / n^2, j = k - (n+1)/2
+  long double d, e;          // sum_j cos(j phi) / n, sum_j j sin(j phi) / n^2, j = k - (n+1)/2
   long double s0_re, s0_im;  // sum_k e^{i k phi} / n
   long double s1_re, s1_im;  // sum_k k e^{i k phi} / n^2
 };
@@ -198,8 +198,8 @@ LoopSums loop_sums(double turn_rad, std::int64_t n) {
 
 std::vector<double> turns_for(std::int64_t n) {
   const double nd = double(n);
-  std::vector<double> turns = {0.0, 1e-300, 1e-70, 1e-20, 1e-12, 1e-9, -1e-9, 1e-6, 1e-3,
-                               0.3, -0.7, 1.0, 2.0, kPi, -kPi, 3.5, kTwoPi, -kTwoPi, 20 * kPi, -20 * kPi};
+  std::vector<double> turns = {0.0,  1e-300, 1e-70, 1e-20, 1e-12, 1e-9, -1e-9,  1e-6,    1e-3,     0.3,
+                               -0.7, 1.0,    2.0,   kPi,   -kPi,  3.5,  kTwoPi, -kTwoPi, 20 * kPi, -20 * kPi};
   // phi = turn / n on and next to multiples of 2 pi, where sin(phi / 2) = 0 (aliasing), and at
   // 2 pi / m for small m.
   for (double k : {1.0, -1.0, 2.0, 3.0})
@@ -272,8 +272,8 @@ TEST(EulerClosedFormSpeedSum, MatchesTheLoopAroundTheLeastSpeed) {
   for (std::int64_t n : {65, 100, 1000, 10'000, 100'000}) {
     const double nd = double(n);
     const double per_step = 50.0 / nd;  // the speed changes by about 50 m/s over the maneuver
-    for (double k_star : {-1e6 * nd, -3 * nd, -25.0, -23.5, 0.0, 0.5, 1.0, 10.0, 30.3, 0.5 * nd, nd - 7.5,
-                          nd, nd + 23.0, nd + 25.5, 4 * nd}) {
+    for (double k_star : {-1e6 * nd, -3 * nd, -25.0, -23.5, 0.0, 0.5, 1.0, 10.0, 30.3, 0.5 * nd, nd - 7.5, nd,
+                          nd + 23.0, nd + 25.5, 4 * nd}) {
       for (double width : {0.0, 0.1, 1.0, 10.0, 23.9, 24.1, 100.0, 1e4, 1e8}) {
         for (double direction : {0.3, 2.0}) {
           const double dv = per_step * std::cos(direction), dw = per_step * std::sin(direction);
@@ -413,13 +413,13 @@ TEST(EulerClosedFormAliasing, TurnsOfWholeFractionsOfATurnPerStep) {
   for (int n : kStepCounts) {
     if (n > 100'000) continue;  // 1e6 below, without the offsets
     const std::initializer_list<std::pair<int, int>> fractions = {{1, 1}, {-1, 1}, {3, 1}, {1, 2},
-                                                                  {3, 2}, {1, 3}, {2, 3}, {1, 4}};
+                                                                  {3, 2}, {1, 3},  {2, 3}, {1, 4}};
     for (auto [j, m] : fractions) {
       const double turn = kTwoPi * n * j / m;
       for (double offset : {0.0, 1e-9, -1e-4}) {
         const Segment s{40, 70, -2, 6, 0.4, 0.4 + turn + offset, 300};
-        expect_matches_reference(s, n, std::to_string(j) + "/" + std::to_string(m) + " turn per step, offset " +
-                                           std::to_string(offset));
+        expect_matches_reference(
+            s, n, std::to_string(j) + "/" + std::to_string(m) + " turn per step, offset " + std::to_string(offset));
       }
     }
   }
@@ -509,8 +509,8 @@ TEST(EulerClosedFormLargeN, BlockedReferenceMatchesThePlainOne) {
     EXPECT_LT(relative_gap(p, double(plain.path), blocked, exact_path_m(plan)), 1e-16) << "n = " << n;
   }
   // And on ten turns, and on 1/3 turn per step.
-  for (const Segment& s : {Segment{30, 60, 5, 0, -1.0, -1.0 + 20 * kPi, 1200},
-                           Segment{40, 70, -2, 6, 0.4, 0.4 + kTwoPi * 1e5 / 3, 300}}) {
+  for (const Segment& s :
+       {Segment{30, 60, 5, 0, -1.0, -1.0 + 20 * kPi, 1200}, Segment{40, 70, -2, 6, 0.4, 0.4 + kTwoPi * 1e5 / 3, 300}}) {
     const LongResult plain = reference_steps(s, 100'000), blocked = reference_steps_blocked(s, 100'000);
     const Vec3 p{double(plain.x), double(plain.y), double(plain.z)};
     EXPECT_LT(relative_gap(p, double(plain.path), blocked, exact_path_m(s)), 1e-16);
@@ -527,9 +527,10 @@ TEST(EulerClosedFormLargeN, AtLeastAsAccurateAsTheKernelAt1e8) {
   const double closed_position = distance(closed.position, ref), kernel_position = distance(kernel.position, ref);
   const double closed_path = double(std::fabs(closed.path_length_m - ref.path));
   const double kernel_path = double(std::fabs(kernel.path_length_m - ref.path));
-  std::printf("n = 1e8, path %.6f m: position error closed form %.3g m, kernel %.3g m; "
-              "path length error closed form %.3g m, kernel %.3g m\n",
-              double(ref.path), closed_position, kernel_position, closed_path, kernel_path);
+  std::printf(
+      "n = 1e8, path %.6f m: position error closed form %.3g m, kernel %.3g m; "
+      "path length error closed form %.3g m, kernel %.3g m\n",
+      double(ref.path), closed_position, kernel_position, closed_path, kernel_path);
   EXPECT_LE(closed_position, kernel_position);
   EXPECT_LE(closed_path, kernel_path);
   EXPECT_LT(relative_gap(closed.position, closed.path_length_m, ref, exact_path_m(plan)), kTight);
@@ -543,21 +544,18 @@ TEST_P(EulerClosedFormErrorLaw, DistanceToExactIsCOverNOutTo1e9) {
   const FinalPosition exact = integrate_final(plan, {1, Integrator::Exact});
   auto error_vector = [&](int n) {
     const FinalPosition c = euler_final_closed_form(plan, n);
-    return Vec3{c.position.x - exact.position.x, c.position.y - exact.position.y,
-                c.position.z - exact.position.z};
+    return Vec3{c.position.x - exact.position.x, c.position.y - exact.position.y, c.position.z - exact.position.z};
   };
   // error(n) = C/n + C2/n^2 + ...: n error(n) = C + C2/n, so Richardson on n = 1e4 and 1e5
   // removes C2 (left: C3 / 1e9, relative).
   const Vec3 e4 = error_vector(10'000), e5 = error_vector(100'000);
-  const Vec3 c{(1e6 * e5.x - 1e4 * e4.x) / 9, (1e6 * e5.y - 1e4 * e4.y) / 9,
-               (1e6 * e5.z - 1e4 * e4.z) / 9};
+  const Vec3 c{(1e6 * e5.x - 1e4 * e4.x) / 9, (1e6 * e5.y - 1e4 * e4.y) / 9, (1e6 * e5.z - 1e4 * e4.z) / 9};
   const double c_m = std::hypot(std::hypot(c.x, c.y), c.z);
   ASSERT_GT(c_m, 1.0);
   for (int n : {100'000'000, 1'000'000'000}) {
     const Vec3 e = error_vector(n);
     const double ratio = std::hypot(std::hypot(e.x, e.y), e.z) / (c_m / n);
-    std::printf("%s: C = %.6f m, n = %d: |closed form - exact| / (C/n) - 1 = %.2e\n", GetParam(), c_m, n,
-                ratio - 1);
+    std::printf("%s: C = %.6f m, n = %d: |closed form - exact| / (C/n) - 1 = %.2e\n", GetParam(), c_m, n, ratio - 1);
     EXPECT_NEAR(ratio, 1.0, 0.01) << "n = " << n;
   }
 }

@@ -159,8 +159,7 @@ TEST(InstrumentsTest, TurnNeedleStopsAtTwoAndAHalfStandardRate) {
   const TurnSlipReading fast = read_turn_slip(12.0, 0.0, kG);
   EXPECT_DOUBLE_EQ(fast.turn_rate_std, 4.0);  // the number is not clamped
   EXPECT_DOUBLE_EQ(fast.needle_deg, kTurnNeedleMaxStdRate * kStandardRateNeedleDeg);
-  EXPECT_DOUBLE_EQ(read_turn_slip(-12.0, 0.0, kG).needle_deg,
-                   -kTurnNeedleMaxStdRate * kStandardRateNeedleDeg);
+  EXPECT_DOUBLE_EQ(read_turn_slip(-12.0, 0.0, kG).needle_deg, -kTurnNeedleMaxStdRate * kStandardRateNeedleDeg);
 }
 
 struct TurnForces {
@@ -241,8 +240,8 @@ TEST(InstrumentsTest, AltimeterHandsAt1500FeetAreHalfAndFifteenHundredthsOfATurn
 TEST(InstrumentsTest, AltimeterHandsAt12345FeetEachTurnByTheirOwnScale) {
   const AltimeterReading a = read_altimeter(units::ft_to_m(12345.0));
   EXPECT_NEAR(a.altitude_ft, 12345.0, 1e-9);
-  EXPECT_NEAR(a.hundreds_deg, 124.2, 1e-9);    // 0.345 turn
-  EXPECT_NEAR(a.thousands_deg, 84.42, 1e-9);   // 1.2345 turns -> 0.2345 turn
+  EXPECT_NEAR(a.hundreds_deg, 124.2, 1e-9);   // 0.345 turn
+  EXPECT_NEAR(a.thousands_deg, 84.42, 1e-9);  // 1.2345 turns -> 0.2345 turn
   EXPECT_NEAR(a.ten_thousands_deg, 44.442, 1e-9);
 }
 
@@ -260,8 +259,8 @@ FlightState sample_state() {
   s.maneuver = 2;
   s.position = {1000.0, -200.0, 1524.0};  // 5000 ft
   s.v_hor_mps = 50.0;
-  s.v_vert_mps = 5.08;                     // 1000 fpm
-  s.tas_mps = 51.4444;                     // 100 kt
+  s.v_vert_mps = 5.08;  // 1000 fpm
+  s.tas_mps = 51.4444;  // 100 kt
   s.heading_deg = -45.0;
   s.turn_rate_dps = 1.5;
   s.pitch_deg = 5.0;

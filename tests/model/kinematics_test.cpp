@@ -15,8 +15,7 @@ using test::bundled_flight;
 using test::make_plan;
 
 double error_m(const FinalPosition& a, const FinalPosition& b) {
-  return std::hypot(a.position.x - b.position.x, a.position.y - b.position.y,
-                    a.position.z - b.position.z);
+  return std::hypot(a.position.x - b.position.x, a.position.y - b.position.y, a.position.z - b.position.z);
 }
 
 FinalPosition exact_final(const FlightPlan& plan) { return integrate_final(plan, {1, Integrator::Exact}); }

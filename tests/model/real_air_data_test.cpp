@@ -44,9 +44,9 @@ TEST(RealAirData, StandardDayMatchesTheIsaTable) {
     double h, t, p, rho;
   };
   // reference-facts.md gives p to 0.1 Pa and rho to 1e-5 (their rounding).
-  for (const Row& r : {Row{0, 288.15, 101325.0, 1.22500}, Row{1000, 281.65, 89874.6, 1.11164},
-                       Row{5000, 255.65, 54019.9, 0.73612}, Row{11000, 216.65, 22632.1, 0.36392},
-                       Row{20000, 216.65, 5474.9, 0.08803}}) {
+  for (const Row& r :
+       {Row{0, 288.15, 101325.0, 1.22500}, Row{1000, 281.65, 89874.6, 1.11164}, Row{5000, 255.65, 54019.9, 0.73612},
+        Row{11000, 216.65, 22632.1, 0.36392}, Row{20000, 216.65, 5474.9, 0.08803}}) {
     const IsaState s = day.at_geopotential(r.h);
     EXPECT_NEAR(s.temperature_k, r.t, 1e-9) << r.h;
     EXPECT_NEAR(s.pressure_pa, r.p, 0.1) << r.h;
@@ -118,7 +118,8 @@ TEST(RealAirData, IasAtSeveralHeightsAndDays) {
       for (double h : {0.0, 1000.0, 3000.0, 6000.0}) {
         for (double v : {30.0, 60.0, 90.0}) {
           const IsaState s = day.at_geopotential(h);
-          const double got = air::cas_from_impact_pressure_mps(air::impact_pressure_pa(v, s.pressure_pa, s.temperature_k));
+          const double got =
+              air::cas_from_impact_pressure_mps(air::impact_pressure_pa(v, s.pressure_pa, s.temperature_k));
           const double want = cas(v, day_pressure(h, qnh * 100.0, dev), day_temperature(h, dev));
           EXPECT_NEAR(got, want, 1e-5 * want) << dev << " " << qnh << " " << h << " " << v;
         }
@@ -169,8 +170,8 @@ TEST(RealAirData, AltimeterOnColdWarmAndLowPressureDays) {
   EXPECT_LT(warm, h);
   EXPECT_GT((cold - h) / h, 0.03);
   EXPECT_LT((cold - h) / h, 0.045);
-  EXPECT_GT(reading(990.0, 0.0, 1013.25), h + 150.0);   // 23 hPa x ~8.5 m/hPa
-  EXPECT_NEAR(reading(990.0, 0.0, 990.0), h, 25.0);     // set to the QNH: near right again
+  EXPECT_GT(reading(990.0, 0.0, 1013.25), h + 150.0);  // 23 hPa x ~8.5 m/hPa
+  EXPECT_NEAR(reading(990.0, 0.0, 990.0), h, 25.0);    // set to the QNH: near right again
   EXPECT_LT(reading(1035.0, 0.0, 1013.25), h - 150.0);
 }
 

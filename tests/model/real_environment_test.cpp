@@ -142,9 +142,9 @@ TEST(RealEnvironment, DipolePoleLiesInTheCanadianArctic) {
     EXPECT_NEAR(std::tan(rad(f.inclination_deg)), 2.0 * std::tan(mlat), 1e-9) << lat << "," << lon;
     // Initial great-circle bearing from the place to the pole.
     const double dlon = rad(pole_lon - lon);
-    const double bearing = deg(std::atan2(std::sin(dlon) * std::cos(rad(pole_lat)),
-                                          std::cos(rad(lat)) * std::sin(rad(pole_lat)) -
-                                              std::sin(rad(lat)) * std::cos(rad(pole_lat)) * std::cos(dlon)));
+    const double bearing = deg(std::atan2(
+        std::sin(dlon) * std::cos(rad(pole_lat)),
+        std::cos(rad(lat)) * std::sin(rad(pole_lat)) - std::sin(rad(lat)) * std::cos(rad(pole_lat)) * std::cos(dlon)));
     EXPECT_NEAR(f.declination_deg, bearing, 1e-9) << lat << "," << lon;
   }
   // Hemispheres: dip down in the north, up in the south.

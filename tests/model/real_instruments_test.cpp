@@ -100,14 +100,54 @@ FlightEnvironment env_with_dip(double dip, double lat = 50.0) {
 
 std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 void expect_identical(const RealReadings& a, const RealReadings& b, double t) {
-  const double da[] = {a.t_s, a.ias_kt, a.tas_kt, a.altimeter_ft, a.kollsman_hpa, a.vsi_ind_fpm, a.compass_ind_deg,
-                       a.heading_ind_deg, a.ai_pitch_deg, a.ai_roll_deg, a.turn_ind_dps, a.ball_ind, a.oat_ind_c,
-                       a.rpm_ind, a.fuel_flow_kgph, a.fuel_ind_kg, a.fuel_exhausted_at_s, a.bank_deg,
-                       a.static_pressure_hpa, a.mach, a.engine_power_kw, a.ai_spin, a.hi_spin, a.tc_spin};
-  const double db[] = {b.t_s, b.ias_kt, b.tas_kt, b.altimeter_ft, b.kollsman_hpa, b.vsi_ind_fpm, b.compass_ind_deg,
-                       b.heading_ind_deg, b.ai_pitch_deg, b.ai_roll_deg, b.turn_ind_dps, b.ball_ind, b.oat_ind_c,
-                       b.rpm_ind, b.fuel_flow_kgph, b.fuel_ind_kg, b.fuel_exhausted_at_s, b.bank_deg,
-                       b.static_pressure_hpa, b.mach, b.engine_power_kw, b.ai_spin, b.hi_spin, b.tc_spin};
+  const double da[] = {a.t_s,
+                       a.ias_kt,
+                       a.tas_kt,
+                       a.altimeter_ft,
+                       a.kollsman_hpa,
+                       a.vsi_ind_fpm,
+                       a.compass_ind_deg,
+                       a.heading_ind_deg,
+                       a.ai_pitch_deg,
+                       a.ai_roll_deg,
+                       a.turn_ind_dps,
+                       a.ball_ind,
+                       a.oat_ind_c,
+                       a.rpm_ind,
+                       a.fuel_flow_kgph,
+                       a.fuel_ind_kg,
+                       a.fuel_exhausted_at_s,
+                       a.bank_deg,
+                       a.static_pressure_hpa,
+                       a.mach,
+                       a.engine_power_kw,
+                       a.ai_spin,
+                       a.hi_spin,
+                       a.tc_spin};
+  const double db[] = {b.t_s,
+                       b.ias_kt,
+                       b.tas_kt,
+                       b.altimeter_ft,
+                       b.kollsman_hpa,
+                       b.vsi_ind_fpm,
+                       b.compass_ind_deg,
+                       b.heading_ind_deg,
+                       b.ai_pitch_deg,
+                       b.ai_roll_deg,
+                       b.turn_ind_dps,
+                       b.ball_ind,
+                       b.oat_ind_c,
+                       b.rpm_ind,
+                       b.fuel_flow_kgph,
+                       b.fuel_ind_kg,
+                       b.fuel_exhausted_at_s,
+                       b.bank_deg,
+                       b.static_pressure_hpa,
+                       b.mach,
+                       b.engine_power_kw,
+                       b.ai_spin,
+                       b.hi_spin,
+                       b.tc_spin};
   for (std::size_t i = 0; i < std::size(da); ++i) EXPECT_EQ(bits(da[i]), bits(db[i])) << "field " << i << " at t " << t;
   for (int i = 0; i < kMaxTanks; ++i) EXPECT_EQ(bits(a.tank_fuel_kg[i]), bits(b.tank_fuel_kg[i]));
   EXPECT_EQ(a.maneuver, b.maneuver);
@@ -265,9 +305,7 @@ TEST(RealInstrumentsVsi, StepTo1000FpmReadsBetween300And850After6Seconds) {
 // ---- magnetic compass ----
 
 // Three standard-rate right turns at 100 kt after a minute on north.
-FlightPlan three_turns() {
-  return plan_of({{185.2, 0, 0, 0}, {185.2, 0, 0, 60}, {185.2, 0, 1080, 360}});
-}
+FlightPlan three_turns() { return plan_of({{185.2, 0, 0, 0}, {185.2, 0, 0, 60}, {185.2, 0, 1080, 360}}); }
 double coordinated_bank_deg(double v_mps, double rate_dps) { return deg(std::atan(v_mps * rad(rate_dps) / kG)); }
 
 TEST(RealInstrumentsCompass, TestFormulaMatchesTheGuidesVectors) {
@@ -290,7 +328,8 @@ void check_turning_error(double dip, double north_sign) {
   for (const Pass& pass : {Pass{300, 0}, Pass{330, 90}, Pass{360, 180}, Pass{390, 270}}) {
     const RealReadings r = real.readings_at(pass.t);
     const double steady = fg_compass(pass.heading, bank, 0.0, dip);
-    const double rate = (fg_compass(pass.heading + 0.5, bank, 0, dip) - fg_compass(pass.heading - 0.5, bank, 0, dip)) * 3.0;
+    const double rate =
+        (fg_compass(pass.heading + 0.5, bank, 0, dip) - fg_compass(pass.heading - 0.5, bank, 0, dip)) * 3.0;
     EXPECT_NEAR(wrap180(r.compass_ind_deg - steady), -lag_s * rate, 0.5) << "dip " << dip << " at " << pass.heading;
     const double error = wrap180(r.compass_ind_deg - pass.heading);
     if (pass.heading == 0.0) {  // northern hemisphere: lags (reads less in a right turn)
@@ -347,8 +386,10 @@ void check_ands(double dip) {
       EXPECT_NEAR(wrap180(r.compass_ind_deg - want), 0.0, 0.1) << heading << " " << accelerate;
       // Toward north = toward 0 = decreasing on east, increasing on west.
       const double toward_north = (heading == 90.0 ? -1.0 : 1.0) * wrap180(r.compass_ind_deg - heading);
-      if (accelerate) EXPECT_GE(north * toward_north, 3.0) << heading;
-      else EXPECT_LE(north * toward_north, -3.0) << heading;
+      if (accelerate)
+        EXPECT_GE(north * toward_north, 3.0) << heading;
+      else
+        EXPECT_LE(north * toward_north, -3.0) << heading;
       EXPECT_NEAR(real.readings_at(200.0).compass_ind_deg, heading, 0.05);  // gone when steady
     }
   }
@@ -363,9 +404,7 @@ void check_ands(double dip) {
   }
 }
 
-TEST(RealInstrumentsCompass, TurnsNorthAcceleratingAndSouthDeceleratingInTheNorthernHemisphere) {
-  check_ands(60.0);
-}
+TEST(RealInstrumentsCompass, TurnsNorthAcceleratingAndSouthDeceleratingInTheNorthernHemisphere) { check_ands(60.0); }
 TEST(RealInstrumentsCompass, ReversesTheAccelerationErrorInTheSouthernHemisphere) { check_ands(-60.0); }
 
 TEST(RealInstrumentsCompass, ShowsTheMagneticHeading) {
@@ -412,8 +451,12 @@ TEST(RealInstrumentsTurn, RollsInAtTheRollRateWhileTheNeedleLagsAndTheBallSkidsT
 
 FlightPlan roll_to(double peak_deg, double hold_s) {
   const double ramp = peak_deg / 10.0;  // 10 deg/s: slower than the roll-in limit
-  return plan_of({{150, 0, 0, 0, 0.0}, {150, 0, 0, 30, 0.0}, {150, 0, 0, ramp, peak_deg},
-                  {150, 0, 0, hold_s, peak_deg}, {150, 0, 0, ramp, 0.0}, {150, 0, 0, 900, 0.0}});
+  return plan_of({{150, 0, 0, 0, 0.0},
+                  {150, 0, 0, 30, 0.0},
+                  {150, 0, 0, ramp, peak_deg},
+                  {150, 0, 0, hold_s, peak_deg},
+                  {150, 0, 0, ramp, 0.0},
+                  {150, 0, 0, 900, 0.0}});
 }
 double table_roll(const Trajectory& t, double time) { return t.state_at(time).roll_deg; }
 
@@ -426,8 +469,11 @@ TEST(RealInstrumentsAttitude, WithinLimitsReadsTrue) {
     EXPECT_NEAR(r.ai_pitch_deg, 0.0, 2.0) << t;
     EXPECT_FALSE(r.ai_tumbled) << t;
   }
-  auto pitch = fly(plan_of({{150, 0, 0, 0, {}, 0.0}, {150, 0, 0, 30, {}, 0.0}, {150, 0, 0, 6, {}, 60.0},
-                            {150, 0, 0, 6, {}, 0.0}, {150, 0, 0, 60, {}, 0.0}}));
+  auto pitch = fly(plan_of({{150, 0, 0, 0, {}, 0.0},
+                            {150, 0, 0, 30, {}, 0.0},
+                            {150, 0, 0, 6, {}, 60.0},
+                            {150, 0, 0, 6, {}, 0.0},
+                            {150, 0, 0, 60, {}, 0.0}}));
   RealInstruments real_pitch(pitch, FlightEnvironment{});
   for (double t = 0.0; t < 100.0; t += 0.5) {
     const RealReadings r = real_pitch.readings_at(t);
@@ -460,8 +506,11 @@ TEST(RealInstrumentsAttitude, TumblesPastTheBankLimitAndReErectsOverMinutes) {
 }
 
 TEST(RealInstrumentsAttitude, TumblesPastThePitchLimit) {
-  auto traj = fly(plan_of({{150, 0, 0, 0, {}, 0.0}, {150, 0, 0, 30, {}, 0.0}, {150, 0, 0, 8, {}, 75.0},
-                           {150, 0, 0, 8, {}, 0.0}, {150, 0, 0, 600, {}, 0.0}}));
+  auto traj = fly(plan_of({{150, 0, 0, 0, {}, 0.0},
+                           {150, 0, 0, 30, {}, 0.0},
+                           {150, 0, 0, 8, {}, 75.0},
+                           {150, 0, 0, 8, {}, 0.0},
+                           {150, 0, 0, 600, {}, 0.0}}));
   RealInstruments real(traj, FlightEnvironment{});
   const RealReadings r = real.readings_at(60.0);
   EXPECT_TRUE(r.ai_tumbled);
@@ -644,7 +693,8 @@ TEST(RealInstrumentsFailure, StaticFreezesAltimeterZeroesVsiAndFalsifiesAirspeed
 TEST(RealInstrumentsFailure, PitotBlockedAirspeedBehavesLikeAnAltimeter) {
   auto traj = fly(steady(4.0));
   RealInstruments real(traj, failing(FailureKind::Pitot, 100.0));
-  const double a = real.readings_at(100.0).ias_kt, b = real.readings_at(200.0).ias_kt, c = real.readings_at(300.0).ias_kt;
+  const double a = real.readings_at(100.0).ias_kt, b = real.readings_at(200.0).ias_kt,
+               c = real.readings_at(300.0).ias_kt;
   EXPECT_GT(b, a + 5.0);  // climbing at a constant TAS, the airspeed rises
   EXPECT_GT(c, b + 5.0);
   const double z1 = traj->state_at(100.0).position.z, z3 = traj->state_at(300.0).position.z;
@@ -820,9 +870,9 @@ TEST(RealInstrumentsLimits, AFlightLongerThanTheLimitIsShownWithTheIdealInstrume
   const double hours = kMaxRealInstrumentsFlightS / 3600.0;
   const auto within = std::make_shared<const Trajectory>(
       test::make_plan({{0, 0, 0, 0}, {200, 0, 0, 10}, {200, 0, 0, 60.0}}), default_aircraft_profile(), SimOptions{10});
-  const auto beyond = std::make_shared<const Trajectory>(
-      test::make_plan({{0, 0, 0, 0}, {200, 0, 0, 10}, {200, 0, 0, hours * 60.0}}), default_aircraft_profile(),
-      SimOptions{10});
+  const auto beyond =
+      std::make_shared<const Trajectory>(test::make_plan({{0, 0, 0, 0}, {200, 0, 0, 10}, {200, 0, 0, hours * 60.0}}),
+                                         default_aircraft_profile(), SimOptions{10});
   const RealInstruments a(within, FlightEnvironment{});
   const RealInstruments b(beyond, FlightEnvironment{});
   EXPECT_EQ(a.mode(), InstrumentMode::Real);

@@ -18,8 +18,8 @@ namespace gyropanel {
 namespace {
 
 namespace fs = std::filesystem;
-using test::read_bytes;
 using test::flight_path;
+using test::read_bytes;
 using test::source_path;
 
 constexpr const char* kHeader = "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n";
@@ -76,11 +76,8 @@ TEST(TableReaderFlights, Flight1MatchesTheTableInSiUnits) {
 }
 
 TEST(TableReaderFlights, AllBundledFlightsParseWithoutDiagnostics) {
-  const std::pair<const char*, int> flights[] = {{"flight1.csv", 7},
-                                                 {"flight2.csv", 7},
-                                                 {"flight3.csv", 7},
-                                                 {"standard-rate-360.csv", 7},
-                                                 {"climb-3000m.csv", 5}};
+  const std::pair<const char*, int> flights[] = {
+      {"flight1.csv", 7}, {"flight2.csv", 7}, {"flight3.csv", 7}, {"standard-rate-360.csv", 7}, {"climb-3000m.csv", 5}};
   for (const auto& [name, count] : flights) {
     const TableReadResult r = read_table_file(flight_path(name));
     ASSERT_TRUE(r.plan.has_value()) << name << ": " << ::testing::PrintToString(formatted(r));
@@ -167,8 +164,7 @@ TEST(TableReaderGood, ManeuverColumnIsOptional) {
 }
 
 TEST(TableReaderGood, NumberSpellingsThatAreAccepted) {
-  const TableReadResult r =
-      read(std::string(kHeader) + " 0 ,-0,\t+5 ,0\n.5,5.,1e2,1.5E-1\n");
+  const TableReadResult r = read(std::string(kHeader) + " 0 ,-0,\t+5 ,0\n.5,5.,1e2,1.5E-1\n");
   ASSERT_TRUE(r.plan.has_value()) << ::testing::PrintToString(formatted(r));
   const auto& ms = r.plan->maneuvers;
   EXPECT_DOUBLE_EQ(ms[0].heading_deg, 5.0);
@@ -272,8 +268,7 @@ TEST(TableReaderRows, PitchMustBeWithinNinetyDegrees) {
 }
 
 TEST(TableReaderRows, FieldCountMustMatchTheHeader) {
-  const TableReadResult r =
-      read(std::string(kHeader) + "0,0,0,0\n100,0,0\n100,0,0,1,7\n100,0,0,-1\n");
+  const TableReadResult r = read(std::string(kHeader) + "0,0,0,0\n100,0,0\n100,0,0,1,7\n100,0,0,-1\n");
   EXPECT_EQ(formatted(r), (std::vector<std::string>{
                               "t.csv:3: error: row has 3 fields, header has 4",
                               "t.csv:4:11: error: row has 5 fields, header has 4",
@@ -292,9 +287,9 @@ TEST(TableReaderRows, ManeuverNumbersMustCountUp) {
                                  "0,0,0,0,0\n"
                                  "1,100,0,0,1\n"
                                  "2,100,0,0,1\n"
-                                 "4,100,0,0,1\n"   // a gap: one error...
-                                 "5,100,0,0,1\n"   // ...not one per later row
-                                 "5,100,0,0,1\n"   // a repeat
+                                 "4,100,0,0,1\n"  // a gap: one error...
+                                 "5,100,0,0,1\n"  // ...not one per later row
+                                 "5,100,0,0,1\n"  // a repeat
                                  "2.5,100,0,0,1\n"
                                  ",100,0,0,1\n");
   EXPECT_EQ(formatted(r), (std::vector<std::string>{
@@ -316,8 +311,7 @@ TEST(TableReaderRows, AHeaderWithoutRowsIsAnError) {
 
 TEST(TableReaderRows, InitialStateAloneIsNotAFlight) {
   const Diagnostic d = only_error(std::string(kHeader) + "0,0,0,0\n");
-  EXPECT_EQ(d.message,
-            "the table has only the initial state (row 0); add at least one maneuver row after it");
+  EXPECT_EQ(d.message, "the table has only the initial state (row 0); add at least one maneuver row after it");
   EXPECT_EQ(d.line, 2);
 }
 
@@ -338,12 +332,13 @@ TEST(TableReaderHeader, UnknownColumnsGetSuggestions) {
       {"altitude_m",
        "unknown column \"altitude_m\"; the known columns are maneuver, v_hor_kmh, v_vert_kmh, "
        "heading_deg, duration_min, roll_deg, pitch_deg, note"},
-      {"xy", "unknown column \"xy\"; the known columns are maneuver, v_hor_kmh, v_vert_kmh, "
-             "heading_deg, duration_min, roll_deg, pitch_deg, note"},
+      {"xy",
+       "unknown column \"xy\"; the known columns are maneuver, v_hor_kmh, v_vert_kmh, "
+       "heading_deg, duration_min, roll_deg, pitch_deg, note"},
   };
   for (const auto& c : cases) {
-    const std::string text = std::string("v_hor_kmh,v_vert_kmh,heading_deg,duration_min,") +
-                             c.cell + "\n0,0,0,0,0\n100,0,0,1,0\n";
+    const std::string text =
+        std::string("v_hor_kmh,v_vert_kmh,heading_deg,duration_min,") + c.cell + "\n0,0,0,0,0\n100,0,0,1,0\n";
     const Diagnostic d = only_error(text);
     EXPECT_EQ(d.message, c.message);
     EXPECT_EQ(d.line, 1);
@@ -360,8 +355,7 @@ TEST(TableReaderHeader, MisspelledRequiredColumnIsAlsoMissing) {
 }
 
 TEST(TableReaderHeader, ADuplicateColumnNamesWhereTheFirstOneIs) {
-  const Diagnostic d =
-      only_error("v_hor_kmh,v_vert_kmh,note,heading_deg,duration_min, note \n0,0,,0,0,\n1,0,,0,1,\n");
+  const Diagnostic d = only_error("v_hor_kmh,v_vert_kmh,note,heading_deg,duration_min, note \n0,0,,0,0,\n1,0,,0,1,\n");
   EXPECT_EQ(d.message, "duplicate column \"note\" (first at column 3)");
   EXPECT_EQ(d.column, 52);
 }
@@ -403,12 +397,9 @@ TEST(TableReaderFile, EmptyAndCommentOnlyFilesAreErrors) {
 
 TEST(TableReaderFile, Utf16AndUtf32FilesAreRefusedWholesale) {
   using namespace std::string_literals;
-  EXPECT_EQ(only_error("\xFF\xFEv\0_\0"s).message,
-            "file looks like UTF-16 (byte-order mark FF FE); save it as UTF-8");
-  EXPECT_EQ(only_error("\xFE\xFF\0v\0_"s).message,
-            "file looks like UTF-16 (byte-order mark FE FF); save it as UTF-8");
-  EXPECT_EQ(only_error("v\0_\0h\0"s).message,
-            "file looks like UTF-16 (every other byte is NUL); save it as UTF-8");
+  EXPECT_EQ(only_error("\xFF\xFEv\0_\0"s).message, "file looks like UTF-16 (byte-order mark FF FE); save it as UTF-8");
+  EXPECT_EQ(only_error("\xFE\xFF\0v\0_"s).message, "file looks like UTF-16 (byte-order mark FE FF); save it as UTF-8");
+  EXPECT_EQ(only_error("v\0_\0h\0"s).message, "file looks like UTF-16 (every other byte is NUL); save it as UTF-8");
   EXPECT_EQ(only_error("\xFF\xFE\0\0v\0\0\0"s).message,
             "file looks like UTF-32 (byte-order mark FF FE 00 00); save it as UTF-8");
 }
@@ -425,7 +416,8 @@ TEST(TableReaderFile, NotTextIsWhatStopsTheReaderAndNothingElse) {
   using namespace std::string_literals;
   const std::optional<Diagnostic> utf16 = find_not_text("\xFF\xFEv\0_\0"s, "u.csv");
   ASSERT_TRUE(utf16);
-  EXPECT_EQ(format_diagnostic(*utf16), "u.csv: error: file looks like UTF-16 (byte-order mark FF FE); save it as UTF-8");
+  EXPECT_EQ(format_diagnostic(*utf16),
+            "u.csv: error: file looks like UTF-16 (byte-order mark FF FE); save it as UTF-8");
   const std::optional<Diagnostic> binary = find_not_text("a,b\r\n1,2\nxy\0z\n"s, "b.bin");
   ASSERT_TRUE(binary);
   EXPECT_EQ(format_diagnostic(*binary), "b.bin:3:3: error: file is binary (NUL byte at line 3)");
@@ -452,28 +444,28 @@ TEST(TableReaderFile, InvalidUtf8IsReportedOnceWithItsPosition) {
 TEST(TableReaderFile, SyntaxProblemsComeWithTheReadersFindings) {
   const TableReadResult r =
       read("v_hor_kmh,v_vert_kmh,heading_deg,duration_min,note\n0,0,0,0,\"a\"b\n1,0,0,-1,\"open\n");
-  EXPECT_EQ(formatted(r),
-            (std::vector<std::string>{
-                "t.csv:2:12: error: text after the closing quote of a quoted field (a quote inside "
-                "a quoted field is written as \"\")",
-                "t.csv:3:10: error: unterminated quoted field (quote opened at line 3 col 10)",
-                "t.csv:3:7: error: duration_min must be > 0, got -1",
-            }));
+  EXPECT_EQ(formatted(r), (std::vector<std::string>{
+                              "t.csv:2:12: error: text after the closing quote of a quoted field (a quote inside "
+                              "a quoted field is written as \"\")",
+                              "t.csv:3:10: error: unterminated quoted field (quote opened at line 3 col 10)",
+                              "t.csv:3:7: error: duration_min must be > 0, got -1",
+                          }));
 }
 
 TEST(TableReaderFile, ManyErrorsAtOnceInFileOrder) {
-  const TableReadResult r = read_table_text(
-      read_bytes(source_path("tests/data/tables/bad-many-problems.csv")), "bad-many-problems.csv");
+  const TableReadResult r =
+      read_table_text(read_bytes(source_path("tests/data/tables/bad-many-problems.csv")), "bad-many-problems.csv");
   EXPECT_FALSE(r.plan.has_value());
-  EXPECT_EQ(formatted(r),
-            (std::vector<std::string>{
-                "bad-many-problems.csv:2:56: error: unknown column \"pich_deg\"; did you mean \"pitch_deg\"?",
-                "bad-many-problems.csv:3:9: error: the first row is the initial state and must have duration_min 0, got 1",
-                "bad-many-problems.csv:4:3: error: v_hor_kmh must be >= 0, got -5",
-                "bad-many-problems.csv:5:9: error: heading_deg must be a number, got \"north\"",
-                "bad-many-problems.csv:5:15: error: duration_min must be > 0, got 0",
-                "bad-many-problems.csv:6:1: error: maneuver must be 3 (rows are numbered in order), got 4",
-            }));
+  EXPECT_EQ(
+      formatted(r),
+      (std::vector<std::string>{
+          "bad-many-problems.csv:2:56: error: unknown column \"pich_deg\"; did you mean \"pitch_deg\"?",
+          "bad-many-problems.csv:3:9: error: the first row is the initial state and must have duration_min 0, got 1",
+          "bad-many-problems.csv:4:3: error: v_hor_kmh must be >= 0, got -5",
+          "bad-many-problems.csv:5:9: error: heading_deg must be a number, got \"north\"",
+          "bad-many-problems.csv:5:15: error: duration_min must be > 0, got 0",
+          "bad-many-problems.csv:6:1: error: maneuver must be 3 (rows are numbered in order), got 4",
+      }));
 }
 
 TEST(TableReaderFile, DiagnosticsAreCappedWithACountOfAll) {
@@ -484,16 +476,14 @@ TEST(TableReaderFile, DiagnosticsAreCappedWithACountOfAll) {
   ASSERT_EQ(r.diagnostics.size(), std::size_t(kMaxDiagnostics) + 1);
   EXPECT_EQ(r.diagnostics[0].line, 3);
   EXPECT_EQ(r.diagnostics[kMaxDiagnostics - 1].line, kMaxDiagnostics + 2);
-  EXPECT_EQ(format_diagnostic(r.diagnostics.back()),
-            "t.csv: error: too many errors; showing the first 100 of 302");
+  EXPECT_EQ(format_diagnostic(r.diagnostics.back()), "t.csv: error: too many errors; showing the first 100 of 302");
 }
 
 TEST(TableReaderFile, ReadsAHundredThousandRows) {
   std::string text = "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min,note\n0,0,0,0,0,start\n";
   constexpr int kRows = 100'000;
   for (int i = 1; i <= kRows; ++i)
-    text += std::to_string(i) + ",100,0," + std::to_string(i % 360) + ",0.5,\"row, " +
-            std::to_string(i) + "\"\n";
+    text += std::to_string(i) + ",100,0," + std::to_string(i % 360) + ",0.5,\"row, " + std::to_string(i) + "\"\n";
   const TableReadResult r = read(text);
   ASSERT_TRUE(r.plan.has_value());
   EXPECT_EQ(r.plan->maneuver_count(), kRows);
@@ -517,8 +507,7 @@ TEST(TableReaderFile, AnUnreadableFileIsADiagnosticNotAThrow) {
 TEST(TableReaderAltitude, LowestPointInsideAManeuverIsFound) {
   // z: 0 -> -83.3 m over maneuver 1; in maneuver 2 the climb rate crosses zero after 30 s,
   // at -125 m, and the ends of maneuver 2 are both at -83.3 m.
-  const TableReadResult r =
-      read(std::string(kHeader) + "0,0,0,0\n100,-10,0,1\n100,10,0,1\n100,0,0,1\n");
+  const TableReadResult r = read(std::string(kHeader) + "0,0,0,0\n100,-10,0,1\n100,10,0,1\n100,0,0,1\n");
   ASSERT_TRUE(r.plan.has_value());
   ASSERT_EQ(r.diagnostics.size(), 1u);
   const Diagnostic& d = r.diagnostics[0];
@@ -533,8 +522,7 @@ TEST(TableReaderAltitude, LowestPointInsideAManeuverIsFound) {
 TEST(TableReaderAltitude, ADescentAfterAClimbWarnsAtItsLowestPoint) {
   // +1000 m in 10 min at 6 km/h, level on average while the rate reverses over 2 min,
   // then -2000 m in 20 min: the lowest point is the end of maneuver 3.
-  const TableReadResult r =
-      read(std::string(kHeader) + "0,6,0,0\n100,6,0,10\n100,-6,0,2\n100,-6,0,20\n");
+  const TableReadResult r = read(std::string(kHeader) + "0,6,0,0\n100,6,0,10\n100,-6,0,2\n100,-6,0,20\n");
   ASSERT_EQ(r.diagnostics.size(), 1u) << ::testing::PrintToString(formatted(r));
   EXPECT_EQ(r.diagnostics[0].message,
             "flight descends below the departure level: altitude -1000 m at t = 32:00 (maneuver 3)");
@@ -587,16 +575,14 @@ void check_invariants(const TableReadResult& r, const std::string& name) {
   if (r.plan) {
     EXPECT_GE(r.plan->maneuvers.size(), 2u) << name;
     EXPECT_EQ(r.plan->maneuvers[0].duration_s, 0.0) << name;
-    for (std::size_t i = 1; i < r.plan->maneuvers.size(); ++i)
-      EXPECT_GT(r.plan->maneuvers[i].duration_s, 0.0) << name;
+    for (std::size_t i = 1; i < r.plan->maneuvers.size(); ++i) EXPECT_GT(r.plan->maneuvers[i].duration_s, 0.0) << name;
   }
 }
 
 std::vector<fs::path> files_in(const std::string& relative_dir, const std::string& extension) {
   std::vector<fs::path> out;
   for (const auto& e : fs::directory_iterator(source_path(relative_dir)))
-    if (e.is_regular_file() && (extension.empty() || e.path().extension() == extension))
-      out.push_back(e.path());
+    if (e.is_regular_file() && (extension.empty() || e.path().extension() == extension)) out.push_back(e.path());
   std::sort(out.begin(), out.end());
   return out;
 }

@@ -23,7 +23,7 @@ TEST(TomlGuard, FindsANonAsciiCharacterOutsideStringsAtItsColumn) {
 TEST(TomlGuard, LeavesStringsAndCommentsAlone) {
   EXPECT_EQ(located("a = \"caf\xc3\xa9 \\\" \xc3\xa9\"  # \xc3\xa9t\xc3\xa9\n"), "none");
   EXPECT_EQ(located("a = 'caf\xc3\xa9'\nb = \"\"\"\n\xc3\xa9 \"\" \xc3\xa9\"\"\"\nc = '''\n\xc3\xa9'''\n"), "none");
-  EXPECT_EQ(located("\"k\xc3\xa9y\" = 1\n"), "none");  // a quoted key
+  EXPECT_EQ(located("\"k\xc3\xa9y\" = 1\n"), "none");              // a quoted key
   EXPECT_EQ(located("a = \"open\n\xc3\xa9 = 1\n"), "f.toml:2:1");  // a one-line string ends with its line
 }
 
@@ -31,7 +31,8 @@ TEST(TomlGuard, AProfileWithANonAsciiKeyIsALocatedErrorNotACrash) {
   const ProfileReadResult r = read_aircraft_profile_text("name = \"x\"\nm\xc3\xa4ss_kg = 3\n", "p.toml");
   EXPECT_FALSE(r.ok);
   ASSERT_EQ(r.diagnostics.size(), 1u);
-  EXPECT_THAT(format_diagnostic(r.diagnostics[0]), ::testing::StartsWith("p.toml:2:2: error: a character outside ASCII"));
+  EXPECT_THAT(format_diagnostic(r.diagnostics[0]),
+              ::testing::StartsWith("p.toml:2:2: error: a character outside ASCII"));
 }
 
 }  // namespace

@@ -26,7 +26,8 @@ AircraftProfile test_profile() {
 }
 
 TEST(Trajectory, SamplesLieOnTheFixedStepGrid) {
-  const Trajectory t(make_plan({{0, 0, 0, 0}, {100, 0, 0, 1}, {100, 10, 90, 2}}), test_profile(), {50, Integrator::Euler});
+  const Trajectory t(make_plan({{0, 0, 0, 0}, {100, 0, 0, 1}, {100, 10, 90, 2}}), test_profile(),
+                     {50, Integrator::Euler});
   ASSERT_EQ(t.samples().size(), 2u * 50 + 1);
   EXPECT_DOUBLE_EQ(t.samples()[50].t_s, 60.0);
   EXPECT_DOUBLE_EQ(t.samples()[75].t_s, 60.0 + 60.0);
@@ -224,7 +225,8 @@ TEST(TrajectoryMemory, AFullGridInterpolatesBetweenTheSamplesAroundT) {
   ASSERT_EQ(t.sample_stride(), 1);
   const auto& samples = t.samples();
   for (double time = 0.0; time <= t.duration_s(); time += 3.1) {
-    auto it = std::lower_bound(samples.begin(), samples.end(), time, [](const Sample& a, double x) { return a.t_s < x; });
+    auto it =
+        std::lower_bound(samples.begin(), samples.end(), time, [](const Sample& a, double x) { return a.t_s < x; });
     Vec3 want = it->position;
     if (it != samples.begin()) {
       if (it == samples.end()) --it;
@@ -247,7 +249,8 @@ TEST(TrajectoryMemory, TheKeptPointsIncludeEveryManeuversEnd) {
   const Trajectory thin(plan, default_aircraft_profile(), options, 500);
   for (int m = 2; m <= plan.maneuver_count() + 1; ++m) {
     const double end = thin.start_time_s(m);
-    const bool kept = std::any_of(thin.samples().begin(), thin.samples().end(), [&](const Sample& s) { return s.t_s == end; });
+    const bool kept =
+        std::any_of(thin.samples().begin(), thin.samples().end(), [&](const Sample& s) { return s.t_s == end; });
     EXPECT_TRUE(kept) << "end of maneuver " << m - 1;
   }
 }

@@ -9,8 +9,8 @@
 #include <fstream>
 
 #include "support/run_process.hpp"
-#include "support/test_support.hpp"
 #include "support/temp_dir.hpp"
+#include "support/test_support.hpp"
 
 namespace gyropanel::test {
 namespace {
@@ -32,10 +32,11 @@ TEST_F(RenderCommand, DrawsThePanelAtATimeWithoutADisplay) {
 }
 
 TEST_F(RenderCommand, OneInstrumentFillsTheImage) {
-  for (const char* name : {"compass", "attitude", "turn-slip", "rpm", "altimeter", "vsi", "airspeed", "mach",
-                           "fuel", "temperature", "pressure"}) {
+  for (const char* name : {"compass", "attitude", "turn-slip", "rpm", "altimeter", "vsi", "airspeed", "mach", "fuel",
+                           "temperature", "pressure"}) {
     const std::string out = dir_ + "/" + name + ".png";
-    const ProcessResult r = run_gyropanel("render " + flight1() + " --at 300 --instrument " + name + " --out " + out + " --size 200x200");
+    const ProcessResult r =
+        run_gyropanel("render " + flight1() + " --at 300 --instrument " + name + " --out " + out + " --size 200x200");
     ASSERT_EQ(r.exit_status, 0) << name << ": " << r.all();
     EXPECT_EQ(png_size(out), std::make_pair(200, 200)) << name;
   }
@@ -61,14 +62,16 @@ std::string libraries_loaded_by(const std::string& args, const std::string& dir)
 // The headless commands never load SDL (nor the display and sound libraries behind it); the
 // renderer does, from the module it loads when asked.
 TEST_F(RenderCommand, OnlyTheCommandsThatDrawLoadSdl) {
-  for (const std::string& args : std::vector<std::string>{"--version", "check " + flight1(), "simulate " + flight1(),
-                                 "trace " + flight1() + " --every 600", "converge " + flight1() + " --steps 1..30"}) {
+  for (const std::string& args :
+       std::vector<std::string>{"--version", "check " + flight1(), "simulate " + flight1(),
+                                "trace " + flight1() + " --every 600", "converge " + flight1() + " --steps 1..30"}) {
     const std::string libs = libraries_loaded_by(args, dir_);
     ASSERT_NE(libs.find("libc.so"), std::string::npos) << args << ": no loader log";
     EXPECT_EQ(libs.find("libSDL2"), std::string::npos) << args;
     EXPECT_EQ(libs.find("gyropanel-gui"), std::string::npos) << args;
   }
-  const std::string libs = libraries_loaded_by("render " + flight1() + " --at 60 --size 64x64 --out " + dir_ + "/p.png", dir_);
+  const std::string libs =
+      libraries_loaded_by("render " + flight1() + " --at 60 --size 64x64 --out " + dir_ + "/p.png", dir_);
   EXPECT_NE(libs.find("gyropanel-gui.so"), std::string::npos);
   EXPECT_NE(libs.find("libSDL2"), std::string::npos);
 }
@@ -112,7 +115,8 @@ TEST_F(RenderCommand, BadTableGivesTheDiagnosticsAndStatus1) {
 }
 
 TEST_F(RenderCommand, NoDisplayGuiSaysSoAndExits2) {
-  const ProcessResult r = run_gyropanel("--help >/dev/null; env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER " + exe_path());
+  const ProcessResult r =
+      run_gyropanel("--help >/dev/null; env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER " + exe_path());
   EXPECT_EQ(r.exit_status, 2);
   EXPECT_NE(r.all().find("no display available"), std::string::npos) << r.all();
   EXPECT_NE(r.all().find("render"), std::string::npos) << r.all();

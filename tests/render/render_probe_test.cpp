@@ -244,8 +244,10 @@ int white_near(const render::Image& img, const Dial& d, float dist, float angle)
 TEST(HeadingIndicatorProbe, TheCardTurnsOppositeTheHeading) {
   const Dial d = dial_of(gauges::InstrumentId::HeadingIndicator);
   const float label_r = gauges::face_radius(d.r) - 0.08f * d.r - 0.27f * d.r;  // heading_indicator.cpp
-  const auto north = render_instrument(gauges::InstrumentId::HeadingIndicator, with_heading_indicator(0), 400, "hi-000");
-  const auto right30 = render_instrument(gauges::InstrumentId::HeadingIndicator, with_heading_indicator(30), 400, "hi-030");
+  const auto north =
+      render_instrument(gauges::InstrumentId::HeadingIndicator, with_heading_indicator(0), 400, "hi-000");
+  const auto right30 =
+      render_instrument(gauges::InstrumentId::HeadingIndicator, with_heading_indicator(30), 400, "hi-030");
   // Heading 0: the cardinal letters at 0, 90, 180, 270; heading 30: the card turned 30
   // degrees to the left, so "N" sits at dial angle 330 and nothing bright at 30.
   for (float a : {0.0f, 90.0f, 180.0f, 270.0f}) {

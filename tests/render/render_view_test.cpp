@@ -11,14 +11,14 @@
 #include <functional>
 
 #include "gyropanel/interop/recorded_track.hpp"
-#include "gyropanel/render/analysis_views.hpp"
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/convergence.hpp"
 #include "gyropanel/model/table_reader.hpp"
+#include "gyropanel/render/analysis_views.hpp"
 #include "gyropanel/render/panel_painter.hpp"
 #include "support/run_process.hpp"
-#include "support/test_support.hpp"
 #include "support/temp_dir.hpp"
+#include "support/test_support.hpp"
 
 namespace gyropanel::render {
 namespace {
@@ -38,14 +38,16 @@ class RenderView : public ::testing::Test {
 TEST_F(RenderView, EveryViewWritesAPngOfTheAskedSize) {
   for (const char* view : {"path", "speed", "displacement", "convergence"}) {
     const std::string out = dir_ + "/" + view + ".png";
-    const ProcessResult r = run_gyropanel("render " + flight1() + " --view " + view + " --at 20:00 --size 800x500 --out " + out +
-                         (std::string(view) == "convergence" ? " --steps-list 1:3000:40" : ""));
+    const ProcessResult r =
+        run_gyropanel("render " + flight1() + " --view " + view + " --at 20:00 --size 800x500 --out " + out +
+                      (std::string(view) == "convergence" ? " --steps-list 1:3000:40" : ""));
     ASSERT_EQ(r.exit_status, 0) << view << ": " << r.all();
     EXPECT_EQ(png_size(out), std::make_pair(800, 500)) << view;
     EXPECT_NE(r.all().find(view), std::string::npos) << r.all();
   }
   // Without --at: no cursor, still a picture.
-  const ProcessResult r = run_gyropanel("render " + flight1() + " --view speed --out " + dir_ + "/nocursor.png --size 320x200");
+  const ProcessResult r =
+      run_gyropanel("render " + flight1() + " --view speed --out " + dir_ + "/nocursor.png --size 320x200");
   ASSERT_EQ(r.exit_status, 0) << r.all();
   EXPECT_EQ(png_size(dir_ + "/nocursor.png"), std::make_pair(320, 200));
 }
@@ -164,8 +166,8 @@ TEST(RenderViewPixels, TheSpeedPlotsCursorColumnIsAtTheReplayTime) {
     // The column with the most cursor-coloured pixels inside the plot area.
     int best_x = -1, best = 0;
     for (int x = int(layout.area_min.x); x < int(layout.area_max.x); ++x) {
-      const int n = count_in(img, ImVec2(float(x), layout.area_min.y), ImVec2(float(x + 1), layout.area_max.y),
-                             is_cursor_colour);
+      const int n =
+          count_in(img, ImVec2(float(x), layout.area_min.y), ImVec2(float(x + 1), layout.area_max.y), is_cursor_colour);
       if (n > best) best = n, best_x = x;
     }
     EXPECT_NEAR(best_x, expected_x, 2.0) << t_s;
@@ -179,15 +181,15 @@ TEST(RenderViewPixels, TheSpeedPlotsCursorColumnIsAtTheReplayTime) {
 TEST(RenderViewPixels, ConvergenceHasItsThreePlotsAndTheExactReference) {
   const Flight f = flight("flight1.csv");
   std::string error;
-  const ConvergenceStudy study = run_convergence(f.trajectory->plan(), Integrator::Euler,
-                                                 *parse_step_list("1:3000:30", error));
+  const ConvergenceStudy study =
+      run_convergence(f.trajectory->plan(), Integrator::Euler, *parse_step_list("1:3000:30", error));
   const int w = 1000, h = 700;
   const Image img = render(AnalysisView::Convergence, f, std::nullopt, w, h, {}, &study);
   const auto gold = [](Image::Rgb p) { return p.r >= 230 && p.g >= 190 && p.g <= 235 && p.b >= 70 && p.b <= 150; };
   const auto north = [](Image::Rgb p) { return p.r >= 200 && p.g >= 70 && p.g <= 120 && p.b >= 50 && p.b <= 100; };
   const auto up = [](Image::Rgb p) { return p.r >= 60 && p.r <= 110 && p.g >= 130 && p.g <= 180 && p.b >= 220; };
-  EXPECT_GT(count_in(img, ImVec2(0, 0), ImVec2(float(w), float(h)), gold), 100);   // dashed exact lines
-  EXPECT_GT(count_in(img, ImVec2(0, 0), ImVec2(float(w), float(h) / 3), north), 100);  // x plot on top
+  EXPECT_GT(count_in(img, ImVec2(0, 0), ImVec2(float(w), float(h)), gold), 100);               // dashed exact lines
+  EXPECT_GT(count_in(img, ImVec2(0, 0), ImVec2(float(w), float(h) / 3), north), 100);          // x plot on top
   EXPECT_GT(count_in(img, ImVec2(0, 2 * float(h) / 3), ImVec2(float(w), float(h)), up), 100);  // z below
 }
 

@@ -57,7 +57,7 @@ TEST(BackgroundWorker, CancelDropsTheWaitingTaskAndSaysSo) {
   running.wait_started();
   std::atomic<bool> second_ran{false};
   w.submit([&](const std::atomic<bool>&) { second_ran = true; });
-  EXPECT_TRUE(w.cancel());   // the waiting one was dropped
+  EXPECT_TRUE(w.cancel());  // the waiting one was dropped
   w.wait_idle();
   EXPECT_TRUE(running.saw_stop);
   EXPECT_FALSE(second_ran);

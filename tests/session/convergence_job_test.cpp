@@ -110,7 +110,8 @@ TEST(ConvergenceJob, CancelStopsAfterTheCurrentRun) {
   const auto snap = job.snapshot();
   EXPECT_EQ(snap->rows.size(), s.rows_done);
   EXPECT_FALSE(snap->observed_order);
-  const FinalPosition want = integrate_final(test::bundled_flight("flight1.csv"), SimOptions{heavy_steps()[0], Integrator::Rk4});
+  const FinalPosition want =
+      integrate_final(test::bundled_flight("flight1.csv"), SimOptions{heavy_steps()[0], Integrator::Rk4});
   for (const ConvergenceRow& r : snap->rows) EXPECT_EQ(r.result.position.x, want.position.x);
 }
 

@@ -21,8 +21,8 @@
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/diagnostic.hpp"
 #include "gyropanel/model/table_reader.hpp"
-#include "support/test_support.hpp"
 #include "support/temp_dir.hpp"
+#include "support/test_support.hpp"
 
 namespace gyropanel::session {
 namespace {
@@ -136,7 +136,7 @@ TEST_F(EditorSessionTest, OnlyTheNewestEditsResultArrives) {
   for (int i = 0; i < 20; ++i) ASSERT_TRUE(ed.set_cell(1, 1, std::to_string(150 + i)));
   SimResult r = next_result(ed);
   EXPECT_DOUBLE_EQ(r.trajectory->plan().maneuvers[1].v_hor_mps, 169.0 / 3.6);
-  EXPECT_FALSE(ed.take_result());  // once
+  EXPECT_FALSE(ed.take_result());            // once
   EXPECT_EQ(ed.history().undo_count(), 1u);  // typing in one cell is one undo step
 }
 
@@ -168,7 +168,7 @@ TEST_F(EditorSessionTest, AResultOvertakenByANewerEditIsDroppedAndNeverHandedOve
     ASSERT_TRUE(cv.wait_for(lock, 10s, [&] { return held; }));
   }
   ASSERT_TRUE(ed.set_cell(1, 1, "150"));  // while the first is held
-  EXPECT_FALSE(ed.take_result());  // the held one's trajectory is out of date already
+  EXPECT_FALSE(ed.take_result());         // the held one's trajectory is out of date already
   {
     std::lock_guard lock(m);
     released = true;
@@ -457,8 +457,8 @@ TEST_F(EditorSessionTest, RecoveryIsOfferedAfterACrash) {
   EXPECT_TRUE(next.dirty());
   EXPECT_EQ(next.doc().cell_text(1, 1), "155");
   EXPECT_EQ(next.window_title(), "gyropanel - flight1.csv *");
-  EXPECT_FALSE(fs::exists(found[0].recovery_file));               // taken over ...
-  EXPECT_TRUE(fs::exists(next.recovery().session_file()));        // ... by this session's own
+  EXPECT_FALSE(fs::exists(found[0].recovery_file));         // taken over ...
+  EXPECT_TRUE(fs::exists(next.recovery().session_file()));  // ... by this session's own
   SimResult r = next_result(next);
   EXPECT_DOUBLE_EQ(r.trajectory->plan().maneuvers[1].v_hor_mps, 155.0 / 3.6);
   ASSERT_TRUE(next.save().ok);

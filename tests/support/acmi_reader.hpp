@@ -51,8 +51,10 @@ inline std::vector<std::string> fields(const std::string& line) {
 inline std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out(1);
   for (const char c : s) {
-    if (c == sep) out.emplace_back();
-    else out.back() += c;
+    if (c == sep)
+      out.emplace_back();
+    else
+      out.back() += c;
   }
   return out;
 }
@@ -112,7 +114,8 @@ inline AcmiFile read_acmi(const std::string& text) {
         file.globals[name] = value;
       } else if (name == "T") {
         const std::vector<std::string> c = acmi_detail::split(value, '|');
-        double* slots[] = {&state.lon_deg, &state.lat_deg, &state.alt_m, &state.roll_deg, &state.pitch_deg, &state.yaw_deg};
+        double* slots[] = {&state.lon_deg,  &state.lat_deg,   &state.alt_m,
+                           &state.roll_deg, &state.pitch_deg, &state.yaw_deg};
         if (c.size() != 3 && c.size() != 6) {
           file.error = "line " + std::to_string(n + 1) + ": T has " + std::to_string(c.size()) + " components";
           return file;

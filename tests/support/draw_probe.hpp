@@ -172,10 +172,12 @@ inline Raster rasterize(const ImDrawList& dl, const ImGuiHarness& h, ImU32 backg
   for (const ImDrawCmd& cmd : dl.CmdBuffer) {
     if (cmd.UserCallback || cmd.ElemCount == 0) continue;
     const int cx0 = std::max(0, int(std::floor(cmd.ClipRect.x))), cy0 = std::max(0, int(std::floor(cmd.ClipRect.y)));
-    const int cx1 = std::min(r.width, int(std::ceil(cmd.ClipRect.z))), cy1 = std::min(r.height, int(std::ceil(cmd.ClipRect.w)));
+    const int cx1 = std::min(r.width, int(std::ceil(cmd.ClipRect.z))),
+              cy1 = std::min(r.height, int(std::ceil(cmd.ClipRect.w)));
     for (unsigned e = 0; e + 2 < cmd.ElemCount; e += 3) {
       const ImDrawVert* v[3];
-      for (int k = 0; k < 3; ++k) v[k] = &dl.VtxBuffer[int(cmd.VtxOffset + dl.IdxBuffer[int(cmd.IdxOffset + e + unsigned(k))])];
+      for (int k = 0; k < 3; ++k)
+        v[k] = &dl.VtxBuffer[int(cmd.VtxOffset + dl.IdxBuffer[int(cmd.IdxOffset + e + unsigned(k))])];
       // Doubles and a small tolerance: long thin triangles (grid lines) have pixel centres on
       // their shared diagonal, which float rounding would leave in neither triangle.
       const double area = double(v[1]->pos.x - v[0]->pos.x) * double(v[2]->pos.y - v[0]->pos.y) -

@@ -35,8 +35,9 @@ inline LatLon vincenty_direct(double lat1_deg, double lon1_deg, double azimuth_d
     c2sm = std::cos(2 * sigma1 + sigma);
     ss = std::sin(sigma);
     cs = std::cos(sigma);
-    const double ds = B * ss * (c2sm + B / 4 * (cs * (-1 + 2 * c2sm * c2sm) - B / 6 * c2sm * (-3 + 4 * ss * ss) *
-                                                                                      (-3 + 4 * c2sm * c2sm)));
+    const double ds =
+        B * ss *
+        (c2sm + B / 4 * (cs * (-1 + 2 * c2sm * c2sm) - B / 6 * c2sm * (-3 + 4 * ss * ss) * (-3 + 4 * c2sm * c2sm)));
     prev = sigma;
     sigma = distance_m / (kB_m * A) + ds;
     if (std::fabs(sigma - prev) < 1e-14) break;

@@ -15,8 +15,8 @@ struct BabelPoint {
   std::string track;  // "" for a waypoint
   double lat_deg = 0.0, lon_deg = 0.0;
   std::optional<double> ele_m;
-  std::string time;   // as gpsbabel writes it ("2026-05-01T23:50:00Z", "...:00.500Z"), "" when none
-  std::string name;   // waypoints
+  std::string time;  // as gpsbabel writes it ("2026-05-01T23:50:00Z", "...:00.500Z"), "" when none
+  std::string name;  // waypoints
 };
 
 struct BabelRead {

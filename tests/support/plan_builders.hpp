@@ -35,7 +35,7 @@ inline FlightPlan bundled_flight(const std::string& name) {
 }
 
 inline const char* const kSeedFlights[] = {"flight1.csv", "flight2.csv", "flight3.csv"};
-inline const char* const kAllFlights[] = {"flight1.csv", "flight2.csv", "flight3.csv",
-                                          "standard-rate-360.csv", "climb-3000m.csv"};
+inline const char* const kAllFlights[] = {"flight1.csv", "flight2.csv", "flight3.csv", "standard-rate-360.csv",
+                                          "climb-3000m.csv"};
 
 }  // namespace gyropanel::test

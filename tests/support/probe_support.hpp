@@ -8,8 +8,8 @@
 
 namespace gyropanel::test {
 
-inline render::Image render_instrument(gauges::InstrumentId id, const gauges::PanelData& data,
-                                    int size = 400, const std::string& png_name = "") {
+inline render::Image render_instrument(gauges::InstrumentId id, const gauges::PanelData& data, int size = 400,
+                                       const std::string& png_name = "") {
   render::OffscreenRenderer r(size, size);
   const auto layout = gauges::layout_single(id, ImVec2(0, 0), ImVec2(float(size), float(size)), 3);
   r.render(layout, data, gauges::UnitSystem::Aviation, nullptr);

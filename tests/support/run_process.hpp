@@ -22,8 +22,8 @@ inline ProcessResult run_gyropanel(const std::string& args) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("gyropanel-cli-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
   std::filesystem::create_directories(dir);
-  const std::string cmd = "'" + exe_path() + "' " + args + " </dev/null >'" + (dir / "out").string() +
-                          "' 2>'" + (dir / "err").string() + "'";
+  const std::string cmd = "'" + exe_path() + "' " + args + " </dev/null >'" + (dir / "out").string() + "' 2>'" +
+                          (dir / "err").string() + "'";
   const int status = std::system(cmd.c_str());
   ProcessResult r;
   r.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

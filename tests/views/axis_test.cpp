@@ -65,11 +65,11 @@ TEST(LinearTicks, AreRoundAndCoverTinyHugeNegativeAndNarrowRanges) {
   expect_good_linear_ticks(0, 10, 5);
   expect_good_linear_ticks(0, 1, 6);
   expect_good_linear_ticks(-3.7, 12.2, 6);
-  expect_good_linear_ticks(-1e6, -1e5, 6);        // all negative
-  expect_good_linear_ticks(1e-9, 3e-9, 6);         // tiny
-  expect_good_linear_ticks(0, 1e12, 6);            // huge
-  expect_good_linear_ticks(123456.7, 123456.9, 4); // narrow, far from zero
-  expect_good_linear_ticks(12.2, -3.7, 6);         // reversed bounds
+  expect_good_linear_ticks(-1e6, -1e5, 6);          // all negative
+  expect_good_linear_ticks(1e-9, 3e-9, 6);          // tiny
+  expect_good_linear_ticks(0, 1e12, 6);             // huge
+  expect_good_linear_ticks(123456.7, 123456.9, 4);  // narrow, far from zero
+  expect_good_linear_ticks(12.2, -3.7, 6);          // reversed bounds
   expect_good_linear_ticks(-0.0004, 0.0003, 8);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> exp10(-8, 10), u(-1, 1);

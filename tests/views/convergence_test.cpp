@@ -7,8 +7,8 @@
 
 #include "gyropanel/session/convergence_job.hpp"
 #include "gyropanel/views/convergence_view.hpp"
-#include "support/plan_builders.hpp"
 #include "support/draw_probe.hpp"
+#include "support/plan_builders.hpp"
 
 namespace gyropanel::views {
 namespace {

@@ -140,9 +140,9 @@ TEST(Decimation, GlobalExtremesSurviveAtEveryWidth) {
   const std::size_t n = 1'000'003;  // not a multiple of the fan-out
   auto x = uniform_x(n);
   std::vector<double> y(n, 0.0);
-  y[0] = -7.0;             // first sample
-  y[n - 1] = 9.0;          // last sample
-  y[123457] = 1e6;         // one-sample spikes mid-series
+  y[0] = -7.0;      // first sample
+  y[n - 1] = 9.0;   // last sample
+  y[123457] = 1e6;  // one-sample spikes mid-series
   y[765431] = -1e6;
   const SampledSeries s(x, y);
   for (int w : {1, 2, 3, 100, 999, 1280, 4096}) {

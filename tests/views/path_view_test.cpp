@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "support/plan_builders.hpp"
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/views/path_view.hpp"
 #include "gyropanel/views/projection_3d.hpp"
 #include "support/draw_probe.hpp"
+#include "support/plan_builders.hpp"
 
 namespace gyropanel::views {
 namespace {
@@ -55,10 +55,10 @@ TEST(Projection3D, LookingNorthPutsNorthUpAndEastRight) {
   const ImVec2 north = *p.project(Vec3{500, 0, 0}), east = *p.project(Vec3{0, 500, 0});
   const ImVec2 up = *p.project(Vec3{0, 0, 500});
   EXPECT_NEAR(north.x, c.x, 1e-3f);
-  EXPECT_LT(north.y, c.y);           // farther away, higher on screen
-  EXPECT_GT(east.x, c.x);            // east to the right
+  EXPECT_LT(north.y, c.y);  // farther away, higher on screen
+  EXPECT_GT(east.x, c.x);   // east to the right
   EXPECT_NEAR(east.y, c.y, 1e-3f);
-  EXPECT_LT(up.y, c.y);              // up is up
+  EXPECT_LT(up.y, c.y);  // up is up
   EXPECT_NEAR(up.x, c.x, 1e-3f);
 }
 
@@ -155,8 +155,8 @@ TEST(PathData, ThinnedPathKeepsEverySampleWithinTolerance) {
   for (const Sample& s : t.samples()) {
     while (k + 1 < d.t_s.size() && d.t_s[k + 1] <= s.t_s) ++k;
     const Vec3& p = d.points[k];
-    const double gap = std::sqrt(std::pow(s.position.x - p.x, 2) + std::pow(s.position.y - p.y, 2) +
-                                 std::pow(s.position.z - p.z, 2));
+    const double gap =
+        std::sqrt(std::pow(s.position.x - p.x, 2) + std::pow(s.position.y - p.y, 2) + std::pow(s.position.z - p.z, 2));
     ASSERT_LE(gap, d.tolerance_m) << s.t_s;
   }
   EXPECT_EQ(d.t_s.back(), t.duration_s());  // the end is kept
@@ -178,8 +178,8 @@ TEST(TopView, NorthUpEastRightEqualScaleAndEverySampleInsideWithMargin) {
     const PlotLayout l = layout_plot(spec, ImVec2(0, 0), ImVec2(700, 500), ViewStyle{});
     EXPECT_NEAR(l.x.px_per_unit(), -l.y.px_per_unit(), 1e-6) << name;  // equal scale, y up
     const ImVec2 o = top_view_point(l, d, Vec3{0, 0, 0});
-    EXPECT_LT(top_view_point(l, d, Vec3{1000, 0, 0}).y, o.y) << name;  // north is up
-    EXPECT_GT(top_view_point(l, d, Vec3{0, 1000, 0}).x, o.x) << name;  // east is right
+    EXPECT_LT(top_view_point(l, d, Vec3{1000, 0, 0}).y, o.y) << name;          // north is up
+    EXPECT_GT(top_view_point(l, d, Vec3{0, 1000, 0}).x, o.x) << name;          // east is right
     EXPECT_NEAR(top_view_point(l, d, Vec3{0, 0, 3000}).x, o.x, 1e-4) << name;  // altitude: no effect
     for (const Sample& s : t.samples()) {
       const ImVec2 p = top_view_point(l, d, s.position);

@@ -48,9 +48,9 @@ TEST(PlotLayout, AreaInsideFrameAndRangesCoverTheData) {
   const PlotSpec spec = spec_with(s);
   const PlotLayout l = layout_plot(spec, ImVec2(10, 20), ImVec2(810, 420), ViewStyle{});
   ASSERT_TRUE(l.valid());
-  EXPECT_GT(l.area_min.x, 10.0f);  // room for the y tick labels
-  EXPECT_GT(l.area_min.y, 20.0f);  // title
-  EXPECT_LT(l.area_max.y, 420.0f); // x tick labels and axis label
+  EXPECT_GT(l.area_min.x, 10.0f);   // room for the y tick labels
+  EXPECT_GT(l.area_min.y, 20.0f);   // title
+  EXPECT_LT(l.area_max.y, 420.0f);  // x tick labels and axis label
   EXPECT_LE(l.area_max.x, 810.0f);
   EXPECT_EQ(l.area_min.x, std::round(l.area_min.x));  // whole pixels: crisp lines, exact columns
   // x: exactly the data; y: the data with some room, rounded.
@@ -117,7 +117,7 @@ TEST(PlotDraw, DecimatedDrawCostIsBoundedByWidthAndKeepsSpikes) {
   const std::size_t n = 2'000'000;
   auto x = linspace(0.0, 1.0, n);
   std::vector<double> y(n, 0.0);
-  y[777'777] = 50.0;   // a one-sample spike among two million
+  y[777'777] = 50.0;  // a one-sample spike among two million
   y[1'500'001] = -20.0;
   const SampledSeries s(x, std::move(y));
   ImDrawList* dl = h.fresh_list();
@@ -219,7 +219,8 @@ TEST(PlotHover, TheReadOutKeepsClearOfTheLegend) {
   EXPECT_FALSE(overlaps(left));
   EXPECT_NEAR(left.y, l.area_min.y + 4.0f, 0.01f);
   // Without a legend nothing moves down.
-  EXPECT_NEAR(hover_box_corner(l, Legend{}, l.area_max.x - 20.0f, size, l.area_min.y + 4.0f).y, l.area_min.y + 4.0f, 0.01f);
+  EXPECT_NEAR(hover_box_corner(l, Legend{}, l.area_max.x - 20.0f, size, l.area_min.y + 4.0f).y, l.area_min.y + 4.0f,
+              0.01f);
 }
 
 TEST(PlotDraw, ManyManeuverMarkersAreThinnedToLegibleLinesAndLabels) {

@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "support/plan_builders.hpp"
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/units.hpp"
-#include "support/draw_probe.hpp"
 #include "gyropanel/views/time_plots_view.hpp"
+#include "support/draw_probe.hpp"
+#include "support/plan_builders.hpp"
 
 namespace gyropanel::views {
 namespace {

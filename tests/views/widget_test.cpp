@@ -4,12 +4,12 @@
 
 #include <functional>
 
-#include "gyropanel/views/convergence_view.hpp"
-#include "support/plan_builders.hpp"
 #include "gyropanel/model/aircraft_profile.hpp"
+#include "gyropanel/views/convergence_view.hpp"
 #include "gyropanel/views/path_view.hpp"
-#include "support/draw_probe.hpp"
 #include "gyropanel/views/time_plots_view.hpp"
+#include "support/draw_probe.hpp"
+#include "support/plan_builders.hpp"
 
 namespace gyropanel::views {
 namespace {
@@ -38,7 +38,8 @@ Frame frame(ImGuiHarness& h, ImVec2 mouse, bool down, float wheel, const std::fu
 
 TEST(Widgets, ClickingTheSpeedPlotSeeksTheReplay) {
   ImGuiHarness h(ImVec2(1000, 600));
-  const Trajectory t(test::bundled_flight("flight1.csv"), default_aircraft_profile(), SimOptions{200, Integrator::Euler});
+  const Trajectory t(test::bundled_flight("flight1.csv"), default_aircraft_profile(),
+                     SimOptions{200, Integrator::Euler});
   const FlightSeries fs = make_flight_series(t);
   TimePlotInput in;
   in.series = &fs;
@@ -56,7 +57,7 @@ TEST(Widgets, ClickingTheSpeedPlotSeeksTheReplay) {
   EXPECT_FALSE(seek);
   ASSERT_TRUE(st.hover_min);
   EXPECT_NEAR(*st.hover_min, 20.0, 0.1);
-  frame(h, at, true, 0, widget);   // press
+  frame(h, at, true, 0, widget);  // press
   ASSERT_TRUE(seek);
   EXPECT_NEAR(*seek, 1200.0, 5.0);
   frame(h, at, false, 0, widget);  // release
@@ -66,7 +67,8 @@ TEST(Widgets, ClickingTheSpeedPlotSeeksTheReplay) {
 
 TEST(Widgets, DraggingThe3dViewOrbitsAndTheWheelZooms) {
   ImGuiHarness h(ImVec2(1200, 800));
-  const Trajectory t(test::bundled_flight("flight2.csv"), default_aircraft_profile(), SimOptions{200, Integrator::Euler});
+  const Trajectory t(test::bundled_flight("flight2.csv"), default_aircraft_profile(),
+                     SimOptions{200, Integrator::Euler});
   const PathData d = make_path_data(t);
   PathViewInput in;
   in.data = &d;
@@ -79,13 +81,13 @@ TEST(Widgets, DraggingThe3dViewOrbitsAndTheWheelZooms) {
   const ImVec2 c(0.5f * (l.three_d->min.x + l.three_d->max.x), 0.5f * (l.three_d->min.y + l.three_d->max.y));
   const double yaw0 = st.camera.yaw_deg, pitch0 = st.camera.pitch_deg;
   frame(h, c, false, 0, widget);
-  frame(h, c, true, 0, widget);                                    // press
-  frame(h, ImVec2(c.x + 50, c.y + 20), true, 0, widget);           // drag
+  frame(h, c, true, 0, widget);                           // press
+  frame(h, ImVec2(c.x + 50, c.y + 20), true, 0, widget);  // drag
   EXPECT_NEAR(st.camera.yaw_deg, yaw0 - 20.0, 1e-6);
   EXPECT_NEAR(st.camera.pitch_deg, pitch0 + 8.0, 1e-6);
-  frame(h, ImVec2(c.x + 50, c.y + 20), false, 0, widget);          // release
+  frame(h, ImVec2(c.x + 50, c.y + 20), false, 0, widget);  // release
   EXPECT_FALSE(st.orbiting);
-  frame(h, c, false, 2.0f, widget);                                // wheel
+  frame(h, c, false, 2.0f, widget);  // wheel
   EXPECT_NEAR(st.camera.zoom, 1.15 * 1.15, 1e-9);
   EXPECT_FALSE(seek);
   // A click on the path in the top view seeks.

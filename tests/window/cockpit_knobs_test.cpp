@@ -8,17 +8,17 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <optional>
-#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "gyropanel/session/flight_session.hpp"
 #include "gyropanel/window/cockpit_window.hpp"
-#include "support/temp_dir.hpp"
 #include "support/scoped_env.hpp"
+#include "support/temp_dir.hpp"
 
 namespace gyropanel::window {
 namespace {
@@ -239,7 +239,7 @@ TEST_F(CockpitKnobs, QuickTurnsBeforeTheRecomputeArrivesCountEveryNotch) {
   const double before_hpa = std::round(status().kollsman_hpa);
   const bool caged = status().ai_caged;
   for (int i = 0; i < 5; ++i) app_.turn_kollsman(1);  // within one frame
-  app_.toggle_attitude_cage();  // caged, and at once uncaged again
+  app_.toggle_attitude_cage();                        // caged, and at once uncaged again
   app_.toggle_attitude_cage();
   EXPECT_EQ(app_.editor_pane.status, "Attitude indicator uncaged");
   EXPECT_DOUBLE_EQ(status().kollsman_hpa, before_hpa + 5);
@@ -297,7 +297,7 @@ TEST_F(CockpitKnobsOnATenHourFlight, KnobsKeysAndAFailureLeaveTheRecomputeToTheW
   loop_.worst_frame_ms = 0.0;
   frame_ms_.clear();
   wheel_over(gauges::InstrumentId::Altimeter, 1);
-  EXPECT_EQ(app_.replay.session->instruments, first);  // the notch's frame showed the old ones
+  EXPECT_EQ(app_.replay.session->instruments, first);                           // the notch's frame showed the old ones
   for (int i = 0; i < 19; ++i) wheel_over(gauges::InstrumentId::Altimeter, 1);  // a quick spin
   key(SDLK_c);
   key(SDLK_h);
@@ -314,9 +314,10 @@ TEST_F(CockpitKnobsOnATenHourFlight, KnobsKeysAndAFailureLeaveTheRecomputeToTheW
   settle();
   std::vector<double> sorted = frame_ms_;
   std::sort(sorted.begin(), sorted.end());
-  std::printf("[ measured ] 10-hour flight, 20 notches, C, H, 3 heading notches, I twice, a failure: %zu frames, "
-              "median %.1f ms, worst %.1f ms; the slowest recompute, on the worker: %.0f ms\n",
-              sorted.size(), sorted[sorted.size() / 2], loop_.worst_frame_ms, app_.replay.slowest_recompute_ms);
+  std::printf(
+      "[ measured ] 10-hour flight, 20 notches, C, H, 3 heading notches, I twice, a failure: %zu frames, "
+      "median %.1f ms, worst %.1f ms; the slowest recompute, on the worker: %.0f ms\n",
+      sorted.size(), sorted[sorted.size() / 2], loop_.worst_frame_ms, app_.replay.slowest_recompute_ms);
 
   // What the panel shows is what instruments built at once with the same actions show.
   const session::FlightSession& s = *app_.replay.session;

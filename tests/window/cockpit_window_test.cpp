@@ -11,24 +11,24 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <functional>
+#include <iterator>
 #include <optional>
 #include <string>
 
 #include "gyropanel/session/settings.hpp"
-#include "support/test_support.hpp"
-#include "support/temp_dir.hpp"
 #include "support/scoped_env.hpp"
+#include "support/temp_dir.hpp"
+#include "support/test_support.hpp"
 
 namespace gyropanel::window {
 namespace {
 
 namespace fs = std::filesystem;
 
-using test::ScopedEnv;
-using session::read_flight;
 using render::SdlFaceCache;
+using session::read_flight;
+using test::ScopedEnv;
 
 double flight_duration_s(const std::string& path) {
   std::vector<Diagnostic> diagnostics;
@@ -40,8 +40,7 @@ double flight_duration_s(const std::string& path) {
 class CockpitWindow : public testing::Test {
  protected:
   void SetUp() override {
-    for (const char* name : {"flight1.csv", "flight2.csv"})
-      fs::copy_file(test::flight_path(name), dir_ / name);
+    for (const char* name : {"flight1.csv", "flight2.csv"}) fs::copy_file(test::flight_path(name), dir_ / name);
     app_.prefs.settings_file = (dir_ / "config" / "gyropanel" / "settings.toml").string();
     app_.replay.sim.steps_per_maneuver = 200;  // the pictures need no more; the tests stay quick
   }
@@ -179,8 +178,8 @@ TEST_F(CockpitWindow, ADroppedTableWithErrorsOpensInTheEditorAndThePanelKeepsIts
   frames(3);
   EXPECT_EQ(app_.editor_pane.editor->name(), "broken.csv");
   EXPECT_FALSE(app_.editor_pane.editor->has_valid_plan());
-  EXPECT_TRUE(flying("flight1.csv (built-in)"));  // the last valid flight
-  EXPECT_TRUE(app_.prefs.settings.show_side_pane);      // the table, with its errors, is shown
+  EXPECT_TRUE(flying("flight1.csv (built-in)"));    // the last valid flight
+  EXPECT_TRUE(app_.prefs.settings.show_side_pane);  // the table, with its errors, is shown
 }
 
 TEST_F(CockpitWindow, ATableWithErrorsOpenedSaysInTheTitleAndTheStatusThatThePanelFliesAnother) {
@@ -249,7 +248,8 @@ TEST_F(CockpitWindow, ADroppedGpxBecomesANewUnsavedFlightWithItsFixesOnThePathTa
   EXPECT_EQ(ed.name(), "cessna.csv");
   EXPECT_NE(title().find("cessna.csv *"), std::string::npos) << title();
   EXPECT_GT(app_.replay.session->plan().maneuver_count(), 5);
-  EXPECT_EQ(app_.replay.session->plan().settings.track, fs::path(track).generic_string());  // absolute: no table path yet
+  EXPECT_EQ(app_.replay.session->plan().settings.track,
+            fs::path(track).generic_string());  // absolute: no table path yet
   EXPECT_NE(app_.editor_pane.status.find("442 fixes read (gpx)"), std::string::npos) << app_.editor_pane.status;
   EXPECT_NE(app_.editor_pane.status.find("maneuvers"), std::string::npos) << app_.editor_pane.status;
   frames(2);  // the pane brings the tab asked for to the front
@@ -288,7 +288,8 @@ TEST_F(CockpitWindow, ABrokenGpxChangesNothingAndShowsTheLine) {
   EXPECT_FALSE(app_.editor_pane.editor->dirty());
   EXPECT_EQ(app_.dialogs.error.title, "Cannot import " + path("broken.gpx"));
   ASSERT_FALSE(app_.dialogs.error.lines.empty());
-  EXPECT_EQ(app_.dialogs.error.lines.front().rfind(path("broken.gpx") + ":2:", 0), 0u) << app_.dialogs.error.lines.front();
+  EXPECT_EQ(app_.dialogs.error.lines.front().rfind(path("broken.gpx") + ":2:", 0), 0u)
+      << app_.dialogs.error.lines.front();
 }
 
 TEST_F(CockpitWindow, ADroppedTrackOverUnsavedEditsAsksFirst) {

@@ -8,9 +8,9 @@
 #include <fstream>
 
 #include "gyropanel/session/flight_session.hpp"
-#include "gyropanel/window/keys.hpp"
 #include "gyropanel/session/path_completion.hpp"
 #include "gyropanel/session/settings.hpp"
+#include "gyropanel/window/keys.hpp"
 #include "support/temp_dir.hpp"
 
 namespace gyropanel::window {
@@ -143,8 +143,10 @@ TEST(SettingsPath, FollowsXdgConfigHome) {
   EXPECT_EQ(settings_path(), "/somewhere/config/gyropanel/settings.ini");
   setenv("XDG_CONFIG_HOME", "relative/ignored", 1);  // the spec says: absolute only
   EXPECT_EQ(config_dir(), std::string(std::getenv("HOME")) + "/.config/gyropanel");
-  if (old_xdg) setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
-  else unsetenv("XDG_CONFIG_HOME");
+  if (old_xdg)
+    setenv("XDG_CONFIG_HOME", saved.c_str(), 1);
+  else
+    unsetenv("XDG_CONFIG_HOME");
 }
 
 using Completion = TempDir;
@@ -156,7 +158,7 @@ TEST_F(Completion, CompletesCsvFilesAndDirectories) {
   std::ofstream(dir_ + "/notes.txt") << "x";
   auto c = complete_path(dir_ + "/fl");
   EXPECT_EQ(c.completed, dir_ + "/flight");  // the common prefix
-  EXPECT_EQ(c.candidates.size(), 3u);         // flight1.csv, flight2.csv, flights/
+  EXPECT_EQ(c.candidates.size(), 3u);        // flight1.csv, flight2.csv, flights/
   c = complete_path(dir_ + "/flight1");
   EXPECT_EQ(c.completed, dir_ + "/flight1.csv");
   c = complete_path(dir_ + "/no");

@@ -33,7 +33,7 @@ TEST_F(SettingsTab, AnOutOfRangeValueMarksItsBoxAndNamesTheSettingsKey) {
   ASSERT_TRUE(p);
   EXPECT_TRUE(p->error);
   EXPECT_EQ(p->message, "kollsman_hpa: altimeter setting 2000 hPa is outside 948 .. 1050 hPa");
-  EXPECT_FALSE(setting_problem(ed, SettingKey::Qnh));  // the box next to it is fine
+  EXPECT_FALSE(setting_problem(ed, SettingKey::Qnh));     // the box next to it is fine
   EXPECT_FALSE(setting_problem(ed, SettingKey::IsaDev));  // not written at all
 }
 

@@ -21,7 +21,6 @@ struct LoadedInputs {
 // Reads a flight table and an aircraft profile (the default one when aircraft_path is
 // empty), printing every diagnostic to stderr as FILE:LINE:COL: error: message.
 // Returns nothing when there was an error.
-std::optional<LoadedInputs> load_inputs(const std::string& flight_path,
-                                        const std::string& aircraft_path);
+std::optional<LoadedInputs> load_inputs(const std::string& flight_path, const std::string& aircraft_path);
 
 }  // namespace gyropanel::cli

@@ -9,8 +9,8 @@
 #include "gyropanel/cli/cli.hpp"
 #include "gyropanel/cli/exit_codes.hpp"
 #include "gyropanel/cli/requests.hpp"
-#include "gyropanel/model/kinematics.hpp"
 #include "gyropanel/model/flight_settings.hpp"
+#include "gyropanel/model/kinematics.hpp"
 #include "gyropanel/model/real_environment.hpp"
 #include "gyropanel/model/real_instruments.hpp"
 
@@ -26,7 +26,7 @@ class OptionRef {
  public:
   explicit OptionRef(CLI::Option* option) : option_(option) {}
   OptionRef& required();
-  OptionRef& show_default();                            // "[10000]" in the help
+  OptionRef& show_default();  // "[10000]" in the help
   OptionRef& one_of(const std::vector<std::string>& names);
   OptionRef& in_range(int lo, int hi);
   OptionRef& in_range(unsigned lo, unsigned hi);

@@ -7,7 +7,7 @@
 namespace gyropanel::cli {
 
 std::string json_string(std::string_view text);  // quoted and escaped
-std::string json_number(double value);            // number_text (model/number_text.hpp); null if not finite
-std::string clock_text(double t_s);               // "MM:SS.s" or "H:MM:SS"
+std::string json_number(double value);           // number_text (model/number_text.hpp); null if not finite
+std::string clock_text(double t_s);              // "MM:SS.s" or "H:MM:SS"
 
 }  // namespace gyropanel::cli

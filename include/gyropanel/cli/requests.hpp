@@ -16,7 +16,7 @@ struct CockpitRequest {
   std::string flight;         // empty: the built-in flight 1
   std::string aircraft_path;  // empty: the built-in profile
   SimOptions sim;
-  std::string units;          // "aviation", "si" or empty (as last time)
+  std::string units;  // "aviation", "si" or empty (as last time)
   InstrumentMode instruments = InstrumentMode::Real;
   SettingsOverride settings;  // the environment options, over each flight's own settings
 };

@@ -59,8 +59,7 @@ struct SaveOptions {
   SaveIo* io = nullptr;     // nullptr: the real system calls
 };
 
-SaveResult save_file_atomically(const std::string& path, std::string_view bytes,
-                                const SaveOptions& options = {});
+SaveResult save_file_atomically(const std::string& path, std::string_view bytes, const SaveOptions& options = {});
 
 std::string backup_path_for(const std::string& path);  // NAME.bak
 

@@ -56,7 +56,7 @@ class FileWatch {
   int settle_polls_ = 1;
   FileStamp known_;
   std::optional<std::uint64_t> known_hash_;  // of the known content, when read
-  std::optional<FileStamp> pending_;          // a change waiting to settle
+  std::optional<FileStamp> pending_;         // a change waiting to settle
   int pending_polls_ = 0;
 };
 

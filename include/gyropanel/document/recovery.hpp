@@ -24,10 +24,10 @@
 namespace gyropanel {
 
 struct RecoveryEntry {
-  std::string recovery_file;        // where it is kept
-  std::string document_path;        // the file the edits belong to; "" for a never saved flight
-  std::int64_t written_unix_ns = 0; // when it was written (wall clock)
-  std::string text;                 // the document, byte for byte (TableDocument::serialize)
+  std::string recovery_file;         // where it is kept
+  std::string document_path;         // the file the edits belong to; "" for a never saved flight
+  std::int64_t written_unix_ns = 0;  // when it was written (wall clock)
+  std::string text;                  // the document, byte for byte (TableDocument::serialize)
 };
 
 class RecoveryStore {

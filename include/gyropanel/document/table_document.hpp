@@ -97,8 +97,8 @@ struct Renumber {
   long long old_offset = 0, new_offset = 0;
   std::vector<std::size_t> keep;
 };
-using Step = std::variant<SetCell, SetCells, SetLeading, InsertRow, EraseRow, MoveRow,
-                          InsertColumn, EraseColumn, Renumber>;
+using Step =
+    std::variant<SetCell, SetCells, SetLeading, InsertRow, EraseRow, MoveRow, InsertColumn, EraseColumn, Renumber>;
 }  // namespace table_edit
 
 // One user edit (or its undo). Treat as opaque: made by TableDocument, kept by EditHistory.
@@ -186,7 +186,7 @@ class TableDocument {
   // Adds a column the table lacks at its usual place (roll_deg, pitch_deg, note, ...):
   // numbers start as 0, notes empty, `maneuver` numbered.
   Change add_column(ColumnKind kind);
-  Change remove_column(std::size_t column);  // not the last column left
+  Change remove_column(std::size_t column);            // not the last column left
   Change set_note(std::size_t row, std::string text);  // adds the note column if needed
   // Pads a short row with empty cells or drops the extra ones (a "row has 4 fields" error).
   Change fit_row_to_header(std::size_t row);

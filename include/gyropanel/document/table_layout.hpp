@@ -12,8 +12,8 @@ namespace gyropanel {
 
 // Where one record landed in the serialized text (byte offsets).
 struct RecordSpan {
-  std::size_t begin = 0;  // its first byte (after its leading comment lines)
-  std::size_t end = 0;    // just before its line break
+  std::size_t begin = 0;                  // its first byte (after its leading comment lines)
+  std::size_t end = 0;                    // just before its line break
   std::vector<std::size_t> field_starts;  // where the reader says each field starts
 };
 

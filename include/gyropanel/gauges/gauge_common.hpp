@@ -17,7 +17,7 @@ namespace gyropanel::gauges {
 // Degrees to radians in the float arithmetic of ImGui's coordinates (units.hpp has the double).
 inline constexpr float kRadPerDegF = float(units::kRadPerDeg);
 
-enum class UnitSystem { Aviation, Si };  // kt, ft, fpm, hPa  |  km/h, m, m/s, hPa
+enum class UnitSystem { Aviation, Si };          // kt, ft, fpm, hPa  |  km/h, m, m/s, hPa
 const char* unit_system_name(UnitSystem units);  // "aviation" / "si"
 
 // Fonts baked at several pixel sizes; text is drawn with the nearest baked size so labels stay
@@ -39,8 +39,8 @@ class FontSet {
 };
 
 struct GaugeStyle {
-  const FontSet* fonts = nullptr;              // nullptr: the ImGui current font, scaled
-  const AircraftProfile* profile = nullptr;    // dial ranges; nullptr: the built-in defaults
+  const FontSet* fonts = nullptr;            // nullptr: the ImGui current font, scaled
+  const AircraftProfile* profile = nullptr;  // dial ranges; nullptr: the built-in defaults
   UnitSystem units = UnitSystem::Aviation;
 
   const AircraftProfile& dial() const;
@@ -58,7 +58,7 @@ inline constexpr ImU32 kNeedleHub = IM_COL32(90, 90, 96, 255);
 inline constexpr ImU32 kSky = IM_COL32(40, 120, 215, 255);
 inline constexpr ImU32 kGround = IM_COL32(140, 90, 40, 255);
 inline constexpr ImU32 kHorizon = IM_COL32(255, 255, 255, 255);
-inline constexpr ImU32 kSymbol = IM_COL32(255, 190, 0, 255);   // fixed aircraft, compass sketch
+inline constexpr ImU32 kSymbol = IM_COL32(255, 190, 0, 255);  // fixed aircraft, compass sketch
 inline constexpr ImU32 kCompassNeedle = IM_COL32(230, 40, 40, 255);
 inline constexpr ImU32 kArcWhite = IM_COL32(235, 235, 235, 255);
 inline constexpr ImU32 kArcGreen = IM_COL32(40, 190, 60, 255);
@@ -75,17 +75,14 @@ ImVec2 polar(ImVec2 c, float r, float angle_deg);
 float value_angle(double value, double v0, double v1, float a0, float a1);
 
 // A radial tick from r_in to r_out at angle_deg.
-void tick(ImDrawList* dl, ImVec2 c, float r_in, float r_out, float angle_deg, ImU32 col,
-          float thickness);
+void tick(ImDrawList* dl, ImVec2 c, float r_in, float r_out, float angle_deg, ImU32 col, float thickness);
 
 // count ticks evenly round the whole dial from 12 o'clock, every main_every-th one a main
 // tick: main ticks main_len * r long and bright, the others minor_len * r and dim.
-void ring_of_ticks(ImDrawList* dl, ImVec2 c, float r, int count, int main_every, float main_len,
-                   float minor_len);
+void ring_of_ticks(ImDrawList* dl, ImVec2 c, float r, int count, int main_every, float main_len, float minor_len);
 
 // Text centred on pos at (about) size_px pixels.
-void text_centred(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos,
-                  ImU32 col, std::string_view text);
+void text_centred(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, ImU32 col, std::string_view text);
 ImVec2 text_size(const GaugeStyle& style, float size_px, std::string_view text);
 
 // The round case: bezel ring and black face of radius r (the face fills the whole ring).
@@ -95,17 +92,15 @@ void dial_case(ImDrawList* dl, ImVec2 c, float r);
 inline float face_radius(float r) { return r * 0.92f; }
 
 // A tapered pointer from the hub out to length at angle_deg, with a short tail.
-void pointer(ImDrawList* dl, ImVec2 c, float length, float tail, float half_width,
-             float angle_deg, ImU32 col);
+void pointer(ImDrawList* dl, ImVec2 c, float length, float tail, float half_width, float angle_deg, ImU32 col);
 void hub(ImDrawList* dl, ImVec2 c, float r);
 
 // An arc band between r_in and r_out, from angle a0 to a1 (dial angles).
-void arc_band(ImDrawList* dl, ImVec2 c, float r_in, float r_out, float a0_deg, float a1_deg,
-              ImU32 col);
+void arc_band(ImDrawList* dl, ImVec2 c, float r_in, float r_out, float a0_deg, float a1_deg, ImU32 col);
 
 // Graduated scale: n_main main divisions over [a0, a1], each split into n_sub subdivisions.
-void graduate(ImDrawList* dl, ImVec2 c, float r_out, float main_len, float sub_len, float a0,
-              float a1, int n_main, int n_sub, ImU32 col, float main_thick, float sub_thick);
+void graduate(ImDrawList* dl, ImVec2 c, float r_out, float main_len, float sub_len, float a0, float a1, int n_main,
+              int n_sub, ImU32 col, float main_thick, float sub_thick);
 
 // Small helpers used by several gauges.
 float line_width(float r);  // a main-mark line width proportional to the dial radius
@@ -128,9 +123,7 @@ struct RoundScale {
   bool skip_last_label = false;  // e.g. the VSI's bottom and top meet at 6 o'clock
   bool absolute_labels = false;  // print |value|
 };
-void draw_round_scale(ImDrawList* dl, ImVec2 c, float r, const RoundScale& scale,
-                      const GaugeStyle& style);
+void draw_round_scale(ImDrawList* dl, ImVec2 c, float r, const RoundScale& scale, const GaugeStyle& style);
 // A readout box with text, centred at pos.
-void readout(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos,
-             std::string_view text);
+void readout(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, std::string_view text);
 }  // namespace gyropanel::gauges

@@ -15,18 +15,15 @@ namespace gyropanel::gauges {
 // Magnetic compass (section 2): N/E/S/W, 4 main and secondary divisions; the seed's airplane
 // sketch (Appendix A) turns with the heading, the small needle points the opposite way.
 void draw_compass_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
-void draw_compass_indicators(ImDrawList* dl, ImVec2 c, float r, const CompassReading& reading,
-                             const GaugeStyle& style);
-void draw_compass(ImDrawList* dl, ImVec2 c, float r, const CompassReading& reading,
-                  const GaugeStyle& style);
+void draw_compass_indicators(ImDrawList* dl, ImVec2 c, float r, const CompassReading& reading, const GaugeStyle& style);
+void draw_compass(ImDrawList* dl, ImVec2 c, float r, const CompassReading& reading, const GaugeStyle& style);
 
 // Attitude indicator (section 3, Eqs 6-10): sky and ground split by the horizon chord, the
 // pitch ladder moving with it, the fixed roll scale (0, 45, 90 and finer marks) on the ring.
 void draw_attitude_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
 void draw_attitude_indicators(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& reading,
                               const GaugeStyle& style);
-void draw_attitude(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& reading,
-                   const GaugeStyle& style);
+void draw_attitude(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& reading, const GaugeStyle& style);
 // The CAGED flag while the readings say the gyro is caged.
 void draw_attitude_flags(ImDrawList* dl, ImVec2 c, float r, const RealReadings& readings, const GaugeStyle& style);
 // Radius of the moving sky/ground sphere inside the roll-scale ring.
@@ -37,17 +34,16 @@ inline float attitude_sphere_radius(float r) { return r * 0.70f; }
 void draw_turn_slip_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
 void draw_turn_slip_indicators(ImDrawList* dl, ImVec2 c, float r, const TurnSlipReading& reading,
                                const GaugeStyle& style);
-void draw_turn_slip(ImDrawList* dl, ImVec2 c, float r, const TurnSlipReading& reading,
-                    const GaugeStyle& style);
+void draw_turn_slip(ImDrawList* dl, ImVec2 c, float r, const TurnSlipReading& reading, const GaugeStyle& style);
 // The OFF flag while the readings say the turn coordinator has no power.
 void draw_turn_slip_flags(ImDrawList* dl, ImVec2 c, float r, const RealReadings& readings, const GaugeStyle& style);
 // Geometry shared with the tests: the turn needle's tip radius and the ball tube's arc.
 inline float turn_needle_length(float r) { return r * 0.70f; }
 inline float turn_scale_radius(float r) { return face_radius(r) * 0.97f; }
 struct BallTube {
-  ImVec2 centre;      // centre of the tube's arc (above the dial centre)
-  float radius;       // arc radius
-  float half_angle;   // half the arc's opening, degrees either side of straight down
+  ImVec2 centre;     // centre of the tube's arc (above the dial centre)
+  float radius;      // arc radius
+  float half_angle;  // half the arc's opening, degrees either side of straight down
   float ball_radius;
 };
 BallTube ball_tube(ImVec2 c, float r);
@@ -56,8 +52,7 @@ ImVec2 ball_position(const BallTube& tube, double ball);  // ball in -1 ... 1, +
 // Heading indicator (directional gyro, not in the seed): a card turning under a fixed airplane
 // and lubber line.
 void draw_heading_indicator_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
-void draw_heading_indicator_indicators(ImDrawList* dl, ImVec2 c, float r, double heading_deg,
-                                       const GaugeStyle& style);
+void draw_heading_indicator_indicators(ImDrawList* dl, ImVec2 c, float r, double heading_deg, const GaugeStyle& style);
 void draw_heading_indicator(ImDrawList* dl, ImVec2 c, float r, double heading_deg, const GaugeStyle& style);
 
 // What a real instrument shows beyond its pointer: a flag or a window. A NaN window is not
@@ -75,10 +70,10 @@ void draw_rpm_flags(ImDrawList* dl, ImVec2 c, float r, const RealReadings& readi
 
 // Altimeter: three pointers (100s, 1 000s, 10 000s of feet; of metres in SI).
 void draw_altimeter_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
-void draw_altimeter_indicators(ImDrawList* dl, ImVec2 c, float r, const AltimeterReading& reading,
-                               double altitude_m, const GaugeStyle& style);
-void draw_altimeter(ImDrawList* dl, ImVec2 c, float r, const AltimeterReading& reading,
-                    double altitude_m, const GaugeStyle& style);
+void draw_altimeter_indicators(ImDrawList* dl, ImVec2 c, float r, const AltimeterReading& reading, double altitude_m,
+                               const GaugeStyle& style);
+void draw_altimeter(ImDrawList* dl, ImVec2 c, float r, const AltimeterReading& reading, double altitude_m,
+                    const GaugeStyle& style);
 // The Kollsman window at 3 o'clock: the altimeter setting in hPa (inHg beside it in aviation units).
 void draw_altimeter_kollsman_window(ImDrawList* dl, ImVec2 c, float r, double kollsman_hpa, const GaugeStyle& style);
 // Where the window is, for a knob under the mouse: its centre.
@@ -86,19 +81,16 @@ inline ImVec2 kollsman_window_centre(ImVec2 c, float r) { return ImVec2(c.x + r 
 
 // Vertical speed: fpm (m/s in SI); 0 at 9 o'clock, climb clockwise.
 void draw_vsi_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
-void draw_vsi_indicators(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm,
-                         double vertical_speed_mps, const GaugeStyle& style);
-void draw_vsi(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm, double vertical_speed_mps,
-              const GaugeStyle& style);
+void draw_vsi_indicators(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm, double vertical_speed_mps,
+                         const GaugeStyle& style);
+void draw_vsi(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm, double vertical_speed_mps, const GaugeStyle& style);
 
 // Airspeed: knots (km/h in SI) with the profile's coloured arcs.
 void draw_airspeed_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
-void draw_airspeed_indicators(ImDrawList* dl, ImVec2 c, float r, double airspeed_kt,
-                              const GaugeStyle& style);
+void draw_airspeed_indicators(ImDrawList* dl, ImVec2 c, float r, double airspeed_kt, const GaugeStyle& style);
 // The true airspeed window under the indicated read-out (real instruments).
 void draw_airspeed_tas_window(ImDrawList* dl, ImVec2 c, float r, double tas_kt, const GaugeStyle& style);
-void draw_airspeed(ImDrawList* dl, ImVec2 c, float r, double airspeed_kt,
-                   const GaugeStyle& style);
+void draw_airspeed(ImDrawList* dl, ImVec2 c, float r, double airspeed_kt, const GaugeStyle& style);
 
 // Mach meter.
 void draw_mach_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
@@ -106,20 +98,17 @@ void draw_mach_indicators(ImDrawList* dl, ImVec2 c, float r, double mach, const 
 void draw_mach(ImDrawList* dl, ImVec2 c, float r, double mach, const GaugeStyle& style);
 
 // One fuel tank: E ... F, with the amount in kg.
-void draw_fuel_face(ImDrawList* dl, ImVec2 c, float r, const std::string& tank_name,
-                    const GaugeStyle& style);
+void draw_fuel_face(ImDrawList* dl, ImVec2 c, float r, const std::string& tank_name, const GaugeStyle& style);
 void draw_fuel_indicators(ImDrawList* dl, ImVec2 c, float r, double fuel_kg, double capacity_kg,
                           const GaugeStyle& style);
-void draw_fuel(ImDrawList* dl, ImVec2 c, float r, const std::string& tank_name, double fuel_kg,
-               double capacity_kg, const GaugeStyle& style);
+void draw_fuel(ImDrawList* dl, ImVec2 c, float r, const std::string& tank_name, double fuel_kg, double capacity_kg,
+               const GaugeStyle& style);
 
 // Horizontal bar indicators: outside air temperature (deg C) and static pressure (hPa).
 void draw_temperature_face(ImDrawList* dl, ImVec2 min, ImVec2 max, const GaugeStyle& style);
-void draw_temperature_indicators(ImDrawList* dl, ImVec2 min, ImVec2 max, double oat_c,
-                                 const GaugeStyle& style);
+void draw_temperature_indicators(ImDrawList* dl, ImVec2 min, ImVec2 max, double oat_c, const GaugeStyle& style);
 void draw_pressure_face(ImDrawList* dl, ImVec2 min, ImVec2 max, const GaugeStyle& style);
-void draw_pressure_indicators(ImDrawList* dl, ImVec2 min, ImVec2 max, double pressure_hpa,
-                              const GaugeStyle& style);
+void draw_pressure_indicators(ImDrawList* dl, ImVec2 min, ImVec2 max, double pressure_hpa, const GaugeStyle& style);
 // The bar's inner track (where the fill goes), for the tests and the panel.
 struct BarTrack {
   ImVec2 min, max;
@@ -135,10 +124,8 @@ struct ClockReading {
   std::string note;
 };
 void draw_clock_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
-void draw_clock_indicators(ImDrawList* dl, ImVec2 c, float r, const ClockReading& reading,
-                           const GaugeStyle& style);
-void draw_clock(ImDrawList* dl, ImVec2 c, float r, const ClockReading& reading,
-                const GaugeStyle& style);
+void draw_clock_indicators(ImDrawList* dl, ImVec2 c, float r, const ClockReading& reading, const GaugeStyle& style);
+void draw_clock(ImDrawList* dl, ImVec2 c, float r, const ClockReading& reading, const GaugeStyle& style);
 
 // "MM:SS" (or "H:MM:SS" past an hour) of a time in seconds.
 std::string format_clock(double t_s);

@@ -18,8 +18,19 @@
 namespace gyropanel::gauges {
 
 enum class InstrumentId {
-  Compass, Attitude, TurnSlip, Rpm, Altimeter, Vsi, Airspeed, Mach, Fuel, Temperature, Pressure,
-  Clock, HeadingIndicator,
+  Compass,
+  Attitude,
+  TurnSlip,
+  Rpm,
+  Altimeter,
+  Vsi,
+  Airspeed,
+  Mach,
+  Fuel,
+  Temperature,
+  Pressure,
+  Clock,
+  HeadingIndicator,
 };
 inline constexpr int kInstrumentCount = 13;
 const char* instrument_name(InstrumentId id);  // "compass", "turn-slip", ...
@@ -69,8 +80,8 @@ PanelData panel_data_at(RealInstruments& instruments, double t_s);
 CompassReading compass_dial(const RealReadings& readings);
 AttitudeReading attitude_dial(const RealReadings& readings);
 TurnSlipReading turn_slip_dial(const RealReadings& readings);
-double altimeter_dial_m(const RealReadings& readings);      // the altimeter's reading in metres
-double vsi_dial_mps(const RealReadings& readings);          // the VSI's reading in m/s
+double altimeter_dial_m(const RealReadings& readings);  // the altimeter's reading in metres
+double vsi_dial_mps(const RealReadings& readings);      // the VSI's reading in m/s
 // A window's value (TAS, Kollsman): NaN, so not drawn, on the seed's ideal dials.
 double window_value(const PanelData& data, double value);
 
@@ -81,8 +92,7 @@ class FaceCache {
  public:
   virtual ~FaceCache() = default;
   using FaceDrawer = std::function<void(ImDrawList* dl, ImVec2 offset)>;
-  virtual void draw_face(ImDrawList* dl, const Slot& slot, const std::string& key,
-                         const FaceDrawer& draw) = 0;
+  virtual void draw_face(ImDrawList* dl, const Slot& slot, const std::string& key, const FaceDrawer& draw) = 0;
 };
 
 // The cache key of a slot's face: instrument, tank, size, sub-pixel position, units, fonts
@@ -90,14 +100,12 @@ class FaceCache {
 std::string face_key(const Slot& slot, const GaugeStyle& style, const PanelData& data);
 
 // Draws the face of one slot at offset (no cache).
-void draw_slot_face(ImDrawList* dl, const Slot& slot, ImVec2 offset, const GaugeStyle& style,
-                    const PanelData& data);
-void draw_slot_indicators(ImDrawList* dl, const Slot& slot, const GaugeStyle& style,
-                          const PanelData& data);
+void draw_slot_face(ImDrawList* dl, const Slot& slot, ImVec2 offset, const GaugeStyle& style, const PanelData& data);
+void draw_slot_indicators(ImDrawList* dl, const Slot& slot, const GaugeStyle& style, const PanelData& data);
 
 // Draws every slot: faces from the cache (or directly when cache is nullptr), then the
 // indicators. With background set, first fills the panel's rectangle.
-void draw_panel(ImDrawList* dl, const PanelLayout& layout, const PanelData& data,
-                const GaugeStyle& style, FaceCache* cache, bool background = true);
+void draw_panel(ImDrawList* dl, const PanelLayout& layout, const PanelData& data, const GaugeStyle& style,
+                FaceCache* cache, bool background = true);
 
 }  // namespace gyropanel::gauges

@@ -27,11 +27,11 @@ struct Fix {
 };
 
 struct TrackReadResult {
-  std::vector<Fix> fixes;              // in file order, not yet cleaned (clean_track)
-  std::vector<Diagnostic> diagnostics; // errors stop the import
-  std::string altitude_source;         // what the altitudes are, for the report ("GNSS altitude")
-  int no_gps_fix = 0;                  // fixes left out: the recorder had no GPS fix (IGC validity V)
-  std::string aircraft;                // what the file says of the aircraft and pilot ("Discus 2c CGCFP, pilot ...")
+  std::vector<Fix> fixes;               // in file order, not yet cleaned (clean_track)
+  std::vector<Diagnostic> diagnostics;  // errors stop the import
+  std::string altitude_source;          // what the altitudes are, for the report ("GNSS altitude")
+  int no_gps_fix = 0;                   // fixes left out: the recorder had no GPS fix (IGC validity V)
+  std::string aircraft;                 // what the file says of the aircraft and pilot ("Discus 2c CGCFP, pilot ...")
 };
 
 // Which of an IGC file's two altitudes the fixes take (other formats have one).
@@ -71,10 +71,10 @@ std::optional<std::int64_t> parse_iso_time_ms(std::string_view text);
 
 // What clean_track dropped, by reason.
 struct DroppedFixes {
-  int no_gps_fix = 0;       // the recorder had no GPS fix (IGC validity V), left out by the reader
-  int duplicates = 0;       // the same time as the fix before
-  int time_backwards = 0;   // earlier than the fix before
-  int impossible_jumps = 0; // a spike faster than kMaxTrackSpeedMps there and back
+  int no_gps_fix = 0;        // the recorder had no GPS fix (IGC validity V), left out by the reader
+  int duplicates = 0;        // the same time as the fix before
+  int time_backwards = 0;    // earlier than the fix before
+  int impossible_jumps = 0;  // a spike faster than kMaxTrackSpeedMps there and back
   int total() const { return no_gps_fix + duplicates + time_backwards + impossible_jumps; }
 };
 

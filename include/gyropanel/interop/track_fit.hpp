@@ -34,7 +34,7 @@ struct FitDeviation {
 };
 
 struct TrackFit {
-  FlightPlan plan;  // with its settings: origin, field elevation, start time (track is left empty)
+  FlightPlan plan;              // with its settings: origin, field elevation, start time (track is left empty)
   std::vector<LocalFix> fixes;  // the track in the plan's local frame
   FitDeviation deviation;       // of `plan` from `fixes`
 };

@@ -24,10 +24,10 @@ struct TrackImport {
   std::size_t fixes_read = 0;
   std::string altitude_source;  // as the reader says it ("GPS altitude", ...)
   DroppedFixes dropped;
-  std::size_t fixes_kept = 0;   // once cleaned
-  std::string table_text;       // the fitted table, with its `#! track` line
-  FlightPlan plan;              // the table as it reads back
-  FitDeviation deviation;       // of `plan` from the kept fixes
+  std::size_t fixes_kept = 0;  // once cleaned
+  std::string table_text;      // the fitted table, with its `#! track` line
+  FlightPlan plan;             // the table as it reads back
+  FitDeviation deviation;      // of `plan` from the kept fixes
   bool ok() const { return failure == Failure::None; }
 };
 
@@ -35,8 +35,8 @@ struct TrackImport {
 // `#! track` setting is `track_setting` (the path as the table should name it), its first
 // comment says it was imported by `importer`, and `table_name` names it in read-back messages.
 TrackImport import_track(const std::string& track_path, TrackFormat format, const FitTolerance& tolerance,
-                         const std::string& track_setting, const std::string& table_name,
-                         const std::string& importer, const TrackReadOptions& options = {});
+                         const std::string& track_setting, const std::string& table_name, const std::string& importer,
+                         const TrackReadOptions& options = {});
 
 // "none dropped", "8 dropped: no GPS fix (validity V)", or "3 dropped (1 duplicates, 2 with the
 // time going backwards, 0 impossible jumps)" (with the fixes without a GPS fix first, if any).

@@ -21,12 +21,12 @@ inline constexpr double kLevelBandFpm = 100.0;
 inline constexpr double kWingsLevelBandDeg = 3.0;
 
 struct Answer {
-  double value = 0.0;             // reading, predict: the indicated value; choice: the number
-  std::string unit;               // reading, predict
-  double tolerance = 0.0;         // reading, predict
-  bool on_circle = false;         // headings: compared on the circle
-  std::vector<std::string> systems;        // failed: the systems failed by then ([] = none)
-  std::array<std::string, 2> attitude;     // attitude: climbing|level|descending, left|wings-level|right
+  double value = 0.0;                   // reading, predict: the indicated value; choice: the number
+  std::string unit;                     // reading, predict
+  double tolerance = 0.0;               // reading, predict
+  bool on_circle = false;               // headings: compared on the circle
+  std::vector<std::string> systems;     // failed: the systems failed by then ([] = none)
+  std::array<std::string, 2> attitude;  // attitude: climbing|level|descending, left|wings-level|right
 };
 
 // The lesson's flight, flown as the lesson says.

@@ -35,7 +35,7 @@ AnswersReadResult read_answers_file(const std::string& path);
 struct QuestionGrade {
   std::string id;
   bool correct = false;
-  double points = 0.0;      // earned
+  double points = 0.0;  // earned
   double max_points = 0.0;
   std::optional<GivenAnswer> given;  // absent: not answered (wrong)
 };

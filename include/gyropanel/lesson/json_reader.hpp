@@ -18,7 +18,7 @@ struct Value {
   double number = 0.0;
   bool is_integer = false;  // written without a fraction or an exponent
   std::string string;
-  std::vector<Value> items;                             // Array
+  std::vector<Value> items;     // Array
   std::vector<Member> members;  // Object, in the file's order
   int line = 0, column = 0;
 

@@ -31,23 +31,23 @@ const char* question_kind_name(QuestionKind kind);  // "reading", "predict", ...
 struct Question {
   std::string id;  // the number in the file (1-based) unless the file gives one
   QuestionKind kind = QuestionKind::Reading;
-  double at_s = 0.0;                  // the replay pauses here
-  std::optional<double> when_s;       // predict: the moment whose reading is asked
+  double at_s = 0.0;                           // the replay pauses here
+  std::optional<double> when_s;                // predict: the moment whose reading is asked
   std::optional<LessonInstrument> instrument;  // reading, predict
-  std::optional<double> tolerance;    // in the answer's unit; absent: the instrument's default
-  std::vector<std::string> choices;   // choice
-  int answer_choice = 0;              // choice: 1-based
-  std::string ask;                    // the text shown; "" = the kind's default
-  std::string explain;                // shown in the debrief
+  std::optional<double> tolerance;             // in the answer's unit; absent: the instrument's default
+  std::vector<std::string> choices;            // choice
+  int answer_choice = 0;                       // choice: 1-based
+  std::string ask;                             // the text shown; "" = the kind's default
+  std::string explain;                         // shown in the debrief
   double points = 1.0;
   SourcePlace place;
 };
 
 struct Lesson {
-  std::string file;         // as named by the user
+  std::string file;  // as named by the user
   std::string title, summary;
-  std::string flight_file;  // as written in the lesson (relative to it)
-  std::string flight_path;  // resolved against the lesson's folder
+  std::string flight_file;   // as written in the lesson (relative to it)
+  std::string flight_path;   // resolved against the lesson's folder
   SourcePlace flight_place;  // of the flight key, for the messages about the flight
   InstrumentMode mode = InstrumentMode::Real;
   SettingsOverride settings;  // [settings] and [[fail]] over the table's own

@@ -31,7 +31,7 @@ struct AircraftProfile {
   // Gauge ranges (full-scale values of the dials).
   double airspeed_max_kt = 200.0;
   std::vector<SpeedArc> airspeed_arcs;
-  double altimeter_max_ft = 20000.0;   // the ten-thousands pointer wraps above this anyway
+  double altimeter_max_ft = 20000.0;  // the ten-thousands pointer wraps above this anyway
   double vsi_max_fpm = 2000.0;
   double mach_max = 0.5;
   double rpm_max_dial = 3000.0;

@@ -12,13 +12,13 @@ namespace gyropanel {
 struct ConvergenceRow {
   int steps = 0;
   FinalPosition result;
-  double error_m = 0.0;           // |final position - exact final position|
-  std::optional<double> order;    // observed order against the previous row
+  double error_m = 0.0;         // |final position - exact final position|
+  std::optional<double> order;  // observed order against the previous row
 };
 
 struct ConvergenceStudy {
   Integrator integrator = Integrator::Euler;
-  FinalPosition exact;            // the closed form, the reference
+  FinalPosition exact;  // the closed form, the reference
   std::vector<ConvergenceRow> rows;
   std::optional<double> observed_order;  // from the last two rows with measurable error
 };
@@ -27,7 +27,7 @@ struct ConvergenceStudy {
 struct ConvergenceProgress {
   enum class State { Idle, Running, Done, Cancelled };
   State state = State::Idle;
-  double progress = 0.0;          // 0 ... 1, by work done (a run costs n_p steps)
+  double progress = 0.0;  // 0 ... 1, by work done (a run costs n_p steps)
   std::size_t rows_done = 0, rows_total = 0;
   bool running() const { return state == State::Running; }
 };
@@ -36,8 +36,8 @@ struct ConvergenceProgress {
 std::vector<int> seed_step_sweep();
 
 // Runs integrate_final for every n_p, spread over `threads` threads (0 = all cores).
-ConvergenceStudy run_convergence(const FlightPlan& plan, Integrator integrator,
-                                 const std::vector<int>& steps, unsigned threads = 0);
+ConvergenceStudy run_convergence(const FlightPlan& plan, Integrator integrator, const std::vector<int>& steps,
+                                 unsigned threads = 0);
 
 // The observed order of every row against the previous one, and of the study (from the last
 // two rows whose errors are above rounding noise). run_convergence calls it; so does a study

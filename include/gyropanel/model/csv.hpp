@@ -47,9 +47,9 @@ struct Problem {
 };
 
 struct Document {
-  bool has_bom = false;   // the text started with EF BB BF
-  bool crlf = false;      // the first line break was CR LF (for writing back alike)
-  std::vector<Record> records;    // blank lines and comments are not records
+  bool has_bom = false;         // the text started with EF BB BF
+  bool crlf = false;            // the first line break was CR LF (for writing back alike)
+  std::vector<Record> records;  // blank lines and comments are not records
   std::vector<Comment> comments;
   std::vector<Problem> problems;  // in text order; at most kMaxProblems are kept
   int problem_count = 0;          // all problems, including those not kept

@@ -10,14 +10,14 @@
 namespace gyropanel {
 
 struct Maneuver {
-  double v_hor_mps = 0.0;   // horizontal (ground) speed, >= 0
-  double v_vert_mps = 0.0;  // vertical speed, + up
-  double heading_deg = 0.0; // clockwise from north, NOT wrapped (-360 and 0 differ)
-  double duration_s = 0.0;  // 0 for row 0, > 0 for every later row
+  double v_hor_mps = 0.0;           // horizontal (ground) speed, >= 0
+  double v_vert_mps = 0.0;          // vertical speed, + up
+  double heading_deg = 0.0;         // clockwise from north, NOT wrapped (-360 and 0 differ)
+  double duration_s = 0.0;          // 0 for row 0, > 0 for every later row
   std::optional<double> roll_deg;   // + right wing down; present iff the table has the column
   std::optional<double> pitch_deg;  // + nose up; present iff the table has the column
   std::string note;
-  int source_line = 0;      // 1-based line in the file, for messages
+  int source_line = 0;  // 1-based line in the file, for messages
 };
 
 struct FlightPlan {

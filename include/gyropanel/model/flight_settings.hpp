@@ -92,8 +92,8 @@ SettingsRead read_setting_lines(const std::vector<csv::Comment>& comments, int h
 // header_line (the header's line; 0 = no header) are errors: settings go above the header.
 // Problems are appended to `diagnostics` as FILE:LINE:COL, pointing at the key or the value;
 // the returned settings hold every setting that was read correctly.
-FlightSettings read_settings(const std::vector<csv::Comment>& comments, int header_line,
-                             const std::string& file_name, std::vector<Diagnostic>& diagnostics);
+FlightSettings read_settings(const std::vector<csv::Comment>& comments, int header_line, const std::string& file_name,
+                             std::vector<Diagnostic>& diagnostics);
 
 // One setting as its value text, the way it is written ("47.2603", "2026-05-01T09:30:00Z",
 // "vacuum@600"); one entry per failure for Fail. Absent settings give an empty list.

@@ -18,10 +18,10 @@ struct RealReadings {
   double t_s = 0.0;
   int maneuver = 0;
 
-  double ias_kt = 0.0;           // airspeed dial: calibrated airspeed of the pitot-static system
-  double tas_kt = 0.0;           // the aircraft's true airspeed (the dial's TAS window)
-  double altimeter_ft = 0.0;     // pressure altimeter against kollsman_hpa
-  double kollsman_hpa = 1013.25; // the altimeter's setting window
+  double ias_kt = 0.0;            // airspeed dial: calibrated airspeed of the pitot-static system
+  double tas_kt = 0.0;            // the aircraft's true airspeed (the dial's TAS window)
+  double altimeter_ft = 0.0;      // pressure altimeter against kollsman_hpa
+  double kollsman_hpa = 1013.25;  // the altimeter's setting window
   double vsi_ind_fpm = 0.0;
   double compass_ind_deg = 0.0;  // magnetic compass card, [0, 360)
   double heading_ind_deg = 0.0;  // directional gyro, [0, 360)
@@ -32,16 +32,16 @@ struct RealReadings {
   double oat_ind_c = 0.0;        // probe temperature (static + ram rise)
   double rpm_ind = 0.0;
   double fuel_flow_kgph = 0.0;
-  double fuel_ind_kg = 0.0;      // total in the tanks
+  double fuel_ind_kg = 0.0;  // total in the tanks
   int tank_count = 0;
   std::array<double, kMaxTanks> tank_fuel_kg{};  // per tank, drawn in proportion
 
-  FailureMask failures = 0;      // active failures (set by the instructor; the panel shows none)
+  FailureMask failures = 0;  // active failures (set by the instructor; the panel shows none)
   bool engine_stopped = false;
   double fuel_exhausted_at_s = std::numeric_limits<double>::quiet_NaN();  // once it happened
   bool ai_tumbled = false;
   bool ai_caged = false;
-  bool turn_off_flag = false;    // the turn coordinator's OFF flag (no electrical power)
+  bool turn_off_flag = false;  // the turn coordinator's OFF flag (no electrical power)
 
   // For the other views and the tests: the aircraft's actual bank (rolled in at a finite
   // rate), the static pressure at the aircraft, its Mach number, the engine's shaft power and

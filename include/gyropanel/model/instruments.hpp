@@ -15,9 +15,9 @@ inline constexpr double kStandardRateDps = 3.0;
 inline constexpr double kTurnNeedleMaxStdRate = 2.5;  // the needle stops at 2.5x standard rate
 
 struct CompassReading {
-  double heading_deg = 0.0;      // heading mod 360, in [0, 360)
-  double sketch_angle_deg = 0.0; // rotation of the airplane sketch on the dial (= heading)
-  double needle_deg = 0.0;       // the small needle, opposite the nose: heading + 180 mod 360
+  double heading_deg = 0.0;       // heading mod 360, in [0, 360)
+  double sketch_angle_deg = 0.0;  // rotation of the airplane sketch on the dial (= heading)
+  double needle_deg = 0.0;        // the small needle, opposite the nose: heading + 180 mod 360
 };
 
 struct AttitudeReading {
@@ -69,8 +69,7 @@ struct Readings {
 };
 
 CompassReading read_compass(double heading_deg);
-TurnSlipReading read_turn_slip(double turn_rate_dps, double lateral_accel_mps2,
-                               double normal_accel_mps2);
+TurnSlipReading read_turn_slip(double turn_rate_dps, double lateral_accel_mps2, double normal_accel_mps2);
 AltimeterReading read_altimeter(double altitude_m);
 Readings read_instruments(const FlightState& state, const AircraftProfile& profile);
 

@@ -47,15 +47,15 @@ FinalPosition integrate_final_direct(const FlightPlan& plan, const SimOptions& o
 
 // The table's linear profiles evaluated at time t (clamped to the flight).
 struct ProfilePoint {
-  int maneuver = 0;            // maneuver in progress: 0 at t = 0, then 1 ... N; n from its
-                               // first instant on (the last one to the end of the flight)
+  int maneuver = 0;  // maneuver in progress: 0 at t = 0, then 1 ... N; n from its
+                     // first instant on (the last one to the end of the flight)
   double v_hor_mps = 0.0;
   double v_vert_mps = 0.0;
-  double heading_deg = 0.0;    // unwrapped, as in the table
+  double heading_deg = 0.0;  // unwrapped, as in the table
   double heading_rate_dps = 0.0;
   std::optional<double> roll_deg;
   std::optional<double> pitch_deg;
-  double a_hor_mps2 = 0.0;     // d(v_hor)/dt within the maneuver (Eq 11-13)
+  double a_hor_mps2 = 0.0;  // d(v_hor)/dt within the maneuver (Eq 11-13)
   double a_vert_mps2 = 0.0;
 };
 ProfilePoint profile_at(const FlightPlan& plan, double t_s);

@@ -17,9 +17,9 @@
 
 namespace gyropanel::air {
 
-inline constexpr double kR_JkgK = 287.05287;                         // US Std Atm 1976, R*/M0
+inline constexpr double kR_JkgK = 287.05287;                        // US Std Atm 1976, R*/M0
 inline constexpr double kEarthRadiusForGeopotential_m = 6356766.0;  // US Std Atm 1976, r0
-inline constexpr double kLapseTroposphere_Kpm = 0.0065;              // -dT/dH below 11 km
+inline constexpr double kLapseTroposphere_Kpm = 0.0065;             // -dT/dH below 11 km
 // n = R L / g0 of the standard atmosphere's troposphere (0.190263).
 inline constexpr double kAltimeterExponent = kR_JkgK * kLapseTroposphere_Kpm / isa::kG0_mps2;
 inline constexpr double kStandardQnh_hPa = 1013.25;

@@ -37,12 +37,12 @@ std::string failure_list_text(FailureMask mask);
 
 struct FlightEnvironment {
   // Origin: where the flight starts; z of the trajectory is height above this field.
-  double origin_lat_deg = 0.0;    // + north
-  double origin_lon_deg = 0.0;    // + east
-  double field_elevation_m = 0.0; // above mean sea level
+  double origin_lat_deg = 0.0;     // + north
+  double origin_lon_deg = 0.0;     // + east
+  double field_elevation_m = 0.0;  // above mean sea level
 
-  double qnh_hpa = 1013.25;       // sea-level pressure of the day
-  double isa_dev_c = 0.0;         // temperature deviation from the ISA, every height
+  double qnh_hpa = 1013.25;             // sea-level pressure of the day
+  double isa_dev_c = 0.0;               // temperature deviation from the ISA, every height
   std::optional<double> kollsman_hpa;   // altimeter setting at the start; absent = the QNH
   std::optional<double> variation_deg;  // east +; magnetic = true - variation; absent = model
   std::optional<double> dip_deg;        // + field points down (north); absent = model
@@ -77,7 +77,17 @@ FailureMask active_failures(const FlightEnvironment& env, double t_s);
 // order they are written), the fields validate_environment names and the command line's
 // options. setting_key_table() says each one's name, kind and accepted range.
 enum class SettingKey {
-  OriginLat, OriginLon, FieldElevation, StartTime, Qnh, IsaDev, Kollsman, Variation, Dip, Fail, Track,
+  OriginLat,
+  OriginLon,
+  FieldElevation,
+  StartTime,
+  Qnh,
+  IsaDev,
+  Kollsman,
+  Variation,
+  Dip,
+  Fail,
+  Track,
 };
 inline constexpr int kSettingKeyCount = 11;
 
@@ -93,12 +103,12 @@ struct SettingKeyInfo {
   SettingKey key;
   const char* name;  // the file's key: "origin_lat_deg"
   SettingKind kind;
-  double lo, hi;        // accepted values, inclusive (a failure's time: from lo)
-  const char* what;     // in the messages: "latitude"
-  const char* unit;     // after a value in the messages: " deg"
-  const char* option;   // the command line's option: "origin", "qnh", ...
-  const char* help;     // what it means and its unit, for the editor
-  double FlightEnvironment::*number = nullptr;                   // Number
+  double lo, hi;                                // accepted values, inclusive (a failure's time: from lo)
+  const char* what;                             // in the messages: "latitude"
+  const char* unit;                             // after a value in the messages: " deg"
+  const char* option;                           // the command line's option: "origin", "qnh", ...
+  const char* help;                             // what it means and its unit, for the editor
+  double FlightEnvironment::*number = nullptr;  // Number
   std::optional<double> FlightEnvironment::*optional = nullptr;  // OptionalNumber
 };
 

@@ -39,7 +39,7 @@ enum class InstrumentMode { Ideal, Real };
 // The real instruments step through the whole flight when they are made (about 1 s per 10
 // hours here); a longer flight is shown with the ideal instruments (fell_back_to_ideal()).
 inline constexpr double kMaxRealInstrumentsFlightS = 48.0 * 3600.0;
-const char* instrument_mode_name(InstrumentMode mode);              // "ideal", "real"
+const char* instrument_mode_name(InstrumentMode mode);  // "ideal", "real"
 std::optional<InstrumentMode> parse_instrument_mode(std::string_view name);
 
 // What the pilot does with the knobs, at a flight time. Part of the flight's inputs: changing

@@ -28,16 +28,14 @@ inline StepIncrement euler_step(const Segment& s, int k, int n) {
   const double dt = s.duration_s / n;
   const SegmentPoint p = point_at(s, double(k) / n);
   const double tas2 = p.v_hor_mps * p.v_hor_mps + p.v_vert_mps * p.v_vert_mps;
-  return StepIncrement{p.v_hor_mps * std::cos(p.heading_rad) * dt,
-                       p.v_hor_mps * std::sin(p.heading_rad) * dt, p.v_vert_mps * dt,
-                       std::sqrt(tas2) * dt, tas2 * dt};
+  return StepIncrement{p.v_hor_mps * std::cos(p.heading_rad) * dt, p.v_hor_mps * std::sin(p.heading_rad) * dt,
+                       p.v_vert_mps * dt, std::sqrt(tas2) * dt, tas2 * dt};
 }
 
 // RK4 for dr/dt = v(t): Simpson's rule on the step.
 inline StepIncrement rk4_step(const Segment& s, int k, int n) {
   const double dt = s.duration_s / n;
-  const SegmentPoint p[3] = {point_at(s, (k - 1.0) / n), point_at(s, (k - 0.5) / n),
-                             point_at(s, double(k) / n)};
+  const SegmentPoint p[3] = {point_at(s, (k - 1.0) / n), point_at(s, (k - 0.5) / n), point_at(s, double(k) / n)};
   const double w[3] = {dt / 6.0, 4.0 * dt / 6.0, dt / 6.0};
   StepIncrement r{0, 0, 0, 0, 0};
   for (int i = 0; i < 3; ++i) {

@@ -22,7 +22,6 @@ Number parse_number(std::string_view field);
 // What a bad cell holds, for "got ...": numbers as typed, anything else quoted.
 std::string got(std::string_view field);
 
-std::string number_error_message(std::string_view column, std::string_view field,
-                                 NumberError error);
+std::string number_error_message(std::string_view column, std::string_view field, NumberError error);
 
 }  // namespace gyropanel::detail

@@ -18,8 +18,8 @@ inline constexpr int kMaxDiagnostics = 100;
 inline constexpr std::size_t kMaxTableFileBytes = std::size_t(64) << 20;
 
 struct TableReadResult {
-  std::optional<FlightPlan> plan;        // set iff there are no errors
-  std::vector<Diagnostic> diagnostics;   // errors and warnings, in file order
+  std::optional<FlightPlan> plan;       // set iff there are no errors
+  std::vector<Diagnostic> diagnostics;  // errors and warnings, in file order
 };
 
 // Parses text already in memory; file_name is used in the diagnostics only.

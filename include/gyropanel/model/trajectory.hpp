@@ -56,10 +56,10 @@ struct FlightState {
   Vec3 position;
   double path_length_m = 0.0;
   double v_hor_mps = 0.0, v_vert_mps = 0.0, tas_mps = 0.0;
-  double heading_deg = 0.0;       // unwrapped
-  double turn_rate_dps = 0.0;     // + clockwise (right turn)
-  double pitch_deg = 0.0;         // + nose up
-  double roll_deg = 0.0;          // + right wing down
+  double heading_deg = 0.0;         // unwrapped
+  double turn_rate_dps = 0.0;       // + clockwise (right turn)
+  double pitch_deg = 0.0;           // + nose up
+  double roll_deg = 0.0;            // + right wing down
   double lateral_accel_mps2 = 0.0;  // body-axis specific force, + to the right
   double normal_accel_mps2 = 0.0;   // body-axis specific force along the floor normal
   double rpm = 0.0;
@@ -74,8 +74,7 @@ struct FlightState {
 // maximum altitude and the fuel are those of the n_p step grid, as the stored trajectory has
 // them. Euler's is computed in closed form (summarize_euler_closed_form), in time independent
 // of n_p; the other schemes step through the grid (summarize_flight_stepped).
-FlightSummary summarize_flight(const FlightPlan& plan, const AircraftProfile& profile,
-                               const SimOptions& options);
+FlightSummary summarize_flight(const FlightPlan& plan, const AircraftProfile& profile, const SimOptions& options);
 FlightSummary summarize_flight_stepped(const FlightPlan& plan, const AircraftProfile& profile,
                                        const SimOptions& options);
 // Nothing for a maneuver that turns through more than about 90 million degrees (too many
@@ -106,7 +105,9 @@ class Trajectory {
   // and its last (for display and seeking; state_at is exact at any time either way).
   const std::vector<Sample>& samples() const { return samples_; }
   int sample_stride() const { return stride_; }
-  std::size_t memory_bytes() const { return samples_.capacity() * sizeof(Sample) + maneuver_start_s_.capacity() * sizeof(double); }
+  std::size_t memory_bytes() const {
+    return samples_.capacity() * sizeof(Sample) + maneuver_start_s_.capacity() * sizeof(double);
+  }
   const FlightSummary& summary() const { return summary_; }
   double duration_s() const { return summary_.duration_s; }
   // Start time of maneuver n (1..N); start_time_s(N+1) is the end of the flight.

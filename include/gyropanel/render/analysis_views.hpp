@@ -33,8 +33,8 @@ std::shared_ptr<const session::TrajectoryViews> build_view_data(const Trajectory
 const ViewData* view_data_of(const session::FlightSession& session);
 
 std::optional<AnalysisView> parse_analysis_view(std::string_view name);  // "path", "speed", ...
-const char* analysis_view_name(AnalysisView view);  // "path"
-const char* analysis_view_tab(AnalysisView view);   // "Path"
+const char* analysis_view_name(AnalysisView view);                       // "path"
+const char* analysis_view_tab(AnalysisView view);                        // "Path"
 const std::vector<AnalysisView>& analysis_views();
 
 // The n_p of the convergence study: the seed's sweep 1 ... 3000. Euler's costs the same at

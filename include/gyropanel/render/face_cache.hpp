@@ -20,8 +20,7 @@ class SdlFaceCache final : public gauges::FaceCache {
   SdlFaceCache(const SdlFaceCache&) = delete;
   SdlFaceCache& operator=(const SdlFaceCache&) = delete;
 
-  void draw_face(ImDrawList* dl, const gauges::Slot& slot, const std::string& key,
-                 const FaceDrawer& draw) override;
+  void draw_face(ImDrawList* dl, const gauges::Slot& slot, const std::string& key, const FaceDrawer& draw) override;
 
   // Call once per frame before drawing: forgets the previous frame's copy requests.
   void begin_frame() { blits_.clear(); }

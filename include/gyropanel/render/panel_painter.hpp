@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "gyropanel/gauges/panel.hpp"
 #include "gyropanel/render/face_cache.hpp"
 #include "gyropanel/render/fonts.hpp"
-#include "gyropanel/gauges/panel.hpp"
 
 struct SDL_Renderer;
 struct SDL_Surface;
@@ -24,8 +24,8 @@ class PanelPainter {
   // every cached face (their text came from the old atlas).
   void prepare(const gauges::PanelLayout& layout, float ui_px, bool backend_ready);
   // Inside a frame: faces (cached) and indicators into dl.
-  void paint(ImDrawList* dl, const gauges::PanelLayout& layout, const gauges::PanelData& data,
-             gauges::UnitSystem units, const AircraftProfile* profile, bool background = false);
+  void paint(ImDrawList* dl, const gauges::PanelLayout& layout, const gauges::PanelData& data, gauges::UnitSystem units,
+             const AircraftProfile* profile, bool background = false);
 
   SdlFaceCache& cache() { return cache_; }
   FontManager& fonts() { return fonts_; }
@@ -54,8 +54,8 @@ class OffscreenRenderer {
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
   // Renders one frame of layout (in this image's pixels) and keeps it for read() / write_png().
-  void render(const gauges::PanelLayout& layout, const gauges::PanelData& data,
-              gauges::UnitSystem units, const AircraftProfile* profile);
+  void render(const gauges::PanelLayout& layout, const gauges::PanelData& data, gauges::UnitSystem units,
+              const AircraftProfile* profile);
   // Renders one frame of something else drawn with the same fonts (the analysis views):
   // `draw` gets the background draw list and the UI font baked at ui_px.
   void render_with(float ui_px, const std::function<void(ImDrawList*, ImFont*)>& draw);

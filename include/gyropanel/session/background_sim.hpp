@@ -35,12 +35,12 @@ int steps_within_budget(int maneuvers, int requested, long long max_samples = kE
 struct SimJob {
   FlightPlan plan;
   AircraftProfile profile;
-  SimOptions options;  // steps_per_maneuver already within the budget
-  int steps_requested = 0;  // what the user asked for (--steps), for the read-out
-  int preview_steps = 0;    // > 0 and < options' n_p: a coarse result first, at this n_p
+  SimOptions options;           // steps_per_maneuver already within the budget
+  int steps_requested = 0;      // what the user asked for (--steps), for the read-out
+  int preview_steps = 0;        // > 0 and < options' n_p: a coarse result first, at this n_p
   InstrumentSetup instruments;  // the instruments are built with the trajectory (ideal ones for a preview)
-  ViewsBuilder with_views;  // set: build the analysis views' data too, with it
-  int tag = 0;              // the caller's: why it was asked (passed back in the result)
+  ViewsBuilder with_views;      // set: build the analysis views' data too, with it
+  int tag = 0;                  // the caller's: why it was asked (passed back in the result)
 };
 
 struct SimResult {
@@ -48,17 +48,17 @@ struct SimResult {
   int tag = 0;
   std::shared_ptr<const Trajectory> trajectory;
   std::shared_ptr<RealInstruments> instruments;  // of that trajectory; hand it to one thread
-  std::vector<double> sample_times;  // the step grid, for ReplayClock::reset
+  std::vector<double> sample_times;              // the step grid, for ReplayClock::reset
   // When the job asked for them: the trajectory comes first with views_pending set, then
   // the same trajectory again with its views (and no sample grid when the first was taken).
   std::shared_ptr<const TrajectoryViews> views;
   bool views_pending = false;
-  int steps_per_maneuver = 0;        // n_p used
+  int steps_per_maneuver = 0;  // n_p used
   int steps_requested = 0;
-  bool preview = false;              // the coarse first pass; the full result follows
-  double build_ms = 0.0;             // time on the worker (views_ms of it for the views)
+  bool preview = false;   // the coarse first pass; the full result follows
+  double build_ms = 0.0;  // time on the worker (views_ms of it for the views)
   double views_ms = 0.0;
-  double latency_ms = 0.0;           // from request() to the result being ready
+  double latency_ms = 0.0;  // from request() to the result being ready
 };
 
 class BackgroundSimulator {
@@ -93,9 +93,9 @@ class BackgroundSimulator {
   mutable std::condition_variable cv_;
   std::uint64_t requested_ = 0;  // newest generation asked for
   std::optional<SimResult> ready_;
-  std::uint64_t finished_ = 0;   // newest generation whose full result was published
-  std::uint64_t dropped_ = 0;    // results that came after a newer request
-  BackgroundWorker worker_;      // last: its thread stops before the rest goes
+  std::uint64_t finished_ = 0;  // newest generation whose full result was published
+  std::uint64_t dropped_ = 0;   // results that came after a newer request
+  BackgroundWorker worker_;     // last: its thread stops before the rest goes
 };
 
 }  // namespace gyropanel::session

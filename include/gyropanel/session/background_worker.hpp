@@ -11,7 +11,6 @@
 #include <optional>
 #include <thread>
 
-
 namespace gyropanel::session {
 
 class BackgroundWorker {
@@ -32,8 +31,8 @@ class BackgroundWorker {
   bool cancel();
   // Blocks until no task is waiting or running.
   void wait_idle();
-  bool busy() const;                  // a task is waiting or running
-  std::uint64_t dropped() const;      // tasks replaced before they started
+  bool busy() const;              // a task is waiting or running
+  std::uint64_t dropped() const;  // tasks replaced before they started
 
  private:
   void loop();

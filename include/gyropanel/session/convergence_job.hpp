@@ -49,7 +49,7 @@ class ConvergenceJob {
   Integrator integrator_ = Integrator::Euler;
   std::vector<int> steps_;
   std::vector<ConvergenceRow> rows_;
-  std::vector<std::uint8_t> done_;   // per row, guarded by mutex_
+  std::vector<std::uint8_t> done_;  // per row, guarded by mutex_
   FinalPosition exact_;
 
   std::atomic<State> state_{State::Idle};
@@ -58,10 +58,10 @@ class ConvergenceJob {
   std::uint64_t work_total_ = 0;
   std::atomic<std::uint64_t> version_{0};
 
-  mutable std::mutex mutex_;         // guards done_, snapshot_ and last_publish_ns_
+  mutable std::mutex mutex_;  // guards done_, snapshot_ and last_publish_ns_
   std::shared_ptr<const ConvergenceStudy> snapshot_;
   std::int64_t last_publish_ns_ = 0;
-  BackgroundWorker worker_;          // last: its thread stops before the rest goes
+  BackgroundWorker worker_;  // last: its thread stops before the rest goes
 };
 
 // The convergence study of the flight on show, for a view that follows the replay: its

@@ -18,13 +18,13 @@
 #include <utility>
 #include <vector>
 
-#include "gyropanel/session/background_sim.hpp"
-#include "gyropanel/session/flight_session.hpp"
 #include "gyropanel/document/atomic_file.hpp"
 #include "gyropanel/document/edit_history.hpp"
 #include "gyropanel/document/file_watch.hpp"
 #include "gyropanel/document/recovery.hpp"
 #include "gyropanel/document/table_document.hpp"
+#include "gyropanel/session/background_sim.hpp"
+#include "gyropanel/session/flight_session.hpp"
 #include "gyropanel/session/replay_clock.hpp"
 
 namespace gyropanel::session {
@@ -35,9 +35,9 @@ class EditorSession {
 
   struct Config {
     AircraftProfile profile;
-    SimOptions sim;                  // n_p asked for (--steps) and the integrator
-    InstrumentSetup instruments;     // the instrument model, the options' settings, the knobs
-    std::string recovery_dir;        // "": RecoveryStore::default_dir()
+    SimOptions sim;               // n_p asked for (--steps) and the integrator
+    InstrumentSetup instruments;  // the instrument model, the options' settings, the knobs
+    std::string recovery_dir;     // "": RecoveryStore::default_dir()
     std::chrono::milliseconds recovery_interval = RecoveryStore::kDefaultInterval;
     std::chrono::milliseconds watch_interval{1000};  // how often the file is looked at
     int watch_settle_polls = 1;
@@ -139,7 +139,7 @@ class EditorSession {
   // The instructor chose to reload (or tick() did, with no unsaved edits). A file that is no
   // longer text (saved as UTF-16 from a spreadsheet) is not loaded: NotText says why.
   bool reload_from_disk();
-  void keep_edits();        // the instructor chose to keep the edits
+  void keep_edits();  // the instructor chose to keep the edits
   void dismiss_notice() { notice_ = DiskNotice::None; }
   // Set when tick() reloaded a changed file by itself (no unsaved edits); cleared on read.
   bool take_reloaded() { return std::exchange(reloaded_, false); }
@@ -190,10 +190,10 @@ class EditorSession {
   RecoveryStore store_;
   FileWatch watch_;
   BackgroundSimulator sim_;
-  std::string builtin_name_;       // "flights/flight1.csv" when the built-in table is open
+  std::string builtin_name_;  // "flights/flight1.csv" when the built-in table is open
   std::uint64_t epoch_ = 0;
   std::uint64_t simulated_revision_ = ~std::uint64_t(0);
-  bool fresh_table_ = true;        // no trajectory yet for this table: the replay restarts
+  bool fresh_table_ = true;  // no trajectory yet for this table: the replay restarts
   int steps_used_ = 0;
   SimResult last_;
   std::uint64_t taken_generation_ = 0;

@@ -45,7 +45,7 @@ struct FlightSession {
   // The instruments the panel reads; readings_at moves a cursor, so the UI thread alone uses it.
   std::shared_ptr<RealInstruments> instruments;
   std::shared_ptr<const TrajectoryViews> views;  // the analysis views' data, once asked for
-  bool preview = false;                   // a coarse trajectory; the full one follows
+  bool preview = false;                          // a coarse trajectory; the full one follows
 
   const FlightPlan& plan() const { return trajectory->plan(); }
   const AircraftProfile& profile() const { return trajectory->profile(); }
@@ -55,9 +55,9 @@ struct FlightSession {
 };
 
 // Builds the trajectory; fails (with a message) when it would need too many samples.
-std::optional<FlightSession> make_session(FlightPlan plan, AircraftProfile profile,
-                                          SimOptions options, std::string source,
-                                          std::string* error, const InstrumentSetup& instruments = {});
+std::optional<FlightSession> make_session(FlightPlan plan, AircraftProfile profile, SimOptions options,
+                                          std::string source, std::string* error,
+                                          const InstrumentSetup& instruments = {});
 
 // Reads a table from a file, or the built-in flight when path is a bundled name
 // (e.g. "flights/flight1.csv") that does not exist as a file. Diagnostics go to *diagnostics.

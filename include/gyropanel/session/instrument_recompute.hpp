@@ -55,7 +55,7 @@ class InstrumentRecompute {
   // The caller's thread only.
   bool pending_ = false;
   std::vector<PilotAction> wanted_;
-  BackgroundWorker worker_;      // last: its thread stops before the rest goes
+  BackgroundWorker worker_;  // last: its thread stops before the rest goes
 };
 
 }  // namespace gyropanel::session

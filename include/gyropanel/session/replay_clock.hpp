@@ -4,7 +4,6 @@
 #include <array>
 #include <vector>
 
-
 namespace gyropanel::session {
 
 class ReplayClock {
@@ -32,12 +31,12 @@ class ReplayClock {
   void pause() { playing_ = false; }
   void toggle() { playing_ ? pause() : play(); }
   void set_loop(bool on) { loop_ = on; }
-  void set_speed(double speed);       // clamped to [0.1, 64]; leaves fast mode
+  void set_speed(double speed);  // clamped to [0.1, 64]; leaves fast mode
   void set_as_fast_as_possible(bool on) { max_mode_ = on; }
-  void faster();                      // next speed in kSpeeds; after 64x comes fast mode
+  void faster();  // next speed in kSpeeds; after 64x comes fast mode
   void slower();
 
-  void seek(double t_s);              // clamped to [0, duration]
+  void seek(double t_s);  // clamped to [0, duration]
   void seek_relative(double dt_s) { seek(t_s_ + dt_s); }
   // To the n-th next (n > 0) or previous (n < 0) sample of the grid. Pauses.
   void step(int n);

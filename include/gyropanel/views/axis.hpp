@@ -48,9 +48,9 @@ struct Tick {
 };
 
 struct TickSet {
-  double step = 0.0;            // major step (linear axes), 0 for log axes
-  std::vector<Tick> major;      // labelled
-  std::vector<double> minor;    // grid only, never on a major
+  double step = 0.0;          // major step (linear axes), 0 for log axes
+  std::vector<Tick> major;    // labelled
+  std::vector<double> minor;  // grid only, never on a major
 };
 
 // A round step (1, 2 or 5 x 10^k) giving about `target` divisions over span (> 0).

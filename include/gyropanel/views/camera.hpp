@@ -8,10 +8,10 @@
 namespace gyropanel::views {
 
 struct OrbitCamera {
-  double yaw_deg = 30.0;     // compass direction the camera looks towards (0: looking north)
-  double pitch_deg = 30.0;   // how far it looks down, 0 (level) ... 89
-  double zoom = 1.0;         // 1: the whole flight fits; 2: twice as close
-  double fov_deg = 40.0;     // vertical field of view
+  double yaw_deg = 30.0;    // compass direction the camera looks towards (0: looking north)
+  double pitch_deg = 30.0;  // how far it looks down, 0 (level) ... 89
+  double zoom = 1.0;        // 1: the whole flight fits; 2: twice as close
+  double fov_deg = 40.0;    // vertical field of view
 
   // Mouse: a drag of (dx, dy) pixels turns by 0.4 deg a pixel; wheel notches zoom by 1.15x.
   void orbit(float dx_px, float dy_px);

@@ -43,7 +43,7 @@ std::vector<PlotSpec> convergence_specs(const ConvergenceViewInput& in, const Co
 // Where the header (title, order, progress bar) and the three plots go.
 struct ConvergenceLayout {
   ImVec2 header_min, header_max;
-  ImVec2 bar_min, bar_max;         // the progress bar, inside the header
+  ImVec2 bar_min, bar_max;  // the progress bar, inside the header
   ImVec2 plot_min[3], plot_max[3];
 };
 ConvergenceLayout layout_convergence_view(ImVec2 min, ImVec2 max, const ViewStyle& style = {});

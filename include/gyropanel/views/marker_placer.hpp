@@ -29,7 +29,7 @@ class MarkerPlacer {
   Rect bounds_;
   float cell_px_;
   int columns_ = 0, rows_ = 0;
-  std::vector<std::uint8_t> cells_;  // what occupies each cell_px_ square
+  std::vector<std::uint8_t> cells_;        // what occupies each cell_px_ square
   int last_dot_x_ = -1, last_dot_y_ = -1;  // the newest dot's cell: its own number may touch it
 };
 

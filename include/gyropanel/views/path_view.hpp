@@ -18,20 +18,20 @@
 namespace gyropanel::views {
 
 struct PathMarker {
-  int maneuver = 0;   // 1 ... N
-  double t_s = 0.0;   // its start
+  int maneuver = 0;  // 1 ... N
+  double t_s = 0.0;  // its start
   Vec3 position;
 };
 
 // What the path view draws, built once per trajectory.
 struct PathData {
   std::string flight_name;
-  Extents extents;                 // of every sample (Eqs 19-21), metres
-  std::vector<Vec3> points;        // the samples, thinned: no sample lies farther than
-  std::vector<double> t_s;         //   `tolerance_m` from the polyline; time of each point
+  Extents extents;           // of every sample (Eqs 19-21), metres
+  std::vector<Vec3> points;  // the samples, thinned: no sample lies farther than
+  std::vector<double> t_s;   //   `tolerance_m` from the polyline; time of each point
   double tolerance_m = 0.0;
   std::size_t source_samples = 0;
-  std::vector<PathMarker> markers; // maneuver starts
+  std::vector<PathMarker> markers;  // maneuver starts
   double duration_s = 0.0;
   DistanceUnit horizontal_unit = DistanceUnit::Metres;  // ground distances
   DistanceUnit altitude_unit = DistanceUnit::Metres;
@@ -51,8 +51,8 @@ AircraftMark aircraft_at(const Trajectory& trajectory, double t_s);
 
 enum PathPanel : unsigned {
   kTopPanel = 1u,
-  kSideNorthPanel = 2u,   // altitude against north
-  kSideEastPanel = 4u,    // altitude against east
+  kSideNorthPanel = 2u,  // altitude against north
+  kSideEastPanel = 4u,   // altitude against east
   k3dPanel = 8u,
   kAllPanels = 15u,
 };
@@ -61,7 +61,7 @@ struct PathViewInput {
   const PathData* data = nullptr;        // not owned; make_path_data(trajectory)
   std::optional<AircraftMark> aircraft;  // the replay position; the path ahead of it is dimmed
   unsigned panels = kAllPanels;
-  double vertical_scale = 0.0;           // 3D altitude exaggeration; 0: automatic
+  double vertical_scale = 0.0;  // 3D altitude exaggeration; 0: automatic
   // The fixes of the recorded track the table was fitted to (gyropanel import), in the
   // flight's frame, drawn as dots under the path so that the fit can be judged by eye.
   const std::vector<Vec3>* recorded = nullptr;
@@ -69,9 +69,9 @@ struct PathViewInput {
 
 struct PathViewState {
   OrbitCamera camera;
-  std::optional<std::size_t> hover_point;   // index into data->points
+  std::optional<std::size_t> hover_point;  // index into data->points
   unsigned hover_panel = 0;
-  bool orbiting = false;                    // a drag that started in the 3D panel
+  bool orbiting = false;  // a drag that started in the 3D panel
 };
 
 struct Rect {
@@ -110,7 +110,7 @@ void draw_3d_view(ImDrawList* dl, const Rect& r, const PathViewInput& in, const 
 std::optional<double> handle_path_input(const PathViewLayout& layout, const PointerInput& pointer,
                                         const PathViewInput& in, PathViewState& state, const ViewStyle& style = {});
 
-std::optional<double> path_view_widget(const char* id, ImVec2 size_px, const PathViewInput& in,
-                                       PathViewState& state, const ViewStyle& style = {});
+std::optional<double> path_view_widget(const char* id, ImVec2 size_px, const PathViewInput& in, PathViewState& state,
+                                       const ViewStyle& style = {});
 
 }  // namespace gyropanel::views

@@ -18,12 +18,12 @@
 namespace gyropanel::views {
 
 struct AxisSpec {
-  std::string name;                  // "time", "speed"
-  std::string unit;                  // "min", "km/h"; shown as "time (min)"
+  std::string name;  // "time", "speed"
+  std::string unit;  // "min", "km/h"; shown as "time (min)"
   AxisScale scale = AxisScale::Linear;
-  std::optional<Range> range;        // nullopt: fitted to the data
-  bool include_zero = false;         // a fitted y axis always shows 0
-  int readout_decimals = -1;         // hover read-out decimals; -1: one more than the ticks
+  std::optional<Range> range;  // nullopt: fitted to the data
+  bool include_zero = false;   // a fitted y axis always shows 0
+  int readout_decimals = -1;   // hover read-out decimals; -1: one more than the ticks
 
   std::string label() const { return unit.empty() ? name : name + " (" + unit + ")"; }
   static AxisSpec of(std::string name, std::string unit, AxisScale scale = AxisScale::Linear) {
@@ -36,18 +36,18 @@ struct AxisSpec {
 };
 
 struct PlotSeries {
-  std::string name;                  // legend and read-out
+  std::string name;                     // legend and read-out
   const SampledSeries* data = nullptr;  // not owned; must outlive the draw call
   ImU32 colour = colour::kPath;
 };
 
-struct ReferenceLine {               // horizontal, e.g. the exact value
+struct ReferenceLine {  // horizontal, e.g. the exact value
   double y = 0.0;
-  std::string label;                 // legend entry (empty: none)
+  std::string label;  // legend entry (empty: none)
   ImU32 colour = colour::kReference;
 };
 
-struct XMarker {                     // a faint vertical line with a short label at the top
+struct XMarker {  // a faint vertical line with a short label at the top
   double x = 0.0;
   std::string label;
 };
@@ -58,17 +58,17 @@ struct PlotSpec {
   std::vector<PlotSeries> series;
   std::vector<ReferenceLine> references;
   std::vector<XMarker> markers;
-  std::optional<double> cursor_x;    // the replay time, in x units
+  std::optional<double> cursor_x;  // the replay time, in x units
   bool legend = true;
-  bool equal_aspect = false;         // same units per pixel on both axes (maps)
-  double y_pad_fraction = 0.05;      // fitted y axes: room above and below the data
-  float min_left_px = 0.0f;          // at least this much room for the y labels
+  bool equal_aspect = false;     // same units per pixel on both axes (maps)
+  double y_pad_fraction = 0.05;  // fitted y axes: room above and below the data
+  float min_left_px = 0.0f;      // at least this much room for the y labels
 };
 
 struct PlotLayout {
-  ImVec2 frame_min, frame_max;       // everything the plot draws stays inside
-  ImVec2 area_min, area_max;         // the data area, in whole pixels
-  AxisMap x, y;                      // value <-> pixel inside the area
+  ImVec2 frame_min, frame_max;  // everything the plot draws stays inside
+  ImVec2 area_min, area_max;    // the data area, in whole pixels
+  AxisMap x, y;                 // value <-> pixel inside the area
   TickSet x_ticks, y_ticks;
 
   bool valid() const { return area_max.x - area_min.x >= 4.0f && area_max.y - area_min.y >= 4.0f; }
@@ -125,8 +125,7 @@ Legend layout_legend(const PlotLayout& layout, const PlotSpec& spec, const ViewS
 
 // One series drawn into the area: raw samples when there are few per pixel, otherwise a
 // min/max bar per pixel column joined by the columns' first and last values.
-void draw_series(ImDrawList* dl, const PlotLayout& layout, const SampledSeries& s, ImU32 col,
-                 float thickness);
+void draw_series(ImDrawList* dl, const PlotLayout& layout, const SampledSeries& s, ImU32 col, float thickness);
 
 // The sample of every series nearest to x (in x units), for the hover read-out.
 struct HoverSample {
@@ -135,8 +134,7 @@ struct HoverSample {
   double x = 0.0, y = 0.0;
 };
 std::vector<HoverSample> hover_samples(const PlotSpec& spec, double x);
-void draw_hover(ImDrawList* dl, const PlotLayout& layout, const PlotSpec& spec, const ViewStyle& style,
-                double x);
+void draw_hover(ImDrawList* dl, const PlotLayout& layout, const PlotSpec& spec, const ViewStyle& style, double x);
 // Where the read-out box of that size goes for the hover line at screen x = px: beside the
 // line, inside the area, no higher than top, and clear of the legend.
 ImVec2 hover_box_corner(const PlotLayout& layout, const Legend& legend, float px, ImVec2 size, float top);

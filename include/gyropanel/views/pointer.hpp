@@ -8,12 +8,12 @@ namespace gyropanel::views {
 
 struct PointerInput {
   ImVec2 pos{0, 0};
-  bool hovered = false;         // over the view's item
-  bool clicked = false;         // left button went down over the item this frame
-  bool down = false;            // left button held, the press having started on the item
+  bool hovered = false;  // over the view's item
+  bool clicked = false;  // left button went down over the item this frame
+  bool down = false;     // left button held, the press having started on the item
   bool double_clicked = false;
-  ImVec2 drag_delta{0, 0};      // movement since the last frame while down
-  float wheel = 0.0f;           // wheel notches this frame, + away from the user
+  ImVec2 drag_delta{0, 0};  // movement since the last frame while down
+  float wheel = 0.0f;       // wheel notches this frame, + away from the user
 };
 
 // Reserves a size_px item at the ImGui cursor (an invisible button) and reads the mouse

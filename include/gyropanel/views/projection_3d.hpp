@@ -3,8 +3,8 @@
 // 3D panel's code includes this, so Eigen reaches no other file.
 #include <optional>
 
-#include <Eigen/Core>
 #include <imgui.h>
+#include <Eigen/Core>
 
 #include "gyropanel/views/camera.hpp"
 #include "gyropanel/views/path_view.hpp"
@@ -12,9 +12,7 @@
 namespace gyropanel::views {
 
 // World (x north, y east, z up) to scene (east, north, up x vertical_scale).
-inline Eigen::Vector3d to_scene(const Vec3& p, double vertical_scale) {
-  return {p.y, p.x, p.z * vertical_scale};
-}
+inline Eigen::Vector3d to_scene(const Vec3& p, double vertical_scale) { return {p.y, p.x, p.z * vertical_scale}; }
 
 class Projection3D {
  public:

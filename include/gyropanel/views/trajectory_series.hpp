@@ -13,8 +13,8 @@
 namespace gyropanel::views {
 
 enum class DistanceUnit { Metres, Kilometres };
-const char* unit_symbol(DistanceUnit unit);       // "m" / "km"
-double metres_per(DistanceUnit unit);             // 1 / 1000
+const char* unit_symbol(DistanceUnit unit);  // "m" / "km"
+double metres_per(DistanceUnit unit);        // 1 / 1000
 // The plan's name without its directories ("flight1.csv"), for titles.
 std::string flight_title(const FlightPlan& plan);
 

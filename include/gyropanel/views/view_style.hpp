@@ -24,9 +24,9 @@ inline constexpr ImU32 kPath = IM_COL32(240, 240, 240, 255);
 inline constexpr ImU32 kReference = IM_COL32(255, 215, 110, 255);  // exact value, dashed
 inline constexpr ImU32 kCursor = IM_COL32(255, 190, 0, 255);       // replay time
 inline constexpr ImU32 kHover = IM_COL32(150, 150, 156, 255);
-inline constexpr ImU32 kMarker = IM_COL32(255, 160, 60, 255);      // maneuver starts
+inline constexpr ImU32 kMarker = IM_COL32(255, 160, 60, 255);  // maneuver starts
 inline constexpr ImU32 kAircraft = IM_COL32(255, 190, 0, 255);
-inline constexpr ImU32 kRecorded = IM_COL32(80, 210, 230, 255);     // fixes of a recorded track
+inline constexpr ImU32 kRecorded = IM_COL32(80, 210, 230, 255);  // fixes of a recorded track
 inline constexpr ImU32 kGround = IM_COL32(70, 62, 48, 255);
 inline constexpr ImU32 kProgress = IM_COL32(60, 140, 230, 255);
 inline constexpr ImU32 kTooltip = IM_COL32(32, 33, 38, 235);
@@ -37,9 +37,9 @@ constexpr ImU32 with_alpha(ImU32 col, int alpha) {
 }
 
 struct ViewStyle {
-  ImFont* font = nullptr;   // nullptr: ImGui's current font (or the atlas's first font)
-  float font_px = 13.0f;    // text size; labels and margins scale with it
-  float line_px = 1.5f;     // series line width
+  ImFont* font = nullptr;  // nullptr: ImGui's current font (or the atlas's first font)
+  float font_px = 13.0f;   // text size; labels and margins scale with it
+  float line_px = 1.5f;    // series line width
 };
 
 // The font to draw with, or nullptr when there is no ImGui context or no font at all.
@@ -55,8 +55,8 @@ ImVec2 measure_text(const ViewStyle& style, std::string_view text);
 std::string fit_text(const ViewStyle& style, std::string_view text, float max_width);
 
 // A dashed straight line (reference lines).
-void draw_dashed_line(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 col, float thickness,
-                      float dash_px = 6.0f, float gap_px = 4.0f);
+void draw_dashed_line(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 col, float thickness, float dash_px = 6.0f,
+                      float gap_px = 4.0f);
 
 // A polyline split into chunks so a long one never overflows 16-bit draw indices.
 void draw_polyline(ImDrawList* dl, const ImVec2* points, int count, ImU32 col, float thickness);

@@ -34,7 +34,7 @@ struct Display {
   bool software_renderer = true;  // SDL's software renderer: views drawn with crisp lines
   float ui_scale = 1.0f;
   bool fullscreen = false;
-  std::string shown_title;  // the window title as last set
+  std::string shown_title;           // the window title as last set
   gauges::PanelLayout panel_layout;  // the panel as last painted: where the knobs are
 
   float ui_px() const { return std::round(15.0f * ui_scale); }
@@ -53,7 +53,7 @@ struct Preferences {
 struct Replay {
   std::string aircraft_path;  // --aircraft, empty for the built-in profile
   SimOptions sim;
-  InstrumentSetup instruments;  // --instruments and the environment options, for every table opened
+  InstrumentSetup instruments;           // --instruments and the environment options, for every table opened
   std::optional<FlightSession> session;  // what the panel flies: the last valid table
   ReplayClock clock;
   // After a knob the real instruments are recomputed off the UI thread; the panel shows the
@@ -152,11 +152,11 @@ struct Cockpit {
   Preferences prefs;
   Replay replay;
   EditorPane editor_pane;
-  AnalysisPaneState analysis;    // the view tabs' zoom, camera, convergence study
+  AnalysisPaneState analysis;  // the view tabs' zoom, camera, convergence study
   Dialogs dialogs;
   std::string pane_tab_request;  // a tab of the side pane to bring to the front
   bool quit = false;
-  bool signalled = false;        // SIGTERM/SIGINT: quit without asking, edits to the recovery file
+  bool signalled = false;  // SIGTERM/SIGINT: quit without asking, edits to the recovery file
 
   // Loads a flight table (or a built-in one: builtin = true) into the editor; its
   // trajectory arrives from the background simulation and restarts the replay at 0. A file
@@ -197,7 +197,7 @@ struct Cockpit {
   void apply(KeyAction a);
   // The pilot's knobs and the instructor's failures, at the replay's time (cockpit_knobs.cpp).
   // A knob is a PilotAction for the live instruments and every later simulation.
-  void turn_kollsman(int notches);           // 1 hPa a notch, kept within 948 ... 1050 hPa
+  void turn_kollsman(int notches);  // 1 hPa a notch, kept within 948 ... 1050 hPa
   void toggle_attitude_cage();
   void set_heading_indicator_to_compass();
   void turn_heading_indicator(int notches);  // 1 degree a notch

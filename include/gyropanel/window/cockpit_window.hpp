@@ -24,7 +24,7 @@ struct FrameLoop {
   bool trace_startup = false;
   std::string renderer_name;
   int last_w = 0, last_h = 0;  // the renderer's output size the faces were drawn for
-  long long frames = 0;  // drawn so far (0: the first is still to come)
+  long long frames = 0;        // drawn so far (0: the first is still to come)
   // The frame timer: the last frame's own time (events, update, drawing, not the wait for the
   // next one), and the longest since the window opened.
   double frame_ms = 0.0;
@@ -34,7 +34,7 @@ struct FrameLoop {
   // injected with XTest (VNC, xdotool) is not seen until the next button press, so a click
   // right after a move lands where the pointer was before (a tab that does not switch).
   // So the last motion event's position is used until the backend's own value moves on.
-  std::optional<ImVec2> motion_pos;   // the newest motion event's position
+  std::optional<ImVec2> motion_pos;  // the newest motion event's position
   bool motion_this_frame = false;
   ImVec2 backend_pos_at_motion{0, 0};  // what the backend said when that event came
   // Key releases held back for the next frame: ImGui 1.86 reads keys as down or up once a

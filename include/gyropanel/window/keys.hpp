@@ -7,12 +7,36 @@
 namespace gyropanel::window {
 
 enum class Action {
-  None, TogglePlay, StepBack, StepForward, Back10s, Forward10s, Home, End, Faster, Slower,
-  JumpManeuver, Fullscreen, Quit, Help, ToggleLoop, ToggleUnits, Open,
+  None,
+  TogglePlay,
+  StepBack,
+  StepForward,
+  Back10s,
+  Forward10s,
+  Home,
+  End,
+  Faster,
+  Slower,
+  JumpManeuver,
+  Fullscreen,
+  Quit,
+  Help,
+  ToggleLoop,
+  ToggleUnits,
+  Open,
   // The table editor.
-  Undo, Redo, Save, SaveAs, NewFlight, TogglePane,
+  Undo,
+  Redo,
+  Save,
+  SaveAs,
+  NewFlight,
+  TogglePane,
   // The knobs and the instrument model.
-  KollsmanUp, KollsmanDown, ToggleCage, HeadingToCompass, ToggleInstruments,
+  KollsmanUp,
+  KollsmanDown,
+  ToggleCage,
+  HeadingToCompass,
+  ToggleInstruments,
 };
 
 struct KeyAction {

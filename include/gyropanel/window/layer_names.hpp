@@ -30,14 +30,14 @@ using session::settings_path;
 using session::SimResult;
 using session::speed_label;
 
-using render::AnalysisView;
 using render::analysis_view_tab;
 using render::analysis_views;
+using render::AnalysisView;
 using render::build_view_data;
 using render::convergence_steps_for;
 using render::CrispLines;
 using render::PanelPainter;
-using render::ViewData;
 using render::view_data_of;
+using render::ViewData;
 
 }  // namespace gyropanel::window

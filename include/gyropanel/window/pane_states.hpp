@@ -46,10 +46,10 @@ struct SettingsPanelState {
   // The text of each box being typed in, by SettingKey (a click from one box to another
   // ends one and starts the other in the same frame).
   std::array<std::optional<std::string>, kSettingKeyCount> typing;
-  int error_key = -1;       // the box whose last text could not be read, and why
+  int error_key = -1;  // the box whose last text could not be read, and why
   std::string error;
-  int add_kind = 0;         // FailureKind of the failure to add
-  double add_at_s = 0.0;    // from when, flight time
+  int add_kind = 0;       // FailureKind of the failure to add
+  double add_at_s = 0.0;  // from when, flight time
 };
 
 // What the pane's view tabs keep between frames.
@@ -61,11 +61,11 @@ struct AnalysisPaneState {
   // The convergence study runs in the background for the flight being shown.
   session::FlightConvergence study;
   views::ConvergenceViewState convergence;
-  int integrator = -1;                  // the scheme chosen in the tab; -1: the app's --integrator
+  int integrator = -1;  // the scheme chosen in the tab; -1: the app's --integrator
   // The imported track's fixes on the Path tab, read when the track or the origin changes.
-  std::string recorded_key;                      // track path and origin they were read for
-  std::optional<std::vector<Vec3>> recorded;     // nothing: no track, or it could not be read
-  std::string recorded_note;                     // why a track setting draws no dots
+  std::string recorded_key;                   // track path and origin they were read for
+  std::optional<std::vector<Vec3>> recorded;  // nothing: no track, or it could not be read
+  std::string recorded_note;                  // why a track setting draws no dots
 };
 
 }  // namespace gyropanel::window

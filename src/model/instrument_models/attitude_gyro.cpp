@@ -72,7 +72,7 @@ void attitude_gyro_uncage(AttitudeGyroState& s, double bank_deg, double pitch_de
 }
 
 AttitudeGyroReading attitude_gyro_read(const AttitudeGyroState& s, const RealInstrumentParams& p, double bank_deg,
-                                   double pitch_deg) {
+                                       double pitch_deg) {
   AttitudeGyroReading r;
   if (s.caged) return r;
   // FG's under-spin error: ((spin0 - spin) / spin0)^2 x the under-spin angles below spin0.

@@ -22,10 +22,10 @@ struct AttitudeGyroState {
 };
 
 struct AttitudeGyroInputs {
-  double bank_deg = 0.0;   // the aircraft's (rolled-in) bank
+  double bank_deg = 0.0;  // the aircraft's (rolled-in) bank
   double pitch_deg = 0.0;
-  Vec3 f_body_mps2;        // specific force in body axes (frames.hpp)
-  double suction = 1.0;    // vacuum.hpp
+  Vec3 f_body_mps2;      // specific force in body axes (frames.hpp)
+  double suction = 1.0;  // vacuum.hpp
   double dt_s = 0.0;
 };
 
@@ -41,6 +41,6 @@ void attitude_gyro_step(AttitudeGyroState& s, const RealInstrumentParams& p, con
 void attitude_gyro_cage(AttitudeGyroState& s);
 void attitude_gyro_uncage(AttitudeGyroState& s, double bank_deg, double pitch_deg);
 AttitudeGyroReading attitude_gyro_read(const AttitudeGyroState& s, const RealInstrumentParams& p, double bank_deg,
-                                   double pitch_deg);
+                                       double pitch_deg);
 
 }  // namespace gyropanel::instrument_models

@@ -61,8 +61,7 @@ struct EngineReading {
 EngineConstants engine_constants(const RealInstrumentParams& p, const AircraftProfile& profile);
 // The propeller's speed (rev/s) absorbing p_w at v_mps in air of relative density sigma.
 double prop_speed_rps(double p_w, double v_mps, double sigma, double k, double b);
-EnginePoint engine_point(const RealInstrumentParams& p, const EngineConstants& c, const EngineInputs& in,
-                         bool stopped);
+EnginePoint engine_point(const RealInstrumentParams& p, const EngineConstants& c, const EngineInputs& in, bool stopped);
 // The engine at its equilibrium of the first instant: full tanks (stopped if there are tanks
 // and they are empty), the power and flow of engine_point and the RPM that absorbs it.
 EngineState engine_start(const RealInstrumentParams& p, const EngineConstants& c, const EngineInputs& in);

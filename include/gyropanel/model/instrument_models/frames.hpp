@@ -8,7 +8,7 @@ namespace gyropanel::instrument_models {
 struct FlightPathInputs {
   double heading_deg = 0.0;
   double pitch_deg = 0.0;
-  double bank_deg = 0.0;       // the rolled-in bank, + right wing down
+  double bank_deg = 0.0;  // the rolled-in bank, + right wing down
   double v_hor_mps = 0.0;
   double turn_rate_dps = 0.0;  // + clockwise
   double a_hor_mps2 = 0.0;     // along the track
