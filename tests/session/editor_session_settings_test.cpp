@@ -8,7 +8,7 @@
 
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/session/editor_session.hpp"
-#include "support/temp_dir.hpp"
+#include "support/editor_session_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace gyropanel::session {
@@ -17,28 +17,10 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-class EditorSessionSettings : public testing::Test {
+class EditorSessionSettings : public test::EditorSessionFixture {
  protected:
-  void SetUp() override {
-    flight_ = (dir_ / "flight1.csv").string();
-    fs::copy_file(test::flight_path("flight1.csv"), flight_);
-  }
-  EditorSession::Config config() const {
-    EditorSession::Config c;
-    c.profile = default_aircraft_profile();
-    c.sim.steps_per_maneuver = 200;
-    c.recovery_dir = (dir_ / "state" / "recovery").string();
-    c.watch_interval = 0ms;
-    return c;
-  }
-  static std::optional<SimResult> next_result(EditorSession& ed) {
-    EXPECT_TRUE(ed.wait_for_simulation(10s));
-    return ed.take_result();
-  }
-
-  test::TempDir tmp_{"editor-settings"};
-  fs::path dir_ = tmp_.path();
-  std::string flight_;
+  EditorSessionSettings() : EditorSessionFixture("editor-settings", 200) {}
+  static std::optional<SimResult> next_result(EditorSession& ed) { return wait_and_take(ed); }
 };
 
 TEST_F(EditorSessionSettings, NewSettingsAreOneUndoStepAndTheFlightFliesWithThem) {

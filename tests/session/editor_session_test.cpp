@@ -21,7 +21,7 @@
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/diagnostic.hpp"
 #include "gyropanel/model/table_reader.hpp"
-#include "support/temp_dir.hpp"
+#include "support/editor_session_fixture.hpp"
 #include "support/test_support.hpp"
 
 namespace gyropanel::session {
@@ -32,33 +32,16 @@ using test::read_bytes;
 using test::write_bytes;
 using namespace std::chrono_literals;
 
-class EditorSessionTest : public testing::Test {
+class EditorSessionTest : public test::EditorSessionFixture {
  protected:
-  void SetUp() override {
-    flight_ = (dir_ / "flight1.csv").string();
-    fs::copy_file(test::flight_path("flight1.csv"), flight_);
-  }
-
-  EditorSession::Config config() const {
-    EditorSession::Config c;
-    c.profile = default_aircraft_profile();
-    c.sim.steps_per_maneuver = 1000;
-    c.recovery_dir = (dir_ / "state" / "recovery").string();
-    c.watch_interval = 0ms;
-    return c;
-  }
+  EditorSessionTest() : EditorSessionFixture("editor", 1000) {}
 
   // Waits for the background simulation and hands its result to the "cockpit".
   static SimResult next_result(EditorSession& ed) {
-    EXPECT_TRUE(ed.wait_for_simulation(10s));
-    std::optional<SimResult> r = ed.take_result();
+    std::optional<SimResult> r = wait_and_take(ed);
     EXPECT_TRUE(r.has_value());
     return r ? std::move(*r) : SimResult{};
   }
-
-  test::TempDir tmp_{"editor"};
-  fs::path dir_ = tmp_.path();
-  std::string flight_;
 };
 
 TEST_F(EditorSessionTest, EditResimulatesInTheBackgroundAndTheReplayKeepsItsTime) {

@@ -13,8 +13,13 @@
 
 namespace gyropanel::test {
 
+// Appended rather than concatenated with +: GCC 12 at -O1 warns (-Warray-bounds) inside
+// std::string's operator+ inlined here.
 inline std::string source_path(const std::string& relative) {
-  return std::string(GYROPANEL_SOURCE_DIR) + "/" + relative;
+  std::string path = GYROPANEL_SOURCE_DIR;
+  path += '/';
+  path += relative;
+  return path;
 }
 inline std::string flight_path(const std::string& name) { return source_path("flights/" + name); }
 #ifdef GYROPANEL_EXE  // test programs that run build/gyropanel (RUNS_EXE in tests/CMakeLists.txt)
