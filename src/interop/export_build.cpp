@@ -9,9 +9,7 @@ ExportSample export_sample(const FlightState& s, const RealReadings& r) {
   ExportSample e;
   e.t_s = s.t_s;
   e.maneuver = s.maneuver;
-  e.x_north_m = s.position.x;
-  e.y_east_m = s.position.y;
-  e.z_up_m = s.position.z;
+  e.position_m = s.position;
   e.heading_true_deg = s.heading_deg;
   e.roll_deg = s.roll_deg;
   e.pitch_deg = s.pitch_deg;

@@ -12,8 +12,8 @@ LocalFrame frame_of(const FlightSettings& settings) {
 }
 
 GeoSample geo_of(const LocalFrame& frame, const FlightSettings& settings, const ExportSample& sample) {
-  const GeoPoint p = frame.to_geo(sample.x_north_m, sample.y_east_m);
-  return {p.lat_deg, p.lon_deg, settings.environment.field_elevation_m + sample.z_up_m};
+  const GeoPoint p = frame.to_geo(sample.position_m.x, sample.position_m.y);
+  return {p.lat_deg, p.lon_deg, settings.environment.field_elevation_m + sample.position_m.z};
 }
 
 std::int64_t utc_ms_of(const FlightSettings& settings, double t_s) {

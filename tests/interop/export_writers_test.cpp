@@ -40,9 +40,9 @@ ExportFlight test_flight(double every_s, std::int64_t start_ms = 1777627800000 /
     s.t_s = i * every_s;
     s.maneuver = s.t_s < 300 ? 1 : 2;
     const double d_m = 100.0 * (s.t_s < 300 ? s.t_s : 600 - s.t_s) * 2;  // out and back
-    s.x_north_m = d_m * std::cos(0.6) - 0.25 * s.t_s;
-    s.y_east_m = d_m * std::sin(0.6) + 0.5 * s.t_s;
-    s.z_up_m = 1500 * std::sin(M_PI * s.t_s / 600) - 20;  // starts below the field
+    s.position_m.x = d_m * std::cos(0.6) - 0.25 * s.t_s;
+    s.position_m.y = d_m * std::sin(0.6) + 0.5 * s.t_s;
+    s.position_m.z = 1500 * std::sin(M_PI * s.t_s / 600) - 20;  // starts below the field
     s.heading_true_deg = s.t_s < 300 ? -5 - s.t_s : 34.4;
     s.roll_deg = 25 * std::sin(s.t_s / 40);
     s.pitch_deg = 8 * std::cos(s.t_s / 50);
@@ -64,7 +64,7 @@ ExportFlight test_flight(double every_s, std::int64_t start_ms = 1777627800000 /
   return f;
 }
 
-LatLon expected(const ExportSample& s) { return test::expected_position(kLat0, kLon0, s.x_north_m, s.y_east_m); }
+LatLon expected(const ExportSample& s) { return test::expected_position(kLat0, kLon0, s.position_m.x, s.position_m.y); }
 
 std::string utc(std::int64_t start_ms, double t_s) { return format_utc_iso(start_ms + std::llround(t_s * 1000)); }
 
@@ -91,7 +91,7 @@ void expect_track_matches(const ExportFlight& f, const std::vector<test::BabelPo
     const ExportSample& s = f.samples[i];
     EXPECT_LT(test::nearby_distance_m(expected(s), {points[i].lat_deg, points[i].lon_deg}), 0.01) << "t = " << s.t_s;
     ASSERT_TRUE(points[i].ele_m);
-    EXPECT_NEAR(*points[i].ele_m, kField_m + s.z_up_m, 0.0006) << "t = " << s.t_s;
+    EXPECT_NEAR(*points[i].ele_m, kField_m + s.position_m.z, 0.0006) << "t = " << s.t_s;
     EXPECT_EQ(points[i].time, utc(*f.settings.start_time_unix_ms, s.t_s));
   }
 }
@@ -200,8 +200,8 @@ TEST(KmlWriter, HasTheGxTrackTheLineStringAndTheNotes) {
   const LatLon p = expected(f.samples[7]);
   char coord[128], line[128];
   std::snprintf(coord, sizeof coord, "<gx:coord>%.8f %.8f %.3f</gx:coord>", p.lon_deg, p.lat_deg,
-                kField_m + f.samples[7].z_up_m);
-  std::snprintf(line, sizeof line, "%.8f,%.8f,%.3f\n", p.lon_deg, p.lat_deg, kField_m + f.samples[7].z_up_m);
+                kField_m + f.samples[7].position_m.z);
+  std::snprintf(line, sizeof line, "%.8f,%.8f,%.3f\n", p.lon_deg, p.lat_deg, kField_m + f.samples[7].position_m.z);
   // Vincenty and GeographicLib agree far below the 8th decimal's 1 mm, but a last digit may round
   // either way: compare the text up to the last decimal.
   EXPECT_THAT(kml, HasSubstr(std::string(coord).substr(0, 20)));
@@ -252,7 +252,7 @@ TEST(IgcWriter, RecordsAreInTheFormatsLayoutWithPressureAndGnssAltitude) {
     EXPECT_EQ(field(1, 6), utc(*f.settings.start_time_unix_ms, s.t_s).substr(11, 8).erase(5, 1).erase(2, 1));
     EXPECT_NEAR(std::stoi(field(7, 2)) + std::stoi(field(9, 5)) / 60000.0, p.lat_deg, 0.0005 / 60 + 1e-9);
     EXPECT_NEAR(std::stoi(field(15, 3)) + std::stoi(field(18, 5)) / 60000.0, p.lon_deg, 0.0005 / 60 + 1e-9);
-    const double alt = kField_m + s.z_up_m;
+    const double alt = kField_m + s.position_m.z;
     EXPECT_NEAR(std::stoi(field(25, 5)), expected_pressure_altitude_m(alt, 995, -15), 0.5 + 0.05) << line;
     EXPECT_NEAR(std::stoi(field(30, 5)), alt, 0.5 + 1e-9) << line;
     ++b;
@@ -284,7 +284,7 @@ TEST(IgcWriter, GpsbabelReadsTheFixesBackAndTheDateRollsOverAtMidnight) {
     const ExportSample& s = f.samples[i];
     // Thousandths of a minute: 1.9 m of latitude, less of longitude; half of that at most.
     EXPECT_LT(test::nearby_distance_m(expected(s), {gnss[i].lat_deg, gnss[i].lon_deg}), 1.3) << s.t_s;
-    EXPECT_NEAR(gnss[i].ele_m.value_or(NAN), kField_m + s.z_up_m, 0.5 + 1e-9);
+    EXPECT_NEAR(gnss[i].ele_m.value_or(NAN), kField_m + s.position_m.z, 0.5 + 1e-9);
     EXPECT_EQ(gnss[i].time, utc(start_ms, s.t_s));
   }
   EXPECT_EQ(gnss[299].time, "2026-05-01T23:59:59Z");
@@ -292,7 +292,7 @@ TEST(IgcWriter, GpsbabelReadsTheFixesBackAndTheDateRollsOverAtMidnight) {
   const auto pressure = timed_points(read, "PRESALTTRK");
   ASSERT_EQ(pressure.size(), f.samples.size());
   EXPECT_NEAR(pressure[200].ele_m.value_or(NAN),
-              expected_pressure_altitude_m(kField_m + f.samples[200].z_up_m, 1013.25, 0), 0.55);
+              expected_pressure_altitude_m(kField_m + f.samples[200].position_m.z, 1013.25, 0), 0.55);
 }
 
 TEST(AcmiWriter, ReadsBackWithTheFormatsConventions) {
@@ -313,7 +313,7 @@ TEST(AcmiWriter, ReadsBackWithTheFormatsConventions) {
     const test::AcmiState& a = states[i];
     EXPECT_DOUBLE_EQ(a.t_s, s.t_s);
     EXPECT_LT(test::nearby_distance_m(expected(s), {a.lat_deg, a.lon_deg}), 0.01) << s.t_s;
-    EXPECT_NEAR(a.alt_m, kField_m + s.z_up_m, 0.0006);
+    EXPECT_NEAR(a.alt_m, kField_m + s.position_m.z, 0.0006);
     // Roll + when rolling right (ours: + right wing down), pitch + nose up, yaw = true
     // heading clockwise from north in [0, 360).
     EXPECT_NEAR(a.roll_deg, s.roll_deg, 0.0006);

@@ -11,17 +11,18 @@
 #include "gyropanel/interop/local_frame.hpp"
 #include "gyropanel/model/flight_settings.hpp"
 #include "gyropanel/model/instrument_readings.hpp"
+#include "gyropanel/model/vec3.hpp"
 
 namespace gyropanel::interop {
 
 struct ExportSample {
   double t_s = 0.0;  // flight time from the start
   int maneuver = 0;
-  double x_north_m = 0.0, y_east_m = 0.0, z_up_m = 0.0;  // z above the field
-  double heading_true_deg = 0.0;                         // clockwise from true north, not wrapped
-  double roll_deg = 0.0;                                 // + right wing down
-  double pitch_deg = 0.0;                                // + nose up
-  RealReadings readings;                                 // what the instruments show, in the chosen mode
+  Vec3 position_m;                // x north, y east, z up above the field
+  double heading_true_deg = 0.0;  // clockwise from true north, not wrapped
+  double roll_deg = 0.0;          // + right wing down
+  double pitch_deg = 0.0;         // + nose up
+  RealReadings readings;          // what the instruments show, in the chosen mode
 };
 
 // Where maneuver `maneuver` (1-based, as in the table) begins, with the table's note.
