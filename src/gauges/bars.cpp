@@ -30,7 +30,7 @@ void bar_face(ImDrawList* dl, ImVec2 min, ImVec2 max, const BarScale& s, const G
     const bool is_major = std::fabs(std::remainder(v, major)) < 1e-6 * major;
     dl->AddLine(ImVec2(x, t.max.y), ImVec2(x, t.max.y + h * (is_major ? 0.14f : 0.07f)), colour::kMark,
                 is_major ? lw * 1.3f : lw);
-    if (is_major) text_centred(dl, style, ts, ImVec2(x, t.max.y + h * 0.30f), colour::kMark, format_number(v, 0));
+    if (is_major) text_centred(dl, style, ts, ImVec2(x, t.max.y + h * 0.30f), colour::kMark, fixed_text(v, 0));
   }
   const float label_x = min.x + w * 0.075f;
   text_centred(dl, style, h * 0.22f, ImVec2(label_x, min.y + h * 0.36f), colour::kMark, s.title);

@@ -126,12 +126,6 @@ void graduate(ImDrawList* dl, ImVec2 c, float r_out, float main_len, float sub_l
 
 float line_width(float r) { return std::max(1.5f, r * 0.022f); }
 
-std::string format_number(double value, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  return buf;
-}
-
 }  // namespace gyropanel::gauges
 
 namespace gyropanel::gauges {
@@ -161,7 +155,7 @@ void draw_round_scale(ImDrawList* dl, ImVec2 c, float r, const RoundScale& s, co
       double shown = v / s.label_divisor;
       if (s.absolute_labels) shown = std::fabs(shown);
       text_centred(dl, style, r * 0.15f, polar(c, fr - 0.25f * r, a), colour::kMark,
-                   format_number(shown, s.label_decimals));
+                   fixed_text(shown, s.label_decimals));
     }
   }
 }

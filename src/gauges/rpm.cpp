@@ -28,7 +28,7 @@ void draw_rpm_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
 
 void draw_rpm_indicators(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& style) {
   const double max = style.dial().rpm_max_dial;
-  readout(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.56f), format_number(std::round(rpm), 0));
+  readout(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.56f), fixed_text(std::round(rpm), 0));
   pointer(dl, c, r * 0.78f, r * 0.12f, std::max(1.5f, r * 0.035f), value_angle(rpm, 0.0, max, kA0, kA1),
           colour::kNeedle);
   hub(dl, c, r * 0.07f);

@@ -35,4 +35,13 @@ std::string number_text(double value, int max_decimals) {
   return s == "-0" ? std::string("0") : std::string(s);
 }
 
+std::string fixed_text(double value, int decimals) {
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "%.*f", std::clamp(decimals, 0, 12), value);
+  std::string s(buf);
+  // "-0.0" reads as a sign that is not there.
+  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+
 }  // namespace gyropanel

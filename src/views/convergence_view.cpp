@@ -59,7 +59,7 @@ ConvergenceSeries make_convergence_series(const ConvergenceStudy& study) {
 std::string order_text(const ConvergenceViewInput& in) {
   if (in.status && in.status->running()) return "observed order: computing";
   if (!in.study || in.study->rows.size() < 2) return "observed order: needs two n_p";
-  if (in.study->observed_order) return "observed order " + format_fixed(*in.study->observed_order, 2);
+  if (in.study->observed_order) return "observed order " + fixed_text(*in.study->observed_order, 2);
   return "observed order: none (error at rounding level)";
 }
 
@@ -76,7 +76,7 @@ std::vector<PlotSpec> convergence_specs(const ConvergenceViewInput& in, const Co
     if (state.series.n_p) spec.series.push_back({scheme, &(state.series.*a.series), a.colour});
     if (in.study) {
       const double exact = a.exact(in.study->exact);
-      spec.references.push_back({exact, "exact " + format_fixed(exact, 1) + " m", colour::kReference});
+      spec.references.push_back({exact, "exact " + fixed_text(exact, 1) + " m", colour::kReference});
     }
     specs.push_back(std::move(spec));
   }
@@ -133,7 +133,7 @@ void draw_convergence_view(ImDrawList* dl, ImVec2 min, ImVec2 max, const Converg
     dl->AddRectFilled(l.bar_min, l.bar_max, colour::kPlotArea);
     dl->AddRectFilled(l.bar_min, ImVec2(l.bar_min.x + (l.bar_max.x - l.bar_min.x) * f, l.bar_max.y), colour::kProgress);
     dl->AddRect(l.bar_min, l.bar_max, colour::kFrame);
-    std::string label = format_fixed(100.0 * s.progress, 0) + " %  (" + std::to_string(s.rows_done) + " / " +
+    std::string label = fixed_text(100.0 * s.progress, 0) + " %  (" + std::to_string(s.rows_done) + " / " +
                         std::to_string(s.rows_total) + " n_p)";
     if (s.state == ConvergenceProgress::State::Cancelled) label = "cancelled at " + label;
     draw_text(dl, style, ImVec2(0.5f * (l.bar_min.x + l.bar_max.x), 0.5f * (l.bar_min.y + l.bar_max.y)), colour::kText,

@@ -57,10 +57,10 @@ std::vector<std::string> point_readout(const PathData& d, std::size_t i) {
   const int dh = d.horizontal_unit == DistanceUnit::Kilometres ? 2 : 0;
   const int da = d.altitude_unit == DistanceUnit::Kilometres ? 2 : 0;
   const Vec3& p = d.points[i];
-  return {"t = " + format_fixed(d.t_s[i] / units::kSecondsPerMinute, 2) + " min",
-          "north " + format_fixed(p.x / per_h, dh) + " " + unit_symbol(d.horizontal_unit),
-          "east " + format_fixed(p.y / per_h, dh) + " " + unit_symbol(d.horizontal_unit),
-          "altitude " + format_fixed(p.z / per_a, da) + " " + unit_symbol(d.altitude_unit)};
+  return {"t = " + fixed_text(d.t_s[i] / units::kSecondsPerMinute, 2) + " min",
+          "north " + fixed_text(p.x / per_h, dh) + " " + unit_symbol(d.horizontal_unit),
+          "east " + fixed_text(p.y / per_h, dh) + " " + unit_symbol(d.horizontal_unit),
+          "altitude " + fixed_text(p.z / per_a, da) + " " + unit_symbol(d.altitude_unit)};
 }
 
 void draw_readout_box(ImDrawList* dl, const ViewStyle& style, ImVec2 anchor, const Rect& bounds,

@@ -55,13 +55,13 @@ void draw_ground(ImDrawList* dl, const Projection3D& proj, const detail::Grid& g
     const double e = g.east.lo + k * g.step_m;
     segment(dl, proj, {e, g.north.lo, 0}, {e, g.north.hi, 0}, colour::kGrid, 1.0f);
     if (auto p = proj.project(Vector3d(e, g.north.lo, 0)))
-      draw_text(dl, style, ImVec2(p->x, p->y + 3.0f), colour::kTextDim, format_fixed(e / per, decimals), 0.5f, 0.0f);
+      draw_text(dl, style, ImVec2(p->x, p->y + 3.0f), colour::kTextDim, fixed_text(e / per, decimals), 0.5f, 0.0f);
   }
   for (int k = 0; k <= n_north; ++k) {
     const double n = g.north.lo + k * g.step_m;
     segment(dl, proj, {g.east.lo, n, 0}, {g.east.hi, n, 0}, colour::kGrid, 1.0f);
     if (auto p = proj.project(Vector3d(g.east.lo, n, 0)))
-      draw_text(dl, style, ImVec2(p->x - 4.0f, p->y), colour::kTextDim, format_fixed(n / per, decimals), 1.0f, 0.5f);
+      draw_text(dl, style, ImVec2(p->x - 4.0f, p->y), colour::kTextDim, fixed_text(n / per, decimals), 1.0f, 0.5f);
   }
   const double mid_e = 0.5 * (g.east.lo + g.east.hi), mid_n = 0.5 * (g.north.lo + g.north.hi);
   if (auto p = proj.project(Vector3d(mid_e, g.north.hi, 0))) draw_text(dl, style, *p, colour::kNorth, "N", 0.5f, 1.0f);
@@ -140,8 +140,8 @@ void draw_3d_view(ImDrawList* dl, const Rect& r, const PathViewInput& in, const 
 
   draw_text(dl, style, ImVec2(r.min.x + 6.0f, r.min.y + 4.0f), colour::kText,
             fit_text(style, "3D view (drag: orbit, wheel: zoom)", r.max.x - r.min.x - 12.0f));
-  std::string scale = "grid " + format_fixed(g.step_m / per, decimals) + " " + unit_symbol(d.horizontal_unit);
-  if (vs > 1.0001) scale.append(", altitude x").append(format_fixed(vs, 1));
+  std::string scale = "grid " + fixed_text(g.step_m / per, decimals) + " " + unit_symbol(d.horizontal_unit);
+  if (vs > 1.0001) scale.append(", altitude x").append(fixed_text(vs, 1));
   draw_text(dl, style, ImVec2(r.min.x + 6.0f, r.max.y - 4.0f), colour::kTextDim, scale, 0.0f, 1.0f);
   dl->AddRect(r.min, r.max, colour::kFrame);
   dl->PopClipRect();

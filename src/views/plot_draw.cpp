@@ -245,14 +245,14 @@ void draw_hover(ImDrawList* dl, const PlotLayout& l, const PlotSpec& spec, const
 
   const auto samples = hover_samples(spec, x);
   std::vector<std::pair<std::string, ImU32>> lines;
-  lines.emplace_back(spec.x.name + " = " + with_unit(format_fixed(x, readout_decimals(spec.x, l.x_ticks)), spec.x.unit),
+  lines.emplace_back(spec.x.name + " = " + with_unit(fixed_text(x, readout_decimals(spec.x, l.x_ticks)), spec.x.unit),
                      colour::kText);
   const int yd = readout_decimals(spec.y, l.y_ticks);
   for (const HoverSample& h : samples) {
     const PlotSeries& s = spec.series[h.series];
     const ImVec2 p = l.to_screen(h.x, h.y);
     if (l.in_area(p)) dl->AddCircleFilled(p, 3.5f, s.colour);
-    lines.emplace_back(s.name + ": " + with_unit(format_fixed(h.y, yd), spec.y.unit), s.colour);
+    lines.emplace_back(s.name + ": " + with_unit(fixed_text(h.y, yd), spec.y.unit), s.colour);
   }
   float tw = 0.0f;
   for (const auto& [text, col] : lines) tw = std::max(tw, measure_text(style, text).x);

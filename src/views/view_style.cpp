@@ -66,13 +66,4 @@ void draw_polyline(ImDrawList* dl, const ImVec2* points, int count, ImU32 col, f
   }
 }
 
-std::string format_fixed(double value, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", std::clamp(decimals, 0, 12), value);
-  std::string s(buf);
-  // "-0.0" reads as a sign that is not there.
-  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
-  return s;
-}
-
 }  // namespace gyropanel::views

@@ -96,5 +96,13 @@ TEST(NumberText, RoundsToAtMostTheDecimalsAskedAndTrimsZeros) {
   EXPECT_EQ(number_text(std::numeric_limits<double>::infinity(), 2), "inf");
 }
 
+TEST(NumberText, FixedTextKeepsItsDecimalsAndDropsTheSignOfAZero) {
+  EXPECT_EQ(fixed_text(12.5, 2), "12.50");
+  EXPECT_EQ(fixed_text(2.5, 0), "2");  // printf's rounding, half to even
+  EXPECT_EQ(fixed_text(-0.04, 1), "0.0");
+  EXPECT_EQ(fixed_text(-0.06, 1), "-0.1");
+  EXPECT_EQ(fixed_text(1.0, 40), "1.000000000000");  // at most 12 decimals
+}
+
 }  // namespace
 }  // namespace gyropanel

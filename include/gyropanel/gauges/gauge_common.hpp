@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include "gyropanel/model/aircraft_profile.hpp"
+#include "gyropanel/model/number_text.hpp"
 #include "gyropanel/model/units.hpp"
 
 namespace gyropanel::gauges {
@@ -103,9 +104,7 @@ void graduate(ImDrawList* dl, ImVec2 c, float r_out, float main_len, float sub_l
               int n_sub, ImU32 col, float main_thick, float sub_thick);
 
 // Small helpers used by several gauges.
-float line_width(float r);  // a main-mark line width proportional to the dial radius
-std::string format_number(double value, int decimals);
-
+float line_width(float r);
 }  // namespace gyropanel::gauges
 
 namespace gyropanel::gauges {

@@ -10,5 +10,8 @@ namespace gyropanel {
 std::string number_text(double value);
 // Rounded to at most max_decimals decimals, trailing zeros dropped ("12.5", "3", never "-0").
 std::string number_text(double value, int max_decimals);
+// Exactly `decimals` decimals (0 .. 12), for labels and read-outs that must not jump in width
+// ("12.50", "3"), never "-0.0": the one formatter of the dials and the views.
+std::string fixed_text(double value, int decimals);
 
 }  // namespace gyropanel

@@ -6,6 +6,8 @@
 
 #include <imgui.h>
 
+#include "gyropanel/model/number_text.hpp"
+
 namespace gyropanel::views {
 
 namespace colour {
@@ -60,8 +62,5 @@ void draw_dashed_line(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 col, float thick
 
 // A polyline split into chunks so a long one never overflows 16-bit draw indices.
 void draw_polyline(ImDrawList* dl, const ImVec2* points, int count, ImU32 col, float thickness);
-
-// printf-style formatting into a std::string (never "-0").
-std::string format_fixed(double value, int decimals);
 
 }  // namespace gyropanel::views
