@@ -74,7 +74,7 @@ void draw_airspeed_tas_window(ImDrawList* dl, ImVec2 c, float r, double tas_kt, 
   if (!std::isfinite(tas_kt)) return;
   char buf[32];
   std::snprintf(buf, sizeof buf, "TAS %.0f", to_dial(style, tas_kt));
-  readout(dl, style, r * 0.10f, ImVec2(c.x, c.y + r * 0.25f), buf);
+  window_text(dl, style, r * 0.10f, ImVec2(c.x, c.y + r * 0.25f), buf);
 }
 
 }  // namespace gyropanel::gauges

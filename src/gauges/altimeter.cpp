@@ -63,7 +63,7 @@ void draw_altimeter_kollsman_window(ImDrawList* dl, ImVec2 c, float r, double ko
   if (!std::isfinite(kollsman_hpa)) return;
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.0f", kollsman_hpa);
-  readout(dl, style, r * 0.10f, kollsman_window_centre(c, r), buf);
+  window_text(dl, style, r * 0.10f, kollsman_window_centre(c, r), buf);
   if (style.units == UnitSystem::Aviation) {
     std::snprintf(buf, sizeof buf, "%.2f", kollsman_hpa / 33.8638866667);  // hPa per inHg
     text_centred(dl, style, r * 0.08f, ImVec2(c.x + r * 0.52f, c.y + r * 0.12f), colour::kMarkDim, buf);

@@ -28,7 +28,7 @@ void draw_clock_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style)
 }
 
 void draw_clock_indicators(ImDrawList* dl, ImVec2 c, float r, const ClockReading& reading, const GaugeStyle& style) {
-  readout(dl, style, r * 0.14f, ImVec2(c.x, c.y + r * 0.22f), format_clock(reading.t_s));
+  window_text(dl, style, r * 0.14f, ImVec2(c.x, c.y + r * 0.22f), format_clock(reading.t_s));
   char buf[48];
   std::snprintf(buf, sizeof buf, "MAN %d / %d", reading.maneuver, reading.maneuver_count);
   text_centred(dl, style, r * 0.11f, ImVec2(c.x, c.y + r * 0.40f), colour::kMark, buf);

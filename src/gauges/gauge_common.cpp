@@ -167,6 +167,10 @@ void draw_round_scale(ImDrawList* dl, ImVec2 c, float r, const RoundScale& s, co
 }
 
 void readout(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, std::string_view text) {
+  if (style.readouts) window_text(dl, style, size_px, pos, text);
+}
+
+void window_text(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, std::string_view text) {
   const ImVec2 ts = text_size(style, size_px, text);
   const float pad = size_px * 0.25f;
   dl->AddRectFilled(ImVec2(pos.x - ts.x * 0.5f - pad, pos.y - ts.y * 0.5f - pad * 0.5f),

@@ -261,7 +261,16 @@ void draw_panel(ImDrawList* dl, const PanelLayout& layout, const PanelData& data
       draw_slot_face(dl, s, ImVec2(0, 0), style, data);
     }
   }
-  for (const Slot& s : layout.slots) draw_slot_indicators(dl, s, style, data);
+  GaugeStyle indicators = style;
+  indicators.readouts = style.readouts && data.readouts;
+  for (const Slot& s : layout.slots) draw_slot_indicators(dl, s, indicators, data);
+  for (const Slot& s : layout.slots)
+    if (is_covered(data, s.id)) draw_cover(dl, s, style);
+}
+
+bool is_covered(const PanelData& data, InstrumentId id) {
+  const auto i = std::size_t(id);
+  return i < data.covered.size() && data.covered[i];
 }
 
 namespace {

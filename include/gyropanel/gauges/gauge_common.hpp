@@ -42,6 +42,10 @@ struct GaugeStyle {
   const FontSet* fonts = nullptr;            // nullptr: the ImGui current font, scaled
   const AircraftProfile* profile = nullptr;  // dial ranges; nullptr: the built-in defaults
   UnitSystem units = UnitSystem::Aviation;
+  // The digital read-outs under the pointers ("1640 ft"); off in a lesson, where the trainee
+  // reads the dials. Windows that are part of a real instrument (Kollsman, TAS) and the
+  // flight clock are drawn either way.
+  bool readouts = true;
 
   const AircraftProfile& dial() const;
 };
@@ -124,6 +128,9 @@ struct RoundScale {
   bool absolute_labels = false;  // print |value|
 };
 void draw_round_scale(ImDrawList* dl, ImVec2 c, float r, const RoundScale& scale, const GaugeStyle& style);
-// A readout box with text, centred at pos.
+// A digital read-out box with text, centred at pos; nothing when style.readouts is off.
 void readout(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, std::string_view text);
+// The same box for what a real instrument shows in a window (Kollsman, TAS) and for the
+// clock's time: drawn whatever style.readouts says.
+void window_text(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, std::string_view text);
 }  // namespace gyropanel::gauges

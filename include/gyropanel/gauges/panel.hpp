@@ -67,7 +67,12 @@ struct PanelData {
   ClockReading clock;
   std::array<std::string, kMaxTanks> tank_names;
   std::array<double, kMaxTanks> tank_capacity_kg{};
+  // A lesson's panel: the instruments under an instructor's cover at this time (indexed by
+  // InstrumentId), and whether the digital read-outs are drawn (GaugeStyle::readouts).
+  std::array<bool, kInstrumentCount> covered{};
+  bool readouts = true;
 };
+bool is_covered(const PanelData& data, InstrumentId id);
 // The panel's data at t (clamped to the flight): the seed's ideal instruments
 // (ideal_readings, with no failures and the standard day's windows).
 PanelData panel_data_at(const Trajectory& trajectory, double t_s);
@@ -103,8 +108,15 @@ std::string face_key(const Slot& slot, const GaugeStyle& style, const PanelData&
 void draw_slot_face(ImDrawList* dl, const Slot& slot, ImVec2 offset, const GaugeStyle& style, const PanelData& data);
 void draw_slot_indicators(ImDrawList* dl, const Slot& slot, const GaugeStyle& style, const PanelData& data);
 
+// An instructor's suction-cup cover over a slot: an opaque disc over a round dial (a rounded
+// rectangle over a bar) with a cup in the middle and "COVERED" on it. Nothing of the dial
+// shows through.
+void draw_cover(ImDrawList* dl, const Slot& slot, const GaugeStyle& style);
+inline constexpr ImU32 kCoverColour = IM_COL32(196, 78, 40, 255);  // the cover's rubber
+
 // Draws every slot: faces from the cache (or directly when cache is nullptr), then the
-// indicators. With background set, first fills the panel's rectangle.
+// indicators, then the covers of the covered slots. With background set, first fills the
+// panel's rectangle.
 void draw_panel(ImDrawList* dl, const PanelLayout& layout, const PanelData& data, const GaugeStyle& style,
                 FaceCache* cache, bool background = true);
 
