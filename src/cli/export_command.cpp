@@ -84,7 +84,7 @@ int run_export(const ExportArgs& a) {
 CommandRegistrar export_command() {
   return {"export", "The flight as GPX, KML, IGC, Tacview ACMI or CSV with positions", [](CommandBuilder& cmd) {
             auto args = std::make_shared<ExportArgs>();
-            cmd.option("FLIGHT", args->flight, "Maneuver table (CSV)").required();
+            cmd.option("FLIGHT", args->flight, "Maneuver table (CSV), or a lesson (TOML) to fly its flight").required();
             cmd.option("--format", args->format,
                        "kml, gpx, igc, acmi (Tacview ACMI 2.2 text) or csv (the trace's columns plus latitude_deg, "
                        "longitude_deg, altitude_msl_m)")

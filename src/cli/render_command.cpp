@@ -12,7 +12,7 @@ CommandRegistrar render_command(std::function<int(const RenderRequest&)> render)
             auto args = std::make_shared<RenderRequest>();
             auto sim = std::make_shared<SimulationFlags>();
             auto environment = std::make_shared<EnvironmentFlags>();
-            cmd.option("FLIGHT", args->flight, "Maneuver table (CSV)").required();
+            cmd.option("FLIGHT", args->flight, "Maneuver table (CSV), or a lesson (TOML) to fly its flight").required();
             cmd.option("--at", args->at, "Flight time: SECONDS or MM:SS");
             cmd.option("--out", args->out, "Output PNG (with --frames: a directory)").required();
             cmd.option("--size", args->size, "Image size WxH").show_default();

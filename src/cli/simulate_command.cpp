@@ -4,6 +4,7 @@
 
 #include "gyropanel/cli/commands.hpp"
 #include "gyropanel/cli/engine_run.hpp"
+#include "gyropanel/cli/lesson_inputs.hpp"
 #include "gyropanel/cli/output.hpp"
 #include "gyropanel/model/trajectory.hpp"
 
@@ -103,15 +104,16 @@ CommandRegistrar simulate_command() {
           "(final x, y, z, path length, extents, fuel)",
           [](CommandBuilder& cmd) {
             auto args = std::make_shared<SimulateArgs>();
-            cmd.option("FLIGHT", args->flight, "Maneuver table (CSV)").required();
+            cmd.option("FLIGHT", args->flight, "Maneuver table (CSV), or a lesson (TOML) to fly its flight").required();
             args->sim.add_to(cmd);
             args->environment.add_to(cmd);
             cmd.flag("--json", args->json, "Print one JSON object");
             cmd.on_run([args]() -> int {
-              auto inputs = load_inputs(args->flight, args->sim.aircraft_path);
-              if (!inputs) {
+              std::optional<FlightInputs> read = load_flight_or_lesson(args->flight, args->sim.aircraft_path);
+              if (!read) {
                 return kExitBadInput;
               }
+              LoadedInputs* inputs = &read->inputs;
               std::string error;
               const std::optional<FlightSettings> settings =
                   args->environment.settings_for(inputs->plan.settings, error);
@@ -121,7 +123,7 @@ CommandRegistrar simulate_command() {
               }
               const SimOptions options = args->sim.options();
               Run run{*inputs, options, summarize_flight(inputs->plan, inputs->profile, options), std::nullopt};
-              if (args->environment.mode() == InstrumentMode::Real)
+              if (instrument_mode_for(args->environment.mode(), *read) == InstrumentMode::Real)
                 run.engine = run_engine(inputs->plan, inputs->profile, options, settings->environment);
               args->json ? print_json(args->flight, run) : print_text(args->flight, run);
               return kExitOk;

@@ -22,7 +22,7 @@ CommandRegistrar trace_command() {
   return {
       "trace", "CSV of the state and the instrument readings over time", [](CommandBuilder& cmd) {
         auto args = std::make_shared<TraceArgs>();
-        cmd.option("FLIGHT", args->flight, "Maneuver table (CSV)").required();
+        cmd.option("FLIGHT", args->flight, "Maneuver table (CSV), or a lesson (TOML) to fly its flight").required();
         cmd.option("--every", args->every_s, "Seconds between rows (plus a row at the end)").positive().show_default();
         args->sim.add_to(cmd);
         args->environment.add_to(cmd);

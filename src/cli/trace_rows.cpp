@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include "gyropanel/cli/lesson_inputs.hpp"
 #include "gyropanel/model/units.hpp"
 
 namespace gyropanel::cli {
@@ -82,11 +83,13 @@ TraceSample trace_sample(const SimulatedFlight& flight, double t_s) {
 std::optional<SimulatedFlight> simulate_for(const std::string& command, const std::string& flight_path,
                                             const SimulationFlags& sim, const EnvironmentFlags& environment,
                                             int& exit_status) {
-  auto inputs = load_inputs(flight_path, sim.aircraft_path);
-  if (!inputs) {
+  std::optional<FlightInputs> read = load_flight_or_lesson(flight_path, sim.aircraft_path);
+  if (!read) {
     exit_status = kExitBadInput;
     return std::nullopt;
   }
+  const InstrumentMode mode = instrument_mode_for(environment.mode(), *read);
+  LoadedInputs* inputs = &read->inputs;
   std::string error;
   std::optional<FlightSettings> settings = environment.settings_for(inputs->plan.settings, error);
   if (!settings) {
@@ -108,9 +111,8 @@ std::optional<SimulatedFlight> simulate_for(const std::string& command, const st
   SimulatedFlight flight;
   flight.settings = *settings;
   flight.trajectory = std::make_shared<const Trajectory>(std::move(inputs->plan), std::move(inputs->profile), options);
-  flight.instruments =
-      std::make_unique<RealInstruments>(flight.trajectory, flight.settings.environment,
-                                        flight.trajectory->profile().instrument_params, environment.mode());
+  flight.instruments = std::make_unique<RealInstruments>(flight.trajectory, flight.settings.environment,
+                                                         flight.trajectory->profile().instrument_params, mode);
   if (flight.instruments->fell_back_to_ideal())
     std::fprintf(stderr,
                  "gyropanel %s: warning: the flight lasts more than %.0f hours, the longest the real "

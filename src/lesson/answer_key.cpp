@@ -6,6 +6,7 @@
 
 #include "gyropanel/lesson/lesson_reader.hpp"
 #include "gyropanel/model/aircraft_profile.hpp"
+#include "gyropanel/model/angles.hpp"
 #include "gyropanel/model/table_reader.hpp"
 #include "gyropanel/model/units.hpp"
 
@@ -36,6 +37,21 @@ void check_times(const Lesson& lesson, double duration_s, std::vector<Diagnostic
 }
 
 std::optional<LessonFlight> fly(const Lesson& lesson, std::vector<Diagnostic>& out) {
+  std::optional<FlightPlan> plan = lesson_flight_plan(lesson, out);
+  if (!plan) return std::nullopt;
+  LessonFlight flight;
+  flight.settings = plan->settings;
+  AircraftProfile profile = default_aircraft_profile();
+  const RealInstrumentParams params = profile.instrument_params;
+  flight.trajectory = std::make_shared<const Trajectory>(std::move(*plan), std::move(profile), SimOptions{});
+  flight.instruments =
+      std::make_shared<RealInstruments>(flight.trajectory, flight.settings.environment, params, lesson.mode);
+  return flight;
+}
+
+}  // namespace
+
+std::optional<FlightPlan> lesson_flight_plan(const Lesson& lesson, std::vector<Diagnostic>& out) {
   TableReadResult table = read_table_file(lesson.flight_path);
   if (!table.plan) {
     out.push_back(
@@ -44,22 +60,17 @@ std::optional<LessonFlight> fly(const Lesson& lesson, std::vector<Diagnostic>& o
       if (d.severity == Severity::Error) out.push_back(std::move(d));
     return std::nullopt;
   }
-  LessonFlight flight;
-  flight.settings = lesson.settings.applied_to(table.plan->settings);
-  for (const EnvironmentProblem& p : validate_environment(flight.settings.environment))
-    if (p.severity == Severity::Error) out.push_back(error_at(lesson, lesson.flight_place, "settings: " + p.message));
-  if (has_errors(out)) return std::nullopt;
   FlightPlan plan = std::move(*table.plan);
-  plan.settings = flight.settings;
-  AircraftProfile profile = default_aircraft_profile();
-  const RealInstrumentParams params = profile.instrument_params;
-  flight.trajectory = std::make_shared<const Trajectory>(std::move(plan), std::move(profile), SimOptions{});
-  flight.instruments =
-      std::make_shared<RealInstruments>(flight.trajectory, flight.settings.environment, params, lesson.mode);
-  return flight;
+  plan.settings = lesson.settings.applied_to(plan.settings);
+  bool bad = false;
+  for (const EnvironmentProblem& p : validate_environment(plan.settings.environment))
+    if (p.severity == Severity::Error) {
+      out.push_back(error_at(lesson, lesson.flight_place, "settings: " + p.message));
+      bad = true;
+    }
+  if (bad) return std::nullopt;
+  return plan;
 }
-
-}  // namespace
 
 Answer answer_of(const Question& q, const LessonFlight& flight) {
   Answer a;
@@ -81,9 +92,10 @@ Answer answer_of(const Question& q, const LessonFlight& flight) {
     }
     case QuestionKind::Attitude: {
       // What the aircraft does, not what a gyro shows: the flight path's climb rate and the
-      // aircraft's own bank (rolled in at a finite rate in the real model).
+      // aircraft's own bank (rolled in at a finite rate in the real model), on the circle: a
+      // table's roll of 360 after a full roll is wings level.
       const double climb_fpm = units::mps_to_fpm(flight.trajectory->state_at(q.at_s).v_vert_mps);
-      const double bank_deg = flight.instruments->evaluate_at(q.at_s).bank_deg;
+      const double bank_deg = wrap_180(flight.instruments->evaluate_at(q.at_s).bank_deg);
       a.attitude[0] = climb_fpm > kLevelBandFpm ? "climbing" : climb_fpm < -kLevelBandFpm ? "descending" : "level";
       a.attitude[1] = bank_deg > kWingsLevelBandDeg ? "right" : bank_deg < -kWingsLevelBandDeg ? "left" : "wings-level";
       break;

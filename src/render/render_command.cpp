@@ -12,9 +12,11 @@
 
 #include "gyropanel/cli/cli.hpp"
 #include "gyropanel/cli/exit_codes.hpp"
+#include "gyropanel/cli/lesson_inputs.hpp"
 #include "gyropanel/interop/recorded_track.hpp"
 #include "gyropanel/model/convergence.hpp"
 #include "gyropanel/render/analysis_views.hpp"
+#include "gyropanel/render/lesson_panel.hpp"
 #include "gyropanel/render/panel_painter.hpp"
 #include "gyropanel/session/flight_session.hpp"
 
@@ -38,6 +40,8 @@ struct RenderOptions {
   std::optional<double> at_s;
   std::optional<session::FrameRange> frames;
   gauges::UnitSystem units = gauges::UnitSystem::Aviation;
+  const lesson::Lesson* lesson = nullptr;  // a lesson's panel: its covers, no read-outs
+  std::string table_path;                  // the flight table (a lesson's own flight)
 };
 
 // Each check returns the exit status of a usage error, or nothing when the options are good.
@@ -130,7 +134,7 @@ int render_view(const RenderRequest& a, const RenderOptions& o, const session::F
   std::optional<std::vector<Vec3>> recorded;
   if (view == AnalysisView::Path && !session.plan().settings.track.empty()) {
     std::string why;
-    recorded = interop::recorded_fixes_in_frame(session.plan().settings, a.flight, &why);
+    recorded = interop::recorded_fixes_in_frame(session.plan().settings, o.table_path, &why);
     if (!recorded)
       std::fprintf(stderr, "gyropanel render: warning: the recorded track is not drawn: %s\n", why.c_str());
   }
@@ -160,7 +164,9 @@ int render_layout(const RenderRequest& a, const RenderOptions& o, session::Fligh
   const std::unique_ptr<OffscreenRenderer> renderer = make_renderer(o);
   if (!renderer) return cli::kExitBadInput;
   const auto render_one = [&](double t, const std::string& path) {
-    renderer->render(layout, gauges::panel_data_at(*session.instruments, t), o.units, &session.profile());
+    gauges::PanelData data = gauges::panel_data_at(*session.instruments, t);
+    if (o.lesson) apply_lesson_panel(data, *o.lesson, t);
+    renderer->render(layout, data, o.units, &session.profile());
     return write_png_or_say(*renderer, path);
   };
   if (o.at_s) {
@@ -211,11 +217,14 @@ int render_instrument(const RenderRequest& a, const RenderOptions& o, session::F
 int run_render(const RenderRequest& a) {
   RenderOptions o;
   if (auto bad = check_options(a, o)) return *bad;
-  auto inputs = cli::load_inputs(a.flight, a.aircraft_path);
-  if (!inputs) return cli::kExitBadInput;
+  std::optional<cli::FlightInputs> read = cli::load_flight_or_lesson(a.flight, a.aircraft_path);
+  if (!read) return cli::kExitBadInput;
+  o.lesson = read->lesson ? &*read->lesson : nullptr;
+  o.table_path = read->lesson ? read->lesson->flight_path : a.flight;
   std::string error;
-  auto session = session::make_session(std::move(inputs->plan), std::move(inputs->profile), a.sim, a.flight, &error,
-                                       session::InstrumentSetup{a.instruments, a.settings, {}});
+  const session::InstrumentSetup setup{cli::instrument_mode_for(a.instruments, *read), a.settings, {}};
+  auto session = session::make_session(std::move(read->inputs.plan), std::move(read->inputs.profile), a.sim,
+                                       o.table_path, &error, setup);
   if (!session) return usage_error(error);
   if (auto bad = check_times_in_flight(a, o, session->duration_s())) return *bad;
   if (o.view) return render_view(a, o, *session);

@@ -19,12 +19,14 @@ ALLOWED = {
     "cli": {"interop", "lesson", "document", "model"},  # document: its atomic save, for export and import
     "gauges": {"model"},
     "views": {"model"},
-    "render": {"gauges", "views", "session", "document", "interop", "model", "cli"},
+    "render": {"gauges", "views", "session", "document", "interop", "lesson", "model", "cli"},
     "window": {"render", "gauges", "views", "session", "document", "interop", "model", "cli"},
     "main": {"cli", "render", "window"},  # render and window: in gui_module.cpp only
 }
 # What render and window may take from cli: the requests and exit codes, never the parser.
-CLI_FOR_OTHERS = {"gyropanel/cli/cli.hpp", "gyropanel/cli/exit_codes.hpp", "gyropanel/cli/requests.hpp"}
+# render also takes the lesson where a flight goes (lesson_inputs.hpp), as simulate and trace do.
+CLI_FOR_OTHERS = {"gyropanel/cli/cli.hpp", "gyropanel/cli/exit_codes.hpp", "gyropanel/cli/requests.hpp",
+                  "gyropanel/cli/lesson_inputs.hpp"}
 # Outside libraries: the header's pattern and the layers (or files) allowed to include it.
 LIBRARIES = [
     (re.compile(r"^SDL"), {"render", "window"}, "SDL"),

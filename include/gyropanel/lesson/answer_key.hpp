@@ -10,6 +10,7 @@
 
 #include "gyropanel/lesson/lesson.hpp"
 #include "gyropanel/model/diagnostic.hpp"
+#include "gyropanel/model/flight_plan.hpp"
 #include "gyropanel/model/real_instruments.hpp"
 #include "gyropanel/model/trajectory.hpp"
 
@@ -45,6 +46,12 @@ struct AnswerKeyResult {
   std::optional<AnswerKey> key;  // set when there is no error
   std::vector<Diagnostic> diagnostics;
 };
+
+// The lesson's flight table with the lesson's settings and failures put over the table's own,
+// checked: a flight that cannot be read names both files, settings out of range are errors at
+// the lesson's flight line. What make_answer_key flies, and what render, simulate, trace and
+// export fly for a lesson.
+std::optional<FlightPlan> lesson_flight_plan(const Lesson& lesson, std::vector<Diagnostic>& out);
 
 // Flies the lesson's flight (errors about the flight file name both files; a question or a
 // cover past the flight's end is an error at its line) and computes every answer.

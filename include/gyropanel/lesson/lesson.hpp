@@ -4,6 +4,7 @@
 // a TOML file beside its flight (lesson_reader.hpp); docs/lessons.md is the file's contract.
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gyropanel/lesson/lesson_instruments.hpp"
@@ -57,5 +58,11 @@ struct Lesson {
 
 // The question's text: the author's, or the kind's default for its instrument.
 std::string question_text(const Question& q);
+
+// Whether one of the lesson's covers is over the dial at flight time t_s (from <= t <= to).
+bool is_covered_at(const Lesson& lesson, Dial dial, double t_s);
+
+// Whether a path where a flight goes names a lesson instead: it ends in ".toml".
+bool is_lesson_path(std::string_view path);
 
 }  // namespace gyropanel::lesson
