@@ -9,6 +9,7 @@
 
 #include "support/run_process.hpp"
 #include "support/temp_dir.hpp"
+#include "support/test_support.hpp"
 
 namespace gyropanel::test {
 namespace {
@@ -143,6 +144,95 @@ TEST(LessonCommand, GradesAnswersAndPrintsTheScore) {
               StartsWith("{\"title\": \"Northerly turning error\", \"score\": 3, \"max\": 7, \"questions\": ["));
   EXPECT_THAT(json.out, HasSubstr("{\"id\": \"3\", \"correct\": false, \"expected\": "));
   EXPECT_THAT(json.out, HasSubstr("\"given\": null"));
+}
+
+// A lesson over the standard-rate turn with settings and a failure, and the same on the
+// command line over the table.
+const char* const kFlownLesson = R"(title = "Flown"
+flight = "FLIGHT"
+[settings]
+origin_lat_deg = -41.3
+qnh_hpa = 1003
+[[fail]]
+system = "vacuum"
+at = "2:00"
+)";
+const char* const kLessonOnTheCommandLine = " --origin -41.3,0,0 --qnh 1003 --fail vacuum@120";
+
+std::string flown_lesson(const TempDir& dir) {
+  std::string lesson = kFlownLesson;
+  lesson.replace(lesson.find("FLIGHT"), 6, flight_path("standard-rate-360.csv"));
+  return write(dir, "flown.toml", lesson);
+}
+
+TEST(LessonCommand, TraceOfALessonIsTheTraceOfItsFlightWithItsSettingsAndFailures) {
+  TempDir dir("lesson-trace");
+  const std::string lesson = quoted(flown_lesson(dir));
+  const std::string table = quoted(flight_path("standard-rate-360.csv"));
+  const ProcessResult of_lesson = run_gyropanel("trace " + lesson + " --every 15");
+  const ProcessResult of_table = run_gyropanel("trace " + table + " --every 15" + kLessonOnTheCommandLine);
+  ASSERT_EQ(of_lesson.exit_status, 0) << of_lesson.err;
+  EXPECT_EQ(of_lesson.err, "");
+  EXPECT_EQ(of_lesson.out, of_table.out);
+  EXPECT_EQ(trace_row_at(of_lesson.out, 150.0).at("failures"), "vacuum");
+  // The command line's options go over the lesson's, as over a table's own settings.
+  const ProcessResult over = run_gyropanel("trace " + lesson + " --every 15 --qnh 990 --instruments ideal");
+  const ProcessResult over_table = run_gyropanel(
+      "trace " + table + " --every 15 --origin -41.3,0,0 --qnh 990 --fail vacuum@120 --instruments ideal");
+  ASSERT_EQ(over.exit_status, 0) << over.err;
+  EXPECT_EQ(over.out, over_table.out);
+  EXPECT_NE(over.out, of_lesson.out);
+}
+
+TEST(LessonCommand, SimulateAndExportOfALessonAreThoseOfItsFlightWithItsSettings) {
+  TempDir dir("lesson-simulate");
+  const std::string lesson_path = flown_lesson(dir);
+  const std::string table_path = flight_path("standard-rate-360.csv");
+  ProcessResult of_lesson = run_gyropanel("simulate " + quoted(lesson_path) + " --json");
+  const ProcessResult of_table = run_gyropanel("simulate " + quoted(table_path) + " --json" + kLessonOnTheCommandLine);
+  ASSERT_EQ(of_lesson.exit_status, 0) << of_lesson.err;
+  // The same line but for the name of what was given.
+  for (std::size_t at; (at = of_lesson.out.find(lesson_path)) != std::string::npos;)
+    of_lesson.out.replace(at, lesson_path.size(), table_path);
+  EXPECT_EQ(of_lesson.out, of_table.out);
+  const std::string a = dir / "lesson.csv", b = dir / "table.csv";
+  ASSERT_EQ(run_gyropanel("export " + quoted(lesson_path) + " --format csv --every 30 --out " + quoted(a)).exit_status,
+            0);
+  ASSERT_EQ(run_gyropanel("export " + quoted(table_path) + " --format csv --every 30 --out " + quoted(b) +
+                          kLessonOnTheCommandLine)
+                .exit_status,
+            0);
+  EXPECT_EQ(read_bytes(a), read_bytes(b));
+  EXPECT_NE(read_bytes(a).find("vacuum"), std::string::npos);
+}
+
+TEST(LessonCommand, ABadLessonWhereAFlightGoesIsALocatedErrorAndNothingIsWritten) {
+  TempDir dir("lesson-trace-bad");
+  const std::string bad = write(dir, "bad.toml", "title = \"t\"\nflight = \"nowhere.csv\"\n");
+  for (const char* command : {"trace", "simulate"}) {
+    const ProcessResult r = run_gyropanel(std::string(command) + " " + quoted(bad));
+    EXPECT_EQ(r.exit_status, 1) << command;
+    EXPECT_EQ(r.out, "") << command;
+    EXPECT_THAT(r.err, HasSubstr("bad.toml:2:10: error: the lesson's flight ")) << command;
+  }
+  const std::string out = dir / "never.gpx";
+  const ProcessResult r = run_gyropanel("export " + quoted(bad) + " --format gpx --out " + quoted(out));
+  EXPECT_EQ(r.exit_status, 1);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// The gyro tumble lesson's flight rolls through 360 degrees: the aircraft is wings level after
+// it (360 is 0 on the circle) while the tumbled attitude indicator shows a steep bank.
+TEST(LessonCommand, TheGyroTumbleLessonsKeyIsALevelAircraftAndATumbledGyro) {
+  const ProcessResult key =
+      run_gyropanel("lesson check " + quoted(source_path("lessons/gyro-tumble-and-caging.toml")) + " --json");
+  ASSERT_EQ(key.exit_status, 0) << key.err;
+  EXPECT_THAT(key.out, HasSubstr("{\"id\": \"2\", \"at_s\": 330, \"kind\": \"attitude\", "
+                                 "\"answer\": [\"level\", \"wings-level\"]"));
+  EXPECT_NEAR(answer_of(key.out, "1"), 0.0, 1.0);                      // erect before the roll
+  EXPECT_GT(answer_of(key.out, "3"), 60.0);                            // tumbled after it
+  EXPECT_LT(answer_of(key.out, "6"), answer_of(key.out, "3") - 20.0);  // erecting at 15 deg/min
+  EXPECT_THAT(key.out, HasSubstr("\"kind\": \"failed\", \"answer\": []"));
 }
 
 TEST(LessonCommand, BadLessonsAndAnswersAreLocatedErrorsThatPrintNothingElse) {
