@@ -23,8 +23,9 @@ void draw_cover(ImDrawList* dl, const Slot& s, const GaugeStyle& style) {
     text_centred(dl, style, std::max(6.0f, h * 0.32f), s.centre, kCoverText, "COVERED");
     return;
   }
-  // Over the bezel as well: only the panel round it shows.
-  const float r = s.radius;
+  // Over the bezel as well and a little past it (the heading indicator's HDG label reaches
+  // the bezel's edge): only the panel round it shows.
+  const float r = s.radius * 1.04f;
   dl->AddCircleFilled(s.centre, r, kCoverColour, 64);
   dl->AddCircle(s.centre, r * 0.97f, kCoverRim, 64, std::max(1.0f, r * 0.04f));
   dl->AddCircleFilled(s.centre, r * 0.16f, kCup, 32);
