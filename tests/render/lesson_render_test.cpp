@@ -156,6 +156,18 @@ TEST(LessonRender, ThePanelDataFlagsDrawACoverAndHideTheReadOuts) {
   EXPECT_EQ(count_in_box(c, min, max, is_readout), 0);
 }
 
+TEST(LessonRender, TheLessonsFailuresAreInForce) {
+  TempDir dir("lesson-render-failure");
+  const std::string lesson = dir / "failure.toml";
+  std::ofstream(lesson, std::ios::binary) << "title = \"Power\"\nflight = \"" << flight_path("standard-rate-360.csv")
+                                          << "\"\n[[fail]]\nsystem = \"electrical\"\nat = \"1:00\"\n";
+  // The turn coordinator's OFF flag (render_probe_test's FlagProbe) once the power has gone.
+  const Dial d = dial_of(InstrumentId::TurnSlip);
+  const int x = int(d.cx - 0.53f * d.r), y = int(d.cy + 0.18f * d.r);
+  EXPECT_FALSE(is_red(render_lesson(lesson, 30.0, InstrumentId::TurnSlip).at(x, y)));
+  EXPECT_TRUE(is_red(render_lesson(lesson, 90.0, InstrumentId::TurnSlip).at(x, y)));
+}
+
 TEST(LessonRender, RenderOfALessonWritesItsPanelAndABadLessonIsALocatedError) {
   TempDir dir("lesson-render-command");
   const std::string lesson = write_lesson(dir);
