@@ -2,6 +2,7 @@
 #include "gyropanel/interop/track.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -42,6 +43,111 @@ std::optional<TrackFormat> track_format_of_path(std::string_view path) {
   const std::size_t slash = path.find_last_of("/\\");
   if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash)) return std::nullopt;
   return parse_track_format(path.substr(dot + 1));  // ".txt.acmi" ends in ".acmi" too
+}
+
+namespace {
+
+// The text's lines from the start, a line at a time (CR, LF or CRLF), blank lines skipped.
+class HeadLines {
+ public:
+  explicit HeadLines(std::string_view text) : rest_(text) {}
+  std::optional<std::string_view> next() {
+    while (!rest_.empty()) {
+      std::size_t end = 0;
+      while (end < rest_.size() && !is_break(rest_[end])) ++end;
+      const std::string_view line = trim_space(rest_.substr(0, end));
+      rest_.remove_prefix(end);
+      while (!rest_.empty() && is_break(rest_.front())) rest_.remove_prefix(1);
+      if (!line.empty()) return line;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  std::string_view rest_;
+};
+
+// The root element of an XML text: the first tag that is not the prologue, a comment or a
+// declaration, lower-cased ("gpx", "kml"); "" when the head has none.
+std::string xml_root(std::string_view text) {
+  std::size_t at = 0;
+  while ((at = text.find('<', at)) != std::string_view::npos) {
+    const std::string_view tag = text.substr(at + 1);
+    if (tag.rfind("!--", 0) == 0) {
+      at = text.find("-->", at);
+      if (at == std::string_view::npos) return "";
+      continue;
+    }
+    if (!tag.empty() && (tag.front() == '?' || tag.front() == '!')) {
+      ++at;
+      continue;
+    }
+    std::size_t end = 0;
+    while (end < tag.size() && tag[end] != '>' && tag[end] != '/' && !std::isspace((unsigned char)tag[end])) ++end;
+    return lower(tag.substr(0, end));
+  }
+  return "";
+}
+
+// An IGC record of `type` whose next `code` characters are upper-case letters or digits: "AXXX",
+// "HFDTE" (a CSV header that starts with an A or an H has lower-case names or commas there).
+bool is_igc_record(std::string_view line, char type, std::size_t code) {
+  if (line.size() <= code || line.front() != type) return false;
+  for (std::size_t k = 1; k <= code; ++k)
+    if (!std::isupper((unsigned char)line[k]) && !std::isdigit((unsigned char)line[k])) return false;
+  return true;
+}
+
+std::vector<std::string> csv_names(std::string_view line) {
+  std::vector<std::string> names;
+  std::size_t start = 0;
+  for (std::size_t k = 0; k <= line.size(); ++k)
+    if (k == line.size() || line[k] == ',') {
+      std::string_view name = trim_space(line.substr(start, k - start));
+      if (name.size() >= 2 && name.front() == '"' && name.back() == '"') name = name.substr(1, name.size() - 2);
+      names.emplace_back(name);
+      start = k + 1;
+    }
+  return names;
+}
+
+}  // namespace
+
+std::optional<TrackFormat> sniff_track_format(std::string_view head) {
+  if (head.rfind(kUtf8Bom, 0) == 0) head.remove_prefix(kUtf8Bom.size());
+  HeadLines lines(head);
+  const std::optional<std::string_view> first = lines.next();
+  if (!first) return std::nullopt;
+  if (first->front() == '<') {
+    const std::string root = xml_root(head);
+    if (root == "gpx") return TrackFormat::Gpx;
+    if (root == "kml" || root == "kml:kml") return TrackFormat::Kml;
+    return std::nullopt;
+  }
+  if (first->rfind("FileType=text/acmi/tacview", 0) == 0) return TrackFormat::Acmi;
+  if (is_igc_record(*first, 'A', 3)) {  // IGC: the A record (its logger's maker), then H records
+    const std::optional<std::string_view> second = lines.next();
+    if (second && is_igc_record(*second, 'H', 4) &&
+        std::string_view("FOP").find((*second)[1]) != std::string_view::npos)
+      return TrackFormat::Igc;
+  }
+  std::optional<std::string_view> header = first;
+  while (header && header->front() == '#') header = lines.next();  // a table's comments and settings
+  if (header && csv_header_names_fixes(csv_names(*header))) return TrackFormat::Csv;
+  return std::nullopt;
+}
+
+std::optional<TrackFormat> track_format_of_file(const std::string& path) {
+  const std::optional<TrackFormat> by_name = track_format_of_path(path);
+  const std::optional<TrackFormat> not_a_table = by_name == TrackFormat::Csv ? std::nullopt : by_name;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return not_a_table;  // unreadable: the name says what it was meant to be
+  std::string head(kTrackSniffBytes, '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  head.resize(std::size_t(in.gcount()));
+  if (in.bad()) return not_a_table;
+  if (const std::optional<TrackFormat> by_content = sniff_track_format(head)) return by_content;
+  return not_a_table;
 }
 
 std::optional<std::int64_t> parse_iso_time_ms(std::string_view text) {

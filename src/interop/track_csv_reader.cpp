@@ -117,6 +117,17 @@ void read_rows(const csv::Document& doc, ReaderDiagnostics& issues, std::vector<
 
 }  // namespace
 
+bool csv_header_names_fixes(const std::vector<std::string>& names) {
+  bool lat = false, lon = false;
+  for (const std::string& given : names) {
+    const std::string name = lower(trim_space(given));
+    if (name == "v_hor_kmh") return false;  // a maneuver table's first speed column
+    for (const std::string& known : column_names()[kLat]) lat = lat || name == known;
+    for (const std::string& known : column_names()[kLon]) lon = lon || name == known;
+  }
+  return lat && lon;
+}
+
 TrackReadResult read_track_csv(std::string_view text, const std::string& file_name) {
   TrackReadResult r;
   r.altitude_source = "the altitude column";

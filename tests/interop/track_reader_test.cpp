@@ -8,6 +8,8 @@
 #include <cstdio>
 
 #include "gyropanel/model/flight_settings.hpp"
+#include "support/temp_dir.hpp"
+#include "support/test_support.hpp"
 
 namespace gyropanel::interop {
 namespace {
@@ -38,6 +40,48 @@ TEST(TrackFormat, ComesFromTheFileExtension) {
   EXPECT_EQ(track_format_of_path("flight.igc"), TrackFormat::Igc);
   EXPECT_FALSE(track_format_of_path("dir.kml/track"));
   EXPECT_FALSE(track_format_of_path("track.fit"));
+}
+
+TEST(TrackFormat, IsSniffedFromTheFirstBytes) {
+  EXPECT_EQ(sniff_track_format("<?xml version=\"1.0\"?>\n<!-- a logger -->\n<gpx version=\"1.1\">"), TrackFormat::Gpx);
+  EXPECT_EQ(sniff_track_format("\xEF\xBB\xBF<?xml version=\"1.0\"?><kml xmlns=\"x\"><Document>"), TrackFormat::Kml);
+  EXPECT_EQ(sniff_track_format("<gpx creator=\"x\">"), TrackFormat::Gpx);  // no prologue
+  EXPECT_EQ(sniff_track_format("AXXXABC FLIGHT:1\r\nHFDTE170219\r\nB1200..."), TrackFormat::Igc);
+  EXPECT_EQ(sniff_track_format("FileType=text/acmi/tacview\nFileVersion=2.2\n"), TrackFormat::Acmi);
+  EXPECT_FALSE(sniff_track_format("<?xml version=\"1.0\"?><svg>"));
+  EXPECT_FALSE(sniff_track_format("AXXX\nB1200..."));       // an A record, but no H record after it
+  EXPECT_FALSE(sniff_track_format("Alt,Speed\nHigh,1\n"));  // a CSV line, not an A record
+  EXPECT_EQ(sniff_track_format("Altitude,Latitude,Longitude,Time\n"), TrackFormat::Csv);
+  EXPECT_FALSE(sniff_track_format(""));
+}
+
+TEST(TrackFormat, ACsvOfFixesIsATrackAndAManeuverTableIsNot) {
+  EXPECT_EQ(sniff_track_format("time,lat,lon,alt\n0,47,8,500\n"), TrackFormat::Csv);
+  EXPECT_EQ(sniff_track_format("t_s,x_m,latitude_deg,longitude_deg,altitude_msl_m\n"), TrackFormat::Csv);  // export
+  EXPECT_EQ(sniff_track_format("# from the logger\n\"Time\",\"Latitude\",\"Longitude\"\n"), TrackFormat::Csv);
+  EXPECT_FALSE(sniff_track_format("maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min,note\n0,0,0,0,0,\n"));
+  EXPECT_FALSE(sniff_track_format("# a table\n#! track = a.gpx\nv_hor_kmh,v_vert_kmh,heading_deg,duration_min\n"));
+  // A table that happens to have a latitude column is still a table: it has v_hor_kmh.
+  EXPECT_FALSE(sniff_track_format("v_hor_kmh,v_vert_kmh,heading_deg,duration_min,lat,lon\n"));
+  EXPECT_FALSE(sniff_track_format("time,lat,alt\n"));  // no longitude: not fixes
+}
+
+TEST(TrackFormat, OfAFileGoesByItsContentThenItsName) {
+  test::TempDir dir("track-sniff");
+  const auto file = [&](const char* name, const std::string& text) {
+    test::write_bytes(dir / name, text);
+    return (dir / name);
+  };
+  EXPECT_EQ(track_format_of_file(file("a.csv", "<?xml version=\"1.0\"?>\n<gpx>")), TrackFormat::Gpx);
+  EXPECT_EQ(track_format_of_file(file("b.txt", "AXXX\nHFDTE170219\n")), TrackFormat::Igc);
+  EXPECT_EQ(track_format_of_file(file("c.csv", "time,lat,lon,alt\n")), TrackFormat::Csv);
+  EXPECT_FALSE(track_format_of_file(file("d.csv", "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n")));
+  EXPECT_FALSE(track_format_of_file(file("e.csv", "")));
+  EXPECT_FALSE(track_format_of_file(file("f.txt", "hello\n")));
+  EXPECT_EQ(track_format_of_file(file("g.gpx", "not xml at all\n")),
+            TrackFormat::Gpx);  // its name: the import says why
+  EXPECT_EQ(track_format_of_file(dir / "missing.kml"), TrackFormat::Kml);
+  EXPECT_FALSE(track_format_of_file(dir / "missing.csv"));
 }
 
 const char* kGpx = R"(<?xml version="1.0"?>

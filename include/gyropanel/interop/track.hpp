@@ -17,6 +17,21 @@ const char* track_format_name(TrackFormat format);  // "gpx", "igc", "kml", "acm
 std::optional<TrackFormat> parse_track_format(std::string_view name);
 // From the file's extension, case-insensitively (".gpx", ".igc", ".kml", ".acmi", ".txt.acmi", ".csv").
 std::optional<TrackFormat> track_format_of_path(std::string_view path);
+// What a file's first bytes say it is, whatever its name: GPX or KML (an XML prologue, then a
+// <gpx> or <kml> root element), IGC (an A record, then H records), Tacview ACMI (its
+// `FileType=text/acmi/tacview` line) or a CSV of fixes (a header naming a latitude and a
+// longitude column and no maneuver table's v_hor_kmh). nullopt for anything else, a maneuver
+// table among them.
+std::optional<TrackFormat> sniff_track_format(std::string_view head);
+// The bytes sniff_track_format looks at: the start of a file is enough.
+inline constexpr std::size_t kTrackSniffBytes = 4096;
+// A file's track format by its content (its first kTrackSniffBytes), else by its name; a .csv
+// is a track only when its header names positions (a maneuver table is not a track), and a
+// file that cannot be read goes by its name. nullopt: not a track.
+std::optional<TrackFormat> track_format_of_file(const std::string& path);
+// True when a CSV header's column names (as the header has them) are a track's: a latitude
+// and a longitude column (the names read_track_csv takes) and no v_hor_kmh.
+bool csv_header_names_fixes(const std::vector<std::string>& names);
 
 struct Fix {
   std::int64_t time_unix_ms = 0;  // UTC
