@@ -1,6 +1,7 @@
 #include "gyropanel/session/path_completion.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 
@@ -8,7 +9,23 @@ namespace gyropanel::session {
 
 namespace fs = std::filesystem;
 
-Completion complete_path(const std::string& typed) {
+namespace {
+
+bool ends_with_one_of(const std::string& name, const std::vector<std::string>& extensions) {
+  for (const std::string& ext : extensions) {
+    if (name.size() <= ext.size()) continue;
+    bool same = true;
+    for (std::size_t k = 0; k < ext.size() && same; ++k)
+      same = std::tolower(static_cast<unsigned char>(name[name.size() - ext.size() + k])) ==
+             std::tolower(static_cast<unsigned char>(ext[k]));
+    if (same) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+Completion complete_path(const std::string& typed, const std::vector<std::string>& extensions) {
   Completion c;
   c.completed = typed;
   std::string expanded = typed;
@@ -31,8 +48,7 @@ Completion complete_path(const std::string& typed) {
     if (name[0] == '.' && (stem.empty() || stem[0] != '.')) continue;
     std::error_code e2;
     const bool is_dir = entry.is_directory(e2);
-    const bool is_csv = name.size() > 4 && name.compare(name.size() - 4, 4, ".csv") == 0;
-    if (!is_dir && !is_csv) continue;
+    if (!is_dir && !ends_with_one_of(name, extensions)) continue;
     c.candidates.push_back(is_dir ? name + "/" : name);
   }
   std::sort(c.candidates.begin(), c.candidates.end());

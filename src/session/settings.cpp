@@ -154,10 +154,24 @@ bool save_settings(const std::string& path, const Settings& s, std::string* erro
   return true;
 }
 
-void add_recent_file(Settings& s, const std::string& path) {
+namespace {
+
+std::string recent_entry(const std::string& path) {
   std::error_code ec;
   fs::path p = fs::absolute(path, ec);
-  const std::string abs = ec ? path : p.lexically_normal().string();
+  return ec ? path : p.lexically_normal().string();
+}
+
+}  // namespace
+
+void remove_recent_file(Settings& s, const std::string& path) {
+  const std::string abs = recent_entry(path);
+  auto& r = s.recent_files;
+  r.erase(std::remove(r.begin(), r.end(), abs), r.end());
+}
+
+void add_recent_file(Settings& s, const std::string& path) {
+  const std::string abs = recent_entry(path);
   auto& r = s.recent_files;
   r.erase(std::remove(r.begin(), r.end(), abs), r.end());
   r.insert(r.begin(), abs);

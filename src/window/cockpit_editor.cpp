@@ -12,6 +12,7 @@
 
 #include "gyropanel/model/diagnostic.hpp"
 #include "gyropanel/window/cockpit.hpp"
+#include "gyropanel/window/editor_panel.hpp"
 #include "gyropanel/window/path_box.hpp"
 
 namespace gyropanel::window {
@@ -19,6 +20,12 @@ namespace gyropanel::window {
 // ---------------------------------------------------------------- operations
 
 bool Cockpit::open_flight(const std::string& path, bool remember, bool builtin) {
+  // A recorded track is imported, whichever way it was chosen, and never listed as a table
+  // (a track listed by a version before this one leaves the list when chosen).
+  if (!builtin && is_track_file(path)) {
+    remove_recent_file(prefs.settings, path);
+    return import_track(path);
+  }
   // The knobs turned belong to the flight being flown: another table starts without them.
   std::vector<PilotAction> actions = editor_pane.editor->instrument_setup().actions;
   editor_pane.editor->set_pilot_actions({});
@@ -110,6 +117,12 @@ bool Cockpit::save(const Pending& then) {
     dialogs.save_as.requested = true;
     return false;
   }
+  const std::string refused = refused_save_over_track(editor_pane.editor->doc().file_path());
+  if (!refused.empty()) {  // a track opened as a table before: keep the recording
+    dialogs.show_error("Cannot save " + editor_pane.editor->name(), {refused});
+    editor_pane.set_status(refused);
+    return false;
+  }
   const SaveResult r = editor_pane.editor->save();
   if (!r.ok) {
     dialogs.show_error("Cannot save " + editor_pane.editor->name(), {r.message});
@@ -125,6 +138,11 @@ bool Cockpit::save(const Pending& then) {
 }
 
 bool Cockpit::save_as(const std::string& path) {
+  if (std::string refused = refused_save_over_track(path); !refused.empty()) {
+    editor_pane.set_status(refused);
+    dialogs.save_as.error = std::move(refused);
+    return false;
+  }
   const SaveResult r = editor_pane.editor->save_as(path);
   if (!r.ok) {
     dialogs.save_as.error = r.message;
@@ -264,7 +282,10 @@ void unsaved_dialog(Cockpit& app) {
 }
 
 std::string default_save_path(const EditorSession& ed) {
-  if (ed.has_file()) return ed.doc().file_path();
+  if (ed.has_file() && refused_save_over_track(ed.doc().file_path()).empty()) return ed.doc().file_path();
+  const std::string& track = ed.doc().settings().track;  // an import's: the track's absolute path
+  if (!ed.has_file() && std::filesystem::path(track).is_absolute()) return table_path_beside(track);
+  if (ed.has_file()) return table_path_beside(ed.doc().file_path());
   std::error_code ec;
   std::string dir = std::filesystem::current_path(ec).string();
   std::string name = ed.name().substr(0, ed.name().find(' '));  // "flight1.csv", "untitled.csv", an import's
@@ -283,7 +304,7 @@ void save_as_dialog(Cockpit& app) {
   centre_next(0.35f);
   if (!ImGui::BeginPopupModal(kSaveAsPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ImGui::TextUnformatted("Save the table to (Tab completes):");
-  bool go = path_box(app.dialogs.save_as.path, app.dialogs.open.completion, 8);
+  bool go = path_box(app.dialogs.save_as.path, app.dialogs.open.completion, 8, kTableFileTypes);
   std::error_code ec;
   const bool exists = !app.dialogs.save_as.path.empty() && std::filesystem::exists(app.dialogs.save_as.path, ec) &&
                       app.dialogs.save_as.path != app.editor_pane.editor->doc().file_path();

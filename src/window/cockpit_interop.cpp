@@ -2,6 +2,7 @@
 // the recorded fixes the Path tab draws over an imported flight.
 #include <imgui.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 
@@ -10,6 +11,7 @@
 #include "gyropanel/interop/recorded_track.hpp"
 #include "gyropanel/interop/track_import.hpp"
 #include "gyropanel/window/cockpit.hpp"
+#include "gyropanel/window/editor_panel.hpp"
 #include "gyropanel/window/path_box.hpp"
 
 namespace gyropanel::window {
@@ -53,18 +55,32 @@ std::vector<std::string> import_errors(const std::string& path, const interop::T
 
 }  // namespace
 
-bool is_track_file(const std::string& path) {
-  const std::optional<interop::TrackFormat> f = interop::track_format_of_path(path);
-  return f && *f != interop::TrackFormat::Csv;  // a dropped .csv is a maneuver table
+bool is_track_file(const std::string& path) { return interop::track_format_of_file(path).has_value(); }
+
+std::string refused_save_over_track(const std::string& path) {
+  const std::optional<interop::TrackFormat> format = interop::track_format_of_file(path);
+  if (!format) return {};
+  std::string upper = interop::track_format_name(*format);
+  for (char& c : upper) c = char(std::toupper(static_cast<unsigned char>(c)));
+  return base_name(path) + " is a recorded track (" + upper +
+         "), not a maneuver table: the table is not saved over it. Save it as a new .csv file.";
+}
+
+std::string table_path_beside(const std::string& track_path) {
+  fs::path table = fs::path(track_path).replace_extension(".csv");
+  if (table == fs::path(track_path))  // a track that is a CSV of fixes: not over it
+    table.replace_filename(table.stem().string() + "-table.csv");
+  return table.string();
 }
 
 bool Cockpit::import_track(const std::string& path) {
-  const std::optional<interop::TrackFormat> format = interop::track_format_of_path(path);
+  const std::optional<interop::TrackFormat> format = interop::track_format_of_file(path);
   if (!format) {
-    dialogs.show_error("Cannot import " + path, {"not a track file (.gpx, .igc, .kml, .acmi)"});
+    dialogs.show_error("Cannot import " + path,
+                       {"not a track file (GPX, IGC, KML, ACMI, or a CSV whose header names latitude and longitude)"});
     return false;
   }
-  const std::string table_name = fs::path(path).stem().string() + ".csv";
+  const std::string table_name = fs::path(table_path_beside(path)).filename().string();
   const interop::TrackImport r = interop::import_track(path, *format, interop::FitTolerance{}, absolute_path(path),
                                                        table_name, "the gyropanel window");
   if (!r.ok()) {
@@ -159,7 +175,7 @@ void export_dialog(Cockpit& app) {
                           ImVec2(0.5f, 0.5f));
   if (!ImGui::BeginPopupModal(kExportPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ImGui::TextUnformatted("Export the flight as replayed to (.kml, .gpx, .igc or .acmi):");
-  bool go = path_box(box.path, app.dialogs.open.completion, 8);
+  bool go = path_box(box.path, app.dialogs.open.completion, 8, kExportFileTypes);
   std::error_code ec;
   const bool exists = !box.path.empty() && fs::exists(box.path, ec);
   if (exists && box.confirm == box.path)

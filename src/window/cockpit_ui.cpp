@@ -267,8 +267,8 @@ void open_dialog(Cockpit& app) {
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.35f), ImGuiCond_Appearing,
                           ImVec2(0.5f, 0.5f));
   if (!ImGui::BeginPopupModal(kOpenPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::TextUnformatted("Path of a maneuver table (Tab completes):");
-  bool go = path_box(app.dialogs.open.path, app.dialogs.open.completion, 12);
+  ImGui::TextUnformatted("Path of a maneuver table, or of a GPX, IGC, KML or ACMI track to import (Tab completes):");
+  bool go = path_box(app.dialogs.open.path, app.dialogs.open.completion, 12, kOpenFileTypes);
   if (!app.prefs.settings.recent_files.empty()) {
     ImGui::Separator();
     ImGui::TextUnformatted("Recent files:");

@@ -7,10 +7,16 @@ namespace gyropanel::window {
 
 namespace {
 
+struct CompletionRequest {
+  Completion* completion;
+  const std::vector<std::string>* file_types;
+};
+
 int complete_callback(ImGuiInputTextCallbackData* data) {
-  auto* completion = static_cast<Completion*>(data->UserData);
+  const auto* request = static_cast<const CompletionRequest*>(data->UserData);
+  Completion* completion = request->completion;
   if (data->EventFlag == ImGuiInputTextFlags_CallbackCompletion) {
-    *completion = complete_path(std::string(data->Buf, std::size_t(data->BufTextLen)));
+    *completion = complete_path(std::string(data->Buf, std::size_t(data->BufTextLen)), *request->file_types);
     data->DeleteChars(0, data->BufTextLen);
     data->InsertChars(0, completion->completed.c_str());
   }
@@ -19,7 +25,9 @@ int complete_callback(ImGuiInputTextCallbackData* data) {
 
 }  // namespace
 
-bool path_box(std::string& path, Completion& completion, std::size_t max_listed) {
+bool path_box(std::string& path, Completion& completion, std::size_t max_listed,
+              const std::vector<std::string>& file_types) {
+  CompletionRequest request{&completion, &file_types};
   if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 36.0f);
   // Selected whole each time the box takes the keyboard, as the table's cells are: the text
@@ -27,7 +35,7 @@ bool path_box(std::string& path, Completion& completion, std::size_t max_listed)
   const bool enter = ImGui::InputText(
       "##path", &path,
       ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackCompletion | ImGuiInputTextFlags_AutoSelectAll,
-      complete_callback, &completion);
+      complete_callback, &request);
   if (completion.candidates.size() > 1) {
     ImGui::TextDisabled("%zu matches:", completion.candidates.size());
     std::size_t shown = 0;

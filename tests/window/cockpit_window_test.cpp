@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -301,6 +302,110 @@ TEST_F(CockpitWindow, ADroppedTrackOverUnsavedEditsAsksFirst) {
   EXPECT_EQ(app_.editor_pane.editor->name(), "flight1.csv");
   EXPECT_EQ(app_.dialogs.unsaved.pending.step, Cockpit::Step::Import);
   EXPECT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
+}
+
+// File > Open, the recent list and a drop all go through the one importer: a track is never
+// opened as a maneuver table (that gave 23-101 CSV errors, and Ctrl+S then wrote over it).
+TEST_F(CockpitWindow, FileOpenOnAGpxImportsItAndDoesNotListItAsATable) {
+  open(path("flight1.csv"));
+  frames(2);
+  const std::string track = path("cessna.gpx");
+  fs::copy_file(test::source_path(kCessnaTrack), track);
+  app_.dialogs.open.path = track;
+  app_.guarded({Cockpit::Step::Open, track});  // what the Open box's Open button does
+  ASSERT_TRUE(frames_until([&] { return flying("cessna.csv"); })) << app_.editor_pane.status;
+  const EditorSession& ed = *app_.editor_pane.editor;
+  EXPECT_FALSE(ed.has_file());
+  EXPECT_TRUE(ed.has_valid_plan());
+  EXPECT_TRUE(ed.validation().diagnostics.empty());  // no CSV errors: it was read as a track
+  EXPECT_NE(app_.editor_pane.status.find("Imported cessna.gpx: 442 fixes read (gpx)"), std::string::npos)
+      << app_.editor_pane.status;
+  const std::vector<std::string>& recent = app_.prefs.settings.recent_files;
+  EXPECT_EQ(std::count(recent.begin(), recent.end(), track), 0);
+  EXPECT_EQ(recent.front(), path("flight1.csv"));  // the table opened before stays listed
+}
+
+TEST_F(CockpitWindow, ATrackIsKnownByItsContentWhateverItsName) {
+  open(path("flight1.csv"));
+  frames(2);
+  const std::string track = path("recording.txt");  // a GPX under a name that says nothing
+  fs::copy_file(test::source_path(kCessnaTrack), track);
+  app_.guarded({Cockpit::Step::Open, track});
+  ASSERT_TRUE(frames_until([&] { return flying("recording.csv"); })) << app_.editor_pane.status;
+  EXPECT_NE(app_.editor_pane.status.find("(gpx)"), std::string::npos) << app_.editor_pane.status;
+
+  // A CSV of fixes is a track; a maneuver table named .gpx would be one too (by its name),
+  // but a table under a .csv name with the table's header is a table.
+  std::ofstream(path("fixes.csv")) << "time,lat,lon,alt\n2026-05-01T09:30:00Z,47.0,8.0,500\n"
+                                      "2026-05-01T09:30:10Z,47.001,8.0,510\n2026-05-01T09:30:20Z,47.002,8.0,520\n";
+  app_.run({Cockpit::Step::Open, path("fixes.csv")});  // the import is unsaved: as Discard runs it
+  ASSERT_TRUE(frames_until([&] { return flying("fixes-table.csv"); })) << app_.editor_pane.status;
+  app_.run({Cockpit::Step::Open, path("flight1.csv")});
+  ASSERT_TRUE(frames_until([&] { return flying("flight1.csv"); }));
+  EXPECT_TRUE(app_.editor_pane.editor->has_file());
+}
+
+TEST_F(CockpitWindow, ATrackOnTheRecentListIsImportedAndTakenOffIt) {
+  const std::string track = path("cessna.gpx");
+  fs::copy_file(test::source_path(kCessnaTrack), track);
+  open(path("flight1.csv"));
+  frames(2);
+  // As a version before this one left it: the track opened as a table, listed first.
+  app_.prefs.settings.recent_files.insert(app_.prefs.settings.recent_files.begin(), track);
+  app_.guarded({Cockpit::Step::Open, app_.prefs.settings.recent_files.front()});  // Open recent's item
+  ASSERT_TRUE(frames_until([&] { return flying("cessna.csv"); })) << app_.editor_pane.status;
+  EXPECT_FALSE(app_.editor_pane.editor->has_file());
+  EXPECT_EQ(app_.prefs.settings.recent_files, std::vector<std::string>{path("flight1.csv")});
+}
+
+TEST_F(CockpitWindow, ADroppedIgcUnderAnotherNameIsImportedByItsRecords) {
+  open(path("flight1.csv"));
+  frames(2);
+  ASSERT_TRUE(app_.export_flight(path("out.igc"))) << app_.dialogs.export_box.error;
+  fs::rename(path("out.igc"), path("logger-file"));
+  drop(path("logger-file"));
+  ASSERT_TRUE(frames_until([&] { return flying("logger-file.csv"); })) << app_.editor_pane.status;
+  EXPECT_NE(app_.editor_pane.status.find("(igc)"), std::string::npos) << app_.editor_pane.status;
+  EXPECT_FALSE(app_.editor_pane.editor->has_file());
+}
+
+TEST_F(CockpitWindow, AnImportIsSavedAsANewCsvBesideTheTrackNeverOverIt) {
+  const std::string track = path("cessna.gpx");
+  fs::copy_file(test::source_path(kCessnaTrack), track);
+  const std::string recording = file_text(track);
+  open(track);
+  frames(2);
+  app_.save();  // no file yet: Save asks where, beside the track
+  frames(3);
+  EXPECT_EQ(app_.dialogs.save_as.path, path("cessna.csv"));
+  app_.dialogs.key_escape = true;
+  frames(3);
+
+  EXPECT_FALSE(app_.save_as(track));
+  EXPECT_NE(app_.dialogs.save_as.error.find("cessna.gpx is a recorded track (GPX)"), std::string::npos)
+      << app_.dialogs.save_as.error;
+  EXPECT_FALSE(app_.save_as(path("other.kml")));  // a track's name, even for a file not there
+  EXPECT_FALSE(fs::exists(path("other.kml")));
+  EXPECT_EQ(file_text(track), recording);
+  ASSERT_TRUE(app_.save_as(path("cessna.csv"))) << app_.dialogs.save_as.error;
+  EXPECT_EQ(file_text(track), recording);
+  EXPECT_EQ(app_.prefs.settings.recent_files.front(), path("cessna.csv"));  // the table, not the track
+}
+
+TEST_F(CockpitWindow, ATrackOpenedAsATableBeforeIsNotSavedOverByCtrlS) {
+  const std::string track = path("cessna.gpx");
+  fs::copy_file(test::source_path(kCessnaTrack), track);
+  const std::string recording = file_text(track);
+  open();
+  frames(2);
+  // What an older version did (or a recovery file of one restores): the track as a table.
+  ASSERT_TRUE(app_.editor_pane.editor->open(track).ok);
+  ASSERT_TRUE(app_.editor_pane.editor->insert_row(1));  // an edit: Ctrl+S would write it
+  EXPECT_FALSE(app_.save());
+  EXPECT_EQ(app_.dialogs.error.title, "Cannot save cessna.gpx");
+  ASSERT_EQ(app_.dialogs.error.lines.size(), 1u);
+  EXPECT_NE(app_.dialogs.error.lines[0].find("not a maneuver table"), std::string::npos);
+  EXPECT_EQ(file_text(track), recording);
 }
 
 TEST_F(CockpitWindow, ATrackSettingThatCannotBeReadDrawsNoDotsAndSaysWhy) {

@@ -11,6 +11,7 @@
 #include "gyropanel/session/path_completion.hpp"
 #include "gyropanel/session/settings.hpp"
 #include "gyropanel/window/keys.hpp"
+#include "gyropanel/window/path_box.hpp"
 #include "support/temp_dir.hpp"
 
 namespace gyropanel::window {
@@ -164,6 +165,19 @@ TEST_F(Completion, CompletesCsvFilesAndDirectories) {
   c = complete_path(dir_ + "/no");
   EXPECT_TRUE(c.candidates.empty());  // .txt files are not offered
   EXPECT_EQ(c.completed, dir_ + "/no");
+}
+
+TEST_F(Completion, TheOpenBoxAlsoOffersTracksAndTheSaveBoxTablesOnly) {
+  for (const char* name : {"cessna.csv", "cessna.GPX", "cessna.igc", "cessna.kml", "cessna.txt.acmi", "cessna.txt"})
+    std::ofstream(dir_ + "/" + name) << "x";
+  auto c = complete_path(dir_ + "/ces", kOpenFileTypes);
+  EXPECT_EQ(c.candidates,
+            (std::vector<std::string>{"cessna.GPX", "cessna.csv", "cessna.igc", "cessna.kml", "cessna.txt.acmi"}));
+  c = complete_path(dir_ + "/ces", kTableFileTypes);
+  EXPECT_EQ(c.candidates, std::vector<std::string>{"cessna.csv"});
+  EXPECT_EQ(c.completed, dir_ + "/cessna.csv");
+  c = complete_path(dir_ + "/ces", kExportFileTypes);
+  EXPECT_EQ(c.candidates.size(), 4u);  // not the table, nor the .txt
 }
 
 TEST(TimeParsing, ReadsSecondsAndMinutesSecondsAndRefusesTheRest) {

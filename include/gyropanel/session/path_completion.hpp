@@ -11,7 +11,8 @@ struct Completion {
 };
 
 // Completes the last path component of typed against the directory's entries. Directories
-// and *.csv files are offered; "~/" means $HOME.
-Completion complete_path(const std::string& typed);
+// and the files whose names end in one of `extensions` (case-insensitively, each with its dot:
+// ".csv") are offered; "~/" means $HOME.
+Completion complete_path(const std::string& typed, const std::vector<std::string>& extensions = {".csv"});
 
 }  // namespace gyropanel::session

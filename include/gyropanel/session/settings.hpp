@@ -37,5 +37,7 @@ bool save_settings(const std::string& path, const Settings& s, std::string* erro
 
 // Puts path (made absolute) first in the recent list, without duplicates, at most kMaxRecentFiles.
 void add_recent_file(Settings& s, const std::string& path);
+// Takes path (as add_recent_file makes it absolute) off the recent list, if it is there.
+void remove_recent_file(Settings& s, const std::string& path);
 
 }  // namespace gyropanel::session

@@ -46,7 +46,14 @@ void draw_analysis_tab(Cockpit& app, AnalysisView view);
 void draw_editor_dialogs(Cockpit& app);
 // File > Export's dialog (cockpit_interop.cpp).
 void export_dialog(Cockpit& app);
-// A recorded track by its extension (.gpx, .igc, .kml, .acmi): a .csv is a maneuver table.
+// A recorded track, by its content (its first bytes) or else its name (.gpx, .igc, .kml,
+// .acmi): a .csv is a maneuver table unless its header names latitude and longitude.
 bool is_track_file(const std::string& path);
+// Why a table may not be saved to path: "cessna.gpx is a recorded track (GPX), not a maneuver
+// table: ..." when path is a track by its content or name; "" when it may.
+std::string refused_save_over_track(const std::string& path);
+// Where a table fitted to a track is saved first: the track's name with .csv, beside it
+// ("-table.csv" for a track that is itself a CSV of fixes).
+std::string table_path_beside(const std::string& track_path);
 
 }  // namespace gyropanel::window

@@ -23,6 +23,7 @@ using session::kBuiltinFlight;
 using session::kEditorMaxSamples;
 using session::kPreviewMaxSamples;
 using session::load_settings;
+using session::remove_recent_file;
 using session::ReplayClock;
 using session::save_settings;
 using session::Settings;
