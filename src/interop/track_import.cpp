@@ -32,15 +32,20 @@ TrackImport import_track(const std::string& track_path, TrackFormat format, cons
   std::string comment = "Imported by " + importer + " from " + std::filesystem::path(track_path).filename().string() +
                         " (" + track_format_name(format) + ", " + std::to_string(clean.fixes.size()) + " fixes)";
   if (!read.aircraft.empty()) comment.append(": ").append(read.aircraft);
-  r.table_text = format_table_text(fit.plan, {comment + "."});
-  TableReadResult back = read_table_text(r.table_text, table_name);
-  if (!back.plan) {
-    r.diagnostics = std::move(back.diagnostics);
-    r.failure = TrackImport::Failure::NoReadBack;
-    return r;
+  // Durations to 5 decimals of a minute; more only when that would take a fix beyond the
+  // tolerance (the fit uses all of it), the full double as the last resort.
+  for (const int decimals : {kDurationDecimals, kDurationDecimals + 2, kExactDurations}) {
+    r.table_text = format_table_text(fit.plan, {comment + "."}, decimals);
+    TableReadResult back = read_table_text(r.table_text, table_name);
+    if (!back.plan) {
+      r.diagnostics = std::move(back.diagnostics);
+      r.failure = TrackImport::Failure::NoReadBack;
+      return r;
+    }
+    r.plan = std::move(*back.plan);
+    r.deviation = measure_deviation(r.plan, fit.fixes, tolerance);
+    if (r.deviation.fixes_outside == 0) break;
   }
-  r.plan = std::move(*back.plan);
-  r.deviation = measure_deviation(r.plan, fit.fixes, tolerance);
   return r;
 }
 

@@ -1,6 +1,8 @@
 // A maneuver table's text from a plan.
 #include "gyropanel/model/table_writer.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -17,17 +19,38 @@ double round_to_3_decimals(double v) {
   return std::strtod(text, nullptr);
 }
 
-std::string format_table_text(const FlightPlan& plan, const std::vector<std::string>& comment_lines) {
+std::vector<double> table_durations_min(const FlightPlan& plan, int decimals) {
+  std::vector<double> out;
+  out.reserve(plan.maneuvers.size());
+  const double steps_per_min = std::pow(10.0, decimals);
+  double end_min = 0.0;
+  long long end_steps_before = 0;
+  for (const Maneuver& m : plan.maneuvers) {
+    end_min += m.duration_s / units::kSecondsPerMinute;
+    if (decimals < 0 || !(m.duration_s > 0.0)) {  // as it is; an instant (the first row) stays one
+      out.push_back(m.duration_s / units::kSecondsPerMinute);
+      continue;
+    }
+    const long long end_steps = std::max(std::llround(end_min * steps_per_min), end_steps_before + 1);
+    out.push_back(double(end_steps - end_steps_before) / steps_per_min);
+    end_steps_before = end_steps;
+  }
+  return out;
+}
+
+std::string format_table_text(const FlightPlan& plan, const std::vector<std::string>& comment_lines,
+                              int duration_decimals) {
   std::string out;
   for (const std::string& c : comment_lines) out += "# " + c + "\n";
   out += format_setting_lines(plan.settings);
   out += kTableHeaderLine;
   out += '\n';
+  const std::vector<double> durations_min = table_durations_min(plan, duration_decimals);
   for (std::size_t k = 0; k < plan.maneuvers.size(); ++k) {
     const Maneuver& m = plan.maneuvers[k];
     out += std::to_string(k) + ',' + number_text(round_to_3_decimals(units::mps_to_kmh(m.v_hor_mps))) + ',' +
            number_text(round_to_3_decimals(units::mps_to_kmh(m.v_vert_mps))) + ',' + number_text(m.heading_deg) + ',' +
-           number_text(m.duration_s / units::kSecondsPerMinute) + ',' + csv::escape_field(m.note) + '\n';
+           number_text(durations_min[k]) + ',' + csv::escape_field(m.note) + '\n';
   }
   return out;
 }

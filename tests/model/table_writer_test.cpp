@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "gyropanel/model/table_reader.hpp"
 #include "gyropanel/model/units.hpp"
 
@@ -51,6 +54,41 @@ TEST(TableWriter, RoundsToThreeDecimalsAsTheTextReadsBack) {
   EXPECT_EQ(round_to_3_decimals(123.4564), 123.456);
   EXPECT_EQ(round_to_3_decimals(-0.0004), 0.0);
   EXPECT_EQ(round_to_3_decimals(2.0005), 2.001);  // 2.0005 is just above: the text rounds up
+}
+
+TEST(TableWriter, DurationsAreWrittenToFiveDecimalsOfAMinute) {
+  FlightPlan plan;
+  plan.maneuvers = {row(0, 0, 0, 0, "a"), row(100, 0, 0, 56.0 / 60.0, "b"), row(100, 0, 0, 1.5, "c")};
+  const std::string text = format_table_text(plan, {});
+  EXPECT_NE(text.find("1,100,0,0,0.93333,b\n"), std::string::npos) << text;  // not 0.9333333333333333
+  EXPECT_NE(text.find("2,100,0,0,1.5,c\n"), std::string::npos) << text;      // a short duration stays as it is
+}
+
+TEST(TableWriter, RoundedDurationsDoNotAddUpAlongTheFlight) {
+  // 3 000 rows of 20.0002 s (0.3333367 min): each rounded alone to 0.00001 min (0.6 ms) would
+  // gain 0.2 ms a row, 0.6 s in all; rounded at their ends, every end is within 0.3 ms of the plan's.
+  FlightPlan plan;
+  plan.maneuvers.push_back(row(0, 0, 0, 0, "start"));
+  for (int k = 0; k < 3000; ++k) plan.maneuvers.push_back(row(100, 0, 0, 20.0002 / 60.0, ""));
+  const TableReadResult back = read_table_text(format_table_text(plan, {}), "written.csv");
+  ASSERT_TRUE(back.plan);
+  double planned_s = 0.0, read_s = 0.0, worst_s = 0.0;
+  for (std::size_t k = 0; k < plan.maneuvers.size(); ++k) {
+    planned_s += plan.maneuvers[k].duration_s;
+    read_s += back.plan->maneuvers[k].duration_s;
+    worst_s = std::max(worst_s, std::abs(read_s - planned_s));
+  }
+  EXPECT_LE(worst_s, 0.0003 + 1e-9);
+  EXPECT_GT(worst_s, 0.0);  // rounded: the text is not the full double
+}
+
+TEST(TableWriter, AManeuverThatLastsKeepsAStepOfDuration) {
+  FlightPlan plan;
+  plan.maneuvers = {row(0, 0, 0, 0, "a"), row(100, 0, 0, 0.1 / 60000.0, "b"), row(100, 0, 0, 0, "c")};
+  const std::vector<double> d = table_durations_min(plan);
+  EXPECT_EQ(d, (std::vector<double>{0.0, 0.00001, 0.0}));  // 0.1 ms is a step (0.6 ms), 0 stays 0
+  EXPECT_EQ(table_durations_min(plan, 7)[1], 0.0000017);
+  EXPECT_EQ(table_durations_min(plan, kExactDurations)[1], 0.1 / 60000.0);
 }
 
 }  // namespace
