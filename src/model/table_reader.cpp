@@ -307,9 +307,9 @@ class Reader {
   // Altitude is the integral of a vertical speed that is linear within each maneuver, so
   // z is a parabola there; its minimum is at an end or where the speed crosses zero upward.
   void check_altitude() {
-    constexpr double kToleranceM = 0.05;  // below this the rounding of the table shows
+    const double tolerance_m = plan_.settings.track.empty() ? kDescentWarningBelowM : kRecordedDescentWarningBelowM;
     double z = 0.0, t = 0.0;
-    double lowest_z = -kToleranceM, lowest_t = 0.0;
+    double lowest_z = -tolerance_m, lowest_t = 0.0;
     int lowest_n = 0;
     const auto& ms = plan_.maneuvers;
     for (std::size_t n = 1; n < ms.size(); ++n) {

@@ -544,6 +544,22 @@ TEST(TableReaderAltitude, SmallDepthsKeepADecimal) {
             "flight descends below the departure level: altitude -4.5 m at t = 1:30 (maneuver 2)");
 }
 
+TEST(TableReaderAltitude, AFittedTracksNoiseAboutTheFieldIsNotADescent) {
+  // Fitted to a recorded track (`#! track`): a dip as deep as the fixes' noise about the
+  // field (-4.5 m, as above; the import's vertical tolerance is 12 m) is not reported.
+  const std::string rows = "0,0,0,0\n100,-0.36,0,1\n100,0.36,0,1\n";
+  const TableReadResult fitted = read("#! track = cessna.gpx\n" + std::string(kHeader) + rows);
+  ASSERT_TRUE(fitted.plan.has_value());
+  EXPECT_TRUE(fitted.diagnostics.empty()) << ::testing::PrintToString(formatted(fitted));
+  // Deeper than the tolerance, it is: -125 m.
+  const TableReadResult deep =
+      read("#! track = cessna.gpx\n" + std::string(kHeader) + "0,0,0,0\n100,-10,0,1\n100,10,0,1\n100,0,0,1\n");
+  ASSERT_EQ(deep.diagnostics.size(), 1u);
+  EXPECT_EQ(deep.diagnostics[0].message,
+            "flight descends below the departure level: altitude -125 m at t = 1:30 (maneuver 2)");
+  EXPECT_EQ(kRecordedDescentWarningBelowM, 12.0);
+}
+
 // ---------------------------------------------------------------- formatting
 
 TEST(TableReaderDiagnostics, DropsZeroLineAndColumn) {

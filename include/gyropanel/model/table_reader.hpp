@@ -17,6 +17,13 @@ inline constexpr int kMaxDiagnostics = 100;
 // read_table_file refuses bigger files (a 100 000-row table is about 5 MB).
 inline constexpr std::size_t kMaxTableFileBytes = std::size_t(64) << 20;
 
+// The warning "flight descends below the departure level" is given for dips deeper than
+// 5 cm (below, the rounding of the table shows); in a table fitted to a recorded track (one
+// with a `#! track` setting) only for dips deeper than the import's default vertical tolerance,
+// which the fixes' own noise about a field reaches.
+inline constexpr double kDescentWarningBelowM = 0.05;
+inline constexpr double kRecordedDescentWarningBelowM = 12.0;
+
 struct TableReadResult {
   std::optional<FlightPlan> plan;       // set iff there are no errors
   std::vector<Diagnostic> diagnostics;  // errors and warnings, in file order
