@@ -49,6 +49,15 @@ bool whole_milliseconds(double seconds) {
 }
 
 int run_export(const ExportArgs& a) {
+  // A name that says another format than --format would hold text its readers refuse.
+  const std::string format_of_name = interop::export_format_of_path(a.out);
+  if (!format_of_name.empty() && format_of_name != a.format) {
+    std::fprintf(stderr,
+                 "gyropanel export: --format %s does not match --out %s (a .%s name); give --format %s, or a name "
+                 "ending in .%s; nothing was written\n",
+                 a.format.c_str(), a.out.c_str(), format_of_name.c_str(), format_of_name.c_str(), a.format.c_str());
+    return kExitUsage;
+  }
   if (!whole_milliseconds(a.every_s)) {
     std::fprintf(stderr, "gyropanel export: --every %g is not a whole number of milliseconds\n", a.every_s);
     return kExitUsage;
@@ -90,7 +99,10 @@ CommandRegistrar export_command() {
                        "longitude_deg, altitude_msl_m)")
                 .one_of({"kml", "gpx", "igc", "acmi", "csv"})
                 .required();
-            cmd.option("--out", args->out, "The file to write (replaced atomically)").required();
+            cmd.option("--out", args->out,
+                       "The file to write (replaced atomically); a name ending in .kml, .gpx, .igc, .acmi or .csv must "
+                       "be of --format")
+                .required();
             cmd.option("--every", args->every_s,
                        "Seconds between samples, a whole number of milliseconds (plus one at the end); IGC has a "
                        "B record once per second whatever it is")

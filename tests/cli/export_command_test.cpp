@@ -225,6 +225,22 @@ TEST_F(ExportCommand, UsageErrorsExitTwoAndWriteNothing) {
   EXPECT_EQ(names_in(dir.path()), std::vector<std::string>{"climb & turn.csv"});
 }
 
+TEST_F(ExportCommand, AFormatThatTheNameContradictsIsAUsageError) {
+  for (const auto& [format, name] : std::vector<std::pair<std::string, std::string>>{
+           {"kml", "x.gpx"}, {"gpx", "x.KML"}, {"csv", "x.igc"}, {"acmi", "x.csv"}}) {
+    const std::string out = dir / name;
+    const ProcessResult r = export_to(format, out);
+    EXPECT_EQ(r.exit_status, 2) << format << " " << name;
+    EXPECT_THAT(r.err, HasSubstr("--format " + format + " does not match --out " + out)) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("nothing was written"));
+    EXPECT_FALSE(fs::exists(out)) << name;
+  }
+  // A name that names no format, or the same one, is written as before.
+  EXPECT_EQ(export_to("acmi", dir / "x.txt.acmi").exit_status, 0);
+  EXPECT_EQ(export_to("gpx", dir / "x.GPX").exit_status, 0);
+  EXPECT_EQ(export_to("kml", dir / "x.xml").exit_status, 0);
+}
+
 TEST_F(ExportCommand, ABadTableExitsOne) {
   write_bytes(table, "maneuver,v_hor_kmh\n0,1\n");
   const ProcessResult r = export_to("gpx", dir / "f.gpx");
