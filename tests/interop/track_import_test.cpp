@@ -7,6 +7,8 @@
 #include <fstream>
 
 #include "gyropanel/interop/export_build.hpp"
+#include "gyropanel/model/csv.hpp"
+#include "gyropanel/model/table_reader.hpp"
 #include "support/temp_dir.hpp"
 
 namespace gyropanel::interop {
@@ -24,6 +26,29 @@ TEST(TrackImport, FitsTheCessnaTrackAndNamesTheTrackInTheTable) {
   EXPECT_EQ(r.table_text.rfind("# Imported by a test from gpx_Cessna", 0), 0u);
   EXPECT_LE(r.deviation.max_horizontal_m, 25.0);
   EXPECT_EQ(dropped_text(r.dropped), "none dropped");
+}
+
+// The table as written: durations to 5 decimals of a minute, and the fixes' noise about the
+// field (the fitted path dips 1.3 m below it at 1:50) not reported as a descent.
+TEST(TrackImport, TheCessnaTableIsTidyAndReadsBackWithoutAWarning) {
+  std::string track = GYROPANEL_SOURCE_DIR;
+  track.append("/tests/data/tracks/gpx_Cessna_T182T_G1000_KPVU_takeoff_2014-03-29.gpx");
+  const TrackImport r = import_track(track, TrackFormat::Gpx, {}, "/abs/cessna.gpx", "cessna.csv", "a test");
+  ASSERT_TRUE(r.ok());
+  const TableReadResult back = read_table_text(r.table_text, "cessna.csv");
+  ASSERT_TRUE(back.plan);
+  EXPECT_TRUE(back.diagnostics.empty()) << format_diagnostic(back.diagnostics.front());
+  const csv::Document doc = csv::parse(r.table_text);
+  ASSERT_EQ(doc.records.size(), 21u);  // the header, the start and 19 maneuvers
+  for (std::size_t k = 1; k < doc.records.size(); ++k) {
+    const std::string& duration = doc.records[k].fields[4].text;
+    const std::size_t dot = duration.find('.');
+    EXPECT_TRUE(dot == std::string::npos || duration.size() - dot - 1 <= 5) << duration;
+  }
+  EXPECT_LE(r.deviation.max_horizontal_m, 25.0);  // measured on the table read back from its text
+  EXPECT_LE(r.deviation.max_vertical_m, 12.0);
+  // The reader's allowance is the import's default vertical tolerance.
+  EXPECT_EQ(FitTolerance{}.vertical_m, kRecordedDescentWarningBelowM);
 }
 
 TEST(TrackImport, SaysWhyABadOrAOneFixTrackGivesNoTable) {
