@@ -321,8 +321,9 @@ void save_as_dialog(Cockpit& app) {
   ImGui::SameLine();
   const bool cancel = ImGui::Button("Cancel") || app.dialogs.escape_pressed();
   if (go && !app.dialogs.save_as.path.empty()) {
-    if (exists && app.dialogs.save_as.confirm != app.dialogs.save_as.path) {
-      app.dialogs.save_as.confirm = app.dialogs.save_as.path;  // ask once
+    if (exists && app.dialogs.save_as.confirm != app.dialogs.save_as.path &&
+        refused_save_over_track(app.dialogs.save_as.path).empty()) {  // a track: refused at once, not asked
+      app.dialogs.save_as.confirm = app.dialogs.save_as.path;         // ask once
     } else if (app.save_as(app.dialogs.save_as.path)) {
       ImGui::CloseCurrentPopup();
     }
