@@ -37,13 +37,14 @@ if(NOT CLI11_FOUND)
   target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
 endif()
 
-# Bundled flights and the default aircraft, compiled in so the program works from any directory.
+# Bundled flights and aircraft profiles (trainer = default.toml, glider, fast-trainer), compiled in so
+# the program works from any directory.
 include(cmake/EmbedFiles.cmake)
 gyropanel_embed_files(
   OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp
   FILES flights/flight1.csv flights/flight2.csv flights/flight3.csv
         flights/standard-rate-360.csv flights/climb-3000m.csv
-        assets/aircraft/default.toml)
+        assets/aircraft/default.toml assets/aircraft/glider.toml assets/aircraft/fast-trainer.toml)
 
 # The drawing layers go into a loadable module (src/main), so every library is position
 # independent.

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "gyropanel/cli/cli.hpp"
 #include "gyropanel/cli/commands.hpp"
 #include "gyropanel/cli/engine_run.hpp"
 #include "gyropanel/cli/output.hpp"
@@ -13,6 +14,7 @@ namespace {
 // A warning when the real engine model runs the tanks dry during the flight.
 std::optional<Diagnostic> fuel_warning(const std::string& file, const FlightPlan& plan,
                                        const AircraftProfile& profile) {
+  if (!profile.has_engine) return std::nullopt;  // a glider: no fuel to run out of
   const EngineRun run = run_engine(plan, profile, SimOptions{}, plan.settings.environment);
   if (!run.ran) {
     char buf[200];
@@ -34,6 +36,22 @@ std::optional<Diagnostic> fuel_warning(const std::string& file, const FlightPlan
   return Diagnostic{file, line, 0, Severity::Warning, buf};
 }
 
+// "ok, aircraft "...", 3 tanks, 150.0 kg of fuel" or "ok, aircraft "...", no engine".
+void print_profile_ok(const std::string& given, const AircraftProfile& p) {
+  if (p.has_engine)
+    std::printf("%s: ok, aircraft \"%s\", %zu tanks, %.1f kg of fuel\n", given.c_str(), p.name.c_str(), p.tanks.size(),
+                p.total_initial_fuel_kg());
+  else
+    std::printf("%s: ok, aircraft \"%s\", no engine\n", given.c_str(), p.name.c_str());
+}
+
+// The profile a table flies with: --aircraft's, else the table's own setting, else the trainer.
+std::optional<AircraftProfile> table_profile(const std::optional<AircraftProfile>& given, const std::string& file,
+                                             const FlightPlan& plan) {
+  if (given) return given;
+  return load_aircraft("", &plan.settings, file);
+}
+
 }  // namespace
 
 CommandRegistrar check_command() {
@@ -44,25 +62,29 @@ CommandRegistrar check_command() {
   return {"check", "Validate maneuver tables (and an aircraft profile)", [](CommandBuilder& cmd) {
             auto args = std::make_shared<Args>();
             cmd.option("FLIGHT", args->files, "Maneuver tables (CSV)").required();
-            cmd.option("--aircraft", args->aircraft_path, "Also validate this aircraft profile (TOML)");
+            cmd.option("--aircraft", args->aircraft_path,
+                       "Also validate this aircraft (trainer, glider, fast-trainer or a profile file) and "
+                       "check the tables with it; default: each table's '#! aircraft' setting, else trainer")
+                .aircraft_name_or_file();
             cmd.on_run([args]() -> int {
               bool all_ok = true;
-              AircraftProfile profile = default_aircraft_profile();
+              std::optional<AircraftProfile> given;
               if (!args->aircraft_path.empty()) {
-                const ProfileReadResult p = read_aircraft_profile_file(args->aircraft_path);
-                if (p.ok) profile = p.profile;
-                for (const Diagnostic& d : p.diagnostics) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
-                if (p.ok)
-                  std::printf("%s: ok, aircraft \"%s\", %zu tanks, %.1f kg of fuel\n", args->aircraft_path.c_str(),
-                              p.profile.name.c_str(), p.profile.tanks.size(), p.profile.total_initial_fuel_kg());
-                all_ok = all_ok && p.ok;
+                given = load_aircraft(args->aircraft_path, nullptr, "");
+                if (given) print_profile_ok(args->aircraft_path, *given);
+                all_ok = given.has_value();
               }
               for (const std::string& file : args->files) {
                 TableReadResult r = read_table_file(file);
-                if (r.plan)
-                  if (std::optional<Diagnostic> w = fuel_warning(file, *r.plan, profile)) r.diagnostics.push_back(*w);
+                // A bad --aircraft is reported above; the tables are then checked with the trainer.
+                const std::optional<AircraftProfile> profile = !r.plan ? std::nullopt
+                                                               : args->aircraft_path.empty()
+                                                                   ? table_profile(given, file, *r.plan)
+                                                                   : given.value_or(default_aircraft_profile());
+                if (r.plan && profile)
+                  if (std::optional<Diagnostic> w = fuel_warning(file, *r.plan, *profile)) r.diagnostics.push_back(*w);
                 for (const Diagnostic& d : r.diagnostics) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
-                if (!r.plan) {
+                if (!r.plan || !profile) {  // a table whose own aircraft does not read is not ok either
                   all_ok = false;
                   continue;
                 }

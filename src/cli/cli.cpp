@@ -80,17 +80,27 @@ int run_command_line(int argc, char** argv, const Frontends& frontends) {
   return frontends.cockpit(parsed.request);
 }
 
+std::optional<AircraftProfile> load_aircraft(const std::string& aircraft, const FlightSettings* settings,
+                                             const std::string& flight_path) {
+  std::string folder;
+  std::string name = aircraft;  // the option wins over the table's setting
+  if (name.empty() && settings && !settings->aircraft.empty()) {
+    name = settings->aircraft;
+    folder = std::filesystem::path(flight_path).parent_path().string();
+  }
+  if (name.empty()) return default_aircraft_profile();
+  AircraftLookup found = find_aircraft_profile(name, folder);
+  print_diagnostics(found.read.diagnostics);
+  if (!found.read.ok) return std::nullopt;
+  return std::move(found.read.profile);
+}
+
 std::optional<LoadedInputs> load_inputs(const std::string& flight_path, const std::string& aircraft_path) {
   TableReadResult table = read_table_file(flight_path);
   print_diagnostics(table.diagnostics);
   std::optional<AircraftProfile> profile;
-  if (aircraft_path.empty()) {
-    profile = default_aircraft_profile();
-  } else {
-    ProfileReadResult read = read_aircraft_profile_file(aircraft_path);
-    print_diagnostics(read.diagnostics);
-    if (read.ok) profile = std::move(read.profile);
-  }
+  if (table.plan || !aircraft_path.empty())
+    profile = load_aircraft(aircraft_path, table.plan ? &table.plan->settings : nullptr, flight_path);
   if (!table.plan || !profile) return std::nullopt;
   return LoadedInputs{std::move(*table.plan), std::move(*profile)};
 }

@@ -1,10 +1,12 @@
 // The one file that includes CLI11: CommandBuilder and OptionRef over CLI::App, the headless
 // run, and the cockpit's command line.
 #include <cstdio>
+#include <filesystem>
 
 #include <CLI/CLI.hpp>
 
 #include "gyropanel/cli/commands.hpp"
+#include "gyropanel/model/aircraft_profile.hpp"
 
 namespace gyropanel::cli {
 
@@ -18,6 +20,16 @@ OptionRef& OptionRef::show_default() {
 }
 OptionRef& OptionRef::one_of(const std::vector<std::string>& names) {
   option_->check(CLI::IsMember(names));
+  return *this;
+}
+OptionRef& OptionRef::aircraft_name_or_file() {
+  option_->check(CLI::Validator(
+      [](const std::string& value) {
+        std::error_code ec;
+        if (bundled_aircraft_profile(value) || std::filesystem::exists(value, ec)) return std::string();
+        return unknown_aircraft_message(value);
+      },
+      "NAME|FILE"));
   return *this;
 }
 OptionRef& OptionRef::in_range(int lo, int hi) {

@@ -53,9 +53,12 @@ void print_text(const std::string& flight, const Run& t) {
   std::printf("extents          x [%.3f, %.3f] m   y [%.3f, %.3f] m   z [%.3f, %.3f] m\n", e.x_min_m, e.x_max_m,
               e.y_min_m, e.y_max_m, e.z_min_m, e.z_max_m);
   std::printf("max altitude     %12.3f m\n", e.z_max_m);
-  std::printf("fuel used        %12.3f kg of %.1f kg\n", s.fuel_used_kg, t.in.profile.total_initial_fuel_kg());
+  if (t.in.profile.has_engine)
+    std::printf("fuel used        %12.3f kg of %.1f kg\n", s.fuel_used_kg, t.in.profile.total_initial_fuel_kg());
+  else
+    std::printf("engine           none (no fuel, RPM 0)\n");
   std::printf("(all figures are those of the %lld-step grid, %s)\n", s.steps, method(s));
-  if (t.engine) {
+  if (t.engine && t.in.profile.has_engine) {
     std::printf("real engine      %s\n", engine_text(*t.engine).c_str());
     if (t.engine->ran && t.engine->steps_per_maneuver != t.options.steps_per_maneuver)
       std::printf("(the engine model ran on a grid of n_p = %d)\n", t.engine->steps_per_maneuver);
@@ -79,10 +82,12 @@ void print_json(const std::string& flight, const Run& t) {
          ", \"y_min_m\": " + json_number(e.y_min_m) + ", \"y_max_m\": " + json_number(e.y_max_m) +
          ", \"z_min_m\": " + json_number(e.z_min_m) + ", \"z_max_m\": " + json_number(e.z_max_m) + "}";
   out += ", \"max_altitude_m\": " + json_number(e.z_max_m);
-  out += ", \"fuel_used_kg\": " + json_number(s.fuel_used_kg);
+  if (t.in.profile.has_engine) out += ", \"fuel_used_kg\": " + json_number(s.fuel_used_kg);
   out += ", \"grid_figures\": " + json_string(method(s));
   out += ", \"aircraft\": " + json_string(t.in.profile.name);
-  if (t.engine && !t.engine->ran) {
+  if (!t.in.profile.has_engine) {
+    out += ", \"engine\": \"none\"";  // and no fuel_used_kg, no real_engine
+  } else if (t.engine && !t.engine->ran) {
     out += ", \"real_engine\": null";
   } else if (t.engine) {
     const EngineRun& g = *t.engine;

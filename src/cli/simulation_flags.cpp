@@ -3,7 +3,11 @@
 namespace gyropanel::cli {
 
 void SimulationFlags::add_to(CommandBuilder& command, bool with_steps) {
-  command.option("--aircraft", aircraft_path, "Aircraft profile (TOML); default: the built-in one");
+  command
+      .option("--aircraft", aircraft_path,
+              "Aircraft: trainer, glider, fast-trainer or a profile file (TOML); default: the table's "
+              "'#! aircraft' setting, else trainer")
+      .aircraft_name_or_file();
   if (with_steps)
     command.option("--steps", steps_per_maneuver, "Steps per maneuver n_p (dt = T / n_p)")
         .in_range(1, 100'000'000)

@@ -11,6 +11,7 @@ constexpr float kA0 = -70.0f, kA1 = 70.0f;
 }
 
 void draw_fuel_face(ImDrawList* dl, ImVec2 c, float r, const std::string& tank_name, const GaugeStyle& style) {
+  if (!style.dial().has_engine) return draw_blank_plate(dl, c, r, style, "NO FUEL");
   dial_case(dl, c, r);
   const float fr = face_radius(r);
   const float lw = line_width(r);
@@ -30,6 +31,7 @@ void draw_fuel_face(ImDrawList* dl, ImVec2 c, float r, const std::string& tank_n
 
 void draw_fuel_indicators(ImDrawList* dl, ImVec2 c, float r, double fuel_kg, double capacity_kg,
                           const GaugeStyle& style) {
+  if (!style.dial().has_engine) return;
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f kg", fuel_kg);
   readout(dl, style, r * 0.15f, ImVec2(c.x, c.y + r * 0.60f), buf);

@@ -111,6 +111,8 @@ PanelLayout layout_panel(ImVec2 min, ImVec2 max, int tank_count) {
     const float x0 = 0.1f + (6.3f - cell * float(tanks)) * 0.5f;
     for (int i = 0; i < tanks; ++i)
       l.slots.push_back(round(InstrumentId::Fuel, at(x0 + cell * (float(i) + 0.5f), row2), fr, i));
+  } else {  // no tanks (no engine): one blank fuel plate, as large as a tank's dial of three
+    l.slots.push_back(round(InstrumentId::Fuel, at(3.25f, row2), std::min(1.0f, 2.1f * 0.47f) * u, 0));
   }
   // Right: altimeter, vertical speed, turn-and-slip; compass, attitude, Mach.
   l.slots.push_back(round(InstrumentId::Altimeter, at(7.9f, row1), r));

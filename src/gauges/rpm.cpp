@@ -1,4 +1,5 @@
 // RPM indicator (the seed's section 5): 5 main divisions with 5 subdivisions each.
+#include <algorithm>
 #include <cmath>
 
 #include "gyropanel/gauges/gauges.hpp"
@@ -9,7 +10,20 @@ namespace {
 constexpr float kA0 = -135.0f, kA1 = 135.0f;
 }
 
+void draw_blank_plate(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style, const char* label) {
+  dl->AddCircleFilled(c, r, kBlankPlate, 64);
+  dl->AddCircle(c, r, colour::kBezelEdge, 64, std::max(1.0f, r * 0.02f));
+  for (const float a : {45.0f, 135.0f, 225.0f, 315.0f}) {
+    const ImVec2 screw = polar(c, r * 0.78f, a);
+    dl->AddCircleFilled(screw, r * 0.06f, colour::kBezel, 16);
+    dl->AddLine(polar(screw, r * 0.05f, a + 45.0f), polar(screw, r * 0.05f, a + 225.0f), colour::kBezelEdge,
+                std::max(1.0f, r * 0.015f));
+  }
+  text_centred(dl, style, r * 0.17f, c, colour::kMarkDim, label);
+}
+
 void draw_rpm_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
+  if (!style.dial().has_engine) return draw_blank_plate(dl, c, r, style, "NO ENGINE");
   dial_case(dl, c, r);
   const double max = style.dial().rpm_max_dial;
   draw_round_scale(
@@ -27,6 +41,7 @@ void draw_rpm_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
 }
 
 void draw_rpm_indicators(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& style) {
+  if (!style.dial().has_engine) return;
   const double max = style.dial().rpm_max_dial;
   readout(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.56f), format_number(std::round(rpm), 0));
   pointer(dl, c, r * 0.78f, r * 0.12f, std::max(1.5f, r * 0.035f), value_angle(rpm, 0.0, max, kA0, kA1),

@@ -160,10 +160,11 @@ void read_settings_table(Reader& r, const toml::table& t, Lesson& lesson) {
       r.error_at(node, "setting " + std::string(key.str()) + " must be a number or a string");
       continue;
     }
-    if (!parse_setting_key(key.str()) || key.str() == "track") {
+    if (!parse_setting_key(key.str()) || key.str() == "track" || key.str() == "aircraft") {
       std::vector<std::string> names;
       for (int k = 0; k < kSettingKeyCount; ++k)
-        if (SettingKey(k) != SettingKey::Track) names.emplace_back(setting_key_name(SettingKey(k)));
+        if (SettingKey(k) != SettingKey::Track && SettingKey(k) != SettingKey::Aircraft)
+          names.emplace_back(setting_key_name(SettingKey(k)));
       r.error_at(key.source(), "unknown setting " + std::string(key.str()) + suggestion(key.str(), names));
       continue;
     }
@@ -191,7 +192,8 @@ void read_settings_table(Reader& r, const toml::table& t, Lesson& lesson) {
       case SettingKey::Variation: o.variation_deg = e.variation_deg; break;
       case SettingKey::Dip: o.dip_deg = e.dip_deg; break;
       case SettingKey::Fail: o.failures = e.failures; break;
-      case SettingKey::Track: break;
+      case SettingKey::Track:
+      case SettingKey::Aircraft: break;
     }
   }
 }

@@ -64,6 +64,10 @@ constexpr ProfileKey<Into> text_key(std::string_view name) {
   return {name, KeyKind::Text, "a string", kAny, nullptr, false};
 }
 template <class Into>
+constexpr ProfileKey<Into> optional_text_key(std::string_view name) {
+  return {name, KeyKind::Text, "a string", kAny, nullptr, true};
+}
+template <class Into>
 constexpr ProfileKey<Into> table_key(std::string_view name, bool optional = false) {
   return {name, KeyKind::Table, "a table", kAny, nullptr, optional};
 }
@@ -83,11 +87,17 @@ using Q = RealInstrumentParams;
 // ---- the schema, one list per table ----
 
 const ProfileKey<P> kRootKeys[] = {
-    text_key<P>("name"),       table_key<P>("airspeed"),
-    table_key<P>("altimeter"), table_key<P>("vsi"),
-    table_key<P>("mach"),      table_key<P>("rpm"),
-    table_key<P>("oat"),       table_key<P>("pressure"),
-    table_key<P>("fuel"),      table_key<P>("instruments", true),
+    text_key<P>("name"),
+    optional_text_key<P>("engine"),  // "none": no [rpm], no [fuel] (read_engine)
+    table_key<P>("airspeed"),
+    table_key<P>("altimeter"),
+    table_key<P>("vsi"),
+    table_key<P>("mach"),
+    table_key<P>("rpm"),  // required unless engine = "none"
+    table_key<P>("oat"),
+    table_key<P>("pressure"),
+    table_key<P>("fuel"),  // required unless engine = "none"
+    table_key<P>("instruments", true),
 };
 const ProfileKey<P> kAirspeedKeys[] = {
     number_key("max_kt", "knots", kPositive, &P::airspeed_max_kt),
@@ -491,6 +501,27 @@ void read_instruments(ProfileParser& p, const toml::table& root, AircraftProfile
     p.table(root, "instruments", keys);  // reports "must be a table"
 }
 
+// The engine: [rpm] and [fuel] as the schema says, or none at all for `engine = "none"` (a
+// glider), when those tables must be absent and the profile turns no RPM and burns nothing.
+void read_engine(ProfileParser& p, const toml::table& root, const std::string* engine, AircraftProfile& out) {
+  if (engine && *engine != "none")
+    p.error_at(root.get("engine"),
+               "engine must be \"none\" (leave it out for an aircraft with an engine), got \"" + *engine + "\"");
+  if (!engine || *engine != "none") {
+    read_rpm(p, root, out);
+    read_fuel(p, root, out);
+    return;
+  }
+  for (const std::string_view table : {"rpm", "fuel"})
+    if (const toml::node* n = root.get(table))
+      p.error_at(n,
+                 "[" + std::string(table) + "] is for an engine, and this profile says engine = \"none\"; remove one");
+  out.has_engine = false;
+  out.rpm_idle = out.rpm_max = 0.0;
+  out.burn_idle_kg_per_h = out.burn_cruise_kg_per_h = 0.0;
+  out.tanks.clear();
+}
+
 void read_profile(ProfileParser& p, const toml::table& root, AircraftProfile& out) {
   const Values v = p.read_keys(root, "", std::span(kRootKeys), out);
   if (const std::string* name = v.text("name")) out.name = *name;
@@ -498,10 +529,9 @@ void read_profile(ProfileParser& p, const toml::table& root, AircraftProfile& ou
   p.read_table(root, "altimeter", std::span(kAltimeterKeys), out);
   p.read_table(root, "vsi", std::span(kVsiKeys), out);
   p.read_table(root, "mach", std::span(kMachKeys), out);
-  read_rpm(p, root, out);
   read_range(p, root, "oat", kOatKeys, out);
   read_range(p, root, "pressure", kPressureKeys, out);
-  read_fuel(p, root, out);
+  read_engine(p, root, v.text("engine"), out);
   read_instruments(p, root, out);
 }
 
@@ -558,23 +588,86 @@ ProfileReadResult read_aircraft_profile_file(const std::string& path) {
   return read_aircraft_profile_text(text.str(), path);
 }
 
-const AircraftProfile& default_aircraft_profile() {
-  static const AircraftProfile profile = [] {
-    constexpr std::string_view kName = "assets/aircraft/default.toml";
-    const auto text = embedded_file(kName);
-    if (!text) {
-      std::fprintf(stderr, "gyropanel: internal error: %s is not compiled in\n", kName.data());
-      std::abort();
-    }
-    ProfileReadResult r = read_aircraft_profile_text(*text, std::string(kName));
-    if (!r.ok) {
-      std::fprintf(stderr, "gyropanel: internal error: the built-in aircraft profile is invalid:\n");
-      for (const auto& d : r.diagnostics) std::fprintf(stderr, "  %s\n", format_diagnostic(d).c_str());
-      std::abort();
-    }
-    return r.profile;
+namespace {
+
+struct Bundled {
+  std::string_view name;
+  std::string_view file;  // the embedded file (the top CMakeLists.txt embeds it)
+};
+constexpr Bundled kBundled[] = {
+    {kDefaultAircraftName, "assets/aircraft/default.toml"},
+    {"glider", "assets/aircraft/glider.toml"},
+    {"fast-trainer", "assets/aircraft/fast-trainer.toml"},
+};
+
+AircraftProfile read_embedded_profile(std::string_view file) {
+  const auto text = embedded_file(file);
+  if (!text) {
+    std::fprintf(stderr, "gyropanel: internal error: %s is not compiled in\n", std::string(file).c_str());
+    std::abort();
+  }
+  ProfileReadResult r = read_aircraft_profile_text(*text, std::string(file));
+  if (!r.ok) {
+    std::fprintf(stderr, "gyropanel: internal error: the built-in aircraft profile %s is invalid:\n",
+                 std::string(file).c_str());
+    for (const auto& d : r.diagnostics) std::fprintf(stderr, "  %s\n", format_diagnostic(d).c_str());
+    std::abort();
+  }
+  return r.profile;
+}
+
+}  // namespace
+
+const AircraftProfile& default_aircraft_profile() { return *bundled_aircraft_profile(kDefaultAircraftName); }
+
+std::vector<std::string_view> bundled_aircraft_names() {
+  std::vector<std::string_view> names;
+  for (const Bundled& b : kBundled) names.push_back(b.name);
+  return names;
+}
+
+const AircraftProfile* bundled_aircraft_profile(std::string_view name) {
+  static const std::vector<AircraftProfile> profiles = [] {
+    std::vector<AircraftProfile> v;
+    for (const Bundled& b : kBundled) v.push_back(read_embedded_profile(b.file));
+    return v;
   }();
-  return profile;
+  for (std::size_t i = 0; i < std::size(kBundled); ++i)
+    if (kBundled[i].name == name) return &profiles[i];
+  return nullptr;
+}
+
+std::string unknown_aircraft_message(std::string_view name) {
+  std::string names, best;
+  std::size_t best_d = std::string_view::npos;
+  for (const Bundled& b : kBundled) {
+    names += (names.empty() ? "" : ", ") + std::string(b.name);
+    const std::size_t d = edit_distance(name, b.name, LetterCase::Ignored);
+    if (d < best_d) best_d = d, best = std::string(b.name);
+  }
+  std::string msg = "unknown aircraft '" + std::string(name) + "' (the bundled ones are " + names +
+                    "; anything else is a profile file, and there is no such file)";
+  if (best_d <= std::max<std::size_t>(2, best.size() / 3)) msg += "; did you mean " + best + "?";
+  return msg;
+}
+
+AircraftLookup find_aircraft_profile(std::string_view name_or_path, const std::string& relative_to) {
+  AircraftLookup found;
+  if (const AircraftProfile* bundled = bundled_aircraft_profile(name_or_path)) {
+    found.read.ok = true;
+    found.read.profile = *bundled;
+    return found;
+  }
+  std::filesystem::path path{std::string(name_or_path)};
+  if (path.is_relative() && !relative_to.empty()) path = std::filesystem::path(relative_to) / path;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    found.not_found = true;
+    found.read.diagnostics.push_back({path.string(), 0, 0, Severity::Error, unknown_aircraft_message(name_or_path)});
+    return found;
+  }
+  found.read = read_aircraft_profile_file(path.string());
+  return found;
 }
 
 }  // namespace gyropanel

@@ -6,7 +6,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
+#include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/civil_time.hpp"
 #include "gyropanel/model/number_text.hpp"
 #include "gyropanel/model/table_number.hpp"
@@ -215,6 +217,7 @@ class SettingsReader {
              std::string(info.name) + " is set twice (first on line " + std::to_string(first) + ")");
       return;
     }
+    value_column_ = value_column;
     if (!read_value(info, *parts, value_column)) return;
     if (info.kind == SettingKind::Failures) {
       read_.failure_lines.push_back(comment.line);
@@ -243,6 +246,17 @@ class SettingsReader {
     diagnostics_.push_back({file_name_, line_, column, severity, std::move(message)});
   }
 
+  // A bundled aircraft name, or a profile file that exists (relative to the table's folder).
+  bool aircraft_is_found(std::string_view value) {
+    if (bundled_aircraft_profile(value)) return true;
+    std::filesystem::path path{std::string(value)};
+    if (path.is_relative()) path = std::filesystem::path(file_name_).parent_path() / path;
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec)) return true;
+    report(value_column_, Severity::Error, unknown_aircraft_message(value));
+    return false;
+  }
+
   // Stores the value by its key's kind; false (reported) when it does not read.
   bool read_value(const SettingKeyInfo& info, const SettingLineParts& parts, int column) {
     FlightSettings& settings = read_.settings;
@@ -263,7 +277,10 @@ class SettingsReader {
         settings.start_time_unix_ms = t ? t : settings.start_time_unix_ms;
         return t.has_value();
       }
-      case SettingKind::Text: settings.track = std::string(value); return true;
+      case SettingKind::Text:
+        if (info.key == SettingKey::Aircraft && !aircraft_is_found(value)) return false;
+        text_setting(settings, info.key) = std::string(value);
+        return true;
       case SettingKind::Number:
       case SettingKind::OptionalNumber: break;
     }
@@ -282,7 +299,8 @@ class SettingsReader {
   int header_line_;
   const std::string& file_name_;
   std::vector<Diagnostic>& diagnostics_;
-  int line_ = 0;  // the line being read or reported
+  int line_ = 0;          // the line being read or reported
+  int value_column_ = 0;  // the value being read
   SettingsRead read_;
   std::array<int, kSettingKeyCount> value_columns_{};
   std::vector<int> failure_columns_;
@@ -319,6 +337,13 @@ FlightSettings SettingsOverride::applied_to(FlightSettings settings) const {
   return settings;
 }
 
+std::string& text_setting(FlightSettings& settings, SettingKey key) {
+  return key == SettingKey::Aircraft ? settings.aircraft : settings.track;
+}
+const std::string& text_setting(const FlightSettings& settings, SettingKey key) {
+  return key == SettingKey::Aircraft ? settings.aircraft : settings.track;
+}
+
 std::vector<std::string> setting_values(const FlightSettings& settings, SettingKey key) {
   const SettingKeyInfo& info = setting_key_info(key);
   const FlightEnvironment& env = settings.environment;
@@ -339,7 +364,7 @@ std::vector<std::string> setting_values(const FlightSettings& settings, SettingK
         out.push_back(std::string(failure_name(f.kind)) + "@" + number_text(f.from_s));
       break;
     case SettingKind::Text:
-      if (!settings.track.empty()) out.push_back(settings.track);
+      if (!text_setting(settings, key).empty()) out.push_back(text_setting(settings, key));
       break;
   }
   return out;

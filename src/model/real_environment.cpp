@@ -135,6 +135,8 @@ const std::array<SettingKeyInfo, kSettingKeyCount>& setting_key_table() {
        "a failure from a flight time on, NAME@SECONDS (vacuum, pitot, static, electrical)"},
       {K::Track, "track", S::Text, kAny, kAny, "track", "", "track",
        "the recorded track this table was fitted to, a path relative to the table"},
+      {K::Aircraft, "aircraft", S::Text, kAny, kAny, "aircraft", "", "aircraft",
+       "the aircraft profile: trainer, glider, fast-trainer, or a TOML file relative to the table"},
   }};
   return table;
 }

@@ -161,7 +161,11 @@ void RealInstruments::step(State& s, double t_from, double t_to, long long& step
   turn_coordinator_step(s.turn, p, {in.fs.turn_rate_dps, s.roll_in.roll_rate_dps, powered, dt});
 
   engine_step(s.engine, p, engine_, engine_inputs(in, fr), t_from, dt);
-  const double suction = vacuum_suction(p, s.engine.rpm, failed(in, FailureKind::Vacuum));
+  // Without an engine there is no vacuum pump: a glider's gyros are electric (a vacuum
+  // failure still stops their drive, as an electrical one does).
+  const double suction = engine_.has_engine ? vacuum_suction(p, s.engine.rpm, failed(in, FailureKind::Vacuum))
+                         : (powered && !failed(in, FailureKind::Vacuum)) ? 1.0
+                                                                         : 0.0;
   attitude_gyro_step(s.attitude, p, {bank, pitch, fr.f_body_mps2, suction, dt});
   heading_gyro_step(s.heading, p, {suction, env_.origin_lat_deg, in.fs.turn_rate_dps, dt});
 

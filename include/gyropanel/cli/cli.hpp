@@ -18,9 +18,13 @@ struct LoadedInputs {
   FlightPlan plan;
   AircraftProfile profile;
 };
-// Reads a flight table and an aircraft profile (the default one when aircraft_path is
-// empty), printing every diagnostic to stderr as FILE:LINE:COL: error: message.
-// Returns nothing when there was an error.
+// The aircraft of a flight: `aircraft` (--aircraft NAME|FILE) when given, else the table's
+// `#! aircraft` setting (a file relative to the table at flight_path), else the trainer; the
+// diagnostics printed to stderr, nothing when the profile does not read.
+std::optional<AircraftProfile> load_aircraft(const std::string& aircraft, const FlightSettings* settings,
+                                             const std::string& flight_path);
+// Reads a flight table and its aircraft profile (load_aircraft), printing every diagnostic to
+// stderr as FILE:LINE:COL: error: message. Returns nothing when there was an error.
 std::optional<LoadedInputs> load_inputs(const std::string& flight_path, const std::string& aircraft_path);
 
 }  // namespace gyropanel::cli

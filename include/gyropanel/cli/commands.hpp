@@ -29,6 +29,7 @@ class OptionRef {
   OptionRef& show_default();  // "[10000]" in the help
   OptionRef& one_of(const std::vector<std::string>& names);
   OptionRef& in_range(int lo, int hi);
+  OptionRef& aircraft_name_or_file();  // a bundled profile's name or an existing file
   OptionRef& in_range(unsigned lo, unsigned hi);
   OptionRef& positive();
   OptionRef& excludes(const OptionRef& other);

@@ -61,7 +61,13 @@ void draw_heading_indicator(ImDrawList* dl, ImVec2 c, float r, double heading_de
 void draw_flag(ImDrawList* dl, const GaugeStyle& style, ImVec2 centre, float size_px, const char* text);
 inline float flag_size_px(float r) { return r * 0.11f; }
 
-// RPM (section 5): 5 main divisions, 5 subdivisions each.
+// A blanking plate where an aircraft without an engine (AircraftProfile::has_engine false, a
+// glider) has no instrument: a plain plate, four screws and `label` ("NO ENGINE", "NO FUEL").
+void draw_blank_plate(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style, const char* label);
+inline constexpr ImU32 kBlankPlate = IM_COL32(58, 60, 66, 255);
+
+// RPM (section 5): 5 main divisions, 5 subdivisions each. Without an engine the face is a
+// blank plate reading NO ENGINE and the indicators draw nothing; so is the fuel's (NO FUEL).
 void draw_rpm_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
 void draw_rpm_indicators(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& style);
 void draw_rpm(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& style);

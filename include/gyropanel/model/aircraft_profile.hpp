@@ -27,6 +27,9 @@ struct FuelTank {
 
 struct AircraftProfile {
   std::string name;
+  // False for a profile with `engine = "none"` (a glider): no [rpm] and no [fuel] tables,
+  // RPM 0, no fuel flow, no tanks (rpm_idle = rpm_max = 0, burn 0, tanks empty).
+  bool has_engine = true;
 
   // Gauge ranges (full-scale values of the dials).
   double airspeed_max_kt = 200.0;
@@ -64,7 +67,7 @@ struct AircraftProfile {
 };
 
 // The profile that ships as assets/aircraft/default.toml, compiled in so that the program
-// works from any directory.
+// works from any directory: the bundled profile named "trainer".
 const AircraftProfile& default_aircraft_profile();
 
 struct ProfileReadResult {
@@ -72,6 +75,27 @@ struct ProfileReadResult {
   AircraftProfile profile;
   std::vector<Diagnostic> diagnostics;
 };
+
+// The bundled profiles, compiled in, by name: "trainer" (assets/aircraft/default.toml, the
+// default), "glider" (assets/aircraft/glider.toml) and "fast-trainer"
+// (assets/aircraft/fast-trainer.toml), in that order.
+inline constexpr std::string_view kDefaultAircraftName = "trainer";
+std::vector<std::string_view> bundled_aircraft_names();
+// The bundled profile called `name`; nothing for any other text.
+const AircraftProfile* bundled_aircraft_profile(std::string_view name);
+// "unknown aircraft 'gldier' (the bundled ones are trainer, glider, fast-trainer; anything else
+// is a profile file); did you mean glider?": for a name that is no bundled profile and no file.
+std::string unknown_aircraft_message(std::string_view name);
+
+// `--aircraft NAME|FILE` and `#! aircraft = NAME|PATH`: a bundled name is that profile; any
+// other text is a profile file, `relative_to` the folder a relative path is taken from ("" =
+// the working directory). A missing file that could be a mistyped name gets
+// unknown_aircraft_message; `not_found` says so.
+struct AircraftLookup {
+  ProfileReadResult read;
+  bool not_found = false;  // neither a bundled name nor an existing file
+};
+AircraftLookup find_aircraft_profile(std::string_view name_or_path, const std::string& relative_to = "");
 
 // ---- the schema: each table's keys are written once, and the reader, the unknown-key check
 // and the "missing table" message all follow that list ----

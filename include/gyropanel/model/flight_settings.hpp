@@ -29,6 +29,9 @@ struct FlightSettings {
   FlightEnvironment environment;
   std::optional<std::int64_t> start_time_unix_ms;  // UTC, milliseconds since 1970-01-01
   std::string track;  // the recorded track the table was fitted to, relative to the table; "" = none
+  // The aircraft profile: a bundled name (trainer, glider, fast-trainer) or a profile file
+  // relative to the table; "" = the trainer. --aircraft wins over it.
+  std::string aircraft;
 
   std::int64_t start_or_default_unix_ms() const { return start_time_unix_ms.value_or(kDefaultStartTimeUnixMs); }
   bool operator==(const FlightSettings&) const = default;
@@ -48,7 +51,7 @@ struct SettingsOverride {
 
 // The keys (SettingKey and setting_key_table(), real_environment.hpp), in the order they are
 // written: origin_lat_deg, origin_lon_deg, field_elevation_m, start_time_utc, qnh_hpa,
-// isa_dev_c, kollsman_hpa, variation_deg, dip_deg, fail, track.
+// isa_dev_c, kollsman_hpa, variation_deg, dip_deg, fail, track, aircraft.
 const char* setting_key_name(SettingKey key);
 std::optional<SettingKey> parse_setting_key(std::string_view name);
 // What the key means and its unit, for the editor and the messages ("sea-level pressure, hPa").
@@ -94,6 +97,10 @@ SettingsRead read_setting_lines(const std::vector<csv::Comment>& comments, int h
 // the returned settings hold every setting that was read correctly.
 FlightSettings read_settings(const std::vector<csv::Comment>& comments, int header_line, const std::string& file_name,
                              std::vector<Diagnostic>& diagnostics);
+
+// A Text setting's value in `settings` (track, aircraft).
+std::string& text_setting(FlightSettings& settings, SettingKey key);
+const std::string& text_setting(const FlightSettings& settings, SettingKey key);
 
 // One setting as its value text, the way it is written ("47.2603", "2026-05-01T09:30:00Z",
 // "vacuum@600"); one entry per failure for Fail. Absent settings give an empty list.

@@ -88,15 +88,16 @@ enum class SettingKey {
   Dip,
   Fail,
   Track,
+  Aircraft,
 };
-inline constexpr int kSettingKeyCount = 11;
+inline constexpr int kSettingKeyCount = 12;
 
 enum class SettingKind {
   Number,          // a FlightEnvironment double; absent = its default
   OptionalNumber,  // a FlightEnvironment std::optional<double>; absent = derived
   Time,            // a UTC time (FlightSettings::start_time_unix_ms)
   Failures,        // NAME@SECONDS, one line per failure
-  Text,            // the rest of the line (FlightSettings::track)
+  Text,            // the rest of the line (FlightSettings::track, FlightSettings::aircraft)
 };
 
 struct SettingKeyInfo {

@@ -48,6 +48,7 @@ EngineConstants engine_constants(const RealInstrumentParams& p, const AircraftPr
   c.idle_power_w = c.prop_k * n_idle * n_idle * n_idle;
   c.initial_fuel_kg = profile.total_initial_fuel_kg();
   c.has_tanks = !profile.tanks.empty();
+  c.has_engine = profile.has_engine;
   return c;
 }
 
@@ -83,7 +84,7 @@ EnginePoint engine_point(const RealInstrumentParams& p, const EngineConstants& c
   const double required_w = (drag * v + climb_w + accel_w) / p.prop_efficiency;
   const double available_w = p.max_power_kw * 1000.0 * std::max(0.0, 1.132 * sigma - 0.132);  // Gagg-Ferrar
   EnginePoint e;
-  if (stopped) return e;
+  if (stopped || !c.has_engine) return e;
   e.power_w = std::clamp(required_w, c.idle_power_w, std::max(c.idle_power_w, available_w));
   e.flow_kgph = p.bsfc_kg_per_kwh * e.power_w / 1000.0;
   return e;

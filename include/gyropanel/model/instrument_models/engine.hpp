@@ -20,6 +20,7 @@ struct EngineConstants {
   double idle_power_w = 0.0;
   double initial_fuel_kg = 0.0;
   bool has_tanks = false;
+  bool has_engine = true;  // false for a glider (AircraftProfile::has_engine): no power, RPM 0, no flow
 };
 
 struct EngineState {
@@ -42,7 +43,7 @@ struct EngineInputs {
 };
 
 // What the engine gives at one instant: the power the flight needs, held between idle and the
-// power available (0 once stopped), and the fuel flow it burns.
+// power available (0 once stopped, and always without an engine), and the fuel flow it burns.
 struct EnginePoint {
   double power_w = 0.0;
   double flow_kgph = 0.0;
