@@ -14,6 +14,7 @@
 #include "gyropanel/document/atomic_file.hpp"
 #include "gyropanel/interop/track.hpp"
 #include "gyropanel/interop/track_import.hpp"
+#include "gyropanel/model/aircraft_profile.hpp"
 
 namespace gyropanel::cli {
 namespace {
@@ -27,6 +28,7 @@ struct ImportArgs {
   std::string tolerance;
   std::string format;
   std::string altitude = "auto";
+  std::string aircraft;  // --aircraft: the table's aircraft setting ("" = by the format)
 };
 
 // "H" or "H,V" in metres; one value keeps the default ratio of vertical to horizontal.
@@ -102,8 +104,12 @@ int run_import(const ImportArgs& args) {
     return kExitUsage;
   }
   const TrackReadOptions options{parse_altitude_choice(args.altitude).value_or(AltitudeChoice::Auto)};
+  // A profile file is named relative to the table, as the track is.
+  std::optional<std::string> aircraft;
+  if (!args.aircraft.empty())
+    aircraft = bundled_aircraft_profile(args.aircraft) ? args.aircraft : track_relative_to(args.aircraft, args.out);
   const TrackImport r = import_track(args.track, *format, *tolerance, track_relative_to(args.track, args.out), args.out,
-                                     "gyropanel import", options);
+                                     "gyropanel import", options, aircraft);
   print_diagnostics(r.diagnostics);
   switch (r.failure) {
     case TrackImport::Failure::None: break;
@@ -142,6 +148,10 @@ CommandRegistrar import_command() {
             cmd.option("--altitude", args->altitude,
                        "IGC: the GNSS or the pressure altitude (auto: GNSS where the recorder wrote it)")
                 .one_of({"auto", "gnss", "pressure"});
+            cmd.option("--aircraft", args->aircraft,
+                       "The table's '#! aircraft': trainer, glider, fast-trainer or a profile file "
+                       "(default: glider for IGC, else trainer)")
+                .aircraft_name_or_file();
             cmd.on_run([args]() -> int { return run_import(*args); });
           }};
 }

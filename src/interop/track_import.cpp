@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/table_reader.hpp"
 #include "gyropanel/model/table_writer.hpp"
 
@@ -9,7 +10,7 @@ namespace gyropanel::interop {
 
 TrackImport import_track(const std::string& track_path, TrackFormat format, const FitTolerance& tolerance,
                          const std::string& track_setting, const std::string& table_name, const std::string& importer,
-                         const TrackReadOptions& options) {
+                         const TrackReadOptions& options, const std::optional<std::string>& aircraft) {
   TrackImport r;
   TrackReadResult read = read_track_file(track_path, format, options);
   r.diagnostics = std::move(read.diagnostics);
@@ -29,6 +30,8 @@ TrackImport import_track(const std::string& track_path, TrackFormat format, cons
   }
   TrackFit fit = fit_track(clean.fixes, tolerance);
   fit.plan.settings.track = track_setting;
+  const std::string flies = aircraft.value_or(default_import_aircraft(format));
+  fit.plan.settings.aircraft = flies == kDefaultAircraftName ? std::string() : flies;
   std::string comment = "Imported by " + importer + " from " + std::filesystem::path(track_path).filename().string() +
                         " (" + track_format_name(format) + ", " + std::to_string(clean.fixes.size()) + " fixes)";
   if (!read.aircraft.empty()) comment.append(": ").append(read.aircraft);
@@ -42,6 +45,10 @@ TrackImport import_track(const std::string& track_path, TrackFormat format, cons
   r.plan = std::move(*back.plan);
   r.deviation = measure_deviation(r.plan, fit.fixes, tolerance);
   return r;
+}
+
+std::string default_import_aircraft(TrackFormat format) {
+  return format == TrackFormat::Igc ? "glider" : std::string(kDefaultAircraftName);
 }
 
 std::string dropped_text(const DroppedFixes& d) {

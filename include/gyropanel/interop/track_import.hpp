@@ -2,6 +2,7 @@
 // A recorded track turned into a maneuver table: read, cleaned, fitted, written as table text
 // and read back (what is reported is the table as it reads back). What `gyropanel import`
 // and a track dropped on the window both do (docs/interop.md).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,9 +35,16 @@ struct TrackImport {
 // Reads `track_path` as `format` and fits a table to it within `tolerance`. The table's
 // `#! track` setting is `track_setting` (the path as the table should name it), its first
 // comment says it was imported by `importer`, and `table_name` names it in read-back messages.
+// Its `#! aircraft` setting is `aircraft` when given (a bundled name, or a profile path as the
+// table should name it), else default_import_aircraft(format); the trainer gets no line.
 TrackImport import_track(const std::string& track_path, TrackFormat format, const FitTolerance& tolerance,
                          const std::string& track_setting, const std::string& table_name, const std::string& importer,
-                         const TrackReadOptions& options = {});
+                         const TrackReadOptions& options = {},
+                         const std::optional<std::string>& aircraft = std::nullopt);
+
+// The aircraft an imported track flies unless told: "glider" for IGC (the format of gliding),
+// else "trainer".
+std::string default_import_aircraft(TrackFormat format);
 
 // "none dropped", "8 dropped: no GPS fix (validity V)", or "3 dropped (1 duplicates, 2 with the
 // time going backwards, 0 impossible jumps)" (with the fixes without a GPS fix first, if any).
