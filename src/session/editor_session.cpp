@@ -248,6 +248,20 @@ void EditorSession::keep_edits() {
 
 // ---------------------------------------------------------------- simulation
 
+void EditorSession::update_profile(const FlightSettings& settings) {
+  profile_ = &config_.profile;
+  if (config_.profile_given || settings.aircraft.empty()) return;
+  auto it = profiles_.find(settings.aircraft);
+  if (it == profiles_.end()) {
+    // The table's check has found the name or the file; a file that does not read as a
+    // profile leaves the flight on Config::profile.
+    AircraftLookup found =
+        find_aircraft_profile(settings.aircraft, std::filesystem::path(doc_.file_path()).parent_path().string());
+    it = profiles_.emplace(settings.aircraft, found.read.ok ? std::move(found.read.profile) : config_.profile).first;
+  }
+  profile_ = &it->second;
+}
+
 void EditorSession::resimulate(int reason) {
   if (doc_.revision() == simulated_revision_) return;
   simulated_revision_ = doc_.revision();
@@ -257,7 +271,8 @@ void EditorSession::resimulate(int reason) {
   SimJob job;
   job.plan = *plan;
   job.plan.name = name();
-  job.profile = config_.profile;
+  update_profile(plan->settings);
+  job.profile = *profile_;
   job.options = config_.sim;
   job.steps_requested = config_.sim.steps_per_maneuver;
   job.options.steps_per_maneuver =

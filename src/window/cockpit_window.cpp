@@ -101,13 +101,14 @@ int load_first_flight(Cockpit& app, const std::string& flight) {
   if (app.replay.aircraft_path.empty()) {
     profile = default_aircraft_profile();
   } else {
-    auto r = read_aircraft_profile_file(app.replay.aircraft_path);
+    auto r = find_aircraft_profile(app.replay.aircraft_path).read;  // a bundled name or a file
     for (const auto& d : r.diagnostics) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
     if (!r.ok) return cli::kExitBadInput;
     profile = std::move(r.profile);
   }
   EditorSession::Config config;
   config.profile = std::move(*profile);
+  config.profile_given = !app.replay.aircraft_path.empty();
   config.sim = app.replay.sim;
   config.instruments = app.replay.instruments;
   app.editor_pane.editor = std::make_unique<EditorSession>(std::move(config));

@@ -34,8 +34,9 @@ constexpr ImU32 kBadBoxHovered = IM_COL32(170, 45, 45, 255);
 constexpr ImU32 kWarnBox = IM_COL32(120, 95, 20, 255);
 
 constexpr SettingKey kTextKeys[] = {
-    SettingKey::OriginLat, SettingKey::OriginLon, SettingKey::FieldElevation, SettingKey::StartTime, SettingKey::Qnh,
-    SettingKey::IsaDev,    SettingKey::Kollsman,  SettingKey::Variation,      SettingKey::Dip,       SettingKey::Track,
+    SettingKey::OriginLat, SettingKey::OriginLon, SettingKey::FieldElevation, SettingKey::StartTime,
+    SettingKey::Qnh,       SettingKey::IsaDev,    SettingKey::Kollsman,       SettingKey::Variation,
+    SettingKey::Dip,       SettingKey::Track,     SettingKey::Aircraft,
 };
 
 std::optional<double> read_number(const std::string& text) {
@@ -58,8 +59,8 @@ bool fail(std::string* error, const char* why) {
 bool apply_text(FlightSettings& s, SettingKey key, const std::string& text, std::string* error) {
   FlightEnvironment& env = s.environment;
   const FlightEnvironment defaults;
-  if (key == SettingKey::Track) {
-    s.track = text;
+  if (setting_key_info(key).kind == SettingKind::Text) {  // track, aircraft: the table's check finds a bad one
+    text_setting(s, key) = text;
     return true;
   }
   if (key == SettingKey::StartTime) {

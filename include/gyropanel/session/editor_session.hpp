@@ -11,6 +11,7 @@
 //   ed.save();                           // or save_as(path) for the built-in or a new flight
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,7 +35,8 @@ class EditorSession {
   using Clock = std::chrono::steady_clock;
 
   struct Config {
-    AircraftProfile profile;
+    AircraftProfile profile;      // --aircraft's, or the trainer for tables without an aircraft setting
+    bool profile_given = false;   // --aircraft given: it wins over the tables' '#! aircraft' settings
     SimOptions sim;               // n_p asked for (--steps) and the integrator
     InstrumentSetup instruments;  // the instrument model, the options' settings, the knobs
     std::string recovery_dir;     // "": RecoveryStore::default_dir()
@@ -159,7 +161,11 @@ class EditorSession {
   int steps_requested() const { return config_.sim.steps_per_maneuver; }
   // The newest result taken (its sample_times moved out): n_p, timings, the trajectory.
   const SimResult* last_result() const { return last_.trajectory ? &last_ : nullptr; }
-  const AircraftProfile& profile() const { return config_.profile; }
+  // The aircraft the table flies: Config::profile, or the table's `#! aircraft` setting's
+  // (resolved relative to the table's folder, read once per value) unless
+  // Config::profile_given. One object per value, kept for the session: the panel caches faces
+  // by the profile's address.
+  const AircraftProfile& profile() const { return *profile_; }
   // How the instruments are run. A new mode simulates the table again (the replay keeps its
   // time); the pilot's actions are kept for the next simulations only (the caller gives them
   // to the live instruments itself, which recompute from the action's time).
@@ -185,6 +191,9 @@ class EditorSession {
   void resimulate(int reason);
 
   Config config_;
+  std::map<std::string, AircraftProfile> profiles_;  // by `#! aircraft` value
+  const AircraftProfile* profile_ = &config_.profile;
+  void update_profile(const FlightSettings& settings);
   TableDocument doc_;
   EditHistory history_;
   RecoveryStore store_;
