@@ -17,6 +17,7 @@ namespace gyropanel::test {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 namespace fs = std::filesystem;
 
 void write_file(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
@@ -114,6 +115,27 @@ TEST(CliImport, SaysWhatWasDropped) {
   ASSERT_EQ(r.exit_status, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("8 fixes read (gpx, GPX <ele>), 3 dropped (1 duplicates, 1 with the time going "
                                "backwards, 1 impossible jumps)"));
+}
+
+TEST(CliImport, AnIgcTrackFliesTheGliderUnlessTold) {
+  TempDir dir("import-aircraft");
+  const std::string igc = quoted(source_path("tests/data/tracks/igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc"));
+  const std::string gpx = quoted(source_path("tests/data/tracks/gpx_Cessna_T182T_G1000_KPVU_takeoff_2014-03-29.gpx"));
+  const auto imported = [&](const std::string& track, const std::string& name, const std::string& options) {
+    const std::string table = dir / name;
+    const ProcessResult r = run_gyropanel("import " + track + " --out " + quoted(table) + options);
+    EXPECT_EQ(r.exit_status, 0) << r.err;
+    return read_bytes(table);
+  };
+  const std::string glider = imported(igc, "glider.csv", "");
+  EXPECT_THAT(glider, HasSubstr("\n#! aircraft = glider\n"));
+  EXPECT_THAT(imported(gpx, "cessna.csv", ""), Not(HasSubstr("#! aircraft")));
+  EXPECT_THAT(imported(igc, "trainer.csv", " --aircraft trainer"), Not(HasSubstr("#! aircraft")));
+  EXPECT_THAT(imported(gpx, "fast.csv", " --aircraft fast-trainer"), HasSubstr("\n#! aircraft = fast-trainer\n"));
+  // The imported glider flies without an engine.
+  const ProcessResult sim = run_gyropanel("simulate " + quoted(dir / "glider.csv"));
+  EXPECT_THAT(sim.out, HasSubstr("engine           none"));
+  EXPECT_EQ(run_gyropanel("import " + igc + " --out " + quoted(dir / "x.csv") + " --aircraft gldier").exit_status, 2);
 }
 
 TEST(CliImport, FormatFromTheOptionAndTolerance) {

@@ -180,5 +180,78 @@ TEST(CliEngine, AFlightLongerThanTheRealInstrumentsRunIsSaidAndNotHung) {
   EXPECT_THAT(trace.err, HasSubstr("the instrument columns are the ideal ones"));
 }
 
+// ---- the aircraft by name, and the glider without an engine ----
+
+TEST(CliAircraft, SimulateOfTheGliderPrintsNoFuelLine) {
+  const std::string flight1 = quoted(test::flight_path("flight1.csv"));
+  const ProcessResult r = run_gyropanel("simulate " + flight1 + " --aircraft glider");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_THAT(r.out, Not(HasSubstr("fuel used")));
+  EXPECT_THAT(r.out, Not(HasSubstr("real engine")));
+  EXPECT_THAT(r.out, HasSubstr("engine           none (no fuel, RPM 0)\n"));
+  const ProcessResult json = run_gyropanel("simulate " + flight1 + " --aircraft glider --json");
+  ASSERT_EQ(json.exit_status, 0) << json.err;
+  EXPECT_THAT(json.out, HasSubstr("\"engine\": \"none\""));
+  EXPECT_THAT(json.out, Not(HasSubstr("fuel")));
+  // The trainer's lines are there without the option.
+  const ProcessResult trainer = run_gyropanel("simulate " + flight1);
+  EXPECT_THAT(trainer.out, HasSubstr("fuel used"));
+  EXPECT_EQ(trainer.out, run_gyropanel("simulate " + flight1 + " --aircraft trainer").out);
+}
+
+TEST(CliAircraft, TraceOfTheGliderWritesNoRpmAndNoFuelFlow) {
+  for (const char* model : {"real", "ideal"}) {
+    const ProcessResult r = run_gyropanel("trace " + quoted(test::flight_path("flight2.csv")) +
+                                          " --every 60 --aircraft glider --instruments " + model);
+    ASSERT_EQ(r.exit_status, 0) << r.err;
+    for (int row = 0; row < 5; ++row) {
+      EXPECT_EQ(trace_value(r.out, "rpm", row), "0.000") << model << " row " << row;
+      if (std::string(model) == "ideal") continue;  // the ideal trace has no indicated columns
+      EXPECT_EQ(trace_value(r.out, "rpm_ind", row), "0.000") << row;
+      EXPECT_EQ(trace_value(r.out, "fuel_flow_kgph", row), "0.0000") << row;
+    }
+  }
+  const ProcessResult trainer = run_gyropanel("trace " + quoted(test::flight_path("flight2.csv")) + " --every 60");
+  EXPECT_NE(trace_value(trainer.out, "rpm_ind", 3), "0.000");  // the probe could fail
+}
+
+TEST(CliAircraft, CheckGivesTheGliderNoFuelWarning) {
+  const std::string path = write_temp("long-glide.csv", kLongCruise);
+  const ProcessResult trainer = run_gyropanel("check " + quoted(path));
+  EXPECT_THAT(trainer.err, HasSubstr("the fuel is exhausted"));
+  const ProcessResult glider = run_gyropanel("check " + quoted(path) + " --aircraft glider");
+  EXPECT_EQ(glider.exit_status, 0) << glider.err;
+  EXPECT_THAT(glider.err, Not(HasSubstr("fuel")));
+  EXPECT_THAT(glider.out, HasSubstr("glider: ok, aircraft \"Standard-class glider (15 m)\", no engine\n"));
+  EXPECT_THAT(glider.out, HasSubstr(path + ": ok, 3 maneuvers"));
+  // The table's own setting does the same.
+  const std::string in_file = write_temp("long-glide-setting.csv", "#! aircraft = glider\n" + std::string(kLongCruise));
+  const ProcessResult setting = run_gyropanel("check " + quoted(in_file));
+  EXPECT_EQ(setting.exit_status, 0) << setting.err;
+  EXPECT_THAT(setting.err, Not(HasSubstr("fuel")));
+}
+
+TEST(CliAircraft, TheOptionWinsOverTheTablesSetting) {
+  const std::string flight1 = test::read_bytes(test::flight_path("flight1.csv"));
+  const std::string glider = write_temp("glider1.csv", "#! aircraft = glider\n" + flight1);
+  EXPECT_THAT(run_gyropanel("simulate " + quoted(glider)).out, HasSubstr("engine           none"));
+  const ProcessResult trainer = run_gyropanel("simulate " + quoted(glider) + " --aircraft trainer");
+  EXPECT_THAT(trainer.out, HasSubstr("fuel used"));
+}
+
+TEST(CliAircraft, AnUnknownNameIsAUsageErrorThatListsTheNames) {
+  const ProcessResult r = run_gyropanel("simulate " + quoted(test::flight_path("flight1.csv")) + " --aircraft gldier");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_THAT(r.err, HasSubstr("unknown aircraft 'gldier' (the bundled ones are trainer, glider, fast-trainer"));
+  EXPECT_THAT(r.err, HasSubstr("did you mean glider?"));
+  EXPECT_EQ(run_gyropanel("check " + quoted(test::flight_path("flight1.csv")) + " --aircraft gldier").exit_status, 2);
+  // A file is still a file.
+  const ProcessResult file = run_gyropanel("simulate " + quoted(test::flight_path("flight1.csv")) + " --aircraft " +
+                                           quoted(test::source_path("assets/aircraft/fast-trainer.toml")));
+  EXPECT_EQ(file.exit_status, 0) << file.err;
+  EXPECT_THAT(file.out, HasSubstr("of 500.0 kg"));
+}
+
 }  // namespace
 }  // namespace gyropanel::test

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -18,6 +19,7 @@ namespace gyropanel {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 // Every value distinct, so a field wired to the wrong key shows up.
 constexpr const char* kValid = R"(name = "Test aircraft"
@@ -338,15 +340,19 @@ TEST(AircraftProfileTest, UnknownKeyFarFromAnyListsTheExpectedOnes) {
   EXPECT_FALSE(r.ok);
   const Diagnostic* d = find_diag(r, "unknown key wingspan_m");
   ASSERT_NE(d, nullptr);
-  EXPECT_THAT(d->message, HasSubstr("expected one of: name, airspeed"));
+  EXPECT_THAT(d->message, HasSubstr("expected one of: name, engine, airspeed"));
   EXPECT_EQ(d->line, 3);
   EXPECT_EQ(d->column, 1);
 }
 
 TEST(AircraftProfileTest, UnknownTableIsReported) {
-  const ProfileReadResult r = parse(std::string(kValid) + "\n[engine]\nhp = 180\n");
+  const ProfileReadResult r = parse(std::string(kValid) + "\n[propeller]\nblades = 2\n");
   EXPECT_FALSE(r.ok);
-  EXPECT_NE(find_diag(r, "unknown key engine"), nullptr);
+  EXPECT_NE(find_diag(r, "unknown key propeller"), nullptr);
+  // `engine` is a key, "none" or absent: a table of that name is said to be wrong as such.
+  const ProfileReadResult e = parse(std::string(kValid) + "\n[engine]\nhp = 180\n");
+  EXPECT_FALSE(e.ok);
+  EXPECT_NE(find_diag(e, "engine must be a string"), nullptr);
 }
 
 TEST(AircraftProfileTest, BadColourIsNamed) {
@@ -472,6 +478,93 @@ TEST(AircraftProfileTest, GarbageNeverThrows) {
     EXPECT_FALSE(r.ok);
     EXPECT_FALSE(r.diagnostics.empty());
   }
+}
+
+// ---- bundled profiles by name, and a profile without an engine ----
+
+TEST(AircraftProfileTest, BundledProfilesHaveNames) {
+  EXPECT_THAT(bundled_aircraft_names(), ::testing::ElementsAre("trainer", "glider", "fast-trainer"));
+  EXPECT_EQ(bundled_aircraft_profile("trainer"), &default_aircraft_profile());
+  ASSERT_NE(bundled_aircraft_profile("fast-trainer"), nullptr);
+  EXPECT_EQ(bundled_aircraft_profile("fast-trainer")->name, "Turboprop trainer");
+  EXPECT_EQ(bundled_aircraft_profile("Glider"), nullptr);  // names are exact
+  EXPECT_EQ(bundled_aircraft_profile("default"), nullptr);
+}
+
+TEST(AircraftProfileTest, TheGliderHasNoEngineAndItsPolar) {
+  const ProfileReadResult file = read_aircraft_profile_file(test::source_path("assets/aircraft/glider.toml"));
+  ASSERT_TRUE(file.ok) << all_messages(file);
+  const AircraftProfile* g = bundled_aircraft_profile("glider");
+  ASSERT_NE(g, nullptr);
+  EXPECT_EQ(g->name, file.profile.name);
+  EXPECT_FALSE(g->has_engine);
+  EXPECT_TRUE(g->tanks.empty());
+  EXPECT_EQ(g->rpm_idle, 0.0);
+  EXPECT_EQ(g->rpm_max, 0.0);
+  EXPECT_EQ(g->burn_cruise_kg_per_h, 0.0);
+  const RealInstrumentParams& q = g->instrument_params;
+  EXPECT_DOUBLE_EQ(q.wing_area_m2, 10.5);
+  EXPECT_GE(q.mass_kg, 330.0);
+  EXPECT_LE(q.mass_kg, 450.0);
+  // The polar: best glide 1 / (2 sqrt(CD0 k)) about 42, at about 100 km/h in sea-level air.
+  EXPECT_NEAR(1.0 / (2.0 * std::sqrt(q.cd0 * q.induced_drag_k)), 42.0, 1.0);
+  const double cl_best = std::sqrt(q.cd0 / q.induced_drag_k);
+  const double v_best_kmh =
+      units::mps_to_kmh(std::sqrt(2.0 * q.mass_kg * 9.80665 / (1.225 * q.wing_area_m2 * cl_best)));
+  EXPECT_NEAR(v_best_kmh, 100.0, 5.0);
+  // VNE (the red arc's start) about 135 kt.
+  EXPECT_TRUE(std::any_of(g->airspeed_arcs.begin(), g->airspeed_arcs.end(), [](const SpeedArc& a) {
+    return a.colour == SpeedArc::Colour::Red && std::abs(a.from_kt - 135.0) <= 2.0;
+  }));
+  EXPECT_DOUBLE_EQ(default_aircraft_profile().has_engine, true);
+}
+
+// The glider's file with `text` put over its engine line.
+std::string glider_text_with(const std::string& engine_part) {
+  std::string text(*embedded_file("assets/aircraft/glider.toml"));
+  const std::string line = "engine = \"none\"\n";
+  const std::size_t at = text.find(line);
+  EXPECT_NE(at, std::string::npos);
+  return text.replace(at, line.size(), engine_part);
+}
+
+TEST(AircraftProfileTest, ANoEngineProfileMayNotHaveRpmOrFuel) {
+  const std::string text = glider_text_with("engine = \"none\"\n") +
+                           "\n[rpm]\ndial_max = 3000\nidle = 700\nmax = 2700\nfull_speed_kmh = 250\n";
+  const ProfileReadResult r = read_aircraft_profile_text(text, "g.toml");
+  EXPECT_FALSE(r.ok);
+  ASSERT_EQ(r.diagnostics.size(), 1u) << all_messages(r);
+  EXPECT_THAT(r.diagnostics[0].message, HasSubstr("[rpm] is for an engine"));
+  EXPECT_GT(r.diagnostics[0].line, 0);
+}
+
+TEST(AircraftProfileTest, TheEngineKeyIsNoneOrAbsent) {
+  const ProfileReadResult bad = read_aircraft_profile_text(glider_text_with("engine = \"nil\"\n"), "g.toml");
+  EXPECT_FALSE(bad.ok);
+  EXPECT_THAT(all_messages(bad), HasSubstr("engine must be \"none\""));
+  // Without the key the glider's file lacks the engine's tables: each is named.
+  const ProfileReadResult absent = read_aircraft_profile_text(glider_text_with(""), "g.toml");
+  EXPECT_FALSE(absent.ok);
+  EXPECT_THAT(all_messages(absent), HasSubstr("missing table [rpm]"));
+  EXPECT_THAT(all_messages(absent), HasSubstr("missing table [fuel]"));
+  const ProfileReadResult number = read_aircraft_profile_text(glider_text_with("engine = 0\n"), "g.toml");
+  EXPECT_THAT(all_messages(number), HasSubstr("engine must be a string"));
+}
+
+TEST(AircraftProfileTest, FindAircraftTakesANameOrAFile) {
+  EXPECT_TRUE(find_aircraft_profile("glider").read.ok);
+  const AircraftLookup file = find_aircraft_profile(test::source_path("assets/aircraft/fast-trainer.toml"));
+  ASSERT_TRUE(file.read.ok) << all_messages(file.read);
+  EXPECT_EQ(file.read.profile.name, "Turboprop trainer");
+  const AircraftLookup relative = find_aircraft_profile("fast-trainer.toml", test::source_path("assets/aircraft"));
+  EXPECT_TRUE(relative.read.ok) << all_messages(relative.read);
+  const AircraftLookup typo = find_aircraft_profile("gldier");
+  EXPECT_TRUE(typo.not_found);
+  EXPECT_FALSE(typo.read.ok);
+  EXPECT_THAT(all_messages(typo.read), HasSubstr("unknown aircraft 'gldier' (the bundled ones are trainer, glider, "
+                                                 "fast-trainer; anything else is a profile file"));
+  EXPECT_THAT(all_messages(typo.read), HasSubstr("did you mean glider?"));
+  EXPECT_THAT(unknown_aircraft_message("zzzzzzzzzz"), Not(HasSubstr("did you mean")));
 }
 
 }  // namespace

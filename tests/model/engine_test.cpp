@@ -128,6 +128,29 @@ TEST(Engine, StartsStoppedWithEmptyTanksAndRunsWithoutTanks) {
   EXPECT_GT(s.power_w, 0.0);
 }
 
+TEST(Engine, AGliderTurnsNoRpmBurnsNothingAndNeverRunsDry) {
+  const AircraftProfile& glider = *bundled_aircraft_profile("glider");
+  const RealInstrumentParams& p = glider.instrument_params;
+  const EngineConstants c = engine_constants(p, glider);
+  EXPECT_FALSE(c.has_engine);
+  EXPECT_FALSE(c.has_tanks);
+  // A climb at 30 m/s needs power a trainer's engine would give; the glider has none.
+  const EngineInputs climb{30.0, kRho0, kG, 29.0, 3.0, 0.5, 0.0};
+  EngineState s = engine_start(p, c, climb);
+  for (int i = 0; i < 600; ++i) engine_step(s, p, c, climb, i * 1.0, 1.0);
+  EXPECT_EQ(s.rpm, 0.0);
+  EXPECT_EQ(s.power_w, 0.0);
+  EXPECT_EQ(s.flow_kgph, 0.0);
+  EXPECT_FALSE(s.stopped);
+  EXPECT_TRUE(std::isnan(s.exhausted_at_s));
+  const EngineReading r = engine_read(s, c, glider);
+  EXPECT_EQ(r.tank_count, 0);
+  EXPECT_EQ(r.fuel_kg, 0.0);
+  // The same inputs in the trainer do turn its engine (the test could fail).
+  const EngineConstants t = engine_constants(RealInstrumentParams{}, default_aircraft_profile());
+  EXPECT_GT(engine_start(RealInstrumentParams{}, t, climb).rpm, 1000.0);
+}
+
 TEST(Engine, ReadsEachTankInProportionToWhatIsLeft) {
   AircraftProfile profile = default_aircraft_profile();
   profile.tanks.resize(2);

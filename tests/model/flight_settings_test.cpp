@@ -8,6 +8,7 @@
 #include <string>
 
 #include "gyropanel/model/table_reader.hpp"
+#include "support/test_support.hpp"
 
 namespace gyropanel {
 namespace {
@@ -47,7 +48,8 @@ TEST(FlightSettings, EverySettingIsReadWithItsUnit) {
       "#! dip_deg = 64\n"
       "#! fail = vacuum@600\n"
       "#! fail = pitot@90.5\n"
-      "#! track = ../tracks/innsbruck.gpx\n" +
+      "#! track = ../tracks/innsbruck.gpx\n"
+      "#! aircraft = glider\n" +
       std::string(kTable));
   ASSERT_TRUE(r.plan) << (r.diagnostics.empty() ? "" : format_diagnostic(r.diagnostics[0]));
   EXPECT_TRUE(r.diagnostics.empty());
@@ -65,6 +67,20 @@ TEST(FlightSettings, EverySettingIsReadWithItsUnit) {
   EXPECT_EQ(s.environment.failures[0], (Failure{FailureKind::Vacuum, 600}));
   EXPECT_EQ(s.environment.failures[1], (Failure{FailureKind::Pitot, 90.5}));
   EXPECT_EQ(s.track, "../tracks/innsbruck.gpx");
+  EXPECT_EQ(s.aircraft, "glider");
+}
+
+TEST(FlightSettings, TheAircraftIsABundledNameOrAFileNextToTheTable) {
+  EXPECT_EQ(only_message("#! aircraft = gldier\n" + std::string(kTable)),
+            "t.csv:1:15: error: unknown aircraft 'gldier' (the bundled ones are trainer, glider, fast-trainer; "
+            "anything else is a profile file, and there is no such file); did you mean glider?");
+  EXPECT_FALSE(read("#! aircraft = gldier\n" + std::string(kTable)).plan);
+  // A path is taken from the table's folder.
+  const std::string table = test::source_path("assets/aircraft/t.csv");
+  const TableReadResult r = read_table_text("#! aircraft = fast-trainer.toml\n" + std::string(kTable), table);
+  ASSERT_TRUE(r.plan) << (r.diagnostics.empty() ? "" : format_diagnostic(r.diagnostics[0]));
+  EXPECT_EQ(r.plan->settings.aircraft, "fast-trainer.toml");
+  EXPECT_FALSE(read("#! aircraft = fast-trainer.toml\n" + std::string(kTable)).plan);  // not next to t.csv
 }
 
 TEST(FlightSettings, AppliesAsTheManeuversDoNotChange) {
@@ -115,7 +131,7 @@ TEST(FlightSettings, ErrorsNameTheLineAndTheColumnOfTheKeyOrTheValue) {
   EXPECT_EQ(only_message("#! qnh = 1002\n" + std::string(kTable)),
             "t.csv:1:4: error: unknown setting 'qnh' (the settings are origin_lat_deg, origin_lon_deg, "
             "field_elevation_m, start_time_utc, qnh_hpa, isa_dev_c, kollsman_hpa, variation_deg, dip_deg, fail, "
-            "track)");
+            "track, aircraft)");
   EXPECT_EQ(only_message("# x\n#! qnh_hpa = 10o2\n" + std::string(kTable)).substr(0, 24), "t.csv:2:14: error: qnh_h");
   EXPECT_EQ(only_message("#! origin_lat_deg = 91\n" + std::string(kTable)),
             "t.csv:1:21: error: latitude 91 deg is outside -90 .. 90 deg");
@@ -156,6 +172,7 @@ TEST(FlightSettings, FormattedLinesReadBackToTheSameSettings) {
   s.environment.failures = {{FailureKind::Static, 1200}, {FailureKind::Electrical, 0.05}};
   s.start_time_unix_ms = 1700000000123;
   s.track = "sydney.igc";
+  s.aircraft = "fast-trainer";
   const std::string lines = format_setting_lines(s);
   const TableReadResult r = read(lines + kTable);
   ASSERT_TRUE(r.plan) << lines;

@@ -1,6 +1,10 @@
 // Pixel probes on instruments rendered headless through SDL's software renderer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
+
+#include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/instruments.hpp"
 #include "support/probe_support.hpp"
 
@@ -299,6 +303,57 @@ TEST(FlagProbe, TheRpmDialShowsNoFuelOnceTheEngineStopped) {
   const auto b = render_instrument(gauges::InstrumentId::Rpm, stopped, 400, "rpm-no-fuel");
   EXPECT_EQ(red_above_centre(a, d), 0);
   EXPECT_GT(red_above_centre(b, d), 200);
+}
+
+// ---- an aircraft without an engine: blank plates where the tachometer and fuel dials are ----
+
+bool is_blank_plate(render::Image::Rgb p) {
+  // gauges::kBlankPlate (58, 60, 66); a dial's face is near black.
+  return std::abs(p.r - 58) <= 6 && std::abs(p.g - 60) <= 6 && std::abs(p.b - 66) <= 6;
+}
+
+render::Image render_with(gauges::InstrumentId id, const gauges::PanelData& data, const AircraftProfile& profile,
+                          int tank_count, const std::string& png_name) {
+  render::OffscreenRenderer r(400, 400);
+  const auto layout = gauges::layout_single(id, ImVec2(0, 0), ImVec2(400.0f, 400.0f), tank_count);
+  r.render(layout, data, gauges::UnitSystem::Aviation, &profile);
+  if (const char* dir = std::getenv("GYROPANEL_PROBE_PNG_DIR"); dir) r.write_png(std::string(dir) + "/" + png_name);
+  return r.read();
+}
+
+TEST(NoEngineProbe, TheGlidersRpmSlotIsABlankPlateWithNoNeedle) {
+  const AircraftProfile& glider = *bundled_aircraft_profile("glider");
+  gauges::PanelData d;
+  d.readings.rpm_ind = 2000.0;  // even if a reading said so, no needle is drawn
+  const Dial dial = dial_of(InstrumentId::Rpm);
+  const float needle_deg = -135.0f + 270.0f * 2000.0f / 3000.0f;  // the trainer's 3000 rpm dial
+  const auto trainer = render_with(InstrumentId::Rpm, d, default_aircraft_profile(), 3, "rpm-trainer.png");
+  EXPECT_TRUE(is_white(at_polar(trainer, dial, 0.5f * dial.r, needle_deg)));
+  EXPECT_FALSE(is_blank_plate(at_polar(trainer, dial, 0.5f * dial.r, 0.0f)));
+  const auto plate = render_with(InstrumentId::Rpm, d, glider, 0, "rpm-glider.png");
+  for (const float a : {0.0f, needle_deg, 180.0f, 270.0f})
+    EXPECT_TRUE(is_blank_plate(at_polar(plate, dial, 0.5f * dial.r, a))) << a;
+  // Its label: light pixels across the middle, where the trainer's hub and needle are.
+  int light = 0;
+  for (int x = int(dial.cx - 0.4f * dial.r); x < int(dial.cx + 0.4f * dial.r); ++x)
+    for (int y = int(dial.cy - 0.1f * dial.r); y < int(dial.cy + 0.1f * dial.r); ++y) light += plate.at(x, y).r > 120;
+  EXPECT_GT(light, 50);
+}
+
+TEST(NoEngineProbe, TheGlidersFuelSlotIsABlankPlateAndThePanelKeepsIt) {
+  const AircraftProfile& glider = *bundled_aircraft_profile("glider");
+  const auto plate = render_with(InstrumentId::Fuel, gauges::PanelData{}, glider, 0, "fuel-glider.png");
+  const auto l = gauges::layout_single(InstrumentId::Fuel, ImVec2(0, 0), ImVec2(400.0f, 400.0f), 0);
+  ASSERT_EQ(l.slots.size(), 1u);
+  const Dial dial{l.slots[0].centre.x, l.slots[0].centre.y, l.slots[0].radius};
+  EXPECT_TRUE(is_blank_plate(at_polar(plate, dial, 0.5f * dial.r, 0.0f)));
+  // The whole panel has one fuel slot for no tanks, and one per tank otherwise.
+  const auto count = [](const gauges::PanelLayout& p) {
+    return std::count_if(p.slots.begin(), p.slots.end(),
+                         [](const gauges::Slot& s) { return s.id == InstrumentId::Fuel; });
+  };
+  EXPECT_EQ(count(gauges::layout_panel(ImVec2(0, 0), ImVec2(1280, 800), 0)), 1);
+  EXPECT_EQ(count(gauges::layout_panel(ImVec2(0, 0), ImVec2(1280, 800), 3)), 3);
 }
 
 }  // namespace
