@@ -26,7 +26,8 @@ OptionRef& OptionRef::aircraft_name_or_file() {
   option_->check(CLI::Validator(
       [](const std::string& value) {
         std::error_code ec;
-        if (bundled_aircraft_profile(value) || std::filesystem::exists(value, ec)) return std::string();
+        if (bundled_aircraft_profile(value) || !looks_like_aircraft_name(value) || std::filesystem::exists(value, ec))
+          return std::string();  // a path that is no file is the reader's error (exit 1)
         return unknown_aircraft_message(value);
       },
       "NAME|FILE"));
@@ -77,7 +78,7 @@ void CommandBuilder::on_run(std::function<int()> run) {
 int run_headless(int argc, char** argv, const std::vector<CommandRegistrar>& commands) {
   CLI::App app{
       "gyropanel: replays a flight from a maneuver table on aircraft instruments.\n"
-      "Without a command it opens the cockpit window: gyropanel [FLIGHT.csv] [--aircraft FILE]",
+      "Without a command it opens the cockpit window: gyropanel [FLIGHT.csv] [--aircraft NAME|FILE]",
       "gyropanel"};
   app.set_version_flag("--version", std::string("gyropanel ") + GYROPANEL_VERSION);
   app.require_subcommand(1);
@@ -109,7 +110,7 @@ int run_headless(int argc, char** argv, const std::vector<CommandRegistrar>& com
 }
 
 CockpitParse parse_cockpit_command_line(int argc, char** argv) {
-  CLI::App cli_app{"gyropanel: the cockpit window. gyropanel [FLIGHT.csv] [--aircraft FILE]", "gyropanel"};
+  CLI::App cli_app{"gyropanel: the cockpit window. gyropanel [FLIGHT.csv] [--aircraft NAME|FILE]", "gyropanel"};
   CockpitParse parsed;
   int unused_status = kExitOk;
   CommandBuilder command(&cli_app, &unused_status);

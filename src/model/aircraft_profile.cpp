@@ -637,6 +637,8 @@ const AircraftProfile* bundled_aircraft_profile(std::string_view name) {
   return nullptr;
 }
 
+bool looks_like_aircraft_name(std::string_view text) { return text.find_first_of("/\\.") == std::string_view::npos; }
+
 std::string unknown_aircraft_message(std::string_view name) {
   std::string names, best;
   std::size_t best_d = std::string_view::npos;
@@ -661,7 +663,7 @@ AircraftLookup find_aircraft_profile(std::string_view name_or_path, const std::s
   std::filesystem::path path{std::string(name_or_path)};
   if (path.is_relative() && !relative_to.empty()) path = std::filesystem::path(relative_to) / path;
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
+  if (looks_like_aircraft_name(name_or_path) && !std::filesystem::exists(path, ec)) {
     found.not_found = true;
     found.read.diagnostics.push_back({path.string(), 0, 0, Severity::Error, unknown_aircraft_message(name_or_path)});
     return found;

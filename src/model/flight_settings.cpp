@@ -253,7 +253,9 @@ class SettingsReader {
     if (path.is_relative()) path = std::filesystem::path(file_name_).parent_path() / path;
     std::error_code ec;
     if (std::filesystem::exists(path, ec)) return true;
-    report(value_column_, Severity::Error, unknown_aircraft_message(value));
+    report(value_column_, Severity::Error,
+           looks_like_aircraft_name(value) ? unknown_aircraft_message(value)
+                                           : "aircraft: there is no profile file " + path.string());
     return false;
   }
 

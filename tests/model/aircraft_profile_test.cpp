@@ -565,6 +565,10 @@ TEST(AircraftProfileTest, FindAircraftTakesANameOrAFile) {
                                                  "fast-trainer; anything else is a profile file"));
   EXPECT_THAT(all_messages(typo.read), HasSubstr("did you mean glider?"));
   EXPECT_THAT(unknown_aircraft_message("zzzzzzzzzz"), Not(HasSubstr("did you mean")));
+  // A path is a file: a missing one is the reader's error, not an unknown name.
+  const AircraftLookup missing = find_aircraft_profile("/nonexistent/glider.toml");
+  EXPECT_FALSE(missing.not_found);
+  EXPECT_THAT(all_messages(missing.read), HasSubstr("cannot open aircraft profile"));
 }
 
 }  // namespace

@@ -80,7 +80,8 @@ TEST(FlightSettings, TheAircraftIsABundledNameOrAFileNextToTheTable) {
   const TableReadResult r = read_table_text("#! aircraft = fast-trainer.toml\n" + std::string(kTable), table);
   ASSERT_TRUE(r.plan) << (r.diagnostics.empty() ? "" : format_diagnostic(r.diagnostics[0]));
   EXPECT_EQ(r.plan->settings.aircraft, "fast-trainer.toml");
-  EXPECT_FALSE(read("#! aircraft = fast-trainer.toml\n" + std::string(kTable)).plan);  // not next to t.csv
+  EXPECT_EQ(only_message("#! aircraft = fast-trainer.toml\n" + std::string(kTable)),  // not next to t.csv
+            "t.csv:1:15: error: aircraft: there is no profile file fast-trainer.toml");
 }
 
 TEST(FlightSettings, AppliesAsTheManeuversDoNotChange) {

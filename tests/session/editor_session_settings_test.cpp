@@ -91,5 +91,44 @@ TEST_F(EditorSessionSettings, ANewInstrumentModeSimulatesTheSameTableAgain) {
   EXPECT_FALSE(ed.dirty());  // the table did not change
 }
 
+TEST_F(EditorSessionSettings, TheAircraftSettingFliesThatAircraftUnlessTheOptionGaveOne) {
+  EditorSession ed(config());
+  ASSERT_TRUE(ed.open(flight_).ok);
+  ASSERT_TRUE(next_result(ed));
+  const AircraftProfile* trainer = &ed.profile();
+  EXPECT_TRUE(trainer->has_engine);
+  FlightSettings s = ed.doc().settings();
+  s.aircraft = "glider";
+  ASSERT_TRUE(ed.set_settings(s));
+  EXPECT_NE(ed.doc().serialize().find("#! aircraft = glider"), std::string::npos);
+  std::optional<SimResult> r = next_result(ed);
+  ASSERT_TRUE(r && r->trajectory);
+  EXPECT_FALSE(r->trajectory->profile().has_engine);
+  EXPECT_FALSE(ed.profile().has_engine);
+  const AircraftProfile* glider = &ed.profile();
+  ASSERT_TRUE(r->instruments);
+  EXPECT_EQ(r->instruments->readings_at(600.0).rpm_ind, 0.0);
+  // Back to the trainer and to the glider again: the same objects (the panel's faces are
+  // cached by the profile's address).
+  ASSERT_TRUE(ed.undo());
+  ASSERT_TRUE(next_result(ed));
+  EXPECT_EQ(&ed.profile(), trainer);
+  ASSERT_TRUE(ed.redo());
+  ASSERT_TRUE(next_result(ed));
+  EXPECT_EQ(&ed.profile(), glider);
+
+  // --aircraft wins over the table's setting.
+  EditorSession::Config given = config();
+  given.profile = *bundled_aircraft_profile("fast-trainer");
+  given.profile_given = true;
+  given.recovery_dir = (dir_ / "state" / "recovery2").string();
+  EditorSession fast(given);
+  ASSERT_TRUE(ed.save().ok);
+  ASSERT_TRUE(fast.open(flight_).ok);
+  std::optional<SimResult> f = next_result(fast);
+  ASSERT_TRUE(f && f->trajectory);
+  EXPECT_EQ(f->trajectory->profile().name, "Turboprop trainer");
+}
+
 }  // namespace
 }  // namespace gyropanel::session

@@ -83,14 +83,18 @@ inline constexpr std::string_view kDefaultAircraftName = "trainer";
 std::vector<std::string_view> bundled_aircraft_names();
 // The bundled profile called `name`; nothing for any other text.
 const AircraftProfile* bundled_aircraft_profile(std::string_view name);
+// A text that names no path ("glider", "gldier": no '/', '\\' or '.'), so that, when it is no
+// bundled name and no file, it is reported as an unknown name rather than a missing file.
+bool looks_like_aircraft_name(std::string_view text);
 // "unknown aircraft 'gldier' (the bundled ones are trainer, glider, fast-trainer; anything else
 // is a profile file); did you mean glider?": for a name that is no bundled profile and no file.
 std::string unknown_aircraft_message(std::string_view name);
 
 // `--aircraft NAME|FILE` and `#! aircraft = NAME|PATH`: a bundled name is that profile; any
 // other text is a profile file, `relative_to` the folder a relative path is taken from ("" =
-// the working directory). A missing file that could be a mistyped name gets
-// unknown_aircraft_message; `not_found` says so.
+// the working directory). A missing file that looks like a name (looks_like_aircraft_name)
+// gets unknown_aircraft_message and `not_found`; any other missing file the reader's
+// "cannot open" error.
 struct AircraftLookup {
   ProfileReadResult read;
   bool not_found = false;  // neither a bundled name nor an existing file
