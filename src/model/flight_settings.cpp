@@ -280,7 +280,9 @@ class SettingsReader {
         return t.has_value();
       }
       case SettingKind::Text:
-        if (info.key == SettingKey::Aircraft && !aircraft_is_found(value)) return false;
+        // An aircraft that is not found is reported and kept, as a number out of range is, so
+        // that an editor shows the value written and the line it is on.
+        if (info.key == SettingKey::Aircraft) aircraft_is_found(value);
         text_setting(settings, info.key) = std::string(value);
         return true;
       case SettingKind::Number:

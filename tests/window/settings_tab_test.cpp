@@ -47,6 +47,17 @@ TEST_F(SettingsTab, AWarningSaysWhichBoxToFillInsteadOfWhichOption) {
   EXPECT_NE(p->message.find("(the kollsman_hpa box)"), std::string::npos) << p->message;
 }
 
+TEST_F(SettingsTab, AnUnknownAircraftMarksItsBoxAndKeepsWhatWasTyped) {
+  EditorSession& ed = open("#! aircraft = gldier\n");
+  const std::optional<SettingProblem> p = setting_problem(ed, SettingKey::Aircraft);
+  ASSERT_TRUE(p);
+  EXPECT_TRUE(p->error);
+  EXPECT_NE(p->message.find("aircraft: unknown aircraft 'gldier'"), std::string::npos) << p->message;
+  EXPECT_NE(p->message.find("did you mean glider?"), std::string::npos) << p->message;
+  EXPECT_EQ(setting_values(ed.doc().settings(), SettingKey::Aircraft), std::vector<std::string>{"gldier"});
+  EXPECT_FALSE(setting_problem(open("#! aircraft = glider\n"), SettingKey::Aircraft));
+}
+
 TEST(SettingsTabWords, LeaveAMessageWithoutTheCommandLinesWordsAsItIs) {
   EXPECT_EQ(in_tab_words("latitude 95 deg is outside -90 .. 90 deg"), "latitude 95 deg is outside -90 .. 90 deg");
   EXPECT_EQ(in_tab_words("give it (--kollsman, or kollsman_hpa in the file); then"),
