@@ -1,13 +1,16 @@
 // gyropanel lesson check|grade: a lesson's answer key, and a trainee's answers graded.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <system_error>
 
 #include "gyropanel/cli/commands.hpp"
 #include "gyropanel/cli/output.hpp"
 #include "gyropanel/lesson/answer_key.hpp"
 #include "gyropanel/lesson/grading.hpp"
 #include "gyropanel/lesson/lesson_reader.hpp"
+#include "gyropanel/model/data_paths.hpp"
 #include "gyropanel/model/number_text.hpp"
 
 namespace gyropanel::cli {
@@ -130,8 +133,16 @@ struct Args {
   bool json = false;
 };
 
+// A path as given, or else a bundled lesson's name (model/data_paths.hpp).
+std::string lesson_file(const std::string& given) {
+  std::error_code ec;
+  if (std::filesystem::exists(given, ec)) return given;
+  const std::optional<std::filesystem::path> bundled = bundled_lesson(given);
+  return bundled ? bundled->string() : given;
+}
+
 int run_lesson(const Args& args) {
-  LessonReadResult read = read_lesson_file(args.lesson_path);
+  LessonReadResult read = read_lesson_file(lesson_file(args.lesson_path));
   print_diagnostics(read.diagnostics);
   if (!read.lesson) return kExitBadInput;
   AnswerKeyResult key = make_answer_key(*read.lesson);
@@ -163,7 +174,9 @@ CommandRegistrar lesson_command() {
             cmd.option("ACTION", args->action, "check: print the answer key; grade: score --answers")
                 .required()
                 .one_of({"check", "grade"});
-            cmd.option("LESSON", args->lesson_path, "The lesson (TOML)").required();
+            cmd.option("LESSON", args->lesson_path,
+                       "The lesson (TOML), or a bundled lesson's name (e.g. static-blockage)")
+                .required();
             cmd.option("--answers", args->answers_path, "grade: the trainee's answers (JSON)");
             cmd.flag("--json", args->json, "Print JSON");
             cmd.on_run([args]() -> int { return run_lesson(*args); });
