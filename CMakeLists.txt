@@ -10,6 +10,10 @@ option(GYROPANEL_BUILD_FUZZ "Build the libFuzzer target for the table reader (ne
 # ThreadSanitizer's runtime is not up yet when that resolver runs, so TSan builds turn it off.
 option(GYROPANEL_MULTIVERSION "Compile the Euler kernel for AVX2 as well, chosen at load time" ON)
 
+# The date of this version's release, for the AppStream metainfo and the manual page.
+set(GYROPANEL_RELEASE_DATE 2026-12-21)
+include(GNUInstallDirs)
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -70,6 +74,8 @@ if(GYROPANEL_BUILD_APP)
   add_subdirectory(src/window)
 endif()
 add_subdirectory(src/main)
+include(cmake/GyropanelInstall.cmake)
+include(cmake/GyropanelPackage.cmake)
 
 if(GYROPANEL_BUILD_TESTS)
   enable_testing()

@@ -81,3 +81,25 @@ set_tests_properties(Style.NoFunctionIsOverEightyLines PROPERTIES LABELS style)
 if(GYROPANEL_BUILD_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Packaging (docs/packaging.md): the data lookup, the install tree, a moved prefix, the
+# validators and the man page against --help (the .deb and lintian: packaging/make-deb.sh, in
+# .ci/run).
+gyropanel_test_program(packaging_tests packaging gyropanel_model)
+if(GYROPANEL_BUILD_APP AND NOT GYROPANEL_SANITIZE)
+  set(pkg_tests ${CMAKE_CURRENT_SOURCE_DIR}/packaging)
+  add_test(NAME Packaging.InstallTree COMMAND ${pkg_tests}/install_tree_test.sh ${CMAKE_BINARY_DIR}
+                                              ${CMAKE_SOURCE_DIR} ${CMAKE_INSTALL_LIBDIR})
+  add_test(NAME Packaging.MovedPrefix COMMAND ${pkg_tests}/moved_prefix_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
+  add_test(NAME Packaging.Validators COMMAND ${pkg_tests}/validate_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
+  add_test(NAME Packaging.ManPageListsEveryCommandAndOption
+           COMMAND python3 ${pkg_tests}/check_manpage.py $<TARGET_FILE:gyropanel> ${CMAKE_BINARY_DIR}/gyropanel.1.gz)
+  add_test(NAME Packaging.BashCompletion COMMAND ${pkg_tests}/completion_test.sh $<TARGET_FILE:gyropanel>
+                                                 ${CMAKE_SOURCE_DIR}/packaging/gyropanel.bash-completion)
+  set_tests_properties(Packaging.InstallTree Packaging.MovedPrefix Packaging.Validators
+                       Packaging.ManPageListsEveryCommandAndOption Packaging.BashCompletion
+                       PROPERTIES LABELS packaging SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # Each writes install_manifest.txt in the build folder: one at a time.
+  set_tests_properties(Packaging.InstallTree Packaging.MovedPrefix Packaging.Validators
+                       PROPERTIES RESOURCE_LOCK gyropanel_install_manifest)
+endif()

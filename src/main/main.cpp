@@ -26,14 +26,16 @@ struct GuiModule {
   gyropanel::main::RunRenderFn run_render = nullptr;
 };
 
-// Next to the program (the build folder), or in ../lib/gyropanel/ (an install).
+// Next to the program (the build folder), or in the install's module folder: LIBDIR/gyropanel,
+// given relative to the program's folder (GYROPANEL_MODULE_RELDIR, e.g. ../lib/gyropanel), so
+// a moved install still finds it.
 fs::path module_beside_program() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   const fs::path dir = ec ? fs::path(".") : exe.parent_path();
   const fs::path beside = dir / "gyropanel-gui.so";
   if (fs::exists(beside, ec)) return beside;
-  return dir / ".." / "lib" / "gyropanel" / "gyropanel-gui.so";
+  return dir / GYROPANEL_MODULE_RELDIR / "gyropanel-gui.so";
 }
 
 // Loaded once, on first use; nothing (with the reason on stderr) when it cannot be.

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The bash completion completes commands and each command's options from the program's --help.
+# bash-completion's own helpers are replaced by stubs (the test needs no bash-completion).
+#   completion_test.sh GYROPANEL COMPLETION_FILE
+set -euo pipefail
+exe=$1 file=$2
+_init_completion() {
+  words=("${COMP_WORDS[@]}")
+  cword=$COMP_CWORD
+  cur=${COMP_WORDS[COMP_CWORD]}
+  prev=${COMP_WORDS[COMP_CWORD - 1]}
+}
+_filedir() { :; }
+complete() { [[ $* == "-F _gyropanel gyropanel" ]] || { echo "completion_test: complete $*" >&2; exit 1; }; }
+source "$file"
+completes() {  # completes EXPECTED WORDS...: completing the last word gives EXPECTED
+  local expected=$1
+  shift
+  COMP_WORDS=("$exe" "$@")
+  COMP_CWORD=$#
+  COMPREPLY=()
+  _gyropanel
+  if [[ "${COMPREPLY[*]}" != "$expected" ]]; then
+    echo "completion_test: '${*}' completes to '${COMPREPLY[*]}', not '$expected'" >&2
+    exit 1
+  fi
+}
+completes "simulate" s
+completes "converge check" c
+completes "simulate converge trace export check import lesson render" ""
+completes "--version" --v
+completes "--instruments --integrator --isa-dev" simulate --i
+completes "--answers" lesson --a
+completes "--size --steps --steps-list" render --s
+echo "completion_test: commands and options complete"
