@@ -14,10 +14,17 @@ packages=(
   clang-format  # scripts/check-format.sh, run by .ci/run
   fonts-dejavu-core
   xvfb xauth xdotool python3-xlib  # the live drag-and-drop test (tests/live/)
+  python3  # the style and layer checks, and the manual page written from --help (packaging/)
+  desktop-file-utils appstream  # validate the desktop entry and the metainfo (tests/packaging/)
+  file  # dpkg-shlibdeps, which finds the .deb's dependencies (cpack, packaging/check-deb.sh)
 )
+# lintian (packaging/check-deb.sh, skipped without it) only for CI: .ci/run passes --ci.
+if [[ "${1:-}" == "--ci" ]]; then
+  packages+=(lintian)
+fi
 # Extra tools for the documentation images (the editor screenshot) and benchmarks; only with --extras.
 if [[ "${1:-}" == "--extras" ]]; then
-  packages+=(imagemagick python3-numpy)
+  packages+=(imagemagick python3-numpy librsvg2-bin)  # librsvg2-bin: packaging/make-icons.sh
 fi
 
 missing=()
