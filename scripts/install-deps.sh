@@ -16,9 +16,9 @@ packages=(
   xvfb xauth xdotool python3-xlib  # the live drag-and-drop test (tests/live/)
   python3  # the style and layer checks, and the manual page written from --help (packaging/)
   desktop-file-utils appstream  # validate the desktop entry and the metainfo (tests/packaging/)
-  file  # dpkg-shlibdeps, which finds the .deb's dependencies (cpack, packaging/check-deb.sh)
+  file  # dpkg-shlibdeps, which finds the .deb's dependencies (cpack, packaging/make-deb.sh)
 )
-# lintian (packaging/check-deb.sh, skipped without it) only for CI: .ci/run passes --ci.
+# lintian, for packaging/make-deb.sh, only with --ci (it is large and only checks the package).
 if [[ "${1:-}" == "--ci" ]]; then
   packages+=(lintian)
 fi

@@ -83,8 +83,8 @@ if(GYROPANEL_BUILD_FUZZ)
 endif()
 
 # Packaging (docs/packaging.md): the data lookup, the install tree, a moved prefix, the
-# validators and the man page against --help (the .deb and lintian: packaging/make-deb.sh, in
-# .ci/run).
+# validators, the man page against --help and the completion (the .deb and lintian:
+# packaging/make-deb.sh).
 gyropanel_test_program(packaging_tests packaging gyropanel_model)
 if(GYROPANEL_BUILD_APP AND NOT GYROPANEL_SANITIZE)
   set(pkg_tests ${CMAKE_CURRENT_SOURCE_DIR}/packaging)

@@ -5,7 +5,7 @@ file(GLOB interop_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(gyropanel_interop STATIC ${interop_sources})
 # Both are linked from their static archives when Debian ships them (it does, position
 # independent): each shared library the program loads costs its headless start-up time.
-# The Debian package links the shared ones (packaging/check-deb.sh turns this off): a copy of
+# The Debian package links the shared ones (packaging/make-deb.sh turns this off): a copy of
 # expat inside the program would miss Debian's security updates (lintian: embedded-library).
 option(GYROPANEL_STATIC_ARCHIVES "Link GeographicLib and expat from their static archives" ON)
 find_library(GYROPANEL_GEOGRAPHICLIB_STATIC NAMES libGeographicLib.a HINTS ${GEOGRAPHICLIB_LIBRARY_DIRS})

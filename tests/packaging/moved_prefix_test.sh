@@ -24,6 +24,10 @@ cmp -s moved.txt built.txt || fail "simulate prints differently from the build f
 "$exe" lesson check static-blockage >by_name.txt || fail "lesson check static-blockage failed"
 grep -qF "$data/lessons/static-blockage.toml: ok" by_name.txt ||
   fail "lesson check static-blockage did not read the moved prefix's lesson: $(head -1 by_name.txt)"
+# The build folder's program finds the same lesson by name in build/share/gyropanel/.
+"$build/gyropanel" lesson check static-blockage >built_name.txt || fail "build/gyropanel lesson check static-blockage failed"
+grep -qF "$build/share/gyropanel/lessons/static-blockage.toml: ok" built_name.txt ||
+  fail "build/gyropanel did not read build/share/gyropanel/lessons/: $(head -1 built_name.txt)"
 # Every installed lesson checks (each names its flight as ../flights/X.csv).
 for lesson in "$data"/lessons/*.toml; do
   "$exe" lesson check "$lesson" >/dev/null || fail "lesson check $lesson failed"
