@@ -18,9 +18,17 @@ set(table_reader_sources
   ${CMAKE_SOURCE_DIR}/src/model/flight_settings.cpp
   ${CMAKE_SOURCE_DIR}/src/model/civil_time.cpp
   ${CMAKE_SOURCE_DIR}/src/model/real_environment.cpp
-  ${CMAKE_SOURCE_DIR}/src/model/text_util.cpp)
+  ${CMAKE_SOURCE_DIR}/src/model/text_util.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/number_text.cpp
+  # the `aircraft` setting names a bundled profile or reads one
+  ${CMAKE_SOURCE_DIR}/src/model/aircraft_profile.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/toml_guard.cpp
+  ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)
+# aircraft_profile.cpp reads TOML in header-only mode, as in src/model.
+set(table_reader_definitions TOML_HEADER_ONLY=1)
 add_executable(table_reader_fuzz table_reader_fuzz.cpp ${table_reader_sources})
-target_include_directories(table_reader_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/include)
+target_include_directories(table_reader_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/include ${TOMLPP_INCLUDE_DIRS})
+target_compile_definitions(table_reader_fuzz PRIVATE ${table_reader_definitions})
 target_compile_options(table_reader_fuzz PRIVATE ${fuzz_flags} -g -fno-omit-frame-pointer)
 target_link_options(table_reader_fuzz PRIVATE ${fuzz_flags})
 
@@ -56,9 +64,9 @@ add_executable(track_reader_fuzz
   ${CMAKE_SOURCE_DIR}/src/interop/local_frame.cpp
   ${CMAKE_SOURCE_DIR}/src/model/segment.cpp
   ${CMAKE_SOURCE_DIR}/src/model/table_writer.cpp
-  ${CMAKE_SOURCE_DIR}/src/model/number_text.cpp
   ${table_reader_sources})
-target_include_directories(track_reader_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/include)
+target_include_directories(track_reader_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/include ${TOMLPP_INCLUDE_DIRS})
+target_compile_definitions(track_reader_fuzz PRIVATE ${table_reader_definitions})
 target_compile_options(track_reader_fuzz PRIVATE ${fuzz_flags} -g -fno-omit-frame-pointer)
 target_link_options(track_reader_fuzz PRIVATE ${fuzz_flags})
 target_link_libraries(track_reader_fuzz PRIVATE PkgConfig::EXPAT PkgConfig::GEOGRAPHICLIB)

@@ -1,5 +1,5 @@
-// Non-ASCII characters outside TOML strings are refused before toml++ sees them (its
-// whitespace test has undefined behaviour there); inside strings and comments they are text.
+// gyropanel's TOML files are ASCII, checked before toml++ sees them (its whitespace test has
+// undefined behaviour on characters beyond ASCII); text beyond ASCII is written as \u escapes.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -14,17 +14,15 @@ std::string located(std::string_view text) {
   return d ? format_diagnostic(*d).substr(0, format_diagnostic(*d).find(": error")) : "none";
 }
 
-TEST(TomlGuard, FindsANonAsciiCharacterOutsideStringsAtItsColumn) {
+TEST(TomlGuard, RefusesAnyCharacterBeyondAsciiAtItsLineAndColumn) {
   EXPECT_EQ(located("title = 1\ncaf\xc3\xa9 = 2\n"), "f.toml:2:4");
-  EXPECT_EQ(located("a = \"\xc3\xa9\" \xc3\xa9\n"), "f.toml:1:9");  // after the string: columns count characters
-  EXPECT_EQ(located("t = 1 \xef\xba\xbf\n"), "f.toml:1:7");
+  EXPECT_EQ(located("a = \"caf\xc3\xa9\"\n"), "f.toml:1:9");        // in a string too: toml++ may scan it
+  EXPECT_EQ(located("t = 1r':set\xef\xbb\xb9n\n"), "f.toml:1:12");  // the fuzzer's case
+  EXPECT_EQ(located("t = 1\x01\n"), "f.toml:1:6");                  // a control character
 }
 
-TEST(TomlGuard, LeavesStringsAndCommentsAlone) {
-  EXPECT_EQ(located("a = \"caf\xc3\xa9 \\\" \xc3\xa9\"  # \xc3\xa9t\xc3\xa9\n"), "none");
-  EXPECT_EQ(located("a = 'caf\xc3\xa9'\nb = \"\"\"\n\xc3\xa9 \"\" \xc3\xa9\"\"\"\nc = '''\n\xc3\xa9'''\n"), "none");
-  EXPECT_EQ(located("\"k\xc3\xa9y\" = 1\n"), "none");              // a quoted key
-  EXPECT_EQ(located("a = \"open\n\xc3\xa9 = 1\n"), "f.toml:2:1");  // a one-line string ends with its line
+TEST(TomlGuard, PassesAsciiWithEscapesTabsAndLineBreaks) {
+  EXPECT_EQ(located("a = \"D\\u00fcsseldorf\"\t# a comment\r\nb = '''\nx'''\n"), "none");
 }
 
 TEST(TomlGuard, AProfileWithANonAsciiKeyIsALocatedErrorNotACrash) {
@@ -32,7 +30,7 @@ TEST(TomlGuard, AProfileWithANonAsciiKeyIsALocatedErrorNotACrash) {
   EXPECT_FALSE(r.ok);
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_THAT(format_diagnostic(r.diagnostics[0]),
-              ::testing::StartsWith("p.toml:2:2: error: a character outside ASCII"));
+              ::testing::StartsWith("p.toml:2:2: error: a character beyond ASCII"));
 }
 
 }  // namespace
