@@ -7,20 +7,9 @@
 
 #include <imgui.h>
 
-#include "gyropanel/render/analysis_views.hpp"
-#include "gyropanel/window/cockpit.hpp"
+#include "gyropanel/window/cockpit.hpp"  // and layer_names.hpp: the render names the pane uses
 
 namespace gyropanel::window {
-
-// The analysis views the pane shows are the render layer's.
-using render::analysis_view_tab;
-using render::analysis_views;
-using render::AnalysisView;
-using render::build_view_data;
-using render::convergence_steps_for;
-using render::CrispLines;
-using render::view_data_of;
-using render::ViewData;
 
 // Draws the pane into the rectangle [min, max] of the main viewport.
 void draw_side_pane(Cockpit& app, ImVec2 min, ImVec2 max);
