@@ -8,6 +8,7 @@
 #include "gyropanel/cli/commands.hpp"
 #include "gyropanel/cli/output.hpp"
 #include "gyropanel/lesson/answer_key.hpp"
+#include "gyropanel/lesson/grade_json.hpp"
 #include "gyropanel/lesson/grading.hpp"
 #include "gyropanel/lesson/lesson_reader.hpp"
 #include "gyropanel/model/data_paths.hpp"
@@ -20,21 +21,6 @@ using namespace gyropanel::lesson;
 
 void print_diagnostics(const std::vector<Diagnostic>& diagnostics) {
   for (const Diagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
-}
-
-// The key as JSON: a number, the failed systems, the two attitude words, the choice.
-std::string expected_json(const Question& q, const Answer& a) {
-  switch (q.kind) {
-    case QuestionKind::Failed:
-    case QuestionKind::Attitude: {
-      const std::vector<std::string> words =
-          q.kind == QuestionKind::Failed ? a.systems : std::vector<std::string>(a.attitude.begin(), a.attitude.end());
-      std::string out = "[";
-      for (const std::string& w : words) out += (out.size() > 1 ? ", " : "") + json_string(w);
-      return out + "]";
-    }
-    default: return json_number(a.value);
-  }
 }
 
 std::string expected_text(const Question& q, const Answer& a) {
@@ -94,28 +80,9 @@ void print_key(const Lesson& lesson, const AnswerKey& key, bool json) {
   }
 }
 
-std::string given_json(const std::optional<GivenAnswer>& g) {
-  if (!g) return "null";
-  if (g->type == GivenAnswer::Type::Number) return json_number(g->number);
-  if (g->type == GivenAnswer::Type::Text) return json_string(g->text);
-  std::string out = "[";
-  for (const std::string& w : g->words) out += (out.size() > 1 ? ", " : "") + json_string(w);
-  return out + "]";
-}
-
 void print_grade(const Lesson& lesson, const AnswerKey& key, const Grade& grade, bool json) {
   if (json) {
-    std::printf("{\"title\": %s, \"score\": %s, \"max\": %s, \"questions\": [", json_string(lesson.title).c_str(),
-                json_number(grade.score).c_str(), json_number(grade.max).c_str());
-    for (std::size_t i = 0; i < grade.questions.size(); ++i) {
-      const QuestionGrade& g = grade.questions[i];
-      std::printf(
-          "%s{\"id\": %s, \"correct\": %s, \"expected\": %s, \"given\": %s, \"points\": %s, \"max_points\": %s}",
-          i ? ", " : "", json_string(g.id).c_str(), g.correct ? "true" : "false",
-          expected_json(lesson.questions[i], key.answers[i]).c_str(), given_json(g.given).c_str(),
-          json_number(g.points).c_str(), json_number(g.max_points).c_str());
-    }
-    std::printf("]}\n");
+    std::printf("{%s}\n", grade_json_members(lesson, key, grade).c_str());
     return;
   }
   std::printf("%s: %s of %s points\n", lesson.title.c_str(), number_text(grade.score).c_str(),

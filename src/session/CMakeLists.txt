@@ -3,4 +3,4 @@
 # tests drive it directly.
 file(GLOB session_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(gyropanel_session STATIC ${session_sources})
-target_link_libraries(gyropanel_session PUBLIC gyropanel_document gyropanel_model Threads::Threads)
+target_link_libraries(gyropanel_session PUBLIC gyropanel_lesson gyropanel_document gyropanel_model Threads::Threads)

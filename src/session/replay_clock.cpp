@@ -46,9 +46,14 @@ void ReplayClock::slower() {
     }
 }
 
+void ReplayClock::set_limit(std::optional<double> t_s) {
+  limit_s_ = t_s && std::isfinite(*t_s) ? std::optional<double>(std::max(0.0, *t_s)) : std::nullopt;
+  if (limit_s_ && t_s_ > *limit_s_) t_s_ = end_s();
+}
+
 void ReplayClock::seek(double t_s) {
   if (!std::isfinite(t_s)) return;
-  t_s_ = std::clamp(t_s, 0.0, duration_s_);
+  t_s_ = std::clamp(t_s, 0.0, end_s());
 }
 
 void ReplayClock::step(int n) {
@@ -59,7 +64,7 @@ void ReplayClock::step(int n) {
     auto it = std::upper_bound(grid_.begin(), grid_.end(), t_s_ + kEps);
     const auto left = grid_.end() - it;
     it += std::min<std::ptrdiff_t>(n - 1, std::max<std::ptrdiff_t>(0, left - 1));
-    t_s_ = it == grid_.end() ? duration_s_ : std::min(*it, duration_s_);
+    t_s_ = it == grid_.end() ? end_s() : std::min(*it, end_s());
   } else {
     auto it = std::lower_bound(grid_.begin(), grid_.end(), t_s_ - kEps);  // first >= t
     const auto before = it - grid_.begin();
@@ -86,6 +91,11 @@ double ReplayClock::advance(double dt_wall_s) {
   } else {
     const double dt = std::clamp(dt_wall_s, 0.0, kMaxWallStep_s);
     next = t_s_ + dt * speed_;
+  }
+  if (limit_s_ && next >= end_s() && end_s() < duration_s_) {  // an unanswered question: wait there
+    t_s_ = end_s();
+    playing_ = false;
+    return t_s_;
   }
   if (next >= duration_s_) {
     if (loop_) {

@@ -15,12 +15,12 @@ ALLOWED = {
     "document": {"model"},
     "interop": {"model"},
     "lesson": {"model"},
-    "session": {"document", "model"},
+    "session": {"lesson", "document", "model"},  # lesson: the lesson flow (lesson_run)
     "cli": {"interop", "lesson", "document", "model"},  # document: its atomic save, for export and import
     "gauges": {"model"},
     "views": {"model"},
     "render": {"gauges", "views", "session", "document", "interop", "lesson", "model", "cli"},
-    "window": {"render", "gauges", "views", "session", "document", "interop", "model", "cli"},
+    "window": {"render", "gauges", "views", "session", "document", "interop", "lesson", "model", "cli"},
     "main": {"cli", "render", "window"},  # render and window: in gui_module.cpp only
 }
 # What render and window may take from cli: the requests and exit codes, never the parser.

@@ -1,7 +1,9 @@
 #pragma once
 // Replay time, paced against the wall clock: play, pause, speed (0.1x ... 64x, or as fast as
 // frames can be drawn), seek, step one sample, loop. No SDL, no ImGui: unit-tested alone.
+#include <algorithm>
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace gyropanel::session {
@@ -36,7 +38,13 @@ class ReplayClock {
   void faster();  // next speed in kSpeeds; after 64x comes fast mode
   void slower();
 
-  void seek(double t_s);  // clamped to [0, duration]
+  // A time the replay cannot pass (a lesson's unanswered question): seek, step and advance stop
+  // there, and playing pauses on reaching it. Going back is allowed. nullopt: no limit.
+  void set_limit(std::optional<double> t_s);
+  std::optional<double> limit() const { return limit_s_; }
+  bool at_limit() const { return limit_s_ && t_s_ >= *limit_s_; }
+
+  void seek(double t_s);  // clamped to [0, duration] (and to the limit)
   void seek_relative(double dt_s) { seek(t_s_ + dt_s); }
   // To the n-th next (n > 0) or previous (n < 0) sample of the grid. Pauses.
   void step(int n);
@@ -48,6 +56,9 @@ class ReplayClock {
   double t_s_ = 0.0, duration_s_ = 0.0, speed_ = 1.0;
   bool playing_ = false, loop_ = false, max_mode_ = false;
   std::vector<double> grid_;
+  std::optional<double> limit_s_;
+
+  double end_s() const { return limit_s_ ? std::min(*limit_s_, duration_s_) : duration_s_; }
 };
 
 // "1x", "0.25x", "64x", "max".
