@@ -20,6 +20,8 @@ namespace gyropanel::window {
 // ---------------------------------------------------------------- operations
 
 bool Cockpit::open_flight(const std::string& path, bool remember, bool builtin) {
+  if (!builtin && lesson::is_lesson_path(path)) return open_lesson(path);  // File > Open, a drop
+  close_lesson();                                                          // another flight ends the lesson
   // A recorded track is imported, whichever way it was chosen, and never listed as a table
   // (a track listed by a version before this one leaves the list when chosen).
   if (!builtin && is_track_file(path)) {
@@ -158,6 +160,7 @@ bool Cockpit::save_as(const std::string& path) {
 }
 
 void Cockpit::undo() {
+  if (undo_lesson_edit()) return;  // in a lesson, the instructor's added question first
   const std::string label = editor_pane.editor->history().undo_label();
   if (editor_pane.editor->undo()) editor_pane.set_status("Undone: " + label);
 }
@@ -180,7 +183,8 @@ void Replay::adopt(SimResult&& r, const std::string& flight_name) {
 
 void Cockpit::update_editor() {
   editor_pane.editor->tick(std::chrono::steady_clock::now());
-  if (std::optional<SimResult> r = editor_pane.editor->take_result()) {
+  // In a lesson the panel flies the lesson's flight; the table's new trajectories wait for its end.
+  if (std::optional<SimResult> r = lesson_pane.run ? std::nullopt : editor_pane.editor->take_result()) {
     const RealInstruments* before = replay.session ? replay.session->instruments.get() : nullptr;
     const bool same_table = r->tag == EditorSession::kEdit;
     replay.adopt(std::move(*r), editor_pane.editor->name());
@@ -190,7 +194,10 @@ void Cockpit::update_editor() {
   if (editor_pane.editor->take_reloaded())
     editor_pane.set_status(editor_pane.editor->name() + " was changed on disk: reloaded");
   const std::string note = not_flown_note();
-  display.set_title(editor_pane.editor->window_title() + (note.empty() ? "" : " - " + note));
+  if (lesson_pane.run)
+    display.set_title("gyropanel - lesson: " + lesson_pane.run->lesson().title);
+  else
+    display.set_title(editor_pane.editor->window_title() + (note.empty() ? "" : " - " + note));
 }
 
 float Cockpit::side_pane_width(float ww) const {

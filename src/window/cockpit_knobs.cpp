@@ -140,24 +140,26 @@ double distance(ImVec2 a, float x, float y) { return std::hypot(double(a.x - x),
 }  // namespace
 
 void Cockpit::turn_kollsman(int notches) {
-  if (!replay.session || notches == 0) return;
+  if (!replay.session || notches == 0 || knobs_held_by_lesson()) return;
   const double hpa = std::clamp(std::round(kollsman_now_hpa(*this)) + notches, kKollsmanMinHpa, kKollsmanMaxHpa);
   pilot_action(*this, {replay.clock.time(), PilotAction::Kind::SetKollsman, hpa});
   editor_pane.set_status("Altimeter set to " + hpa_text(hpa) + " hPa");
 }
 
 void Cockpit::toggle_attitude_cage() {
-  if (!replay.session) return;
+  if (!replay.session || knobs_held_by_lesson()) return;
   const bool caged = attitude_caged_now(*this);
   pilot_action(*this,
                {replay.clock.time(), caged ? PilotAction::Kind::UncageAttitude : PilotAction::Kind::CageAttitude});
   editor_pane.set_status(caged ? "Attitude indicator uncaged" : "Attitude indicator caged");
 }
 
-void Cockpit::set_heading_indicator_to_compass() { heading_turn(*this, 0); }
+void Cockpit::set_heading_indicator_to_compass() {
+  if (!knobs_held_by_lesson()) heading_turn(*this, 0);
+}
 
 void Cockpit::turn_heading_indicator(int notches) {
-  if (notches != 0) heading_turn(*this, notches);
+  if (notches != 0 && !knobs_held_by_lesson()) heading_turn(*this, notches);
 }
 
 void Cockpit::instruments_replaced(bool same_table) {
@@ -192,6 +194,7 @@ void Cockpit::update_instruments() {
 }
 
 void Cockpit::toggle_instrument_mode() {
+  if (knobs_held_by_lesson()) return;
   EditorSession& ed = *editor_pane.editor;
   const bool real = ed.instrument_setup().mode == InstrumentMode::Real;
   ed.set_instrument_mode(real ? InstrumentMode::Ideal : InstrumentMode::Real);
@@ -199,6 +202,7 @@ void Cockpit::toggle_instrument_mode() {
 }
 
 void Cockpit::fail_now(FailureKind kind) {
+  if (knobs_held_by_lesson()) return;
   const double t_s = std::round(replay.clock.time() * 10.0) / 10.0;  // the line reads "vacuum@612.3"
   if (!edit_failures(*this, [&](std::vector<Failure>& f) { f.push_back({kind, t_s}); })) return;
   char buf[96];
@@ -207,6 +211,7 @@ void Cockpit::fail_now(FailureKind kind) {
 }
 
 void Cockpit::clear_failures() {
+  if (knobs_held_by_lesson()) return;
   if (edit_failures(*this, [](std::vector<Failure>& f) { f.clear(); })) editor_pane.set_status("Failures cleared");
 }
 

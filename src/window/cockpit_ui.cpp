@@ -10,6 +10,7 @@
 #include "gyropanel/model/embedded.hpp"
 #include "gyropanel/window/cockpit.hpp"
 #include "gyropanel/window/editor_panel.hpp"
+#include "gyropanel/window/lesson_ui.hpp"
 #include "gyropanel/window/path_box.hpp"
 
 namespace gyropanel::window {
@@ -155,6 +156,7 @@ void instructor_menu(Cockpit& app) {
   const FailureMask active = app.replay.session->instruments->readings_at(app.replay.clock.time()).failures;
   ImGui::TextDisabled("Failed now: %s", active ? failure_list_text(active).c_str() : "none");
   for (const Failure& f : set) ImGui::TextDisabled("  %s from %s", failure_name(f.kind), clock_label(f.from_s).c_str());
+  instructor_lesson_items(app);
   ImGui::EndMenu();
 }
 
@@ -215,8 +217,10 @@ void menu_bar(Cockpit& app) {
     ImGui::Separator();
     const bool real = app.editor_pane.editor->instrument_setup().mode == InstrumentMode::Real;
     if (ImGui::MenuItem("Real instruments", "I", real)) app.toggle_instrument_mode();
+    readouts_menu_item(app);
     ImGui::EndMenu();
   }
+  lessons_menu(app);
   instructor_menu(app);
   if (ImGui::BeginMenu("Help")) {
     if (ImGui::MenuItem("Keyboard shortcuts", "F1")) app.dialogs.show_help = true;
@@ -224,9 +228,11 @@ void menu_bar(Cockpit& app) {
   }
   // The table being edited, with a mark while it has unsaved changes (ASCII: the UI font),
   // and what the panel flies instead while it cannot fly.
-  const std::string note = app.not_flown_note();
+  const std::string note = app.lesson_pane.run ? std::string() : app.not_flown_note();
   const EditorSession& ed = *app.editor_pane.editor;
-  const std::string title = note.empty() ? ed.name() + (ed.dirty() ? " *" : "") : note;
+  const std::string title = app.lesson_pane.run ? "Lesson: " + app.lesson_pane.run->lesson().title
+                            : note.empty()      ? ed.name() + (ed.dirty() ? " *" : "")
+                                                : note;
   ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 20);
   if (note.empty())
     ImGui::TextDisabled("%s", title.c_str());
@@ -267,7 +273,8 @@ void open_dialog(Cockpit& app) {
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.35f), ImGuiCond_Appearing,
                           ImVec2(0.5f, 0.5f));
   if (!ImGui::BeginPopupModal(kOpenPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::TextUnformatted("Path of a maneuver table, or of a GPX, IGC, KML or ACMI track to import (Tab completes):");
+  ImGui::TextUnformatted(
+      "Path of a maneuver table, a lesson (.toml), or a GPX, IGC, KML or ACMI track to import (Tab completes):");
   bool go = path_box(app.dialogs.open.path, app.dialogs.open.completion, 12, kOpenFileTypes);
   if (!app.prefs.settings.recent_files.empty()) {
     ImGui::Separator();
@@ -330,7 +337,7 @@ void status_over_panel(const Cockpit& app) {
 
 // Over the panel's top left corner while the table open cannot fly: which flight it shows.
 void not_flown_over_panel(const Cockpit& app) {
-  const std::string note = app.not_flown_note();
+  const std::string note = app.lesson_pane.run ? std::string() : app.not_flown_note();
   if (note.empty()) return;
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const float pad = std::round(4.0f * app.display.ui_scale);
@@ -365,6 +372,7 @@ void Cockpit::draw_ui() {
   open_dialog(*this);
   draw_editor_dialogs(*this);
   export_dialog(*this);
+  draw_lesson_windows(*this);
   error_dialog(*this);
 }
 

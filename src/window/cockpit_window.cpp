@@ -96,6 +96,24 @@ float display_scale(SDL_Window* window) {
   return 1.0f;
 }
 
+namespace {
+
+// `gyropanel LESSON.toml`: the lesson over the built-in flight (the table the editor holds).
+bool open_first_lesson(Cockpit& app, const std::string& path) {
+  if (app.open_lesson(path)) return true;
+  for (const auto& l : app.dialogs.error.lines) std::fprintf(stderr, "%s\n", l.c_str());
+  return false;
+}
+
+// A right-click on a dial covers or uncovers it (Instructor > Cover), unless a widget has it.
+void handle_right_click(Cockpit& app, const SDL_Event& e) {
+  if (e.button.button != SDL_BUTTON_RIGHT || ImGui::GetIO().WantCaptureMouse) return;
+  if (ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) return;
+  app.cover_at(float(e.button.x), float(e.button.y));
+}
+
+}  // namespace
+
 int load_first_flight(Cockpit& app, const std::string& flight) {
   std::optional<AircraftProfile> profile;
   if (app.replay.aircraft_path.empty()) {
@@ -112,10 +130,11 @@ int load_first_flight(Cockpit& app, const std::string& flight) {
   config.sim = app.replay.sim;
   config.instruments = app.replay.instruments;
   app.editor_pane.editor = std::make_unique<EditorSession>(std::move(config));
-  const bool track = !flight.empty() && is_track_file(flight);  // imported, as when dropped
-  const bool opened = flight.empty() ? app.open_flight(kBuiltinFlight, false, true)
-                      : track        ? app.import_track(flight)
-                                     : app.open_flight(flight, true);
+  const bool track = !flight.empty() && is_track_file(flight);            // imported, as when dropped
+  const bool lesson = !flight.empty() && lesson::is_lesson_path(flight);  // the built-in flight under it
+  const bool opened = flight.empty() || lesson ? app.open_flight(kBuiltinFlight, false, true)
+                      : track                  ? app.import_track(flight)
+                                               : app.open_flight(flight, true);
   if (!opened) {
     for (const auto& l : app.dialogs.error.lines) std::fprintf(stderr, "gyropanel: %s\n", l.c_str());
     return cli::kExitBadInput;
@@ -131,6 +150,7 @@ int load_first_flight(Cockpit& app, const std::string& flight) {
     return cli::kExitBadInput;
   }
   app.replay.adopt(std::move(*first), app.editor_pane.editor->name());
+  if (lesson && !open_first_lesson(app, flight)) return cli::kExitBadInput;
   app.dialogs.error.requested = false;
   if (!track) app.editor_pane.status.clear();  // an import says what it fitted
   mark("flight loaded and simulated");
@@ -231,6 +251,7 @@ void handle_event(Cockpit& app, FrameLoop& loop, const SDL_Event& e) {
         app.wheel_at(float(e.wheel.mouseX), float(e.wheel.mouseY), notches);
       }
       break;
+    case SDL_MOUSEBUTTONDOWN: handle_right_click(app, e); break;
     case SDL_DROPFILE:  // the event owns the path; the caller frees it
       if (e.drop.file)
         app.guarded({is_track_file(e.drop.file) ? Cockpit::Step::Import : Cockpit::Step::Open, e.drop.file});
@@ -297,6 +318,7 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
   loop.last = now;
   app.update_editor();  // recovery file, the file on disk, new trajectories, the title
   app.replay.clock.advance(dt);
+  app.update_lesson();  // held at an unanswered question; the debrief at the end
   if (app.quit) return;
   if (loop.minimized || (SDL_GetWindowFlags(app.display.window) & SDL_WINDOW_MINIMIZED)) {
     time_frame(loop, started);
@@ -336,9 +358,8 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
   app.dialogs.key_escape = app.dialogs.key_enter = false;
   // The editor's profile, not the trajectory's copy of it: the faces are cached by the
   // profile's address, and a new trajectory (every edit, a failure) would draw them all again.
-  app.display.painter->paint(ImGui::GetBackgroundDrawList(), layout,
-                             gauges::panel_data_at(*app.replay.session->instruments, app.replay.clock.time()),
-                             app.prefs.units, &app.editor_pane.editor->profile());
+  app.display.painter->paint(ImGui::GetBackgroundDrawList(), layout, app.panel_data(), app.prefs.units,
+                             &app.editor_pane.editor->profile());
   ImGui::Render();
   const ImU32 bg = gauges::colour::kPanel;
   SDL_SetRenderDrawColor(app.display.renderer, bg & 0xFF, (bg >> 8) & 0xFF, (bg >> 16) & 0xFF, 255);

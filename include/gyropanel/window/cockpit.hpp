@@ -2,6 +2,8 @@
 // The cockpit window's state in named parts: the display, the preferences, the replay, the
 // editor pane, the analysis pane and the dialogs, each with the operations that change it.
 // Cockpit holds the parts and the operations that need several of them (opening, saving).
+#include <array>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -14,6 +16,9 @@
 #include "gyropanel/session/editor_session.hpp"
 #include "gyropanel/session/flight_session.hpp"
 #include "gyropanel/session/instrument_recompute.hpp"
+#include "gyropanel/session/lesson_authoring.hpp"
+#include "gyropanel/session/lesson_results.hpp"
+#include "gyropanel/session/lesson_run.hpp"
 #include "gyropanel/session/path_completion.hpp"
 #include "gyropanel/session/replay_clock.hpp"
 #include "gyropanel/session/settings.hpp"
@@ -144,6 +149,39 @@ struct Dialogs {
   void show_error(std::string title, std::vector<std::string> lines);
 };
 
+// A lesson being taken (cockpit_lesson.cpp, over session::LessonRun), and what the instructor
+// and the trainee set on any replay: covers (partial panel) and the digital read-outs.
+struct LessonPane {
+  std::optional<session::LessonRun> run;
+  std::optional<FlightSession> before;  // the flight the panel flew before the lesson
+  session::LessonEdits edits;           // the instructor's added questions, for Ctrl+Z
+  std::chrono::steady_clock::time_point started;
+  std::optional<std::size_t> asking;  // the question shown
+  std::string number_text;            // a reading's answer as typed
+  std::string answer_error;           // why the typed answer was not taken
+  int vertical = -1, bank = -1;       // an attitude answer's words chosen so far
+  bool focus_answer = false;          // a new question: its number box takes the keys
+  ImVec2 box_size{0, 0};              // the question box as last drawn
+  bool debrief = false;
+  std::optional<std::size_t> reviewing;  // debrief: the question whose moment the panel shows
+  std::string result_path;               // where the result was written ("" until it is)
+  std::string result_json;               // the result, waiting for a place when it could not be written
+  struct SaveBox {
+    bool requested = false;
+    std::string path, error;
+    Completion completion;
+  } save_box;
+  std::optional<session::RecentResult> shown_result;  // Lessons > Recent results: the one shown
+  std::vector<session::RecentResult> recent;          // read at start and after each result
+  bool recent_read = false;
+  // Instructor > Cover and a right-click on a dial, in any replay (indexed by InstrumentId).
+  std::array<bool, gauges::kInstrumentCount> covers{};
+  bool readouts = true;  // View > Read-outs, outside lessons
+
+  // The question asked is answered: its box closes and the replay goes on.
+  void clear_answer_box();
+};
+
 struct Cockpit {
   using Step = Dialogs::Step;
   using Pending = Dialogs::Pending;
@@ -154,6 +192,7 @@ struct Cockpit {
   EditorPane editor_pane;
   AnalysisPaneState analysis;  // the view tabs' zoom, camera, convergence study
   Dialogs dialogs;
+  LessonPane lesson_pane;
   std::string pane_tab_request;  // a tab of the side pane to bring to the front
   bool quit = false;
   bool signalled = false;  // SIGTERM/SIGINT: quit without asking, edits to the recovery file
@@ -216,6 +255,32 @@ struct Cockpit {
   float controls_height() const;
   // Width of the side pane and its splitter for a window ww wide (0 when hidden).
   float side_pane_width(float ww) const;
+
+  // Lessons (cockpit_lesson.cpp). Opens the lesson at path: its flight flies with its settings,
+  // failures, covers and read-outs off, and the replay pauses at each question. A lesson that
+  // cannot be read changes nothing and says why (FILE:LINE:COL).
+  bool open_lesson(const std::string& path);
+  void close_lesson();  // back to the flight flown before it
+  // Every frame after the clock moved: the replay held at the unanswered question, the
+  // question due asked, the debrief and the result file at the end.
+  void update_lesson();
+  // The answer to the question asked; false (and the box says why) when it is not one.
+  bool answer_question(lesson::GivenAnswer given);
+  // The debrief: the panel at question i's moment, uncovered, with read-outs.
+  void review_question(std::size_t i);
+  // Writes the result to path (the box's "another place"); false with the reason in the box.
+  bool save_result_to(const std::string& path);
+  // Instructor > Add question here: a [[question]] at the replay's time appended to the lesson.
+  bool add_question_here(lesson::QuestionKind kind, std::optional<lesson::LessonInstrument> instrument);
+  bool undo_lesson_edit();
+  // Instructor > Cover, and a right-click at window point (x, y) on a dial: covered or uncovered.
+  void toggle_cover(gauges::InstrumentId id);
+  bool cover_at(float x, float y);
+  // The panel's data at the replay's time, with the lesson's covers and read-outs, the
+  // instructor's covers and View > Read-outs.
+  gauges::PanelData panel_data();
+  // "The knobs stay as the lesson set them" (on the status line) while a lesson is taken.
+  bool knobs_held_by_lesson();
 
   // The widgets: menu bar, replay bar, side pane, help overlay, dialogs.
   void draw_ui();

@@ -9,9 +9,9 @@
 
 namespace gyropanel::window {
 
-// What each dialog's Tab offers besides directories: Open takes a table or a recorded track
-// (imported), Save As writes a table, Export one of its formats.
-inline const std::vector<std::string> kOpenFileTypes{".csv", ".gpx", ".igc", ".kml", ".acmi"};
+// What each dialog's Tab offers besides directories: Open takes a table, a lesson or a recorded
+// track (imported), Save As writes a table, Export one of its formats.
+inline const std::vector<std::string> kOpenFileTypes{".csv", ".toml", ".gpx", ".igc", ".kml", ".acmi"};
 inline const std::vector<std::string> kTableFileTypes{".csv"};
 inline const std::vector<std::string> kExportFileTypes{".kml", ".gpx", ".igc", ".acmi"};
 
