@@ -224,8 +224,9 @@ void debrief_row(Cockpit& app, std::size_t i, const lesson::QuestionGrade& g) {
   ImGui::TableNextColumn();
   ImGui::TextWrapped("%s", lesson::question_text(q).c_str());
   ImGui::TableNextColumn();
-  ImGui::TextColored(g.correct ? ImVec4(0.5f, 0.9f, 0.5f, 1) : ImVec4(1, 0.5f, 0.45f, 1), "%s",
-                     given_text(q, lp.run->given(i)).c_str());
+  ImGui::PushStyleColor(ImGuiCol_Text, g.correct ? ImVec4(0.5f, 0.9f, 0.5f, 1) : ImVec4(1, 0.5f, 0.45f, 1));
+  ImGui::TextWrapped("%s", given_text(q, lp.run->given(i)).c_str());
+  ImGui::PopStyleColor();
   ImGui::TableNextColumn();
   ImGui::TextWrapped("%s", answer_text(q, lp.run->key().answers[i]).c_str());
   ImGui::TableNextColumn();

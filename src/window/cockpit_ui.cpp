@@ -259,7 +259,8 @@ void help_overlay(Cockpit& app) {
     }
     ImGui::EndTable();
   }
-  ImGui::TextDisabled("Drop a CSV table on the window to open it, a GPX, IGC, KML or ACMI track to import it.");
+  ImGui::TextDisabled(
+      "Drop a CSV table or a lesson (.toml) on the window to open it, a GPX, IGC, KML or ACMI track to import it.");
   ImGui::End();
 }
 
