@@ -90,10 +90,23 @@ void convergence_tab(Cockpit& app) {
                                  view_style(app));
 }
 
+// In a lesson the views would show what is to come (the whole flight's plots and path): they open
+// at the debrief, built then from the lesson's own flight.
+bool lesson_views_ready(Cockpit& app) {
+  if (!app.lesson_pane.run) return true;
+  if (!app.lesson_pane.debrief) {
+    ImGui::TextDisabled("In a lesson the views open at the debrief: they would show what is to come.");
+    return false;
+  }
+  if (!app.replay.session->views) app.replay.session->views = build_view_data(*app.replay.session->trajectory);
+  return true;
+}
+
 }  // namespace
 
 void draw_analysis_tab(Cockpit& app, AnalysisView view) {
   app.editor_pane.editor->want_view_data(build_view_data);  // from now on every simulation builds them
+  if (!lesson_views_ready(app)) return;
   if (!app.replay.session || !app.replay.session->views) {
     ImGui::TextDisabled("Preparing the view...");
     return;

@@ -20,8 +20,12 @@ namespace gyropanel::window {
 // ---------------------------------------------------------------- operations
 
 bool Cockpit::open_flight(const std::string& path, bool remember, bool builtin) {
-  if (!builtin && lesson::is_lesson_path(path)) return open_lesson(path);  // File > Open, a drop
-  close_lesson();                                                          // another flight ends the lesson
+  if (!builtin && lesson::is_lesson_path(path)) {  // File > Open, a drop, the recent files
+    if (!open_lesson(path)) return false;
+    if (remember) add_recent_file(prefs.settings, path);
+    return true;
+  }
+  close_lesson();  // another flight ends the lesson
   // A recorded track is imported, whichever way it was chosen, and never listed as a table
   // (a track listed by a version before this one leaves the list when chosen).
   if (!builtin && is_track_file(path)) {

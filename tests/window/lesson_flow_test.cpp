@@ -164,6 +164,44 @@ TEST_F(LessonWindow, TheReplayPausesAtTheQuestionAndNothingGoesPastIt) {
   EXPECT_DOUBLE_EQ(app_.replay.clock.time(), 80.0);
 }
 
+// Clicks on the replay bar's timeline (a scrub's first frame), with the mouse as SDL gives it.
+TEST_F(LessonWindow, AScrubOfTheTimelinePastTheQuestionStopsAtIt) {
+  open(lesson_);
+  ASSERT_TRUE(play_to_question());
+  int ww = 0, wh = 0;
+  SDL_GetWindowSize(app_.display.window, &ww, &wh);
+  const ImGuiStyle& st = ImGui::GetStyle();
+  const float y = float(wh) - app_.controls_height() + st.WindowPadding.y + app_.display.ui_px();  // on the timeline
+  const auto mouse = [&](Uint32 type, float x) {
+    SDL_Event e{};
+    e.type = type;
+    if (type == SDL_MOUSEMOTION) {
+      e.motion.x = int(x);
+      e.motion.y = int(y);
+      e.motion.windowID = SDL_GetWindowID(app_.display.window);
+    } else {
+      e.button.button = SDL_BUTTON_LEFT;
+      e.button.state = type == SDL_MOUSEBUTTONDOWN ? SDL_PRESSED : SDL_RELEASED;
+      e.button.x = int(x);
+      e.button.y = int(y);
+      e.button.windowID = SDL_GetWindowID(app_.display.window);
+    }
+    ASSERT_EQ(SDL_PushEvent(&e), 1);
+    frames(2);
+  };
+  const auto click = [&](float x) {
+    mouse(SDL_MOUSEMOTION, x);
+    mouse(SDL_MOUSEBUTTONDOWN, x);
+    mouse(SDL_MOUSEBUTTONUP, x);
+  };
+  click(40.0f);  // near the start, before the question: the replay goes back there
+  EXPECT_LT(app_.replay.clock.time(), 60.0) << "the click did not land on the timeline";
+  EXPECT_GT(app_.replay.clock.time(), 0.0);
+  click(float(ww) - 20.0f);  // near the end: held at the question
+  EXPECT_DOUBLE_EQ(app_.replay.clock.time(), 80.0);
+  EXPECT_EQ(app_.lesson_pane.asking, 0u);
+}
+
 TEST_F(LessonWindow, AnsweredTheDebriefAndTheResultFile) {
   open(lesson_);
   ASSERT_TRUE(play_to_question());
