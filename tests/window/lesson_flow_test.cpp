@@ -239,6 +239,53 @@ TEST_F(LessonWindow, AnsweredTheDebriefAndTheResultFile) {
   frames(2);
 }
 
+// Every kind's box and debrief row drawn, each answered as its widgets answer.
+TEST_F(LessonWindow, EveryKindIsAskedAndDebriefed) {
+  std::ofstream(lesson_, std::ios::binary) << R"(title = "Kinds"
+flight = "flight.csv"
+
+[[question]]
+at = "0:10"
+kind = "attitude"
+
+[[question]]
+at = "0:20"
+kind = "choice"
+choices = ["one", "two", "three"]
+answer = 3
+
+[[question]]
+at = "0:30"
+kind = "predict"
+when = "1:00"
+instrument = "heading-indicator"
+)";
+  open(lesson_);
+  ASSERT_TRUE(play_to_question());
+  frames(3);
+  lesson::GivenAnswer attitude;
+  attitude.type = lesson::GivenAnswer::Type::Words;
+  attitude.words = {"level", "wings-level"};  // on the runway
+  ASSERT_TRUE(app_.answer_question(attitude));
+  ASSERT_TRUE(play_to_question());
+  frames(3);
+  lesson::GivenAnswer choice;
+  choice.number = 3;
+  ASSERT_TRUE(app_.answer_question(choice));
+  ASSERT_TRUE(play_to_question());
+  EXPECT_DOUBLE_EQ(app_.replay.clock.time(), 30.0);
+  frames(3);
+  lesson::GivenAnswer heading;
+  heading.number = app_.lesson_pane.run->key().answers[2].value + 359.0;  // 1 degree off, across north
+  ASSERT_TRUE(app_.answer_question(heading));
+  ASSERT_TRUE(frames_until([&] { return app_.lesson_pane.debrief; }));
+  frames(3);
+  const lesson::Grade g = app_.lesson_pane.run->grade();
+  EXPECT_TRUE(g.questions[0].correct);
+  EXPECT_TRUE(g.questions[1].correct);
+  EXPECT_TRUE(g.questions[2].correct);
+}
+
 TEST_F(LessonWindow, AResultThatCannotBeWrittenSaysSoAndOffersAnotherPlace) {
   std::ofstream(data_.path() / "gyropanel") << "a file where the folder would go";
   open(lesson_);
