@@ -320,11 +320,26 @@ void result_dialog(Cockpit& app) {
 
 }  // namespace
 
+namespace {
+
+// Each bundled lesson's path and its title (its file's name when it cannot be read), read once.
+std::vector<std::pair<std::string, std::string>> bundled_lesson_titles() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const std::string& path : bundled_lesson_paths()) {
+    const lesson::LessonReadResult read = lesson::read_lesson_file(path);
+    out.emplace_back(path, read.lesson && !read.lesson->title.empty() ? read.lesson->title
+                                                                      : std::filesystem::path(path).stem().string());
+  }
+  return out;
+}
+
+}  // namespace
+
 void lessons_menu(Cockpit& app) {
   if (!ImGui::BeginMenu("Lessons")) return;
-  static const std::vector<std::string> bundled = bundled_lesson_paths();
-  for (const std::string& path : bundled)
-    if (ImGui::MenuItem(std::filesystem::path(path).stem().string().c_str())) app.open_lesson(path);
+  static const std::vector<std::pair<std::string, std::string>> bundled = bundled_lesson_titles();
+  for (const auto& [path, title] : bundled)
+    if (ImGui::MenuItem(title.c_str())) app.open_lesson(path);
   if (bundled.empty()) ImGui::TextDisabled("No bundled lessons found");
   ImGui::Separator();
   LessonPane& lp = app.lesson_pane;
