@@ -62,6 +62,8 @@ bool Cockpit::open_lesson(const std::string& path) {
     return false;
   }
   if (!lesson_pane.run) lesson_pane.before = replay.session;
+  replay.recompute.cancel();  // knobs of the flight before: not for the lesson's instruments
+  replay.heading_turns.clear();
   lesson_pane.run = std::move(run);
   lesson_pane.edits = {};
   lesson_pane.clear_answer_box();
