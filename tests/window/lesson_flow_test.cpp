@@ -172,6 +172,7 @@ TEST_F(LessonWindow, AScrubOfTheTimelinePastTheQuestionStopsAtIt) {
   SDL_GetWindowSize(app_.display.window, &ww, &wh);
   const ImGuiStyle& st = ImGui::GetStyle();
   const float y = float(wh) - app_.controls_height() + st.WindowPadding.y + app_.display.ui_px();  // on the timeline
+  // One frame after each event: the time a press leaves is the one the panel is drawn at.
   const auto mouse = [&](Uint32 type, float x) {
     SDL_Event e{};
     e.type = type;
@@ -187,17 +188,20 @@ TEST_F(LessonWindow, AScrubOfTheTimelinePastTheQuestionStopsAtIt) {
       e.button.windowID = SDL_GetWindowID(app_.display.window);
     }
     ASSERT_EQ(SDL_PushEvent(&e), 1);
-    frames(2);
+    frames(1);
   };
   const auto click = [&](float x) {
     mouse(SDL_MOUSEMOTION, x);
+    mouse(SDL_MOUSEMOTION, x);
     mouse(SDL_MOUSEBUTTONDOWN, x);
+    const double t = app_.replay.clock.time();
     mouse(SDL_MOUSEBUTTONUP, x);
+    return t;
   };
-  click(40.0f);  // near the start, before the question: the replay goes back there
-  EXPECT_LT(app_.replay.clock.time(), 60.0) << "the click did not land on the timeline";
-  EXPECT_GT(app_.replay.clock.time(), 0.0);
-  click(float(ww) - 20.0f);  // near the end: held at the question
+  const double back = click(40.0f);  // near the start, before the question: the replay goes back there
+  EXPECT_LT(back, 60.0) << "the click did not land on the timeline";
+  EXPECT_GT(back, 0.0);
+  EXPECT_DOUBLE_EQ(click(float(ww) - 20.0f), 80.0);  // near the end: held at the question
   EXPECT_DOUBLE_EQ(app_.replay.clock.time(), 80.0);
   EXPECT_EQ(app_.lesson_pane.asking, 0u);
 }
