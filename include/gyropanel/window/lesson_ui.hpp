@@ -1,7 +1,7 @@
 #pragma once
 // The lesson's widgets (cockpit_lesson_ui.cpp): the question box, the debrief, the box that
-// asks where to save a result that could not be written, the Lessons menu, the instructor's
-// lesson items and View > Read-outs.
+// asks where to save a result that could not be written; and its menu items
+// (cockpit_lesson_menus.cpp): the Lessons menu, the instructor's lesson items, View > Read-outs.
 #include <string>
 #include <vector>
 
