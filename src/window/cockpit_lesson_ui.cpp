@@ -189,6 +189,9 @@ void question_box(Cockpit& app) {
   ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28.0f);
   ImGui::TextUnformatted(lesson::question_text(q).c_str());
   ImGui::PopTextWrapPos();
+  if (q.when_s)
+    ImGui::TextDisabled("(then: at %s on the flight clock, %s from now)", lesson::flight_time_text(*q.when_s).c_str(),
+                        lesson::flight_time_text(*q.when_s - q.at_s).c_str());
   answer_widgets(app, q, lp.run->key().answers[i]);
   if (!lp.answer_error.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", lp.answer_error.c_str());
   ImGui::TextDisabled("The replay waits here until it is answered; going back is allowed.");
