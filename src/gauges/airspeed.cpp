@@ -46,19 +46,20 @@ void draw_airspeed_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& sty
       dl, c, r,
       {.v0 = 0.0, .v1 = max, .a0 = kA0, .a1 = kA1, .major = major, .minor = major / 4.0, .skip_first_label = true},
       style);
-  text_centred(dl, style, r * 0.11f, ImVec2(c.x, c.y - r * 0.30f), colour::kMark, "AIRSPEED");
-  text_centred(dl, style, r * 0.10f, ImVec2(c.x, c.y - r * 0.17f), colour::kMarkDim,
-               style.units == UnitSystem::Si ? "KM/H" : "KNOTS");
 }
 
 void draw_airspeed_indicators(ImDrawList* dl, ImVec2 c, float r, double airspeed_kt, const GaugeStyle& style) {
   const double v = to_dial(style, airspeed_kt);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f %s", v, style.units == UnitSystem::Si ? "km/h" : "kt");
-  readout(dl, style, r * 0.12f, ImVec2(c.x, c.y + r * 0.42f), buf);
   pointer(dl, c, r * 0.80f, r * 0.12f, std::max(1.5f, r * 0.035f), value_angle(v, 0.0, dial_max(style), kA0, kA1),
           colour::kNeedle);
   hub(dl, c, r * 0.07f);
+  // Over the pointer: the labels and the read-out.
+  label_plate(dl, style, r * 0.11f, ImVec2(c.x, c.y - r * 0.30f), colour::kMark, "AIRSPEED");
+  label_plate(dl, style, r * 0.10f, ImVec2(c.x, c.y - r * 0.17f), colour::kMarkDim,
+              style.units == UnitSystem::Si ? "KM/H" : "KNOTS");
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f %s", v, style.units == UnitSystem::Si ? "km/h" : "kt");
+  readout(dl, style, r * 0.12f, ImVec2(c.x, c.y + r * 0.42f), buf);
 }
 
 void draw_airspeed(ImDrawList* dl, ImVec2 c, float r, double airspeed_kt, const GaugeStyle& style) {

@@ -24,18 +24,12 @@ void draw_altimeter_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& st
   ring_of_ticks(dl, c, r, 50, 5, 0.13f, 0.06f);
   for (int i = 0; i < 10; ++i)
     text_centred(dl, style, r * 0.17f, polar(c, fr - 0.26f * r, float(i) * 36.0f), colour::kMark, std::to_string(i));
-  const bool si = style.units == UnitSystem::Si;
-  text_centred(dl, style, r * 0.10f, ImVec2(c.x, c.y - r * 0.33f), colour::kMark, "ALT");
-  text_centred(dl, style, r * 0.08f, ImVec2(c.x, c.y - r * 0.20f), colour::kMarkDim, si ? "100 M" : "100 FEET");
 }
 
 void draw_altimeter_indicators(ImDrawList* dl, ImVec2 c, float r, const AltimeterReading& reading, double altitude_m,
                                const GaugeStyle& style) {
   const bool si = style.units == UnitSystem::Si;
   const AltimeterReading a = si ? pointers(altitude_m) : reading;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f %s", si ? altitude_m : reading.altitude_ft, si ? "m" : "ft");
-  readout(dl, style, r * 0.12f, ImVec2(c.x, c.y + r * 0.42f), buf);
   // Ten-thousands: thin and long with a small triangle at the tip.
   const float lw = line_width(r);
   const float t = float(a.ten_thousands_deg);
@@ -47,6 +41,12 @@ void draw_altimeter_indicators(ImDrawList* dl, ImVec2 c, float r, const Altimete
   // Hundreds: long.
   pointer(dl, c, r * 0.80f, r * 0.12f, std::max(1.5f, r * 0.035f), float(a.hundreds_deg), colour::kNeedle);
   hub(dl, c, r * 0.07f);
+  // Over the hands: the labels and the read-out.
+  label_plate(dl, style, r * 0.10f, ImVec2(c.x, c.y - r * 0.33f), colour::kMark, "ALT");
+  label_plate(dl, style, r * 0.08f, ImVec2(c.x, c.y - r * 0.20f), colour::kMarkDim, si ? "100 M" : "100 FEET");
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f %s", si ? altitude_m : reading.altitude_ft, si ? "m" : "ft");
+  readout(dl, style, r * 0.12f, ImVec2(c.x, c.y + r * 0.42f), buf);
 }
 
 void draw_altimeter(ImDrawList* dl, ImVec2 c, float r, const AltimeterReading& reading, double altitude_m,
@@ -66,7 +66,7 @@ void draw_altimeter_kollsman_window(ImDrawList* dl, ImVec2 c, float r, double ko
   window_text(dl, style, r * 0.10f, kollsman_window_centre(c, r), buf);
   if (style.units == UnitSystem::Aviation) {
     std::snprintf(buf, sizeof buf, "%.2f", kollsman_hpa / 33.8638866667);  // hPa per inHg
-    text_centred(dl, style, r * 0.08f, ImVec2(c.x + r * 0.52f, c.y + r * 0.12f), colour::kMarkDim, buf);
+    label_plate(dl, style, r * 0.08f, ImVec2(c.x + r * 0.52f, c.y + r * 0.12f), colour::kMarkDim, buf);
   }
 }
 

@@ -24,28 +24,29 @@ void draw_clock_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style)
   for (int i = 0; i < 12; ++i)
     text_centred(dl, style, r * 0.14f, polar(c, fr - 0.24f * r, float(i) * 30.0f), colour::kMark,
                  std::to_string(i == 0 ? 60 : i * 5));
-  text_centred(dl, style, r * 0.09f, ImVec2(c.x, c.y - r * 0.30f), colour::kMarkDim, "FLIGHT TIME");
 }
 
 void draw_clock_indicators(ImDrawList* dl, ImVec2 c, float r, const ClockReading& reading, const GaugeStyle& style) {
-  window_text(dl, style, r * 0.14f, ImVec2(c.x, c.y + r * 0.22f), format_clock(reading.t_s));
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "MAN %d / %d", reading.maneuver, reading.maneuver_count);
-  text_centred(dl, style, r * 0.11f, ImVec2(c.x, c.y + r * 0.40f), colour::kMark, buf);
-  if (!reading.note.empty()) {
-    // Shorten the note to the dial's width.
-    std::string note = reading.note;
-    const float max_w = r * 1.0f;
-    while (note.size() > 3 && text_size(style, r * 0.09f, note).x > max_w)
-      note = note.substr(0, note.size() - 4) + "...";
-    text_centred(dl, style, r * 0.09f, ImVec2(c.x, c.y + r * 0.54f), colour::kMarkDim, note);
-  }
   const double minutes = reading.t_s / 60.0;
   pointer(dl, c, r * 0.55f, r * 0.08f, std::max(1.5f, r * 0.045f), float(std::fmod(minutes, 60.0) / 60.0 * 360.0),
           colour::kNeedle);
   pointer(dl, c, r * 0.80f, r * 0.12f, std::max(1.0f, r * 0.02f), float(std::fmod(reading.t_s, 60.0) / 60.0 * 360.0),
           colour::kCompassNeedle);
   hub(dl, c, r * 0.06f);
+  // The words and digits over the hands: the hands pass under them.
+  label_plate(dl, style, r * 0.09f, ImVec2(c.x, c.y - r * 0.30f), colour::kMarkDim, "FLIGHT TIME");
+  window_text(dl, style, r * 0.14f, ImVec2(c.x, c.y + r * 0.22f), format_clock(reading.t_s));
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "MAN %d / %d", reading.maneuver, reading.maneuver_count);
+  label_plate(dl, style, r * 0.11f, ImVec2(c.x, c.y + r * 0.40f), colour::kMark, buf);
+  if (!reading.note.empty()) {
+    // Shorten the note to the dial's width.
+    std::string note = reading.note;
+    const float max_w = r * 1.0f;
+    while (note.size() > 3 && text_size(style, r * 0.09f, note).x > max_w)
+      note = note.substr(0, note.size() - 4) + "...";
+    label_plate(dl, style, r * 0.09f, ImVec2(c.x, c.y + r * 0.54f), colour::kMarkDim, note);
+  }
 }
 
 void draw_clock(ImDrawList* dl, ImVec2 c, float r, const ClockReading& reading, const GaugeStyle& style) {

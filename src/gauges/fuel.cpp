@@ -25,6 +25,7 @@ void draw_fuel_face(ImDrawList* dl, ImVec2 c, float r, const std::string& tank_n
   text_centred(dl, style, ts, polar(c, r * 0.62f, kA0 - 28.0f), colour::kMark, "E");
   text_centred(dl, style, ts, polar(c, r * 0.62f, kA1 + 28.0f), colour::kMark, "F");
   text_centred(dl, style, r * 0.13f, polar(c, fr - 0.32f * r, 0.0f), colour::kMarkDim, "1/2");
+  // FUEL and the tank's name sit below the hub, where the pointer (upper arc) never goes.
   text_centred(dl, style, r * 0.15f, ImVec2(c.x, c.y + r * 0.18f), colour::kMark, "FUEL");
   text_centred(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.36f), colour::kMarkDim, tank_name);
 }
@@ -32,12 +33,12 @@ void draw_fuel_face(ImDrawList* dl, ImVec2 c, float r, const std::string& tank_n
 void draw_fuel_indicators(ImDrawList* dl, ImVec2 c, float r, double fuel_kg, double capacity_kg,
                           const GaugeStyle& style) {
   if (!style.dial().has_engine) return;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f kg", fuel_kg);
-  readout(dl, style, r * 0.15f, ImVec2(c.x, c.y + r * 0.60f), buf);
   const double f = capacity_kg > 0.0 ? std::clamp(fuel_kg / capacity_kg, 0.0, 1.0) : 0.0;
   pointer(dl, c, r * 0.80f, r * 0.10f, std::max(1.5f, r * 0.045f), value_angle(f, 0.0, 1.0, kA0, kA1), colour::kNeedle);
   hub(dl, c, r * 0.09f);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f kg", fuel_kg);
+  readout(dl, style, r * 0.15f, ImVec2(c.x, c.y + r * 0.60f), buf);
 }
 
 void draw_fuel(ImDrawList* dl, ImVec2 c, float r, const std::string& tank_name, double fuel_kg, double capacity_kg,

@@ -141,6 +141,9 @@ double nice_step(double range, int target) {
 
 void draw_round_scale(ImDrawList* dl, ImVec2 c, float r, const RoundScale& s, const GaugeStyle& style) {
   const float fr = face_radius(r);
+  const float tick_r = s.labels_outside ? outside_scale_radius(r) : fr;
+  const float label_r = s.labels_outside ? fr - 0.085f * r : fr - 0.25f * r;
+  const float label_px = s.labels_outside ? r * 0.13f : r * 0.15f;
   const float lw = line_width(r);
   const int n_minor = int(std::llround((s.v1 - s.v0) / s.minor));
   const int per_major = std::max(1, int(std::llround(s.major / s.minor)));
@@ -150,12 +153,11 @@ void draw_round_scale(ImDrawList* dl, ImVec2 c, float r, const RoundScale& s, co
     const bool major = i % per_major == 0;
     const bool half = !major && per_major % 2 == 0 && i % (per_major / 2) == 0;
     const float len = major ? 0.13f * r : half ? 0.08f * r : 0.05f * r;
-    tick(dl, c, fr - len, fr, a, major ? colour::kMark : colour::kMarkDim, major ? lw * 1.3f : lw * 0.7f);
+    tick(dl, c, tick_r - len, tick_r, a, major ? colour::kMark : colour::kMarkDim, major ? lw * 1.3f : lw * 0.7f);
     if (major && !(s.skip_last_label && i == n_minor) && !(s.skip_first_label && i == 0)) {
       double shown = v / s.label_divisor;
       if (s.absolute_labels) shown = std::fabs(shown);
-      text_centred(dl, style, r * 0.15f, polar(c, fr - 0.25f * r, a), colour::kMark,
-                   fixed_text(shown, s.label_decimals));
+      text_centred(dl, style, label_px, polar(c, label_r, a), colour::kMark, fixed_text(shown, s.label_decimals));
     }
   }
 }
@@ -164,12 +166,22 @@ void readout(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos,
   if (style.readouts) window_text(dl, style, size_px, pos, text);
 }
 
-void window_text(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, std::string_view text) {
+TextBox text_box(const GaugeStyle& style, float size_px, ImVec2 pos, std::string_view text) {
   const ImVec2 ts = text_size(style, size_px, text);
   const float pad = size_px * 0.25f;
-  dl->AddRectFilled(ImVec2(pos.x - ts.x * 0.5f - pad, pos.y - ts.y * 0.5f - pad * 0.5f),
-                    ImVec2(pos.x + ts.x * 0.5f + pad, pos.y + ts.y * 0.5f + pad * 0.5f), IM_COL32(0, 0, 0, 255),
-                    size_px * 0.15f);
+  return {ImVec2(pos.x - ts.x * 0.5f - pad, pos.y - ts.y * 0.5f - pad * 0.5f),
+          ImVec2(pos.x + ts.x * 0.5f + pad, pos.y + ts.y * 0.5f + pad * 0.5f)};
+}
+
+void label_plate(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, ImU32 col, std::string_view text) {
+  const TextBox b = text_box(style, size_px, pos, text);
+  dl->AddRectFilled(b.min, b.max, colour::kFace, size_px * 0.15f);
+  text_centred(dl, style, size_px, pos, col, text);
+}
+
+void window_text(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, std::string_view text) {
+  const TextBox b = text_box(style, size_px, pos, text);
+  dl->AddRectFilled(b.min, b.max, IM_COL32(0, 0, 0, 255), size_px * 0.15f);
   text_centred(dl, style, size_px, pos, colour::kReadout, text);
 }
 

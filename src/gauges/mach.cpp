@@ -22,16 +22,16 @@ void draw_mach_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) 
                     .minor = major / 5.0,
                     .label_decimals = major < 0.1 ? 2 : 1},
                    style);
-  text_centred(dl, style, r * 0.14f, ImVec2(c.x, c.y - r * 0.30f), colour::kMark, "MACH");
 }
 
 void draw_mach_indicators(ImDrawList* dl, ImVec2 c, float r, double mach, const GaugeStyle& style) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "M %.3f", mach);
-  readout(dl, style, r * 0.12f, ImVec2(c.x, c.y + r * 0.42f), buf);
   pointer(dl, c, r * 0.80f, r * 0.12f, std::max(1.5f, r * 0.035f),
           value_angle(mach, 0.0, style.dial().mach_max, kA0, kA1), colour::kNeedle);
   hub(dl, c, r * 0.07f);
+  label_plate(dl, style, r * 0.14f, ImVec2(c.x, c.y - r * 0.30f), colour::kMark, "MACH");
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "M %.3f", mach);
+  readout(dl, style, r * 0.12f, ImVec2(c.x, c.y + r * 0.42f), buf);
 }
 
 void draw_mach(ImDrawList* dl, ImVec2 c, float r, double mach, const GaugeStyle& style) {

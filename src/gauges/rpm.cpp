@@ -36,17 +36,17 @@ void draw_rpm_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
   arc_band(dl, c, fr - 0.035f * r, fr, value_angle(p.rpm_idle, 0, max, kA0, kA1),
            value_angle(p.rpm_max, 0, max, kA0, kA1), colour::kArcGreen);
   tick(dl, c, fr - 0.14f * r, fr, value_angle(p.rpm_max, 0, max, kA0, kA1), colour::kArcRed, line_width(r) * 1.6f);
-  text_centred(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.24f), colour::kMark, "RPM");
-  text_centred(dl, style, r * 0.09f, ImVec2(c.x, c.y + r * 0.36f), colour::kMarkDim, "x100");
 }
 
 void draw_rpm_indicators(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& style) {
   if (!style.dial().has_engine) return;
   const double max = style.dial().rpm_max_dial;
-  readout(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.56f), fixed_text(std::round(rpm), 0));
   pointer(dl, c, r * 0.78f, r * 0.12f, std::max(1.5f, r * 0.035f), value_angle(rpm, 0.0, max, kA0, kA1),
           colour::kNeedle);
   hub(dl, c, r * 0.07f);
+  label_plate(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.24f), colour::kMark, "RPM");
+  label_plate(dl, style, r * 0.09f, ImVec2(c.x, c.y + r * 0.36f), colour::kMarkDim, "x100");
+  readout(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.56f), fixed_text(std::round(rpm), 0));
 }
 
 void draw_rpm(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& style) {

@@ -38,13 +38,9 @@ void draw_vsi_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
                     .major = v.major,
                     .minor = v.minor,
                     .label_divisor = v.divisor,
-                    .absolute_labels = true},
+                    .absolute_labels = true,
+                    .labels_outside = true},
                    style);
-  text_centred(dl, style, r * 0.11f, ImVec2(c.x - r * 0.42f, c.y - r * 0.22f), colour::kMark, "UP");
-  text_centred(dl, style, r * 0.11f, ImVec2(c.x - r * 0.42f, c.y + r * 0.22f), colour::kMark, "DN");
-  text_centred(dl, style, r * 0.10f, ImVec2(c.x + r * 0.22f, c.y - r * 0.10f), colour::kMark, "VERTICAL");
-  text_centred(dl, style, r * 0.10f, ImVec2(c.x + r * 0.22f, c.y + r * 0.02f), colour::kMark, "SPEED");
-  text_centred(dl, style, r * 0.08f, ImVec2(c.x + r * 0.22f, c.y + r * 0.14f), colour::kMarkDim, v.unit);
 }
 
 void draw_vsi_indicators(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm, double vertical_speed_mps,
@@ -52,15 +48,22 @@ void draw_vsi_indicators(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm, doub
   const VsiRange v = range(style);
   const bool si = style.units == UnitSystem::Si;
   const double value = si ? vertical_speed_mps : vsi_fpm;
+  // The needle's tip reaches the ticks, not the numerals beyond them.
+  pointer(dl, c, outside_scale_radius(r) - 0.01f * r, r * 0.12f, std::max(1.5f, r * 0.035f),
+          value_angle(value, -v.max, v.max, kZero - kSweep, kZero + kSweep), colour::kNeedle);
+  hub(dl, c, r * 0.07f);
+  // Over the needle: the labels and the read-out.
+  label_plate(dl, style, r * 0.11f, ImVec2(c.x - r * 0.40f, c.y - r * 0.20f), colour::kMark, "UP");
+  label_plate(dl, style, r * 0.11f, ImVec2(c.x - r * 0.40f, c.y + r * 0.20f), colour::kMark, "DN");
+  label_plate(dl, style, r * 0.10f, ImVec2(c.x + r * 0.22f, c.y - r * 0.10f), colour::kMark, "VERTICAL");
+  label_plate(dl, style, r * 0.10f, ImVec2(c.x + r * 0.22f, c.y + r * 0.02f), colour::kMark, "SPEED");
+  label_plate(dl, style, r * 0.08f, ImVec2(c.x + r * 0.22f, c.y + r * 0.14f), colour::kMarkDim, v.unit);
   char buf[32];
   if (si)
     std::snprintf(buf, sizeof buf, "%+.1f", vertical_speed_mps);
   else
     std::snprintf(buf, sizeof buf, "%+.0f", vsi_fpm);
   readout(dl, style, r * 0.12f, ImVec2(c.x + r * 0.22f, c.y + r * 0.45f), buf);
-  pointer(dl, c, r * 0.80f, r * 0.12f, std::max(1.5f, r * 0.035f),
-          value_angle(value, -v.max, v.max, kZero - kSweep, kZero + kSweep), colour::kNeedle);
-  hub(dl, c, r * 0.07f);
 }
 
 void draw_vsi(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm, double vertical_speed_mps, const GaugeStyle& style) {

@@ -125,9 +125,24 @@ struct RoundScale {
   bool skip_first_label = false;
   bool skip_last_label = false;  // e.g. the VSI's bottom and top meet at 6 o'clock
   bool absolute_labels = false;  // print |value|
+  // The numerals in a ring outside the ticks, beyond the pointer's tip (as on the VSI, whose
+  // needle rests on its 0): the ticks then end at outside_scale_radius.
+  bool labels_outside = false;
 };
+inline float outside_scale_radius(float r) { return face_radius(r) - 0.17f * r; }
 void draw_round_scale(ImDrawList* dl, ImVec2 c, float r, const RoundScale& scale, const GaugeStyle& style);
-// A digital read-out box with text, centred at pos; nothing when style.readouts is off.
+// The box a read-out, window or label plate of text centred at pos occupies (the text and its
+// padding).
+struct TextBox {
+  ImVec2 min, max;
+};
+TextBox text_box(const GaugeStyle& style, float size_px, ImVec2 pos, std::string_view text);
+// Text on an opaque plate of the face's colour. Every label a person must read ("ALT",
+// "100 FEET", "KNOTS") is drawn this way after the pointers, so a pointer passes under it,
+// never over it; the dials' numerals stay on the face, as a real dial's do.
+void label_plate(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, ImU32 col, std::string_view text);
+// A digital read-out box with text, centred at pos; nothing when style.readouts is off. Like the
+// label plates and windows it is drawn after the pointers, over them.
 void readout(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, std::string_view text);
 // The same box for what a real instrument shows in a window (Kollsman, TAS) and for the
 // clock's time: drawn whatever style.readouts says.
