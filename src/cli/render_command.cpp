@@ -31,6 +31,11 @@ CommandRegistrar render_command(std::function<int(const RenderRequest&)> render)
             cmd.option("--units", args->units, "aviation (kt, ft, fpm) or si (km/h, m, m/s)")
                 .one_of({"aviation", "si"})
                 .show_default();
+            cmd.option("--compass-face", args->compass_face,
+                       "The magnetic compass: auto (the wet compass with real instruments, the seed's face "
+                       "with ideal ones), wet or seed")
+                .one_of({"auto", "wet", "seed"})
+                .show_default();
             sim->add_to(cmd);
             environment->add_to(cmd);
             cmd.on_run([render, args, sim, environment]() -> int {

@@ -89,6 +89,26 @@ std::vector<std::string> instrument_names() {
   return v;
 }
 
+const char* compass_face_name(CompassFace face) {
+  switch (face) {
+    case CompassFace::Automatic: return "auto";
+    case CompassFace::Wet: return "wet";
+    case CompassFace::Seed: return "seed";
+  }
+  return "auto";
+}
+
+std::optional<CompassFace> parse_compass_face(std::string_view name) {
+  for (const CompassFace f : {CompassFace::Automatic, CompassFace::Wet, CompassFace::Seed})
+    if (name == compass_face_name(f)) return f;
+  return std::nullopt;
+}
+
+bool shows_wet_compass(const PanelData& data) {
+  return data.compass_face == CompassFace::Wet ||
+         (data.compass_face == CompassFace::Automatic && data.mode == InstrumentMode::Real);
+}
+
 bool is_bar(InstrumentId id) { return id == InstrumentId::Temperature || id == InstrumentId::Pressure; }
 
 PanelLayout layout_panel(ImVec2 min, ImVec2 max, int tank_count) {
@@ -157,8 +177,9 @@ std::string face_key(const Slot& s, const GaugeStyle& style, const PanelData& da
   const ImVec2 local(s.centre.x - s.box_min.x, s.centre.y - s.box_min.y);
   const std::string& tank =
       s.id == InstrumentId::Fuel ? data.tank_names[std::size_t(std::clamp(s.index, 0, kMaxTanks - 1))] : std::string();
-  std::snprintf(buf, sizeof buf, "%s#%d|%dx%d|%.3f,%.3f,%.3f|%.2fx%.2f|%s|%p|%p|%s", instrument_name(s.id), s.index,
-                int(s.box_max.x - s.box_min.x), int(s.box_max.y - s.box_min.y), local.x, local.y, s.radius,
+  const char* face = s.id == InstrumentId::Compass ? (shows_wet_compass(data) ? "wet" : "seed") : "";
+  std::snprintf(buf, sizeof buf, "%s%s#%d|%dx%d|%.3f,%.3f,%.3f|%.2fx%.2f|%s|%p|%p|%s", instrument_name(s.id), face,
+                s.index, int(s.box_max.x - s.box_min.x), int(s.box_max.y - s.box_min.y), local.x, local.y, s.radius,
                 s.max.x - s.min.x, s.max.y - s.min.y, unit_system_name(style.units), (const void*)style.fonts,
                 (const void*)style.profile, tank.c_str());
   return buf;
@@ -169,7 +190,12 @@ void draw_slot_face(ImDrawList* dl, const Slot& s, ImVec2 off, const GaugeStyle&
   const ImVec2 mn(s.min.x + off.x, s.min.y + off.y), mx(s.max.x + off.x, s.max.y + off.y);
   const float r = s.radius;
   switch (s.id) {
-    case InstrumentId::Compass: draw_compass_face(dl, c, r, style); break;
+    case InstrumentId::Compass:
+      if (shows_wet_compass(data))
+        draw_wet_compass_face(dl, c, r, style);
+      else
+        draw_compass_face(dl, c, r, style);
+      break;
     case InstrumentId::Attitude: draw_attitude_face(dl, c, r, style); break;
     case InstrumentId::TurnSlip: draw_turn_slip_face(dl, c, r, style); break;
     case InstrumentId::Rpm: draw_rpm_face(dl, c, r, style); break;
@@ -188,6 +214,10 @@ void draw_slot_face(ImDrawList* dl, const Slot& s, ImVec2 off, const GaugeStyle&
 }
 
 CompassReading compass_dial(const RealReadings& rd) { return read_compass(rd.compass_ind_deg); }
+
+WetCompassReading wet_compass_dial(const PanelData& data) {
+  return {data.readings.compass_ind_deg, data.compass_card_roll_deg, data.compass_card_pitch_deg};
+}
 
 AttitudeReading attitude_dial(const RealReadings& rd) { return {rd.ai_roll_deg, rd.ai_pitch_deg}; }
 
@@ -211,7 +241,12 @@ void draw_slot_indicators(ImDrawList* dl, const Slot& s, const GaugeStyle& style
   const ImVec2 c = s.centre;
   const float r = s.radius;
   switch (s.id) {
-    case InstrumentId::Compass: draw_compass_indicators(dl, c, r, compass_dial(rd), style); break;
+    case InstrumentId::Compass:
+      if (shows_wet_compass(data))
+        draw_wet_compass_indicators(dl, c, r, wet_compass_dial(data), style);
+      else
+        draw_compass_indicators(dl, c, r, compass_dial(rd), style);
+      break;
     case InstrumentId::Attitude:
       draw_attitude_indicators(dl, c, r, attitude_dial(rd), style);
       draw_attitude_flags(dl, c, r, rd, style);
@@ -287,6 +322,11 @@ PanelData panel_frame_at(const Trajectory& trajectory, double t_s) {
   d.clock.duration_s = trajectory.duration_s();
   d.clock.maneuver = state.maneuver;
   d.clock.maneuver_count = plan.maneuver_count();
+  // The compass card hangs along the apparent gravity: rolled against the case by the
+  // specific force's sideways lean (as the ball is; none in a coordinated turn), pitched by the
+  // attitude (the along-path acceleration's lean is left out).
+  d.compass_card_roll_deg = std::atan2(state.lateral_accel_mps2, state.normal_accel_mps2) / units::kRadPerDeg;
+  d.compass_card_pitch_deg = state.pitch_deg;
   const auto& ms = plan.maneuvers;
   if (state.maneuver >= 0 && std::size_t(state.maneuver) < ms.size())
     d.clock.note = ms[std::size_t(state.maneuver)].note;

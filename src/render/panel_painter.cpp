@@ -25,7 +25,9 @@ void PanelPainter::paint(ImDrawList* dl, const gauges::PanelLayout& layout, cons
   style.fonts = &fonts_.labels();
   style.profile = profile;
   style.units = units;
-  gauges::draw_panel(dl, layout, data, style, cache_.enabled ? &cache_ : nullptr, background);
+  gauges::PanelData shown = data;
+  if (shown.compass_face == gauges::CompassFace::Automatic) shown.compass_face = compass_face;
+  gauges::draw_panel(dl, layout, shown, style, cache_.enabled ? &cache_ : nullptr, background);
 }
 
 Image::Rgb Image::at(int x, int y) const {

@@ -40,6 +40,7 @@ struct RenderOptions {
   std::optional<double> at_s;
   std::optional<session::FrameRange> frames;
   gauges::UnitSystem units = gauges::UnitSystem::Aviation;
+  gauges::CompassFace compass_face = gauges::CompassFace::Automatic;
   const lesson::Lesson* lesson = nullptr;  // a lesson's panel: its covers, no read-outs
   std::string table_path;                  // the flight table (a lesson's own flight)
 };
@@ -93,6 +94,9 @@ std::optional<int> check_options(const RenderRequest& a, RenderOptions& o) {
   if (auto bad = check_view(a, o)) return bad;
   if (auto bad = check_time(a, o)) return bad;
   o.units = a.units == "si" ? gauges::UnitSystem::Si : gauges::UnitSystem::Aviation;
+  const auto face = gauges::parse_compass_face(a.compass_face);
+  if (!face) return usage_error("--compass-face '" + a.compass_face + "' is not one of: auto, wet, seed");
+  o.compass_face = *face;
   return std::nullopt;
 }
 
@@ -165,6 +169,7 @@ int render_layout(const RenderRequest& a, const RenderOptions& o, session::Fligh
   if (!renderer) return cli::kExitBadInput;
   const auto render_one = [&](double t, const std::string& path) {
     gauges::PanelData data = gauges::panel_data_at(*session.instruments, t);
+    data.compass_face = o.compass_face;
     if (o.lesson) apply_lesson_panel(data, *o.lesson, t);
     renderer->render(layout, data, o.units, &session.profile());
     return write_png_or_say(*renderer, path);

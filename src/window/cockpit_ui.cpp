@@ -158,6 +158,17 @@ void instructor_menu(Cockpit& app) {
   ImGui::EndMenu();
 }
 
+// View -> Compass face: the wet compass with real instruments (automatic), or either face.
+void compass_face_menu(gauges::CompassFace& face) {
+  if (!ImGui::BeginMenu("Compass face")) return;
+  if (ImGui::MenuItem("Automatic (wet compass with real instruments)", nullptr, face == gauges::CompassFace::Automatic))
+    face = gauges::CompassFace::Automatic;
+  if (ImGui::MenuItem("Wet compass", nullptr, face == gauges::CompassFace::Wet)) face = gauges::CompassFace::Wet;
+  if (ImGui::MenuItem("Seed's compass face", nullptr, face == gauges::CompassFace::Seed))
+    face = gauges::CompassFace::Seed;
+  ImGui::EndMenu();
+}
+
 void menu_bar(Cockpit& app) {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
@@ -215,6 +226,7 @@ void menu_bar(Cockpit& app) {
     ImGui::Separator();
     const bool real = app.editor_pane.editor->instrument_setup().mode == InstrumentMode::Real;
     if (ImGui::MenuItem("Real instruments", "I", real)) app.toggle_instrument_mode();
+    compass_face_menu(app.display.painter->compass_face);
     ImGui::EndMenu();
   }
   instructor_menu(app);

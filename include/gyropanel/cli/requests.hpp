@@ -30,6 +30,7 @@ struct RenderRequest {
   std::string instrument;
   std::string frames;
   std::string units = "aviation";
+  std::string compass_face = "auto";  // auto (wet in real mode, the seed's in ideal), wet or seed
   std::string view;
   std::string steps_list;
   std::string aircraft_path;

@@ -18,6 +18,36 @@ void draw_compass_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& styl
 void draw_compass_indicators(ImDrawList* dl, ImVec2 c, float r, const CompassReading& reading, const GaugeStyle& style);
 void draw_compass(ImDrawList* dl, ImVec2 c, float r, const CompassReading& reading, const GaugeStyle& style);
 
+// The wet compass of a light aircraft, as the real instruments show it: a card seen from behind
+// through a window, turning against a fixed lubber line. The card is marked on its rim and read
+// from its back (FAA-H-8083-25, Pilot's Handbook of Aeronautical Knowledge, "Magnetic Compass":
+// flying north, 33 is to the right of N, because the pilot views the card from its backside), so
+// heading north the pilot sees 3 and 6 to the lubber line's left and 33 and 30 to its right.
+// The card hangs along the apparent gravity and is free to tilt up to about 18 degrees (the same
+// handbook): it rolls in the window as the ball does and rises as the nose pitches up.
+struct WetCompassReading {
+  double card_deg = 0.0;        // the card's reading at the lubber line, [0, 360)
+  double card_roll_deg = 0.0;   // the card's roll against the case, + clockwise as seen
+  double card_pitch_deg = 0.0;  // the case's pitch against the card, + nose up (the card rises)
+};
+inline constexpr double kCompassCardTiltLimitDeg = 18.0;
+// Where things are in the wet compass's window, for the drawing and the tests.
+struct WetCompassGeometry {
+  ImVec2 window_min, window_max;  // the glass
+  ImVec2 card_centre;             // the level card's centre line at the lubber line
+  float card_radius;              // the card's rim radius as projected: a mark at phi deg off the lubber line sits
+                                  // card_radius sin(phi) to one side
+  float tick_top, short_tick, long_tick;  // marks hang from tick_top (below card_centre.y), 5 and 10 degree ones
+  float label_dy;                         // the numbers' centres below card_centre.y
+};
+WetCompassGeometry wet_compass_geometry(ImVec2 c, float r);
+// The x offset from the lubber line of the card's mark for mark_deg when the card reads card_deg
+// (negative: to the pilot's left), or NaN when that mark is on the far side of the card.
+float wet_card_mark_x(const WetCompassGeometry& g, double mark_deg, double card_deg);
+void draw_wet_compass_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
+void draw_wet_compass_indicators(ImDrawList* dl, ImVec2 c, float r, const WetCompassReading& reading,
+                                 const GaugeStyle& style);
+
 // Attitude indicator (section 3, Eqs 6-10): sky and ground split by the horizon chord, the
 // pitch ladder moving with it, the fixed roll scale (0, 45, 90 and finer marks) on the ring.
 void draw_attitude_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);

@@ -59,6 +59,12 @@ PanelLayout layout_panel(ImVec2 min, ImVec2 max, int tank_count);
 // One instrument centred and filling [min, max] (Fuel: every tank side by side).
 PanelLayout layout_single(InstrumentId id, ImVec2 min, ImVec2 max, int tank_count);
 
+// Which face the magnetic compass shows: automatic is the wet compass in real mode and the
+// seed's face (the fixed card with the turning airplane) in ideal mode.
+enum class CompassFace { Automatic, Wet, Seed };
+const char* compass_face_name(CompassFace face);  // "auto", "wet", "seed"
+std::optional<CompassFace> parse_compass_face(std::string_view name);
+
 // What the panel draws at a time: the instruments' readings in the mode shown (the one readings
 // type, both modes), the flight clock, and the tanks' names and capacities from the profile.
 struct PanelData {
@@ -71,7 +77,13 @@ struct PanelData {
   // InstrumentId), and whether the digital read-outs are drawn (GaugeStyle::readouts).
   std::array<bool, kInstrumentCount> covered{};
   bool readouts = true;
+  // The compass's face, and its card's tilt against the case from the flight's state (the
+  // card hangs along the apparent gravity: rolled as the ball is, risen by the pitch).
+  CompassFace compass_face = CompassFace::Automatic;
+  double compass_card_roll_deg = 0.0;
+  double compass_card_pitch_deg = 0.0;
 };
+bool shows_wet_compass(const PanelData& data);  // the face compass_face and the mode ask for
 bool is_covered(const PanelData& data, InstrumentId id);
 // The panel's data at t (clamped to the flight): the seed's ideal instruments
 // (ideal_readings, with no failures and the standard day's windows).
@@ -83,6 +95,7 @@ PanelData panel_data_at(RealInstruments& instruments, double t_s);
 // What each dial draws, derived from the readings: the one place the panel turns readings
 // into the dials' own structs.
 CompassReading compass_dial(const RealReadings& readings);
+WetCompassReading wet_compass_dial(const PanelData& data);
 AttitudeReading attitude_dial(const RealReadings& readings);
 TurnSlipReading turn_slip_dial(const RealReadings& readings);
 double altimeter_dial_m(const RealReadings& readings);  // the altimeter's reading in metres

@@ -30,6 +30,10 @@ class PanelPainter {
   SdlFaceCache& cache() { return cache_; }
   FontManager& fonts() { return fonts_; }
 
+  // The window's View -> Compass face choice: paint() shows it wherever the data leaves the
+  // face automatic (a request's own choice, as render --compass-face makes, wins).
+  gauges::CompassFace compass_face = gauges::CompassFace::Automatic;
+
  private:
   SdlFaceCache cache_;
   FontManager fonts_;
