@@ -49,26 +49,31 @@ void fill_segment(ImDrawList* dl, ImVec2 c, double radius, double a0, double spa
   }
 }
 
+// The sky pointer, on the gyro's card: it points up to the sky, so it turns with the horizon,
+// to the left of the zero index in a right bank.
+void draw_sky_pointer(ImDrawList* dl, ImVec2 c, float r, double roll_deg) {
+  const float a = -float(std::fmod(roll_deg, 360.0));
+  const float tip = attitude_sky_pointer_tip(r), base = tip - 0.10f * r;
+  dl->AddTriangleFilled(polar(c, tip, a), polar(c, base, a + 5.5f), polar(c, base, a - 5.5f), colour::kSymbol);
+}
+
 }  // namespace
 
-void draw_attitude_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
+void draw_attitude_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle&) {
   dial_case(dl, c, r);
   const float fr = face_radius(r);
   const float lw = line_width(r);
-  // Roll scale on the fixed ring: 0 on the horizontal axis, 90 on the vertical one, the 4
-  // principal divisions at 45 and 5 secondary subdivisions in each 45-degree sector.
-  for (int i = 0; i < 40; ++i) {
-    const float a = float(i) * 9.0f;
-    const bool main = i % 5 == 0;
-    tick(dl, c, main ? fr - 0.09f * r : fr - 0.05f * r, fr, a, main ? colour::kMark : colour::kMarkDim,
-         main ? lw * 1.4f : lw * 0.8f);
+  // The bank scale on the case's top arc, as on a real attitude indicator: short marks at 10
+  // and 20 degrees, long ones at 30 and 60, small triangles at 45, a mark at 90, either side,
+  // and the zero index at the top. No numbers: the sky pointer is read against the marks.
+  for (const float side : {-1.0f, 1.0f}) {
+    for (const float bank : {10.0f, 20.0f}) tick(dl, c, fr - 0.07f * r, fr, side * bank, colour::kMark, lw);
+    for (const float bank : {30.0f, 60.0f, 90.0f})
+      tick(dl, c, fr - 0.13f * r, fr, side * bank, colour::kMark, lw * 1.6f);
+    const float a = side * 45.0f;
+    dl->AddTriangleFilled(polar(c, fr, a - 2.5f), polar(c, fr, a + 2.5f), polar(c, fr - 0.07f * r, a), colour::kMark);
   }
-  for (int i = 0; i < 8; ++i) {
-    const int dial_angle = i * 45;
-    const int bank = 90 - std::abs(((dial_angle + 90) % 180) - 90);  // 90 top/bottom, 0 at sides
-    const char* label = bank == 90 ? "90" : bank == 45 ? "45" : "0";
-    text_centred(dl, style, r * 0.10f, polar(c, r * 0.775f, float(dial_angle)), colour::kMark, label);
-  }
+  dl->AddTriangleFilled(polar(c, fr, -4.5f), polar(c, fr, 4.5f), polar(c, fr - 0.10f * r, 0.0f), colour::kMark);
 }
 
 void draw_attitude_indicators(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& reading,
@@ -118,6 +123,7 @@ void draw_attitude_indicators(ImDrawList* dl, ImVec2 c, float r, const AttitudeR
 
   // The fixed aircraft: wings, the nose dot, and a thin ring around the sphere.
   dl->AddCircle(c, float(rs), colour::kBezelEdge, 96, lw);
+  draw_sky_pointer(dl, c, r, reading.roll_deg);
   const float wing_in = float(rs) * 0.18f, wing_out = float(rs) * 0.60f;
   const float wt = std::max(2.0f, r * 0.035f);
   dl->AddLine(ImVec2(c.x - wing_out, c.y), ImVec2(c.x - wing_in, c.y), colour::kSymbol, wt);

@@ -49,7 +49,8 @@ void draw_wet_compass_indicators(ImDrawList* dl, ImVec2 c, float r, const WetCom
                                  const GaugeStyle& style);
 
 // Attitude indicator (section 3, Eqs 6-10): sky and ground split by the horizon chord, the
-// pitch ladder moving with it, the fixed roll scale (0, 45, 90 and finer marks) on the ring.
+// pitch ladder moving with it, the fixed bank scale on the top arc (10, 20, 30, 45, 60 and 90
+// degrees either side) and the sky pointer turning with the horizon.
 void draw_attitude_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
 void draw_attitude_indicators(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& reading,
                               const GaugeStyle& style);
@@ -58,6 +59,8 @@ void draw_attitude(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& rea
 void draw_attitude_flags(ImDrawList* dl, ImVec2 c, float r, const RealReadings& readings, const GaugeStyle& style);
 // Radius of the moving sky/ground sphere inside the roll-scale ring.
 inline float attitude_sphere_radius(float r) { return r * 0.70f; }
+// The sky pointer's tip radius: just inside the bank scale's marks.
+inline float attitude_sky_pointer_tip(float r) { return face_radius(r) - 0.14f * r; }
 
 // Turn-and-slip (section 4): L/R, 6 main divisions with 5 subdivisions, the standard-rate
 // marks at +-kStandardRateNeedleDeg, the needle, and the ball in its curved tube.
