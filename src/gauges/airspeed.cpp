@@ -55,8 +55,8 @@ void draw_airspeed_indicators(ImDrawList* dl, ImVec2 c, float r, double airspeed
   hub(dl, c, r * 0.07f);
   // Over the pointer: the labels and the read-out.
   label_plate(dl, style, r * 0.11f, ImVec2(c.x, c.y - r * 0.30f), colour::kMark, "AIRSPEED");
-  label_plate(dl, style, r * 0.10f, ImVec2(c.x, c.y - r * 0.17f), colour::kMarkDim,
-              style.units == UnitSystem::Si ? "KM/H" : "KNOTS");
+  label_plate(dl, style, r * 0.10f, ImVec2(c.x, next_line_y(style, c.y - r * 0.30f, r * 0.11f, r * 0.10f, r * 0.13f)),
+              colour::kMarkDim, style.units == UnitSystem::Si ? "KM/H" : "KNOTS");
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.0f %s", v, style.units == UnitSystem::Si ? "km/h" : "kt");
   readout(dl, style, r * 0.12f, ImVec2(c.x, c.y + r * 0.42f), buf);

@@ -43,7 +43,8 @@ void draw_altimeter_indicators(ImDrawList* dl, ImVec2 c, float r, const Altimete
   hub(dl, c, r * 0.07f);
   // Over the hands: the labels and the read-out.
   label_plate(dl, style, r * 0.10f, ImVec2(c.x, c.y - r * 0.33f), colour::kMark, "ALT");
-  label_plate(dl, style, r * 0.08f, ImVec2(c.x, c.y - r * 0.20f), colour::kMarkDim, si ? "100 M" : "100 FEET");
+  label_plate(dl, style, r * 0.08f, ImVec2(c.x, next_line_y(style, c.y - r * 0.33f, r * 0.10f, r * 0.08f, r * 0.13f)),
+              colour::kMarkDim, si ? "100 M" : "100 FEET");
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.0f %s", si ? altitude_m : reading.altitude_ft, si ? "m" : "ft");
   readout(dl, style, r * 0.12f, ImVec2(c.x, c.y + r * 0.42f), buf);

@@ -48,7 +48,17 @@ void bar_indicator(ImDrawList* dl, ImVec2 min, ImVec2 max, double value, const B
               std::max(1.5f, h * 0.04f));
   char buf[32];
   std::snprintf(buf, sizeof buf, fmt, value);
-  readout(dl, style, std::min(h * 0.24f, w * 0.045f), ImVec2(max.x - w * 0.10f, min.y + h * 0.45f), buf);
+  // The read-out in the space right of the track, inside the bar's border: a long value
+  // ("1013.2 hPa") is drawn smaller rather than over the edge.
+  const ImVec2 centre(max.x - w * 0.10f, min.y + h * 0.45f);
+  const float room = 2.0f * (w * 0.10f - std::max(1.0f, h * 0.03f) * 2.0f);
+  float size = std::min(h * 0.24f, w * 0.045f);
+  const auto width = [&](float px) {
+    const TextBox b = text_box(style, px, centre, buf);
+    return b.max.x - b.min.x;
+  };
+  while (size > kMinTextPx && width(size) > room) size /= 1.08f;
+  readout(dl, style, size, centre, buf);
 }
 
 BarScale temperature_scale(const GaugeStyle& style) {

@@ -27,7 +27,8 @@ void draw_fuel_face(ImDrawList* dl, ImVec2 c, float r, const std::string& tank_n
   text_centred(dl, style, r * 0.13f, polar(c, fr - 0.32f * r, 0.0f), colour::kMarkDim, "1/2");
   // FUEL and the tank's name sit below the hub, where the pointer (upper arc) never goes.
   text_centred(dl, style, r * 0.15f, ImVec2(c.x, c.y + r * 0.18f), colour::kMark, "FUEL");
-  text_centred(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.36f), colour::kMarkDim, tank_name);
+  text_centred(dl, style, r * 0.13f, ImVec2(c.x, next_line_y(style, c.y + r * 0.18f, r * 0.15f, r * 0.13f, r * 0.18f)),
+               colour::kMarkDim, tank_name);
 }
 
 void draw_fuel_indicators(ImDrawList* dl, ImVec2 c, float r, double fuel_kg, double capacity_kg,
@@ -38,7 +39,8 @@ void draw_fuel_indicators(ImDrawList* dl, ImVec2 c, float r, double fuel_kg, dou
   hub(dl, c, r * 0.09f);
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f kg", fuel_kg);
-  readout(dl, style, r * 0.15f, ImVec2(c.x, c.y + r * 0.60f), buf);
+  const float y_name = next_line_y(style, c.y + r * 0.18f, r * 0.15f, r * 0.13f, r * 0.18f);
+  readout(dl, style, r * 0.15f, ImVec2(c.x, next_line_y(style, y_name, r * 0.13f, r * 0.15f, r * 0.24f)), buf);
 }
 
 void draw_fuel(ImDrawList* dl, ImVec2 c, float r, const std::string& tank_name, double fuel_kg, double capacity_kg,

@@ -66,14 +66,23 @@ void ring_of_ticks(ImDrawList* dl, ImVec2 c, float r, int count, int main_every,
 }
 
 ImVec2 text_size(const GaugeStyle& style, float size_px, std::string_view text) {
+  size_px = std::max(size_px, kMinTextPx);
   ImFont* font = style.fonts ? style.fonts->pick(size_px) : ImGui::GetFont();
   if (!font) return ImVec2(0, 0);
   const float size = style.fonts && style.fonts->exact ? font->FontSize : size_px;
   return font->CalcTextSizeA(size, 1e30f, 0.0f, text.data(), text.data() + text.size());
 }
 
+float next_line_y(const GaugeStyle& style, float y, float size_px, float next_px, float nominal_dy) {
+  // Half of each line's height, and the plates' padding (text_box) between them.
+  const float h0 = text_size(style, size_px, "Hg").y, h1 = text_size(style, next_px, "Hg").y;
+  const float need = 0.5f * (h0 + h1) + 0.125f * (std::max(size_px, kMinTextPx) + std::max(next_px, kMinTextPx));
+  return y + (nominal_dy < 0.0f ? -1.0f : 1.0f) * std::max(std::fabs(nominal_dy), need);
+}
+
 void text_centred(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, ImU32 col,
                   std::string_view text) {
+  size_px = std::max(size_px, kMinTextPx);
   ImFont* font = style.fonts ? style.fonts->pick(size_px) : ImGui::GetFont();
   if (!font) return;
   // Draw baked fonts at their own size: exact glyph bitmaps, no resampling.

@@ -280,7 +280,8 @@ void draw_slot_indicators(ImDrawList* dl, const Slot& s, const GaugeStyle& style
     case InstrumentId::Pressure: draw_pressure_indicators(dl, s.min, s.max, rd.static_pressure_hpa, style); break;
     case InstrumentId::Clock:
       draw_clock_indicators(dl, c, r, data.clock, style);
-      label_plate(dl, style, r * 0.085f, ImVec2(c.x, c.y - r * 0.47f), colour::kMarkDim,
+      label_plate(dl, style, r * 0.085f,
+                  ImVec2(c.x, next_line_y(style, c.y - r * 0.30f, r * 0.09f, r * 0.085f, -r * 0.17f)), colour::kMarkDim,
                   data.mode == InstrumentMode::Real ? "REAL" : "IDEAL");
       break;
     case InstrumentId::HeadingIndicator: draw_heading_indicator_indicators(dl, c, r, rd.heading_ind_deg, style); break;

@@ -45,8 +45,10 @@ void draw_rpm_indicators(ImDrawList* dl, ImVec2 c, float r, double rpm, const Ga
           colour::kNeedle);
   hub(dl, c, r * 0.07f);
   label_plate(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.24f), colour::kMark, "RPM");
-  label_plate(dl, style, r * 0.09f, ImVec2(c.x, c.y + r * 0.36f), colour::kMarkDim, "x100");
-  readout(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.56f), fixed_text(std::round(rpm), 0));
+  const float y_x100 = next_line_y(style, c.y + r * 0.24f, r * 0.13f, r * 0.09f, r * 0.12f);
+  label_plate(dl, style, r * 0.09f, ImVec2(c.x, y_x100), colour::kMarkDim, "x100");
+  readout(dl, style, r * 0.13f, ImVec2(c.x, next_line_y(style, y_x100, r * 0.09f, r * 0.13f, r * 0.20f)),
+          fixed_text(std::round(rpm), 0));
 }
 
 void draw_rpm(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& style) {

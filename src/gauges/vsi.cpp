@@ -55,15 +55,18 @@ void draw_vsi_indicators(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm, doub
   // Over the needle: the labels and the read-out.
   label_plate(dl, style, r * 0.11f, ImVec2(c.x - r * 0.40f, c.y - r * 0.20f), colour::kMark, "UP");
   label_plate(dl, style, r * 0.11f, ImVec2(c.x - r * 0.40f, c.y + r * 0.20f), colour::kMark, "DN");
+  const float y_speed = next_line_y(style, c.y - r * 0.10f, r * 0.10f, r * 0.10f, r * 0.12f);
   label_plate(dl, style, r * 0.10f, ImVec2(c.x + r * 0.22f, c.y - r * 0.10f), colour::kMark, "VERTICAL");
-  label_plate(dl, style, r * 0.10f, ImVec2(c.x + r * 0.22f, c.y + r * 0.02f), colour::kMark, "SPEED");
-  label_plate(dl, style, r * 0.08f, ImVec2(c.x + r * 0.22f, c.y + r * 0.14f), colour::kMarkDim, v.unit);
+  label_plate(dl, style, r * 0.10f, ImVec2(c.x + r * 0.22f, y_speed), colour::kMark, "SPEED");
+  const float y_unit = next_line_y(style, y_speed, r * 0.10f, r * 0.08f, r * 0.12f);
+  label_plate(dl, style, r * 0.08f, ImVec2(c.x + r * 0.22f, y_unit), colour::kMarkDim, v.unit);
   char buf[32];
   if (si)
     std::snprintf(buf, sizeof buf, "%+.1f", vertical_speed_mps);
   else
     std::snprintf(buf, sizeof buf, "%+.0f", vsi_fpm);
-  readout(dl, style, r * 0.12f, ImVec2(c.x + r * 0.22f, c.y + r * 0.45f), buf);
+  readout(dl, style, r * 0.12f, ImVec2(c.x + r * 0.22f, next_line_y(style, y_unit, r * 0.08f, r * 0.12f, r * 0.31f)),
+          buf);
 }
 
 void draw_vsi(ImDrawList* dl, ImVec2 c, float r, double vsi_fpm, double vertical_speed_mps, const GaugeStyle& style) {

@@ -4,7 +4,9 @@
 // label's plate and letters).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "support/probe_support.hpp"
@@ -125,6 +127,36 @@ TEST(LabelProbe, TheMachPointerPassesUnderItsLabel) {
   const auto img = render_instrument(InstrumentId::Mach, data, 400, "label-mach");
   EXPECT_EQ(pointer_pixels(img, d, 0.0f, -0.30f, 0.10f, 0.03f), 0);
   EXPECT_GT(letter_pixels(img, d, 0.0f, -0.30f, 0.10f, 0.03f), 5);
+}
+
+TEST(LabelProbe, ThePressureReadOutStaysInsideItsBar) {
+  // "1013.2 hPa" is the longest value the bar shows; the panel at the window's default size
+  // (1280x800) and beside the editor (about 700x440).
+  for (const auto& [w, h] : {std::pair{1280, 800}, std::pair{700, 440}}) {
+    render::OffscreenRenderer r(w, h);
+    const auto layout = gauges::layout_panel(ImVec2(0, 0), ImVec2(float(w), float(h)), 3);
+    gauges::PanelData d;
+    d.readings.static_pressure_hpa = 1013.2;
+    r.render(layout, d, gauges::UnitSystem::Aviation, nullptr);
+    const render::Image img = r.read();
+    const auto bar = std::find_if(layout.slots.begin(), layout.slots.end(),
+                                  [](const gauges::Slot& s) { return s.id == InstrumentId::Pressure; });
+    ASSERT_NE(bar, layout.slots.end());
+    const auto amber = [](render::Image::Rgb p) { return p.r > 200 && p.g > 195 && p.b > 80 && p.b < 170; };
+    const float border = std::max(1.0f, (bar->max.y - bar->min.y) * 0.03f);
+    int inside = 0, outside = 0;
+    const float bar_h = bar->max.y - bar->min.y;  // the read-out's rows, clear of the rounded corners
+    for (int y = int(bar->min.y + 0.2f * bar_h); y < int(bar->min.y + 0.7f * bar_h); ++y) {
+      for (int x = int(bar->max.x - 0.25f * (bar->max.x - bar->min.x)); x < int(bar->max.x - border); ++x)
+        inside += amber(img.at(x, y));
+      // The bar's right-hand border (its bezel colour) is not covered by the read-out's black box
+      // or letters, and nothing of them lies beyond it.
+      for (int x = int(bar->max.x - border) + 1; x < int(bar->max.x) - 1; ++x) outside += img.at(x, y).r < 40;
+      for (int x = int(bar->max.x) + 1; x < int(bar->max.x) + 20; ++x) outside += amber(img.at(x, y));
+    }
+    EXPECT_GT(inside, 20) << w << "x" << h;
+    EXPECT_EQ(outside, 0) << w << "x" << h;
+  }
 }
 
 }  // namespace

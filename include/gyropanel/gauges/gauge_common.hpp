@@ -86,9 +86,15 @@ void tick(ImDrawList* dl, ImVec2 c, float r_in, float r_out, float angle_deg, Im
 // tick: main ticks main_len * r long and bright, the others minor_len * r and dim.
 void ring_of_ticks(ImDrawList* dl, ImVec2 c, float r, int count, int main_every, float main_len, float minor_len);
 
-// Text centred on pos at (about) size_px pixels.
+// The smallest text the dials draw: a label asked for smaller (a small dial, the panel beside
+// the editor) is drawn at this size, so that it stays readable.
+inline constexpr float kMinTextPx = 9.0f;
+// Text centred on pos at (about) size_px pixels, never under kMinTextPx.
 void text_centred(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, ImU32 col, std::string_view text);
 ImVec2 text_size(const GaugeStyle& style, float size_px, std::string_view text);
+// The centre of the line after one at y: nominal_dy further (negative: above), or further
+// still when the two lines' text (at least kMinTextPx high) would touch.
+float next_line_y(const GaugeStyle& style, float y, float size_px, float next_px, float nominal_dy);
 
 // The round case: bezel ring and black face of radius r (the face fills the whole ring).
 void dial_case(ImDrawList* dl, ImVec2 c, float r);
