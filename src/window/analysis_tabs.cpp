@@ -39,7 +39,9 @@ std::optional<double> path_tab(Cockpit& app, const ViewData& data) {
   AnalysisPaneState& a = app.analysis;
   ImGui::Checkbox("3D only", &a.path_3d_only);
   ImGui::SameLine();
-  ImGui::TextDisabled("3D: drag to orbit, wheel to zoom, double-click resets; click the path to seek");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+  ImGui::TextWrapped("3D: drag to orbit, wheel to zoom, double-click resets; click the path to seek");
+  ImGui::PopStyleColor();
   views::PathViewInput in;
   in.data = &data.path;
   in.aircraft = views::aircraft_at(*app.replay.session->trajectory, app.replay.clock.time());

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <imgui.h>
 
@@ -35,6 +36,40 @@ void draw_pane_splitter(Cockpit& app, ImVec2 min, ImVec2 max) {
   ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(cx - 1, min.y), ImVec2(cx + 1, max.y), col);
   ImGui::End();
   ImGui::PopStyleVar(2);
+}
+
+std::string problem_text(const Diagnostic& d, float width_px) {
+  const std::string text = (d.severity == Severity::Error ? "error: " : "warning: ") + d.message;
+  if (d.file.empty()) return text;
+  std::string place;
+  if (d.line > 0) place = "line " + std::to_string(d.line) + (d.column > 0 ? ", col " + std::to_string(d.column) : "");
+  const std::string head = text + "  (" + (place.empty() ? "" : place + " of ");
+  const auto wide = [](const std::string& t) { return ImGui::CalcTextSize(t.c_str()).x; };
+  // The path gets what the line has left; cut from the front, it keeps its tail (the file's
+  // name). With no room for even that, the place alone.
+  const float room = width_px - wide(head + ")");
+  std::string path = d.file;
+  if (wide(path) > room) {
+    std::size_t cut = 0;
+    while (cut + 1 < path.size() && wide("..." + path.substr(cut)) > room) ++cut;
+    path = "..." + path.substr(cut);
+    const std::size_t slash = d.file.find_last_of('/');
+    const std::string name = slash == std::string::npos ? d.file : d.file.substr(slash + 1);
+    if (path.size() < name.size() + 3 && !place.empty()) return text + "  (" + place + ")";
+  }
+  return head + path + ")";
+}
+
+bool problem_row(const Diagnostic& d) {
+  const float w = std::max(40.0f, ImGui::GetContentRegionAvail().x);
+  const std::string text = problem_text(d, w);
+  const ImVec2 ts = ImGui::CalcTextSize(text.c_str(), nullptr, false, w);
+  const ImVec2 pos = ImGui::GetCursorScreenPos();
+  const bool clicked = ImGui::Selectable("##problem", false, 0, ImVec2(w, ts.y));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", format_diagnostic(d).c_str());
+  ImGui::GetWindowDrawList()->AddText(ImGui::GetFont(), ImGui::GetFontSize(), pos, ImGui::GetColorU32(ImGuiCol_Text),
+                                      text.c_str(), nullptr, w);
+  return clicked;
 }
 
 void draw_side_pane(Cockpit& app, ImVec2 min, ImVec2 max) {

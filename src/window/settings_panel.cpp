@@ -33,6 +33,15 @@ constexpr ImU32 kBadBox = IM_COL32(140, 32, 32, 255);
 constexpr ImU32 kBadBoxHovered = IM_COL32(170, 45, 45, 255);
 constexpr ImU32 kWarnBox = IM_COL32(120, 95, 20, 255);
 
+// Text wrapped at the tab's right edge in a colour: the help and the problems are long
+// ("(vacuum, pitot, static, electrical ...") and the pane may be narrow.
+void wrapped_text(const ImVec4& colour, const char* text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, colour);
+  ImGui::TextWrapped("%s", text);
+  ImGui::PopStyleColor();
+}
+const ImVec4& disabled_colour() { return ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]; }
+
 constexpr SettingKey kTextKeys[] = {
     SettingKey::OriginLat, SettingKey::OriginLon, SettingKey::FieldElevation, SettingKey::StartTime,
     SettingKey::Qnh,       SettingKey::IsaDev,    SettingKey::Kollsman,       SettingKey::Variation,
@@ -121,7 +130,7 @@ void setting_box(Cockpit& app, const FlightSettings& settings, SettingKey key) {
   ImGui::PushID(k);
   ImGui::TextUnformatted(setting_key_name(key));
   ImGui::SameLine();
-  ImGui::TextDisabled("%s", setting_key_help(key));
+  wrapped_text(disabled_colour(), setting_key_help(key));
   ImGui::SetNextItemWidth(-FLT_MIN);
   if (typed_wrong || problem) {
     ImGui::PushStyleColor(ImGuiCol_FrameBg, error ? kBadBox : kWarnBox);
@@ -132,9 +141,9 @@ void setting_box(Cockpit& app, const FlightSettings& settings, SettingKey key) {
   if (ImGui::IsItemActivated()) typing = shown;
   if (ImGui::IsItemDeactivated() && typing) read_box(app, settings, key, shown, typing);
   if (ui.error_key == k)
-    ImGui::TextColored(kErrorText, "%s", ui.error.c_str());
+    wrapped_text(kErrorText, ui.error.c_str());
   else if (problem)
-    ImGui::TextColored(problem->error ? kErrorText : kWarnText, "%s", problem->message.c_str());
+    wrapped_text(problem->error ? kErrorText : kWarnText, problem->message.c_str());
   ImGui::PopID();
 }
 
@@ -142,7 +151,7 @@ void failures_list(Cockpit& app, const FlightSettings& settings) {
   SettingsPanelState& ui = app.editor_pane.settings_ui;
   ImGui::TextUnformatted("fail");
   ImGui::SameLine();
-  ImGui::TextDisabled("%s", setting_key_help(SettingKey::Fail));
+  wrapped_text(disabled_colour(), setting_key_help(SettingKey::Fail));
   const std::vector<Failure>& failures = settings.environment.failures;
   std::optional<std::size_t> remove;
   for (std::size_t i = 0; i < failures.size(); ++i) {

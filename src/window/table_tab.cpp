@@ -369,8 +369,7 @@ void diagnostics_list(Cockpit& app, float height) {
     const bool error = d.diagnostic.severity == Severity::Error;
     ImGui::PushStyleColor(ImGuiCol_Text, error ? kErrorText : kWarnText);
     ImGui::PushID(i++);
-    const std::string line = format_diagnostic(d.diagnostic);
-    if (ImGui::Selectable(line.c_str()) && d.place == ProblemPlace::Row && d.row < ed.doc().row_count()) {
+    if (problem_row(d.diagnostic) && d.place == ProblemPlace::Row && d.row < ed.doc().row_count()) {
       ui.selected = d.row_id;
       ui.focus_row = d.row_id;
       ui.focus_column = d.column.value_or(0);

@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 
+#include "gyropanel/model/diagnostic.hpp"
 #include "gyropanel/window/cockpit.hpp"  // and layer_names.hpp: the render names the pane uses
 
 namespace gyropanel::window {
@@ -15,6 +16,13 @@ namespace gyropanel::window {
 void draw_side_pane(Cockpit& app, ImVec2 min, ImVec2 max);
 // The splitter on the pane's left edge: dragging it changes the pane's width.
 void draw_pane_splitter(Cockpit& app, ImVec2 min, ImVec2 max);
+// The text of one line of the table's problem list: the severity and the message first, then
+// where ("line 12, col 3 of ...tail/of/the/path.csv"), the path cut from the front so that the
+// line fits width_px of the UI font (the place alone when not even the file's name fits).
+std::string problem_text(const Diagnostic& d, float width_px);
+// One problem as a selectable row, wrapped to the list's width when the message alone is too
+// long, the whole diagnostic in its tooltip; true when clicked.
+bool problem_row(const Diagnostic& d);
 // The tab "Table": the maneuver-table editor over the EditorSession.
 void draw_table_tab(Cockpit& app);
 // The tab "Flight settings": the table's `#!` settings, edited through the EditorSession.
