@@ -31,6 +31,9 @@ size=320x320
 render "$flights/standard-rate-360.csv" --at 5:45 --instrument turn-slip --size $size --out "$out/turn-slip.png"
 render "$flights/standard-rate-360.csv" --at 5:45 --instrument attitude  --size $size --out "$out/attitude.png"
 render "$flights/flight1.csv"  --at 6:00  --instrument compass   --size $size --out "$out/compass.png"
+render "$flights/standard-rate-360.csv" --at 5:15 --instrument compass --size $size --out "$out/compass-wet-turn.png"
+render "$flights/standard-rate-360.csv" --at 5:15 --instrument compass --size $size --compass-face seed \
+  --out "$out/compass-seed.png"
 render "$flights/flight1.csv"  --at 6:00  --instrument heading-indicator --size $size --out "$out/heading-indicator.png"
 render "$flights/flight1.csv"  --at 30:00 --instrument altimeter --size $size --out "$out/altimeter.png"
 render "$flights/flight1.csv"  --at 30:00 --instrument airspeed  --size $size --out "$out/airspeed.png"
