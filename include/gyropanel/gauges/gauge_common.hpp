@@ -86,9 +86,15 @@ void tick(ImDrawList* dl, ImVec2 c, float r_in, float r_out, float angle_deg, Im
 // tick: main ticks main_len * r long and bright, the others minor_len * r and dim.
 void ring_of_ticks(ImDrawList* dl, ImVec2 c, float r, int count, int main_every, float main_len, float minor_len);
 
-// Text centred on pos at (about) size_px pixels.
+// The smallest text the dials draw: a label asked for smaller (a small dial, the panel beside
+// the editor) is drawn at this size, so that it stays readable.
+inline constexpr float kMinTextPx = 9.0f;
+// Text centred on pos at (about) size_px pixels, never under kMinTextPx.
 void text_centred(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, ImU32 col, std::string_view text);
 ImVec2 text_size(const GaugeStyle& style, float size_px, std::string_view text);
+// The centre of the line after one at y: nominal_dy further (negative: above), or further
+// still when the two lines' text (at least kMinTextPx high) would touch.
+float next_line_y(const GaugeStyle& style, float y, float size_px, float next_px, float nominal_dy);
 
 // The round case: bezel ring and black face of radius r (the face fills the whole ring).
 void dial_case(ImDrawList* dl, ImVec2 c, float r);
@@ -125,9 +131,24 @@ struct RoundScale {
   bool skip_first_label = false;
   bool skip_last_label = false;  // e.g. the VSI's bottom and top meet at 6 o'clock
   bool absolute_labels = false;  // print |value|
+  // The numerals in a ring outside the ticks, beyond the pointer's tip (as on the VSI, whose
+  // needle rests on its 0): the ticks then end at outside_scale_radius.
+  bool labels_outside = false;
 };
+inline float outside_scale_radius(float r) { return face_radius(r) - 0.17f * r; }
 void draw_round_scale(ImDrawList* dl, ImVec2 c, float r, const RoundScale& scale, const GaugeStyle& style);
-// A digital read-out box with text, centred at pos; nothing when style.readouts is off.
+// The box a read-out, window or label plate of text centred at pos occupies (the text and its
+// padding).
+struct TextBox {
+  ImVec2 min, max;
+};
+TextBox text_box(const GaugeStyle& style, float size_px, ImVec2 pos, std::string_view text);
+// Text on an opaque plate of the face's colour. Every label a person must read ("ALT",
+// "100 FEET", "KNOTS") is drawn this way after the pointers, so a pointer passes under it,
+// never over it; the dials' numerals stay on the face, as a real dial's do.
+void label_plate(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, ImU32 col, std::string_view text);
+// A digital read-out box with text, centred at pos; nothing when style.readouts is off. Like the
+// label plates and windows it is drawn after the pointers, over them.
 void readout(ImDrawList* dl, const GaugeStyle& style, float size_px, ImVec2 pos, std::string_view text);
 // The same box for what a real instrument shows in a window (Kollsman, TAS) and for the
 // clock's time: drawn whatever style.readouts says.

@@ -18,8 +18,39 @@ void draw_compass_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& styl
 void draw_compass_indicators(ImDrawList* dl, ImVec2 c, float r, const CompassReading& reading, const GaugeStyle& style);
 void draw_compass(ImDrawList* dl, ImVec2 c, float r, const CompassReading& reading, const GaugeStyle& style);
 
+// The wet compass of a light aircraft, as the real instruments show it: a card seen from behind
+// through a window, turning against a fixed lubber line. The card is marked on its rim and read
+// from its back (FAA-H-8083-25, Pilot's Handbook of Aeronautical Knowledge, "Magnetic Compass":
+// flying north, 33 is to the right of N, because the pilot views the card from its backside), so
+// heading north the pilot sees 3 and 6 to the lubber line's left and 33 and 30 to its right.
+// The card hangs along the apparent gravity and is free to tilt up to about 18 degrees (the same
+// handbook): it rolls in the window as the ball does and rises as the nose pitches up.
+struct WetCompassReading {
+  double card_deg = 0.0;        // the card's reading at the lubber line, [0, 360)
+  double card_roll_deg = 0.0;   // the card's roll against the case, + clockwise as seen
+  double card_pitch_deg = 0.0;  // the case's pitch against the card, + nose up (the card rises)
+};
+inline constexpr double kCompassCardTiltLimitDeg = 18.0;
+// Where things are in the wet compass's window, for the drawing and the tests.
+struct WetCompassGeometry {
+  ImVec2 window_min, window_max;  // the glass
+  ImVec2 card_centre;             // the level card's centre line at the lubber line
+  float card_radius;              // the card's rim radius as projected: a mark at phi deg off the lubber line sits
+                                  // card_radius sin(phi) to one side
+  float tick_top, short_tick, long_tick;  // marks hang from tick_top (below card_centre.y), 5 and 10 degree ones
+  float label_dy;                         // the numbers' centres below card_centre.y
+};
+WetCompassGeometry wet_compass_geometry(ImVec2 c, float r);
+// The x offset from the lubber line of the card's mark for mark_deg when the card reads card_deg
+// (negative: to the pilot's left), or NaN when that mark is on the far side of the card.
+float wet_card_mark_x(const WetCompassGeometry& g, double mark_deg, double card_deg);
+void draw_wet_compass_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
+void draw_wet_compass_indicators(ImDrawList* dl, ImVec2 c, float r, const WetCompassReading& reading,
+                                 const GaugeStyle& style);
+
 // Attitude indicator (section 3, Eqs 6-10): sky and ground split by the horizon chord, the
-// pitch ladder moving with it, the fixed roll scale (0, 45, 90 and finer marks) on the ring.
+// pitch ladder moving with it, the fixed bank scale on the top arc (10, 20, 30, 45, 60 and 90
+// degrees either side) and the sky pointer turning with the horizon.
 void draw_attitude_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
 void draw_attitude_indicators(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& reading,
                               const GaugeStyle& style);
@@ -28,6 +59,8 @@ void draw_attitude(ImDrawList* dl, ImVec2 c, float r, const AttitudeReading& rea
 void draw_attitude_flags(ImDrawList* dl, ImVec2 c, float r, const RealReadings& readings, const GaugeStyle& style);
 // Radius of the moving sky/ground sphere inside the roll-scale ring.
 inline float attitude_sphere_radius(float r) { return r * 0.70f; }
+// The sky pointer's tip radius: just inside the bank scale's marks.
+inline float attitude_sky_pointer_tip(float r) { return face_radius(r) - 0.14f * r; }
 
 // Turn-and-slip (section 4): L/R, 6 main divisions with 5 subdivisions, the standard-rate
 // marks at +-kStandardRateNeedleDeg, the needle, and the ball in its curved tube.
