@@ -121,8 +121,12 @@ void replay_bar(Cockpit& app) {
   ImGui::SameLine();
   const FlightSession& s = *app.replay.session;
   const int cur = s.trajectory->state_at(c.time()).maneuver;
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * (s.plan().maneuver_count() >= 100 ? 11.0f : 9.0f));
   char preview[48];
+  // The box is as wide as its widest text (the count over itself) plus the combo's arrow, so
+  // "Maneuver 15 / 19" never runs out of it.
+  std::snprintf(preview, sizeof preview, "Maneuver %d / %d", s.plan().maneuver_count(), s.plan().maneuver_count());
+  ImGui::SetNextItemWidth(ImGui::CalcTextSize(preview).x + ImGui::GetStyle().FramePadding.x * 2.0f +
+                          ImGui::GetFrameHeight());
   std::snprintf(preview, sizeof preview, "Maneuver %d / %d", cur, s.plan().maneuver_count());
   if (ImGui::BeginCombo("##maneuver", preview)) {
     for (int m = 1; m <= s.plan().maneuver_count(); ++m) {
