@@ -175,8 +175,7 @@ void compass_face_menu(gauges::CompassFace& face) {
   ImGui::EndMenu();
 }
 
-void menu_bar(Cockpit& app) {
-  if (!ImGui::BeginMainMenuBar()) return;
+void file_menu(Cockpit& app) {
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("Open...", "Ctrl+O")) app.dialogs.open.requested = true;
     if (ImGui::BeginMenu("Open recent", !app.prefs.settings.recent_files.empty())) {
@@ -206,20 +205,9 @@ void menu_bar(Cockpit& app) {
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) app.request_quit();
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Edit")) {
-    const EditHistory& h = app.editor_pane.editor->history();
-    const std::string undo = h.can_undo() ? "Undo " + h.undo_label() : std::string("Undo");
-    const std::string redo = h.can_redo() ? "Redo " + h.redo_label() : std::string("Redo");
-    if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, h.can_undo())) app.undo();
-    if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, h.can_redo())) app.redo();
-    ImGui::Separator();
-    if (ImGui::MenuItem("Edit the table", "E",
-                        app.prefs.settings.show_side_pane && app.prefs.settings.side_pane_tab == "Table")) {
-      app.prefs.settings.show_side_pane = true;
-      app.pane_tab_request = "Table";
-    }
-    ImGui::EndMenu();
-  }
+}
+
+void view_menu(Cockpit& app) {
   if (ImGui::BeginMenu("View")) {
     if (ImGui::MenuItem("Aviation units (kt, ft, fpm, hPa)", "U", app.prefs.units == gauges::UnitSystem::Aviation))
       app.set_units(gauges::UnitSystem::Aviation);
@@ -236,6 +224,26 @@ void menu_bar(Cockpit& app) {
     compass_face_menu(app.display.painter->compass_face);
     ImGui::EndMenu();
   }
+}
+
+void menu_bar(Cockpit& app) {
+  if (!ImGui::BeginMainMenuBar()) return;
+  file_menu(app);
+  if (ImGui::BeginMenu("Edit")) {
+    const EditHistory& h = app.editor_pane.editor->history();
+    const std::string undo = h.can_undo() ? "Undo " + h.undo_label() : std::string("Undo");
+    const std::string redo = h.can_redo() ? "Redo " + h.redo_label() : std::string("Redo");
+    if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, h.can_undo())) app.undo();
+    if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, h.can_redo())) app.redo();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Edit the table", "E",
+                        app.prefs.settings.show_side_pane && app.prefs.settings.side_pane_tab == "Table")) {
+      app.prefs.settings.show_side_pane = true;
+      app.pane_tab_request = "Table";
+    }
+    ImGui::EndMenu();
+  }
+  view_menu(app);
   lessons_menu(app);
   instructor_menu(app);
   if (ImGui::BeginMenu("Help")) {
