@@ -153,6 +153,7 @@ const ProfileKey<Q> kInstrumentKeys[] = {
     param_key("static_rpm_full_power", "revolutions per minute", 100, 10000, &Q::static_rpm_full_power),
     param_key("full_power_rpm_max_speed_kt", "knots", 10, 600, &Q::full_power_rpm_max_speed_kt),
     param_key("prop_efficiency", "thrust power / shaft power", 0.2, 0.95, &Q::prop_efficiency),
+    param_key("static_thrust_n", "newtons at sea level", 10, 1000000, &Q::static_thrust_n),
     param_key("bsfc_kg_per_kwh", "kg per kWh", 0.05, 1.0, &Q::bsfc_kg_per_kwh),
     param_key("rpm_lag_s", "seconds", 0.05, 10, &Q::rpm_lag_s),
     param_key("roll_rate_dps", "degrees per second", 1, 180, &Q::roll_rate_dps),

@@ -32,9 +32,14 @@ struct RealInstrumentParams {
                                                // rpm_max at sea level (about what a C172 does)
   double prop_efficiency = 0.80;               // thrust power / shaft power, constant: a good
                                                // fixed-pitch propeller's peak (McCormick)
-  double bsfc_kg_per_kwh = 0.27;               // 0.44 lb/hp/h, a carburetted Lycoming at cruise
-                                               // (the guide: 0.25-0.30 kg/kWh)
-  double rpm_lag_s = 1.0;                      // engine and propeller inertia, first order
+  // Thrust T = K_T (rho / rho0) (n^2 - b_T V n), a thrust coefficient falling linearly with
+  // advance ratio: K_T from the static thrust at static_rpm_full_power, b_T so that full power
+  // at full_power_rpm_max_speed_kt gives thrust power = prop_efficiency x shaft power.
+  double static_thrust_n = 2300.0;  // full-throttle static thrust at sea level: about 520 lbf for a
+                                    // 160 hp trainer (momentum theory's ideal is about 4 600 N)
+  double bsfc_kg_per_kwh = 0.27;    // 0.44 lb/hp/h, a carburetted Lycoming at cruise
+                                    // (the guide: 0.25-0.30 kg/kWh)
+  double rpm_lag_s = 1.0;           // engine and propeller inertia, first order
   // Power available falls with density: Gagg-Ferrar, P = P0 (1.132 sigma - 0.132).
 
   // ---- roll-in, turn coordinator, ball ----

@@ -44,6 +44,10 @@ EngineConstants engine_constants(const RealInstrumentParams& p, const AircraftPr
   c.prop_k = n_s > 0.0 ? p_max_w / (n_s * n_s * n_s) : 1.0;
   const double v_m = units::kt_to_mps(p.full_power_rpm_max_speed_kt);
   c.prop_b = (v_m > 0.0 && n_m > 0.0) ? std::max(0.0, (n_m - n_s * n_s * n_s / (n_m * n_m)) / v_m) : 0.0;
+  // Thrust: the static thrust at n_s; at V_m full power gives thrust power = eta x shaft power.
+  c.thrust_k = n_s > 0.0 ? p.static_thrust_n / (n_s * n_s) : 0.0;
+  if (v_m > 0.0 && n_m > 0.0 && c.thrust_k > 0.0)
+    c.thrust_b = std::max(0.0, (n_m * n_m - p.prop_efficiency * p_max_w / (v_m * c.thrust_k)) / (v_m * n_m));
   const double n_idle = profile.rpm_idle / 60.0;
   c.idle_power_w = c.prop_k * n_idle * n_idle * n_idle;
   c.initial_fuel_kg = profile.total_initial_fuel_kg();
@@ -71,21 +75,42 @@ double prop_speed_rps(double p_w, double v_mps, double sigma, double k, double b
   return n;
 }
 
+double power_available_w(const RealInstrumentParams& p, double density_kgm3) {
+  return p.max_power_kw * 1000.0 * std::max(0.0, 1.132 * density_kgm3 / isa::kRho0_kgm3 - 0.132);
+}
+
+double prop_thrust_n(double n_rps, double v_mps, double sigma, double k_t, double b_t) {
+  return k_t * sigma * n_rps * (n_rps - b_t * std::max(0.0, v_mps));
+}
+
+PropellerPoint propeller_at(const RealInstrumentParams& p, const EngineConstants& c, double throttle, double tas_mps,
+                            double density_kgm3) {
+  PropellerPoint out;
+  if (!c.has_engine) return out;
+  const double sigma = density_kgm3 / isa::kRho0_kgm3;
+  const double available = std::max(c.idle_power_w, power_available_w(p, density_kgm3));
+  const double open = std::isfinite(throttle) ? std::clamp(throttle, 0.0, 1.0) : 0.0;
+  out.power_w = c.idle_power_w + open * (available - c.idle_power_w);
+  const double n = prop_speed_rps(out.power_w, tas_mps, sigma, c.prop_k, c.prop_b);
+  out.rpm = 60.0 * n;
+  out.thrust_n = prop_thrust_n(n, tas_mps, sigma, c.thrust_k, c.thrust_b);
+  return out;
+}
+
 EnginePoint engine_point(const RealInstrumentParams& p, const EngineConstants& c, const EngineInputs& in,
                          bool stopped) {
   const double v = in.tas_mps;
   const double rho = in.density_kgm3;
-  const double sigma = rho / isa::kRho0_kgm3;
   const double qs = 0.5 * rho * v * v * p.wing_area_m2;
   const double lift = p.mass_kg * in.normal_specific_force_mps2;  // the floor-normal force the flight needs
   const double drag = drag_n(p, qs, lift);
   const double climb_w = p.mass_kg * isa::kG0_mps2 * in.v_vert_mps;
   const double accel_w = p.mass_kg * (in.v_hor_mps * in.a_hor_mps2 + in.v_vert_mps * in.a_vert_mps2);
   const double required_w = (drag * v + climb_w + accel_w) / p.prop_efficiency;
-  const double available_w = p.max_power_kw * 1000.0 * std::max(0.0, 1.132 * sigma - 0.132);  // Gagg-Ferrar
+  const double available_w = std::max(c.idle_power_w, power_available_w(p, rho));
   EnginePoint e;
   if (stopped || !c.has_engine) return e;
-  e.power_w = std::clamp(required_w, c.idle_power_w, std::max(c.idle_power_w, available_w));
+  e.power_w = in.take_off_roll ? available_w : std::clamp(required_w, c.idle_power_w, available_w);
   e.flow_kgph = p.bsfc_kg_per_kwh * e.power_w / 1000.0;
   return e;
 }
