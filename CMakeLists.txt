@@ -41,14 +41,16 @@ if(NOT CLI11_FOUND)
   target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
 endif()
 
-# Bundled flights and aircraft profiles (trainer = default.toml, glider, fast-trainer), compiled in so
+# Bundled flights, aircraft profiles (trainer = default.toml, glider, fast-trainer) and the World
+# Magnetic Model's coefficients, compiled in so
 # the program works from any directory.
 include(cmake/EmbedFiles.cmake)
 gyropanel_embed_files(
   OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp
   FILES flights/flight1.csv flights/flight2.csv flights/flight3.csv
         flights/standard-rate-360.csv flights/climb-3000m.csv
-        assets/aircraft/default.toml assets/aircraft/glider.toml assets/aircraft/fast-trainer.toml)
+        assets/aircraft/default.toml assets/aircraft/glider.toml assets/aircraft/fast-trainer.toml
+        assets/magnetic/WMM2025.COF)
 
 # The drawing layers go into a loadable module (src/main), so every library is position
 # independent.

@@ -17,9 +17,11 @@ install(DIRECTORY ${CMAKE_SOURCE_DIR}/flights/ DESTINATION ${datadir}/flights FI
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/assets/aircraft/ DESTINATION ${datadir}/aircraft
         FILES_MATCHING PATTERN "*.toml")
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/lessons/ DESTINATION ${datadir}/lessons FILES_MATCHING PATTERN "*.toml")
+# The magnetic model's coefficients and their source (compiled in too: model/magnetic_field.hpp).
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/assets/magnetic/ DESTINATION ${datadir}/magnetic)
 # The build folder finds the same data beside build/gyropanel (model/data_paths.hpp).
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/gyropanel)
-foreach(pair "flights|flights" "aircraft|assets/aircraft" "lessons|lessons")
+foreach(pair "flights|flights" "aircraft|assets/aircraft" "lessons|lessons" "magnetic|assets/magnetic")
   string(REPLACE "|" ";" parts "${pair}")
   list(GET parts 0 name)
   list(GET parts 1 source)

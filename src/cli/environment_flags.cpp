@@ -36,7 +36,7 @@ void EnvironmentFlags::add_to(CommandBuilder& command) {
   command.option("--kollsman", kollsman, "The altimeter setting, hPa (default: the QNH)");
   command.option("--variation", variation,
                  "Magnetic variation, deg, east + (magnetic = true - variation); "
-                 "default: from the origin (tilted dipole)");
+                 "default: from the origin (World Magnetic Model 2025)");
   command.option("--dip", dip, "Magnetic dip, deg, negative in the southern hemisphere; default: from the origin");
   command.option("--fail", failures,
                  "NAME@SECONDS: vacuum, pitot, static or electrical fails from that flight "

@@ -6,6 +6,7 @@
 #include "gyropanel/cli/engine_run.hpp"
 #include "gyropanel/cli/lesson_inputs.hpp"
 #include "gyropanel/cli/output.hpp"
+#include "gyropanel/model/magnetic_field.hpp"
 #include "gyropanel/model/trajectory.hpp"
 
 namespace gyropanel::cli {
@@ -23,6 +24,8 @@ struct Run {
   SimOptions options;
   FlightSummary summary;
   std::optional<EngineRun> engine;  // the real engine model's run; none with --instruments ideal
+  double variation_deg = 0.0;       // the magnetic field at the start (real_environment.hpp)
+  double dip_deg = 0.0;
 };
 
 std::string engine_text(const EngineRun& e) {
@@ -86,6 +89,7 @@ void print_json(const std::string& flight, const Run& t) {
   if (t.in.profile.has_engine) out += ", \"fuel_used_kg\": " + json_number(s.fuel_used_kg);
   out += ", \"grid_figures\": " + json_string(method(s));
   out += ", \"aircraft\": " + json_string(t.in.profile.name);
+  out += ", \"variation_deg\": " + json_number(t.variation_deg) + ", \"dip_deg\": " + json_number(t.dip_deg);
   if (!t.in.profile.has_engine) {
     out += ", \"engine\": \"none\"";  // and no fuel_used_kg, no real_engine
   } else if (t.engine && !t.engine->ran) {
@@ -128,6 +132,11 @@ CommandRegistrar simulate_command() {
               }
               const SimOptions options = args->sim.options();
               Run run{*inputs, options, summarize_flight(inputs->plan, inputs->profile, options), std::nullopt};
+              // The field on the table's start date, as the real instruments take it.
+              const double year =
+                  decimal_year(inputs->plan.settings.start_time_unix_ms.value_or(kDefaultMagneticDateUnixMs));
+              run.variation_deg = effective_variation_deg(settings->environment, year);
+              run.dip_deg = effective_dip_deg(settings->environment, year);
               if (instrument_mode_for(args->environment.mode(), *read) == InstrumentMode::Real)
                 run.engine = run_engine(inputs->plan, inputs->profile, options, settings->environment);
               args->json ? print_json(args->flight, run) : print_text(args->flight, run);

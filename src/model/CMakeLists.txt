@@ -17,3 +17,8 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/kinematics.cpp PROPERTIE
 if(NOT GYROPANEL_MULTIVERSION)
   target_compile_definitions(gyropanel_model PRIVATE GYROPANEL_NO_MULTIVERSION)
 endif()
+# The magnetic field (magnetic_field.cpp, magnetic_field_path.cpp) is summed with GeographicLib's
+# spherical harmonics, from its shared library: Debian's static archive holds SphericalEngine.o
+# built without -fPIC, which the GUI module cannot link.
+target_include_directories(gyropanel_model PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIRS})
+target_link_libraries(gyropanel_model PRIVATE PkgConfig::GEOGRAPHICLIB)

@@ -1,4 +1,4 @@
-// The environment of a flight: failures, the dipole field, validation (real_environment.hpp).
+// The environment of a flight: failures, the field at the origin, validation (real_environment.hpp).
 #include "gyropanel/model/real_environment.hpp"
 
 #include <charconv>
@@ -12,11 +12,6 @@ namespace {
 
 constexpr FailureKind kAllFailures[kFailureKindCount] = {FailureKind::Vacuum, FailureKind::Pitot, FailureKind::Static,
                                                          FailureKind::Electrical};
-
-// IGRF-13, epoch 2020.0, degree 1 (nT).
-constexpr double kG10_nT = -29404.8;
-constexpr double kG11_nT = -1450.9;
-constexpr double kH11_nT = 4652.5;
 
 }  // namespace
 
@@ -72,28 +67,15 @@ std::string failure_list_text(FailureMask mask) {
   return s;
 }
 
-DipoleField dipole_field(double lat_deg, double lon_deg) {
-  // Potential V = a [g10 cos(theta) + (g11 cos(lambda) + h11 sin(lambda)) sin(theta)] at r = a,
-  // theta the colatitude. North X = -B_theta, east Y = B_lambda, down Z = -B_r.
-  const double theta = units::deg_to_rad(90.0 - lat_deg);
-  const double lambda = units::deg_to_rad(lon_deg);
-  const double ct = std::cos(theta), st = std::sin(theta);
-  const double cl = std::cos(lambda), sl = std::sin(lambda);
-  const double g1 = kG11_nT * cl + kH11_nT * sl;
-  DipoleField f;
-  f.north_nT = -kG10_nT * st + g1 * ct;
-  f.east_nT = kG11_nT * sl - kH11_nT * cl;
-  f.down_nT = -2.0 * (kG10_nT * ct + g1 * st);
-  f.declination_deg = units::rad_to_deg(std::atan2(f.east_nT, f.north_nT));
-  f.inclination_deg = units::rad_to_deg(std::atan2(f.down_nT, std::hypot(f.north_nT, f.east_nT)));
-  return f;
+MagneticElements origin_magnetic_field(const FlightEnvironment& env, double year) {
+  return wmm2025().at(env.origin_lat_deg, env.origin_lon_deg, env.field_elevation_m, year);
 }
 
-double effective_variation_deg(const FlightEnvironment& env) {
-  return env.variation_deg ? *env.variation_deg : dipole_field(env.origin_lat_deg, env.origin_lon_deg).declination_deg;
+double effective_variation_deg(const FlightEnvironment& env, double year) {
+  return env.variation_deg ? *env.variation_deg : origin_magnetic_field(env, year).declination_deg;
 }
-double effective_dip_deg(const FlightEnvironment& env) {
-  return env.dip_deg ? *env.dip_deg : dipole_field(env.origin_lat_deg, env.origin_lon_deg).inclination_deg;
+double effective_dip_deg(const FlightEnvironment& env, double year) {
+  return env.dip_deg ? *env.dip_deg : origin_magnetic_field(env, year).inclination_deg;
 }
 double effective_kollsman_hpa(const FlightEnvironment& env) {
   return env.kollsman_hpa ? *env.kollsman_hpa : env.qnh_hpa;

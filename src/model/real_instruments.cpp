@@ -24,6 +24,7 @@
 #include "gyropanel/model/instrument_models/frames.hpp"
 #include "gyropanel/model/instrument_models/vacuum.hpp"
 #include "gyropanel/model/instruments.hpp"
+#include "gyropanel/model/magnetic_field.hpp"
 #include "gyropanel/model/units.hpp"
 
 namespace gyropanel {
@@ -45,9 +46,15 @@ FlightPathInputs flight_path(const Inputs& in, double bank_deg) {
 
 AirDataInputs air_data(const Inputs& in) { return {in.t_s, in.fs.tas_mps, in.air}; }
 
+// The take-off roll: at the field's level (within a centimetre), neither climbing nor
+// descending, speeding up. A pilot opens the throttle fully for it.
+bool take_off_roll(const Inputs& in) {
+  return std::abs(in.fs.position.z) < 0.01 && std::abs(in.fs.v_vert_mps) < 1e-9 && in.a_hor_mps2 > 0.0;
+}
+
 EngineInputs engine_inputs(const Inputs& in, const Frames& fr) {
   return {in.fs.tas_mps,    in.air.density_kgm3, -fr.f_body_mps2.z, in.fs.v_hor_mps,
-          in.fs.v_vert_mps, in.a_hor_mps2,       in.a_vert_mps2};
+          in.fs.v_vert_mps, in.a_hor_mps2,       in.a_vert_mps2,    take_off_roll(in)};
 }
 
 }  // namespace
@@ -73,8 +80,12 @@ RealInstruments::RealInstruments(std::shared_ptr<const Trajectory> trajectory, F
     mode_ = InstrumentMode::Ideal;
     fell_back_to_ideal_ = true;
   }
-  variation_deg_ = effective_variation_deg(env_);
-  dip_deg_ = effective_dip_deg(env_);
+  // The field on the table's start date (else kDefaultMagneticDateUnixMs).
+  const double year =
+      decimal_year(trajectory_->plan().settings.start_time_unix_ms.value_or(kDefaultMagneticDateUnixMs));
+  variation_deg_ = effective_variation_deg(env_, year);
+  dip_deg_ = effective_dip_deg(env_, year);
+  if (mode_ == InstrumentMode::Real) field_ = MagneticFieldAlongPath(*trajectory_, env_, wmm2025(), year);
   engine_ = engine_constants(params_, trajectory_->profile());
 
   // The blocked ports trap the pressures of their failure's time.
@@ -93,6 +104,13 @@ RealInstruments::RealInstruments(std::shared_ptr<const Trajectory> trajectory, F
   if (mode_ == InstrumentMode::Real) build_checkpoints(0);
 }
 
+double RealInstruments::variation_deg(double t_s) const {
+  return mode_ == InstrumentMode::Real ? field_.variation_deg(t_s) : variation_deg_;
+}
+double RealInstruments::dip_deg(double t_s) const {
+  return mode_ == InstrumentMode::Real ? field_.dip_deg(t_s) : dip_deg_;
+}
+
 RealInstruments::Inputs RealInstruments::inputs_at(double t_s) const {
   Inputs in;
   in.t_s = std::clamp(t_s, 0.0, trajectory_->duration_s());
@@ -102,13 +120,15 @@ RealInstruments::Inputs RealInstruments::inputs_at(double t_s) const {
   in.a_vert_mps2 = pp.a_vert_mps2;
   in.air = day_.at_geometric(env_.field_elevation_m + in.fs.position.z);
   in.failures = active_failures(env_, t_s);
+  in.variation_deg = field_.variation_deg(in.t_s);
+  in.dip_deg = field_.dip_deg(in.t_s);
   return in;
 }
 
 RealInstruments::State RealInstruments::initial_state() const {
   const Inputs in = inputs_at(0.0);
   const double bank_deg = in.fs.roll_deg;
-  const double magnetic_heading_deg = in.fs.heading_deg - variation_deg_;
+  const double magnetic_heading_deg = in.fs.heading_deg - in.variation_deg;
   const Frames fr = frames_of(flight_path(in, bank_deg));
   State s;
   s.k = 0;
@@ -120,11 +140,15 @@ RealInstruments::State RealInstruments::initial_state() const {
   // Before the flight the compass has settled on the aircraft at rest and the heading
   // indicator was set to it.
   const Frames at_rest = frames_of({in.fs.heading_deg, in.fs.pitch_deg, bank_deg, 0.0, 0.0, 0.0, 0.0});
-  s.compass = compass_start(compass_target_deg(at_rest, variation_deg_, dip_deg_));
+  s.compass = compass_start(compass_target_deg(at_rest, in.variation_deg, in.dip_deg));
   heading_gyro_set(s.heading, s.compass.card_deg, magnetic_heading_deg);
   s.vsi = vsi_start(static_port_altitude_m(ports_, air_data(in)));
   apply_actions(s, 0.0, in.fs.pitch_deg, magnetic_heading_deg);
-  s.engine = engine_start(params_, engine_, engine_inputs(in, fr));
+  // A roll that starts the flight has the throttle open from its first instant, though a
+  // zero-length "lined up" row may hold that instant at rest.
+  EngineInputs engine_in = engine_inputs(in, fr);
+  engine_in.take_off_roll = engine_in.take_off_roll || take_off_roll(inputs_at(step_time(1)));
+  s.engine = engine_start(params_, engine_, engine_in);
   return s;
 }
 
@@ -151,7 +175,7 @@ void RealInstruments::step(State& s, double t_from, double t_to, long long& step
   const double dt = std::max(0.0, t_to - t_from);
   const Inputs in = inputs_at(t_to);
   const double pitch = in.fs.pitch_deg;
-  apply_actions(s, t_to, pitch, in.fs.heading_deg - variation_deg_);
+  apply_actions(s, t_to, pitch, in.fs.heading_deg - in.variation_deg);
 
   roll_in_step(s.roll_in, p, in.fs.roll_deg, dt);
   const double bank = s.roll_in.bank_deg;
@@ -169,7 +193,7 @@ void RealInstruments::step(State& s, double t_from, double t_to, long long& step
   attitude_gyro_step(s.attitude, p, {bank, pitch, fr.f_body_mps2, suction, dt});
   heading_gyro_step(s.heading, p, {suction, env_.origin_lat_deg, in.fs.turn_rate_dps, dt});
 
-  compass_step(s.compass, p, compass_target_deg(fr, variation_deg_, dip_deg_), dt);
+  compass_step(s.compass, p, compass_target_deg(fr, in.variation_deg, in.dip_deg), dt);
   vsi_step(s.vsi, p, static_port_altitude_m(ports_, air_data(in)), dt);
 }
 
@@ -255,7 +279,7 @@ RealReadings RealInstruments::evaluate_at(double t_s) const {
 RealReadings RealInstruments::output(const State& s, double t_s) const {
   const RealInstrumentParams& p = params_;
   const Inputs in = inputs_at(t_s);
-  const double magnetic_heading_deg = in.fs.heading_deg - variation_deg_;
+  const double magnetic_heading_deg = in.fs.heading_deg - in.variation_deg;
   RealReadings r;
   r.t_s = in.t_s;
   r.maneuver = in.fs.maneuver;

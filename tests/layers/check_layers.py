@@ -34,7 +34,8 @@ LIBRARIES = [
     (re.compile(r"^Eigen/"), {"src/views/camera.cpp", "src/views/path_view_3d.cpp",
                               "include/gyropanel/views/projection_3d.hpp"}, "Eigen"),
     (re.compile(r"^CLI/"), {"src/cli/parser.cpp"}, "CLI11"),
-    (re.compile(r"^GeographicLib/"), {"interop"}, "GeographicLib"),
+    (re.compile(r"^GeographicLib/"), {"interop", "src/model/magnetic_field.cpp", "src/model/magnetic_field_path.cpp"},
+     "GeographicLib"),
     (re.compile(r"^expat"), {"interop"}, "expat"),
     (re.compile(r"^toml\+\+/"), {"src/model/aircraft_profile.cpp", "src/lesson/lesson_reader.cpp"}, "toml++"),
 ]

@@ -30,8 +30,8 @@ TEST(RealEnvironment, KollsmanDefaultsToTheQnhAndExplicitValuesWin) {
   EXPECT_EQ(effective_kollsman_hpa(env), 1013.25);
   env.variation_deg = -3.5;
   env.dip_deg = 64.0;
-  EXPECT_EQ(effective_variation_deg(env), -3.5);
-  EXPECT_EQ(effective_dip_deg(env), 64.0);
+  EXPECT_EQ(effective_variation_deg(env, 2026.5), -3.5);
+  EXPECT_EQ(effective_dip_deg(env, 2026.5), 64.0);
 }
 
 TEST(RealEnvironment, ParsesFailureSpecsAndRefusesMalformedOnes) {
@@ -115,46 +115,6 @@ TEST(RealEnvironment, ValidationNamesTheField) {
   EXPECT_EQ(problems[0].severity, Severity::Warning);
   EXPECT_EQ(problems[0].index, 1);
   EXPECT_STREQ(environment_field_name(SettingKey::OriginLat), "origin");
-}
-
-// The dipole against its own geometry, computed here from the three coefficients: the field
-// is vertical at the dipole's boreal pole, tan(dip) = 2 tan(magnetic latitude) everywhere, and
-// the horizontal field points along the great circle toward that pole.
-TEST(RealEnvironment, DipolePoleLiesInTheCanadianArctic) {
-  const double g10 = -29404.8, g11 = -1450.9, h11 = 4652.5;
-  const double b0 = std::sqrt(g10 * g10 + g11 * g11 + h11 * h11);
-  const double pole_lat = 90.0 - deg(std::acos(-g10 / b0));
-  const double pole_lon = deg(std::atan2(-h11, -g11));
-  // The 2020 geomagnetic north pole is in the Canadian Arctic, near 80.6 N, 72.7 W.
-  EXPECT_GT(pole_lat, 80.0);
-  EXPECT_LT(pole_lat, 81.5);
-  EXPECT_GT(pole_lon, -74.0);
-  EXPECT_LT(pole_lon, -71.0);
-  EXPECT_GT(dipole_field(pole_lat, pole_lon).inclination_deg, 89.99);
-  const double axis[3] = {std::cos(rad(pole_lat)) * std::cos(rad(pole_lon)),
-                          std::cos(rad(pole_lat)) * std::sin(rad(pole_lon)), std::sin(rad(pole_lat))};
-  for (const auto& [lat, lon] : {std::pair{51.5, 0.0}, std::pair{-33.9, 151.2}, std::pair{40.0, -105.0},
-                                 std::pair{0.0, 30.0}, std::pair{-60.0, -70.0}}) {
-    const DipoleField f = dipole_field(lat, lon);
-    const double p[3] = {std::cos(rad(lat)) * std::cos(rad(lon)), std::cos(rad(lat)) * std::sin(rad(lon)),
-                         std::sin(rad(lat))};
-    const double mlat = std::asin(p[0] * axis[0] + p[1] * axis[1] + p[2] * axis[2]);
-    EXPECT_NEAR(std::tan(rad(f.inclination_deg)), 2.0 * std::tan(mlat), 1e-9) << lat << "," << lon;
-    // Initial great-circle bearing from the place to the pole.
-    const double dlon = rad(pole_lon - lon);
-    const double bearing = deg(std::atan2(
-        std::sin(dlon) * std::cos(rad(pole_lat)),
-        std::cos(rad(lat)) * std::sin(rad(pole_lat)) - std::sin(rad(lat)) * std::cos(rad(pole_lat)) * std::cos(dlon)));
-    EXPECT_NEAR(f.declination_deg, bearing, 1e-9) << lat << "," << lon;
-  }
-  // Hemispheres: dip down in the north, up in the south.
-  EXPECT_GT(dipole_field(50.0, 10.0).inclination_deg, 55.0);
-  EXPECT_LT(dipole_field(-45.0, 170.0).inclination_deg, -55.0);
-  FlightEnvironment env;
-  env.origin_lat_deg = 50.0;
-  env.origin_lon_deg = 10.0;
-  EXPECT_EQ(effective_dip_deg(env), dipole_field(50.0, 10.0).inclination_deg);
-  EXPECT_EQ(effective_variation_deg(env), dipole_field(50.0, 10.0).declination_deg);
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ root=$stage/opt/gyropanel
   echo share/doc/gyropanel/copyright
   echo share/doc/gyropanel/changelog.gz
   (cd "$source" && for f in flights/*.csv lessons/*.toml; do echo "share/gyropanel/$f"; done)
-  (cd "$source/assets" && for f in aircraft/*.toml; do echo "share/gyropanel/$f"; done)
+  (cd "$source/assets" && for f in aircraft/*.toml magnetic/*; do echo "share/gyropanel/$f"; done)
 } | sort >"$stage/expected"
 (cd "$root" && find . -type f -o -type l | sed 's|^\./||' | sort) >"$stage/actual"
 if ! diff -u "$stage/expected" "$stage/actual"; then

@@ -1,8 +1,9 @@
 #pragma once
 // The environment of a flight for the `real` instrument mode: where it starts, the weather
 // of the day, the magnetic field, the altimeter setting and the failures an instructor sets.
-// A default-constructed FlightEnvironment is the seed's world: a field at sea level (z is
-// height above it), a standard day, the altimeter set to 1013.25 hPa, no failures.
+// A default-constructed FlightEnvironment is the seed's world: a field at sea level at the
+// default place (z is height above it), a standard day, the altimeter set to 1013.25 hPa, no
+// failures.
 #include <array>
 #include <optional>
 #include <string>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "gyropanel/model/diagnostic.hpp"
+#include "gyropanel/model/magnetic_field.hpp"
 
 namespace gyropanel {
 
@@ -35,11 +37,17 @@ inline constexpr FailureMask failure_bit(FailureKind k) { return FailureMask(1) 
 // Names of the set bits joined by ';' in the order vacuum, pitot, static, electrical; "" if none.
 std::string failure_list_text(FailureMask mask);
 
+inline constexpr double kDefaultOriginLatDeg = 52.0;
+inline constexpr double kDefaultOriginLonDeg = 0.0;
+
 struct FlightEnvironment {
-  // Origin: where the flight starts; z of the trajectory is height above this field.
-  double origin_lat_deg = 0.0;     // + north
-  double origin_lon_deg = 0.0;     // + east
-  double field_elevation_m = 0.0;  // above mean sea level
+  // Origin: where the flight starts; z of the trajectory is height above this field. Without
+  // one a flight starts at the default place: 52 N 0 E, in the east of England, at sea level,
+  // where the dip is about 67 deg and the compass shows the turning and acceleration errors
+  // the textbooks describe.
+  double origin_lat_deg = kDefaultOriginLatDeg;  // + north
+  double origin_lon_deg = kDefaultOriginLonDeg;  // + east
+  double field_elevation_m = 0.0;                // above mean sea level
 
   double qnh_hpa = 1013.25;             // sea-level pressure of the day
   double isa_dev_c = 0.0;               // temperature deviation from the ISA, every height
@@ -51,23 +59,15 @@ struct FlightEnvironment {
   bool operator==(const FlightEnvironment&) const = default;
 };
 
-// The Earth's field from a centred tilted dipole: the first three Gauss coefficients of
-// IGRF-13 for epoch 2020.0 (g10 = -29404.8 nT, g11 = -1450.9 nT, h11 = 4652.5 nT; Alken et al.
-// 2021, Earth Planets Space 73:49), on a spherical Earth (geodetic latitude used as geocentric,
-// at the surface). It is a dipole approximation: it gets the dip to within a few degrees
-// over most of the world but the declination can be 10-20 degrees off where the non-dipole
-// field is strong (e.g. it gives about -15 deg at London, where the real value is about 0).
-// Give variation and dip explicitly for a real place.
-struct DipoleField {
-  double declination_deg = 0.0;  // east +
-  double inclination_deg = 0.0;  // down +
-  double north_nT = 0.0, east_nT = 0.0, down_nT = 0.0;
-};
-DipoleField dipole_field(double lat_deg, double lon_deg);
+// The magnetic field at the origin (at the field's elevation) on a decimal year, from the World
+// Magnetic Model 2025 (magnetic_field.hpp); the real instruments take it along the flight
+// (magnetic_field_path.hpp).
+MagneticElements origin_magnetic_field(const FlightEnvironment& env, double year);
 
-// The values the instruments use: the explicit one when given, else the dipole's / the QNH.
-double effective_variation_deg(const FlightEnvironment& env);
-double effective_dip_deg(const FlightEnvironment& env);
+// The values the instruments start with: the explicit one when given, else the model's at the
+// origin on that year / the QNH.
+double effective_variation_deg(const FlightEnvironment& env, double year);
+double effective_dip_deg(const FlightEnvironment& env, double year);
 double effective_kollsman_hpa(const FlightEnvironment& env);
 
 // Failures of `env` active at flight time t.

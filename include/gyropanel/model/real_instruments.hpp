@@ -27,6 +27,7 @@
 #include "gyropanel/model/instrument_models/instrument_state.hpp"
 #include "gyropanel/model/instrument_models/pitot_static.hpp"
 #include "gyropanel/model/instrument_readings.hpp"
+#include "gyropanel/model/magnetic_field_path.hpp"
 #include "gyropanel/model/real_air_data.hpp"
 #include "gyropanel/model/real_environment.hpp"
 #include "gyropanel/model/real_instrument_params.hpp"
@@ -85,8 +86,9 @@ class RealInstruments {
   const FlightEnvironment& environment() const { return env_; }
   const RealInstrumentParams& params() const { return params_; }
   const Trajectory& trajectory() const { return *trajectory_; }
-  double variation_deg() const { return variation_deg_; }
-  double dip_deg() const { return dip_deg_; }
+  // The magnetic field the instruments use at flight time t (the start's in ideal mode).
+  double variation_deg(double t_s = 0.0) const;
+  double dip_deg(double t_s = 0.0) const;
   std::size_t checkpoint_count() const { return checkpoints_.size(); }
   // Fixed steps the last readings_at call took (a partial step to t counts as one).
   long long steps_in_last_query() const { return last_query_steps_; }
@@ -110,8 +112,9 @@ class RealInstruments {
   InstrumentMode mode_;
   std::vector<PilotAction> actions_;
   air::DayAtmosphere day_;
-  double variation_deg_ = 0.0;
+  double variation_deg_ = 0.0;  // at the start
   double dip_deg_ = 0.0;
+  MagneticFieldAlongPath field_;  // along the flight, in real mode
   instrument_models::EngineConstants engine_;
   instrument_models::PitotStaticPorts ports_;
   long long total_steps_ = 0;

@@ -25,6 +25,8 @@ struct FlightInputs {
   double a_vert_mps2 = 0.0;
   IsaState air;  // of the day, at the aircraft
   FailureMask failures = 0;
+  double variation_deg = 0.0;  // the magnetic field at the aircraft (magnetic_field_path.hpp)
+  double dip_deg = 0.0;
 };
 
 struct InstrumentState {
