@@ -24,9 +24,10 @@ void EnvironmentFlags::add_to(CommandBuilder& command) {
               "magnetic and gyroscopic models with their errors)")
       .one_of({"ideal", "real"})
       .show_default();
-  command.option("--origin", origin,
-                 "LAT,LON,ELEV_M: where the flight starts (degrees, metres above sea "
-                 "level); z is height above that field. Default: the flight's settings, else 0,0,0");
+  command.option(
+      "--origin", origin,
+      "LAT,LON,ELEV_M: where the flight starts (degrees, metres above sea "
+      "level); z is height above that field. Default: the flight's settings, else 52,0,0 (the east of England)");
   command.option("--qnh", qnh_hpa,
                  "Sea-level pressure of the day, hPa (default: the flight's qnh_hpa "
                  "setting, else 1013.25)");
