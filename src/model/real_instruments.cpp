@@ -21,6 +21,7 @@
 #include <cmath>
 
 #include "gyropanel/model/angles.hpp"
+#include "gyropanel/model/atmosphere.hpp"
 #include "gyropanel/model/instrument_models/frames.hpp"
 #include "gyropanel/model/instrument_models/vacuum.hpp"
 #include "gyropanel/model/instruments.hpp"
@@ -46,15 +47,20 @@ FlightPathInputs flight_path(const Inputs& in, double bank_deg) {
 
 AirDataInputs air_data(const Inputs& in) { return {in.t_s, in.fs.tas_mps, in.air}; }
 
-// The take-off roll: at the field's level (within a centimetre), neither climbing nor
-// descending, speeding up. A pilot opens the throttle fully for it.
-bool take_off_roll(const Inputs& in) {
-  return std::abs(in.fs.position.z) < 0.01 && std::abs(in.fs.v_vert_mps) < 1e-9 && in.a_hor_mps2 > 0.0;
+// The take-off roll: a maneuver that starts below the stall speed (the wheels carry the
+// aircraft) and speeds up at the field's level (within a centimetre), neither climbing nor
+// descending. A pilot opens the throttle fully for it.
+bool take_off_roll(const Inputs& in, const Trajectory& trajectory, const RealInstrumentParams& p) {
+  if (!(std::abs(in.fs.position.z) < 0.01 && std::abs(in.fs.v_vert_mps) < 1e-9 && in.a_hor_mps2 > 0.0)) return false;
+  const double start_mps = trajectory.state_at(trajectory.start_time_s(in.fs.maneuver)).v_hor_mps;
+  const double stall_mps =
+      std::sqrt(2.0 * p.mass_kg * isa::kG0_mps2 / (in.air.density_kgm3 * p.wing_area_m2 * p.cl_max));
+  return start_mps < stall_mps;
 }
 
 EngineInputs engine_inputs(const Inputs& in, const Frames& fr) {
   return {in.fs.tas_mps,    in.air.density_kgm3, -fr.f_body_mps2.z, in.fs.v_hor_mps,
-          in.fs.v_vert_mps, in.a_hor_mps2,       in.a_vert_mps2,    take_off_roll(in)};
+          in.fs.v_vert_mps, in.a_hor_mps2,       in.a_vert_mps2,    in.take_off_roll};
 }
 
 }  // namespace
@@ -122,6 +128,7 @@ RealInstruments::Inputs RealInstruments::inputs_at(double t_s) const {
   in.failures = active_failures(env_, t_s);
   in.variation_deg = field_.variation_deg(in.t_s);
   in.dip_deg = field_.dip_deg(in.t_s);
+  in.take_off_roll = take_off_roll(in, *trajectory_, params_);
   return in;
 }
 
@@ -147,7 +154,7 @@ RealInstruments::State RealInstruments::initial_state() const {
   // A roll that starts the flight has the throttle open from its first instant, though a
   // zero-length "lined up" row may hold that instant at rest.
   EngineInputs engine_in = engine_inputs(in, fr);
-  engine_in.take_off_roll = engine_in.take_off_roll || take_off_roll(inputs_at(step_time(1)));
+  engine_in.take_off_roll = engine_in.take_off_roll || inputs_at(step_time(1)).take_off_roll;
   s.engine = engine_start(params_, engine_, engine_in);
   return s;
 }

@@ -90,15 +90,17 @@ TEST(CliSettings, CheckReportsABadSettingAtItsLineAndColumn) {
   EXPECT_EQ(s.out, "");
 }
 
+// The first maneuver starts at rest on the field and speeds up there: a take-off roll, flown at
+// full throttle for its 10 minutes.
 TEST(CliEngine, SimulateSaysWhenTheFuelIsExhausted) {
   const std::string path = write_temp("long.csv", kLongCruise);
   const ProcessResult r = run_gyropanel("simulate " + quoted(path));
   ASSERT_EQ(r.exit_status, 0) << r.err;
-  EXPECT_THAT(r.out,
-              testing::ContainsRegex("real engine +fuel exhausted at 5:[0-9][0-9]:[0-9][0-9] \\(2[0-9]{4}\\.[0-9] s\\) "
-                                     "in maneuver 3; the engine stopped"));
+  EXPECT_THAT(
+      r.out, testing::ContainsRegex("real engine +fuel exhausted at 5:[0-9][0-9]:[0-9][0-9] \\(19[0-9]{3}\\.[0-9] s\\) "
+                                    "in maneuver 3; the engine stopped"));
   const ProcessResult json = run_gyropanel("simulate " + quoted(path) + " --json");
-  EXPECT_THAT(json.out, testing::ContainsRegex("\"fuel_exhausted_s\": 2[0-9]{4}"));
+  EXPECT_THAT(json.out, testing::ContainsRegex("\"fuel_exhausted_s\": 19[0-9]{3}"));
   // The seed's ideal model has no engine to stop.
   const ProcessResult ideal = run_gyropanel("simulate " + quoted(path) + " --instruments ideal");
   EXPECT_THAT(ideal.out, Not(HasSubstr("exhausted")));

@@ -10,8 +10,10 @@
 #include "gyropanel/model/magnetic_field.hpp"
 #include "gyropanel/model/magnetic_field_path.hpp"
 #include "gyropanel/model/real_environment.hpp"
+#include "gyropanel/model/real_instruments.hpp"
 #include "gyropanel/model/table_reader.hpp"
 #include "gyropanel/model/trajectory.hpp"
+#include "support/plan_builders.hpp"
 
 namespace gyropanel {
 namespace {
@@ -129,6 +131,29 @@ TEST(MagneticField, AlongAPathFollowsThePosition) {
   EXPECT_GT(path.dip_deg(1800.0) - path.dip_deg(0.0), 0.5);  // about 0.7 deg per 100 km there
   env.dip_deg = 10.0;
   EXPECT_EQ(MagneticFieldAlongPath(trajectory, env, wmm2025(), 2026.5).dip_deg(900.0), 10.0);
+}
+
+// standard-rate-360.csv turns right from north at 285 s. At the default place (dip 67 deg) the
+// compass first swings the other way and then lags (the northerly turning error); with no dip
+// it follows the heading within the card's own lag.
+TEST(MagneticField, TheDefaultPlaceShowsTheNortherlyTurningError) {
+  TableReadResult read = read_table_file(test::flight_path("standard-rate-360.csv"));
+  ASSERT_TRUE(read.plan);
+  const auto traj = std::make_shared<const Trajectory>(*read.plan, default_aircraft_profile(), SimOptions{});
+  const RealInstrumentParams& params = traj->profile().instrument_params;
+  RealInstruments here(traj, FlightEnvironment{}, params, InstrumentMode::Real);
+  const double variation = here.variation_deg(290.0);
+  const auto error_deg = [&](RealInstruments& r, double t) {
+    const double magnetic = traj->state_at(t).heading_deg - r.variation_deg(t);
+    return std::remainder(r.readings_at(t).compass_ind_deg - magnetic, 360.0);
+  };
+  EXPECT_GT(variation, 0.0);
+  EXPECT_LT(std::remainder(here.readings_at(290.0).compass_ind_deg, 360.0), 0.0);  // left of north
+  EXPECT_LT(error_deg(here, 300.0), -30.0);
+  FlightEnvironment no_dip;
+  no_dip.dip_deg = 0.0;
+  RealInstruments level(traj, no_dip, params, InstrumentMode::Real);
+  EXPECT_LT(std::abs(error_deg(level, 300.0)), 6.0);
 }
 
 }  // namespace

@@ -3,14 +3,13 @@
 // (D V + m g v_vert + m V dV/dt) / eta_prop with D = q S (CD0 + k CL^2) (+ rolling friction on
 // the part of the weight the wing does not carry); the engine gives that power between idle
 // and the power available (Gagg-Ferrar), fuel flow = BSFC x power; RPM from the propeller's
-// power absorption (real_instrument_params.hpp), first-order lag. On the take-off roll (at the
-// field's level, not climbing, speeding up) the throttle is fully open, as a pilot sets it: full
-// power, so the RPM reads the static RPM from the first second and climbs with speed. Dry
-// tanks: the engine stops (power 0, the propeller windmills), at the time found within the step.
-// The propeller's thrust (propeller_at) follows a thrust coefficient falling linearly with
-// advance ratio J = V / (n D), as its power coefficient does: the linear C_T(J), C_P(J) model of
-// a fixed-pitch propeller (McCormick, Aerodynamics, Aeronautics and Flight Mechanics, 2nd ed.
-// 1995, ch. 6; Gudmundsson, General Aviation Aircraft Design, 2014, ch. 14).
+// power absorption (real_instrument_params.hpp), first-order lag. On the take-off roll (a maneuver
+// from below the stall speed, at the field's level, not climbing, speeding up) the throttle is fully open, as a pilot
+// sets it: full power, so the RPM reads the static RPM from the first second and climbs with speed. Dry tanks: the
+// engine stops (power 0, the propeller windmills), at the time found within the step. The propeller's thrust
+// (propeller_at) follows a thrust coefficient falling linearly with advance ratio J = V / (n D), as its power
+// coefficient does: the linear C_T(J), C_P(J) model of a fixed-pitch propeller (McCormick, Aerodynamics, Aeronautics
+// and Flight Mechanics, 2nd ed. 1995, ch. 6; Gudmundsson, General Aviation Aircraft Design, 2014, ch. 14).
 #include <array>
 #include <limits>
 

@@ -27,6 +27,7 @@ struct FlightInputs {
   FailureMask failures = 0;
   double variation_deg = 0.0;  // the magnetic field at the aircraft (magnetic_field_path.hpp)
   double dip_deg = 0.0;
+  bool take_off_roll = false;  // full throttle (real_instruments.cpp)
 };
 
 struct InstrumentState {
