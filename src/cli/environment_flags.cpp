@@ -1,5 +1,5 @@
 // The flight's environment on the command line: --instruments, --origin, --qnh, --isa-dev,
-// --kollsman, --variation, --dip and --fail, shared by the commands that read instruments.
+// --kollsman, --variation, --dip, --fail and --wind, shared by the commands that read instruments.
 #include <charconv>
 #include <cstdio>
 
@@ -41,6 +41,10 @@ void EnvironmentFlags::add_to(CommandBuilder& command) {
   command.option("--fail", failures,
                  "NAME@SECONDS: vacuum, pitot, static or electrical fails from that flight "
                  "time on (repeatable; added to the flight's own fail settings)");
+  command.option("--wind", wind,
+                 "FROM_DEG@KT: the wind (true direction it blows from, knots), or a layer "
+                 "FROM_DEG@KT@ALT_FT (feet above mean sea level; repeatable, interpolated between "
+                 "layers); replaces the flight's own wind settings");
 }
 
 std::optional<SettingsOverride> EnvironmentFlags::override_given(std::string& error) const {
@@ -75,6 +79,16 @@ std::optional<SettingsOverride> EnvironmentFlags::override_given(std::string& er
       return std::nullopt;
     }
     o.failures->push_back(*f);
+  }
+  if (!wind.empty()) o.wind.emplace();
+  for (const std::string& spec : wind) {
+    std::string why;
+    const std::optional<WindLayer> w = parse_wind_spec(spec, &why);
+    if (!w) {
+      error = "--wind '" + spec + "': " + why;
+      return std::nullopt;
+    }
+    o.wind->push_back(*w);
   }
   // The options alone must make a valid day over the seed's world; a file's settings are
   // checked again with them where the file is read.

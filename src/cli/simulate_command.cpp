@@ -38,9 +38,11 @@ std::string engine_text(const EngineRun& e) {
   return buf;
 }
 
-// How the grid's figures were found: Euler in closed form at any n_p, the others by stepping.
-const char* method(const FlightSummary& s) {
-  return s.integrator == Integrator::Euler ? "summed in closed form" : "stepped through";
+// How the grid's figures were found: Euler in closed form at any n_p (the air path's: in wind
+// it steps), the others by stepping.
+const char* method(const Run& t) {
+  const bool closed = t.summary.integrator == Integrator::Euler && t.in.plan.settings.environment.wind.empty();
+  return closed ? "summed in closed form" : "stepped through";
 }
 
 void print_text(const std::string& flight, const Run& t) {
@@ -58,7 +60,7 @@ void print_text(const std::string& flight, const Run& t) {
     std::printf("fuel used        %12.3f kg of %.1f kg\n", s.fuel_used_kg, t.in.profile.total_initial_fuel_kg());
   else
     std::printf("engine           none (no fuel, RPM 0)\n");
-  std::printf("(all figures are those of the %lld-step grid, %s)\n", s.steps, method(s));
+  std::printf("(all figures are those of the %lld-step grid, %s)\n", s.steps, method(t));
   if (t.engine && t.in.profile.has_engine) {
     std::printf("real engine      %s\n", engine_text(*t.engine).c_str());
     if (t.engine->ran && t.engine->steps_per_maneuver != t.options.steps_per_maneuver)
@@ -84,7 +86,7 @@ void print_json(const std::string& flight, const Run& t) {
          ", \"z_min_m\": " + json_number(e.z_min_m) + ", \"z_max_m\": " + json_number(e.z_max_m) + "}";
   out += ", \"max_altitude_m\": " + json_number(e.z_max_m);
   if (t.in.profile.has_engine) out += ", \"fuel_used_kg\": " + json_number(s.fuel_used_kg);
-  out += ", \"grid_figures\": " + json_string(method(s));
+  out += ", \"grid_figures\": " + json_string(method(t));
   out += ", \"aircraft\": " + json_string(t.in.profile.name);
   if (!t.in.profile.has_engine) {
     out += ", \"engine\": \"none\"";  // and no fuel_used_kg, no real_engine
@@ -126,6 +128,7 @@ CommandRegistrar simulate_command() {
                 std::fprintf(stderr, "gyropanel simulate: %s\n", error.c_str());
                 return kExitUsage;
               }
+              inputs->plan.settings.environment.wind = settings->environment.wind;
               const SimOptions options = args->sim.options();
               Run run{*inputs, options, summarize_flight(inputs->plan, inputs->profile, options), std::nullopt};
               if (instrument_mode_for(args->environment.mode(), *read) == InstrumentMode::Real)

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "gyropanel/cli/lesson_inputs.hpp"
+#include "gyropanel/model/angles.hpp"
 #include "gyropanel/model/units.hpp"
 
 namespace gyropanel::cli {
@@ -54,6 +55,12 @@ constexpr TraceColumn kTraceColumns[] = {
     {"fuel_flow_kgph", "kg/h", kFixed, 4, [](const S& s) { return s.shown.fuel_flow_kgph; }},
     {"fuel_ind_kg", "kg", kFixed, 6, [](const S& s) { return s.shown.fuel_ind_kg; }},
     {"failures", "", ColumnFormat::Text, 0, nullptr, [](const S& s) { return s.shown.failure_names(); }},
+    // The ground's velocity and the wind at the aircraft (the rows are the air's).
+    {"gs_kt", "kt", kFixed, 6, [](const S& s) { return units::mps_to_kt(s.state.ground_speed_mps()); }},
+    {"track_deg", "deg", kFixed, 6, [](const S& s) { return s.state.track_deg(); }},
+    {"drift_deg", "deg", kFixed, 6, [](const S& s) { return wrap_180(s.state.track_deg() - s.state.heading_deg); }},
+    {"wind_from_deg", "deg", kFixed, 6, [](const S& s) { return wind_from_deg(s.state.wind); }},
+    {"wind_kt", "kt", kFixed, 6, [](const S& s) { return wind_speed_kt(s.state.wind); }},
 };
 
 constexpr TraceColumn kGeoColumns[] = {
@@ -108,6 +115,7 @@ std::optional<SimulatedFlight> simulate_for(const std::string& command, const st
     exit_status = kExitUsage;
     return std::nullopt;
   }
+  inputs->plan.settings.environment.wind = settings->environment.wind;  // the path flies in the wind given
   SimulatedFlight flight;
   flight.settings = *settings;
   flight.trajectory = std::make_shared<const Trajectory>(std::move(inputs->plan), std::move(inputs->profile), options);

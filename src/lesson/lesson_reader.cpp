@@ -192,6 +192,7 @@ void read_settings_table(Reader& r, const toml::table& t, Lesson& lesson) {
       case SettingKey::Variation: o.variation_deg = e.variation_deg; break;
       case SettingKey::Dip: o.dip_deg = e.dip_deg; break;
       case SettingKey::Fail: o.failures = e.failures; break;
+      case SettingKey::Wind: o.wind = e.wind; break;
       case SettingKey::Track:
       case SettingKey::Aircraft: break;
     }

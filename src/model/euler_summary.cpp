@@ -69,6 +69,7 @@ double sum_of_squares(double a, double b, std::int64_t n) {
 
 std::optional<FlightSummary> summarize_euler_closed_form(const FlightPlan& plan, const AircraftProfile& profile,
                                                          int steps_per_maneuver) {
+  if (!plan.settings.environment.wind.empty()) return std::nullopt;  // the air path's closed form only
   const std::int64_t n = std::max(1, steps_per_maneuver);
   FlightSummary summary;
   summary.integrator = Integrator::Euler;

@@ -212,7 +212,8 @@ class SettingsReader {
       return;
     }
     const int first = read_.line_of[std::size_t(*key)];
-    if (info.kind != SettingKind::Failures && first != 0) {
+    const bool repeatable = info.kind == SettingKind::Failures || info.kind == SettingKind::Wind;
+    if (!repeatable && first != 0) {
       report(key_column, Severity::Error,
              std::string(info.name) + " is set twice (first on line " + std::to_string(first) + ")");
       return;
@@ -222,6 +223,9 @@ class SettingsReader {
     if (info.kind == SettingKind::Failures) {
       read_.failure_lines.push_back(comment.line);
       failure_columns_.push_back(value_column);
+    } else if (info.kind == SettingKind::Wind) {
+      read_.wind_lines.push_back(comment.line);
+      wind_columns_.push_back(value_column);
     } else {
       read_.line_of[std::size_t(*key)] = comment.line;
       value_columns_[std::size_t(*key)] = value_column;
@@ -231,12 +235,13 @@ class SettingsReader {
   // validate_environment's findings, at the values they are about (defaults are not in the file).
   SettingsRead finish() {
     for (const EnvironmentProblem& p : validate_environment(read_.settings.environment)) {
-      const bool failure = p.field == SettingKey::Fail;
-      if (failure && (p.index < 0 || std::size_t(p.index) >= read_.failure_lines.size())) continue;
-      line_ = failure ? read_.failure_lines[std::size_t(p.index)] : read_.line_of[std::size_t(p.field)];
+      const bool listed = p.field == SettingKey::Fail || p.field == SettingKey::Wind;
+      const std::vector<int>& lines = p.field == SettingKey::Fail ? read_.failure_lines : read_.wind_lines;
+      const std::vector<int>& columns = p.field == SettingKey::Fail ? failure_columns_ : wind_columns_;
+      if (listed && (p.index < 0 || std::size_t(p.index) >= lines.size())) continue;
+      line_ = listed ? lines[std::size_t(p.index)] : read_.line_of[std::size_t(p.field)];
       if (line_ == 0) continue;
-      report(failure ? failure_columns_[std::size_t(p.index)] : value_columns_[std::size_t(p.field)], p.severity,
-             p.message);
+      report(listed ? columns[std::size_t(p.index)] : value_columns_[std::size_t(p.field)], p.severity, p.message);
     }
     return std::move(read_);
   }
@@ -270,6 +275,13 @@ class SettingsReader {
         if (!f) report(column, Severity::Error, "fail: " + why);
         if (f) settings.environment.failures.push_back(*f);
         return f.has_value();
+      }
+      case SettingKind::Wind: {
+        std::string why;
+        const std::optional<WindLayer> w = parse_wind_spec(value, &why);
+        if (!w) report(column, Severity::Error, "wind: " + why);
+        if (w) settings.environment.wind.push_back(*w);
+        return w.has_value();
       }
       case SettingKind::Time: {
         const std::optional<std::int64_t> t = parse_utc_iso(value);
@@ -308,6 +320,7 @@ class SettingsReader {
   SettingsRead read_;
   std::array<int, kSettingKeyCount> value_columns_{};
   std::vector<int> failure_columns_;
+  std::vector<int> wind_columns_;
 };
 
 }  // namespace
@@ -338,6 +351,7 @@ FlightSettings SettingsOverride::applied_to(FlightSettings settings) const {
   if (failures)  // added to the file's: the instructor's failures of the table fly too
     for (const Failure& f : *failures)
       if (std::find(env.failures.begin(), env.failures.end(), f) == env.failures.end()) env.failures.push_back(f);
+  if (wind) env.wind = *wind;
   return settings;
 }
 
@@ -369,6 +383,9 @@ std::vector<std::string> setting_values(const FlightSettings& settings, SettingK
       break;
     case SettingKind::Text:
       if (!text_setting(settings, key).empty()) out.push_back(text_setting(settings, key));
+      break;
+    case SettingKind::Wind:
+      for (const WindLayer& w : env.wind) out.push_back(wind_spec_text(w));
       break;
   }
   return out;

@@ -82,12 +82,42 @@ void euler_segment(const Segment& s, int n, FinalPosition& out) {
   out.path_length_m += path * dt;
 }
 
+// The wind carried over the flight, added to `out`: for each maneuver what the scheme's
+// wind_step adds over its n steps, at the scheme's own heights (the wind does not change z).
+// A uniform wind carries w T whatever the scheme; the exact scheme takes a maneuver whole.
+void add_wind_drift(const FlightPlan& plan, Integrator scheme, int n, FinalPosition& out) {
+  const WindField wind(plan.settings.environment.wind, plan.settings.environment.field_elevation_m);
+  if (wind.calm()) return;
+  double z = 0.0;
+  for (const Segment& s : segments_of(plan)) {
+    WindDrift sum;
+    if (wind.uniform() || scheme == Integrator::Exact) {
+      sum = wind.drift(z, s.v_vert0_mps, (s.v_vert1_mps - s.v_vert0_mps) / s.duration_s, s.duration_s);
+      z += integrate_exact(s).displacement_m.z;
+    } else {
+      const double dt = s.duration_s / n;
+      for (int k = 1; k <= n; ++k) {
+        const double dz =
+            scheme == Integrator::Euler ? point_at(s, double(k) / n).v_vert_mps * dt : rk4_step(s, k, n).dz_m;
+        const WindDrift d = wind_step(scheme, wind, s, z, dz, k, n);
+        sum.north_m += d.north_m;
+        sum.east_m += d.east_m;
+        z += dz;
+      }
+    }
+    out.position.x += sum.north_m;
+    out.position.y += sum.east_m;
+  }
+}
+
 }  // namespace
 }  // namespace detail
 
 FinalPosition integrate_final(const FlightPlan& plan, const SimOptions& options) {
-  if (options.integrator == Integrator::Euler) return euler_final_closed_form(plan, options.steps_per_maneuver);
-  return integrate_final_stepped(plan, options);
+  if (options.integrator != Integrator::Euler) return integrate_final_stepped(plan, options);
+  FinalPosition out = euler_final_closed_form(plan, options.steps_per_maneuver);
+  detail::add_wind_drift(plan, Integrator::Euler, std::max(1, options.steps_per_maneuver), out);
+  return out;
 }
 
 FinalPosition integrate_final_stepped(const FlightPlan& plan, const SimOptions& options) {
@@ -113,15 +143,22 @@ FinalPosition integrate_final_stepped(const FlightPlan& plan, const SimOptions& 
         break;
     }
   }
+  detail::add_wind_drift(plan, options.integrator, n, out);
   return out;
 }
 
 FinalPosition integrate_final_direct(const FlightPlan& plan, const SimOptions& options) {
   FinalPosition out;
   const int n = std::max(1, options.steps_per_maneuver);
+  const WindField wind(plan.settings.environment.wind, plan.settings.environment.field_elevation_m);
   for (const Segment& s : segments_of(plan)) {
     for (int k = 1; k <= n; ++k) {
       const detail::StepIncrement d = detail::step(options.integrator, s, k, n);
+      if (!wind.calm()) {
+        const WindDrift w = detail::wind_step(options.integrator, wind, s, out.position.z, d.dz_m, k, n);
+        out.position.x += w.north_m;
+        out.position.y += w.east_m;
+      }
       out.position.x += d.dx_m;
       out.position.y += d.dy_m;
       out.position.z += d.dz_m;

@@ -137,6 +137,9 @@ const std::array<SettingKeyInfo, kSettingKeyCount>& setting_key_table() {
        "the recorded track this table was fitted to, a path relative to the table"},
       {K::Aircraft, "aircraft", S::Text, kAny, kAny, "aircraft", "", "aircraft",
        "the aircraft profile: trainer, glider, fast-trainer, or a TOML file relative to the table"},
+      {K::Wind, "wind", S::Wind, kAny, kAny, "wind", "", "wind",
+       "the wind, FROM_DEG@KT (true direction it blows from, knots), or one line per layer "
+       "FROM_DEG@KT@ALT_FT (feet above mean sea level)"},
   }};
   return table;
 }
@@ -187,6 +190,8 @@ std::vector<EnvironmentProblem> validate_environment(const FlightEnvironment& en
                          "(--kollsman, or kollsman_hpa in the file)"});
   }
   check_failures(env, out);
+  for (WindProblem& p : validate_wind(env.wind))
+    out.push_back({SettingKey::Wind, p.index, Severity::Error, std::move(p.message)});
   return out;
 }
 

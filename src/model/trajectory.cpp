@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gyropanel/model/angles.hpp"
 #include "gyropanel/model/segment.hpp"
 #include "gyropanel/model/step_schemes.hpp"
 #include "gyropanel/model/units.hpp"
@@ -23,8 +24,13 @@ double fuel_used_kg(const AircraftProfile& p, double dt_s, double tas_squared_dt
 // Grid step k (1..n) of a maneuver starting at start_s: the stored trajectory, the summary and
 // the replay of a thinned grid all advance through this one function, so they agree bit for bit.
 void advance(Sample& cur, const Segment& seg, double start_s, int k, int n, Integrator integrator,
-             const AircraftProfile& profile) {
+             const AircraftProfile& profile, const WindField& wind) {
   const detail::StepIncrement d = detail::step(integrator, seg, k, n);
+  if (!wind.calm()) {  // the ground path: the air's plus the wind carried along it
+    const WindDrift w = detail::wind_step(integrator, wind, seg, cur.position.z, d.dz_m, k, n);
+    cur.position.x += w.north_m;
+    cur.position.y += w.east_m;
+  }
   cur.position.x += d.dx_m;
   cur.position.y += d.dy_m;
   cur.position.z += d.dz_m;
@@ -42,13 +48,14 @@ FlightSummary walk(const FlightPlan& plan, const AircraftProfile& profile, const
   const int n = std::max(1, options.steps_per_maneuver);
   const int maneuvers = plan.maneuver_count();
   maneuver_start_s.assign(std::size_t(maneuvers) + 2, 0.0);
+  const WindField wind(plan.settings.environment.wind, plan.settings.environment.field_elevation_m);
   Sample cur{};
   on_sample(cur, 0, 0);
   for (int m = 1; m <= maneuvers; ++m) {
     const Segment seg = segment_of(plan, m);
     const double start_s = maneuver_start_s[std::size_t(m)];
     for (int k = 1; k <= n; ++k) {
-      advance(cur, seg, start_s, k, n, options.integrator, profile);
+      advance(cur, seg, start_s, k, n, options.integrator, profile, wind);
       on_sample(cur, m, k);
       summary.extents.widen_to(cur.position);
     }
@@ -62,6 +69,14 @@ FlightSummary walk(const FlightPlan& plan, const AircraftProfile& profile, const
   summary.integrator = options.integrator;
   summary.fuel_used_kg = cur.fuel_used_kg;
   return summary;
+}
+
+// The wind at the aircraft and the ground's velocity: the air's plus the wind.
+void set_ground_velocity(FlightState& s, const WindVector& wind) {
+  const double h = units::deg_to_rad(s.heading_deg);
+  s.wind = wind;
+  s.ground_north_mps = s.v_hor_mps * std::cos(h) + wind.north_mps;
+  s.ground_east_mps = s.v_hor_mps * std::sin(h) + wind.east_mps;
 }
 
 }  // namespace
@@ -79,8 +94,14 @@ std::vector<ManeuverAcceleration> maneuver_accelerations(const FlightPlan& plan)
   return out;
 }
 
+double FlightState::track_deg() const {
+  if (ground_north_mps == 0.0 && ground_east_mps == 0.0) return wrap_360(heading_deg);
+  return wrap_360(units::rad_to_deg(std::atan2(ground_east_mps, ground_north_mps)));
+}
+
 FlightSummary summarize_flight(const FlightPlan& plan, const AircraftProfile& profile, const SimOptions& options) {
-  if (options.integrator == Integrator::Euler)
+  // Euler's closed form is the air path's; in wind the steps are walked.
+  if (options.integrator == Integrator::Euler && plan.settings.environment.wind.empty())
     if (std::optional<FlightSummary> s = summarize_euler_closed_form(plan, profile, options.steps_per_maneuver))
       return *s;
   return summarize_flight_stepped(plan, profile, options);
@@ -93,7 +114,10 @@ FlightSummary summarize_flight_stepped(const FlightPlan& plan, const AircraftPro
 }
 
 Trajectory::Trajectory(FlightPlan plan, AircraftProfile profile, SimOptions options, long long kept_sample_budget)
-    : plan_(std::move(plan)), profile_(std::move(profile)), options_(options) {
+    : plan_(std::move(plan)),
+      profile_(std::move(profile)),
+      options_(options),
+      wind_(plan_.settings.environment.wind, plan_.settings.environment.field_elevation_m) {
   options_.steps_per_maneuver = std::max(1, options_.steps_per_maneuver);
   const long long n = options_.steps_per_maneuver, maneuvers = std::max(0, plan_.maneuver_count());
   const long long budget = std::max(1LL, kept_sample_budget);
@@ -122,7 +146,7 @@ Sample Trajectory::grid_point(int m, int k) const {
   // The same steps, in the same order, as the walk that built the grid: the same bits.
   const Segment seg = segment_of(plan_, m);
   for (int j = k0 + 1; j <= k; ++j)
-    advance(cur, seg, maneuver_start_s_[std::size_t(m)], j, n, options_.integrator, profile_);
+    advance(cur, seg, maneuver_start_s_[std::size_t(m)], j, n, options_.integrator, profile_, wind_);
   return cur;
 }
 
@@ -174,6 +198,7 @@ FlightState Trajectory::state_at(double t_s) const {
   s.tas_mps = std::hypot(p.v_hor_mps, p.v_vert_mps);
   s.heading_deg = p.heading_deg;
   s.turn_rate_dps = p.heading_rate_dps;
+  set_ground_velocity(s, wind_.at(s.position.z));
   // The seed: pitch equals the flight-path angle unless the table says otherwise.
   s.pitch_deg =
       p.pitch_deg ? *p.pitch_deg : (s.tas_mps > 0.0 ? units::rad_to_deg(std::atan2(p.v_vert_mps, p.v_hor_mps)) : 0.0);

@@ -27,6 +27,7 @@ std::optional<FlightSession> make_session(FlightPlan plan, AircraftProfile profi
                " samples (at most " + std::to_string(kMaxStoredSamples) + "); use fewer steps";
     return std::nullopt;
   }
+  if (instruments.settings.wind) plan.settings.environment.wind = *instruments.settings.wind;  // --wind
   FlightSession s;
   s.source = std::move(source);
   s.trajectory = std::make_shared<const Trajectory>(std::move(plan), std::move(profile), options);

@@ -152,19 +152,20 @@ TEST(CliTrace, RowsAtEveryIntervalAndAtTheEnd) {
   const ProcessResult r = run_gyropanel("trace " + flight("flight1.csv") + " --every 60 --steps 1000");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const auto lines = lines_of(r.out);
-  // Today's columns, then the instruments' in the contract's order.
+  // Today's columns, then the instruments' in the contract's order, then the ground's and the wind's.
   EXPECT_EQ(lines[0],
             "t_s,maneuver,x_m,y_m,z_m,v_hor_kmh,v_vert_kmh,heading_deg,compass_deg,pitch_deg,roll_deg,"
             "turn_rate_dps,slip_ball,rpm,airspeed_kt,vsi_fpm,altitude_ft,mach,oat_c,pressure_hpa,fuel_kg,"
             "ias_kt,tas_kt,altimeter_ft,kollsman_hpa,vsi_ind_fpm,compass_ind_deg,heading_ind_deg,ai_pitch_deg,"
-            "ai_roll_deg,turn_ind_dps,ball_ind,oat_ind_c,rpm_ind,fuel_flow_kgph,fuel_ind_kg,failures");
+            "ai_roll_deg,turn_ind_dps,ball_ind,oat_ind_c,rpm_ind,fuel_flow_kgph,fuel_ind_kg,failures,"
+            "gs_kt,track_deg,drift_deg,wind_from_deg,wind_kt");
   // 2769 s: rows at 0, 60, ..., 2760 (47 rows) and one at the end.
   ASSERT_EQ(lines.size(), 1u + 47u + 1u);
   EXPECT_THAT(lines[1], StartsWith("0.000,0,"));
   EXPECT_THAT(lines[2], StartsWith("60.000,1,"));
   EXPECT_THAT(lines.back(), StartsWith("2769.000,7,"));
   // Columns per row match the header.
-  for (const auto& line : lines) EXPECT_EQ(std::count(line.begin(), line.end(), ','), 36) << line;
+  for (const auto& line : lines) EXPECT_EQ(std::count(line.begin(), line.end(), ','), 41) << line;
 }
 
 std::vector<std::vector<std::string>> cells_of(const std::string& csv) {
@@ -275,7 +276,7 @@ TEST(CliTrace, CompassIsTheHeadingWrapped) {
   for (std::size_t i = 1; i < lines.size(); ++i) {
     std::vector<double> v;
     std::istringstream row(lines[i]);
-    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+    for (std::string cell; v.size() < 9 && std::getline(row, cell, ',');) v.push_back(std::stod(cell));
     const double heading = v[7], compass = v[8];
     EXPECT_GE(compass, 0.0);
     EXPECT_LT(compass, 360.0);

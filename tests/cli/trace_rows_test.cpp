@@ -42,7 +42,8 @@ TEST(TraceColumns, TheHeaderIsTheTablesNamesInOrder) {
   for (const TraceColumn& c : trace_columns()) names += (names.empty() ? "" : ",") + std::string(c.name);
   EXPECT_EQ(trace_header(), names);
   EXPECT_EQ(trace_header().rfind("t_s,maneuver,x_m,", 0), 0u);
-  EXPECT_EQ(trace_columns().size(), 37u);  // the command-line contract's columns
+  EXPECT_EQ(trace_columns().size(), 42u);  // the command-line contract's columns
+  EXPECT_EQ(trace_header().substr(trace_header().size() - 47), "gs_kt,track_deg,drift_deg,wind_from_deg,wind_kt");
 }
 
 TEST(TraceColumns, EveryRowOfEveryShippedFlightHasACellPerHeaderName) {

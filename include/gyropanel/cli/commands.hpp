@@ -100,6 +100,7 @@ struct EnvironmentFlags {
   std::optional<double> variation;
   std::optional<double> dip;
   std::vector<std::string> failures;  // NAME@SECONDS
+  std::vector<std::string> wind;      // FROM_DEG@KT[@ALT_FT]
 
   void add_to(CommandBuilder& command);
   // The table file's settings with every option given on the command line put over them

@@ -44,6 +44,7 @@ struct SettingsOverride {
   std::optional<std::int64_t> start_time_unix_ms;
   std::optional<double> qnh_hpa, isa_dev_c, kollsman_hpa, variation_deg, dip_deg;
   std::optional<std::vector<Failure>> failures;
+  std::optional<std::vector<WindLayer>> wind;  // replaces the file's wind lines
 
   FlightSettings applied_to(FlightSettings settings) const;
   bool operator==(const SettingsOverride&) const = default;
@@ -51,7 +52,7 @@ struct SettingsOverride {
 
 // The keys (SettingKey and setting_key_table(), real_environment.hpp), in the order they are
 // written: origin_lat_deg, origin_lon_deg, field_elevation_m, start_time_utc, qnh_hpa,
-// isa_dev_c, kollsman_hpa, variation_deg, dip_deg, fail, track, aircraft.
+// isa_dev_c, kollsman_hpa, variation_deg, dip_deg, fail, track, aircraft, wind.
 const char* setting_key_name(SettingKey key);
 std::optional<SettingKey> parse_setting_key(std::string_view name);
 // What the key means and its unit, for the editor and the messages ("sea-level pressure, hPa").
@@ -85,8 +86,9 @@ std::string setting_value_as_written(const SettingLineParts& parts, std::string_
 // editor rewrites only the lines whose setting changed.
 struct SettingsRead {
   FlightSettings settings;
-  std::array<int, kSettingKeyCount> line_of{};  // every key but Fail
+  std::array<int, kSettingKeyCount> line_of{};  // every key but Fail and Wind
   std::vector<int> failure_lines;               // one per settings.environment.failures
+  std::vector<int> wind_lines;                  // one per settings.environment.wind
 };
 SettingsRead read_setting_lines(const std::vector<csv::Comment>& comments, int header_line,
                                 const std::string& file_name, std::vector<Diagnostic>& diagnostics);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "gyropanel/model/diagnostic.hpp"
+#include "gyropanel/model/wind.hpp"
 
 namespace gyropanel {
 
@@ -48,6 +49,7 @@ struct FlightEnvironment {
   std::optional<double> dip_deg;        // + field points down (north); absent = model
 
   std::vector<Failure> failures;
+  std::vector<WindLayer> wind;  // none = calm; one without an altitude, or layers (wind.hpp)
   bool operator==(const FlightEnvironment&) const = default;
 };
 
@@ -89,8 +91,9 @@ enum class SettingKey {
   Fail,
   Track,
   Aircraft,
+  Wind,
 };
-inline constexpr int kSettingKeyCount = 12;
+inline constexpr int kSettingKeyCount = 13;
 
 enum class SettingKind {
   Number,          // a FlightEnvironment double; absent = its default
@@ -98,6 +101,7 @@ enum class SettingKind {
   Time,            // a UTC time (FlightSettings::start_time_unix_ms)
   Failures,        // NAME@SECONDS, one line per failure
   Text,            // the rest of the line (FlightSettings::track, FlightSettings::aircraft)
+  Wind,            // FROM_DEG@KT[@ALT_FT], one line per layer (FlightEnvironment::wind)
 };
 
 struct SettingKeyInfo {
@@ -119,7 +123,7 @@ const SettingKeyInfo& setting_key_info(SettingKey key);
 
 // A problem with one setting. `field` names it so that a caller that knows where each
 // setting was written can turn it into FILE:LINE:COL; `index` is the failure's position in
-// env.failures for SettingKey::Fail, else -1.
+// env.failures for SettingKey::Fail (env.wind for SettingKey::Wind), else -1.
 const char* environment_field_name(SettingKey field);  // the option's name: "origin", "qnh", ...
 
 struct EnvironmentProblem {

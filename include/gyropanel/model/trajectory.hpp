@@ -3,12 +3,14 @@
 // Table 2 (final position, path length, extents), and the state at any time for replay.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <vector>
 
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/atmosphere.hpp"
 #include "gyropanel/model/kinematics.hpp"
+#include "gyropanel/model/wind.hpp"
 
 namespace gyropanel {
 
@@ -68,6 +70,12 @@ struct FlightState {
   double fuel_used_kg = 0.0;
   IsaState air;
   double mach = 0.0;
+  WindVector wind;                // at the aircraft (calm without a wind setting)
+  double ground_north_mps = 0.0;  // the ground's velocity: the air's horizontal part plus the wind
+  double ground_east_mps = 0.0;
+  double ground_speed_mps() const { return std::hypot(ground_north_mps, ground_east_mps); }
+  // The ground track, [0, 360); the heading (wrapped) when the aircraft does not move.
+  double track_deg() const;
 };
 
 // The summary alone, without storing samples (any n_p, constant memory). The extents, the
@@ -121,6 +129,7 @@ class Trajectory {
   FlightPlan plan_;
   AircraftProfile profile_;
   SimOptions options_;
+  WindField wind_;
   std::vector<Sample> samples_;
   std::vector<double> maneuver_start_s_;
   std::vector<std::size_t> first_sample_;  // index in samples_ of maneuver m's step 0 (m >= 1)

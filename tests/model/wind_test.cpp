@@ -1,0 +1,217 @@
+// Wind: the setting and its errors, the layers, the closed-form drift against quadrature, the
+// reference cases (the wind triangle, a wind from 270 pushing east, the trochoid of a turn)
+// and the schemes' convergence to the exact ground path.
+#include "gyropanel/model/wind.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gyropanel/model/angles.hpp"
+#include "gyropanel/model/flight_settings.hpp"
+#include "gyropanel/model/kinematics.hpp"
+#include "gyropanel/model/table_reader.hpp"
+#include "gyropanel/model/trajectory.hpp"
+#include "gyropanel/model/units.hpp"
+#include "support/plan_builders.hpp"
+
+namespace gyropanel {
+namespace {
+
+constexpr double kKt = 1852.0 / 3600.0;  // m/s in a knot, written out for the oracles
+
+FlightPlan with_wind(FlightPlan plan, std::vector<WindLayer> wind) {
+  plan.settings.environment.wind = std::move(wind);
+  return plan;
+}
+
+TEST(Wind, ASpecReadsAsDirectionSpeedAndAltitude) {
+  EXPECT_EQ(parse_wind_spec("270@10"), (WindLayer{270, 10, std::nullopt}));
+  EXPECT_EQ(parse_wind_spec("90.5@12.25@3000"), (WindLayer{90.5, 12.25, 3000.0}));
+  std::string why;
+  EXPECT_FALSE(parse_wind_spec("270", &why));
+  EXPECT_NE(why.find("FROM_DEG@KT"), std::string::npos);
+  EXPECT_FALSE(parse_wind_spec("270@ten", &why));
+  EXPECT_NE(why.find("'ten' is not a number"), std::string::npos);
+  EXPECT_FALSE(parse_wind_spec("1@2@3@4", &why));
+  EXPECT_EQ(wind_spec_text(WindLayer{270, 10, 3000.0}), "270@10@3000");
+}
+
+TEST(Wind, TheSettingLinesAreReadWrittenAndCheckedAtTheirColumn) {
+  const std::string text =
+      "#! wind = 270@10@1000\n"
+      "#! wind = 300@25@5000\n"
+      "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n100,0,0,1\n";
+  const TableReadResult r = read_table_text(text, "t.csv");
+  ASSERT_TRUE(r.plan);
+  EXPECT_TRUE(r.diagnostics.empty());
+  EXPECT_EQ(r.plan->settings.environment.wind, (std::vector<WindLayer>{{270, 10, 1000.0}, {300, 25, 5000.0}}));
+  EXPECT_EQ(format_setting_lines(r.plan->settings), "#! wind = 270@10@1000\n#! wind = 300@25@5000\n");
+
+  const TableReadResult bad = read_table_text("#! qnh_hpa = 1000\n#!  wind = 270@300\n" + text.substr(44), "t.csv");
+  ASSERT_FALSE(bad.diagnostics.empty());
+  EXPECT_EQ(format_diagnostic(bad.diagnostics.front()), "t.csv:2:12: error: wind speed 300 kt is outside 0 .. 200 kt");
+  const TableReadResult mixed = read_table_text("#! wind = 270@10\n" + text, "t.csv");
+  ASSERT_FALSE(mixed.diagnostics.empty());
+  EXPECT_NE(format_diagnostic(mixed.diagnostics.front()).find("t.csv:1:11: error: a wind without an altitude"),
+            std::string::npos);
+  const TableReadResult twice = read_table_text("#! wind = 10@10@1000\n" + text, "t.csv");
+  ASSERT_FALSE(twice.diagnostics.empty());
+  EXPECT_EQ(format_diagnostic(twice.diagnostics.front()), "t.csv:2:11: error: two wind layers at 1000 ft");
+}
+
+TEST(Wind, AnOverrideReplacesTheFilesWind) {
+  FlightSettings file;
+  file.environment.wind = {{270, 10, 1000.0}, {300, 20, 2000.0}};
+  SettingsOverride o;
+  EXPECT_EQ(o.applied_to(file), file);
+  o.wind = std::vector<WindLayer>{{90, 5, std::nullopt}};
+  EXPECT_EQ(o.applied_to(file).environment.wind, *o.wind);
+}
+
+TEST(Wind, AWindFrom270BlowsTowardTheEast) {
+  const WindVector w = wind_vector(WindLayer{270, 10, std::nullopt});
+  EXPECT_NEAR(w.north_mps, 0.0, 1e-12);
+  EXPECT_NEAR(w.east_mps, 10 * kKt, 1e-12);
+  EXPECT_NEAR(wind_from_deg(w), 270.0, 1e-9);
+  EXPECT_NEAR(wind_speed_kt(w), 10.0, 1e-12);
+  EXPECT_NEAR(wind_from_deg(wind_vector(WindLayer{0, 10, std::nullopt})), 0.0, 1e-9);
+
+  // No airspeed at all: the aircraft drifts with the air, east.
+  const FlightPlan plan = with_wind(test::make_plan({{0, 0, 0, 0}, {0, 0, 0, 10}}), {{270, 10, std::nullopt}});
+  for (Integrator scheme : {Integrator::Euler, Integrator::Rk4, Integrator::Exact}) {
+    const Trajectory t(plan, AircraftProfile{}, SimOptions{100, scheme});
+    EXPECT_NEAR(t.summary().final_position.y, 10 * kKt * 600.0, 1e-9);
+    EXPECT_NEAR(t.summary().final_position.x, 0.0, 1e-9);
+  }
+}
+
+TEST(Wind, LayersAreInterpolatedAsVectorsAndConstantOutside) {
+  // 1000 ft: from the north at 10 kt; 3000 ft: from the east at 10 kt; the field at 0 m.
+  const WindField f({{90, 10, 3000.0}, {0, 10, 1000.0}}, 0.0);
+  const auto at_ft = [&](double ft) { return f.at(units::ft_to_m(ft)); };
+  EXPECT_NEAR(at_ft(0).north_mps, -10 * kKt, 1e-12);
+  EXPECT_NEAR(at_ft(9000).east_mps, -10 * kKt, 1e-12);
+  const WindVector mid = at_ft(2000);  // the vectors' mean: from the north-east at 10 / sqrt 2 kt
+  EXPECT_NEAR(mid.north_mps, -5 * kKt, 1e-12);
+  EXPECT_NEAR(mid.east_mps, -5 * kKt, 1e-12);
+  EXPECT_NEAR(wind_from_deg(mid), 45.0, 1e-9);
+  // Heights are above the field: a field at 1000 ft puts the 1000 ft layer at z = 0.
+  const WindField high({{90, 10, 3000.0}, {0, 10, 1000.0}}, units::ft_to_m(1000));
+  EXPECT_NEAR(high.at(units::ft_to_m(1000)).north_mps, mid.north_mps, 1e-12);
+}
+
+// The drift's closed form against a fine composite Simpson sum of the wind along the climb.
+TEST(Wind, TheDriftAlongAClimbIsTheIntegralOfTheWind) {
+  const WindField f({{0, 10, 1000.0}, {90, 30, 3000.0}, {200, 15, 4000.0}}, 100.0);
+  struct Climb {
+    double z0_m, v_mps, a_mps2, t_s;
+  };
+  for (const Climb c :
+       {Climb{0, 5, 0, 300}, Climb{1500, -4, 0.02, 400}, Climb{200, 8, -0.03, 500}, Climb{1000, 0, 0, 60}}) {
+    const WindDrift d = f.drift(c.z0_m, c.v_mps, c.a_mps2, c.t_s);
+    const int n = 2'000'000;
+    const double h = c.t_s / n;
+    double north = 0.0, east = 0.0;
+    for (int i = 0; i <= n; ++i) {
+      const double s = i * h, weight = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+      const WindVector w = f.at(c.z0_m + c.v_mps * s + 0.5 * c.a_mps2 * s * s);
+      north += weight * w.north_mps * h / 3.0;
+      east += weight * w.east_mps * h / 3.0;
+    }
+    EXPECT_NEAR(d.north_m, north, 1e-5) << c.z0_m;
+    EXPECT_NEAR(d.east_m, east, 1e-5) << c.z0_m;
+  }
+}
+
+// Wind 270/10, course 000, TAS 90 kt: the wind triangle gives heading 354 deg, GS 89.4 kt.
+TEST(Wind, TheWindTriangleReferenceCase) {
+  const double wca_deg = units::rad_to_deg(std::asin(10.0 / 90.0));  // the wind correction angle
+  const double heading_deg = 360.0 - wca_deg;
+  EXPECT_NEAR(heading_deg, 354.0, 0.5);
+  const double tas_kmh = 90 * kKt * 3.6;
+  const FlightPlan plan = with_wind(test::make_plan({{tas_kmh, 0, heading_deg, 0}, {tas_kmh, 0, heading_deg, 10}}),
+                                    {{270, 10, std::nullopt}});
+  const Trajectory t(plan, AircraftProfile{}, SimOptions{1000, Integrator::Exact});
+  const FlightState s = t.state_at(300.0);
+  EXPECT_NEAR(units::mps_to_kt(s.ground_speed_mps()), std::sqrt(90.0 * 90.0 - 100.0), 1e-9);
+  EXPECT_NEAR(units::mps_to_kt(s.ground_speed_mps()), 89.4, 0.05);
+  EXPECT_NEAR(wrap_180(s.track_deg()), 0.0, 1e-9);
+  EXPECT_NEAR(s.heading_deg, heading_deg, 1e-12);  // the air's heading is the table's
+  EXPECT_NEAR(s.tas_mps, 90 * kKt, 1e-9);          // and so is the airspeed
+  EXPECT_NEAR(t.summary().final_position.y, 0.0, 1e-6);
+  EXPECT_NEAR(t.summary().final_position.x, std::sqrt(90.0 * 90.0 - 100.0) * kKt * 600.0, 1e-6);
+}
+
+// A standard-rate 360 deg turn at 90 kt in a 10 kt wind from 270: a trochoid, the air's circle
+// carried east, whose start and end are 10 kt x 120 s apart.
+TEST(Wind, ATurnInWindIsATrochoid) {
+  const double v_kmh = 90 * kKt * 3.6;
+  const FlightPlan plan = with_wind(test::make_plan({{v_kmh, 0, 0, 0}, {v_kmh, 0, 360, 2}}), {{270, 10, std::nullopt}});
+  const double v = 90 * kKt, omega = units::deg_to_rad(3.0), r = v / omega;
+  for (Integrator scheme : {Integrator::Euler, Integrator::Rk4, Integrator::Exact}) {
+    const Trajectory t(plan, AircraftProfile{}, SimOptions{2000, scheme});
+    const Vec3 end = t.summary().final_position;
+    const double tolerance_m = scheme == Integrator::Euler ? 0.5 : 1e-6;  // Euler's O(dt) error
+    EXPECT_NEAR(end.x, 0.0, tolerance_m);
+    EXPECT_NEAR(end.y, 10 * kKt * 120.0, tolerance_m);
+    if (scheme != Integrator::Exact) continue;
+    for (double ts : {17.0, 45.0, 60.0, 101.0}) {  // the trochoid x = r sin wt, y = r (1 - cos wt) + W t
+      const Vec3 p = t.state_at(ts).position;
+      const double tolerance_between_samples_m = 1e-3;  // positions are linear between the 0.06 s samples
+      EXPECT_NEAR(p.x, r * std::sin(omega * ts), tolerance_between_samples_m);
+      EXPECT_NEAR(p.y, r * (1 - std::cos(omega * ts)) + 10 * kKt * ts, tolerance_between_samples_m);
+    }
+  }
+}
+
+// A climb through a layer whose wind turns with height: Euler's error falls as 1/n, RK4's as
+// 1/n^4 while the climb stays between two layers, and both converge to the exact ground path.
+TEST(Wind, TheSchemesConvergeToTheExactGroundPath) {
+  const FlightPlan smooth = with_wind(test::make_plan({{200, 10, 0, 0}, {250, 20, 270, 3}, {150, -5, 90, 2}}),
+                                      {{270, 20, 0.0}, {10, 40, 6000.0}});
+  const auto error = [](const FlightPlan& plan, Integrator scheme, int n) {
+    const FinalPosition exact = integrate_final(plan, SimOptions{1, Integrator::Exact});
+    return distance_m(integrate_final(plan, SimOptions{n, scheme}).position, exact.position);
+  };
+  const double euler_order = std::log2(error(smooth, Integrator::Euler, 1000) / error(smooth, Integrator::Euler, 2000));
+  EXPECT_NEAR(euler_order, 1.0, 0.02);
+  const double rk4_order = std::log2(error(smooth, Integrator::Rk4, 20) / error(smooth, Integrator::Rk4, 40));
+  EXPECT_NEAR(rk4_order, 4.0, 0.1);
+  // Across layers (kinks in the wind) the schemes still converge.
+  const FlightPlan layered = with_wind(smooth, {{270, 20, 300.0}, {10, 40, 600.0}, {90, 10, 900.0}});
+  for (Integrator scheme : {Integrator::Euler, Integrator::Rk4}) {
+    double last = error(layered, scheme, 10);
+    for (int n : {100, 1000, 10000}) {
+      const double e = error(layered, scheme, n);
+      EXPECT_LT(e, last / 5) << integrator_name(scheme) << " " << n;
+      last = e;
+    }
+  }
+}
+
+// The stored trajectory, the stepped and the direct final position walk the same steps.
+TEST(Wind, EveryPathToTheFinalPositionAgrees) {
+  const FlightPlan plan = with_wind(test::make_plan({{200, 10, 0, 0}, {250, 20, 270, 3}, {150, -5, 90, 2}}),
+                                    {{270, 20, 300.0}, {10, 40, 600.0}, {90, 10, 900.0}});
+  for (Integrator scheme : {Integrator::Euler, Integrator::Rk4, Integrator::Exact}) {
+    const SimOptions options{500, scheme};
+    const Vec3 direct = integrate_final_direct(plan, options).position;
+    EXPECT_LT(distance_m(integrate_final(plan, options).position, direct), 1e-6) << integrator_name(scheme);
+    EXPECT_LT(distance_m(integrate_final_stepped(plan, options).position, direct), 1e-6) << integrator_name(scheme);
+    EXPECT_LT(distance_m(Trajectory(plan, AircraftProfile{}, options).summary().final_position, direct), 1e-6);
+    EXPECT_LT(distance_m(summarize_flight(plan, AircraftProfile{}, options).final_position, direct), 1e-6);
+  }
+}
+
+TEST(Wind, ACalmFlightFliesOverTheGroundAsThroughTheAir) {
+  const Trajectory t(test::make_plan({{200, 10, 0, 0}, {250, 20, 270, 3}}), AircraftProfile{},
+                     SimOptions{100, Integrator::Euler});
+  const FlightState s = t.state_at(100.0);
+  EXPECT_EQ(s.wind, WindVector{});
+  EXPECT_DOUBLE_EQ(s.ground_speed_mps(), s.v_hor_mps);
+  EXPECT_NEAR(s.track_deg(), wrap_360(s.heading_deg), 1e-9);
+}
+
+}  // namespace
+}  // namespace gyropanel
