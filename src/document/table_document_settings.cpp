@@ -2,6 +2,7 @@
 // leading text (the comment lines above it), so reading and rewriting them touches nothing
 // else of the file. A rewrite changes only the lines of the settings that changed: every
 // other line, a malformed setting line too, stays byte for byte where the instructor wrote it.
+#include <algorithm>
 #include <array>
 #include <map>
 #include <optional>
@@ -66,6 +67,8 @@ class SettingsRewrite {
     for (const SettingKeyInfo& k : setting_key_table()) {
       if (k.kind == SettingKind::Failures)
         rewrite_failures(settings);
+      else if (k.kind == SettingKind::Wind)
+        rewrite_wind(settings);
       else
         rewrite_key(k, settings);
     }
@@ -111,6 +114,25 @@ class SettingsRewrite {
       one.environment.failures = {f};
       insert(anchor, k, setting_values(one, SettingKey::Fail).front());
     }
+  }
+
+  // The wind layers still set keep their lines; the ones gone lose theirs; new ones follow the last.
+  void rewrite_wind(const FlightSettings& settings) {
+    const std::vector<std::string> was = setting_values(old_.settings, SettingKey::Wind);
+    const std::vector<std::string> now = setting_values(settings, SettingKey::Wind);
+    if (was == now) return;
+    std::vector<bool> kept(was.size(), false);
+    for (const std::string& v : now) {
+      const auto it = std::find(was.begin(), was.end(), v);
+      if (it != was.end() && !kept[std::size_t(it - was.begin())]) {
+        kept[std::size_t(it - was.begin())] = true;
+        continue;
+      }
+      const int anchor = old_.wind_lines.empty() ? anchor_for(SettingKey::Wind) : old_.wind_lines.back();
+      insert(anchor, setting_key_info(SettingKey::Wind), v);
+    }
+    for (std::size_t i = 0; i < was.size() && i < old_.wind_lines.size(); ++i)
+      if (!kept[i]) edits_.remove.insert(old_.wind_lines[i]);
   }
 
   // A new setting goes after a line of its key that does not read (so that the new line is

@@ -1,5 +1,5 @@
 // The side pane's tab "Flight settings": the `#! key = value` lines above the table's header,
-// one box per setting (its unit in the help under the name), the failures as a list. A box is
+// one box per setting (its unit in the help under the name), the failures and the wind as lists. A box is
 // read when it loses the keyboard (Enter, Tab, a click elsewhere), so typing "1002" is one
 // edit, not four; the edit goes through EditorSession like a cell's (undo, recovery, the mark
 // of unsaved changes, a new simulation). Values out of range are written all the same: the
@@ -171,6 +171,43 @@ void failures_list(Cockpit& app, const FlightSettings& settings) {
   }
 }
 
+// The wind lines as a list, as the failures: each layer with its Remove, and a box to add one.
+void wind_list(Cockpit& app, const FlightSettings& settings) {
+  SettingsPanelState& ui = app.editor_pane.settings_ui;
+  ImGui::TextUnformatted("wind");
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s", setting_key_help(SettingKey::Wind));
+  const std::vector<WindLayer>& wind = settings.environment.wind;
+  std::optional<std::size_t> remove;
+  for (std::size_t i = 0; i < wind.size(); ++i) {
+    ImGui::PushID(int(i) + 1000);
+    if (wind[i].altitude_ft)
+      ImGui::BulletText("from %g deg at %g kt, %g ft", wind[i].from_deg, wind[i].speed_kt, *wind[i].altitude_ft);
+    else
+      ImGui::BulletText("from %g deg at %g kt, every height", wind[i].from_deg, wind[i].speed_kt);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Remove")) remove = i;
+    ImGui::PopID();
+  }
+  if (wind.empty()) ImGui::TextDisabled("  calm");
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
+  ImGui::InputTextWithHint("##wind", "270@10 or 270@10@3000", &ui.add_wind);
+  ImGui::SameLine();
+  FlightSettings changed = settings;
+  if (ImGui::Button("Add wind")) {
+    const std::optional<WindLayer> layer = parse_wind_spec(ui.add_wind, &ui.wind_error);
+    if (layer) {
+      ui.wind_error.clear();
+      changed.environment.wind.push_back(*layer);
+      app.editor_pane.editor->set_settings(changed);
+    }
+  } else if (remove) {
+    changed.environment.wind.erase(changed.environment.wind.begin() + std::ptrdiff_t(*remove));
+    app.editor_pane.editor->set_settings(changed);
+  }
+  if (!ui.wind_error.empty()) ImGui::TextColored(kErrorText, "wind: %s", ui.wind_error.c_str());
+}
+
 // The line of the header in the file: the settings' messages are the ones above it.
 int header_line(const TableDocument& doc) {
   if (!doc.has_header()) return 1 << 30;
@@ -265,6 +302,8 @@ void draw_settings_tab(Cockpit& app) {
   for (SettingKey key : kTextKeys) setting_box(app, settings, key);
   ImGui::Separator();
   failures_list(app, settings);
+  ImGui::Separator();
+  wind_list(app, settings);
   ImGui::EndChild();
 }
 

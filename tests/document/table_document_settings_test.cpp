@@ -51,6 +51,27 @@ TEST(TableDocumentSettings, NewSettingsGoAfterTheirNeighboursAndEveryOtherLineSt
   EXPECT_TRUE(doc.validate().ok);
 }
 
+TEST(TableDocumentSettings, WindLayersAreAddedAfterTheLastAndRemovedAlone) {
+  const std::string text =
+      "#! wind = 270@10@1000\n"
+      "# aloft\n"
+      "#!  wind =  300@25@5000\n"
+      "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n";
+  TableDocument doc = doc_of(text);
+  FlightSettings s = doc.settings();
+  ASSERT_EQ(s.environment.wind.size(), 2u);
+  s.environment.wind.erase(s.environment.wind.begin());
+  s.environment.wind.push_back({310, 40, 9000.0});
+  ASSERT_FALSE(doc.set_settings(s).empty());
+  EXPECT_EQ(doc.serialize(),
+            "# aloft\n"
+            "#!  wind =  300@25@5000\n"
+            "#! wind = 310@40@9000\n"
+            "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n");
+  EXPECT_EQ(doc.settings(), s);
+  EXPECT_TRUE(doc.validate().ok);
+}
+
 TEST(TableDocumentSettings, AChangedValueKeepsItsLinesSpacingAndTheUnchangedLinesStayByteForByte) {
   const std::string text =
       "#!  origin_lat_deg=47.26   \n"
@@ -72,7 +93,7 @@ TEST(TableDocumentSettings, AChangedValueKeepsItsLinesSpacingAndTheUnchangedLine
 TEST(TableDocumentSettings, AMalformedSettingLineStaysAsWrittenAndIsReportedAtItsColumn) {
   const std::string text =
       "#! qnh_hpa 1002\n"
-      "#! wind = 270@15\n"
+      "#! gust = 270@15\n"
       "#! isa_dev_c = cold\n"
       "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n";
   TableDocument doc = doc_of(text);
@@ -85,7 +106,7 @@ TEST(TableDocumentSettings, AMalformedSettingLineStaysAsWrittenAndIsReportedAtIt
   EXPECT_EQ(doc.serialize(),
             "#! qnh_hpa = 1020\n"
             "#! qnh_hpa 1002\n"
-            "#! wind = 270@15\n"
+            "#! gust = 270@15\n"
             "#! isa_dev_c = cold\n"
             "#! isa_dev_c = -5\n"
             "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n");

@@ -50,6 +50,8 @@ struct SettingsPanelState {
   std::string error;
   int add_kind = 0;       // FailureKind of the failure to add
   double add_at_s = 0.0;  // from when, flight time
+  std::string add_wind;   // the wind layer to add, FROM_DEG@KT[@ALT_FT], and why it does not read
+  std::string wind_error;
 };
 
 // What the pane's view tabs keep between frames.
