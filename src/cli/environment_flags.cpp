@@ -1,5 +1,5 @@
 // The flight's environment on the command line: --instruments, --origin, --qnh, --isa-dev,
-// --kollsman, --variation, --dip, --fail and --wind, shared by the commands that read instruments.
+// --kollsman, --variation, --dip, --fail, --wind and --turbulence, shared by the commands that read instruments.
 #include <charconv>
 #include <cstdio>
 
@@ -45,6 +45,11 @@ void EnvironmentFlags::add_to(CommandBuilder& command) {
                  "FROM_DEG@KT: the wind (true direction it blows from, knots), or a layer "
                  "FROM_DEG@KT@ALT_FT (feet above mean sea level; repeatable, interpolated between "
                  "layers); replaces the flight's own wind settings");
+  command.option("--turbulence", turbulence,
+                 "none, light, moderate or severe: Dryden gusts (MIL-F-8785C); default: the flight's "
+                 "turbulence setting, else none");
+  command.option("--turbulence-seed", turbulence_seed,
+                 "The gusts' seed, a whole number (default: the flight's turbulence_seed, else 0)");
 }
 
 std::optional<SettingsOverride> EnvironmentFlags::override_given(std::string& error) const {
@@ -80,6 +85,8 @@ std::optional<SettingsOverride> EnvironmentFlags::override_given(std::string& er
     }
     o.failures->push_back(*f);
   }
+  if (!turbulence.empty()) o.turbulence = turbulence;
+  o.turbulence_seed = turbulence_seed;
   if (!wind.empty()) o.wind.emplace();
   for (const std::string& spec : wind) {
     std::string why;

@@ -61,6 +61,10 @@ constexpr TraceColumn kTraceColumns[] = {
     {"drift_deg", "deg", kFixed, 6, [](const S& s) { return wrap_180(s.state.track_deg() - s.state.heading_deg); }},
     {"wind_from_deg", "deg", kFixed, 6, [](const S& s) { return wind_from_deg(s.state.wind); }},
     {"wind_kt", "kt", kFixed, 6, [](const S& s) { return wind_speed_kt(s.state.wind); }},
+    // The turbulence's gusts (MIL-F-8785C Dryden), 0 without turbulence.
+    {"gust_u_mps", "m/s", kFixed, 6, [](const S& s) { return s.gust.u_mps; }},
+    {"gust_v_mps", "m/s", kFixed, 6, [](const S& s) { return s.gust.v_mps; }},
+    {"gust_w_mps", "m/s", kFixed, 6, [](const S& s) { return s.gust.w_mps; }},
 };
 
 constexpr TraceColumn kGeoColumns[] = {
@@ -84,6 +88,7 @@ TraceSample trace_sample(const SimulatedFlight& flight, double t_s) {
   s.ideal = ideal_readings(*flight.trajectory, instruments.environment(), t_s);
   // In ideal mode the instruments read exactly these (ideal_readings): not computed twice.
   s.shown = instruments.mode() == InstrumentMode::Ideal ? s.ideal : flight.instruments->readings_at(t_s);
+  s.gust = flight.gusts.at(t_s);
   return s;
 }
 
@@ -121,6 +126,9 @@ std::optional<SimulatedFlight> simulate_for(const std::string& command, const st
   flight.trajectory = std::make_shared<const Trajectory>(std::move(inputs->plan), std::move(inputs->profile), options);
   flight.instruments = std::make_unique<RealInstruments>(flight.trajectory, flight.settings.environment,
                                                          flight.trajectory->profile().instrument_params, mode);
+  const FlightEnvironment& env = flight.settings.environment;
+  flight.gusts = GustSeries(*flight.trajectory, parse_turbulence_level(env.turbulence).value_or(TurbulenceLevel::None),
+                            std::uint64_t(env.turbulence_seed), flight.trajectory->profile().instrument_params.step_s);
   if (flight.instruments->fell_back_to_ideal())
     std::fprintf(stderr,
                  "gyropanel %s: warning: the flight lasts more than %.0f hours, the longest the real "

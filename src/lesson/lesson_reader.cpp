@@ -193,6 +193,8 @@ void read_settings_table(Reader& r, const toml::table& t, Lesson& lesson) {
       case SettingKey::Dip: o.dip_deg = e.dip_deg; break;
       case SettingKey::Fail: o.failures = e.failures; break;
       case SettingKey::Wind: o.wind = e.wind; break;
+      case SettingKey::Turbulence: o.turbulence = e.turbulence; break;
+      case SettingKey::TurbulenceSeed: o.turbulence_seed = e.turbulence_seed; break;
       case SettingKey::Track:
       case SettingKey::Aircraft: break;
     }

@@ -352,13 +352,17 @@ FlightSettings SettingsOverride::applied_to(FlightSettings settings) const {
     for (const Failure& f : *failures)
       if (std::find(env.failures.begin(), env.failures.end(), f) == env.failures.end()) env.failures.push_back(f);
   if (wind) env.wind = *wind;
+  if (turbulence) env.turbulence = *turbulence;
+  if (turbulence_seed) env.turbulence_seed = *turbulence_seed;
   return settings;
 }
 
 std::string& text_setting(FlightSettings& settings, SettingKey key) {
+  if (key == SettingKey::Turbulence) return settings.environment.turbulence;
   return key == SettingKey::Aircraft ? settings.aircraft : settings.track;
 }
 const std::string& text_setting(const FlightSettings& settings, SettingKey key) {
+  if (key == SettingKey::Turbulence) return settings.environment.turbulence;
   return key == SettingKey::Aircraft ? settings.aircraft : settings.track;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "gyropanel/model/number_text.hpp"
+#include "gyropanel/model/turbulence.hpp"
 #include "gyropanel/model/units.hpp"
 
 namespace gyropanel {
@@ -140,6 +141,10 @@ const std::array<SettingKeyInfo, kSettingKeyCount>& setting_key_table() {
       {K::Wind, "wind", S::Wind, kAny, kAny, "wind", "", "wind",
        "the wind, FROM_DEG@KT (true direction it blows from, knots), or one line per layer "
        "FROM_DEG@KT@ALT_FT (feet above mean sea level)"},
+      {K::Turbulence, "turbulence", S::Text, kAny, kAny, "turbulence", "", "turbulence",
+       "gusts: none, light, moderate or severe (the Dryden model of MIL-F-8785C)"},
+      {K::TurbulenceSeed, "turbulence_seed", S::Number, 0.0, 9007199254740992.0, "turbulence seed", "",
+       "turbulence-seed", "the seed of the gusts, a whole number: the same seed, the same gusts", &E::turbulence_seed},
   }};
   return table;
 }
@@ -190,6 +195,12 @@ std::vector<EnvironmentProblem> validate_environment(const FlightEnvironment& en
                          "(--kollsman, or kollsman_hpa in the file)"});
   }
   check_failures(env, out);
+  if (!parse_turbulence_level(env.turbulence))
+    out.push_back({SettingKey::Turbulence, -1, Severity::Error,
+                   "turbulence '" + env.turbulence + "' is not none, light, moderate or severe"});
+  if (std::isfinite(env.turbulence_seed) && env.turbulence_seed != std::floor(env.turbulence_seed))
+    out.push_back({SettingKey::TurbulenceSeed, -1, Severity::Error,
+                   "turbulence seed " + number_text(env.turbulence_seed) + " is not a whole number"});
   for (WindProblem& p : validate_wind(env.wind))
     out.push_back({SettingKey::Wind, p.index, Severity::Error, std::move(p.message)});
   return out;

@@ -34,9 +34,9 @@ constexpr ImU32 kBadBoxHovered = IM_COL32(170, 45, 45, 255);
 constexpr ImU32 kWarnBox = IM_COL32(120, 95, 20, 255);
 
 constexpr SettingKey kTextKeys[] = {
-    SettingKey::OriginLat, SettingKey::OriginLon, SettingKey::FieldElevation, SettingKey::StartTime,
-    SettingKey::Qnh,       SettingKey::IsaDev,    SettingKey::Kollsman,       SettingKey::Variation,
-    SettingKey::Dip,       SettingKey::Track,     SettingKey::Aircraft,
+    SettingKey::OriginLat, SettingKey::OriginLon,  SettingKey::FieldElevation, SettingKey::StartTime, SettingKey::Qnh,
+    SettingKey::IsaDev,    SettingKey::Kollsman,   SettingKey::Variation,      SettingKey::Dip,       SettingKey::Track,
+    SettingKey::Aircraft,  SettingKey::Turbulence, SettingKey::TurbulenceSeed,
 };
 
 std::optional<double> read_number(const std::string& text) {
@@ -83,6 +83,7 @@ bool apply_text(FlightSettings& s, SettingKey key, const std::string& text, std:
     case SettingKey::Kollsman: env.kollsman_hpa = v; break;
     case SettingKey::Variation: env.variation_deg = v; break;
     case SettingKey::Dip: env.dip_deg = v; break;
+    case SettingKey::TurbulenceSeed: env.turbulence_seed = v.value_or(defaults.turbulence_seed); break;
     default: break;
   }
   return true;

@@ -158,14 +158,14 @@ TEST(CliTrace, RowsAtEveryIntervalAndAtTheEnd) {
             "turn_rate_dps,slip_ball,rpm,airspeed_kt,vsi_fpm,altitude_ft,mach,oat_c,pressure_hpa,fuel_kg,"
             "ias_kt,tas_kt,altimeter_ft,kollsman_hpa,vsi_ind_fpm,compass_ind_deg,heading_ind_deg,ai_pitch_deg,"
             "ai_roll_deg,turn_ind_dps,ball_ind,oat_ind_c,rpm_ind,fuel_flow_kgph,fuel_ind_kg,failures,"
-            "gs_kt,track_deg,drift_deg,wind_from_deg,wind_kt");
+            "gs_kt,track_deg,drift_deg,wind_from_deg,wind_kt,gust_u_mps,gust_v_mps,gust_w_mps");
   // 2769 s: rows at 0, 60, ..., 2760 (47 rows) and one at the end.
   ASSERT_EQ(lines.size(), 1u + 47u + 1u);
   EXPECT_THAT(lines[1], StartsWith("0.000,0,"));
   EXPECT_THAT(lines[2], StartsWith("60.000,1,"));
   EXPECT_THAT(lines.back(), StartsWith("2769.000,7,"));
   // Columns per row match the header.
-  for (const auto& line : lines) EXPECT_EQ(std::count(line.begin(), line.end(), ','), 41) << line;
+  for (const auto& line : lines) EXPECT_EQ(std::count(line.begin(), line.end(), ','), 44) << line;
 }
 
 std::vector<std::vector<std::string>> cells_of(const std::string& csv) {

@@ -42,8 +42,9 @@ TEST(TraceColumns, TheHeaderIsTheTablesNamesInOrder) {
   for (const TraceColumn& c : trace_columns()) names += (names.empty() ? "" : ",") + std::string(c.name);
   EXPECT_EQ(trace_header(), names);
   EXPECT_EQ(trace_header().rfind("t_s,maneuver,x_m,", 0), 0u);
-  EXPECT_EQ(trace_columns().size(), 42u);  // the command-line contract's columns
-  EXPECT_EQ(trace_header().substr(trace_header().size() - 47), "gs_kt,track_deg,drift_deg,wind_from_deg,wind_kt");
+  EXPECT_EQ(trace_columns().size(), 45u);  // the command-line contract's columns
+  const std::string appended = "gs_kt,track_deg,drift_deg,wind_from_deg,wind_kt,gust_u_mps,gust_v_mps,gust_w_mps";
+  EXPECT_EQ(trace_header().substr(trace_header().size() - appended.size()), appended);
 }
 
 TEST(TraceColumns, EveryRowOfEveryShippedFlightHasACellPerHeaderName) {

@@ -66,6 +66,35 @@ TEST(WindTrace, TheWindTriangleInTheTrace) {
   EXPECT_LT(std::stod(last_row(calm.out).at("y_m")), -1000.0);  // heading 354 without a wind: west of north
 }
 
+// The gusts at a time are the same bits whatever the trace's interval.
+TEST(WindTrace, TheGustsDoNotDependOnTheTracesInterval) {
+  const std::string args = "trace " + quoted(flight_path("standard-rate-360.csv")) +
+                           " --turbulence severe --turbulence-seed 9 --steps 100 --every ";
+  const ProcessResult coarse = run_gyropanel(args + "5"), fine = run_gyropanel(args + "0.25");
+  ASSERT_EQ(coarse.exit_status, 0) << coarse.err;
+  ASSERT_EQ(fine.exit_status, 0) << fine.err;
+  std::map<std::string, std::string> fine_gusts;  // t_s -> the three gust cells
+  const auto gusts_by_time = [](const std::string& csv, std::map<std::string, std::string>& out) {
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::size_t third_last = line.size();
+      for (int i = 0; i < 3; ++i) third_last = line.rfind(',', third_last - 1);
+      out[line.substr(0, line.find(','))] = line.substr(third_last);
+    }
+  };
+  std::map<std::string, std::string> coarse_gusts;
+  gusts_by_time(coarse.out, coarse_gusts);
+  gusts_by_time(fine.out, fine_gusts);
+  ASSERT_GT(coarse_gusts.size(), 50u);
+  for (const auto& [t, cells] : coarse_gusts) {
+    ASSERT_TRUE(fine_gusts.count(t)) << t;
+    EXPECT_EQ(fine_gusts.at(t), cells) << t;
+  }
+  EXPECT_NE(coarse_gusts.at("100.000"), ",0.000000,0.000000,0.000000");
+}
+
 TEST(WindTrace, AMalformedWindIsAUsageError) {
   const ProcessResult r = run_gyropanel("simulate " + quoted(flight_path("flight1.csv")) + " --wind 270@x");
   EXPECT_EQ(r.exit_status, 2);

@@ -132,7 +132,7 @@ TEST(FlightSettings, ErrorsNameTheLineAndTheColumnOfTheKeyOrTheValue) {
   EXPECT_EQ(only_message("#! qnh = 1002\n" + std::string(kTable)),
             "t.csv:1:4: error: unknown setting 'qnh' (the settings are origin_lat_deg, origin_lon_deg, "
             "field_elevation_m, start_time_utc, qnh_hpa, isa_dev_c, kollsman_hpa, variation_deg, dip_deg, fail, "
-            "track, aircraft, wind)");
+            "track, aircraft, wind, turbulence, turbulence_seed)");
   EXPECT_EQ(only_message("# x\n#! qnh_hpa = 10o2\n" + std::string(kTable)).substr(0, 24), "t.csv:2:14: error: qnh_h");
   EXPECT_EQ(only_message("#! origin_lat_deg = 91\n" + std::string(kTable)),
             "t.csv:1:21: error: latitude 91 deg is outside -90 .. 90 deg");

@@ -101,6 +101,8 @@ struct EnvironmentFlags {
   std::optional<double> dip;
   std::vector<std::string> failures;  // NAME@SECONDS
   std::vector<std::string> wind;      // FROM_DEG@KT[@ALT_FT]
+  std::string turbulence;             // "" = not given
+  std::optional<double> turbulence_seed;
 
   void add_to(CommandBuilder& command);
   // The table file's settings with every option given on the command line put over them

@@ -12,6 +12,7 @@
 #include "gyropanel/interop/sample_columns.hpp"
 #include "gyropanel/model/instrument_readings.hpp"
 #include "gyropanel/model/trajectory.hpp"
+#include "gyropanel/model/turbulence.hpp"
 
 namespace gyropanel::cli {
 
@@ -19,6 +20,7 @@ struct SimulatedFlight {
   FlightSettings settings;  // the table's, with the command line's options over them
   std::shared_ptr<const Trajectory> trajectory;
   std::unique_ptr<RealInstruments> instruments;  // its own fixed step: readings do not depend on the sampling
+  GustSeries gusts;                              // the turbulence's, at the instruments' step; calm without
 };
 
 // One line of trace (and of the CSV export) at a flight time: the flight's state, the seed's
@@ -28,6 +30,7 @@ struct TraceSample {
   RealReadings ideal;
   RealReadings shown;
   interop::GeoSample geo;  // the CSV export's position on the Earth (trace leaves it out)
+  Gust gust;               // the turbulence at the sample's instrument step
 };
 using TraceColumn = interop::Column<TraceSample>;
 

@@ -45,6 +45,8 @@ struct SettingsOverride {
   std::optional<double> qnh_hpa, isa_dev_c, kollsman_hpa, variation_deg, dip_deg;
   std::optional<std::vector<Failure>> failures;
   std::optional<std::vector<WindLayer>> wind;  // replaces the file's wind lines
+  std::optional<std::string> turbulence;
+  std::optional<double> turbulence_seed;
 
   FlightSettings applied_to(FlightSettings settings) const;
   bool operator==(const SettingsOverride&) const = default;
@@ -52,7 +54,8 @@ struct SettingsOverride {
 
 // The keys (SettingKey and setting_key_table(), real_environment.hpp), in the order they are
 // written: origin_lat_deg, origin_lon_deg, field_elevation_m, start_time_utc, qnh_hpa,
-// isa_dev_c, kollsman_hpa, variation_deg, dip_deg, fail, track, aircraft, wind.
+// isa_dev_c, kollsman_hpa, variation_deg, dip_deg, fail, track, aircraft, wind, turbulence,
+// turbulence_seed.
 const char* setting_key_name(SettingKey key);
 std::optional<SettingKey> parse_setting_key(std::string_view name);
 // What the key means and its unit, for the editor and the messages ("sea-level pressure, hPa").
@@ -100,7 +103,7 @@ SettingsRead read_setting_lines(const std::vector<csv::Comment>& comments, int h
 FlightSettings read_settings(const std::vector<csv::Comment>& comments, int header_line, const std::string& file_name,
                              std::vector<Diagnostic>& diagnostics);
 
-// A Text setting's value in `settings` (track, aircraft).
+// A Text setting's value in `settings` (track, aircraft, turbulence).
 std::string& text_setting(FlightSettings& settings, SettingKey key);
 const std::string& text_setting(const FlightSettings& settings, SettingKey key);
 

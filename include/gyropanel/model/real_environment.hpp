@@ -49,7 +49,9 @@ struct FlightEnvironment {
   std::optional<double> dip_deg;        // + field points down (north); absent = model
 
   std::vector<Failure> failures;
-  std::vector<WindLayer> wind;  // none = calm; one without an altitude, or layers (wind.hpp)
+  std::vector<WindLayer> wind;   // none = calm; one without an altitude, or layers (wind.hpp)
+  std::string turbulence;        // "" or none, light, moderate, severe (turbulence.hpp)
+  double turbulence_seed = 0.0;  // a whole number, 0 .. 2^53
   bool operator==(const FlightEnvironment&) const = default;
 };
 
@@ -92,15 +94,17 @@ enum class SettingKey {
   Track,
   Aircraft,
   Wind,
+  Turbulence,
+  TurbulenceSeed,
 };
-inline constexpr int kSettingKeyCount = 13;
+inline constexpr int kSettingKeyCount = 15;
 
 enum class SettingKind {
   Number,          // a FlightEnvironment double; absent = its default
   OptionalNumber,  // a FlightEnvironment std::optional<double>; absent = derived
   Time,            // a UTC time (FlightSettings::start_time_unix_ms)
   Failures,        // NAME@SECONDS, one line per failure
-  Text,            // the rest of the line (FlightSettings::track, FlightSettings::aircraft)
+  Text,            // the rest of the line (track, aircraft; FlightEnvironment::turbulence)
   Wind,            // FROM_DEG@KT[@ALT_FT], one line per layer (FlightEnvironment::wind)
 };
 
