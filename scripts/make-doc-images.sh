@@ -51,4 +51,10 @@ cp "$root"/tests/data/tracks/igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc "
 render "$work/cessna.csv" --view path --size 1400x900 --out "$out/import-cessna-path.png" 2>/dev/null
 render "$work/glider.csv" --view path --size 1400x900 --out "$out/import-glider-path.png" 2>/dev/null
 
+# A crab in wind (docs/instruments.md): 90 kt TAS in a wind from 270 at 25 kt, heading 343.87
+# (360 - asin(25/90)) holds the course 000; the aircraft's arrow is its heading, the path its track.
+printf '%s\n' '#! wind = 270@25' 'v_hor_kmh,v_vert_kmh,heading_deg,duration_min' '166.68,0,343.87,0' \
+  '166.68,0,343.87,6' >"$work/crab.csv"
+render "$work/crab.csv" --view path --at 3:20 --size 1000x700 --out "$out/crab-in-wind.png"
+
 echo "make-doc-images: wrote $(ls "$out"/*.png | wc -l) images to $out"

@@ -35,6 +35,7 @@ PathData make_path_data(const Trajectory& trajectory, double tolerance_fraction)
   d.flight_name = flight_title(trajectory.plan());
   d.extents = trajectory.summary().extents;
   d.duration_s = trajectory.duration_s();
+  if (!trajectory.plan().settings.environment.wind.empty()) d.wind = trajectory.state_at(0.0).wind;
   const auto& samples = trajectory.samples();
   d.source_samples = samples.size();
   const Extents& e = d.extents;

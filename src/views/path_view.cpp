@@ -1,8 +1,10 @@
 // The path view's 2D panels (top view, side views) and the whole view's drawing.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "gyropanel/model/units.hpp"
+#include "gyropanel/model/wind.hpp"
 #include "gyropanel/views/path_view.hpp"
 #include "gyropanel/views/path_view_draw.hpp"
 
@@ -119,6 +121,24 @@ void draw_2d_contents(ImDrawList* dl, const PlotLayout& l, const PathViewInput& 
   dl->PopClipRect();
 }
 
+// The wind at the field: an arrow the way the air moves (north up), its from-direction and speed.
+void draw_wind_arrow(ImDrawList* dl, const ViewStyle& style, ImVec2 centre, const WindVector& w) {
+  const double speed = std::hypot(w.north_mps, w.east_mps);
+  char text[48];
+  std::snprintf(text, sizeof text, "wind %03.0f/%.0f kt", wind_from_deg(w), wind_speed_kt(w));
+  draw_text(dl, style, ImVec2(centre.x, centre.y + 18.0f), colour::kNorth, text, 0.5f, 0.0f);
+  if (speed <= 0.0) return;
+  const ImVec2 dir(float(w.east_mps / speed), float(-w.north_mps / speed));  // screen: x east, y south
+  const float half = 14.0f;
+  const ImVec2 tail(centre.x - dir.x * half, centre.y - dir.y * half),
+      tip(centre.x + dir.x * half, centre.y + dir.y * half);
+  dl->AddLine(tail, tip, colour::kNorth, 2.0f);
+  const ImVec2 side(-dir.y * 5.0f, dir.x * 5.0f);
+  dl->AddTriangleFilled(ImVec2(tip.x + dir.x * 4.0f, tip.y + dir.y * 4.0f),
+                        ImVec2(tip.x - dir.x * 6.0f + side.x, tip.y - dir.y * 6.0f + side.y),
+                        ImVec2(tip.x - dir.x * 6.0f - side.x, tip.y - dir.y * 6.0f - side.y), colour::kNorth);
+}
+
 }  // namespace detail
 
 void draw_top_view(ImDrawList* dl, const Rect& r, const PathViewInput& in, const PathViewState& state,
@@ -137,6 +157,7 @@ void draw_top_view(ImDrawList* dl, const Rect& r, const PathViewInput& in, const
   const ImVec2 c(l.area_max.x - 16.0f, l.area_min.y + 26.0f);
   dl->AddTriangleFilled(ImVec2(c.x, c.y - 12.0f), ImVec2(c.x + 5.0f, c.y), ImVec2(c.x - 5.0f, c.y), colour::kNorth);
   draw_text(dl, style, ImVec2(c.x, c.y - 13.0f), colour::kNorth, "N", 0.5f, 1.0f);
+  if (d.wind) detail::draw_wind_arrow(dl, style, ImVec2(c.x - 40.0f, c.y + 30.0f), *d.wind);
 }
 
 void draw_side_view(ImDrawList* dl, const Rect& r, const PathViewInput& in, const PathViewState& state,

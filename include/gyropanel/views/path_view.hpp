@@ -35,6 +35,7 @@ struct PathData {
   double duration_s = 0.0;
   DistanceUnit horizontal_unit = DistanceUnit::Metres;  // ground distances
   DistanceUnit altitude_unit = DistanceUnit::Metres;
+  std::optional<WindVector> wind;  // at the field, when the flight has a wind setting (drawn as an arrow)
 };
 
 // tolerance_fraction of the flight's largest extent: 1/20000 is a tenth of a pixel on a
