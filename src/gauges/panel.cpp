@@ -268,6 +268,7 @@ void draw_panel(ImDrawList* dl, const PanelLayout& layout, const PanelData& data
   for (const Slot& s : layout.slots) draw_slot_indicators(dl, s, indicators, data);
   for (const Slot& s : layout.slots)
     if (is_covered(data, s.id)) draw_cover(dl, s, style);
+  if (data.gps && layout.slots.size() > 1) draw_gps_readout(dl, layout.min, layout.max, *data.gps, style);
 }
 
 bool is_covered(const PanelData& data, InstrumentId id) {
@@ -287,6 +288,8 @@ PanelData panel_frame_at(const Trajectory& trajectory, double t_s) {
   d.clock.duration_s = trajectory.duration_s();
   d.clock.maneuver = state.maneuver;
   d.clock.maneuver_count = plan.maneuver_count();
+  if (!plan.settings.environment.wind.empty())
+    d.gps = GpsReading{units::mps_to_kt(state.ground_speed_mps()), state.track_deg()};
   const auto& ms = plan.maneuvers;
   if (state.maneuver >= 0 && std::size_t(state.maneuver) < ms.size())
     d.clock.note = ms[std::size_t(state.maneuver)].note;

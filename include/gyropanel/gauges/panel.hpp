@@ -71,6 +71,7 @@ struct PanelData {
   // InstrumentId), and whether the digital read-outs are drawn (GaugeStyle::readouts).
   std::array<bool, kInstrumentCount> covered{};
   bool readouts = true;
+  std::optional<GpsReading> gps;  // ground speed and track, drawn when the flight has a wind
 };
 bool is_covered(const PanelData& data, InstrumentId id);
 // The panel's data at t (clamped to the flight): the seed's ideal instruments
