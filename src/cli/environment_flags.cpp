@@ -1,5 +1,5 @@
 // The flight's environment on the command line: --instruments, --origin, --qnh, --isa-dev,
-// --kollsman, --variation, --dip and --fail, shared by the commands that read instruments.
+// --kollsman, --variation, --dip, --fail, --wind and --turbulence, shared by the commands that read instruments.
 #include <charconv>
 #include <cstdio>
 
@@ -42,6 +42,15 @@ void EnvironmentFlags::add_to(CommandBuilder& command) {
   command.option("--fail", failures,
                  "NAME@SECONDS: vacuum, pitot, static or electrical fails from that flight "
                  "time on (repeatable; added to the flight's own fail settings)");
+  command.option("--wind", wind,
+                 "FROM_DEG@KT: the wind (true direction it blows from, knots), or a layer "
+                 "FROM_DEG@KT@ALT_FT (feet above mean sea level; repeatable, interpolated between "
+                 "layers); replaces the flight's own wind settings");
+  command.option("--turbulence", turbulence,
+                 "none, light, moderate or severe: Dryden gusts (MIL-F-8785C); default: the flight's "
+                 "turbulence setting, else none");
+  command.option("--turbulence-seed", turbulence_seed,
+                 "The gusts' seed, a whole number (default: the flight's turbulence_seed, else 0)");
 }
 
 std::optional<SettingsOverride> EnvironmentFlags::override_given(std::string& error) const {
@@ -76,6 +85,18 @@ std::optional<SettingsOverride> EnvironmentFlags::override_given(std::string& er
       return std::nullopt;
     }
     o.failures->push_back(*f);
+  }
+  if (!turbulence.empty()) o.turbulence = turbulence;
+  o.turbulence_seed = turbulence_seed;
+  if (!wind.empty()) o.wind.emplace();
+  for (const std::string& spec : wind) {
+    std::string why;
+    const std::optional<WindLayer> w = parse_wind_spec(spec, &why);
+    if (!w) {
+      error = "--wind '" + spec + "': " + why;
+      return std::nullopt;
+    }
+    o.wind->push_back(*w);
   }
   // The options alone must make a valid day over the seed's world; a file's settings are
   // checked again with them where the file is read.

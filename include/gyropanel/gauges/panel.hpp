@@ -82,6 +82,7 @@ struct PanelData {
   CompassFace compass_face = CompassFace::Automatic;
   double compass_card_roll_deg = 0.0;
   double compass_card_pitch_deg = 0.0;
+  std::optional<GpsReading> gps;  // ground speed and track, drawn when the flight has a wind
 };
 bool shows_wet_compass(const PanelData& data);  // the face compass_face and the mode ask for
 bool is_covered(const PanelData& data, InstrumentId id);
