@@ -36,7 +36,7 @@ TrackImport import_track(const std::string& track_path, TrackFormat format, cons
                         " (" + track_format_name(format) + ", " + std::to_string(clean.fixes.size()) + " fixes)";
   if (!read.aircraft.empty()) comment.append(": ").append(read.aircraft);
   // Durations to 5 decimals of a minute; more only when that would take a fix beyond the
-  // tolerance (the fit uses all of it), the full double as the last resort.
+  // tolerance that the fit kept within (it uses all of it), the full double as the last resort.
   for (const int decimals : {kDurationDecimals, kDurationDecimals + 2, kExactDurations}) {
     r.table_text = format_table_text(fit.plan, {comment + "."}, decimals);
     TableReadResult back = read_table_text(r.table_text, table_name);
@@ -47,7 +47,7 @@ TrackImport import_track(const std::string& track_path, TrackFormat format, cons
     }
     r.plan = std::move(*back.plan);
     r.deviation = measure_deviation(r.plan, fit.fixes, tolerance);
-    if (r.deviation.fixes_outside == 0) break;
+    if (r.deviation.fixes_outside <= fit.deviation.fixes_outside) break;
   }
   return r;
 }

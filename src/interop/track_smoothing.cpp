@@ -1,51 +1,150 @@
-// The track's smoothed velocity and the ground it starts from, for the track fit.
+// The track's motion and the ground it starts from, for the track fit.
 #include "gyropanel/interop/track_smoothing.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "gyropanel/interop/fit_rows.hpp"
+#include "gyropanel/model/atmosphere.hpp"
 #include "gyropanel/model/units.hpp"
 
 namespace gyropanel::interop::fit {
 namespace {
 
 constexpr double kTwoPi = 2.0 * units::kPi;
-constexpr double kVelocityHalfWindowS = 4.0;  // smoothing of the velocity the fit leans on
+// fit_segment's limits on the ground (kMaxTurnRateDps, kMaxGroundBankDeg), which the motion
+// keeps to there.
+constexpr double kGroundCourseMaxRateDps = 30.0;
+constexpr double kGroundCourseBankDeg = 5.0;
+constexpr double kMinTurnSpeedFactor = 0.5;
+constexpr std::size_t kMaxLocalFixes = 32;
+constexpr std::size_t kMinSideFixes = 2;  // beyond this the turn is too fast for the fixes
 
-// The least-squares slope of position against time over fixes [a, b], per axis (0 when the
-// fixes share one time).
-Vec3 regression_velocity(const std::vector<LocalFix>& f, std::size_t a, std::size_t b) {
-  double tm = 0;
-  Vec3 mean_m;
-  for (std::size_t k = a; k <= b; ++k) {
-    tm += f[k].t_s;
-    mean_m += f[k].position_m;
+// The fixes a local fit about fix i takes: those within half_s of it, and at least `side`
+// either side. lo and hi carry the time window from one fix to the next.
+struct Window {
+  double half_s;
+  std::size_t side;
+  std::pair<std::size_t, std::size_t> around(const std::vector<LocalFix>& f, std::size_t i, std::size_t& lo,
+                                             std::size_t& hi) const {
+    const std::size_t n = f.size();
+    hi = std::max(hi, i);
+    while (f[i].t_s - f[lo].t_s > half_s) ++lo;
+    while (hi + 1 < n && f[hi + 1].t_s - f[i].t_s <= half_s) ++hi;
+    // At the ends, 2 side + 1 fixes all the same (a line through two would be a chord).
+    const std::size_t from = std::min(lo, i >= side ? i - side : 0);
+    const std::size_t to = std::max(hi, std::min(i + side, n - 1));
+    return {std::min(from, n - 1 >= 2 * side ? std::min(from, n - 1 - 2 * side) : 0),
+            std::max(to, std::min(2 * side, n - 1))};
   }
-  const double count = double(b - a + 1);
-  tm /= count;
-  mean_m = mean_m / count;
-  double stt = 0;
-  Vec3 st;
-  for (std::size_t k = a; k <= b; ++k) {
-    const double dt = f[k].t_s - tm;
-    stt += dt * dt;
-    st += dt * (f[k].position_m - mean_m);
+};
+
+struct LocalMotion {
+  Vec3 position_m, velocity_mps;
+};
+
+// Least squares of p(t_i + u) = p0 + v u + a u^2 over fixes [a, b] (a line through two fixes).
+LocalMotion local_quadratic(const std::vector<LocalFix>& f, std::size_t a, std::size_t b, std::size_t i) {
+  // The normal equations in u / scale, for their conditioning.
+  const double scale = std::max(1e-3, std::max(f[i].t_s - f[a].t_s, f[b].t_s - f[i].t_s));
+  const bool quadratic = b - a >= 2;
+  double s[5] = {};
+  Vec3 m[3];
+  // At most about kMaxLocalFixes of them, evenly spread (a dense track has hundreds).
+  const std::size_t stride = std::max<std::size_t>(1, (b - a + 1) / kMaxLocalFixes);
+  for (std::size_t k = a; k <= b; k += stride) {
+    const double u = (f[k].t_s - f[i].t_s) / scale;
+    double power = 1.0;
+    for (int e = 0; e < 5; ++e, power *= u) {
+      s[e] += power;
+      if (e < 3) m[e] += power * f[k].position_m;
+    }
   }
-  return stt > 0 ? st / stt : Vec3{};
+  double g[3][3] = {{s[0], s[1], s[2]}, {s[1], s[2], s[3]}, {s[2], s[3], s[4]}};
+  const int n = quadratic ? 3 : 2;
+  Vec3 c[3] = {m[0], m[1], m[2]};
+  for (int col = 0; col < n; ++col) {  // Gaussian elimination (the matrix is positive definite)
+    for (int r = col + 1; r < n; ++r) {
+      const double q = g[r][col] / g[col][col];
+      for (int e = col; e < n; ++e) g[r][e] -= q * g[col][e];
+      c[r] = c[r] - q * c[col];
+    }
+  }
+  Vec3 x[3];
+  for (int r = n - 1; r >= 0; --r) {
+    Vec3 sum = c[r];
+    for (int e = r + 1; e < n; ++e) sum = sum - g[r][e] * x[e];
+    x[r] = sum / g[r][r];
+  }
+  if (!(std::abs(g[n - 1][n - 1]) > 1e-12 * std::max(1.0, s[0]))) return {f[i].position_m, Vec3{}};
+  return {x[0], x[1] / scale};
 }
 
-// The course along the track, unwrapped; held while (nearly) still, the first moving course
-// back to the start.
-void unwrap_course(const std::vector<double>& vx, const std::vector<double>& vy, SmoothedVelocity& s) {
-  const std::size_t n = vx.size();
+void unwrap_course(SmoothedVelocity& s, double hold_below_mps, const std::vector<char>* ground) {
+  const std::size_t n = s.v_hor_mps.size();
+  const auto moving = [&](std::size_t i) {
+    return s.v_hor_mps[i] >= (ground && (*ground)[i] ? hold_below_mps : kStillSpeedMps);
+  };
   std::size_t first_moving = n;
   for (std::size_t i = 0; i < n && first_moving == n; ++i)
-    if (s.v_hor_mps[i] >= kStillSpeedMps) first_moving = i;
-  double course = first_moving < n ? std::atan2(vy[first_moving], vx[first_moving]) : 0.0;
+    if (moving(i)) first_moving = i;
+  double course = first_moving < n ? std::atan2(s.v_east_mps[first_moving], s.v_north_mps[first_moving]) : 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (s.v_hor_mps[i] >= kStillSpeedMps) course += std::remainder(std::atan2(vy[i], vx[i]) - course, kTwoPi);
+    if (moving(i)) course += std::remainder(std::atan2(s.v_east_mps[i], s.v_north_mps[i]) - course, kTwoPi);
     s.course_rad[i] = course;
+  }
+}
+
+// The fastest a course may turn on the ground between fixes i-1 and i (rad): the bank limit of
+// fit_segment at the faster of their speeds, with a margin for the rounding of the rows.
+double ground_turn_rad(const std::vector<LocalFix>& f, const SmoothedVelocity& s, std::size_t i) {
+  const double v_mps = std::max({s.v_hor_mps[i], s.v_hor_mps[i - 1], 0.1});
+  const double rate_rps = std::min(units::deg_to_rad(kGroundCourseMaxRateDps),
+                                   0.9 * isa::kG0_mps2 * std::tan(units::deg_to_rad(kGroundCourseBankDeg)) / v_mps);
+  return rate_rps * (f[i].t_s - f[i - 1].t_s);
+}
+
+// The course limited backward: each ground fix within the limit of the one after it, so that
+// it leads the track's turns, and keeps the limit between every two ground fixes.
+std::vector<double> limited_backward(const std::vector<LocalFix>& f, const SmoothedVelocity& s, std::vector<double> c) {
+  for (std::size_t i = f.size() - 1; i >= 1; --i) {
+    if (!s.on_ground[i] || !s.on_ground[i - 1]) continue;
+    const double d = ground_turn_rad(f, s, i);
+    c[i - 1] = std::clamp(c[i - 1], c[i] - d, c[i] + d);
+  }
+  return c;
+}
+
+// On the ground the course turns no faster than the wings-level limit allows, and leads the
+// track's turns: the aircraft turns onto the runway before it rolls, at the lower speed, as a
+// pilot does (a course that lagged would still be turning at take-off speed, and could not).
+void limit_ground_turns(const std::vector<LocalFix>& f, SmoothedVelocity& s) {
+  s.course_rad = limited_backward(f, s, s.course_rad);
+}
+
+// A local fit's slope through points on a circle turned at omega is the speed times
+// sum(u sin(omega u)) / (omega sum(u^2)) over the points' times u about the centre (the
+// quadratic term takes the rest): short of the speed in a tight turn (17 % over three fixes
+// 60 degrees apart). Each speed is divided by that factor, with omega from the course either side.
+void correct_turn_speeds(const std::vector<LocalFix>& f, const std::vector<std::pair<std::size_t, std::size_t>>& span,
+                         SmoothedVelocity& s) {
+  const std::size_t n = f.size();
+  if (n < 3) return;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t p = i > 0 ? i - 1 : 0, q = std::min(i + 1, n - 1);
+    const double omega = (s.course_rad[q] - s.course_rad[p]) / (f[q].t_s - f[p].t_s);
+    double sum_sin = 0, sum_sq = 0;
+    const std::size_t stride = std::max<std::size_t>(1, (span[i].second - span[i].first + 1) / kMaxLocalFixes);
+    for (std::size_t k = span[i].first; k <= span[i].second; k += stride) {
+      const double u = f[k].t_s - f[i].t_s;
+      sum_sin += u * std::sin(omega * u);
+      sum_sq += u * u;
+    }
+    if (!(std::abs(omega) > 1e-6) || !(sum_sq > 0)) continue;
+    const double factor = std::clamp(sum_sin / (omega * sum_sq), kMinTurnSpeedFactor, 1.0);
+    s.v_hor_mps[i] /= factor;
+    s.v_north_mps[i] /= factor;
+    s.v_east_mps[i] /= factor;
   }
 }
 
@@ -57,22 +156,34 @@ SmoothedVelocity smooth_velocity(const std::vector<LocalFix>& f) {
   s.v_hor_mps.resize(n);
   s.v_vert_mps.resize(n);
   s.course_rad.resize(n);
-  std::vector<double> vx(n), vy(n);
-  std::size_t lo = 0;
-  std::size_t hi = 0;
+  s.position_m.resize(n);
+  s.v_north_mps.resize(n);
+  s.v_east_mps.resize(n);
+  s.on_ground.assign(n, 0);
+  std::vector<std::pair<std::size_t, std::size_t>> span(n);
+  const Window horizontal{kMotionHalfWindowS, 1}, vertical{kClimbHalfWindowS, 3};
+  std::size_t lo_h = 0, hi_h = 0, lo_v = 0, hi_v = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    while (f[i].t_s - f[lo].t_s > kVelocityHalfWindowS) ++lo;
-    while (hi + 1 < n && f[hi + 1].t_s - f[i].t_s <= kVelocityHalfWindowS) ++hi;
-    const std::size_t a = std::min(lo, i > 0 ? i - 1 : 0);
-    const std::size_t b = std::max(hi, std::min(i + 1, n - 1));
-    const Vec3 v = regression_velocity(f, a, b);
-    vx[i] = v.x;
-    vy[i] = v.y;
-    s.v_vert_mps[i] = v.z;
-    s.v_hor_mps[i] = std::hypot(vx[i], vy[i]);
+    span[i] = horizontal.around(f, i, lo_h, hi_h);
+    const LocalMotion m = local_quadratic(f, span[i].first, span[i].second, i);
+    const auto [a, b] = vertical.around(f, i, lo_v, hi_v);
+    const LocalMotion up = local_quadratic(f, a, b, i);
+    s.position_m[i] = Vec3{m.position_m.x, m.position_m.y, up.position_m.z};
+    s.v_north_mps[i] = m.velocity_mps.x;
+    s.v_east_mps[i] = m.velocity_mps.y;
+    s.v_vert_mps[i] = up.velocity_mps.z;
+    s.v_hor_mps[i] = std::hypot(m.velocity_mps.x, m.velocity_mps.y);
   }
-  unwrap_course(vx, vy, s);
+  unwrap_course(s, kStillSpeedMps, nullptr);
+  correct_turn_speeds(f, span, s);
   return s;
+}
+
+void hold_ground_courses(const std::vector<LocalFix>& fixes, SmoothedVelocity& s) {
+  for (std::size_t i = 0; i < fixes.size(); ++i)
+    s.on_ground[i] = fixes[i].position_m.z < kGroundHeightM && s.v_hor_mps[i] < kGroundSpeedMps;
+  unwrap_course(s, kGroundHoldSpeedMps, &s.on_ground);
+  limit_ground_turns(fixes, s);
 }
 
 double field_elevation_m(const std::vector<Fix>& fixes, const SmoothedVelocity& v, const std::vector<LocalFix>& local) {

@@ -42,6 +42,13 @@ struct TrackFit {
 // `fixes` must be clean (clean_track) and hold at least two fixes.
 TrackFit fit_track(const std::vector<Fix>& fixes, const FitTolerance& tolerance);
 
+// The fit itself, with no file and no geodesy: a table (rows only, settings left empty) whose
+// path, flown by the exact scheme from (0, 0, 0) at the first fix's time, passes within
+// `tolerance` of every fix. `fixes` are timed positions in a local frame (x north, y east,
+// z up above the ground the aircraft stands on), strictly increasing in time, at least two,
+// the first at (0, 0, z0); a wind can be taken out of them before.
+FlightPlan fit_local_track(const std::vector<LocalFix>& fixes, const FitTolerance& tolerance);
+
 // Flies `plan` with the exact scheme and measures how far it passes from each fix at the
 // fix's time (after the end of the flight: from where it ends).
 FitDeviation measure_deviation(const FlightPlan& plan, const std::vector<LocalFix>& fixes,

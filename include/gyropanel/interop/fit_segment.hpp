@@ -1,0 +1,46 @@
+#pragma once
+// One maneuver of the track fit (track_fit): the values of its end row, taken from the track's
+// motion with a small correction towards the track, within the limits of what the aircraft can
+// fly; and whether its path, flown by the exact scheme, stays within the tolerance.
+#include <vector>
+
+#include "gyropanel/interop/fit_rows.hpp"
+#include "gyropanel/interop/track_fit.hpp"
+#include "gyropanel/interop/track_smoothing.hpp"
+#include "gyropanel/model/segment.hpp"
+
+namespace gyropanel::interop::fit {
+
+// No replayed turn faster than this (deg/s); on the ground no bank beyond kMaxGroundBankDeg.
+inline constexpr double kMaxTurnRateDps = 30.0;
+inline constexpr double kMaxGroundBankDeg = 5.0;
+
+// What every maneuver of one fit reads: the fixes (heights above the field), their motion,
+// the tolerance, and how many fixes before each one are on the ground.
+struct FitInput {
+  FitInput(const std::vector<LocalFix>& fixes, const SmoothedVelocity& motion, const FitTolerance& tolerance);
+  bool ground_between(int a, int b) const { return ground_before[std::size_t(b) + 1] > ground_before[std::size_t(a)]; }
+  const std::vector<LocalFix>& fixes;
+  const SmoothedVelocity& motion;
+  FitTolerance tolerance;
+  std::vector<int> ground_before;  // ground fixes among [0, i)
+};
+
+// How the end row's values are taken from the motion: as they are, corrected a little towards
+// the track (bounded: a part of the error, a few degrees and m/s), or corrected nearly freely
+// (for a maneuver to the next fix that cannot get back within the tolerance otherwise).
+enum class Correction { None, Damped, Free };
+
+// The row at fix j after row a: the motion at j, corrected (least squares, pulled towards the
+// motion) so that the path from a passes near the track, then limited: turn rate, ground bank.
+RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correction = Correction::Damped);
+
+// The heading change a maneuver of `duration_s` from a to b may have: kMaxTurnRateDps, and on
+// the ground the rate that banks kMaxGroundBankDeg at the faster of their speeds.
+double max_turn_rad(double v_a_mps, double v_b_mps, double duration_s, bool on_ground);
+
+// True when the path of s from row a passes within the tolerance of fixes a+1 .. j, and
+// between fixes more than 2 s apart stays within the vertical tolerance of the two.
+bool within_tolerance(const FitInput& in, const Knot& a, int j, const Segment& s);
+
+}  // namespace gyropanel::interop::fit

@@ -1,0 +1,226 @@
+// One maneuver of the track fit: its end values from the motion and the check of its path.
+#include "gyropanel/interop/fit_segment.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gyropanel/model/atmosphere.hpp"
+#include "gyropanel/model/table_writer.hpp"
+#include "gyropanel/model/units.hpp"
+
+namespace gyropanel::interop::fit {
+namespace {
+
+constexpr double kTwoPi = 2.0 * units::kPi;
+constexpr int kMaxFittedFixes = 24;  // fixes a correction's least squares uses (evenly spread)
+// The pull towards the motion. A change of an end value by d moves the maneuver's end by
+// about d times half its duration: the prior weighs that displacement, times this factor,
+// against the residual at each fitted fix. Below 1 a correction takes back only part of an
+// error, so that rows do not overshoot one another (a correction of all of it makes the next
+// row start from a speed or heading off by as much, and rows ring from side to side).
+constexpr double kPriorFactor = 0.5;
+constexpr double kClimbPriorFactor = 0.5;
+// Where a maneuver to the next fix alone cannot get back within the tolerance: a weak pull.
+constexpr double kFreePriorFactor = 0.05;
+// The largest correction: of speed, the larger of a part of it and a few m/s; of heading.
+constexpr double kMaxSpeedCorrection = 0.25;
+constexpr double kMaxSpeedCorrectionMps = 1.5;
+constexpr double kMaxHeadingCorrectionDeg = 20.0;
+constexpr double kMaxClimbCorrectionMps = 3.0;
+constexpr double kOffGrowth = 0.2;    // of the tolerance, per maneuver that starts off
+constexpr int kLookAheadDivisor = 4;  // the look-ahead is this part of the maneuver
+constexpr double kSparseGapS = 2.0;   // fixes further apart have the path between them checked
+
+std::vector<int> fitted_fixes(int from, int to) {
+  std::vector<int> idx;
+  const int count = to - from;
+  const int used = std::min(count, kMaxFittedFixes);
+  for (int k = 1; k <= used; ++k) idx.push_back(from + int(std::lround(double(k) * count / used)));
+  return idx;
+}
+
+struct Horizontal {
+  double speed_mps, heading_rad;
+};
+
+// What a correction of the row at fix j after row a looks at: the fixes of its maneuver, and a
+// quarter as many after it, flown on from the row to the motion there. Without those it would
+// take back an error inside its own maneuver by starting the next one off (a row's speed and
+// heading go on into the next maneuver): that is how rows come to ring from side to side.
+struct Reach {
+  Reach(const FitInput& in, const Knot& a, int j, double branch_rad);
+  const Knot& a;
+  double t_end_s, duration_s, ahead_s = 0;  // the maneuver's end and length, the look-ahead's
+  std::vector<int> idx, ahead;
+  Horizontal horizon{0, 0};  // the motion at the end of the look-ahead
+  double horizon_vz_mps = 0;
+};
+
+Reach::Reach(const FitInput& in, const Knot& a_, int j, double branch_rad) : a(a_) {
+  const int last = int(in.fixes.size()) - 1;
+  const int h = std::min(last, j + std::max(1, (j - a.fix) / kLookAheadDivisor));
+  t_end_s = in.fixes[std::size_t(j)].t_s;
+  duration_s = t_end_s - a.t_s;
+  idx = fitted_fixes(a.fix, j);
+  if (h > j) {
+    ahead = fitted_fixes(j, h);
+    ahead_s = in.fixes[std::size_t(h)].t_s - t_end_s;
+    horizon = {in.motion.v_hor_mps[std::size_t(h)], in.motion.course_rad[std::size_t(h)] + branch_rad};
+    horizon_vz_mps = in.motion.v_vert_mps[std::size_t(h)];
+  }
+}
+
+// Residuals (north, east) of the path from a with end values e against the motion's positions.
+void residuals(const FitInput& in, const Reach& r, const Horizontal& e, std::vector<double>& out) {
+  const Knot& a = r.a;
+  const Segment s{a.values.v_hor_mps, e.speed_mps, 0.0, 0.0, units::deg_to_rad(a.values.heading_deg),
+                  e.heading_rad,      r.duration_s};
+  std::size_t n = 0;
+  const auto add = [&](int i, const Vec3& p) {
+    out[2 * n] = p.x - in.motion.position_m[std::size_t(i)].x;
+    out[2 * n + 1] = p.y - in.motion.position_m[std::size_t(i)].y;
+    ++n;
+  };
+  for (const int i : r.idx)
+    add(i, a.position_m + displacement_after(s, in.fixes[std::size_t(i)].t_s - a.t_s).displacement_m);
+  if (r.ahead.empty()) return;
+  const Vec3 end_m = a.position_m + integrate_exact(s).displacement_m;
+  const Segment next{e.speed_mps, r.horizon.speed_mps, 0.0, 0.0, e.heading_rad, r.horizon.heading_rad, r.ahead_s};
+  for (const int i : r.ahead)
+    add(i, end_m + displacement_after(next, in.fixes[std::size_t(i)].t_s - r.t_end_s).displacement_m);
+}
+
+// Gauss-Newton on the end speed and heading, each pulled towards the motion's.
+Horizontal correct_horizontal(const FitInput& in, const Reach& r, Horizontal prior) {
+  const std::size_t count = r.idx.size() + r.ahead.size();
+  const double arm_m = kPriorFactor * r.duration_s / 2.0;  // metres per m/s
+  const double wv = arm_m * arm_m * double(count);
+  const double wh = std::pow(arm_m * std::max(prior.speed_mps, 1.0), 2) * double(count);
+  Horizontal p = prior;
+  std::vector<double> r0(2 * count), rv(r0.size()), rh(r0.size());
+  for (int iteration = 0; iteration < 4; ++iteration) {
+    residuals(in, r, p, r0);
+    residuals(in, r, {p.speed_mps + 1e-4, p.heading_rad}, rv);
+    residuals(in, r, {p.speed_mps, p.heading_rad + 1e-6}, rh);
+    double avv = wv, avh = 0, ahh = wh;
+    double gv = wv * (p.speed_mps - prior.speed_mps), gh = wh * (p.heading_rad - prior.heading_rad);
+    for (std::size_t n = 0; n < r0.size(); ++n) {
+      const double jv = (rv[n] - r0[n]) / 1e-4, jh = (rh[n] - r0[n]) / 1e-6;
+      avv += jv * jv;
+      avh += jv * jh;
+      ahh += jh * jh;
+      gv += jv * r0[n];
+      gh += jh * r0[n];
+    }
+    const double det = avv * ahh - avh * avh;
+    if (!(det > 0)) break;
+    const double dv = (ahh * gv - avh * gh) / det, dh = (avv * gh - avh * gv) / det;
+    if (!std::isfinite(dv) || !std::isfinite(dh)) break;
+    p.speed_mps = std::max(0.0, p.speed_mps - dv);
+    p.heading_rad -= std::clamp(dh, -0.5, 0.5);
+    if (std::abs(dv) < 1e-4 && std::abs(dh) < 1e-7) break;
+  }
+  // A correction, not a new value: the aircraft's speed and heading stay near the motion's.
+  const double dv_max = std::max(kMaxSpeedCorrectionMps, kMaxSpeedCorrection * prior.speed_mps);
+  p.speed_mps = std::clamp(p.speed_mps, std::max(0.0, prior.speed_mps - dv_max), prior.speed_mps + dv_max);
+  const double dh_max = units::deg_to_rad(kMaxHeadingCorrectionDeg);
+  p.heading_rad = std::clamp(p.heading_rad, prior.heading_rad - dh_max, prior.heading_rad + dh_max);
+  return p;
+}
+
+// The end climb rate: z is linear in it (over the look-ahead too), so least squares in closed form.
+double correct_vertical(const FitInput& in, const Reach& r, double prior_mps, bool free) {
+  const Knot& a = r.a;
+  const double arm_m = (free ? kFreePriorFactor : kClimbPriorFactor) * r.duration_s / 2.0;
+  const double w_sq = arm_m * arm_m * double(r.idx.size() + r.ahead.size());
+  double sgg = w_sq, sgr = w_sq * prior_mps;
+  const double c = a.values.v_vert_mps;
+  const auto add = [&](int i, double g, double base_m) {  // z_i = base + g vz_end
+    sgg += g * g;
+    sgr += g * (in.motion.position_m[std::size_t(i)].z - base_m);
+  };
+  for (const int i : r.idx) {
+    const double tau = in.fixes[std::size_t(i)].t_s - a.t_s, g = tau * tau / (2.0 * r.duration_s);
+    add(i, g, a.position_m.z + c * tau - c * g);
+  }
+  const double end_base_m = a.position_m.z + c * r.duration_s / 2.0;  // z at the end = this + vz_end T / 2
+  for (const int i : r.ahead) {
+    const double tau = in.fixes[std::size_t(i)].t_s - r.t_end_s, q = tau * tau / (2.0 * r.ahead_s);
+    add(i, r.duration_s / 2.0 + tau - q, end_base_m + r.horizon_vz_mps * q);
+  }
+  const double vz = sgr / sgg;
+  if (free) return std::isfinite(vz) ? vz : prior_mps;
+  return std::isfinite(vz) ? std::clamp(vz, prior_mps - kMaxClimbCorrectionMps, prior_mps + kMaxClimbCorrectionMps)
+                           : prior_mps;
+}
+
+}  // namespace
+
+FitInput::FitInput(const std::vector<LocalFix>& f, const SmoothedVelocity& m, const FitTolerance& t)
+    : fixes(f), motion(m), tolerance(t), ground_before(f.size() + 1, 0) {
+  for (std::size_t i = 0; i < f.size(); ++i) ground_before[i + 1] = ground_before[i] + (m.on_ground[i] ? 1 : 0);
+}
+
+double max_turn_rad(double v_a_mps, double v_b_mps, double duration_s, bool on_ground) {
+  double rate_rps = units::deg_to_rad(kMaxTurnRateDps);
+  const double v_mps = std::max(v_a_mps, v_b_mps);
+  if (on_ground && v_mps > 0)
+    rate_rps = std::min(rate_rps, isa::kG0_mps2 * std::tan(units::deg_to_rad(kMaxGroundBankDeg)) / v_mps);
+  return rate_rps * duration_s;
+}
+
+RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correction) {
+  const std::size_t k = std::size_t(a.fix), e = std::size_t(j);
+  const double duration_s = in.fixes[e].t_s - a.t_s;
+  const double a_heading_rad = units::deg_to_rad(a.values.heading_deg);
+  // The motion's course on the branch the table's heading is on.
+  const double branch = kTwoPi * std::round((a_heading_rad - in.motion.course_rad[k]) / kTwoPi);
+  Horizontal h{in.motion.v_hor_mps[e], in.motion.course_rad[e] + branch};
+  double vz_mps = in.motion.v_vert_mps[e];
+  if (correction != Correction::None) {
+    const Reach reach(in, a, j, branch);
+    h = correct_horizontal(in, reach, h);  // even as a last resort: free turns would ring
+    vz_mps = correct_vertical(in, reach, vz_mps, correction == Correction::Free);
+  }
+  RowValues end = rounded(h.speed_mps, vz_mps, h.heading_rad);
+  const bool ground = in.ground_between(a.fix, j);
+  const double limit_deg = units::rad_to_deg(max_turn_rad(a.values.v_hor_mps, end.v_hor_mps, duration_s, ground));
+  const double turn_deg = end.heading_deg - a.values.heading_deg;
+  // Just inside the limit once rounded to the table's 0.001 degree.
+  if (std::abs(turn_deg) > limit_deg)
+    end.heading_deg = round_to_3_decimals(a.values.heading_deg + std::copysign(limit_deg * 0.999, turn_deg));
+  return end;
+}
+
+bool within_tolerance(const FitInput& in, const Knot& a, int j, const Segment& s) {
+  // A maneuver that starts off by more than the tolerance (where the aircraft's limits kept the
+  // path from following: a turn onto the runway sharper than wings level allow) may end up a
+  // little further off, up to twice the tolerance, so that it is not cut into one-fix rows.
+  const Vec3 start_off_m = a.position_m - in.fixes[std::size_t(a.fix)].position_m;
+  FitTolerance tol = in.tolerance;
+  const double off_h_m = std::hypot(start_off_m.x, start_off_m.y), off_v_m = std::abs(start_off_m.z);
+  if (off_h_m > tol.horizontal_m)
+    tol.horizontal_m = std::min(off_h_m + kOffGrowth * tol.horizontal_m, 2.0 * tol.horizontal_m);
+  tol.vertical_m = std::max(tol.vertical_m, off_v_m);  // the climb has no such limit: no further off
+  double z_before_m = in.fixes[std::size_t(a.fix)].position_m.z;
+  double t_before_s = a.t_s;
+  for (int i = a.fix + 1; i <= j; ++i) {
+    const LocalFix& f = in.fixes[std::size_t(i)];
+    const Vec3 at_m = a.position_m + displacement_after(s, f.t_s - a.t_s).displacement_m;
+    if (std::abs(at_m.z - f.position_m.z) > tol.vertical_m) return false;
+    if (std::hypot(at_m.x - f.position_m.x, at_m.y - f.position_m.y) > tol.horizontal_m) return false;
+    if (f.t_s - t_before_s > kSparseGapS) {
+      const double lo_m = std::min(z_before_m, f.position_m.z) - tol.vertical_m;
+      const double hi_m = std::max(z_before_m, f.position_m.z) + tol.vertical_m;
+      for (double t = t_before_s + 1.0; t < f.t_s; t += 1.0) {
+        const double z_m = a.position_m.z + displacement_after(s, t - a.t_s).displacement_m.z;
+        if (z_m < lo_m || z_m > hi_m) return false;
+      }
+    }
+    z_before_m = f.position_m.z;
+    t_before_s = f.t_s;
+  }
+  return true;
+}
+
+}  // namespace gyropanel::interop::fit
