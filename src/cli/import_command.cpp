@@ -8,6 +8,8 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "gyropanel/cli/commands.hpp"
 #include "gyropanel/cli/output.hpp"
@@ -72,9 +74,9 @@ void print_report(const ImportArgs& args, TrackFormat format, const TrackImport&
   const FitDeviation& d = r.deviation;
   std::printf("%s: %zu fixes read (%s, %s), %s\n", args.track.c_str(), r.fixes_read, track_format_name(format),
               r.altitude_source.c_str(), dropped_text(r.dropped).c_str());
-  std::printf("%s: %d maneuvers written, %s of flight from %s\n", args.out.c_str(), plan.maneuver_count(),
-              clock_text(plan.total_duration_s()).c_str(),
-              format_utc_iso(plan.settings.start_or_default_unix_ms()).c_str());
+  std::printf("%s: %d maneuvers written, %s of flight from %s; turns %.0f deg; the track turns %.0f deg\n",
+              args.out.c_str(), plan.maneuver_count(), clock_text(plan.total_duration_s()).c_str(),
+              format_utc_iso(plan.settings.start_or_default_unix_ms()).c_str(), r.table_turn_deg, r.track_turn_deg);
   std::printf(
       "deviation from the %zu fixes: horizontal max %.1f m (line %d), RMS %.1f m; vertical max %.1f m "
       "(line %d), RMS %.1f m; tolerance %g m and %g m\n",
@@ -87,6 +89,19 @@ void print_report(const ImportArgs& args, TrackFormat format, const TrackImport&
                  args.track.c_str(), d.fixes_outside);
 }
 
+// Why --out must not be written (nothing is): it is the track being imported, or another
+// recorded track. An existing maneuver table is replaced, as an import is meant to.
+std::optional<std::string> out_refusal(const ImportArgs& args) {
+  std::error_code ec;
+  if (fs::exists(args.out, ec) && fs::equivalent(args.out, args.track, ec))
+    return "--out " + args.out + " is the track being imported; write the table to a new .csv";
+  if (!fs::is_regular_file(args.out, ec)) return std::nullopt;
+  if (const std::optional<TrackFormat> f = track_format_of_file(args.out))
+    return "--out " + args.out + " is a recorded track (" + track_format_name(*f) +
+           "), not a maneuver table; write the table to a new .csv";
+  return std::nullopt;
+}
+
 int run_import(const ImportArgs& args) {
   const std::optional<FitTolerance> tolerance = parse_tolerance(args.tolerance);
   if (!tolerance) {
@@ -94,13 +109,20 @@ int run_import(const ImportArgs& args) {
                  args.tolerance.c_str());
     return kExitUsage;
   }
-  const std::optional<TrackFormat> format =
-      args.format.empty() ? track_format_of_path(args.track) : parse_track_format(args.format);
+  // By the file's content (the sniffing the window's File -> Open uses), else its name (a
+  // trace's CSV, which has a maneuver table's v_hor_kmh as well as positions, goes by its name).
+  std::optional<TrackFormat> format = parse_track_format(args.format);
+  if (args.format.empty()) format = track_format_of_file(args.track);
+  if (args.format.empty() && !format) format = track_format_of_path(args.track);
   if (!format) {
     std::fprintf(stderr,
-                 "gyropanel import: cannot tell the format of %s from its extension; "
+                 "gyropanel import: cannot tell the format of %s from its content or its extension; "
                  "give --format gpx|igc|kml|acmi|csv\n",
                  args.track.c_str());
+    return kExitUsage;
+  }
+  if (const std::optional<std::string> refusal = out_refusal(args)) {
+    std::fprintf(stderr, "gyropanel import: %s\n", refusal->c_str());
     return kExitUsage;
   }
   const TrackReadOptions options{parse_altitude_choice(args.altitude).value_or(AltitudeChoice::Auto)};

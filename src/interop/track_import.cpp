@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "gyropanel/interop/fit_turning.hpp"
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/table_reader.hpp"
 #include "gyropanel/model/table_writer.hpp"
@@ -49,6 +50,8 @@ TrackImport import_track(const std::string& track_path, TrackFormat format, cons
     r.deviation = measure_deviation(r.plan, fit.fixes, tolerance);
     if (r.deviation.fixes_outside <= fit.deviation.fixes_outside) break;
   }
+  r.table_turn_deg = table_turn_deg(r.plan);
+  r.track_turn_deg = track_turn_deg(fit.fixes);
   return r;
 }
 

@@ -59,7 +59,9 @@ TEST_P(ImportRoundTrip, EveryFlightComesBackWithinTolerance) {
   TempDir dir("import-round-trip");
   for (const char* flight : {"flight1", "flight2", "flight3", "standard-rate-360", "climb-3000m"}) {
     SCOPED_TRACE(std::string(flight) + "." + format);
-    const std::string track = dir / (std::string(flight) + "." + format), table = dir / (std::string(flight) + ".csv");
+    // (The table is not written over the track: a CSV track and its table are two files.)
+    const std::string track = dir / (std::string(flight) + "." + format),
+                      table = dir / (std::string(flight) + "-table.csv");
     const ProcessResult e = run_gyropanel("export " + quoted(flight_path(std::string(flight) + ".csv")) + " --format " +
                                           format + " --out " + quoted(track));
     ASSERT_EQ(e.exit_status, 0) << e.err;
@@ -146,7 +148,14 @@ TEST(CliImport, FormatFromTheOptionAndTolerance) {
   ASSERT_EQ(run_gyropanel("export " + quoted(flight_path("flight1.csv")) + " --format kml --out " + quoted(track))
                 .exit_status,
             0);
-  const ProcessResult no_format = run_gyropanel("import " + quoted(track) + " --out " + quoted(dir / "t.csv"));
+  // A KML track named .txt is read as KML by its content.
+  const ProcessResult by_content = run_gyropanel("import " + quoted(track) + " --out " + quoted(dir / "c.csv"));
+  EXPECT_EQ(by_content.exit_status, 0) << by_content.err;
+  EXPECT_THAT(by_content.out, HasSubstr("fixes read (kml, "));
+  // Neither content nor name says what it is.
+  write_file(dir / "notes.txt", "a pilot's notes\n");
+  const ProcessResult no_format =
+      run_gyropanel("import " + quoted(dir / "notes.txt") + " --out " + quoted(dir / "t.csv"));
   EXPECT_EQ(no_format.exit_status, 2);
   EXPECT_THAT(no_format.err, HasSubstr("give --format gpx|igc|kml|acmi|csv"));
   const ProcessResult loose =
@@ -158,6 +167,47 @@ TEST(CliImport, FormatFromTheOptionAndTolerance) {
       run_gyropanel("import " + quoted(track) + " --format kml --tolerance 5,x --out " + quoted(dir / "t.csv"));
   EXPECT_EQ(bad.exit_status, 2);
   EXPECT_THAT(bad.err, HasSubstr("--tolerance must be H or H,V"));
+}
+
+// --out never writes over a track: the one being imported, or another; a usage error that
+// names the file, and nothing written.
+TEST(CliImport, RefusesToWriteTheTableOverATrack) {
+  TempDir dir("import-over-track");
+  const std::string gpx = dir / "flight.gpx", igc = dir / "other.IGC";
+  ASSERT_EQ(
+      run_gyropanel("export " + quoted(flight_path("flight1.csv")) + " --format gpx --out " + quoted(gpx)).exit_status,
+      0);
+  ASSERT_EQ(
+      run_gyropanel("export " + quoted(flight_path("flight2.csv")) + " --format igc --out " + quoted(igc)).exit_status,
+      0);
+  for (const std::string& out : {gpx, igc}) {
+    SCOPED_TRACE(out);
+    const std::string before = read_bytes(out);
+    const ProcessResult r = run_gyropanel("import " + quoted(gpx) + " --out " + quoted(out));
+    EXPECT_EQ(r.exit_status, 2);
+    EXPECT_THAT(r.err, HasSubstr("--out " + out + " is "));
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(read_bytes(out), before);
+    EXPECT_FALSE(fs::exists(out + ".tmp"));
+  }
+  // The same file by another name is still the track.
+  const ProcessResult same = run_gyropanel("import " + quoted(gpx) + " --out " + quoted(dir / "./flight.gpx"));
+  EXPECT_THAT(same.err, HasSubstr("is the track being imported"));
+  // An old table is replaced, as before.
+  write_file(dir / "table.csv", "the old table\n");
+  EXPECT_EQ(run_gyropanel("import " + quoted(gpx) + " --out " + quoted(dir / "table.csv")).exit_status, 0);
+  EXPECT_THAT(read_bytes(dir / "table.csv"), HasSubstr("#! track = flight.gpx"));
+}
+
+TEST(CliImport, TheReportSaysHowMuchTheTableTurnsAgainstTheTrack) {
+  TempDir dir("import-turns");
+  const ProcessResult r = run_gyropanel(
+      "import " + quoted(source_path("tests/data/tracks/gpx_Cessna_T182T_G1000_KPVU_takeoff_2014-03-29.gpx")) +
+      " --out " + quoted(dir / "cessna.csv"));
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  // The track's own turning, from legs of 150 m or more: 433 degrees.
+  EXPECT_THAT(r.out, HasSubstr(" deg; the track turns 433 deg\n"));
+  EXPECT_THAT(r.out, HasSubstr("442 fixes read (gpx, GPX <ele>), none dropped"));
 }
 
 struct BadTrack {

@@ -29,6 +29,8 @@ struct TrackImport {
   std::string table_text;      // the fitted table, with its `#! track` line
   FlightPlan plan;             // the table as it reads back
   FitDeviation deviation;      // of `plan` from the kept fixes
+  double table_turn_deg = 0;   // how much `plan` turns (fit_turning)
+  double track_turn_deg = 0;   // and the kept fixes
   bool ok() const { return failure == Failure::None; }
 };
 
