@@ -84,8 +84,8 @@ void print_report(const ImportArgs& args, TrackFormat format, const TrackImport&
       d.worst_vertical_line, d.rms_vertical_m, tol.horizontal_m, tol.vertical_m);
   if (d.fixes_outside > 0)
     std::fprintf(stderr,
-                 "%s: warning: %d fixes are beyond the tolerance (the track moves faster than a maneuver between two "
-                 "fixes can follow)\n",
+                 "%s: warning: %d fixes are beyond the tolerance (the track turns or climbs faster than a maneuver "
+                 "can follow, or turns faster than the aircraft may: 30 deg/s, wings level on the ground)\n",
                  args.track.c_str(), d.fixes_outside);
 }
 

@@ -146,17 +146,18 @@ TEST(TrackFit, TakesTheSettingsFromTheFirstFixAndWritesATableThatReadsBack) {
 // fixes within 10 m, as GPS accuracy is given: 4.1 m north and east, 2 m up); a straight climb, a
 // cruise with one right turn of 60 degrees, and a descent with another of 50 (110 in all).
 TEST(TrackFit, AnAirlinerTrackComesBackAsAHandfulOfRowsThatTurnOneWay) {
-  const FlightPlan truth = plan_of({row(300, 0, 90, 0), row(800, 50, 90, 25), row(850, 0, 90, 3), row(850, 0, 150, 2),
-                                    row(850, 0, 150, 35), row(700, -40, 200, 5), row(400, -40, 200, 30)});
+  // Up to 7 000 m and back down to the field.
+  const FlightPlan truth = plan_of({row(300, 0, 90, 0), row(800, 30, 90, 25), row(850, 0, 90, 3), row(850, 0, 150, 2),
+                                    row(850, 0, 150, 53.5), row(700, -30, 200, 5), row(400, -30, 200, 11.5)});
   const std::vector<Fix> fixes = fixes_of(truth, 30.0, 10.0 / 2.45);
   ASSERT_EQ(fixes.size(), 201u);
   const TrackFit fit = fit_track(fixes, FitTolerance{});
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
-  // 6 flown. 40 when this was written (the fit before this one: 199, turning 35-50 degrees
+  // 6 flown. 34 when this was written (the fit before this one: 199, turning 35-50 degrees
   // left and right every 30 s): the straight legs are one row of 4 to 12 minutes each, but
   // where the flown table changes its climb rate or starts a turn, the motion read off fixes
   // 30 s apart rounds the corner, and the fit takes a row a fix until past it. The aim is 10.
-  EXPECT_LE(fit.plan.maneuver_count(), 44) << format_table_text(fit.plan, {});
+  EXPECT_LE(fit.plan.maneuver_count(), 36) << format_table_text(fit.plan, {});
   EXPECT_FALSE(turns_both_ways(fit.plan)) << format_table_text(fit.plan, {});
   EXPECT_LE(table_turn_deg(fit.plan), 1.25 * 110.0 + 180.0);
 }
