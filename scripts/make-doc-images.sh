@@ -50,5 +50,23 @@ cp "$root"/tests/data/tracks/igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc "
 "$exe" import "$work/glider.igc" --out "$work/glider.csv" >/dev/null
 render "$work/cessna.csv" --view path --size 1400x900 --out "$out/import-cessna-path.png" 2>/dev/null
 render "$work/glider.csv" --view path --size 1400x900 --out "$out/import-glider-path.png" 2>/dev/null
+# An airliner-like track: a table flown and exported a fix every 30 s (as ADS-B sites give
+# them), imported back (docs/interop.md, "Fit figures").
+cat > "$work/airliner-flown.csv" <<'TABLE'
+#! origin_lat_deg = 47.26
+#! origin_lon_deg = 11.35
+#! field_elevation_m = 580
+maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min,note
+0,300,0,90,0,Take-off
+1,800,30,90,25,Climb
+2,850,0,90,3,Level off
+3,850,0,150,2,Right turn
+4,850,0,150,53.5,Cruise
+5,700,-30,200,5,Descent and right turn
+6,400,-30,200,11.5,Descent
+TABLE
+"$exe" export "$work/airliner-flown.csv" --format gpx --every 30 --out "$work/airliner.gpx" >/dev/null
+"$exe" import "$work/airliner.gpx" --out "$work/airliner.csv" >/dev/null
+render "$work/airliner.csv" --view path --size 1400x900 --out "$out/import-airliner-path.png" 2>/dev/null
 
 echo "make-doc-images: wrote $(ls "$out"/*.png | wc -l) images to $out"

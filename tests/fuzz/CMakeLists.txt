@@ -59,6 +59,7 @@ add_executable(track_reader_fuzz
   ${CMAKE_SOURCE_DIR}/src/interop/track_fit.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/track_smoothing.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/fit_rows.cpp
+  ${CMAKE_SOURCE_DIR}/src/interop/fit_segment.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/fit_notes.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/fit_deviation.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/local_frame.cpp
