@@ -48,6 +48,7 @@ FlightPlan plan_of(const std::vector<Knot>& knots) {
     m.v_hor_mps = knots[k].values.v_hor_mps;
     m.v_vert_mps = knots[k].values.v_vert_mps;
     m.heading_deg = knots[k].values.heading_deg;
+    if (knots[k].wings_level) m.roll_deg = 0.0;
     if (k > 0) {
       m.duration_s = knots[k].t_s - knots[k - 1].t_s;
       m.note = maneuver_note(knots[k - 1], knots[k]);

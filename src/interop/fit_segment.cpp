@@ -22,6 +22,7 @@ constexpr double kPriorFactor = 0.5;
 constexpr double kClimbPriorFactor = 0.5;
 // Where a maneuver to the next fix alone cannot get back within the tolerance: a weak pull.
 constexpr double kFreePriorFactor = 0.05;
+constexpr double kOwnFixesPriorFactor = 0.005;  // the last resort: nearly through its own fix
 // The largest correction: of speed, the larger of a part of it and a few m/s; of heading.
 constexpr double kMaxSpeedCorrection = 0.25;
 constexpr double kMaxSpeedCorrectionMps = 1.5;
@@ -48,17 +49,22 @@ struct Horizontal {
 // take back an error inside its own maneuver by starting the next one off (a row's speed and
 // heading go on into the next maneuver): that is how rows come to ring from side to side.
 struct Reach {
-  Reach(const FitInput& in, const Knot& a, int j, double branch_rad);
+  Reach(const FitInput& in, const Knot& a, int j, double branch_rad, bool look_ahead);
   const Knot& a;
   double t_end_s, duration_s, ahead_s = 0;  // the maneuver's end and length, the look-ahead's
   std::vector<int> idx, ahead;
   Horizontal horizon{0, 0};  // the motion at the end of the look-ahead
   double horizon_vz_mps = 0;
+  // What the path is fitted to: the motion's positions, or (the last resort) the fixes'.
+  bool to_fixes = false;
+  const Vec3& target(const FitInput& in, int i) const {
+    return to_fixes ? in.fixes[std::size_t(i)].position_m : in.motion.position_m[std::size_t(i)];
+  }
 };
 
-Reach::Reach(const FitInput& in, const Knot& a_, int j, double branch_rad) : a(a_) {
+Reach::Reach(const FitInput& in, const Knot& a_, int j, double branch_rad, bool look_ahead) : a(a_) {
   const int last = int(in.fixes.size()) - 1;
-  const int h = std::min(last, j + std::max(1, (j - a.fix) / kLookAheadDivisor));
+  const int h = look_ahead ? std::min(last, j + std::max(1, (j - a.fix) / kLookAheadDivisor)) : j;
   t_end_s = in.fixes[std::size_t(j)].t_s;
   duration_s = t_end_s - a.t_s;
   idx = fitted_fixes(a.fix, j);
@@ -77,8 +83,8 @@ void residuals(const FitInput& in, const Reach& r, const Horizontal& e, std::vec
                   e.heading_rad,      r.duration_s};
   std::size_t n = 0;
   const auto add = [&](int i, const Vec3& p) {
-    out[2 * n] = p.x - in.motion.position_m[std::size_t(i)].x;
-    out[2 * n + 1] = p.y - in.motion.position_m[std::size_t(i)].y;
+    out[2 * n] = p.x - r.target(in, i).x;
+    out[2 * n + 1] = p.y - r.target(in, i).y;
     ++n;
   };
   for (const int i : r.idx)
@@ -129,15 +135,19 @@ Horizontal correct_horizontal(const FitInput& in, const Reach& r, Horizontal pri
 }
 
 // The end climb rate: z is linear in it (over the look-ahead too), so least squares in closed form.
-double correct_vertical(const FitInput& in, const Reach& r, double prior_mps, bool free) {
+double correct_vertical(const FitInput& in, const Reach& r, double prior_mps, Correction correction) {
+  const bool free = correction == Correction::Free || correction == Correction::FreeOwnFixes;
   const Knot& a = r.a;
-  const double arm_m = (free ? kFreePriorFactor : kClimbPriorFactor) * r.duration_s / 2.0;
+  const double factor = correction == Correction::FreeOwnFixes ? kOwnFixesPriorFactor
+                        : free                                 ? kFreePriorFactor
+                                                               : kClimbPriorFactor;
+  const double arm_m = factor * r.duration_s / 2.0;
   const double w_sq = arm_m * arm_m * double(r.idx.size() + r.ahead.size());
   double sgg = w_sq, sgr = w_sq * prior_mps;
   const double c = a.values.v_vert_mps;
   const auto add = [&](int i, double g, double base_m) {  // z_i = base + g vz_end
     sgg += g * g;
-    sgr += g * (in.motion.position_m[std::size_t(i)].z - base_m);
+    sgr += g * (r.target(in, i).z - base_m);
   };
   for (const int i : r.idx) {
     const double tau = in.fixes[std::size_t(i)].t_s - a.t_s, g = tau * tau / (2.0 * r.duration_s);
@@ -161,11 +171,12 @@ FitInput::FitInput(const std::vector<LocalFix>& f, const SmoothedVelocity& m, co
   for (std::size_t i = 0; i < f.size(); ++i) ground_before[i + 1] = ground_before[i] + (m.on_ground[i] ? 1 : 0);
 }
 
-double max_turn_rad(double v_a_mps, double v_b_mps, double duration_s, bool on_ground) {
+double max_turn_rad(double v_a_mps, double v_b_mps, double duration_s, Ground ground) {
   double rate_rps = units::deg_to_rad(kMaxTurnRateDps);
   const double v_mps = std::max(v_a_mps, v_b_mps);
-  if (on_ground && v_mps > 0)
+  if (ground == Ground::Banked && v_mps > 0)
     rate_rps = std::min(rate_rps, isa::kG0_mps2 * std::tan(units::deg_to_rad(kMaxGroundBankDeg)) / v_mps);
+  if (ground == Ground::WingsLevel && v_mps > 0) rate_rps = std::min(rate_rps, kMaxTaxiLateralMps2 / v_mps);
   return rate_rps * duration_s;
 }
 
@@ -178,12 +189,15 @@ RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correc
   Horizontal h{in.motion.v_hor_mps[e], in.motion.course_rad[e] + branch};
   double vz_mps = in.motion.v_vert_mps[e];
   if (correction != Correction::None) {
-    const Reach reach(in, a, j, branch);
+    Reach reach(in, a, j, branch, correction != Correction::FreeOwnFixes);
+    reach.to_fixes = correction == Correction::FreeOwnFixes;
     h = correct_horizontal(in, reach, h);  // even as a last resort: free turns would ring
-    vz_mps = correct_vertical(in, reach, vz_mps, correction == Correction::Free);
+    vz_mps = correct_vertical(in, reach, vz_mps, correction);
   }
   RowValues end = rounded(h.speed_mps, vz_mps, h.heading_rad);
-  const bool ground = in.ground_between(a.fix, j);
+  const Ground ground = a.wings_level && in.all_ground(a.fix, j) ? Ground::WingsLevel
+                        : in.ground_between(a.fix, j)            ? Ground::Banked
+                                                                 : Ground::None;
   const double limit_deg = units::rad_to_deg(max_turn_rad(a.values.v_hor_mps, end.v_hor_mps, duration_s, ground));
   const double turn_deg = end.heading_deg - a.values.heading_deg;
   // Just inside the limit once rounded to the table's 0.001 degree.

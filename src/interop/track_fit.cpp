@@ -43,6 +43,7 @@ class Fitter {
   std::vector<Knot> fit() {
     Knot start;
     start.values = fit::rounded(in_.motion.v_hor_mps[0], in_.motion.v_vert_mps[0], in_.motion.course_rad[0]);
+    start.wings_level = in_.on_ground(0);
     std::vector<Knot> knots{start};
     const int last = int(in_.fixes.size()) - 1;
     while (knots.back().fix < last) knots.push_back(longest_maneuver(knots.back()));
@@ -60,6 +61,7 @@ class Fitter {
     t.end.fix = j;
     t.end.t_s = in_.fixes[std::size_t(j)].t_s;
     t.end.values = fit::end_values(in_, a, j, correction);
+    t.end.wings_level = in_.on_ground(j);
     const Segment s = fit::segment_between(a.values, t.end.values, t.end.t_s - a.t_s);
     t.end.position_m = a.position_m + integrate_exact(s).displacement_m;
     t.within = fit::within_tolerance(in_, a, j, s);
@@ -73,9 +75,9 @@ class Fitter {
       // Even the next fix alone is off: the motion's own values may do better, else values
       // fitted to get back to the track (the last resort, bounded only by what can be flown).
       last_length_ = 1;
-      for (const fit::Correction c : {fit::Correction::None, fit::Correction::Free}) {
+      for (const fit::Correction c : {fit::Correction::None, fit::Correction::Free, fit::Correction::FreeOwnFixes}) {
         const Try other = try_to(a, a.fix + 1, c);
-        if (other.within || c == fit::Correction::Free) return other.end;
+        if (other.within || c == fit::Correction::FreeOwnFixes) return other.end;
       }
     }
     int good = a.fix + 1;

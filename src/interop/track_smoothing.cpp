@@ -5,17 +5,15 @@
 #include <cmath>
 
 #include "gyropanel/interop/fit_rows.hpp"
-#include "gyropanel/model/atmosphere.hpp"
 #include "gyropanel/model/units.hpp"
 
 namespace gyropanel::interop::fit {
 namespace {
 
 constexpr double kTwoPi = 2.0 * units::kPi;
-// fit_segment's limits on the ground (kMaxTurnRateDps, kMaxGroundBankDeg), which the motion
-// keeps to there.
+// fit_segment's limit on the ground, wings level (kMaxTurnRateDps, kMaxTaxiLateralMps2),
+// which the motion keeps to there.
 constexpr double kGroundCourseMaxRateDps = 30.0;
-constexpr double kGroundCourseBankDeg = 5.0;
 constexpr double kMinTurnSpeedFactor = 0.5;
 constexpr std::size_t kMaxLocalFixes = 32;
 constexpr std::size_t kMinSideFixes = 2;  // beyond this the turn is too fast for the fixes
@@ -95,12 +93,11 @@ void unwrap_course(SmoothedVelocity& s, double hold_below_mps, const std::vector
   }
 }
 
-// The fastest a course may turn on the ground between fixes i-1 and i (rad): the bank limit of
+// The fastest a course may turn on the ground between fixes i-1 and i (rad): the taxi limit of
 // fit_segment at the faster of their speeds, with a margin for the rounding of the rows.
 double ground_turn_rad(const std::vector<LocalFix>& f, const SmoothedVelocity& s, std::size_t i) {
   const double v_mps = std::max({s.v_hor_mps[i], s.v_hor_mps[i - 1], 0.1});
-  const double rate_rps = std::min(units::deg_to_rad(kGroundCourseMaxRateDps),
-                                   0.9 * isa::kG0_mps2 * std::tan(units::deg_to_rad(kGroundCourseBankDeg)) / v_mps);
+  const double rate_rps = std::min(units::deg_to_rad(kGroundCourseMaxRateDps), 0.9 * kMaxTaxiLateralMps2 / v_mps);
   return rate_rps * (f[i].t_s - f[i - 1].t_s);
 }
 

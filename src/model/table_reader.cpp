@@ -277,7 +277,9 @@ class Reader {
       else if (k > 0 && !(duration.value > 0))
         error_at(field(row, kDuration), "duration_min must be > 0, got " + text);
     }
-    const Cell roll = number(row, kRoll);
+    // A row may leave its roll empty: the maneuvers to and from it are then coordinated.
+    const bool roll_empty = index_[kRoll] >= 0 && !field(row, kRoll).quoted && trim(field(row, kRoll).text).empty();
+    const Cell roll = roll_empty ? Cell{} : number(row, kRoll);
     const Cell pitch = number(row, kPitch);
     if (pitch.ok && !(pitch.value >= -90 && pitch.value <= 90))
       error_at(field(row, kPitch), "pitch_deg must be between -90 and 90, got " + got(field(row, kPitch).text));

@@ -43,14 +43,19 @@ std::string format_table_text(const FlightPlan& plan, const std::vector<std::str
   std::string out;
   for (const std::string& c : comment_lines) out += "# " + c + "\n";
   out += format_setting_lines(plan.settings);
-  out += kTableHeaderLine;
+  // The roll column only when a row gives its roll; a row without one leaves it empty.
+  const bool with_roll = std::any_of(plan.maneuvers.begin(), plan.maneuvers.end(),
+                                     [](const Maneuver& m) { return m.roll_deg.has_value(); });
+  out += with_roll ? kTableHeaderLineWithRoll : kTableHeaderLine;
   out += '\n';
   const std::vector<double> durations_min = table_durations_min(plan, duration_decimals);
   for (std::size_t k = 0; k < plan.maneuvers.size(); ++k) {
     const Maneuver& m = plan.maneuvers[k];
     out += std::to_string(k) + ',' + number_text(round_to_3_decimals(units::mps_to_kmh(m.v_hor_mps))) + ',' +
            number_text(round_to_3_decimals(units::mps_to_kmh(m.v_vert_mps))) + ',' + number_text(m.heading_deg) + ',' +
-           number_text(durations_min[k]) + ',' + csv::escape_field(m.note) + '\n';
+           number_text(durations_min[k]) + ',';
+    if (with_roll) out += (m.roll_deg ? number_text(round_to_3_decimals(*m.roll_deg)) : std::string()) + ',';
+    out += csv::escape_field(m.note) + '\n';
   }
   return out;
 }

@@ -79,7 +79,13 @@ Bounds measure(const TrackFit& fit) {
   for (const LocalFix& f : fit.fixes) z_lo = std::min(z_lo, f.position_m.z), z_hi = std::max(z_hi, f.position_m.z);
   Vec3 start;
   double start_s = 0;
-  for (const Segment& s : segments_of(fit.plan)) {
+  const std::vector<Segment> segments = segments_of(fit.plan);
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    const Segment& s = segments[k];
+    // The bank the panel shows: the rows' roll where both ends of the maneuver give it
+    // (wings level on the ground), else the coordinated one.
+    const Maneuver &from = fit.plan.maneuvers[k], &to = fit.plan.maneuvers[k + 1];
+    const bool rolls_given = from.roll_deg && to.roll_deg;
     const double omega_rps = s.duration_s > 0 ? (s.heading1_rad - s.heading0_rad) / s.duration_s : 0.0;
     b.max_turn_rate_dps = std::max(b.max_turn_rate_dps, std::abs(units::rad_to_deg(omega_rps)));
     for (double tau = 0; tau <= s.duration_s; tau += 1.0) {
@@ -88,9 +94,10 @@ Bounds measure(const TrackFit& fit) {
       b.above_highest_m = std::max(b.above_highest_m, p.z - z_hi);
       b.outside_corridor_m = std::max(b.outside_corridor_m, corridor_distance_m(fit.fixes, start_s + tau, p));
       const double v_mps = s.v_hor0_mps + (s.v_hor1_mps - s.v_hor0_mps) * tau / std::max(s.duration_s, 1e-9);
+      const double bank_deg = rolls_given ? std::max(std::abs(*from.roll_deg), std::abs(*to.roll_deg))
+                                          : units::rad_to_deg(std::atan(std::abs(v_mps * omega_rps) / kG_mps2));
       if (p.z < 5.0 && v_mps < 30.0)  // on the ground: below flying speed on the field
-        b.max_ground_bank_deg =
-            std::max(b.max_ground_bank_deg, units::rad_to_deg(std::atan(std::abs(v_mps * omega_rps) / kG_mps2)));
+        b.max_ground_bank_deg = std::max(b.max_ground_bank_deg, bank_deg);
     }
     start += integrate_exact(s).displacement_m;
     start_s += s.duration_s;

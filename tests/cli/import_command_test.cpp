@@ -92,10 +92,8 @@ TEST(CliImport, TheRealGliderTrackSaysWhatWasDone) {
   EXPECT_THAT(r.out, HasSubstr("of flight from 2019-02-17T17:32:57Z"));
   EXPECT_THAT(r.out, HasSubstr("RMS"));
   const Deviation d = deviation_of(r.out);
-  // 3 fixes beyond the tolerance, 13.5 m below the path, when this was written (a thermal's
-  // climb rate changing faster than a row follows); the report warns of them.
-  EXPECT_LE(d.max_h, 2 * 25.0);
-  EXPECT_LE(d.max_v, 2 * 12.0);
+  EXPECT_LE(d.max_h, 25.0);
+  EXPECT_LE(d.max_v, 12.0);
   const std::string text = read_bytes(table);
   EXPECT_THAT(text, HasSubstr("#! start_time_utc = 2019-02-17T17:32:57Z\n"));
   EXPECT_THAT(text, HasSubstr("#! origin_lat_deg = 28.40943"));

@@ -96,10 +96,9 @@ TEST(TrackFit, DoesNotTurnNoiseIntoManeuvers) {
   const FlightPlan truth =
       plan_of({row(200, 0, 90, 0), row(200, 0, 90, 10), row(200, 0, 180, 1), row(200, 0, 180, 10)});
   const TrackFit fit = fit_track(fixes_of(truth, 1.0, 4.0), FitTolerance{});
-  // 3 flown, 1 260 noisy fixes; 18 rows when this was written (the fixes' noise reaches 15 m of
-  // the 25 m tolerance), turning the one way the aircraft turned but for a 3 degree overshoot
-  // where the turn ends.
-  EXPECT_LE(fit.plan.maneuver_count(), 24);
+  // 3 flown, 1 260 noisy fixes (the noise reaches 15 m of the 25 m tolerance), turning the one
+  // way the aircraft turned but for a 3 degree overshoot where the turn ends.
+  EXPECT_LE(fit.plan.maneuver_count(), 12);
   EXPECT_FALSE(turns_both_ways(fit.plan, 4.0)) << format_table_text(fit.plan, {});
   EXPECT_LE(table_turn_deg(fit.plan), 1.25 * 90.0);  // 104 degrees when this was written
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
@@ -187,14 +186,11 @@ TrackFit fit_file(const std::string& name, TrackFormat format) {
 // The glider: aero-tow, then about 60 thermalling circles over two hours.
 TEST(TrackFitReal, TheThermallingGliderIsManyTurnsWithinTolerance) {
   const TrackFit fit = fit_file("igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc", TrackFormat::Igc);
-  // A few fixes beyond the tolerance when this was written, the farthest 16 m below the fitted path
-  // (in a thermal whose climb rate changes faster than a row's correction follows).
-  EXPECT_LE(fit.deviation.fixes_outside, 10);
-  EXPECT_LE(fit.deviation.max_horizontal_m, 2 * 25.0);
-  EXPECT_LE(fit.deviation.max_vertical_m, 2 * 12.0);
-  // 628 when this was written (the fit before: 544, with impossible ground turns); the wind
-  // drifts each circle, which a row of steady speed and turn rate does not follow.
-  EXPECT_LT(fit.plan.maneuver_count(), 680);
+  EXPECT_EQ(fit.deviation.fixes_outside, 0);
+  EXPECT_LE(fit.deviation.max_horizontal_m, 25.0 + 1e-6);
+  EXPECT_LE(fit.deviation.max_vertical_m, 12.0 + 1e-6);
+  // 544 with the fit before this one; far from one per fix (2 470).
+  EXPECT_LT(fit.plan.maneuver_count(), 650);
   double turned_deg = 0;
   for (std::size_t k = 1; k < fit.plan.maneuvers.size(); ++k)
     turned_deg += std::abs(fit.plan.maneuvers[k].heading_deg - fit.plan.maneuvers[k - 1].heading_deg);
@@ -204,9 +200,9 @@ TEST(TrackFitReal, TheThermallingGliderIsManyTurnsWithinTolerance) {
 // The Cessna: taxi, take-off roll and the first climb.
 TEST(TrackFitReal, TheCessnaTaxisSlowlyThenClimbs) {
   const TrackFit fit = fit_file("gpx_Cessna_T182T_G1000_KPVU_takeoff_2014-03-29.gpx", TrackFormat::Gpx);
-  // The turn onto the runway is sharper than wings level (at most 5 degrees of bank) allow at
-  // its speed: the path falls behind there, up to 41 m when this was written (43 fixes).
-  EXPECT_LE(fit.deviation.max_horizontal_m, 2 * 25.0);
+  // The turns onto the taxiway and the runway are nosewheel turns, wings level: within tolerance.
+  EXPECT_EQ(fit.deviation.fixes_outside, 0);
+  EXPECT_LE(fit.deviation.max_horizontal_m, 25.0 + 1e-6);
   EXPECT_LE(fit.deviation.max_vertical_m, 12.0 + 1e-6);
   EXPECT_LT(fit.plan.maneuver_count(), 30);                             // 21 when this was written, for 442 fixes
   EXPECT_LT(units::mps_to_kmh(fit.plan.maneuvers[1].v_hor_mps), 40.0);  // taxiing

@@ -21,11 +21,10 @@ TEST(TrackImport, FitsTheCessnaTrackAndNamesTheTrackInTheTable) {
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r.fixes_read, 442u);
   EXPECT_EQ(r.fixes_kept, 442u);
-  EXPECT_EQ(r.plan.maneuver_count(), 21);
+  EXPECT_EQ(r.plan.maneuver_count(), 19);
   EXPECT_EQ(r.plan.settings.track, "/abs/cessna.gpx");
   EXPECT_EQ(r.table_text.rfind("# Imported by a test from gpx_Cessna", 0), 0u);
-  // Beyond the tolerance where the turn onto the runway is too sharp for wings level.
-  EXPECT_LE(r.deviation.max_horizontal_m, 2 * 25.0);
+  EXPECT_LE(r.deviation.max_horizontal_m, 25.0);
   EXPECT_EQ(dropped_text(r.dropped), "none dropped");
 }
 
@@ -40,13 +39,13 @@ TEST(TrackImport, TheCessnaTableIsTidyAndReadsBackWithoutAWarning) {
   ASSERT_TRUE(back.plan);
   EXPECT_TRUE(back.diagnostics.empty()) << format_diagnostic(back.diagnostics.front());
   const csv::Document doc = csv::parse(r.table_text);
-  ASSERT_EQ(doc.records.size(), 23u);  // the header, the start and 21 maneuvers
+  ASSERT_EQ(doc.records.size(), 21u);  // the header, the start and 19 maneuvers
   for (std::size_t k = 1; k < doc.records.size(); ++k) {
     const std::string& duration = doc.records[k].fields[4].text;
     const std::size_t dot = duration.find('.');
     EXPECT_TRUE(dot == std::string::npos || duration.size() - dot - 1 <= 5) << duration;
   }
-  EXPECT_LE(r.deviation.max_horizontal_m, 2 * 25.0);  // measured on the table read back from its text
+  EXPECT_LE(r.deviation.max_horizontal_m, 25.0);  // measured on the table read back from its text
   EXPECT_LE(r.deviation.max_vertical_m, 12.0);
   // The reader's allowance is the import's default vertical tolerance.
   EXPECT_EQ(FitTolerance{}.vertical_m, kRecordedDescentWarningBelowM);

@@ -24,6 +24,7 @@ struct Knot {
   double t_s = 0.0;
   Vec3 position_m;  // north, east, up from the origin at field elevation
   RowValues values;
+  bool wings_level = false;  // on the ground: the row gives roll 0 (a nosewheel turn between two such rows)
 };
 
 Segment segment_between(const RowValues& a, const RowValues& b, double duration_s);

@@ -11,7 +11,9 @@
 
 namespace gyropanel::interop::fit {
 
-// No replayed turn faster than this (deg/s); on the ground no bank beyond kMaxGroundBankDeg.
+// No replayed turn faster than this (deg/s); on the ground no bank beyond kMaxGroundBankDeg
+// (a maneuver from the ground into the air, banked as a coordinated turn) or wings level (a
+// maneuver between two fixes on the ground, turned as a taxiing aircraft does, kMaxTaxiLateralMps2).
 inline constexpr double kMaxTurnRateDps = 30.0;
 inline constexpr double kMaxGroundBankDeg = 5.0;
 
@@ -20,6 +22,10 @@ inline constexpr double kMaxGroundBankDeg = 5.0;
 struct FitInput {
   FitInput(const std::vector<LocalFix>& fixes, const SmoothedVelocity& motion, const FitTolerance& tolerance);
   bool ground_between(int a, int b) const { return ground_before[std::size_t(b) + 1] > ground_before[std::size_t(a)]; }
+  bool on_ground(int i) const { return motion.on_ground[std::size_t(i)] != 0; }
+  bool all_ground(int a, int b) const {
+    return ground_before[std::size_t(b) + 1] - ground_before[std::size_t(a)] == b - a + 1;
+  }
   const std::vector<LocalFix>& fixes;
   const SmoothedVelocity& motion;
   FitTolerance tolerance;
@@ -28,16 +34,22 @@ struct FitInput {
 
 // How the end row's values are taken from the motion: as they are, corrected a little towards
 // the track (bounded: a part of the error, a few degrees and m/s), or corrected nearly freely
-// (for a maneuver to the next fix that cannot get back within the tolerance otherwise).
-enum class Correction { None, Damped, Free };
+// (for a maneuver to the next fix that cannot get back within the tolerance otherwise), and
+// nearly freely to its own fixes only, with no look-ahead (when even that does not).
+enum class Correction { None, Damped, Free, FreeOwnFixes };
 
 // The row at fix j after row a: the motion at j, corrected (least squares, pulled towards the
 // motion) so that the path from a passes near the track, then limited: turn rate, ground bank.
 RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correction = Correction::Damped);
 
+// Where a maneuver is: in the air; touching the ground (coordinated, banked at most
+// kMaxGroundBankDeg); or from a fix on the ground to another, wings level.
+enum class Ground { None, Banked, WingsLevel };
+
 // The heading change a maneuver of `duration_s` from a to b may have: kMaxTurnRateDps, and on
-// the ground the rate that banks kMaxGroundBankDeg at the faster of their speeds.
-double max_turn_rad(double v_a_mps, double v_b_mps, double duration_s, bool on_ground);
+// the ground the rate that banks kMaxGroundBankDeg, or wings level the rate that takes
+// kMaxTaxiLateralMps2, at the faster of their speeds.
+double max_turn_rad(double v_a_mps, double v_b_mps, double duration_s, Ground ground);
 
 // True when the path of s from row a passes within the tolerance of fixes a+1 .. j, and
 // between fixes more than 2 s apart stays within the vertical tolerance of the two.

@@ -20,6 +20,11 @@ inline constexpr double kGroundHeightM = 15.0;
 inline constexpr double kGroundSpeedMps = 35.0;
 // On the ground, below this speed the course is GPS noise: it is held.
 inline constexpr double kGroundHoldSpeedMps = 3.0;
+// Between two fixes on the ground the aircraft steers with its nosewheel, wings level (the
+// table gives those rows roll 0): its turn is limited by the sideways acceleration the
+// tyres give a taxiing aircraft, 0.3 g (a taxi turn of 9 m radius at 19 km/h, 30 deg/s; 3 deg/s
+// at a take-off roll's 100 km/h), and by the fit's kMaxTurnRateDps.
+inline constexpr double kMaxTaxiLateralMps2 = 0.3 * 9.80665;
 
 struct SmoothedVelocity {
   std::vector<double> v_hor_mps, v_vert_mps, course_rad;  // course unwrapped along the track

@@ -12,6 +12,9 @@ namespace gyropanel {
 
 // The columns the writer gives, in its order.
 inline constexpr std::string_view kTableHeaderLine = "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min,note";
+// With a roll column, when some row gives its roll (the rows that do not leave it empty).
+inline constexpr std::string_view kTableHeaderLineWithRoll =
+    "maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min,roll_deg,note";
 
 // v to 3 decimals, as the double that its 3-decimal text reads back as (so that the table,
 // written with the shortest round-trip text, shows "123.456", not "123.45600000000002").
