@@ -31,6 +31,10 @@ constexpr double kMaxClimbCorrectionMps = 3.0;
 constexpr double kOffGrowth = 0.2;    // of the tolerance, per maneuver that starts off
 constexpr int kLookAheadDivisor = 4;  // the look-ahead is this part of the maneuver
 constexpr double kSparseGapS = 2.0;   // fixes further apart have the path between them checked
+// A maneuver's end speed and climb are the motion averaged over this part of its length either
+// side of its end, up to kMaxMeanHalfS (s).
+constexpr double kMeanDivisor = 4.0;
+constexpr double kMaxMeanHalfS = 60.0;
 
 std::vector<int> fitted_fixes(int from, int to) {
   std::vector<int> idx;
@@ -168,7 +172,25 @@ double correct_vertical(const FitInput& in, const Reach& r, double prior_mps, Co
 
 FitInput::FitInput(const std::vector<LocalFix>& f, const SmoothedVelocity& m, const FitTolerance& t)
     : fixes(f), motion(m), tolerance(t), ground_before(f.size() + 1, 0) {
-  for (std::size_t i = 0; i < f.size(); ++i) ground_before[i + 1] = ground_before[i] + (m.on_ground[i] ? 1 : 0);
+  speed_sum.assign(f.size() + 1, 0.0);
+  climb_sum.assign(f.size() + 1, 0.0);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    ground_before[i + 1] = ground_before[i] + (m.on_ground[i] ? 1 : 0);
+    speed_sum[i + 1] = speed_sum[i] + m.v_hor_mps[i];
+    climb_sum[i + 1] = climb_sum[i] + m.v_vert_mps[i];
+  }
+}
+
+RowValues FitInput::mean_motion(int j, double half_s) const {
+  const double t_s = fixes[std::size_t(j)].t_s;
+  half_s = std::min({half_s, t_s - fixes.front().t_s, fixes.back().t_s - t_s});
+  const auto lo_it =
+      std::lower_bound(fixes.begin(), fixes.end(), t_s - half_s, [](const LocalFix& f, double t) { return f.t_s < t; });
+  const auto hi_it =
+      std::upper_bound(fixes.begin(), fixes.end(), t_s + half_s, [](double t, const LocalFix& f) { return t < f.t_s; });
+  const std::size_t lo = std::size_t(lo_it - fixes.begin()), hi = std::size_t(hi_it - fixes.begin());
+  const double n = double(hi - lo);
+  return RowValues{(speed_sum[hi] - speed_sum[lo]) / n, (climb_sum[hi] - climb_sum[lo]) / n, 0.0};
 }
 
 double max_turn_rad(double v_a_mps, double v_b_mps, double duration_s, Ground ground) {
@@ -180,7 +202,7 @@ double max_turn_rad(double v_a_mps, double v_b_mps, double duration_s, Ground gr
   return rate_rps * duration_s;
 }
 
-RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correction) {
+RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correction, bool averaged) {
   const std::size_t k = std::size_t(a.fix), e = std::size_t(j);
   const double duration_s = in.fixes[e].t_s - a.t_s;
   const double a_heading_rad = units::deg_to_rad(a.values.heading_deg);
@@ -188,6 +210,13 @@ RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correc
   const double branch = kTwoPi * std::round((a_heading_rad - in.motion.course_rad[k]) / kTwoPi);
   Horizontal h{in.motion.v_hor_mps[e], in.motion.course_rad[e] + branch};
   double vz_mps = in.motion.v_vert_mps[e];
+  // A long maneuver's end speed and climb from the motion averaged over a part of its length.
+  const double mean_half_s = std::min(kMaxMeanHalfS, duration_s / kMeanDivisor);
+  if (averaged && mean_half_s > kMotionHalfWindowS) {
+    const RowValues mean = in.mean_motion(j, mean_half_s);
+    h.speed_mps = mean.v_hor_mps;
+    vz_mps = mean.v_vert_mps;
+  }
   if (correction != Correction::None) {
     Reach reach(in, a, j, branch, correction != Correction::FreeOwnFixes);
     reach.to_fixes = correction == Correction::FreeOwnFixes;

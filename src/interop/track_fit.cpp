@@ -38,7 +38,9 @@ constexpr double kMaxFieldElevationM = 9000.0;
 
 class Fitter {
  public:
-  explicit Fitter(const FitInput& in) : in_(in) {}
+  // prefer_averaged: a maneuver takes the averaged speed and climb (fit_segment's end_values)
+  // where both hold the tolerance; else the motion's own at its end.
+  Fitter(const FitInput& in, bool prefer_averaged) : in_(in), prefer_averaged_(prefer_averaged) {}
 
   std::vector<Knot> fit() {
     Knot start;
@@ -56,11 +58,20 @@ class Fitter {
     bool within = false;
   };
 
+  // The maneuver to fix j with the motion's values at j or with its speed and climb averaged
+  // about j: the preferred one where it holds the tolerance, else the other.
   Try try_to(const Knot& a, int j, fit::Correction correction = fit::Correction::Damped) const {
+    const Try first = try_with(a, j, correction, prefer_averaged_);
+    if (first.within || correction != fit::Correction::Damped) return first;
+    const Try second = try_with(a, j, correction, !prefer_averaged_);
+    return second.within ? second : first;
+  }
+
+  Try try_with(const Knot& a, int j, fit::Correction correction, bool averaged) const {
     Try t;
     t.end.fix = j;
     t.end.t_s = in_.fixes[std::size_t(j)].t_s;
-    t.end.values = fit::end_values(in_, a, j, correction);
+    t.end.values = fit::end_values(in_, a, j, correction, averaged);
     t.end.wings_level = in_.on_ground(j);
     const Segment s = fit::segment_between(a.values, t.end.values, t.end.t_s - a.t_s);
     t.end.position_m = a.position_m + integrate_exact(s).displacement_m;
@@ -108,6 +119,7 @@ class Fitter {
   }
 
   const FitInput& in_;
+  bool prefer_averaged_;
   int last_length_ = 2;
 };
 
@@ -117,7 +129,11 @@ FlightPlan fit_local_track(const std::vector<LocalFix>& fixes, const FitToleranc
   fit::SmoothedVelocity motion = fit::smooth_velocity(fixes);
   fit::hold_ground_courses(fixes, motion);
   const FitInput in(fixes, motion, tolerance);
-  return fit::plan_of(Fitter(in).fit());
+  // Two walks, each preferring one way of taking a row's values (the local motion follows
+  // changes closely, the average takes out a long leg's noise): the one with fewer rows.
+  const std::vector<Knot> local = Fitter(in, false).fit();
+  const std::vector<Knot> averaged = Fitter(in, true).fit();
+  return fit::plan_of(averaged.size() < local.size() ? averaged : local);
 }
 
 TrackFit fit_track(const std::vector<Fix>& fixes, const FitTolerance& tolerance) {

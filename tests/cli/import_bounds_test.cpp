@@ -139,16 +139,15 @@ TrackFit fit_file(const std::string& path, TrackFormat format) {
 
 TEST(FitBounds, TheCessnaTrack) {
   const std::string path = source_path("tests/data/tracks/gpx_Cessna_T182T_G1000_KPVU_takeoff_2014-03-29.gpx");
-  // 21 rows against 19 before: the turns onto the taxiway and the runway, sharper than wings
-  // level allow, take rows a second or two long.
-  expect_within_bounds(fit_file(path, TrackFormat::Gpx), FitTolerance{}, 19, 21);
+  // 19 rows, as many as before (not yet fewer): the taxi turns, wings level, take short rows.
+  expect_within_bounds(fit_file(path, TrackFormat::Gpx), FitTolerance{}, 19, 19);
 }
 
 TEST(FitBounds, TheGliderTrack) {
   const std::string path = source_path("tests/data/tracks/igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc");
-  // 628 rows against 544 before (and 617, a quarter of the fixes): the wind drifts every
+  // 627 rows against 544 before (and 617, a quarter of the fixes): the wind drifts every
   // circle, and the climb rate changes within one, faster than a row follows.
-  expect_within_bounds(fit_file(path, TrackFormat::Igc), FitTolerance{}, 544, 628);
+  expect_within_bounds(fit_file(path, TrackFormat::Igc), FitTolerance{}, 544, 627);
 }
 
 class FitBoundsExported : public ::testing::TestWithParam<std::string> {};
@@ -165,10 +164,10 @@ TEST_P(FitBoundsExported, EveryBundledFlight) {
     const ProcessResult e = run_gyropanel("export " + quoted(flight_path(std::string(flight) + ".csv")) + " --format " +
                                           format + " --out " + quoted(track));
     ASSERT_EQ(e.exit_status, 0) << e.err;
-    // Flight 1 from IGC (whole metres, whole seconds) comes back as 17 rows, against 13 before.
+    // Flight 1 from IGC (whole metres, whole seconds) comes back as 15 rows, against 13 before.
     const bool flight1 = std::string(flight) == "flight1";
     expect_within_bounds(fit_file(track, *parse_track_format(format)), FitTolerance{}, flight1 ? 13 : 0,
-                         flight1 && format == "igc" ? 17 : 0);
+                         flight1 && format == "igc" ? 15 : 0);
   }
 }
 

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/table_reader.hpp"
+#include "gyropanel/model/trajectory.hpp"
 #include "gyropanel/model/units.hpp"
 
 namespace gyropanel {
@@ -48,6 +50,34 @@ TEST(TableWriter, SpeedsReadBackAsTheThreeDecimalsWritten) {
   EXPECT_EQ(back.plan->maneuvers[1].v_hor_mps, units::kmh_to_mps(123.456));
   EXPECT_EQ(back.plan->maneuvers[1].heading_deg, 12.5);
   EXPECT_EQ(back.plan->maneuvers[1].note, "b");
+}
+
+// A roll given on some rows only (the track fit's wings level on the ground): the writer adds
+// the column and leaves it empty where a row gives none; read back, a maneuver between two rows
+// that give it is flown at their roll, the others coordinated (tan bank = V omega / g).
+TEST(TableWriter, ARollOnSomeRowsOnlyIsWrittenAndReadBack) {
+  FlightPlan plan;
+  plan.maneuvers = {row(36, 0, 0, 0, "a"), row(36, 0, 90, 0.25, "taxi turn"), row(360, 0, 180, 1, "turn")};
+  plan.maneuvers[0].roll_deg = 0.0;
+  plan.maneuvers[1].roll_deg = 0.0;
+  const std::string text = format_table_text(plan, {});
+  EXPECT_NE(text.find("maneuver,v_hor_kmh,v_vert_kmh,heading_deg,duration_min,roll_deg,note\n"
+                      "0,36,0,0,0,0,a\n1,36,0,90,0.25,0,taxi turn\n2,360,0,180,1,,turn\n"),
+            std::string::npos)
+      << text;
+  const TableReadResult back = read_table_text(text, "written.csv");
+  ASSERT_TRUE(back.plan) << text;
+  EXPECT_EQ(back.plan->maneuvers[1].roll_deg, std::optional<double>(0.0));
+  EXPECT_FALSE(back.plan->maneuvers[2].roll_deg.has_value());
+  const Trajectory t(*back.plan, default_aircraft_profile(), SimOptions{});
+  EXPECT_EQ(t.state_at(7.5).roll_deg, 0.0);  // the taxi turn, 6 deg/s at 10 m/s: wings level
+  // Half way through the last maneuver: 198 km/h (36 to 360), turning 1.5 deg/s.
+  const double omega_rps = units::deg_to_rad(90.0 / 60.0), v_mps = units::kmh_to_mps(198);
+  EXPECT_NEAR(t.state_at(15.0 + 30.0).roll_deg, units::rad_to_deg(std::atan(v_mps * omega_rps / 9.80665)), 1e-9);
+  // Without a roll on any row, the table is as before.
+  plan.maneuvers[0].roll_deg.reset();
+  plan.maneuvers[1].roll_deg.reset();
+  EXPECT_EQ(format_table_text(plan, {}).find("roll_deg"), std::string::npos);
 }
 
 TEST(TableWriter, RoundsToThreeDecimalsAsTheTextReadsBack) {

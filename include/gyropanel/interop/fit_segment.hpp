@@ -26,10 +26,15 @@ struct FitInput {
   bool all_ground(int a, int b) const {
     return ground_before[std::size_t(b) + 1] - ground_before[std::size_t(a)] == b - a + 1;
   }
+  // The motion's speed and climb rate at fix j, averaged over the fixes within half_s of it (as
+  // far each side: fewer at the track's ends): over a long steady leg that takes out the noise
+  // a local fit leaves.
+  RowValues mean_motion(int j, double half_s) const;
   const std::vector<LocalFix>& fixes;
   const SmoothedVelocity& motion;
   FitTolerance tolerance;
-  std::vector<int> ground_before;  // ground fixes among [0, i)
+  std::vector<int> ground_before;            // ground fixes among [0, i)
+  std::vector<double> speed_sum, climb_sum;  // of the motion over [0, i)
 };
 
 // How the end row's values are taken from the motion: as they are, corrected a little towards
@@ -40,7 +45,10 @@ enum class Correction { None, Damped, Free, FreeOwnFixes };
 
 // The row at fix j after row a: the motion at j, corrected (least squares, pulled towards the
 // motion) so that the path from a passes near the track, then limited: turn rate, ground bank.
-RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correction = Correction::Damped);
+// With `averaged`, the motion's speed and climb rate are averaged over a part of the maneuver
+// about j (FitInput::mean_motion), which takes out the noise of a long steady leg.
+RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correction = Correction::Damped,
+                     bool averaged = false);
 
 // Where a maneuver is: in the air; touching the ground (coordinated, banked at most
 // kMaxGroundBankDeg); or from a fix on the ground to another, wings level.
