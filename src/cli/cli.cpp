@@ -12,8 +12,8 @@ namespace gyropanel::cli {
 namespace {
 
 std::vector<CommandRegistrar> all_commands(const Frontends& frontends) {
-  std::vector<CommandRegistrar> commands{simulate_command(), converge_command(), trace_command(), export_command(),
-                                         check_command(),    import_command(),   lesson_command()};
+  std::vector<CommandRegistrar> commands{simulate_command(), converge_command(), trace_command(),  export_command(),
+                                         check_command(),    import_command(),   lesson_command(), fly_command()};
   if (frontends.render) commands.push_back(render_command(frontends.render));
   return commands;
 }

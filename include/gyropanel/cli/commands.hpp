@@ -73,6 +73,7 @@ CommandRegistrar export_command();
 CommandRegistrar check_command();
 CommandRegistrar import_command();
 CommandRegistrar lesson_command();
+CommandRegistrar fly_command();
 // `render`: parses into a RenderRequest and hands it to the renderer.
 CommandRegistrar render_command(std::function<int(const RenderRequest&)> render);
 
