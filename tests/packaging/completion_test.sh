@@ -27,9 +27,10 @@ completes() {  # completes EXPECTED WORDS...: completing the last word gives EXP
 }
 completes "simulate" s
 completes "converge check" c
-completes "simulate converge trace export check import lesson render" ""
+completes "simulate converge trace export check import lesson fly render" ""
 completes "--version" --v
 completes "--instruments --integrator --isa-dev" simulate --i
 completes "--answers" lesson --a
+completes "--controls" fly --c
 completes "--size --steps --steps-list" render --s
 echo "completion_test: commands and options complete"
