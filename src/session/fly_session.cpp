@@ -14,7 +14,13 @@ FlySession::FlySession(const AircraftProfile& profile, FlightSettings settings, 
       aircraft_(point_mass_aircraft(profile)),
       settings_(std::move(settings)),
       start_offset_s_(start_offset_s),
-      state_(start) {
+      state_(start),
+      instruments_(profile, settings_.environment, start_offset_s, [&] {
+        PointMassState at_zero = start;
+        at_zero.t_s = 0.0;
+        return at_zero;
+      }()) {
+  steps_per_instrument_step_ = std::max(1LL, std::llround(instruments_.step_s() / kPointMassStepS));
   state_.t_s = 0.0;
   controls_.throttle = std::clamp(throttle, 0.0, 1.0);
   state_.throttle = controls_.throttle;
@@ -71,6 +77,7 @@ void FlySession::advance(double frame_s) {
     point_mass_step(state_, aircraft_, controls_, settings_.environment.field_elevation_m);
     ++steps_;
     state_.t_s = double(steps_) * kPointMassStepS;
+    if (steps_ % steps_per_instrument_step_ == 0) instruments_.step(state_);
     if (steps_ % steps_per_sample == 0) {
       flown_.samples.push_back(state_);
       if (state_.stalled) ++flown_.stalled_samples;

@@ -59,6 +59,8 @@ TEST(FlySession, TheScheduleItKeepsFliesTheSamePathHeadless) {
     ASSERT_EQ(again.samples[i].bank_rad, s.flown().samples[i].bank_rad) << i;
   }
   EXPECT_NE(s.state().bank_rad, 0.0);
+  EXPECT_NEAR(s.readings().t_s, s.flight_time_s(), 0.05);  // the instruments keep up
+  EXPECT_NEAR(s.readings().bank_deg, s.state().bank_rad * 180.0 / 3.14159265358979323846, 0.5);
   EXPECT_GT(s.state().position_m.z, 1000.0);  // it climbed after the elevator went back
 }
 

@@ -9,6 +9,7 @@
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/flight_settings.hpp"
 #include "gyropanel/model/fly_schedule.hpp"
+#include "gyropanel/model/live_instruments.hpp"
 #include "gyropanel/model/trajectory.hpp"
 
 namespace gyropanel::session {
@@ -43,6 +44,8 @@ class FlySession {
   void advance(double frame_s);
 
   const PointMassState& state() const { return state_; }
+  // The real instruments on the flight (stepped every 0.05 s of it), what the panel shows.
+  RealReadings readings() const { return instruments_.readings(); }
   double flight_time_s() const { return double(steps_) * kPointMassStepS; }
   // The samples so far, every 0.1 s (and the last state once stopped).
   const FlownPath& flown() const { return flown_; }
@@ -65,6 +68,8 @@ class FlySession {
   FlightSettings settings_;
   double start_offset_s_ = 0.0;
   PointMassState state_;
+  LiveInstruments instruments_;
+  long long steps_per_instrument_step_ = 5;
   FlyControls controls_;
   FlownPath flown_;
   ControlSchedule schedule_;
