@@ -131,7 +131,14 @@ void point_mass_step(PointMassState& s, const PointMassAircraft& a, const FlyCon
   s.tas_mps = std::max(s.tas_mps, 0.0);
   s.path_angle_rad = std::clamp(s.path_angle_rad, -kMaxPathAngleRad, kMaxPathAngleRad);
   s.bank_rad = std::remainder(s.bank_rad, 2.0 * units::kPi);
+  // The field: the aircraft rolls on it (no wheels' friction modelled) until the wing lifts it.
+  const bool on_ground = s.position_m.z <= 0.0 && s.path_angle_rad <= 0.0;
+  if (on_ground) {
+    s.position_m.z = 0.0;
+    s.path_angle_rad = 0.0;
+  }
   set_attitude(s, a, c, field_elevation_m);
+  if (on_ground) s.stalled = false;
 }
 
 PointMassState point_mass_trim(const PointMassAircraft& a, Vec3 position_m, double tas_mps, double heading_rad,

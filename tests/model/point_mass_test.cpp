@@ -142,6 +142,20 @@ TEST(PointMass, BelowTheStallSpeedTheNoseDropsAndStallIsFlagged) {
   EXPECT_GT(path.stalled_samples, 0);
 }
 
+TEST(PointMass, TheFieldHoldsTheAircraftUpUntilItFliesOff) {
+  const PointMassAircraft a = point_mass_aircraft(trainer());
+  PointMassState s = point_mass_state(a, Vec3{0, 0, 0}, 10.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+  bool flew = false;
+  for (int k = 0; k < 6000 && !flew; ++k) {  // full throttle, the stick back a little once fast
+    point_mass_step(s, a, FlyControls{0, s.tas_mps > 30.0 ? -0.2 : 0.0, 1.0}, 0.0);
+    ASSERT_GE(s.position_m.z, 0.0);
+    if (s.position_m.z == 0.0) EXPECT_FALSE(s.stalled);
+    flew = s.position_m.z > 10.0;
+  }
+  EXPECT_TRUE(flew);
+  EXPECT_GT(s.tas_mps, stall_speed_mps(a, isa_at(0).density_kgm3) * 0.99);
+}
+
 TEST(PointMass, TheLoadFactorStaysWithinTheLimits) {
   const PointMassAircraft a = point_mass_aircraft(trainer());
   const FlownPath pull =

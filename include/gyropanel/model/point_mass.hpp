@@ -68,7 +68,8 @@ double point_mass_density_kgm3(double field_elevation_m, double z_m);
 // The model's fixed step.
 inline constexpr double kPointMassStepS = 0.01;
 
-// One step of kPointMassStepS (the fourth-order Runge-Kutta scheme, the controls held).
+// One step of kPointMassStepS (the fourth-order Runge-Kutta scheme, the controls held). The
+// field (z = 0) holds the aircraft up: on it the path is level and nothing is stalled.
 void point_mass_step(PointMassState& s, const PointMassAircraft& a, const FlyControls& c, double field_elevation_m);
 
 // Trimmed at `tas_mps`, wings level: level flight at the throttle where thrust equals drag, or,
