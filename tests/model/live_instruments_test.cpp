@@ -86,5 +86,25 @@ TEST(LiveInstruments, AClimbShowsOnTheVsiAndMoreThrottleOnTheRpm) {
   EXPECT_NEAR(up.instruments.readings().vsi_ind_fpm, vs_fpm, 0.15 * vs_fpm);  // the VSI's 6 s lag behind
 }
 
+TEST(LiveInstruments, TheCompassAndTheHeadingIndicatorReadTheHeading) {
+  const AircraftProfile& profile = default_aircraft_profile();
+  const PointMassAircraft a = point_mass_aircraft(profile);
+  FlightEnvironment env;
+  env.variation_deg = 0.0;
+  env.dip_deg = 60.0;
+  for (const double heading_deg : {50.0, 410.0, 240.0}) {
+    PointMassState s = point_mass_trim(a, Vec3{0, 0, 1000}, 55.0, heading_deg * kPi / 180.0, 0.0);
+    LiveInstruments li(profile, env, 0.0, s);
+    for (int k = 1; k <= 200; ++k) {
+      point_mass_step(s, a, FlyControls{0, 0, s.throttle}, 0.0);
+      s.t_s = k * kPointMassStepS;
+      if (k % 5 == 0) li.step(s);
+    }
+    const double expected = std::fmod(heading_deg, 360.0);
+    EXPECT_NEAR(li.readings().compass_ind_deg, expected, 1.0) << heading_deg;
+    EXPECT_NEAR(li.readings().heading_ind_deg, expected, 1.0) << heading_deg;
+  }
+}
+
 }  // namespace
 }  // namespace gyropanel
