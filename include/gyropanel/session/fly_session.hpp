@@ -79,7 +79,7 @@ class FlySession {
 };
 
 // A fly session from a replay at t_s: the trajectory's position, speed, flight path, heading and
-// bank then, at the throttle that holds that speed level (full throttle when none can).
+// bank then, at the throttle that holds that speed on that path (within 0 .. 1).
 FlySession fly_from_replay(const Trajectory& trajectory, const FlightSettings& settings, double t_s);
 
 }  // namespace gyropanel::session
