@@ -241,6 +241,7 @@ void handle_event(Cockpit& app, FrameLoop& loop, const SDL_Event& e) {
         if (e.key.keysym.sym == SDLK_RETURN || e.key.keysym.sym == SDLK_KP_ENTER) app.dialogs.key_enter = true;
         break;
       }
+      if (!ImGui::GetIO().WantTextInput && fly_key(app, e.key.keysym.sym, e.key.keysym.mod)) break;  // fly mode
       if (!ImGui::GetIO().WantTextInput || acts_while_typing(e.key.keysym.sym, e.key.keysym.mod))
         app.apply(key_action(e.key.keysym.sym, e.key.keysym.mod));
       break;
@@ -297,6 +298,7 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
   loop.last = now;
   app.update_editor();  // recovery file, the file on disk, new trajectories, the title
   app.replay.clock.advance(dt);
+  fly_frame(app, dt);
   if (app.quit) return;
   if (loop.minimized || (SDL_GetWindowFlags(app.display.window) & SDL_WINDOW_MINIMIZED)) {
     time_frame(loop, started);
@@ -333,11 +335,14 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
     loop.motion_pos.reset();  // it has: trust it (also outside the window)
   ImGui::NewFrame();
   app.draw_ui();
+  draw_fly_ui(app);
   app.dialogs.key_escape = app.dialogs.key_enter = false;
   // The editor's profile, not the trajectory's copy of it: the faces are cached by the
   // profile's address, and a new trajectory (every edit, a failure) would draw them all again.
   app.display.painter->paint(ImGui::GetBackgroundDrawList(), layout,
-                             gauges::panel_data_at(*app.replay.session->instruments, app.replay.clock.time()),
+                             app.fly.active()
+                                 ? fly_panel_data(app)
+                                 : gauges::panel_data_at(*app.replay.session->instruments, app.replay.clock.time()),
                              app.prefs.units, &app.editor_pane.editor->profile());
   ImGui::Render();
   const ImU32 bg = gauges::colour::kPanel;

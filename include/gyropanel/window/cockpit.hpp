@@ -17,6 +17,7 @@
 #include "gyropanel/session/path_completion.hpp"
 #include "gyropanel/session/replay_clock.hpp"
 #include "gyropanel/session/settings.hpp"
+#include "gyropanel/window/fly_mode.hpp"
 #include "gyropanel/window/keys.hpp"
 #include "gyropanel/window/layer_names.hpp"
 #include "gyropanel/window/pane_states.hpp"
@@ -154,6 +155,7 @@ struct Cockpit {
   EditorPane editor_pane;
   AnalysisPaneState analysis;  // the view tabs' zoom, camera, convergence study
   Dialogs dialogs;
+  FlyMode fly;                   // the fly mode (fly_mode.hpp)
   std::string pane_tab_request;  // a tab of the side pane to bring to the front
   bool quit = false;
   bool signalled = false;  // SIGTERM/SIGINT: quit without asking, edits to the recovery file
