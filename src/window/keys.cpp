@@ -71,6 +71,7 @@ const std::vector<ShortcutHelp>& shortcut_help() {
       {"C", "cage / uncage the attitude indicator"},
       {"H (wheel on the dial: 1 deg)", "set the heading indicator to the compass"},
       {"I", "instruments: real / ideal"},
+      {"P / Shift+P", "fly it yourself from here / from the start (F1 then lists the flight keys)"},
       {"Ctrl+O", "open a flight table"},
       {"E or Ctrl+E", "the table editor and analysis pane"},
       {"Ctrl+Z", "undo an edit of the table"},
