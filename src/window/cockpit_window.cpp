@@ -211,6 +211,7 @@ void handle_event(Cockpit& app, FrameLoop& loop, const SDL_Event& e) {
     loop.motion_pos = ImVec2(float(e.motion.x), float(e.motion.y));
     loop.motion_this_frame = true;
   }
+  if (fly_device_event(app, e)) return;  // a gamepad plugged in or out
   switch (e.type) {
     case SDL_QUIT:  // SIGTERM, SIGINT: quit at once; unsaved edits go to the recovery file
       app.signalled = true;

@@ -65,6 +65,8 @@ void start_flying(Cockpit& app, bool from_start) {
   const FlightSession& s = *app.replay.session;
   const FlightSettings settings = app.replay.instruments.settings.applied_to(s.plan().settings);
   app.replay.clock.pause();
+  app.fly.gamepad.start();
+  app.fly.last_axes.reset();
   app.fly.session.emplace(
       session::fly_from_replay(*s.trajectory, settings, from_start ? 0.0 : app.replay.clock.time()));
   app.editor_pane.set_status(
@@ -99,8 +101,27 @@ bool stop_flying(Cockpit& app) {
   return true;
 }
 
+bool fly_device_event(Cockpit& app, const SDL_Event& e) {
+  const bool device = app.fly.gamepad.device_event(e);
+  if (device) app.fly.last_axes.reset();
+  return device;
+}
+
 void fly_frame(Cockpit& app, double frame_s) {
-  if (app.fly.active()) app.fly.session->advance(frame_s);
+  if (!app.fly.active()) return;
+  // The stick flies when it moves; at rest it leaves the keys' controls as they are.
+  if (const std::optional<FlyControls> axes = app.fly.gamepad.read(app.fly.gamepad_prefs)) {
+    const std::optional<FlyControls> last = app.fly.last_axes;
+    app.fly.last_axes = axes;
+    if (last) {
+      FlyControls c = app.fly.session->controls();
+      if (axes->aileron != last->aileron) c.aileron = axes->aileron;
+      if (axes->elevator != last->elevator) c.elevator = axes->elevator;
+      if (axes->throttle != last->throttle) c.throttle = axes->throttle;
+      app.fly.session->set_controls(c);
+    }
+  }
+  app.fly.session->advance(frame_s);
 }
 
 gauges::PanelData fly_panel_data(const Cockpit& app) {

@@ -10,6 +10,7 @@
 
 #include "gyropanel/gauges/panel.hpp"
 #include "gyropanel/session/fly_session.hpp"
+#include "gyropanel/window/fly_gamepad.hpp"
 #include "gyropanel/window/keys.hpp"
 
 namespace gyropanel::window {
@@ -19,8 +20,14 @@ struct Cockpit;
 struct FlyMode {
   std::optional<session::FlySession> session;  // while flying
   bool show_keys = false;                      // F1 while flying: the flight keys
+  FlyGamepad gamepad;
+  GamepadPrefs gamepad_prefs;
+  std::optional<FlyControls> last_axes;  // the device's last reading: only a change flies
   bool active() const { return session.has_value(); }
 };
+
+// A device plugged in or out (SDL_CONTROLLERDEVICE*, SDL_JOYDEVICE*): true when it was one.
+bool fly_device_event(Cockpit& app, const SDL_Event& e);
 
 // The flight key of an SDL key, nothing for any other (the keypad's 4 6 8 2 9 3 5, the arrows,
 // PgUp and PgDn).

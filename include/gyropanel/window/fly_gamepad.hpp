@@ -1,0 +1,54 @@
+#pragma once
+// Gamepads and joysticks in fly mode: SDL's GameController (left stick aileron and elevator,
+// the right trigger throttle) with a raw-joystick fallback for sticks without a mapping (axis 0
+// aileron, 1 elevator, 3 throttle, FlightGear's defaults), hot-plugged, each axis shaped by a
+// dead zone, an inversion and an expo.
+#include <SDL.h>
+
+#include <optional>
+
+#include "gyropanel/model/point_mass.hpp"
+
+namespace gyropanel::window {
+
+struct AxisShape {
+  double dead_zone = 0.1;  // FlightGear's dead band on aileron and elevator
+  bool invert = false;
+  double expo = 0.0;  // 0: linear; 1: cubic (finer near the centre)
+};
+
+// A stick's value in -1 .. 1 shaped: zero within the dead zone, rescaled to reach 1 at the stop,
+// out = (1 - expo) x + expo x^3, negated when inverted.
+double shape_axis(double value, const AxisShape& shape);
+
+struct GamepadPrefs {
+  AxisShape aileron, elevator;
+  AxisShape throttle{0.0, false, 0.0};
+};
+
+class FlyGamepad {
+ public:
+  FlyGamepad() = default;
+  FlyGamepad(const FlyGamepad&) = delete;
+  FlyGamepad& operator=(const FlyGamepad&) = delete;
+  ~FlyGamepad() { close(); }
+
+  // Starts SDL's game controller and joystick subsystems (once); devices come as events.
+  void start();
+  // SDL_CONTROLLERDEVICEADDED / REMOVED, SDL_JOYDEVICEADDED / REMOVED: true when it was one.
+  bool device_event(const SDL_Event& e);
+  bool connected() const { return controller_ || joystick_; }
+  // The controls the device's axes give (throttle 0 .. 1); nothing without a device.
+  std::optional<FlyControls> read(const GamepadPrefs& prefs) const;
+  void close();
+
+ private:
+  void open(int device_index);
+
+  bool started_ = false;
+  SDL_GameController* controller_ = nullptr;
+  SDL_Joystick* joystick_ = nullptr;  // the raw fallback (no mapping)
+  SDL_JoystickID id_ = -1;
+};
+
+}  // namespace gyropanel::window

@@ -1,0 +1,92 @@
+// Fly mode's gamepad: the axis shaping, and SDL's virtual joystick (a game controller and a raw
+// stick) plugged in, moved and pulled out.
+#include "gyropanel/window/fly_gamepad.hpp"
+
+#include <gtest/gtest.h>
+
+#include <SDL.h>
+
+#include "support/scoped_env.hpp"
+
+namespace gyropanel::window {
+namespace {
+
+TEST(AxisShape, DeadZoneRescaleExpoAndInversion) {
+  const AxisShape linear{0.1, false, 0.0};
+  EXPECT_EQ(shape_axis(0.05, linear), 0.0);
+  EXPECT_EQ(shape_axis(-0.1, linear), 0.0);
+  EXPECT_DOUBLE_EQ(shape_axis(0.55, linear), 0.5);
+  EXPECT_DOUBLE_EQ(shape_axis(1.0, linear), 1.0);
+  EXPECT_DOUBLE_EQ(shape_axis(-1.0, linear), -1.0);
+  const AxisShape cubic{0.0, false, 1.0};
+  EXPECT_DOUBLE_EQ(shape_axis(0.5, cubic), 0.125);
+  EXPECT_DOUBLE_EQ(shape_axis(-0.5, cubic), -0.125);
+  const AxisShape inverted{0.0, true, 0.5};
+  EXPECT_DOUBLE_EQ(shape_axis(0.5, inverted), -(0.25 + 0.0625));
+}
+
+class VirtualStick : public testing::Test {
+ protected:
+  void SetUp() override { ASSERT_EQ(SDL_Init(SDL_INIT_EVENTS), 0) << SDL_GetError(); }
+  void TearDown() override {
+    pad_.close();
+    if (index_ >= 0) SDL_JoystickDetachVirtual(index_);
+    SDL_Quit();
+  }
+  // Attaches a virtual device and hands the events it brings to the gamepad.
+  void attach(SDL_JoystickType type, int axes) {
+    pad_.start();
+    index_ = SDL_JoystickAttachVirtual(type, axes, 4, 0);
+    ASSERT_GE(index_, 0) << SDL_GetError();
+    pump();
+    ASSERT_TRUE(pad_.connected());
+    handle_ = SDL_JoystickFromInstanceID(SDL_JoystickGetDeviceInstanceID(index_));
+    ASSERT_NE(handle_, nullptr);
+  }
+  void pump() {
+    SDL_Event e;
+    while (SDL_PollEvent(&e)) pad_.device_event(e);
+  }
+  void set_axis(int axis, Sint16 value) {
+    ASSERT_EQ(SDL_JoystickSetVirtualAxis(handle_, axis, value), 0) << SDL_GetError();
+    SDL_JoystickUpdate();
+    pump();
+  }
+
+  test::ScopedEnv driver_{"SDL_VIDEODRIVER", "dummy"};
+  FlyGamepad pad_;
+  int index_ = -1;
+  SDL_Joystick* handle_ = nullptr;
+};
+
+TEST_F(VirtualStick, AGameControllersLeftStickFliesAndItsRightTriggerIsTheThrottle) {
+  attach(SDL_JOYSTICK_TYPE_GAMECONTROLLER, SDL_CONTROLLER_AXIS_MAX);
+  set_axis(SDL_CONTROLLER_AXIS_LEFTX, 32767);
+  set_axis(SDL_CONTROLLER_AXIS_LEFTY, -32767);  // pushed forward
+  set_axis(SDL_CONTROLLER_AXIS_TRIGGERRIGHT, 32767);
+  const std::optional<FlyControls> c = pad_.read(GamepadPrefs{});
+  ASSERT_TRUE(c);
+  EXPECT_DOUBLE_EQ(c->aileron, 1.0);
+  EXPECT_DOUBLE_EQ(c->elevator, 1.0);  // forward: nose down, FlightGear's +1
+  EXPECT_DOUBLE_EQ(c->throttle, 1.0);
+  SDL_JoystickDetachVirtual(index_);
+  index_ = -1;
+  pump();
+  EXPECT_FALSE(pad_.connected());  // pulled out
+  EXPECT_FALSE(pad_.read(GamepadPrefs{}));
+}
+
+TEST_F(VirtualStick, AStickWithoutAMappingIsReadRaw) {
+  attach(SDL_JOYSTICK_TYPE_FLIGHT_STICK, 4);
+  set_axis(0, -32767);
+  set_axis(1, 16384);   // pulled back half way
+  set_axis(3, -32767);  // the lever forward: full throttle
+  const std::optional<FlyControls> c = pad_.read(GamepadPrefs{});
+  ASSERT_TRUE(c);
+  EXPECT_DOUBLE_EQ(c->aileron, -1.0);
+  EXPECT_NEAR(c->elevator, -(16384.0 / 32767.0 - 0.1) / 0.9, 1e-9);
+  EXPECT_DOUBLE_EQ(c->throttle, 1.0);
+}
+
+}  // namespace
+}  // namespace gyropanel::window
