@@ -43,6 +43,12 @@ std::string settings_to_text(const Settings& s) {
   out << "loop=" << (s.loop ? 1 : 0) << "\n";
   out << "speed=" << s.speed << "\n";
   for (const auto& f : s.recent_files) out << "recent=" << f << "\n";
+  const auto axis = [&](const char* key, const GamepadAxis& a) {
+    out << key << "=" << a.dead_zone << "," << (a.invert ? 1 : 0) << "," << a.expo << "\n";
+  };
+  axis("gamepad_aileron", s.gamepad_aileron);
+  axis("gamepad_elevator", s.gamepad_elevator);
+  axis("gamepad_throttle", s.gamepad_throttle);
   return out.str();
 }
 
@@ -53,6 +59,20 @@ bool parse_value(std::string_view v, T& out) {
   const auto [p, ec] = std::from_chars(v.data(), v.data() + v.size(), tmp);
   if (ec != std::errc() || p != v.data() + v.size()) return false;
   out = tmp;
+  return true;
+}
+
+// "DEAD_ZONE,INVERT,EXPO", each within its range; false (out unchanged) otherwise.
+bool parse_gamepad_axis(std::string_view v, GamepadAxis& out) {
+  const std::size_t a = v.find(','), b = a == std::string_view::npos ? a : v.find(',', a + 1);
+  if (b == std::string_view::npos) return false;
+  GamepadAxis g;
+  const std::string_view invert = v.substr(a + 1, b - a - 1);
+  if (!parse_value(v.substr(0, a), g.dead_zone) || !parse_value(v.substr(b + 1), g.expo)) return false;
+  if (!(g.dead_zone >= 0.0 && g.dead_zone <= 0.95 && g.expo >= 0.0 && g.expo <= 1.0)) return false;
+  if (invert != "0" && invert != "1") return false;
+  g.invert = invert == "1";
+  out = g;
   return true;
 }
 }  // namespace
@@ -94,6 +114,12 @@ Settings settings_from_text(std::string_view text) {
       s.speed = d;
     else if (key == "recent" && !value.empty() && s.recent_files.size() < kMaxRecentFiles)
       s.recent_files.emplace_back(value);
+    else if (key == "gamepad_aileron")
+      parse_gamepad_axis(value, s.gamepad_aileron);
+    else if (key == "gamepad_elevator")
+      parse_gamepad_axis(value, s.gamepad_elevator);
+    else if (key == "gamepad_throttle")
+      parse_gamepad_axis(value, s.gamepad_throttle);
   }
   return s;
 }

@@ -66,6 +66,8 @@ void start_flying(Cockpit& app, bool from_start) {
   const FlightSettings settings = app.replay.instruments.settings.applied_to(s.plan().settings);
   app.replay.clock.pause();
   app.fly.gamepad.start();
+  const session::Settings& prefs = app.prefs.settings;
+  app.fly.gamepad_prefs = {prefs.gamepad_aileron, prefs.gamepad_elevator, prefs.gamepad_throttle};
   app.fly.last_axes.reset();
   app.fly.session.emplace(
       session::fly_from_replay(*s.trajectory, settings, from_start ? 0.0 : app.replay.clock.time()));

@@ -25,6 +25,22 @@ TEST(AxisShape, DeadZoneRescaleExpoAndInversion) {
   EXPECT_DOUBLE_EQ(shape_axis(0.5, inverted), -(0.25 + 0.0625));
 }
 
+TEST(GamepadPrefs, AreKeptInTheSettingsAndBadValuesAreSkipped) {
+  session::Settings s;
+  EXPECT_EQ(s.gamepad_aileron, (AxisShape{0.1, false, 0.0}));  // FlightGear's dead band
+  s.gamepad_elevator = {0.2, true, 0.5};
+  s.gamepad_throttle = {0.05, false, 1.0};
+  const session::Settings back = session::settings_from_text(session::settings_to_text(s));
+  EXPECT_EQ(back.gamepad_elevator, s.gamepad_elevator);
+  EXPECT_EQ(back.gamepad_throttle, s.gamepad_throttle);
+  EXPECT_EQ(back.gamepad_aileron, s.gamepad_aileron);
+  const session::Settings bad =
+      session::settings_from_text("gamepad_aileron=0.99,0,0\ngamepad_elevator=0.1,2,0\ngamepad_throttle=0.1,0\n");
+  EXPECT_EQ(bad.gamepad_aileron, session::Settings{}.gamepad_aileron);
+  EXPECT_EQ(bad.gamepad_elevator, session::Settings{}.gamepad_elevator);
+  EXPECT_EQ(bad.gamepad_throttle, session::Settings{}.gamepad_throttle);
+}
+
 class VirtualStick : public testing::Test {
  protected:
   void SetUp() override { ASSERT_EQ(SDL_Init(SDL_INIT_EVENTS), 0) << SDL_GetError(); }

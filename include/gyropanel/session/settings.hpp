@@ -8,6 +8,15 @@
 
 namespace gyropanel::session {
 
+// A gamepad axis in fly mode (window/fly_gamepad.hpp), kept as "DEAD_ZONE,INVERT,EXPO"
+// ("0.1,0,0"): the dead zone 0 .. 0.95, inversion 0 or 1, expo 0 .. 1.
+struct GamepadAxis {
+  double dead_zone = 0.1;  // FlightGear's dead band on aileron and elevator
+  bool invert = false;
+  double expo = 0.0;  // 0: linear; 1: cubic (finer near the centre)
+  bool operator==(const GamepadAxis&) const = default;
+};
+
 struct Settings {
   int window_width = 1280;
   int window_height = 800;
@@ -20,6 +29,8 @@ struct Settings {
   bool loop = false;
   double speed = 1.0;
   std::vector<std::string> recent_files;  // most recent first, absolute paths
+  GamepadAxis gamepad_aileron, gamepad_elevator;
+  GamepadAxis gamepad_throttle{0.0, false, 0.0};
 };
 inline constexpr std::size_t kMaxRecentFiles = 10;
 

@@ -8,14 +8,12 @@
 #include <optional>
 
 #include "gyropanel/model/point_mass.hpp"
+#include "gyropanel/session/settings.hpp"
 
 namespace gyropanel::window {
 
-struct AxisShape {
-  double dead_zone = 0.1;  // FlightGear's dead band on aileron and elevator
-  bool invert = false;
-  double expo = 0.0;  // 0: linear; 1: cubic (finer near the centre)
-};
+// Kept in the preferences (settings.ini's gamepad_aileron, gamepad_elevator, gamepad_throttle).
+using AxisShape = session::GamepadAxis;
 
 // A stick's value in -1 .. 1 shaped: zero within the dead zone, rescaled to reach 1 at the stop,
 // out = (1 - expo) x + expo x^3, negated when inverted.
