@@ -62,6 +62,12 @@ bool fly_key(Cockpit& app, std::int32_t key, std::uint16_t mod) {
 
 void start_flying(Cockpit& app, bool from_start) {
   if (!app.replay.session || app.fly.active()) return;
+  // The flight opens as a new table when it ends: the table's unsaved edits would be dropped.
+  if (app.editor_pane.editor->dirty()) {
+    app.editor_pane.set_status(
+        "Save the table's edits (Ctrl+S) or undo them before flying: the flight opens as a new table");
+    return;
+  }
   const FlightSession& s = *app.replay.session;
   const FlightSettings settings = app.replay.instruments.settings.applied_to(s.plan().settings);
   app.replay.clock.pause();

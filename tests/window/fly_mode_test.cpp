@@ -95,6 +95,18 @@ TEST_F(FlyMode, PFliesTheKeysFlyAndPAgainOpensTheFlightAsANewTable) {
   EXPECT_EQ(app_.editor_pane.editor->name(), "flown.csv");
 }
 
+TEST_F(FlyMode, DoesNotStartWhileTheTableHasUnsavedEdits) {
+  key(SDLK_p);
+  ASSERT_TRUE(app_.fly.active());
+  key(SDLK_p);  // the flown table: new and unsaved
+  ASSERT_FALSE(app_.fly.active());
+  ASSERT_TRUE(app_.editor_pane.editor->dirty());
+  const std::string before = app_.editor_pane.editor->name();
+  key(SDLK_p);
+  EXPECT_FALSE(app_.fly.active());
+  EXPECT_EQ(app_.editor_pane.editor->name(), before);
+}
+
 TEST_F(FlyMode, OutsideFlyModeTheArrowsStillStepTheReplay) {
   const double before = app_.replay.clock.time();
   key(SDLK_RIGHT);

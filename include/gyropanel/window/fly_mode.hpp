@@ -37,6 +37,7 @@ std::optional<session::FlyKey> flight_key(std::int32_t key);
 // took it (P, Shift+P; while flying the flight keys, F1 and Esc).
 bool fly_key(Cockpit& app, std::int32_t key, std::uint16_t mod);
 
+// Not while the table has unsaved edits (the status line says so): its end opens a new table.
 void start_flying(Cockpit& app, bool from_start);
 // Ends the flight and opens what was flown as a new unsaved table; false (and why in the status
 // line) when too little was flown or the table did not read back.
