@@ -149,6 +149,8 @@ const ProfileKey<Q> kInstrumentKeys[] = {
     param_key("induced_drag_k", "1 / (pi e AR)", 0.005, 0.5, &Q::induced_drag_k),
     param_key("cl_max", "lift coefficient", 0.5, 4, &Q::cl_max),
     param_key("rolling_friction", "rolling friction coefficient", 0, 0.5, &Q::rolling_friction),
+    param_key("load_factor_max", "g", 1.5, 15, &Q::load_factor_max),
+    param_key("load_factor_min", "g", -10, 0, &Q::load_factor_min),
     param_key("max_power_kw", "kilowatts at sea level", 1, 100000, &Q::max_power_kw),
     param_key("static_rpm_full_power", "revolutions per minute", 100, 10000, &Q::static_rpm_full_power),
     param_key("full_power_rpm_max_speed_kt", "knots", 10, 600, &Q::full_power_rpm_max_speed_kt),

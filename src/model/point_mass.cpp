@@ -94,6 +94,8 @@ PointMassAircraft point_mass_aircraft(const AircraftProfile& profile) {
   a.induced_drag_k = p.induced_drag_k;
   a.cl_max = p.cl_max;
   a.roll_rate_dps = p.roll_rate_dps;
+  a.load_factor_max = p.load_factor_max;
+  a.load_factor_min = p.load_factor_min;
   a.has_engine = profile.has_engine;
   a.max_power_kw = p.max_power_kw;
   a.prop_efficiency = p.prop_efficiency;

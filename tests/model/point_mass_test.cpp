@@ -166,6 +166,21 @@ TEST(PointMass, TheLoadFactorStaysWithinTheLimits) {
   EXPECT_LE(bank.load_factor, a.load_factor_max + 1e-9);
 }
 
+TEST(PointMass, TheLoadFactorLimitsAreTheProfiles) {
+  AircraftProfile profile = trainer();
+  profile.instrument_params.load_factor_max = 2.0;
+  profile.instrument_params.load_factor_min = -0.5;
+  const PointMassAircraft a = point_mass_aircraft(profile);
+  PointMassState pull = point_mass_trim(a, Vec3{0, 0, 1000}, 70.0, 0, 0);
+  point_mass_step(pull, a, FlyControls{0, -1.0, 1.0}, 0.0);  // 10 deg/s of path at 70 m/s wants 2.25 g
+  EXPECT_DOUBLE_EQ(pull.load_factor, 2.0);
+  PointMassState push = point_mass_trim(a, Vec3{0, 0, 1000}, 70.0, 0, 0);
+  point_mass_step(push, a, FlyControls{0, 1.0, 1.0}, 0.0);  // wants -0.25 g: within
+  EXPECT_GT(push.load_factor, -0.5);
+  for (int i = 0; i < 300; ++i) point_mass_step(push, a, FlyControls{0, 1.0, 1.0}, 0.0);
+  EXPECT_GE(push.load_factor, -0.5);
+}
+
 TEST(PointMass, FullAileronRollsAtTheProfilesRateAndCentredHoldsTheBank) {
   const PointMassAircraft a = point_mass_aircraft(trainer());
   ControlSchedule c{

@@ -28,8 +28,8 @@ struct PointMassAircraft {
   double cl_max = 0.0;
   double roll_rate_dps = 15.0;      // at full aileron: the profile's roll rate
   double path_rate_dps = 10.0;      // flight-path angle rate at full elevator
-  double load_factor_max = 3.8;     // the normal category's limits (CS-23 / FAR 23.337)
-  double load_factor_min = -1.52;   //
+  double load_factor_max = 3.8;     // the profile's limit load factors
+  double load_factor_min = -1.52;   // (instruments.load_factor_max, load_factor_min)
   double lift_slope_per_rad = 4.9;  // dCL/dalpha, for the pitch attitude only (a light aircraft's)
   bool has_engine = true;
   double max_power_kw = 0.0;  // at sea level

@@ -20,6 +20,8 @@ struct RealInstrumentParams {
   double cl_max = 1.6;             // beyond this lift coefficient the wheels carry the rest
                                    // (take-off roll); clean C172 CLmax is about 1.5-1.6
   double rolling_friction = 0.02;  // tyres on a paved runway, the textbook value
+  double load_factor_max = 3.8;    // the limit load factors of the normal category (CS-23 /
+  double load_factor_min = -1.52;  // FAR 23.337): what the point-mass aircraft flies within
 
   // ---- engine and fixed-pitch propeller ----
   // Engine RPM limits come from the aircraft profile (rpm_idle, rpm_max). The propeller
