@@ -7,6 +7,7 @@
 
 #include "gyropanel/model/instrument_models/frames.hpp"
 #include "gyropanel/model/instrument_models/vacuum.hpp"
+#include "gyropanel/model/magnetic_field.hpp"
 #include "gyropanel/model/units.hpp"
 
 namespace gyropanel {
@@ -40,8 +41,10 @@ LiveInstruments::LiveInstruments(const AircraftProfile& profile, FlightEnvironme
       day_(env_.qnh_hpa, env_.isa_dev_c),
       last_(start) {
   if (!(params_.step_s > 0.0)) params_.step_s = 0.05;
-  variation_deg_ = effective_variation_deg(env_);
-  dip_deg_ = effective_dip_deg(env_);
+  // The field of the origin on the default date (a flown flight has no start date of its own).
+  const double year = decimal_year(kDefaultMagneticDateUnixMs);
+  variation_deg_ = effective_variation_deg(env_, year);
+  dip_deg_ = effective_dip_deg(env_, year);
   engine_ = engine_constants(params_, profile_);
   ports_ = blocked_ports(env_);
   const Inputs in = inputs_of(start, start, params_.step_s);
