@@ -41,6 +41,17 @@ target_compile_definitions(gyropanel_test_pch PRIVATE _REENTRANT)
 set(GYROPANEL_TEST_CODE_OPT -O1)
 target_compile_options(gyropanel_test_pch PRIVATE ${GYROPANEL_TEST_CODE_OPT})
 
+# `gyropanel_tests` builds what ctest runs: every test program, the program and its module, the
+# manual page and the changelog the packaging tests install; not the benchmarks
+# (scripts/test.sh builds it, .ci/run the benchmarks as well).
+add_custom_target(gyropanel_tests)
+add_dependencies(gyropanel_tests gyropanel)
+foreach(target gyropanel_manpage gyropanel_changelog)
+  if(TARGET ${target})
+    add_dependencies(gyropanel_tests ${target})
+  endif()
+endforeach()
+
 # One test program per layer; tests/<layer>/*_test.cpp mirror src/<layer>/, and the fixtures
 # and probes they share are in tests/support/.
 #   gyropanel_test_program(NAME LAYER [RUNS_EXE] LIBRARIES...)
@@ -63,6 +74,7 @@ function(gyropanel_test_program name folder)
   endif()
   target_compile_options(${name} PRIVATE ${GYROPANEL_TEST_CODE_OPT})
   target_precompile_headers(${name} REUSE_FROM gyropanel_test_pch)
+  add_dependencies(gyropanel_tests ${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${folder} DISCOVERY_TIMEOUT 60)
 endfunction()
 

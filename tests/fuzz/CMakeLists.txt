@@ -33,7 +33,9 @@ target_compile_options(table_reader_fuzz PRIVATE ${fuzz_flags} -g -fno-omit-fram
 target_link_options(table_reader_fuzz PRIVATE ${fuzz_flags})
 
 # `cmake --build build-fuzz --target run_table_reader_fuzz` fuzzes for a minute; new inputs go
-# to the build tree, the seed corpus in the source tree stays as committed.
+# to the build tree, the seed corpus in the source tree stays as committed. The run_* targets
+# are not in Ninja's console pool, so one `cmake --build -j3 --target run_a run_b run_c` runs
+# them side by side (.ci/run); Ninja prints each one's output when it ends.
 set(FUZZ_SECONDS 60 CACHE STRING "How long run_table_reader_fuzz runs")
 add_custom_target(run_table_reader_fuzz
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/corpus
@@ -41,8 +43,7 @@ add_custom_target(run_table_reader_fuzz
           -dict=${CMAKE_CURRENT_SOURCE_DIR}/table.dict
           ${CMAKE_CURRENT_BINARY_DIR}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus
   DEPENDS table_reader_fuzz
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  USES_TERMINAL)
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # The track readers and the fit (`gyropanel import`), the same way: their sources compiled in,
 # instrumented; expat and GeographicLib linked as they are.
@@ -79,8 +80,7 @@ add_custom_target(run_track_reader_fuzz
           -dict=${CMAKE_CURRENT_SOURCE_DIR}/track.dict
           ${CMAKE_CURRENT_BINARY_DIR}/track_corpus ${CMAKE_CURRENT_SOURCE_DIR}/track_corpus
   DEPENDS track_reader_fuzz
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  USES_TERMINAL)
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # The lesson and answers readers (src/lesson), instrumented; the model they call (the settings
 # lines' reader, the instrument mode's name) linked from its library.
@@ -102,5 +102,4 @@ add_custom_target(run_lesson_reader_fuzz
   COMMAND lesson_reader_fuzz -max_total_time=${LESSON_FUZZ_SECONDS} -max_len=4096
           ${CMAKE_CURRENT_BINARY_DIR}/lesson_corpus ${CMAKE_CURRENT_SOURCE_DIR}/lesson_corpus
   DEPENDS lesson_reader_fuzz
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  USES_TERMINAL)
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
