@@ -27,7 +27,14 @@ completes() {  # completes EXPECTED WORDS...: completing the last word gives EXP
 }
 completes "simulate" s
 completes "converge check" c
-completes "simulate converge trace export check import lesson render" ""
+# Every command the program's --help lists, whatever they are (read here with sed; the
+# completion reads them with awk), and the ones this test was written with among them.
+commands=$("$exe" --help | sed -n '/^Subcommands:/,/^$/s/^  \([a-z][a-z-]*\) .*/\1/p' | tr '\n' ' ')
+commands=${commands% }
+for known in simulate converge trace export check import lesson render; do
+  [[ " $commands " == *" $known "* ]] || { echo "completion_test: --help does not list $known" >&2; exit 1; }
+done
+completes "$commands" ""
 completes "--version" --v
 completes "--instruments --integrator --isa-dev" simulate --i
 completes "--answers" lesson --a
