@@ -72,9 +72,15 @@ void draw_plot_frame(ImDrawList* dl, const PlotLayout& l, const PlotSpec& spec, 
   draw_text(dl, style, ImVec2(l.frame_min.x + 4.0f, l.area_min.y - 4.0f), colour::kTextDim, ylabel, 0.0f, 1.0f);
   if (!spec.title.empty()) {
     const float yw = measure_text(style, ylabel).x, room_left = l.frame_min.x + yw + fp;
-    // Centred unless it would run into the y-axis label; then right-aligned, and cut short
-    // ("...") when even that does not leave the label clear.
-    const std::string title = fit_text(style, spec.title, l.area_max.x - room_left);
+    // Centred unless it would run into the y-axis label; then right-aligned. Too long, it
+    // first loses its " - flight name" part (the window's title and the tab name the flight),
+    // and only then is cut short ("...").
+    const float room = l.area_max.x - room_left;
+    std::string_view wanted = spec.title;
+    if (const std::size_t dash = wanted.find(" - ");
+        dash != std::string_view::npos && measure_text(style, wanted).x > room)
+      wanted = wanted.substr(0, dash);
+    const std::string title = fit_text(style, wanted, room);
     const float tw = measure_text(style, title).x, cx = 0.5f * (l.area_min.x + l.area_max.x);
     const bool centred = cx - 0.5f * tw > room_left;
     draw_text(dl, style, ImVec2(centred ? cx : l.area_max.x, l.area_min.y - 4.0f), colour::kText, title,
