@@ -68,7 +68,10 @@ std::optional<FlightPlan> lesson_flight_plan(const Lesson& lesson, std::vector<D
       out.push_back(error_at(lesson, lesson.flight_place, "settings: " + p.message));
       bad = true;
     }
-  if (bad) return std::nullopt;
+  // A question, cover or failure past the end is an error wherever the lesson is flown.
+  const std::size_t before = out.size();
+  check_times(lesson, plan.total_duration_s(), out);
+  if (bad || out.size() > before) return std::nullopt;
   return plan;
 }
 
@@ -109,7 +112,6 @@ AnswerKeyResult make_answer_key(const Lesson& lesson) {
   AnswerKeyResult result;
   std::optional<LessonFlight> flight = fly(lesson, result.diagnostics);
   if (!flight) return result;
-  check_times(lesson, flight->trajectory->duration_s(), result.diagnostics);
   if (has_errors(result.diagnostics)) return result;
   AnswerKey key;
   key.flight = std::move(*flight);

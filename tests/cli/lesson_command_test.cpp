@@ -3,6 +3,8 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -219,6 +221,31 @@ TEST(LessonCommand, ABadLessonWhereAFlightGoesIsALocatedErrorAndNothingIsWritten
   const ProcessResult r = run_gyropanel("export " + quoted(bad) + " --format gpx --out " + quoted(out));
   EXPECT_EQ(r.exit_status, 1);
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// A question past the flight's end is an error wherever the lesson is flown, not only in
+// `lesson check`: simulate, trace, render and export refuse it at the question's line.
+TEST(LessonCommand, AQuestionPastTheFlightsEndIsALocatedErrorInEveryCommand) {
+  TempDir dir("lesson-past-end");
+  const std::string lesson = write(dir, "late.toml",
+                                   "title = \"t\"\nflight = " + quoted(flight_path("standard-rate-360.csv")) +
+                                       "\n\n[[question]]\nat = \"99:00\"\nkind = \"reading\"\n"
+                                       "instrument = \"altimeter\"\n");
+  const std::string png = dir / "never.png", gpx = dir / "never.gpx";
+  const std::vector<std::pair<std::string, std::string>> commands = {{"lesson check", ""},
+                                                                     {"simulate", ""},
+                                                                     {"trace", ""},
+                                                                     {"render", " --at 10 --out " + quoted(png)},
+                                                                     {"export", " --format gpx --out " + quoted(gpx)}};
+  for (const auto& [command, options] : commands) {
+    const ProcessResult r = run_gyropanel(command + " " + quoted(lesson) + options);
+    EXPECT_EQ(r.exit_status, 1) << command;
+    EXPECT_EQ(r.out, "") << command;
+    EXPECT_THAT(r.err, HasSubstr("late.toml:4:1: error: question 1: at 99:00 is past the end of the flight"))
+        << command;
+  }
+  EXPECT_FALSE(std::filesystem::exists(png));
+  EXPECT_FALSE(std::filesystem::exists(gpx));
 }
 
 // The gyro tumble lesson's flight rolls through 360 degrees: the aircraft is wings level after

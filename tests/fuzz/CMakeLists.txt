@@ -18,6 +18,18 @@ set(table_reader_sources
   ${CMAKE_SOURCE_DIR}/src/model/flight_settings.cpp
   ${CMAKE_SOURCE_DIR}/src/model/civil_time.cpp
   ${CMAKE_SOURCE_DIR}/src/model/real_environment.cpp
+  # the settings' wind, turbulence and default field
+  ${CMAKE_SOURCE_DIR}/src/model/wind.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/turbulence.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/magnetic_field.cpp
+  # (the gust series over a trajectory shares turbulence.cpp with the level's name)
+  ${CMAKE_SOURCE_DIR}/src/model/trajectory.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/kinematics.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/atmosphere.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/angles.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/segment.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/euler_closed_form.cpp
+  ${CMAKE_SOURCE_DIR}/src/model/euler_summary.cpp
   ${CMAKE_SOURCE_DIR}/src/model/text_util.cpp
   ${CMAKE_SOURCE_DIR}/src/model/number_text.cpp
   # the `aircraft` setting names a bundled profile or reads one
@@ -31,6 +43,7 @@ target_include_directories(table_reader_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/include
 target_compile_definitions(table_reader_fuzz PRIVATE ${table_reader_definitions})
 target_compile_options(table_reader_fuzz PRIVATE ${fuzz_flags} -g -fno-omit-frame-pointer)
 target_link_options(table_reader_fuzz PRIVATE ${fuzz_flags})
+target_link_libraries(table_reader_fuzz PRIVATE PkgConfig::GEOGRAPHICLIB)
 
 # `cmake --build build-fuzz --target run_table_reader_fuzz` fuzzes for a minute; new inputs go
 # to the build tree, the seed corpus in the source tree stays as committed. The run_* targets
@@ -64,7 +77,6 @@ add_executable(track_reader_fuzz
   ${CMAKE_SOURCE_DIR}/src/interop/fit_notes.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/fit_deviation.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/local_frame.cpp
-  ${CMAKE_SOURCE_DIR}/src/model/segment.cpp
   ${CMAKE_SOURCE_DIR}/src/model/table_writer.cpp
   ${table_reader_sources})
 target_include_directories(track_reader_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/include ${TOMLPP_INCLUDE_DIRS})

@@ -49,7 +49,8 @@ struct AnswerKeyResult {
 
 // The lesson's flight table with the lesson's settings and failures put over the table's own,
 // checked: a flight that cannot be read names both files, settings out of range are errors at
-// the lesson's flight line. What make_answer_key flies, and what render, simulate, trace and
+// the lesson's flight line, a question, cover or failure past the flight's end is an error at
+// its line. What make_answer_key flies, and what render, simulate, trace and
 // export fly for a lesson.
 std::optional<FlightPlan> lesson_flight_plan(const Lesson& lesson, std::vector<Diagnostic>& out);
 
