@@ -26,6 +26,7 @@
 #include "gyropanel/model/instrument_models/vacuum.hpp"
 #include "gyropanel/model/instruments.hpp"
 #include "gyropanel/model/magnetic_field.hpp"
+#include "gyropanel/model/turbulence.hpp"
 #include "gyropanel/model/units.hpp"
 
 namespace gyropanel {
@@ -45,7 +46,8 @@ FlightPathInputs flight_path(const Inputs& in, double bank_deg) {
           in.fs.turn_rate_dps, in.a_hor_mps2,   in.a_vert_mps2};
 }
 
-AirDataInputs air_data(const Inputs& in) { return {in.t_s, in.fs.tas_mps, in.air}; }
+// The pitot sees the true airspeed plus the longitudinal gust.
+AirDataInputs air_data(const Inputs& in) { return {in.t_s, in.fs.tas_mps + in.gust.u_mps, in.air}; }
 
 // The take-off roll: a maneuver that starts below the stall speed (the wheels carry the
 // aircraft) and speeds up at the field's level (within a centimetre), neither climbing nor
@@ -56,6 +58,14 @@ bool take_off_roll(const Inputs& in, const Trajectory& trajectory, const RealIns
   const double stall_mps =
       std::sqrt(2.0 * p.mass_kg * isa::kG0_mps2 / (in.air.density_kgm3 * p.wing_area_m2 * p.cl_max));
   return start_mps < stall_mps;
+}
+
+// The bank and pitch the gusts disturb (the table's, exactly, without turbulence).
+double gusted_bank_deg(const Inputs& in, double bank_deg) {
+  return in.gust.bank_deg == 0.0 ? bank_deg : bank_deg + in.gust.bank_deg;
+}
+double gusted_pitch_deg(const Inputs& in) {
+  return in.gust.pitch_deg == 0.0 ? in.fs.pitch_deg : in.fs.pitch_deg + in.gust.pitch_deg;
 }
 
 EngineInputs engine_inputs(const Inputs& in, const Frames& fr) {
@@ -93,6 +103,9 @@ RealInstruments::RealInstruments(std::shared_ptr<const Trajectory> trajectory, F
   dip_deg_ = effective_dip_deg(env_, year);
   if (mode_ == InstrumentMode::Real) field_ = MagneticFieldAlongPath(*trajectory_, env_, wmm2025(), year);
   engine_ = engine_constants(params_, trajectory_->profile());
+  const TurbulenceLevel level = parse_turbulence_level(env_.turbulence).value_or(TurbulenceLevel::None);
+  if (mode_ == InstrumentMode::Real && level != TurbulenceLevel::None)
+    gusts_ = GustResponseSeries(GustSeries(*trajectory_, level, std::uint64_t(env_.turbulence_seed), params_.step_s));
 
   // The blocked ports trap the pressures of their failure's time.
   ports_ = blocked_ports(env_);
@@ -124,7 +137,10 @@ RealInstruments::Inputs RealInstruments::inputs_at(double t_s) const {
   const ProfilePoint pp = profile_at(trajectory_->plan(), in.t_s);
   in.a_hor_mps2 = pp.a_hor_mps2;
   in.a_vert_mps2 = pp.a_vert_mps2;
-  in.air = day_.at_geometric(env_.field_elevation_m + in.fs.position.z);
+  in.gust = gusts_.at(in.t_s);
+  // The gusts carry the aircraft up and down about the table's path (turbulence_response.hpp).
+  const double height_m = gusts_.calm() ? in.fs.position.z : in.fs.position.z + in.gust.height_m;
+  in.air = day_.at_geometric(env_.field_elevation_m + height_m);
   in.failures = active_failures(env_, t_s);
   in.variation_deg = field_.variation_deg(in.t_s);
   in.dip_deg = field_.dip_deg(in.t_s);
@@ -181,15 +197,17 @@ void RealInstruments::step(State& s, double t_from, double t_to, long long& step
   const RealInstrumentParams& p = params_;
   const double dt = std::max(0.0, t_to - t_from);
   const Inputs in = inputs_at(t_to);
-  const double pitch = in.fs.pitch_deg;
+  const double pitch = gusted_pitch_deg(in);
   apply_actions(s, t_to, pitch, in.fs.heading_deg - in.variation_deg);
 
   roll_in_step(s.roll_in, p, in.fs.roll_deg, dt);
-  const double bank = s.roll_in.bank_deg;
+  const double bank = gusted_bank_deg(in, s.roll_in.bank_deg);
   const Frames fr = frames_of(flight_path(in, bank));
   slip_ball_step(s.ball, p, fr, dt);
   const bool powered = !failed(in, FailureKind::Electrical);
-  turn_coordinator_step(s.turn, p, {in.fs.turn_rate_dps, s.roll_in.roll_rate_dps, powered, dt});
+  const double roll_rate_dps =
+      in.gust.roll_rate_dps == 0.0 ? s.roll_in.roll_rate_dps : s.roll_in.roll_rate_dps + in.gust.roll_rate_dps;
+  turn_coordinator_step(s.turn, p, {in.fs.turn_rate_dps, roll_rate_dps, powered, dt});
 
   engine_step(s.engine, p, engine_, engine_inputs(in, fr), t_from, dt);
   // Without an engine there is no vacuum pump: a glider's gyros are electric (a vacuum
@@ -302,7 +320,8 @@ RealReadings RealInstruments::output(const State& s, double t_s) const {
 
   r.compass_ind_deg = compass_read_deg(s.compass);
   r.heading_ind_deg = heading_gyro_read_deg(s.heading, magnetic_heading_deg);
-  const AttitudeGyroReading ai = attitude_gyro_read(s.attitude, p, s.roll_in.bank_deg, in.fs.pitch_deg);
+  const double bank_deg = gusted_bank_deg(in, s.roll_in.bank_deg);
+  const AttitudeGyroReading ai = attitude_gyro_read(s.attitude, p, bank_deg, gusted_pitch_deg(in));
   r.ai_roll_deg = ai.roll_deg;
   r.ai_pitch_deg = ai.pitch_deg;
   r.turn_ind_dps = turn_needle_read_dps(s.turn, p);
@@ -322,7 +341,7 @@ RealReadings RealInstruments::output(const State& s, double t_s) const {
   r.ai_caged = s.attitude.caged;
   r.turn_off_flag = failed(in, FailureKind::Electrical);
 
-  r.bank_deg = s.roll_in.bank_deg;
+  r.bank_deg = bank_deg;
   r.static_pressure_hpa = units::pa_to_hpa(in.air.pressure_pa);
   r.engine_power_kw = s.engine.power_w / 1000.0;
   r.ai_spin = s.attitude.spin;

@@ -32,6 +32,7 @@
 #include "gyropanel/model/real_environment.hpp"
 #include "gyropanel/model/real_instrument_params.hpp"
 #include "gyropanel/model/trajectory.hpp"
+#include "gyropanel/model/turbulence_response.hpp"
 
 namespace gyropanel {
 
@@ -115,6 +116,7 @@ class RealInstruments {
   double variation_deg_ = 0.0;  // at the start
   double dip_deg_ = 0.0;
   MagneticFieldAlongPath field_;  // along the flight, in real mode
+  GustResponseSeries gusts_;      // in real mode with turbulence, else calm
   instrument_models::EngineConstants engine_;
   instrument_models::PitotStaticPorts ports_;
   long long total_steps_ = 0;

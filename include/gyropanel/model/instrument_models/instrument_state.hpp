@@ -14,6 +14,7 @@
 #include "gyropanel/model/instrument_models/vsi.hpp"
 #include "gyropanel/model/real_environment.hpp"
 #include "gyropanel/model/trajectory.hpp"
+#include "gyropanel/model/turbulence_response.hpp"
 
 namespace gyropanel::instrument_models {
 
@@ -28,6 +29,7 @@ struct FlightInputs {
   double variation_deg = 0.0;  // the magnetic field at the aircraft (magnetic_field_path.hpp)
   double dip_deg = 0.0;
   bool take_off_roll = false;  // full throttle (real_instruments.cpp)
+  GustResponse gust;           // the aircraft's answer to the turbulence (turbulence_response.hpp)
 };
 
 struct InstrumentState {
