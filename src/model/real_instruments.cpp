@@ -105,7 +105,8 @@ RealInstruments::RealInstruments(std::shared_ptr<const Trajectory> trajectory, F
   engine_ = engine_constants(params_, trajectory_->profile());
   const TurbulenceLevel level = parse_turbulence_level(env_.turbulence).value_or(TurbulenceLevel::None);
   if (mode_ == InstrumentMode::Real && level != TurbulenceLevel::None)
-    gusts_ = GustResponseSeries(GustSeries(*trajectory_, level, std::uint64_t(env_.turbulence_seed), params_.step_s));
+    gusts_ = GustResponseSeries(GustSeries(*trajectory_, level, std::uint64_t(env_.turbulence_seed), params_.step_s),
+                                *trajectory_);
 
   // The blocked ports trap the pressures of their failure's time.
   ports_ = blocked_ports(env_);

@@ -4,9 +4,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gyropanel/model/trajectory.hpp"
+
 namespace gyropanel {
 
-GustResponseSeries::GustResponseSeries(const GustSeries& gusts) : step_s_(gusts.step_s()) {
+GustResponseSeries::GustResponseSeries(const GustSeries& gusts) : GustResponseSeries(gusts, nullptr) {}
+
+GustResponseSeries::GustResponseSeries(const GustSeries& gusts, const Trajectory& trajectory)
+    : GustResponseSeries(gusts, &trajectory) {}
+
+GustResponseSeries::GustResponseSeries(const GustSeries& gusts, const Trajectory* trajectory)
+    : step_s_(gusts.step_s()) {
   if (gusts.calm()) return;
   const double a_h = std::exp(-step_s_ / kGustHeightTauS), a_r = std::exp(-step_s_ / kGustAttitudeTauS);
   const std::vector<Gust>& g = gusts.steps();
@@ -19,6 +27,8 @@ GustResponseSeries::GustResponseSeries(const GustSeries& gusts) : step_s_(gusts.
       r.height_m = a_h * r.height_m + (1.0 - a_h) * (-kGustHeightTauS * g[k].w_mps);
       r.bank_deg = a_r * r.bank_deg + (1.0 - a_r) * kGustBankDegPerMps * g[k].v_mps;
       r.pitch_deg = a_r * r.pitch_deg + (1.0 - a_r) * kGustPitchDegPerMps * g[k].w_mps;
+      if (trajectory && trajectory->state_at(double(k) * step_s_).position.z < kGustGroundHeightM)
+        r.height_m = r.bank_deg = r.pitch_deg = 0.0;  // the wheels hold it
       r.roll_rate_dps = (r.bank_deg - previous_bank_deg) / step_s_;
     }
     steps_.push_back(r);

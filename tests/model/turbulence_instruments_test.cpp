@@ -4,6 +4,7 @@
 // are the same bits however the flight is reached.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -146,6 +147,26 @@ TEST(TurbulenceInstruments, TheResponsesAreZeroAtTheStartAndCalmWithoutGusts) {
   EXPECT_NE(r.at(100.0).height_m, 0.0);
   EXPECT_TRUE(GustResponseSeries(GustSeries()).calm());
   EXPECT_EQ(GustResponseSeries().at(5.0), GustResponse{});
+}
+
+// On the take-off roll the wheels hold the aircraft: in severe turbulence the altimeter, VSI
+// and attitude indicator read what they read in calm air (the airspeed still feels the gust).
+TEST(TurbulenceInstruments, OnTheGroundTheWheelsHoldTheAircraft) {
+  const FlightPlan plan = test::make_plan({{0, 0, 90, 0}, {60, 0, 90, 1}, {120, 0, 90, 1}});
+  const auto t =
+      std::make_shared<const Trajectory>(plan, default_aircraft_profile(), SimOptions{1000, Integrator::Exact});
+  RealInstruments calm(t, FlightEnvironment{}), rough(t, turbulent("severe", 7));
+  double ias_spread_kt = 0.0;
+  for (double t_s = 10.0; t_s <= 110.0; t_s += 5.0) {
+    ASSERT_LT(t->state_at(t_s).position.z, kGustGroundHeightM);
+    const RealReadings c = calm.readings_at(t_s), r = rough.readings_at(t_s);
+    EXPECT_EQ(r.altimeter_ft, c.altimeter_ft) << t_s;
+    EXPECT_EQ(r.vsi_ind_fpm, c.vsi_ind_fpm) << t_s;
+    EXPECT_EQ(r.ai_roll_deg, c.ai_roll_deg) << t_s;
+    EXPECT_EQ(r.ai_pitch_deg, c.ai_pitch_deg) << t_s;
+    ias_spread_kt = std::max(ias_spread_kt, std::abs(r.ias_kt - c.ias_kt));
+  }
+  EXPECT_GT(ias_spread_kt, 0.5);
 }
 
 }  // namespace

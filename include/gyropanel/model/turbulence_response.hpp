@@ -13,6 +13,8 @@
 //   pitch (deg):     p_k = a_r p_{k-1} + (1 - a_r) K_pitch w_k     K_pitch = 0.5 deg per m/s
 //   roll rate (deg/s): (b_k - b_{k-1}) / T.
 // The airspeed is the true airspeed plus the longitudinal gust u (the pitot sees it directly).
+// On the ground (the flight's height above the field below kGustGroundHeightM) the wheels hold
+// the aircraft: height, bank and pitch responses are 0 there (the pitot still feels u).
 #include <vector>
 
 #include "gyropanel/model/turbulence.hpp"
@@ -23,6 +25,9 @@ inline constexpr double kGustHeightTauS = 2.0;
 inline constexpr double kGustAttitudeTauS = 1.0;
 inline constexpr double kGustBankDegPerMps = 1.0;
 inline constexpr double kGustPitchDegPerMps = 0.5;
+inline constexpr double kGustGroundHeightM = 0.5;
+
+class Trajectory;
 
 struct GustResponse {
   double u_mps = 0.0;  // the longitudinal gust (added to the airspeed)
@@ -37,12 +42,15 @@ class GustResponseSeries {
  public:
   GustResponseSeries() = default;  // calm: every response 0
   explicit GustResponseSeries(const GustSeries& gusts);
+  // As above, held at 0 (but for u) while `trajectory` is on the ground.
+  GustResponseSeries(const GustSeries& gusts, const Trajectory& trajectory);
   bool calm() const { return steps_.empty(); }
   // The response of the last step at or before t (clamped to the flight), as GustSeries::at.
   GustResponse at(double t_s) const;
   const std::vector<GustResponse>& steps() const { return steps_; }
 
  private:
+  GustResponseSeries(const GustSeries& gusts, const Trajectory* trajectory);
   std::vector<GustResponse> steps_;
   double step_s_ = 0.05;
 };
