@@ -97,8 +97,8 @@ PointMassAircraft point_mass_aircraft(const AircraftProfile& profile) {
   a.load_factor_max = p.load_factor_max;
   a.load_factor_min = p.load_factor_min;
   a.has_engine = profile.has_engine;
-  a.max_power_kw = p.max_power_kw;
-  a.prop_efficiency = p.prop_efficiency;
+  a.engine_params = p;
+  a.engine = instrument_models::engine_constants(p, profile);
   return a;
 }
 
@@ -155,7 +155,7 @@ PointMassState point_mass_trim(const PointMassAircraft& a, Vec3 position_m, doub
   c.throttle = a.has_engine ? 1.0 : 0.0;
   const double level_drag_n = point_mass_drag_n(a, tas_mps, rho, 1.0);
   if (full_n >= level_drag_n) {
-    c.throttle = level_drag_n / full_n;
+    c.throttle = point_mass_throttle_for_thrust(a, level_drag_n, tas_mps, rho);
   } else {
     // The steady glide: sin(gamma) = (T - D) / (m g), with D at n = cos(gamma).
     for (int i = 0; i < 50; ++i) {

@@ -107,10 +107,9 @@ FlySession fly_from_replay(const Trajectory& trajectory, const FlightSettings& s
   const double path_rad = std::atan2(f.v_vert_mps, f.v_hor_mps);
   // The throttle that holds the speed on that path: T = D + m g sin(gamma), within 0 .. 1.
   const double rho = point_mass_density_kgm3(field_m, f.position.z);
-  const double full_n = point_mass_thrust_n(a, 1.0, f.tas_mps, rho);
   const double needed_n =
       point_mass_drag_n(a, f.tas_mps, rho, std::cos(path_rad)) + a.mass_kg * isa::kG0_mps2 * std::sin(path_rad);
-  const double throttle = full_n > 0.0 ? std::clamp(needed_n / full_n, 0.0, 1.0) : 0.0;
+  const double throttle = point_mass_throttle_for_thrust(a, needed_n, f.tas_mps, rho);
   const PointMassState start = point_mass_state(a, f.position, f.tas_mps, path_rad, units::deg_to_rad(f.heading_deg),
                                                 units::deg_to_rad(f.roll_deg), throttle, field_m);
   return FlySession(trajectory.profile(), settings, start, f.t_s, throttle);

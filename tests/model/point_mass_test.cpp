@@ -1,6 +1,6 @@
 // The point-mass aircraft against numbers computed here from the profile's constants alone:
 // neutral controls hold the height and heading, a held bank turns at g tan(phi) / V, full
-// throttle settles where thrust equals drag, and a full-throttle climb at the best-climb speed
+// throttle settles where the propeller's thrust equals drag, and a full-throttle climb at the best-climb speed
 // rises at the excess-power rate (docs/flying.md lists the measured figures).
 #include "gyropanel/model/point_mass.hpp"
 
@@ -20,8 +20,12 @@ constexpr double kStartHeightM = 1000.0;
 
 const AircraftProfile& trainer() { return default_aircraft_profile(); }
 
-// The oracle's own polar and thrust: D = q S (CD0 + k CL^2), T = eta P0 (1.132 sigma - 0.132) / V
-// (the engine's power through the propeller, above the 30 m/s of its static thrust).
+// The oracle's own polar, D = q S (CD0 + k CL^2), and full-throttle thrust from the fixed-pitch
+// propeller's closed form (docs/flying.md, engine.hpp), computed here from the profile's numbers:
+// the shaft power P = P0 (1.132 sigma - 0.132) (Gagg-Ferrar) turns the propeller at the n (rev/s)
+// with P = K sigma (n^3 - b V n^2), and it gives T = K_T sigma n (n - b_T V). K = P0 / n_s^3 (full
+// power at rest turns n_s), b so that full power at V_m turns n_m (rpm_max), K_T = T_s / n_s^2
+// (the static thrust), b_T so that full power at V_m gives T V_m = eta P0.
 double oracle_drag_n(double v, double rho, double n = 1.0) {
   const RealInstrumentParams& p = trainer().instrument_params;
   const double qs = 0.5 * rho * v * v * p.wing_area_m2;
@@ -30,7 +34,20 @@ double oracle_drag_n(double v, double rho, double n = 1.0) {
 }
 double oracle_thrust_n(double v, double rho) {
   const RealInstrumentParams& p = trainer().instrument_params;
-  return p.prop_efficiency * p.max_power_kw * 1000.0 * (1.132 * rho / 1.225 - 0.132) / v;
+  const double p0_w = p.max_power_kw * 1000.0, sigma = rho / 1.225;
+  const double n_s = p.static_rpm_full_power / 60.0, n_m = trainer().rpm_max / 60.0;
+  const double v_m = p.full_power_rpm_max_speed_kt * 1852.0 / 3600.0;
+  const double k = p0_w / (n_s * n_s * n_s), b = (n_m - n_s * n_s * n_s / (n_m * n_m)) / v_m;
+  const double k_t = p.static_thrust_n / (n_s * n_s);
+  const double b_t = (n_m * n_m - p.prop_efficiency * p0_w / (v_m * k_t)) / (v_m * n_m);
+  const double power_w = p0_w * (1.132 * sigma - 0.132);
+  double lo = b * v, hi = b * v + 1000.0;  // n^2 (n - b V) rises from 0 above n = b V
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (k * sigma * mid * mid * (mid - b * v) < power_w ? lo : hi) = mid;
+  }
+  const double n = 0.5 * (lo + hi);
+  return k_t * sigma * n * (n - b_t * v);
 }
 double oracle_excess_climb_mps(double v, double rho) {
   return (oracle_thrust_n(v, rho) - oracle_drag_n(v, rho)) * v / (trainer().instrument_params.mass_kg * kG);
@@ -113,6 +130,7 @@ double climb_rate_holding(double v_target, double& mean_height_m) {
 
 TEST(PointMass, AFullThrottleClimbAtBestClimbSpeedRisesAtTheExcessPowerRate) {
   const double rho_start = isa_at(kStartHeightM).density_kgm3;
+  // The best-climb speed: where the propeller's thrust curve leaves the most excess power.
   double v_y = 30.0, best = -1e9;
   for (double v = 30.0; v <= 80.0; v += 0.01)
     if (oracle_excess_climb_mps(v, rho_start) > best) best = oracle_excess_climb_mps(v, rho_start), v_y = v;

@@ -8,6 +8,8 @@
 // held within the airframe's limits and what CL max can give (beyond it the aircraft is
 // stalled: the lift is capped, so the nose drops). Fixed step, deterministic.
 #include "gyropanel/model/aircraft_profile.hpp"
+#include "gyropanel/model/instrument_models/engine.hpp"
+#include "gyropanel/model/real_instrument_params.hpp"
 #include "gyropanel/model/vec3.hpp"
 
 namespace gyropanel {
@@ -32,8 +34,10 @@ struct PointMassAircraft {
   double load_factor_min = -1.52;   // (instruments.load_factor_max, load_factor_min)
   double lift_slope_per_rad = 4.9;  // dCL/dalpha, for the pitch attitude only (a light aircraft's)
   bool has_engine = true;
-  double max_power_kw = 0.0;  // at sea level
-  double prop_efficiency = 0.0;
+  // The engine and fixed-pitch propeller the real instruments use (engine.hpp): the thrust,
+  // the RPM dial and the fuel burn of a flown flight come from the same propeller.
+  RealInstrumentParams engine_params;
+  instrument_models::EngineConstants engine;
 };
 
 PointMassAircraft point_mass_aircraft(const AircraftProfile& profile);
@@ -52,9 +56,14 @@ struct PointMassState {
   double throttle = 0.0;
 };
 
-// The thrust the propeller gives at `throttle` (0..1), at tas_mps in air of density_kgm3. The
-// one place the model takes its thrust from.
+// The thrust the propeller gives at `throttle` (0..1), at tas_mps in air of density_kgm3: the
+// real instruments' propeller (instrument_models::propeller_at). The one place the model takes
+// its thrust from; none without an engine.
 double point_mass_thrust_n(const PointMassAircraft& a, double throttle, double tas_mps, double density_kgm3);
+
+// The throttle (0..1) at which the propeller gives thrust_n (0 if idle gives it, 1 if full
+// throttle does not).
+double point_mass_throttle_for_thrust(const PointMassAircraft& a, double thrust_n, double tas_mps, double density_kgm3);
 
 // Drag at load factor n.
 double point_mass_drag_n(const PointMassAircraft& a, double tas_mps, double density_kgm3, double load_factor);
