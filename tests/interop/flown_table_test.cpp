@@ -20,7 +20,7 @@ constexpr double kHeightM = 1000.0;
 double throttle_for(const PointMassAircraft& a, double v, double n, double gamma_rad = 0.0) {
   const double rho = isa_at(kHeightM).density_kgm3;
   const double weight_n = a.mass_kg * isa::kG0_mps2 * std::sin(gamma_rad);
-  return (point_mass_drag_n(a, v, rho, n) + weight_n) / point_mass_thrust_n(a, 1.0, v, rho);
+  return point_mass_throttle_for_thrust(a, point_mass_drag_n(a, v, rho, n) + weight_n, v, rho);
 }
 
 struct Flown {
