@@ -62,6 +62,11 @@ bool fly_key(Cockpit& app, std::int32_t key, std::uint16_t mod) {
 
 void start_flying(Cockpit& app, bool from_start) {
   if (!app.replay.session || app.fly.active()) return;
+  // Flying would show the live instruments uncovered and fly on past the questions: no peeking.
+  if (app.lesson_pane.run) {
+    app.editor_pane.set_status("Flying is for outside a lesson: leave the lesson (Lessons menu) to fly");
+    return;
+  }
   // The flight opens as a new table when it ends: the table's unsaved edits would be dropped.
   if (app.editor_pane.editor->dirty()) {
     app.editor_pane.set_status(

@@ -15,6 +15,7 @@
 #include "gyropanel/lesson/json_reader.hpp"
 #include "gyropanel/render/lesson_panel.hpp"
 #include "gyropanel/window/cockpit_window.hpp"
+#include "gyropanel/window/fly_mode.hpp"
 #include "gyropanel/window/lesson_ui.hpp"
 #include "support/scoped_env.hpp"
 #include "support/temp_dir.hpp"
@@ -162,6 +163,18 @@ TEST_F(LessonWindow, TheReplayPausesAtTheQuestionAndNothingGoesPastIt) {
   EXPECT_DOUBLE_EQ(app_.replay.clock.time(), 20.0);
   EXPECT_TRUE(play_to_question());
   EXPECT_DOUBLE_EQ(app_.replay.clock.time(), 80.0);
+}
+
+// P (fly from here) is refused while a lesson runs: the live flight would show the panel
+// uncovered and fly on past the unanswered question.
+TEST_F(LessonWindow, FlyingIsRefusedWhileALessonRuns) {
+  open(lesson_);
+  ASSERT_TRUE(play_to_question());
+  start_flying(app_, false);
+  start_flying(app_, true);
+  EXPECT_FALSE(app_.fly.active());
+  EXPECT_DOUBLE_EQ(app_.replay.clock.time(), 80.0);
+  EXPECT_TRUE(app_.lesson_pane.run);
 }
 
 // Clicks on the replay bar's timeline (a scrub's first frame), with the mouse as SDL gives it.
