@@ -31,6 +31,7 @@ constexpr double kMaxClimbCorrectionMps = 3.0;
 constexpr double kOffGrowth = 0.2;    // of the tolerance, per maneuver that starts off
 constexpr int kLookAheadDivisor = 4;  // the look-ahead is this part of the maneuver
 constexpr double kSparseGapS = 2.0;   // fixes further apart have the path between them checked
+constexpr long kGapSamples = 3600;    // at most this many checks between two fixes
 // A maneuver's end speed and climb are the motion averaged over this part of its length either
 // side of its end, up to kMaxMeanHalfS (s).
 constexpr double kMeanDivisor = 4.0;
@@ -255,7 +256,13 @@ bool within_tolerance(const FitInput& in, const Knot& a, int j, const Segment& s
     if (f.t_s - t_before_s > kSparseGapS) {
       const double lo_m = std::min(z_before_m, f.position_m.z) - tol.vertical_m;
       const double hi_m = std::max(z_before_m, f.position_m.z) + tol.vertical_m;
-      for (double t = t_before_s + 1.0; t < f.t_s; t += 1.0) {
+      // Every second between the two fixes, but at most kGapSamples times: a gap of years (a
+      // mistyped date) would otherwise be checked for ever.
+      const double gap_s = f.t_s - t_before_s;
+      const bool every_second = gap_s <= double(kGapSamples);
+      const long samples = every_second ? long(std::ceil(gap_s)) - 1 : kGapSamples;
+      for (long k = 1; k <= samples; ++k) {
+        const double t = every_second ? t_before_s + double(k) : t_before_s + gap_s * double(k) / double(samples + 1);
         const double z_m = a.position_m.z + displacement_after(s, t - a.t_s).displacement_m.z;
         if (z_m < lo_m || z_m > hi_m) return false;
       }

@@ -52,7 +52,7 @@ target_link_libraries(table_reader_fuzz PRIVATE PkgConfig::GEOGRAPHICLIB)
 set(FUZZ_SECONDS 60 CACHE STRING "How long run_table_reader_fuzz runs")
 add_custom_target(run_table_reader_fuzz
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/corpus
-  COMMAND table_reader_fuzz -max_total_time=${FUZZ_SECONDS} -max_len=4096
+  COMMAND table_reader_fuzz -max_total_time=${FUZZ_SECONDS} -timeout=10 -max_len=4096
           -dict=${CMAKE_CURRENT_SOURCE_DIR}/table.dict
           ${CMAKE_CURRENT_BINARY_DIR}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus
   DEPENDS table_reader_fuzz
@@ -89,7 +89,7 @@ target_link_libraries(track_reader_fuzz PRIVATE PkgConfig::EXPAT PkgConfig::GEOG
 set(TRACK_FUZZ_SECONDS 20 CACHE STRING "How long run_track_reader_fuzz runs")
 add_custom_target(run_track_reader_fuzz
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/track_corpus
-  COMMAND track_reader_fuzz -max_total_time=${TRACK_FUZZ_SECONDS} -max_len=4096
+  COMMAND track_reader_fuzz -max_total_time=${TRACK_FUZZ_SECONDS} -timeout=10 -max_len=4096
           -dict=${CMAKE_CURRENT_SOURCE_DIR}/track.dict
           ${CMAKE_CURRENT_BINARY_DIR}/track_corpus ${CMAKE_CURRENT_SOURCE_DIR}/track_corpus
   DEPENDS track_reader_fuzz
@@ -112,7 +112,7 @@ target_link_libraries(lesson_reader_fuzz PRIVATE gyropanel_model)
 set(LESSON_FUZZ_SECONDS 20 CACHE STRING "How long run_lesson_reader_fuzz runs")
 add_custom_target(run_lesson_reader_fuzz
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/lesson_corpus
-  COMMAND lesson_reader_fuzz -max_total_time=${LESSON_FUZZ_SECONDS} -max_len=4096
+  COMMAND lesson_reader_fuzz -max_total_time=${LESSON_FUZZ_SECONDS} -timeout=10 -max_len=4096
           ${CMAKE_CURRENT_BINARY_DIR}/lesson_corpus ${CMAKE_CURRENT_SOURCE_DIR}/lesson_corpus
   DEPENDS lesson_reader_fuzz
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -183,6 +183,19 @@ TrackFit fit_file(const std::string& name, TrackFormat format) {
   return fit_track(clean_track(r.fixes).fixes, FitTolerance{});
 }
 
+// A mistyped date puts centuries between two fixes: the path between them is checked at a
+// bounded number of moments, so the fit ends (the fuzzer found it checking every second of them).
+TEST(TrackFit, ACenturiesWideGapBetweenFixesIsFittedInBoundedTime) {
+  const TrackReadResult r = read_track_text(
+      "time,lat,lon,alt\n1009-02-17T00:00:00Z,47.5,8.25,400\n"
+      "1550361601,47.5,8.2501,401\n1550361602,47.5001,8.250,342\n",
+      TrackFormat::Csv, "gap.csv");
+  ASSERT_FALSE(has_errors(r.diagnostics));
+  const TrackFit fit = fit_track(clean_track(r.fixes).fixes, FitTolerance{});
+  EXPECT_GE(fit.plan.maneuvers.size(), 2u);
+  EXPECT_TRUE(std::isfinite(fit.deviation.max_horizontal_m));
+}
+
 // The glider: aero-tow, then about 60 thermalling circles over two hours.
 TEST(TrackFitReal, TheThermallingGliderIsManyTurnsWithinTolerance) {
   const TrackFit fit = fit_file("igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc", TrackFormat::Igc);
