@@ -254,6 +254,9 @@ TEST(CliImport, AnUnwritableOutputIsExitOne) {
   EXPECT_THAT(r.err, HasSubstr("error: cannot write the table"));
 }
 
+// Timed in the optimised build only: the sanitizer build does not have it at all (a skip there
+// would read, to CI's no-skips rule, as a tool missing).
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 double children_cpu_s() {
   rusage u{};
   getrusage(RUSAGE_CHILDREN, &u);
@@ -264,9 +267,6 @@ double children_cpu_s() {
 // takes (not the wall clock, which other jobs on the machine stretch); 0.5 to 0.7 s on the
 // 2-core machine of docs/interop.md.
 TEST(CliImport, AHundredThousandFixesImportInUnderTwoSeconds) {
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-  GTEST_SKIP() << "timed in the optimised build only";
-#endif
   TempDir dir("import-100k");
   const std::string track = dir / "big.gpx";
   ASSERT_EQ(run_gyropanel("export " + quoted(flight_path("flight1.csv")) + " --format gpx --every 0.027 --out " +
@@ -280,6 +280,7 @@ TEST(CliImport, AHundredThousandFixesImportInUnderTwoSeconds) {
   EXPECT_THAT(r.out, HasSubstr("102557 fixes read"));
   EXPECT_LT(cpu_s, 2.0);
 }
+#endif
 
 TEST(CliImport, IsListedInTheHelp) {
   const ProcessResult r = run_gyropanel("--help");
