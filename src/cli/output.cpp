@@ -7,31 +7,6 @@
 
 namespace gyropanel::cli {
 
-std::string json_string(std::string_view text) {
-  std::string out = "\"";
-  for (const unsigned char c : text) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += char(c);
-        }
-    }
-  }
-  return out + "\"";
-}
-
-// JSON has no NaN or infinity: those are null.
-std::string json_number(double value) { return std::isfinite(value) ? number_text(value) : "null"; }
-
 std::string clock_text(double t_s) {
   const long long tenths = std::llround(t_s * 10.0);
   const long long s = tenths / 10, h = s / 3600, m = (s / 60) % 60;

@@ -109,10 +109,10 @@ std::string LessonRun::result_json(const std::string& date_utc, double time_take
   const std::string file = std::filesystem::absolute(lesson_.file).lexically_normal().string();
   std::string out(1, '{');
   out += lesson::grade_json_members(lesson_, key_, grade());
-  out += ", \"date\": " + lesson::json_quoted(date_utc);
-  out += ", \"lesson\": " + lesson::json_quoted(file);
-  out += ", \"lesson_sha256\": " + lesson::json_quoted(sha256_);
-  out += ", \"time_taken_s\": " + lesson::json_number_text(time_taken_s);
+  out += ", \"date\": " + json_string(date_utc);
+  out += ", \"lesson\": " + json_string(file);
+  out += ", \"lesson_sha256\": " + json_string(sha256_);
+  out += ", \"time_taken_s\": " + json_number(time_taken_s);
   out += "}\n";
   return out;
 }

@@ -4,10 +4,12 @@
 #include <string>
 #include <string_view>
 
+#include "gyropanel/model/json_text.hpp"
+
 namespace gyropanel::cli {
 
-std::string json_string(std::string_view text);  // quoted and escaped
-std::string json_number(double value);           // number_text (model/number_text.hpp); null if not finite
-std::string clock_text(double t_s);              // "MM:SS.s" or "H:MM:SS"
+using gyropanel::json_number;
+using gyropanel::json_string;        // model/json_text.hpp
+std::string clock_text(double t_s);  // "MM:SS.s" or "H:MM:SS"
 
 }  // namespace gyropanel::cli

@@ -7,11 +7,9 @@
 
 #include "gyropanel/lesson/grading.hpp"
 #include "gyropanel/lesson/lesson.hpp"
+#include "gyropanel/model/json_text.hpp"
 
 namespace gyropanel::lesson {
-
-std::string json_quoted(std::string_view text);  // a JSON string, escaped
-std::string json_number_text(double value);      // number_text (model/number_text.hpp); null if not finite
 
 // The key as JSON: a number, the list of failed systems, the two attitude words, the choice.
 std::string expected_json(const Question& q, const Answer& a);
