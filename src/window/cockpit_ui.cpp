@@ -267,25 +267,9 @@ void menu_bar(Cockpit& app) {
 
 void help_overlay(Cockpit& app) {
   if (!app.dialogs.show_help) return;
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.45f), ImGuiCond_Always,
-                          ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowBgAlpha(0.92f);
-  ImGui::Begin("Keyboard shortcuts", &app.dialogs.show_help,
-               ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse);
-  if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
-    for (const auto& k : shortcut_help()) {
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(k.keys);
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(k.what);
-    }
-    ImGui::EndTable();
-  }
-  ImGui::TextDisabled(
+  key_list_window(
+      "Keyboard shortcuts", &app.dialogs.show_help, shortcut_help(),
       "Drop a CSV table or a lesson (.toml) on the window to open it, a GPX, IGC, KML or ACMI track to import it.");
-  ImGui::End();
 }
 
 void open_dialog(Cockpit& app) {
@@ -371,6 +355,27 @@ void not_flown_over_panel(const Cockpit& app) {
 }
 
 }  // namespace
+
+void key_list_window(const char* title, bool* open, const std::vector<ShortcutHelp>& keys, const char* footer) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.45f), ImGuiCond_Always,
+                          ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  ImGui::Begin(title, open,
+               ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse);
+  if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
+    for (const ShortcutHelp& k : keys) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(k.keys);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(k.what);
+    }
+    ImGui::EndTable();
+  }
+  if (footer) ImGui::TextDisabled("%s", footer);
+  ImGui::End();
+}
 
 float Cockpit::menu_height() const { return frame_h(display.ui_px()); }
 

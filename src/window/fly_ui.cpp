@@ -22,24 +22,7 @@ void control_bar(const char* label, double value, bool signed_range, float px) {
 }
 
 void flight_keys(Cockpit& app) {
-  if (!app.fly.show_keys) return;
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.45f), ImGuiCond_Always,
-                          ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowBgAlpha(0.92f);
-  ImGui::Begin("Flight keys", &app.fly.show_keys,
-               ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse);
-  if (ImGui::BeginTable("flight keys", 2, ImGuiTableFlags_RowBg)) {
-    for (const auto& k : flight_key_help()) {
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(k.keys);
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(k.what);
-    }
-    ImGui::EndTable();
-  }
-  ImGui::End();
+  if (app.fly.show_keys) key_list_window("Flight keys", &app.fly.show_keys, flight_key_help());
 }
 
 }  // namespace

@@ -55,5 +55,9 @@ struct ShortcutHelp {
   const char* what;
 };
 const std::vector<ShortcutHelp>& shortcut_help();
+// A window in the middle of the screen listing keys (F1's shortcuts, the fly mode's keys), with
+// an optional line under them; `open` is cleared by its close button (cockpit_ui.cpp).
+void key_list_window(const char* title, bool* open, const std::vector<ShortcutHelp>& keys,
+                     const char* footer = nullptr);
 
 }  // namespace gyropanel::window
