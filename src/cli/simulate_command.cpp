@@ -136,8 +136,7 @@ CommandRegistrar simulate_command() {
               const SimOptions options = args->sim.options();
               Run run{*inputs, options, summarize_flight(inputs->plan, inputs->profile, options), std::nullopt};
               // The field on the table's start date, as the real instruments take it.
-              const double year =
-                  decimal_year(inputs->plan.settings.start_time_unix_ms.value_or(kDefaultMagneticDateUnixMs));
+              const double year = magnetic_year(inputs->plan.settings.start_time_unix_ms);
               run.variation_deg = effective_variation_deg(settings->environment, year);
               run.dip_deg = effective_dip_deg(settings->environment, year);
               if (instrument_mode_for(args->environment.mode(), *read) == InstrumentMode::Real)

@@ -35,7 +35,8 @@ FlightSettings kept_settings(const FlightSettings& flown_in, const FlightSetting
   s.environment.origin_lat_deg = fitted.environment.origin_lat_deg;
   s.environment.origin_lon_deg = fitted.environment.origin_lon_deg;
   s.environment.field_elevation_m = fitted.environment.field_elevation_m;
-  s.start_time_unix_ms = fitted.start_time_unix_ms;
+  // A start time only when the flight flown had one (the fit's is the default date's, 2000-01-01).
+  if (flown_in.start_time_unix_ms) s.start_time_unix_ms = fitted.start_time_unix_ms;
   s.track.clear();
   for (Failure& f : s.environment.failures) f.from_s = std::max(0.0, f.from_s - start_offset_s);
   return s;

@@ -42,7 +42,7 @@ LiveInstruments::LiveInstruments(const AircraftProfile& profile, FlightEnvironme
       last_(start) {
   if (!(params_.step_s > 0.0)) params_.step_s = 0.05;
   // The field of the origin on the default date (a flown flight has no start date of its own).
-  const double year = decimal_year(kDefaultMagneticDateUnixMs);
+  const double year = magnetic_year(std::nullopt);
   variation_deg_ = effective_variation_deg(env_, year);
   dip_deg_ = effective_dip_deg(env_, year);
   engine_ = engine_constants(params_, profile_);

@@ -1,6 +1,8 @@
 // The main field from WMM.COF coefficients, summed by GeographicLib (magnetic_field.hpp).
 #include "gyropanel/model/magnetic_field.hpp"
 
+#include <algorithm>
+
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/SphericalHarmonic1.hpp>
 #include <charconv>
@@ -191,6 +193,11 @@ double decimal_year(std::int64_t unix_ms) {
   const double start_ms = double(days_from_civil(year, 1, 1)) * double(kMsPerDay);
   const double length_ms = double(is_leap_year(year) ? 366 : 365) * double(kMsPerDay);
   return double(year) + (double(unix_ms) - start_ms) / length_ms;
+}
+
+double magnetic_year(std::optional<std::int64_t> start_unix_ms) {
+  return std::clamp(decimal_year(start_unix_ms.value_or(kDefaultMagneticDateUnixMs)), kMagneticModelFirstYear,
+                    kMagneticModelLastYear);
 }
 
 }  // namespace gyropanel

@@ -97,8 +97,7 @@ RealInstruments::RealInstruments(std::shared_ptr<const Trajectory> trajectory, F
     fell_back_to_ideal_ = true;
   }
   // The field on the table's start date (else kDefaultMagneticDateUnixMs).
-  const double year =
-      decimal_year(trajectory_->plan().settings.start_time_unix_ms.value_or(kDefaultMagneticDateUnixMs));
+  const double year = magnetic_year(trajectory_->plan().settings.start_time_unix_ms);
   variation_deg_ = effective_variation_deg(env_, year);
   dip_deg_ = effective_dip_deg(env_, year);
   if (mode_ == InstrumentMode::Real) field_ = MagneticFieldAlongPath(*trajectory_, env_, wmm2025(), year);

@@ -46,6 +46,9 @@ TEST(FlyCommand, WritesTheTableAndTheTraceAndSaysRowsAndDeviation) {
   EXPECT_THAT(trace[221], HasSubstr(",30.00,"));  // 2 s of full aileron at 15 deg/s
   const ProcessResult check = run_gyropanel("check " + quoted(dir / "t.csv"));
   EXPECT_EQ(check.exit_status, 0) << check.all();
+  // Flown without a date, the table has none (the fit's own is 2000-01-01, which would put the
+  // magnetic field a quarter of a century before its model).
+  EXPECT_THAT(read_bytes(dir / "t.csv"), ::testing::Not(HasSubstr("start_time_utc")));
 }
 
 TEST(FlyCommand, TheSameControlsGiveTheSameBytes) {
@@ -67,8 +70,8 @@ TEST(FlyCommand, StartsFromAReplaysMomentWithItsSettings) {
                                         " --from " + quoted(flight_path("flight1.csv")) + " --at 6:00");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const std::string table = read_bytes(dir / "t.csv");
-  EXPECT_THAT(table, HasSubstr("#! start_time_utc = 2000-01-01T00:06:00Z"));
-  EXPECT_THAT(table, HasSubstr("#! origin_lat_deg = "));  // where the replay was at 6:00
+  EXPECT_THAT(table, ::testing::Not(HasSubstr("start_time_utc")));  // flight 1 has no date: none is made up
+  EXPECT_THAT(table, HasSubstr("#! origin_lat_deg = "));            // where the replay was at 6:00
   const ProcessResult beyond =
       run_gyropanel("fly --controls " + quoted(dir / "c.csv") + " --out " + quoted(dir / "u.csv") + " --from " +
                     quoted(flight_path("flight1.csv")) + " --at 999:00");

@@ -79,6 +79,7 @@ TEST(FlownTable, TheTableReplaysTheFlownPathWithinFiveAndThreeMetresAndKeepsTheS
   FlightSettings settings;
   settings.environment.qnh_hpa = 1002.0;
   settings.environment.failures = {Failure{FailureKind::Vacuum, 100.0}};
+  settings.start_time_unix_ms = 1782864000000;  // 2026-07-01T00:00:00Z
   const FlownTable t = record_flown_table(f.path, settings, 30.0, kFlownTolerance, "flown.csv", "Flown.");
   ASSERT_TRUE(t.ok);
   EXPECT_EQ(t.deviation.fixes_outside, 0);
@@ -86,8 +87,8 @@ TEST(FlownTable, TheTableReplaysTheFlownPathWithinFiveAndThreeMetresAndKeepsTheS
   EXPECT_EQ(t.plan.settings.environment.qnh_hpa, 1002.0);
   EXPECT_EQ(t.plan.settings.environment.field_elevation_m, kHeightM);  // the table starts at height 0
   ASSERT_EQ(t.plan.settings.environment.failures.size(), 1u);
-  EXPECT_EQ(t.plan.settings.environment.failures[0].from_s, 70.0);  // moved with the start
-  EXPECT_EQ(t.plan.settings.start_time_unix_ms, kDefaultStartTimeUnixMs + 30000);
+  EXPECT_EQ(t.plan.settings.environment.failures[0].from_s, 70.0);       // moved with the start
+  EXPECT_EQ(t.plan.settings.start_time_unix_ms, 1782864000000 + 30000);  // moved with the start too
   EXPECT_EQ(t.plan.maneuvers[0].note, "start of the flight");
 }
 

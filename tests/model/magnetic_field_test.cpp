@@ -44,6 +44,16 @@ TEST(MagneticField, TheBundledModelIsWmm2025ToDegreeTwelve) {
 }
 
 // The published values are rounded to 0.1 nT and 0.01 deg: half of that, and a little.
+// The field's date: the default without one, and inside the model's five years always.
+TEST(MagneticField, TheDateIsTheDefaultOrTheFlightsInsideTheModelsYears) {
+  EXPECT_DOUBLE_EQ(magnetic_year(std::nullopt), decimal_year(kDefaultMagneticDateUnixMs));
+  EXPECT_DOUBLE_EQ(magnetic_year(1396051200000), 2025.0);                       // 2014-03-29, the Cessna's track
+  EXPECT_DOUBLE_EQ(magnetic_year(946684800000), 2025.0);                        // 2000-01-01
+  EXPECT_DOUBLE_EQ(magnetic_year(2208988800000), 2030.0);                       // 2040-01-01
+  EXPECT_DOUBLE_EQ(magnetic_year(1798761600000), decimal_year(1798761600000));  // 2027-01-01
+  EXPECT_NEAR(magnetic_year(1798761600000), 2027.0, 1e-9);
+}
+
 TEST(MagneticField, GivesNoaasTestValues) {
   for (const NoaaRow& r : kNoaaRows) {
     const MagneticElements e = wmm2025().at(r.lat, r.lon, r.height_km * 1000.0, r.year);

@@ -51,5 +51,12 @@ inline constexpr std::int64_t kDefaultMagneticDateUnixMs = 1782864000000;
 
 // A UTC time as a decimal year: 2026-07-02T12:00:00Z is 2026 + 182.5 / 365.
 double decimal_year(std::int64_t unix_ms);
+// The date the field is taken at for a flight starting at `start_unix_ms`: the default date
+// without one, and inside the model's validity (2025.0 to 2030.0) always. A track recorded in
+// 2014 is flown with the field of 2025.0: the secular variation is a five-year straight line,
+// and running it back a decade would be further off than the field of its first valid year.
+double magnetic_year(std::optional<std::int64_t> start_unix_ms);
+inline constexpr double kMagneticModelFirstYear = 2025.0;
+inline constexpr double kMagneticModelLastYear = 2030.0;
 
 }  // namespace gyropanel
