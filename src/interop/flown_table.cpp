@@ -29,11 +29,16 @@ std::vector<Fix> fixes_of(const FlownPath& path, const FlightSettings& settings,
   return fixes;
 }
 
-// The flight's settings, at the place and time of the fit's first fix.
-FlightSettings kept_settings(const FlightSettings& flown_in, const FlightSettings& fitted, double start_offset_s) {
+// The flight's settings, at the place and time of the fit's first fix. A flight that starts at its
+// origin keeps the origin as written: the round trip through the local frame would write
+// 51.99999999999999 for 52.
+FlightSettings kept_settings(const FlightSettings& flown_in, const FlightSettings& fitted, double start_offset_s,
+                             bool starts_at_origin) {
   FlightSettings s = flown_in;
-  s.environment.origin_lat_deg = fitted.environment.origin_lat_deg;
-  s.environment.origin_lon_deg = fitted.environment.origin_lon_deg;
+  if (!starts_at_origin) {
+    s.environment.origin_lat_deg = fitted.environment.origin_lat_deg;
+    s.environment.origin_lon_deg = fitted.environment.origin_lon_deg;
+  }
   s.environment.field_elevation_m = fitted.environment.field_elevation_m;
   // A start time only when the flight flown had one (the fit's is the default date's, 2000-01-01).
   if (flown_in.start_time_unix_ms) s.start_time_unix_ms = fitted.start_time_unix_ms;
@@ -68,7 +73,9 @@ FlownTable record_flown_table(const FlownPath& path, const FlightSettings& setti
                               const std::string& comment) {
   FlownTable r;
   TrackFit fit = fit_flown_fixes(fixes_of(path, settings, start_offset_s), tolerance);
-  fit.plan.settings = kept_settings(settings, fit.plan.settings, start_offset_s);
+  const bool starts_at_origin = !path.samples.empty() && std::abs(path.samples.front().position_m.x) < 1e-6 &&
+                                std::abs(path.samples.front().position_m.y) < 1e-6;
+  fit.plan.settings = kept_settings(settings, fit.plan.settings, start_offset_s, starts_at_origin);
   note_rows(fit.plan);
   // As the import: durations to 5 decimals of a minute, more only when a fix needs them.
   for (const int decimals : {kDurationDecimals, kDurationDecimals + 2, kExactDurations}) {

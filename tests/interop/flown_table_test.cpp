@@ -107,5 +107,19 @@ TEST(FlownTable, TheSamePathGivesTheSameBytes) {
   EXPECT_EQ(one.table_text, two.table_text);
 }
 
+// A flight flown from its origin keeps the origin as its table wrote it, not the local frame's
+// round trip (51.49999999999999 for 51.5).
+TEST(FlownTable, AFlightFromItsOriginKeepsTheOriginAsWritten) {
+  const Flown f = flight(false);
+  FlightSettings settings;
+  settings.environment.origin_lat_deg = 51.5;
+  settings.environment.origin_lon_deg = -1.3;
+  const FlownTable t = record_flown_table(f.path, settings, 0.0, kFlownTolerance, "flown.csv", "Flown.");
+  ASSERT_TRUE(t.ok);
+  EXPECT_EQ(t.plan.settings.environment.origin_lat_deg, 51.5);
+  EXPECT_EQ(t.plan.settings.environment.origin_lon_deg, -1.3);
+  EXPECT_NE(t.table_text.find("#! origin_lat_deg = 51.5\n"), std::string::npos) << t.table_text;
+}
+
 }  // namespace
 }  // namespace gyropanel::interop
