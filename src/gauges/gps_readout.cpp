@@ -1,4 +1,4 @@
-// The GPS read-out: ground speed and track in a small box in the panel's top right corner.
+// The GPS read-out: ground speed and track in a small box (its place: gps_readout_box).
 #include <cmath>
 #include <cstdio>
 
@@ -6,10 +6,8 @@
 
 namespace gyropanel::gauges {
 
-void draw_gps_readout(ImDrawList* dl, ImVec2 panel_min, ImVec2 panel_max, const GpsReading& reading,
-                      const GaugeStyle& style) {
-  const float w = (panel_max.x - panel_min.x) * 0.085f, h = w * 0.42f;
-  const ImVec2 max(panel_max.x - w * 0.08f, panel_min.y + w * 0.08f + h), min(max.x - w, max.y - h);
+void draw_gps_readout(ImDrawList* dl, ImVec2 min, ImVec2 max, const GpsReading& reading, const GaugeStyle& style) {
+  const float h = max.y - min.y;
   dl->AddRectFilled(min, max, IM_COL32(12, 14, 12, 255), h * 0.12f);
   dl->AddRect(min, max, colour::kMarkDim, h * 0.12f);
   const ImU32 lcd = IM_COL32(120, 230, 140, 255);

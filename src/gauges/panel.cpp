@@ -150,6 +150,12 @@ PanelLayout layout_panel(ImVec2 min, ImVec2 max, int tank_count) {
   return l;
 }
 
+PanelBox gps_readout_box(const PanelLayout& l) {
+  const float u = (l.max.x - l.min.x) / kPanelW;
+  // The fuel dials end at 5.85 units at most and the temperature bar starts at 6.75.
+  return {ImVec2(l.min.x + 0.2f * u, l.min.y + 6.02f * u), ImVec2(l.min.x + 1.55f * u, l.min.y + 6.59f * u)};
+}
+
 PanelLayout layout_single(InstrumentId id, ImVec2 min, ImVec2 max, int tank_count) {
   PanelLayout l;
   l.min = min;
@@ -304,7 +310,10 @@ void draw_panel(ImDrawList* dl, const PanelLayout& layout, const PanelData& data
   for (const Slot& s : layout.slots) draw_slot_indicators(dl, s, indicators, data);
   for (const Slot& s : layout.slots)
     if (is_covered(data, s.id)) draw_cover(dl, s, style);
-  if (data.gps && layout.slots.size() > 1) draw_gps_readout(dl, layout.min, layout.max, *data.gps, style);
+  if (data.gps && layout.slots.size() > 1) {
+    const PanelBox box = gps_readout_box(layout);
+    draw_gps_readout(dl, box.min, box.max, *data.gps, style);
+  }
 }
 
 bool is_covered(const PanelData& data, InstrumentId id) {

@@ -165,13 +165,13 @@ struct ClockReading {
 void draw_clock_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style);
 void draw_clock_indicators(ImDrawList* dl, ImVec2 c, float r, const ClockReading& reading, const GaugeStyle& style);
 
-// A GPS read-out: ground speed and track over the ground, as a GPS shows them (the panel draws
-// it in its top right corner when the flight has a wind).
+// A GPS read-out: ground speed and track over the ground, as a GPS shows them, filling
+// [box_min, box_max] (the panel draws it when the flight has a wind: gps_readout_box).
 struct GpsReading {
   double ground_speed_kt = 0.0;
   double track_deg = 0.0;  // [0, 360)
 };
-void draw_gps_readout(ImDrawList* dl, ImVec2 panel_min, ImVec2 panel_max, const GpsReading& reading,
+void draw_gps_readout(ImDrawList* dl, ImVec2 box_min, ImVec2 box_max, const GpsReading& reading,
                       const GaugeStyle& style);
 void draw_clock(ImDrawList* dl, ImVec2 c, float r, const ClockReading& reading, const GaugeStyle& style);
 

@@ -56,6 +56,12 @@ struct PanelLayout {
 
 // The full panel, scaled to fit [min, max] keeping its 16:10 shape.
 PanelLayout layout_panel(ImVec2 min, ImVec2 max, int tank_count);
+// Where the full panel draws its GPS read-out (in a wind): left, in the strip between the fuel
+// dials and the temperature bar, clear of every instrument's case.
+struct PanelBox {
+  ImVec2 min{0, 0}, max{0, 0};
+};
+PanelBox gps_readout_box(const PanelLayout& layout);
 // One instrument centred and filling [min, max] (Fuel: every tank side by side).
 PanelLayout layout_single(InstrumentId id, ImVec2 min, ImVec2 max, int tank_count);
 
