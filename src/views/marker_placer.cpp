@@ -41,8 +41,9 @@ bool MarkerPlacer::place_dot(ImVec2 p) {
 }
 
 bool MarkerPlacer::place_label(const Rect& box) {
-  if (box.max.x <= bounds_.min.x || box.min.x >= bounds_.max.x || box.max.y <= bounds_.min.y ||
-      box.min.y >= bounds_.max.y)
+  // Wholly inside: a number cut by the plot's edge ("5" at the top of an altitude plot) is
+  // unreadable, and the caller tries another side of its dot.
+  if (box.min.x < bounds_.min.x || box.max.x > bounds_.max.x || box.min.y < bounds_.min.y || box.max.y > bounds_.max.y)
     return false;
   const int x0 = cell_x(box.min.x), x1 = cell_x(box.max.x), y0 = cell_y(box.min.y), y1 = cell_y(box.max.y);
   for (int y = y0; y <= y1; ++y)

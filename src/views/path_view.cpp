@@ -33,9 +33,15 @@ bool draw_marker(ImDrawList* dl, const ViewStyle& style, MarkerPlacer& placer, I
   dl->AddCircleFilled(p, 4.0f, colour::kMarker);
   dl->AddCircle(p, 4.0f, colour::kBackground, 0, 1.0f);
   const std::string number = std::to_string(maneuver);
-  const ImVec2 size = measure_text(style, number), at(p.x + 5.0f, p.y - 3.0f);  // the text's bottom left
-  if (placer.place_label(Rect{ImVec2(at.x, at.y - size.y), ImVec2(at.x + size.x, at.y)}))
-    draw_text(dl, style, at, colour::kMarker, number, 0.0f, 1.0f);
+  const ImVec2 size = measure_text(style, number);
+  // Above right of the dot, else below right, above left, below left: the first that is free.
+  const ImVec2 corners[] = {ImVec2(p.x + 5.0f, p.y - 3.0f), ImVec2(p.x + 5.0f, p.y + 3.0f + size.y),
+                            ImVec2(p.x - 5.0f - size.x, p.y - 3.0f), ImVec2(p.x - 5.0f - size.x, p.y + 3.0f + size.y)};
+  for (const ImVec2 at : corners)  // the text's bottom left
+    if (placer.place_label(Rect{ImVec2(at.x, at.y - size.y), ImVec2(at.x + size.x, at.y)})) {
+      draw_text(dl, style, at, colour::kMarker, number, 0.0f, 1.0f);
+      break;
+    }
   return true;
 }
 

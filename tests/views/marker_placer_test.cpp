@@ -67,6 +67,15 @@ TEST(MarkerPlacer, OutsideThePanelNothingIsPlaced) {
   EXPECT_TRUE(placer.place_dot(ImVec2(399, 299)));
 }
 
+// A number partly outside the plot would be cut by its edge: it is refused, so the marker is
+// numbered on another side of its dot.
+TEST(MarkerPlacer, ANumberCutByThePlotsEdgeIsRefused) {
+  MarkerPlacer placer(kPanel);
+  ASSERT_TRUE(placer.place_dot(ImVec2(200, kPanel.min.y + 2)));
+  EXPECT_FALSE(placer.place_label(Rect{ImVec2(205, kPanel.min.y - 12), ImVec2(215, kPanel.min.y - 1)}));
+  EXPECT_TRUE(placer.place_label(Rect{ImVec2(205, kPanel.min.y + 5), ImVec2(215, kPanel.min.y + 16)}));
+}
+
 TEST(FitText, WholeWhenItFitsCutWithDotsWhenNotEmptyWhenNothingDoes) {
   const ViewStyle style;  // no ImGui context: 0.6 x font_px a character
   const float ch = 0.6f * style.font_px;
