@@ -31,9 +31,10 @@ class EditorSessionFixture : public testing::Test {
     return c;
   }
 
-  // Waits for the background simulation and takes its result, as the cockpit would.
+  // Waits for the background simulation and takes its result, as the cockpit would. The limit
+  // only stops a hang: 10 s was reached on a loaded 2-core machine under the sanitizers.
   static std::optional<session::SimResult> wait_and_take(session::EditorSession& ed) {
-    EXPECT_TRUE(ed.wait_for_simulation(std::chrono::seconds(10)));
+    EXPECT_TRUE(ed.wait_for_simulation(std::chrono::seconds(120)));
     return ed.take_result();
   }
 
