@@ -174,48 +174,47 @@ bool Cockpit::save_result_to(const std::string& path) {
 namespace {
 
 // The lesson read again after its file changed: the answers given so far kept.
-bool reload_lesson(Cockpit& app) {
+void take_run(Cockpit& app, session::LessonRun run) {
   LessonPane& lp = app.lesson_pane;
-  std::vector<Diagnostic> diagnostics;
-  std::optional<session::LessonRun> run = session::LessonRun::open(lp.run->lesson().file, diagnostics);
-  if (!run) {
-    app.dialogs.show_error("Cannot read the lesson again", diagnostic_lines(diagnostics));
-    return false;
-  }
-  run->keep_answers_of(*lp.run);
+  run.keep_answers_of(*lp.run);
   lp.run = std::move(run);
   lp.clear_answer_box();
   fly_lesson(app.replay, *lp.run, false);
-  return true;
 }
 
 }  // namespace
 
-bool Cockpit::add_question_here(lesson::QuestionKind kind, std::optional<lesson::LessonInstrument> instrument) {
-  if (!lesson_pane.run) return false;
-  session::NewQuestion q{replay.clock.time(), kind, instrument};
-  std::string error;
-  if (!lesson_pane.edits.add_question(lesson_pane.run->lesson().file, q, &error)) {
-    dialogs.show_error("Cannot add the question", {error});
+bool Cockpit::add_question_here(const session::NewQuestion& q) {
+  LessonPane& lp = lesson_pane;
+  if (!lp.run) return false;
+  session::AddedQuestion added = lp.edits.add_question(lp.run->lesson().file, q, lp.run->duration_s());
+  if (!added.run) {  // the file as it was: nothing half done is left
+    lp.author.error.clear();
+    for (const std::string& line : added.errors) lp.author.error += (lp.author.error.empty() ? "" : "\n") + line;
     return false;
   }
-  if (!reload_lesson(*this)) {  // the file as it was: nothing half done is left
-    lesson_pane.edits.undo(lesson_pane.run->lesson().file, &error);
-    return false;
-  }
-  editor_pane.set_status("Question added at " + lesson::flight_time_text(std::round(q.at_s * 10.0) / 10.0) +
-                         " (Ctrl+Z takes it out)");
+  take_run(*this, std::move(*added.run));
+  lp.author.error.clear();
+  lp.author.added = session::added_question_text(*lp.run, lp.run->lesson().questions.size() - 1);
+  editor_pane.set_status(lp.author.added + " (Ctrl+Z takes it out)");
   return true;
 }
 
 bool Cockpit::undo_lesson_edit() {
-  if (!lesson_pane.run || !lesson_pane.edits.can_undo()) return false;
+  LessonPane& lp = lesson_pane;
+  if (!lp.run || !lp.edits.can_undo()) return false;
   std::string error;
-  if (!lesson_pane.edits.undo(lesson_pane.run->lesson().file, &error)) {
+  if (!lp.edits.undo(lp.run->lesson().file, &error)) {
     dialogs.show_error("Cannot undo the lesson's edit", {error});
     return true;
   }
-  reload_lesson(*this);
+  std::vector<Diagnostic> diagnostics;
+  std::optional<session::LessonRun> run = session::LessonRun::open(lp.run->lesson().file, diagnostics);
+  if (!run) {
+    dialogs.show_error("Cannot read the lesson again", diagnostic_lines(diagnostics));
+    return true;
+  }
+  take_run(*this, std::move(*run));
   editor_pane.set_status("Undone: the question added to the lesson");
   return true;
 }

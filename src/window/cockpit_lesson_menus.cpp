@@ -13,7 +13,6 @@
 namespace gyropanel::window {
 
 using gauges::InstrumentId;
-using lesson::QuestionKind;
 
 std::vector<std::string> bundled_lesson_paths() {
   std::vector<std::string> out;
@@ -65,32 +64,11 @@ void lessons_menu(Cockpit& app) {
   ImGui::EndMenu();
 }
 
-namespace {
-
-void add_reading_items(Cockpit& app) {
-  if (!ImGui::BeginMenu("Reading of")) return;
-  for (const std::string& name : lesson::dial_names()) {
-    const lesson::Dial dial = *lesson::parse_dial(name);
-    std::vector<std::string> parts = lesson::part_names(dial);
-    if (parts.empty()) parts.push_back("");
-    for (const std::string& part : parts) {
-      const std::optional<lesson::LessonInstrument> ins = lesson::instrument_with_part(dial, part);
-      if (!ins || !lesson::is_readable(*ins)) continue;
-      const std::string item = part.empty() ? name : name + " (" + part + ")";
-      if (ImGui::MenuItem(item.c_str())) app.add_question_here(QuestionKind::Reading, ins);
-    }
-  }
-  ImGui::EndMenu();
-}
-
-}  // namespace
-
 void instructor_lesson_items(Cockpit& app) {
   ImGui::Separator();
   if (ImGui::BeginMenu("Add question here", app.lesson_pane.run.has_value() && !app.lesson_pane.debrief)) {
-    add_reading_items(app);
-    if (ImGui::MenuItem("Which system has failed")) app.add_question_here(QuestionKind::Failed, std::nullopt);
-    if (ImGui::MenuItem("What the aircraft is doing")) app.add_question_here(QuestionKind::Attitude, std::nullopt);
+    for (const auto& [kind, label] : question_kind_labels())
+      if (ImGui::MenuItem((label + "...").c_str())) app.ask_for_question(kind);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Cover")) {

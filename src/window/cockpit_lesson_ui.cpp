@@ -316,6 +316,7 @@ void draw_lesson_windows(Cockpit& app) {
   debrief_window(app);
   save_result_dialog(app);
   result_dialog(app);
+  question_dialog(app);
 }
 
 }  // namespace gyropanel::window

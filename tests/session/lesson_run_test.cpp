@@ -191,8 +191,8 @@ TEST_F(LessonFlow, AQuestionAppendedKeepsTheFileByteForByteAndUndoRestoresIt) {
   NewQuestion q;
   q.at_s = 200.04;
   q.instrument = lesson::instrument_with_part(lesson::Dial::Attitude, "pitch");
-  std::string error;
-  ASSERT_TRUE(edits.add_question(path_, q, &error)) << error;
+  const AddedQuestion added = edits.add_question(path_, q, run_->duration_s());
+  ASSERT_TRUE(added.run) << (added.errors.empty() ? "" : added.errors[0]);
   const std::string after = read_text(path_);
   ASSERT_EQ(after.substr(0, std::string(kLesson).size()), kLesson);
   EXPECT_EQ(after.substr(std::string(kLesson).size()),
@@ -202,6 +202,7 @@ TEST_F(LessonFlow, AQuestionAppendedKeepsTheFileByteForByteAndUndoRestoresIt) {
   ASSERT_EQ(read.lesson->questions.size(), 5u);
   EXPECT_EQ(read.lesson->questions[4].at_s, 200.0);
   EXPECT_EQ(read.lesson->questions[4].instrument, q.instrument);
+  std::string error;
   ASSERT_TRUE(edits.undo(path_, &error)) << error;
   EXPECT_EQ(read_text(path_), kLesson);
   EXPECT_FALSE(edits.can_undo());

@@ -342,8 +342,10 @@ TEST_F(LessonWindow, ADroppedLessonOpensAndAnotherFlightEndsIt) {
 TEST_F(LessonWindow, AnAddedQuestionIsAppendedByteForByteAndCtrlZTakesItOut) {
   open(lesson_);
   app_.replay.clock.seek(62.0);
-  ASSERT_TRUE(app_.add_question_here(lesson::QuestionKind::Reading,
-                                     lesson::LessonInstrument{lesson::Dial::Vsi, lesson::Part::Main}));
+  session::NewQuestion q;
+  q.at_s = 62.0;
+  q.instrument = lesson::LessonInstrument{lesson::Dial::Vsi, lesson::Part::Main};
+  ASSERT_TRUE(app_.add_question_here(q));
   const std::string after = read_text(lesson_);
   ASSERT_EQ(after.substr(0, std::string(kLesson).size()), kLesson);
   EXPECT_EQ(after.substr(std::string(kLesson).size()),
@@ -356,6 +358,69 @@ TEST_F(LessonWindow, AnAddedQuestionIsAppendedByteForByteAndCtrlZTakesItOut) {
   EXPECT_EQ(app_.lesson_pane.run->lesson().questions.size(), 2u);
   frames(2);
   EXPECT_FALSE(app_.lesson_pane.asking);
+}
+
+// Instructor > Add question here, as the dialog does it: opened at the replay's time with the
+// replay paused, its refusals shown in it, a choice question written and confirmed with its
+// key, asked in the running lesson, and Ctrl+Z after the dialog is closed.
+TEST_F(LessonWindow, TheAddQuestionDialogWritesAChoiceQuestionAndCtrlZTakesItOut) {
+  open(lesson_);
+  frames(2);
+  app_.replay.clock.seek(70.06);
+  app_.ask_for_question(lesson::QuestionKind::Predict);
+  EXPECT_FALSE(app_.replay.clock.playing());
+  LessonPane::AuthorBox& box = app_.lesson_pane.author;
+  EXPECT_DOUBLE_EQ(box.at_s, 70.0);
+  EXPECT_EQ(box.when, "2:10");  // a minute on
+  frames(3);
+  EXPECT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
+  std::string why;
+  const double duration_s = app_.lesson_pane.run->duration_s();
+  box.when = "1:05";
+  EXPECT_FALSE(question_of_box(box, duration_s, &why));
+  EXPECT_NE(why.find("must be after"), std::string::npos) << why;
+  box.when = "soon";
+  EXPECT_FALSE(question_of_box(box, duration_s, &why));
+  EXPECT_NE(why.find("is not a time"), std::string::npos) << why;
+  box.when = "130";  // seconds, as the file takes them
+  const std::optional<session::NewQuestion> predict = question_of_box(box, duration_s, &why);
+  ASSERT_TRUE(predict) << why;
+  EXPECT_EQ(predict->when_s, 130.0);
+  box.kind = int(lesson::QuestionKind::Choice);
+  box.ask = "Which gyro spins on air?";
+  box.choices = {"the turn coordinator's", ""};
+  box.points = "2";
+  frames(2);  // the choice fields drawn
+  EXPECT_FALSE(question_of_box(box, duration_s, &why));
+  EXPECT_EQ(why, "Choice 2 is empty.");
+  box.choices[1] = "the attitude indicator's";
+  EXPECT_FALSE(question_of_box(box, duration_s, &why));
+  EXPECT_EQ(why, "Mark the right choice.");
+  box.right = 2;
+  box.points = "two";
+  EXPECT_FALSE(question_of_box(box, duration_s, &why));
+  box.points = "2";
+  const std::optional<session::NewQuestion> q = question_of_box(box, duration_s, &why);
+  ASSERT_TRUE(q) << why;
+  ASSERT_TRUE(app_.add_question_here(*q));
+  EXPECT_EQ(read_text(lesson_),
+            std::string(kLesson) +
+                "\n[[question]]\nat = \"1:10\"\nkind = \"choice\"\nask = \"Which gyro spins on air?\"\n"
+                "choices = [\"the turn coordinator's\", \"the attitude indicator's\"]\nanswer = 2\n"
+                "points = 2\n");
+  EXPECT_EQ(box.added, "Question 3 added at 1:10: the right answer is 2, \"the attitude indicator's\"");
+  frames(3);  // the confirmation drawn; the question asked behind it
+  EXPECT_EQ(app_.lesson_pane.asking, 2u);
+  SDL_Event esc{};
+  esc.type = SDL_KEYDOWN;
+  esc.key.keysym.sym = SDLK_ESCAPE;
+  esc.key.keysym.scancode = SDL_SCANCODE_ESCAPE;
+  esc.key.windowID = SDL_GetWindowID(app_.display.window);
+  ASSERT_EQ(SDL_PushEvent(&esc), 1);
+  ASSERT_TRUE(frames_until([] { return !ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId); }, 10));
+  app_.apply(key_action(SDLK_z, KMOD_CTRL));
+  EXPECT_EQ(read_text(lesson_), kLesson);
+  EXPECT_EQ(app_.lesson_pane.run->lesson().questions.size(), 2u);
 }
 
 TEST_F(LessonWindow, TheInstructorCoversAnyReplayAndReadoutsSwitchOutsideLessons) {

@@ -172,6 +172,19 @@ struct LessonPane {
     std::string path, error;
     Completion completion;
   } save_box;
+  // Instructor > Add question here: the dialog's fields (cockpit_lesson_author.cpp).
+  struct AuthorBox {
+    bool requested = false;            // open the dialog at the next frame
+    double at_s = 0.0;                 // the replay's time it was asked at, to a tenth of a second
+    int kind = 0;                      // a lesson::QuestionKind
+    int instrument = 0;                // in askable_instruments()
+    std::string when, points;          // as typed: predict's time (m:ss or seconds); any kind's points
+    std::string ask, explain;          // choice: ask is the question
+    std::vector<std::string> choices;  // choice
+    int right = 0;                     // choice: the right one, 1-based; 0 = none marked
+    std::string error;                 // why the question was refused or not written
+    std::string added;                 // once it is in: the confirmation with its answer key
+  } author;
   std::optional<session::RecentResult> shown_result;  // Lessons > Recent results: the one shown
   std::vector<session::RecentResult> recent;          // read at start and after each result
   bool recent_read = false;
@@ -272,8 +285,13 @@ struct Cockpit {
   void review_question(std::size_t i);
   // Writes the result to path (the box's "another place"); false with the reason in the box.
   bool save_result_to(const std::string& path);
-  // Instructor > Add question here: a [[question]] at the replay's time appended to the lesson.
-  bool add_question_here(lesson::QuestionKind kind, std::optional<lesson::LessonInstrument> instrument);
+  // Instructor > Add question here: the replay paused and the dialog opened for a question of
+  // `kind` at the replay's time.
+  void ask_for_question(lesson::QuestionKind kind);
+  // q appended to the lesson's file as a [[question]], the lesson read again with it (the
+  // answers given kept) and the dialog's confirmation set; false with the reasons in the
+  // dialog (the file then as it was).
+  bool add_question_here(const session::NewQuestion& q);
   bool undo_lesson_edit();
   // Instructor > Cover, and a right-click at window point (x, y) on a dial: covered or uncovered.
   void toggle_cover(gauges::InstrumentId id);
