@@ -95,10 +95,11 @@ void Cockpit::ask_for_question(QuestionKind kind) {
   const int instrument = box.instrument;  // the last one chosen stays
   box = {};
   box.requested = true;
-  box.at_s = std::floor(replay.clock.time() * 10.0 + 1e-6) / 10.0;
+  const double last_s = std::floor(lp.run->duration_s() * 10.0) / 10.0;  // a tenth within the flight
+  box.at_s = std::min(std::round(replay.clock.time() * 10.0) / 10.0, last_s);
   box.kind = int(kind);
   box.instrument = instrument;
-  box.when = lesson::flight_time_text(std::min(box.at_s + 60.0, std::floor(lp.run->duration_s() * 10.0) / 10.0));
+  box.when = lesson::flight_time_text(std::min(box.at_s + 60.0, last_s));
   box.choices = {"", ""};
 }
 
@@ -221,7 +222,8 @@ void question_dialog(Cockpit& app) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.4f), ImGuiCond_Appearing,
                           ImVec2(0.5f, 0.5f));
-  if (!ImGui::BeginPopupModal(kQuestionPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  box.shown = ImGui::BeginPopupModal(kQuestionPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  if (!box.shown) return;
   if (!app.lesson_pane.run)
     ImGui::CloseCurrentPopup();
   else if (box.added.empty())

@@ -176,6 +176,7 @@ constexpr ImGuiWindowFlags kOverPanel = ImGuiWindowFlags_AlwaysAutoResize | ImGu
 void question_box(Cockpit& app) {
   LessonPane& lp = app.lesson_pane;
   if (!lp.run || !lp.asking || lp.debrief) return;
+  if (lp.author.requested || lp.author.shown) return;  // a modal's new window behind it would close it
   const std::size_t i = *lp.asking;
   const lesson::Question& q = lp.run->lesson().questions[i];
   const ImVec2 guess =

@@ -366,7 +366,7 @@ TEST_F(LessonWindow, AnAddedQuestionIsAppendedByteForByteAndCtrlZTakesItOut) {
 TEST_F(LessonWindow, TheAddQuestionDialogWritesAChoiceQuestionAndCtrlZTakesItOut) {
   open(lesson_);
   frames(2);
-  app_.replay.clock.seek(70.06);
+  app_.replay.clock.seek(70.04);
   app_.ask_for_question(lesson::QuestionKind::Predict);
   EXPECT_FALSE(app_.replay.clock.playing());
   LessonPane::AuthorBox& box = app_.lesson_pane.author;
@@ -411,6 +411,8 @@ TEST_F(LessonWindow, TheAddQuestionDialogWritesAChoiceQuestionAndCtrlZTakesItOut
   EXPECT_EQ(box.added, "Question 3 added at 1:10: the right answer is 2, \"the attitude indicator's\"");
   frames(3);  // the confirmation drawn; the question asked behind it
   EXPECT_EQ(app_.lesson_pane.asking, 2u);
+  EXPECT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) << "the confirmation stays up";
+  EXPECT_TRUE(box.shown);
   SDL_Event esc{};
   esc.type = SDL_KEYDOWN;
   esc.key.keysym.sym = SDLK_ESCAPE;

@@ -175,6 +175,7 @@ struct LessonPane {
   // Instructor > Add question here: the dialog's fields (cockpit_lesson_author.cpp).
   struct AuthorBox {
     bool requested = false;            // open the dialog at the next frame
+    bool shown = false;                // the dialog is up: the question box waits behind it
     double at_s = 0.0;                 // the replay's time it was asked at, to a tenth of a second
     int kind = 0;                      // a lesson::QuestionKind
     int instrument = 0;                // in askable_instruments()
