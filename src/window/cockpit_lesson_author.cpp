@@ -176,6 +176,11 @@ void text_fields(AuthorBox& box, float width, double duration_s) {
   }
   ImGui::TextUnformatted("Explanation for the debrief (optional):");
   ImGui::InputTextMultiline("##explain", &box.explain, ImVec2(width, ImGui::GetTextLineHeight() * 3.5f));
+  if (ImGui::CalcTextSize(box.explain.c_str()).x > width - ImGui::GetStyle().FramePadding.x * 2.0f) {
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);  // ImGui 1.86's box does not wrap: all of it, wrapped
+    ImGui::TextDisabled("%s", box.explain.c_str());
+    ImGui::PopTextWrapPos();
+  }
   ImGui::SetNextItemWidth(width * 0.4f);
   ImGui::InputTextWithHint("Points (optional)", "1", &box.points);
 }
