@@ -84,15 +84,20 @@ void euler_segment(const Segment& s, int n, FinalPosition& out) {
 
 // The wind carried over the flight, added to `out`: for each maneuver what the scheme's
 // wind_step adds over its n steps, at the scheme's own heights (the wind does not change z).
-// A uniform wind carries w T whatever the scheme; the exact scheme takes a maneuver whole.
+// A uniform wind carries w T whatever the scheme in a maneuver that is never on the ground (too
+// fast for it); the exact scheme takes a maneuver whole.
 void add_wind_drift(const FlightPlan& plan, Integrator scheme, int n, FinalPosition& out) {
   const WindField wind(plan.settings.environment.wind, plan.settings.environment.field_elevation_m);
   if (wind.calm()) return;
   double z = 0.0;
   for (const Segment& s : segments_of(plan)) {
     WindDrift sum;
-    if (wind.uniform() || scheme == Integrator::Exact) {
-      sum = wind.drift(z, s.v_vert0_mps, (s.v_vert1_mps - s.v_vert0_mps) / s.duration_s, s.duration_s);
+    const bool flying = s.v_hor0_mps >= kFlyingSpeedMps && s.v_hor1_mps >= kFlyingSpeedMps;  // never on the ground
+    if (scheme == Integrator::Exact || (wind.uniform() && flying)) {
+      const double a_vert_mps2 = (s.v_vert1_mps - s.v_vert0_mps) / s.duration_s;
+      sum = flying ? wind.drift(z, s.v_vert0_mps, a_vert_mps2, s.duration_s)
+                   : wind.drift_in_air(z, s.v_vert0_mps, a_vert_mps2, s.v_hor0_mps,
+                                       (s.v_hor1_mps - s.v_hor0_mps) / s.duration_s, s.duration_s);
       z += integrate_exact(s).displacement_m.z;
     } else {
       const double dt = s.duration_s / n;

@@ -71,12 +71,14 @@ FlightSummary walk(const FlightPlan& plan, const AircraftProfile& profile, const
   return summary;
 }
 
-// The wind at the aircraft and the ground's velocity: the air's plus the wind.
+// The wind at the aircraft and the ground's velocity: the air's plus the wind, or on the ground
+// (on_ground) the wheels' along the heading, the wind blowing past.
 void set_ground_velocity(FlightState& s, const WindVector& wind) {
   const double h = units::deg_to_rad(s.heading_deg);
+  const bool carried = !on_ground(s.position.z, s.v_hor_mps);
   s.wind = wind;
-  s.ground_north_mps = s.v_hor_mps * std::cos(h) + wind.north_mps;
-  s.ground_east_mps = s.v_hor_mps * std::sin(h) + wind.east_mps;
+  s.ground_north_mps = s.v_hor_mps * std::cos(h) + (carried ? wind.north_mps : 0.0);
+  s.ground_east_mps = s.v_hor_mps * std::sin(h) + (carried ? wind.east_mps : 0.0);
 }
 
 }  // namespace

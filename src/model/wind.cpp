@@ -161,4 +161,38 @@ WindDrift WindField::drift(double z0_m, double v_vert_mps, double a_vert_mps2, d
   return sum;
 }
 
+std::vector<AirSpan> spans_in_air(double z0_m, double v_vert_mps, double a_vert_mps2, double v_hor_mps,
+                                  double a_hor_mps2, double duration_s) {
+  std::vector<AirSpan> out;
+  if (!(duration_s > 0.0)) return out;
+  std::vector<double> s{0.0, duration_s};
+  add_crossings(s, z0_m, v_vert_mps, a_vert_mps2, kOnGroundHeightM, duration_s);
+  add_crossings(s, v_hor_mps, a_hor_mps2, 0.0, kFlyingSpeedMps, duration_s);
+  std::sort(s.begin(), s.end());
+  for (std::size_t j = 0; j + 1 < s.size(); ++j) {
+    const double s1 = s[j], s2 = s[j + 1], mid = 0.5 * (s1 + s2);
+    if (!(s2 > s1)) continue;
+    if (on_ground(z0_m + v_vert_mps * mid + 0.5 * a_vert_mps2 * mid * mid, v_hor_mps + a_hor_mps2 * mid)) continue;
+    if (!out.empty() && out.back().end_s == s1)
+      out.back().end_s = s2;
+    else
+      out.push_back(AirSpan{s1, s2});
+  }
+  return out;
+}
+
+WindDrift WindField::drift_in_air(double z0_m, double v_vert_mps, double a_vert_mps2, double v_hor_mps,
+                                  double a_hor_mps2, double duration_s) const {
+  if (w_.empty()) return {};
+  WindDrift sum;
+  for (const AirSpan& a : spans_in_air(z0_m, v_vert_mps, a_vert_mps2, v_hor_mps, a_hor_mps2, duration_s)) {
+    const double s1 = a.start_s;
+    const WindDrift d = drift(z0_m + v_vert_mps * s1 + 0.5 * a_vert_mps2 * s1 * s1, v_vert_mps + a_vert_mps2 * s1,
+                              a_vert_mps2, a.end_s - s1);
+    sum.north_m += d.north_m;
+    sum.east_m += d.east_m;
+  }
+  return sum;
+}
+
 }  // namespace gyropanel

@@ -10,6 +10,7 @@
 #include "gyropanel/model/angles.hpp"
 #include "gyropanel/model/flight_settings.hpp"
 #include "gyropanel/model/kinematics.hpp"
+#include "gyropanel/model/point_mass.hpp"
 #include "gyropanel/model/table_reader.hpp"
 #include "gyropanel/model/trajectory.hpp"
 #include "gyropanel/model/units.hpp"
@@ -77,13 +78,70 @@ TEST(Wind, AWindFrom270BlowsTowardTheEast) {
   EXPECT_NEAR(wind_speed_kt(w), 10.0, 1e-12);
   EXPECT_NEAR(wind_from_deg(wind_vector(WindLayer{0, 10, std::nullopt})), 0.0, 1e-9);
 
-  // No airspeed at all: the aircraft drifts with the air, east.
-  const FlightPlan plan = with_wind(test::make_plan({{0, 0, 0, 0}, {0, 0, 0, 10}}), {{270, 10, std::nullopt}});
+  // No horizontal airspeed once off the field (a vertical climb at 5 m/s, off the ground 0.1 s
+  // after the start): the aircraft drifts with the air, east, for the other 599.9 s.
+  const FlightPlan plan = with_wind(test::make_plan({{0, 18, 0, 0}, {0, 18, 0, 10}}), {{270, 10, std::nullopt}});
   for (Integrator scheme : {Integrator::Euler, Integrator::Rk4, Integrator::Exact}) {
-    const Trajectory t(plan, AircraftProfile{}, SimOptions{100, scheme});
-    EXPECT_NEAR(t.summary().final_position.y, 10 * kKt * 600.0, 1e-9);
+    const Trajectory t(plan, AircraftProfile{}, SimOptions{6000, scheme});
+    // Euler and RK4 may miss the lift-off by at most a step (0.1 s) of the wind's drift.
+    const double tolerance_m = scheme == Integrator::Exact ? 1e-9 : 10 * kKt * 0.1 + 1e-9;
+    EXPECT_NEAR(t.summary().final_position.y, 10 * kKt * 599.9, tolerance_m);
     EXPECT_NEAR(t.summary().final_position.x, 0.0, 1e-9);
   }
+}
+
+// Standing on the field the wheels hold the aircraft: 60 s still in a wind of 270/20, then a
+// take-off roll to 150 km/h over 30 s, then a climb at 150 km/h. The wind carries it from the
+// instant its airspeed reaches the flying speed, 35 kt = 64.82 km/h, 12.96 s into the roll.
+TEST(Wind, AnAircraftStandingOnTheFieldDoesNotDrift) {
+  const FlightPlan plan = with_wind(
+      test::make_plan({{0, 0, 90, 0}, {0, 0, 90, 1}, {150, 0, 90, 0.5}, {150, 10, 90, 2}}), {{270, 20, std::nullopt}});
+  const double w_mps = 20 * kKt, v_mps = 150 / 3.6;
+  const double lift_off_s = 60.0 + 30.0 * (35 * kKt) / v_mps;
+  const double air_east_m = v_mps * 30.0 / 2.0 + v_mps * 120.0;  // the roll and the climb, due east
+  for (Integrator scheme : {Integrator::Euler, Integrator::Rk4, Integrator::Exact}) {
+    const Trajectory t(plan, AircraftProfile{}, SimOptions{3000, scheme});
+    for (double ts : {0.0, 10.0, 30.0, 59.0, 60.0}) {
+      const FlightState s = t.state_at(ts);
+      EXPECT_EQ(s.position.x, 0.0) << integrator_name(scheme) << " " << ts;
+      EXPECT_EQ(s.position.y, 0.0) << integrator_name(scheme) << " " << ts;
+      EXPECT_EQ(s.ground_speed_mps(), 0.0) << ts;
+      EXPECT_NEAR(wind_speed_kt(s.wind), 20.0, 1e-12);  // the wind still blows past it
+    }
+    // Rolling below the flying speed the ground speed is the table's, along the heading.
+    const FlightState rolling = t.state_at(66.0);
+    EXPECT_NEAR(rolling.ground_speed_mps(), v_mps * 6.0 / 30.0, 1e-9);
+    EXPECT_NEAR(rolling.track_deg(), 90.0, 1e-9);
+    // In the air the ground's velocity is the air's plus the wind (a tailwind here).
+    EXPECT_NEAR(t.state_at(150.0).ground_speed_mps(), v_mps + w_mps, 1e-9);
+    EXPECT_NEAR(t.summary().final_position.x, 0.0, 1e-6);
+    EXPECT_NEAR(integrate_final(plan, SimOptions{3000, scheme}).position.y, t.summary().final_position.y, 1e-6);
+  }
+  // The exact ground path is the air path plus the wind from the lift-off on; Euler and RK4
+  // converge to it: each is off by its own error of the air path (the calm flight's) plus at
+  // most one roll step's drift, where the lift-off falls inside a step.
+  const FinalPosition exact = integrate_final(plan, SimOptions{1, Integrator::Exact});
+  EXPECT_NEAR(exact.position.y, air_east_m + w_mps * (210.0 - lift_off_s), 1e-6);
+  EXPECT_NEAR(Trajectory(plan, AircraftProfile{}, SimOptions{3000, Integrator::Exact}).summary().final_position.y,
+              exact.position.y, 1e-6);
+  const FlightPlan calm = with_wind(plan, {});
+  const FinalPosition calm_exact = integrate_final(calm, SimOptions{1, Integrator::Exact});
+  for (Integrator scheme : {Integrator::Euler, Integrator::Rk4}) {
+    for (int n : {10, 100, 1000, 10000}) {
+      const double air_error_m = distance_m(integrate_final(calm, SimOptions{n, scheme}).position, calm_exact.position);
+      const double e = distance_m(integrate_final(plan, SimOptions{n, scheme}).position, exact.position);
+      EXPECT_LE(e, air_error_m + w_mps * 30.0 / n + 1e-6) << integrator_name(scheme) << " " << n;
+    }
+  }
+}
+
+// The flying speed is the glider's 1 g stall speed at sea level, as wind.hpp says, and below
+// the trainer's.
+TEST(Wind, TheFlyingSpeedIsTheSlowestBundledStallSpeed) {
+  const double rho0 = 1.225;
+  EXPECT_NEAR(units::mps_to_kt(stall_speed_mps(point_mass_aircraft(*bundled_aircraft_profile("glider")), rho0)),
+              units::mps_to_kt(kFlyingSpeedMps), 1.0);
+  EXPECT_GT(stall_speed_mps(point_mass_aircraft(*bundled_aircraft_profile("trainer")), rho0), kFlyingSpeedMps);
 }
 
 TEST(Wind, LayersAreInterpolatedAsVectorsAndConstantOutside) {

@@ -60,21 +60,31 @@ inline StepIncrement exact_step(const Segment& s, int k, int n) {
 
 // The wind carried over step k (1..n) of a segment, by the same scheme as the air's
 // increment, for dr/dt = v_air(t) + w(z(t)), dz/dt = v_vert(t): z_m is the scheme's height at
-// the start of the step and dz_m the step's vertical increment.
+// the start of the step and dz_m the step's vertical increment. On the ground (on_ground, at the
+// scheme's height and the table's horizontal speed) the wind carries nothing.
 //   euler: w at the step's end height, times dt (the seed's end-of-step rule);
 //   rk4:   the classical stages, at z, z + v(t) dt/2, z + v(t + dt/2) dt/2, z + v(t + dt/2) dt;
-//   exact: the closed-form integral along the step's climb (WindField::drift).
+//   exact: the closed-form integral along the step's climb (WindField::drift_in_air).
 inline WindDrift wind_step(Integrator scheme, const WindField& wind, const Segment& s, double z_m, double dz_m, int k,
                            int n) {
   const double dt = s.duration_s / n;
-  if (wind.uniform() || scheme == Integrator::Euler) {
-    const WindVector w = wind.at(z_m + dz_m);
+  const auto carried = [&](double z, double fraction) {
+    return on_ground(z, point_at(s, fraction).v_hor_mps) ? WindVector{} : wind.at(z);
+  };
+  if (scheme == Integrator::Euler) {
+    const WindVector w = carried(z_m + dz_m, double(k) / n);
     return WindDrift{w.north_mps * dt, w.east_mps * dt};
   }
-  const double v0 = point_at(s, (k - 1.0) / n).v_vert_mps, v_mid = point_at(s, (k - 0.5) / n).v_vert_mps;
-  if (scheme == Integrator::Exact) return wind.drift(z_m, v0, (s.v_vert1_mps - s.v_vert0_mps) / s.duration_s, dt);
-  const WindVector w[4] = {wind.at(z_m), wind.at(z_m + v0 * dt / 2), wind.at(z_m + v_mid * dt / 2),
-                           wind.at(z_m + v_mid * dt)};
+  const SegmentPoint p0 = point_at(s, (k - 1.0) / n);
+  const double v0 = p0.v_vert_mps, v_mid = point_at(s, (k - 0.5) / n).v_vert_mps;
+  if (scheme == Integrator::Exact) {
+    return wind.drift_in_air(z_m, v0, (s.v_vert1_mps - s.v_vert0_mps) / s.duration_s, p0.v_hor_mps,
+                             (s.v_hor1_mps - s.v_hor0_mps) / s.duration_s, dt);
+  }
+  const WindVector w[4] = {carried(z_m, (k - 1.0) / n), carried(z_m + v0 * dt / 2, (k - 0.5) / n),
+                           carried(z_m + v_mid * dt / 2, (k - 0.5) / n), carried(z_m + v_mid * dt, double(k) / n)};
+  if (wind.uniform() && w[0] == w[1] && w[1] == w[2] && w[2] == w[3])  // in the air at every stage
+    return WindDrift{w[0].north_mps * dt, w[0].east_mps * dt};
   return WindDrift{dt / 6.0 * (w[0].north_mps + 2.0 * w[1].north_mps + 2.0 * w[2].north_mps + w[3].north_mps),
                    dt / 6.0 * (w[0].east_mps + 2.0 * w[1].east_mps + 2.0 * w[2].east_mps + w[3].east_mps)};
 }

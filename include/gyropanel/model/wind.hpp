@@ -45,6 +45,25 @@ struct WindDrift {
 double wind_from_deg(const WindVector& w);  // [0, 360); 0 for a calm
 double wind_speed_kt(const WindVector& w);
 
+// On the ground the wheels carry the aircraft, not the air: while it is less than
+// kOnGroundHeightM above the field (the height below which the gusts' response holds it too,
+// turbulence_response.hpp) and its horizontal airspeed is below kFlyingSpeedMps, it moves along
+// its heading at the table's horizontal speed and the wind carries it nowhere. The flying speed
+// is one figure for every aircraft (the kinematics see no profile): 35 kt, the 1 g stall speed
+// at sea level of the slowest bundled profile, the glider (the trainer's is 49 kt).
+inline constexpr double kOnGroundHeightM = 0.5;
+inline constexpr double kFlyingSpeedMps = 35.0 * 1852.0 / 3600.0;
+inline bool on_ground(double z_m, double v_hor_mps) { return z_m < kOnGroundHeightM && v_hor_mps < kFlyingSpeedMps; }
+
+// The spans of [0, duration] a maneuver is not on_ground, in order, its height z0 + v_vert s +
+// a_vert s^2 / 2 and its horizontal speed v_hor + a_hor s (exact: the bounds are the roots of
+// z(s) = kOnGroundHeightM and v_hor(s) = kFlyingSpeedMps).
+struct AirSpan {
+  double start_s = 0.0, end_s = 0.0;
+};
+std::vector<AirSpan> spans_in_air(double z0_m, double v_vert_mps, double a_vert_mps2, double v_hor_mps,
+                                  double a_hor_mps2, double duration_s);
+
 // The layers of one flight, as heights above its field (z of the trajectory), sorted.
 class WindField {
  public:
@@ -59,6 +78,9 @@ class WindField {
   // closed form (the wind is linear in z between layers, so the integrand is a quadratic in s
   // between the instants z crosses a layer's height).
   WindDrift drift(double z0_m, double v_vert_mps, double a_vert_mps2, double duration_s) const;
+  // As drift, but only over the spans_in_air, its horizontal speed being v_hor + a_hor s.
+  WindDrift drift_in_air(double z0_m, double v_vert_mps, double a_vert_mps2, double v_hor_mps, double a_hor_mps2,
+                         double duration_s) const;
 
  private:
   std::vector<double> z_m_;  // ascending; one entry for a uniform wind
