@@ -283,6 +283,7 @@ void EditorSession::resimulate(int reason) {
   if (full_samples > 2 * config_.preview_samples && preview < job.options.steps_per_maneuver)
     job.preview_steps = int(preview);
   job.instruments = config_.instruments;
+  apply_path_settings(job.plan, job.instruments);  // the command line's --wind is kept
   job.with_views = views_builder_;
   job.tag = fresh_table_ ? kNewTable : reason;
   steps_used_ = job.options.steps_per_maneuver;

@@ -18,6 +18,10 @@ std::shared_ptr<RealInstruments> make_instruments(std::shared_ptr<const Trajecto
                                            setup.mode, setup.actions);
 }
 
+void apply_path_settings(FlightPlan& plan, const InstrumentSetup& setup) {
+  if (setup.settings.wind) plan.settings.environment.wind = *setup.settings.wind;  // --wind
+}
+
 std::optional<FlightSession> make_session(FlightPlan plan, AircraftProfile profile, SimOptions options,
                                           std::string source, std::string* error, const InstrumentSetup& instruments) {
   const long long samples = (long long)plan.maneuver_count() * options.steps_per_maneuver + 1;
@@ -27,7 +31,7 @@ std::optional<FlightSession> make_session(FlightPlan plan, AircraftProfile profi
                " samples (at most " + std::to_string(kMaxStoredSamples) + "); use fewer steps";
     return std::nullopt;
   }
-  if (instruments.settings.wind) plan.settings.environment.wind = *instruments.settings.wind;  // --wind
+  apply_path_settings(plan, instruments);
   FlightSession s;
   s.source = std::move(source);
   s.trajectory = std::make_shared<const Trajectory>(std::move(plan), std::move(profile), options);

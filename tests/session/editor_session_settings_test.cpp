@@ -73,6 +73,27 @@ TEST_F(EditorSessionSettings, ANewInstrumentModeSimulatesTheSameTableAgain) {
   EXPECT_FALSE(ed.dirty());  // the table did not change
 }
 
+// The command line's --wind (the instruments' settings override) replaces the table's wind in
+// every re-simulation, not only the first.
+TEST_F(EditorSessionSettings, TheCommandLinesWindIsKeptAfterAnEdit) {
+  EditorSession::Config c = config();
+  c.instruments.settings.wind = std::vector<WindLayer>{{270, 20, std::nullopt}};
+  EditorSession ed(c);
+  ASSERT_TRUE(ed.open(flight_).ok);
+  std::optional<SimResult> first = next_result(ed);
+  ASSERT_TRUE(first && first->trajectory);
+  EXPECT_EQ(first->trajectory->plan().settings.environment.wind, *c.instruments.settings.wind);
+  FlightSettings s = ed.doc().settings();
+  s.environment.qnh_hpa = 1002.0;
+  s.environment.wind = {{90, 5, std::nullopt}};  // the file's own wind: the option still wins
+  ASSERT_TRUE(ed.set_settings(s));
+  std::optional<SimResult> r = next_result(ed);
+  ASSERT_TRUE(r && r->trajectory);
+  EXPECT_DOUBLE_EQ(r->trajectory->plan().settings.environment.qnh_hpa, 1002.0);
+  EXPECT_EQ(r->trajectory->plan().settings.environment.wind, *c.instruments.settings.wind);
+  EXPECT_NEAR(wind_from_deg(r->trajectory->state_at(60.0).wind), 270.0, 1e-9);
+}
+
 TEST_F(EditorSessionSettings, TheAircraftSettingFliesThatAircraftUnlessTheOptionGaveOne) {
   EditorSession ed(config());
   ASSERT_TRUE(ed.open(flight_).ok);

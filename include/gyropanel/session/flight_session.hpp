@@ -39,6 +39,11 @@ struct InstrumentSetup {
 std::shared_ptr<RealInstruments> make_instruments(std::shared_ptr<const Trajectory> trajectory,
                                                   const InstrumentSetup& setup);
 
+// The settings of `setup` that change the path itself (the command line's --wind, which replaces
+// the table's wind lines), put into the plan before it is simulated: make_session and every
+// re-simulation after an edit do it, so the flight keeps the command line's wind.
+void apply_path_settings(FlightPlan& plan, const InstrumentSetup& setup);
+
 struct FlightSession {
   std::string source;  // the path as given, or the built-in name
   std::shared_ptr<const Trajectory> trajectory;
