@@ -31,6 +31,7 @@ struct ImportArgs {
   std::string format;
   std::string altitude = "auto";
   std::string aircraft;  // --aircraft: the table's aircraft setting ("" = by the format)
+  std::string wind = "auto";
 };
 
 // "H" or "H,V" in metres; one value keeps the default ratio of vertical to horizontal.
@@ -77,6 +78,7 @@ void print_report(const ImportArgs& args, TrackFormat format, const TrackImport&
   std::printf("%s: %d maneuvers written, %s of flight from %s; turns %.0f deg; the track turns %.0f deg\n",
               args.out.c_str(), plan.maneuver_count(), clock_text(plan.total_duration_s()).c_str(),
               format_utc_iso(plan.settings.start_or_default_unix_ms()).c_str(), r.table_turn_deg, r.track_turn_deg);
+  if (args.wind != "none" || r.wind.wind) std::printf("%s: %s\n", args.out.c_str(), r.wind.how.c_str());
   std::printf(
       "deviation from the %zu fixes: horizontal max %.1f m (line %d), RMS %.1f m; vertical max %.1f m "
       "(line %d), RMS %.1f m; tolerance %g m and %g m\n",
@@ -125,13 +127,19 @@ int run_import(const ImportArgs& args) {
     std::fprintf(stderr, "gyropanel import: %s\n", refusal->c_str());
     return kExitUsage;
   }
+  std::string wind_error;
+  const std::optional<ImportWindChoice> wind = parse_import_wind(args.wind, &wind_error);
+  if (!wind) {
+    std::fprintf(stderr, "gyropanel import: --wind: %s, got \"%s\"\n", wind_error.c_str(), args.wind.c_str());
+    return kExitUsage;
+  }
   const TrackReadOptions options{parse_altitude_choice(args.altitude).value_or(AltitudeChoice::Auto)};
   // A profile file is named relative to the table, as the track is.
   std::optional<std::string> aircraft;
   if (!args.aircraft.empty())
     aircraft = bundled_aircraft_profile(args.aircraft) ? args.aircraft : track_relative_to(args.aircraft, args.out);
   const TrackImport r = import_track(args.track, *format, *tolerance, track_relative_to(args.track, args.out), args.out,
-                                     "gyropanel import", options, aircraft);
+                                     "gyropanel import", options, aircraft, *wind);
   print_diagnostics(r.diagnostics);
   switch (r.failure) {
     case TrackImport::Failure::None: break;
@@ -174,6 +182,9 @@ CommandRegistrar import_command() {
                        "The table's '#! aircraft': trainer, glider, fast-trainer or a profile file "
                        "(default: glider for IGC, else trainer)")
                 .aircraft_name_or_file();
+            cmd.option("--wind", args->wind,
+                       "auto|none|FROM_DEG@KT: the wind the table flies in (default auto: estimated from the "
+                       "drift of the track's circles when it has two full circles or more, else none)");
             cmd.on_run([args]() -> int { return run_import(*args); });
           }};
 }

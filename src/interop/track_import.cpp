@@ -11,7 +11,8 @@ namespace gyropanel::interop {
 
 TrackImport import_track(const std::string& track_path, TrackFormat format, const FitTolerance& tolerance,
                          const std::string& track_setting, const std::string& table_name, const std::string& importer,
-                         const TrackReadOptions& options, const std::optional<std::string>& aircraft) {
+                         const TrackReadOptions& options, const std::optional<std::string>& aircraft,
+                         const ImportWindChoice& wind) {
   TrackImport r;
   TrackReadResult read = read_track_file(track_path, format, options);
   r.diagnostics = std::move(read.diagnostics);
@@ -29,7 +30,7 @@ TrackImport import_track(const std::string& track_path, TrackFormat format, cons
     r.failure = TrackImport::Failure::TooFewFixes;
     return r;
   }
-  TrackFit fit = fit_track(clean.fixes, tolerance);
+  TrackFit fit = fit_track_in_wind(clean.fixes, tolerance, wind, r.wind);
   fit.plan.settings.track = track_setting;
   const std::string flies = aircraft.value_or(default_import_aircraft(format));
   fit.plan.settings.aircraft = flies == kDefaultAircraftName ? std::string() : flies;

@@ -81,13 +81,39 @@ TEST_P(ImportRoundTrip, EveryFlightComesBackWithinTolerance) {
 
 INSTANTIATE_TEST_SUITE_P(Formats, ImportRoundTrip, ::testing::Values("gpx", "igc", "kml", "acmi", "csv"));
 
+// --wind auto (the default) finds the glider's circling; a bad --wind is a usage error that
+// writes nothing.
+TEST(CliImport, TheGlidersWindIsFoundFromItsCirclesAndBadWindsAreUsageErrors) {
+  TempDir dir("import-glider-wind");
+  const std::string table = dir / "glider.csv";
+  const std::string track = quoted(source_path("tests/data/tracks/igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc"));
+  const ProcessResult r = run_gyropanel("import " + track + " --out " + quoted(table));
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr(table + ": wind 203° at 12.3 kt, from 71 circles\n"));
+  EXPECT_THAT(read_bytes(table), HasSubstr("\n#! wind = 203@12.3\n"));
+  const ProcessResult given = run_gyropanel("import " + track + " --out " + quoted(table) + " --wind 250@10");
+  ASSERT_EQ(given.exit_status, 0) << given.err;
+  EXPECT_THAT(given.out, HasSubstr(table + ": wind 250° at 10 kt, as given\n"));
+  EXPECT_THAT(read_bytes(table), HasSubstr("\n#! wind = 250@10\n"));
+  const std::string kept = read_bytes(table);
+  for (const char* bad : {"400@10", "250", "250@10@3000", "calm"}) {
+    const ProcessResult b = run_gyropanel("import " + track + " --out " + quoted(table) + " --wind " + bad);
+    EXPECT_EQ(b.exit_status, 2) << bad;
+    EXPECT_THAT(b.err, HasSubstr("gyropanel import: --wind: expected auto, none or FROM_DEG@KT: ")) << b.err;
+    EXPECT_EQ(b.out, "");
+    EXPECT_EQ(read_bytes(table), kept);
+  }
+}
+
 TEST(CliImport, TheRealGliderTrackSaysWhatWasDone) {
   TempDir dir("import-glider");
   const std::string table = dir / "glider.csv";
   const ProcessResult r = run_gyropanel(
       "import " + quoted(source_path("tests/data/tracks/igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc")) +
-      " --out " + quoted(table));
+      " --out " + quoted(table) + " --wind none");  // the fit in calm air; the wind's below
   ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_THAT(r.out, Not(HasSubstr(": wind ")));
+  EXPECT_THAT(r.out, Not(HasSubstr(": no wind")));
   EXPECT_THAT(r.out, HasSubstr("2470 fixes read (igc, GNSS altitude), none dropped"));
   EXPECT_THAT(r.out, HasSubstr("of flight from 2019-02-17T17:32:57Z"));
   EXPECT_THAT(r.out, HasSubstr("RMS"));

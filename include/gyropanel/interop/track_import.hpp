@@ -8,6 +8,7 @@
 
 #include "gyropanel/interop/track.hpp"
 #include "gyropanel/interop/track_fit.hpp"
+#include "gyropanel/interop/track_wind.hpp"
 #include "gyropanel/model/diagnostic.hpp"
 #include "gyropanel/model/flight_plan.hpp"
 
@@ -31,6 +32,7 @@ struct TrackImport {
   FitDeviation deviation;      // of `plan` from the kept fixes
   double table_turn_deg = 0;   // how much `plan` turns (fit_turning)
   double track_turn_deg = 0;   // and the kept fixes
+  ImportedWind wind;           // the table's wind and how it was found
   bool ok() const { return failure == Failure::None; }
 };
 
@@ -38,11 +40,13 @@ struct TrackImport {
 // `#! track` setting is `track_setting` (the path as the table should name it), its first
 // comment says it was imported by `importer`, and `table_name` names it in read-back messages.
 // Its `#! aircraft` setting is `aircraft` when given (a bundled name, or a profile path as the
-// table should name it), else default_import_aircraft(format); the trainer gets no line.
+// table should name it), else default_import_aircraft(format); the trainer gets no line. The
+// fit is done in the wind `wind` gives (fit_track_in_wind; by default estimated from circling),
+// and the table gets its `#! wind` line when there is one.
 TrackImport import_track(const std::string& track_path, TrackFormat format, const FitTolerance& tolerance,
                          const std::string& track_setting, const std::string& table_name, const std::string& importer,
                          const TrackReadOptions& options = {},
-                         const std::optional<std::string>& aircraft = std::nullopt);
+                         const std::optional<std::string>& aircraft = std::nullopt, const ImportWindChoice& wind = {});
 
 // The aircraft an imported track flies unless told: "glider" for IGC (the format of gliding),
 // else "trainer".

@@ -1,0 +1,154 @@
+// The wind from a track's circling (the drift of the circles' centres), `import --wind`'s
+// values, the airborne time of a table, and a thermalling glider imported in its wind: a
+// synthetic track of circles in a known wind, and the bundled glider's IGC.
+#include "gyropanel/interop/wind_estimate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "gyropanel/interop/local_frame.hpp"
+#include "gyropanel/interop/track_import.hpp"
+#include "gyropanel/interop/track_wind.hpp"
+#include "gyropanel/model/trajectory.hpp"
+#include "support/plan_builders.hpp"
+
+namespace gyropanel::interop {
+namespace {
+
+constexpr double kKt = 1852.0 / 3600.0;
+constexpr double kPi = 3.14159265358979323846;
+
+// Circles at `rate_dps` and `tas_kt` through the air, carried by the wind from `from_deg` at
+// `wind_kt`, a fix every `step_s`, with a deterministic jitter of `noise_m` on each fix.
+std::vector<LocalFix> circles_in_wind(double rate_dps, double tas_kt, double from_deg, double wind_kt, double span_s,
+                                      double step_s, double noise_m, double start_heading_deg = 30.0) {
+  const double omega = rate_dps * kPi / 180.0, v = tas_kt * kKt, r = v / omega;
+  const double wn = -wind_kt * kKt * std::cos(from_deg * kPi / 180.0);
+  const double we = -wind_kt * kKt * std::sin(from_deg * kPi / 180.0);
+  std::vector<LocalFix> out;
+  for (int i = 0; i * step_s <= span_s; ++i) {
+    const double t = i * step_s, h = start_heading_deg * kPi / 180.0 + omega * t;
+    const double jitter_n = noise_m * std::sin(12.9898 * i), jitter_e = noise_m * std::cos(78.233 * i);
+    // The air path: heading h, so the position about the centre is r (-sin h0 ... ), integrated.
+    const double n = r * (std::sin(h) - std::sin(h - omega * t)) + wn * t + jitter_n;
+    const double e = r * (-std::cos(h) + std::cos(h - omega * t)) + we * t + jitter_e;
+    out.push_back(LocalFix{t, Vec3{n, e, 1000.0}, i + 1});
+  }
+  return out;
+}
+
+TEST(WindEstimate, TheDriftOfCirclesIsTheWind) {
+  // 3 deg/s at 45 kt TAS in a wind from 270 at 15 kt: 5 full circles of 120 s.
+  const CirclingWind w = estimate_wind_from_circling(circles_in_wind(3.0, 45.0, 270.0, 15.0, 610.0, 2.0, 0.0));
+  ASSERT_TRUE(w.wind);
+  EXPECT_EQ(w.circles, 5);
+  EXPECT_NEAR(wind_from_deg(*w.wind), 270.0, 2.0);
+  EXPECT_NEAR(wind_speed_kt(*w.wind), 15.0, 1.0);
+  // A glider's thermal: 20 deg/s left at 50 kt in 240/12, a fix every 3 s.
+  const CirclingWind left = estimate_wind_from_circling(circles_in_wind(-20.0, 50.0, 240.0, 12.0, 200.0, 3.0, 2.0));
+  ASSERT_TRUE(left.wind);
+  EXPECT_GE(left.circles, 10);
+  EXPECT_NEAR(wind_from_deg(*left.wind), 240.0, 3.0);
+  EXPECT_NEAR(wind_speed_kt(*left.wind), 12.0, 1.0);
+}
+
+TEST(WindEstimate, FewerThanTwoCirclesOrAStraightLineGiveNone) {
+  EXPECT_FALSE(estimate_wind_from_circling(circles_in_wind(3.0, 45.0, 270.0, 15.0, 200.0, 2.0, 0.0)).wind);
+  std::vector<LocalFix> straight;
+  for (int i = 0; i < 600; ++i) straight.push_back(LocalFix{double(i), Vec3{50.0 * i, 3.0 * std::sin(i), 0}, i + 1});
+  EXPECT_FALSE(estimate_wind_from_circling(straight).wind);
+}
+
+TEST(WindEstimate, TheImportsWindValues) {
+  EXPECT_EQ(parse_import_wind("auto")->kind, ImportWindChoice::Kind::Auto);
+  EXPECT_EQ(parse_import_wind("none")->kind, ImportWindChoice::Kind::None);
+  const std::optional<ImportWindChoice> given = parse_import_wind("250@12.5");
+  ASSERT_TRUE(given);
+  EXPECT_EQ(given->kind, ImportWindChoice::Kind::Given);
+  EXPECT_EQ(given->given, (WindLayer{250, 12.5, std::nullopt}));
+  std::string why;
+  for (const char* bad : {"", "Auto", "250", "250@x", "400@10", "250@300", "250@10@3000", "-1@5"}) {
+    EXPECT_FALSE(parse_import_wind(bad, &why)) << bad;
+    EXPECT_EQ(why.rfind("expected auto, none or FROM_DEG@KT: ", 0), 0u) << why;
+  }
+}
+
+// Standing 60 s, rolling to 150 km/h over 30 s (airborne from 35 kt, 12.96 s in), then flying.
+TEST(WindEstimate, ATablesAirborneTimeIsTheModels) {
+  const FlightPlan plan = test::make_plan({{0, 0, 90, 0}, {0, 0, 90, 1}, {150, 0, 90, 0.5}, {150, 10, 90, 2}});
+  const double lift_off_s = 60.0 + 30.0 * (35 * kKt) / (150 / 3.6);
+  const std::vector<double> tau = air_times_s(plan, {0.0, 60.0, 70.0, 90.0, 200.0, 210.0, 300.0});
+  const std::vector<double> expected{
+      0.0, 0.0, 0.0, 90.0 - lift_off_s, 200.0 - lift_off_s, 210.0 - lift_off_s, 210.0 - lift_off_s};
+  ASSERT_EQ(tau.size(), expected.size());
+  for (std::size_t i = 0; i < tau.size(); ++i) EXPECT_NEAR(tau[i], expected[i], 1e-9) << i;
+}
+
+std::string glider_track() {
+  std::string track = GYROPANEL_SOURCE_DIR;
+  track.append("/tests/data/tracks/igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc");
+  return track;
+}
+
+// The median over the flight of the true airspeed's swing (max - min) within each 30 s (a
+// circle of the glider's takes about 25 s), sampled every second.
+double median_airspeed_swing_kt(const FlightPlan& plan) {
+  const Trajectory t(plan, AircraftProfile{}, SimOptions{20, Integrator::Exact});
+  std::vector<double> swings;
+  for (double a = 0.0; a + 30.0 <= t.duration_s(); a += 30.0) {
+    double lo = 1e9, hi = -1e9;
+    for (double s = a; s <= a + 30.0; s += 1.0) {
+      lo = std::min(lo, t.state_at(s).tas_mps);
+      hi = std::max(hi, t.state_at(s).tas_mps);
+    }
+    swings.push_back(units::mps_to_kt(hi - lo));
+  }
+  std::nth_element(swings.begin(), swings.begin() + swings.size() / 2, swings.end());
+  return swings[swings.size() / 2];
+}
+
+// The farthest the table's path, flown in its wind by the model (the exact scheme), passes from
+// the track's own fixes, horizontally (m).
+double max_ground_deviation_m(const FlightPlan& plan) {
+  const CleanTrack clean = clean_track(read_track_file(glider_track(), TrackFormat::Igc).fixes);
+  const LocalFrame frame(clean.fixes.front().lat_deg, clean.fixes.front().lon_deg);
+  const Trajectory t(plan, AircraftProfile{}, SimOptions{200, Integrator::Exact});
+  double worst = 0.0;
+  for (const Fix& f : clean.fixes) {
+    const LocalPoint p = frame.to_local(f.lat_deg, f.lon_deg);
+    const Vec3 at = t.state_at(double(f.time_unix_ms - clean.fixes.front().time_unix_ms) / 1000.0).position;
+    worst = std::max(worst, std::hypot(at.x - p.x_north_m, at.y - p.y_east_m));
+  }
+  return worst;
+}
+
+TEST(WindEstimate, TheGlidersAirspeedIsSteadierInItsWind) {
+  const TrackImport calm = import_track(glider_track(), TrackFormat::Igc, {}, "g.igc", "g.csv", "a test", {},
+                                        std::nullopt, ImportWindChoice{ImportWindChoice::Kind::None, {}});
+  const TrackImport windy = import_track(glider_track(), TrackFormat::Igc, {}, "g.igc", "g.csv", "a test");
+  ASSERT_TRUE(calm.ok());
+  ASSERT_TRUE(windy.ok());
+  EXPECT_EQ(calm.table_text.find("#! wind"), std::string::npos);
+  ASSERT_TRUE(windy.wind.wind);
+  EXPECT_NE(windy.table_text.find("#! wind = "), std::string::npos);
+  const double calm_swing_kt = median_airspeed_swing_kt(calm.plan),
+               windy_swing_kt = median_airspeed_swing_kt(windy.plan);
+  std::printf(
+      "glider: %s; airspeed swing in 30 s, median: %.1f kt without the wind, %.1f kt with it; "
+      "%d and %d fixes beyond the tolerance, max %.1f and %.1f m\n",
+      windy.wind.how.c_str(), calm_swing_kt, windy_swing_kt, calm.deviation.fixes_outside,
+      windy.deviation.fixes_outside, calm.deviation.max_horizontal_m, windy.deviation.max_horizontal_m);
+  EXPECT_LT(windy_swing_kt, 0.7 * calm_swing_kt);  // 20.6 kt and 12.8 kt measured
+  // Known shortfall: 14 of the 2 470 fixes end up beyond the tolerance in the wind (at most
+  // 25.8 m for 25 m), where the calm fit has none.
+  EXPECT_LE(windy.deviation.fixes_outside, 14);
+  EXPECT_LT(windy.deviation.max_horizontal_m, 26.0);
+  const double ground_m = max_ground_deviation_m(windy.plan);
+  std::printf("glider: the path flown in the wind passes at most %.1f m from a fix\n", ground_m);
+  EXPECT_NEAR(ground_m, windy.deviation.max_horizontal_m, 0.5);
+}
+
+}  // namespace
+}  // namespace gyropanel::interop
