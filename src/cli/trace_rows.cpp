@@ -25,7 +25,7 @@ constexpr TraceColumn kTraceColumns[] = {
     {"z_m", "m", kFixed, 6, [](const S& s) { return s.state.position.z; }},
     {"v_hor_kmh", "km/h", kFixed, 6, [](const S& s) { return units::mps_to_kmh(s.state.v_hor_mps); }},
     {"v_vert_kmh", "km/h", kFixed, 6, [](const S& s) { return units::mps_to_kmh(s.state.v_vert_mps); }},
-    {"heading_deg", "deg", kFixed, 6, [](const S& s) { return s.state.heading_deg; }},
+    {"heading_deg", "deg", kFixed, 6, [](const S& s) { return wrap_360(s.state.heading_deg); }},
     {"compass_deg", "deg", kFixed, 6, [](const S& s) { return s.ideal.compass_ind_deg; }},
     {"pitch_deg", "deg", kFixed, 6, [](const S& s) { return s.ideal.ai_pitch_deg; }},
     {"roll_deg", "deg", kFixed, 6, [](const S& s) { return s.ideal.ai_roll_deg; }},

@@ -284,6 +284,19 @@ TEST(CliTrace, CompassIsTheHeadingWrapped) {
   }
 }
 
+// Flight 1's table says heading -5 (not wrapped); the trace writes the true heading in [0, 360).
+TEST(CliTrace, TheHeadingColumnIsInZeroTo360) {
+  const ProcessResult r = run_gyropanel("trace " + flight("flight1.csv") + " --every 60 --steps 100");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto rows = cells_of(r.out);
+  const std::size_t h = column(rows[0], "heading_deg");
+  EXPECT_EQ(rows[1][h], "355.000000");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_GE(std::stod(rows[i][h]), 0.0) << i;
+    EXPECT_LT(std::stod(rows[i][h]), 360.0) << i;
+  }
+}
+
 TEST(CliCheck, SummarisesValidFilesAndFailsOnABadOne) {
   const ProcessResult ok = run_gyropanel("check " + flight("flight1.csv") + " " + flight("flight2.csv"));
   EXPECT_EQ(ok.exit_status, 0) << ok.err;
