@@ -22,6 +22,9 @@ constexpr double kPriorFactor = 0.5;
 constexpr double kClimbPriorFactor = 0.5;
 // Where a maneuver to the next fix alone cannot get back within the tolerance: a weak pull.
 constexpr double kFreePriorFactor = 0.05;
+// A fitted end row (Correction::Fitted): as weak a pull on its speed and heading too, within
+// the same bounds.
+constexpr double kFittedPriorFactor = 0.05;
 constexpr double kOwnFixesPriorFactor = 0.005;  // the last resort: nearly through its own fix
 // The largest correction: of speed, the larger of a part of it and a few m/s; of heading.
 constexpr double kMaxSpeedCorrection = 0.25;
@@ -102,9 +105,9 @@ void residuals(const FitInput& in, const Reach& r, const Horizontal& e, std::vec
 }
 
 // Gauss-Newton on the end speed and heading, each pulled towards the motion's.
-Horizontal correct_horizontal(const FitInput& in, const Reach& r, Horizontal prior) {
+Horizontal correct_horizontal(const FitInput& in, const Reach& r, Horizontal prior, double prior_factor) {
   const std::size_t count = r.idx.size() + r.ahead.size();
-  const double arm_m = kPriorFactor * r.duration_s / 2.0;  // metres per m/s
+  const double arm_m = prior_factor * r.duration_s / 2.0;  // metres per m/s
   const double wv = arm_m * arm_m * double(count);
   const double wh = std::pow(arm_m * std::max(prior.speed_mps, 1.0), 2) * double(count);
   Horizontal p = prior;
@@ -143,9 +146,9 @@ Horizontal correct_horizontal(const FitInput& in, const Reach& r, Horizontal pri
 double correct_vertical(const FitInput& in, const Reach& r, double prior_mps, Correction correction) {
   const bool free = correction == Correction::Free || correction == Correction::FreeOwnFixes;
   const Knot& a = r.a;
-  const double factor = correction == Correction::FreeOwnFixes ? kOwnFixesPriorFactor
-                        : free                                 ? kFreePriorFactor
-                                                               : kClimbPriorFactor;
+  const double factor = correction == Correction::FreeOwnFixes                ? kOwnFixesPriorFactor
+                        : free || correction == Correction::Fitted ? kFreePriorFactor
+                                                                   : kClimbPriorFactor;
   const double arm_m = factor * r.duration_s / 2.0;
   const double w_sq = arm_m * arm_m * double(r.idx.size() + r.ahead.size());
   double sgg = w_sq, sgr = w_sq * prior_mps;
@@ -221,7 +224,8 @@ RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correc
   if (correction != Correction::None) {
     Reach reach(in, a, j, branch, correction != Correction::FreeOwnFixes);
     reach.to_fixes = correction == Correction::FreeOwnFixes;
-    h = correct_horizontal(in, reach, h);  // even as a last resort: free turns would ring
+    // Even as a last resort bounded as a damped one: free turns would ring.
+    h = correct_horizontal(in, reach, h, correction == Correction::Fitted ? kFittedPriorFactor : kPriorFactor);
     vz_mps = correct_vertical(in, reach, vz_mps, correction);
   }
   RowValues end = rounded(h.speed_mps, vz_mps, h.heading_rad);
@@ -236,40 +240,66 @@ RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correc
   return end;
 }
 
-bool within_tolerance(const FitInput& in, const Knot& a, int j, const Segment& s) {
-  // A maneuver that starts off by more than the tolerance (where the aircraft's limits kept the
-  // path from following: a turn onto the runway sharper than wings level allow) may end up a
-  // little further off, up to twice the tolerance, so that it is not cut into one-fix rows.
+namespace {
+
+// A maneuver that starts off by more than the tolerance (where the aircraft's limits kept the
+// path from following: a turn onto the runway sharper than wings level allow) may end up a
+// little further off, up to twice the tolerance, so that it is not cut into one-fix rows.
+FitTolerance maneuver_tolerance(const FitInput& in, const Knot& a) {
   const Vec3 start_off_m = a.position_m - in.fixes[std::size_t(a.fix)].position_m;
   FitTolerance tol = in.tolerance;
   const double off_h_m = std::hypot(start_off_m.x, start_off_m.y), off_v_m = std::abs(start_off_m.z);
   if (off_h_m > tol.horizontal_m)
     tol.horizontal_m = std::min(off_h_m + kOffGrowth * tol.horizontal_m, 2.0 * tol.horizontal_m);
   tol.vertical_m = std::max(tol.vertical_m, off_v_m);  // the climb has no such limit: no further off
+  return tol;
+}
+
+bool fix_within(const FitTolerance& tol, const Knot& a, const Segment& s, const LocalFix& f) {
+  const Vec3 at_m = a.position_m + displacement_after(s, f.t_s - a.t_s).displacement_m;
+  return std::abs(at_m.z - f.position_m.z) <= tol.vertical_m &&
+         std::hypot(at_m.x - f.position_m.x, at_m.y - f.position_m.y) <= tol.horizontal_m;
+}
+
+// Between two fixes more than kSparseGapS apart the path stays within the vertical tolerance of
+// them: checked every second, but at most kGapSamples times (a gap of years, a mistyped date,
+// would otherwise be checked for ever).
+bool gap_within(const FitTolerance& tol, const Knot& a, const Segment& s, double t0_s, double z0_m,
+                const LocalFix& f) {
+  const double lo_m = std::min(z0_m, f.position_m.z) - tol.vertical_m;
+  const double hi_m = std::max(z0_m, f.position_m.z) + tol.vertical_m;
+  const double gap_s = f.t_s - t0_s;
+  const bool every_second = gap_s <= double(kGapSamples);
+  const long samples = every_second ? long(std::ceil(gap_s)) - 1 : kGapSamples;
+  for (long k = 1; k <= samples; ++k) {
+    const double t = every_second ? t0_s + double(k) : t0_s + gap_s * double(k) / double(samples + 1);
+    const double z_m = a.position_m.z + displacement_after(s, t - a.t_s).displacement_m.z;
+    if (z_m < lo_m || z_m > hi_m) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool within_tolerance(const FitInput& in, const Knot& a, int j, const Segment& s) {
+  const FitTolerance tol = maneuver_tolerance(in, a);
   double z_before_m = in.fixes[std::size_t(a.fix)].position_m.z;
   double t_before_s = a.t_s;
   for (int i = a.fix + 1; i <= j; ++i) {
     const LocalFix& f = in.fixes[std::size_t(i)];
-    const Vec3 at_m = a.position_m + displacement_after(s, f.t_s - a.t_s).displacement_m;
-    if (std::abs(at_m.z - f.position_m.z) > tol.vertical_m) return false;
-    if (std::hypot(at_m.x - f.position_m.x, at_m.y - f.position_m.y) > tol.horizontal_m) return false;
-    if (f.t_s - t_before_s > kSparseGapS) {
-      const double lo_m = std::min(z_before_m, f.position_m.z) - tol.vertical_m;
-      const double hi_m = std::max(z_before_m, f.position_m.z) + tol.vertical_m;
-      // Every second between the two fixes, but at most kGapSamples times: a gap of years (a
-      // mistyped date) would otherwise be checked for ever.
-      const double gap_s = f.t_s - t_before_s;
-      const bool every_second = gap_s <= double(kGapSamples);
-      const long samples = every_second ? long(std::ceil(gap_s)) - 1 : kGapSamples;
-      for (long k = 1; k <= samples; ++k) {
-        const double t = every_second ? t_before_s + double(k) : t_before_s + gap_s * double(k) / double(samples + 1);
-        const double z_m = a.position_m.z + displacement_after(s, t - a.t_s).displacement_m.z;
-        if (z_m < lo_m || z_m > hi_m) return false;
-      }
-    }
+    if (!fix_within(tol, a, s, f)) return false;
+    if (f.t_s - t_before_s > kSparseGapS && !gap_within(tol, a, s, t_before_s, z_before_m, f)) return false;
     z_before_m = f.position_m.z;
     t_before_s = f.t_s;
   }
+  return true;
+}
+
+bool within_tolerance_sampled(const FitInput& in, const Knot& a, int j, const Segment& s, int stride) {
+  const FitTolerance tol = maneuver_tolerance(in, a);
+  if (!fix_within(tol, a, s, in.fixes[std::size_t(j)])) return false;  // where a path that drifts is furthest off
+  for (int i = j - stride; i > a.fix; i -= stride)
+    if (!fix_within(tol, a, s, in.fixes[std::size_t(i)])) return false;
   return true;
 }
 

@@ -21,7 +21,11 @@
 
 #include "gyropanel/interop/fit_notes.hpp"
 #include "gyropanel/interop/fit_rows.hpp"
+#include "gyropanel/interop/fit_search.hpp"
 #include "gyropanel/interop/fit_segment.hpp"
+#include "gyropanel/interop/fit_walk.hpp"
+#include <cstdio>
+#include <cstdlib>
 #include "gyropanel/interop/local_frame.hpp"
 #include "gyropanel/interop/track_smoothing.hpp"
 #include "gyropanel/model/segment.hpp"
@@ -36,92 +40,14 @@ using fit::Knot;
 constexpr double kMinFieldElevationM = -500.0;  // validate_environment's range
 constexpr double kMaxFieldElevationM = 9000.0;
 
-class Fitter {
- public:
-  // prefer_averaged: a maneuver takes the averaged speed and climb (fit_segment's end_values)
-  // where both hold the tolerance; else the motion's own at its end.
-  Fitter(const FitInput& in, bool prefer_averaged) : in_(in), prefer_averaged_(prefer_averaged) {}
-
-  std::vector<Knot> fit() {
-    Knot start;
-    start.values = fit::rounded(in_.motion.v_hor_mps[0], in_.motion.v_vert_mps[0], in_.motion.course_rad[0]);
-    start.wings_level = in_.on_ground(0);
-    std::vector<Knot> knots{start};
-    const int last = int(in_.fixes.size()) - 1;
-    while (knots.back().fix < last) knots.push_back(longest_maneuver(knots.back()));
-    return knots;
-  }
-
- private:
-  struct Try {
-    Knot end;
-    bool within = false;
-  };
-
-  // The maneuver to fix j with the motion's values at j or with its speed and climb averaged
-  // about j: the preferred one where it holds the tolerance, else the other.
-  Try try_to(const Knot& a, int j, fit::Correction correction = fit::Correction::Damped) const {
-    const Try first = try_with(a, j, correction, prefer_averaged_);
-    if (first.within || correction != fit::Correction::Damped) return first;
-    const Try second = try_with(a, j, correction, !prefer_averaged_);
-    return second.within ? second : first;
-  }
-
-  Try try_with(const Knot& a, int j, fit::Correction correction, bool averaged) const {
-    Try t;
-    t.end.fix = j;
-    t.end.t_s = in_.fixes[std::size_t(j)].t_s;
-    t.end.values = fit::end_values(in_, a, j, correction, averaged);
-    t.end.wings_level = in_.on_ground(j);
-    const Segment s = fit::segment_between(a.values, t.end.values, t.end.t_s - a.t_s);
-    t.end.position_m = a.position_m + integrate_exact(s).displacement_m;
-    t.within = fit::within_tolerance(in_, a, j, s);
-    return t;
-  }
-
-  Knot longest_maneuver(const Knot& a) {
-    const int last = int(in_.fixes.size()) - 1;
-    Try best = try_to(a, a.fix + 1);
-    if (!best.within) {
-      // Even the next fix alone is off: the motion's own values may do better, else values
-      // fitted to get back to the track (the last resort, bounded only by what can be flown).
-      last_length_ = 1;
-      for (const fit::Correction c : {fit::Correction::None, fit::Correction::Free, fit::Correction::FreeOwnFixes}) {
-        const Try other = try_to(a, a.fix + 1, c);
-        if (other.within || c == fit::Correction::FreeOwnFixes) return other.end;
-      }
-    }
-    int good = a.fix + 1;
-    int bad = -1;
-    // Start from the length of the maneuver before: neighbours are alike.
-    for (int step = std::max(2, last_length_); good < last; step *= 2) {
-      const int j = std::min(a.fix + step, last);
-      const Try t = try_to(a, j);
-      if (!t.within) {
-        bad = j;
-        break;
-      }
-      best = t;
-      good = j;
-    }
-    while (bad > good + 1) {
-      const int mid = good + (bad - good) / 2;
-      const Try t = try_to(a, mid);
-      if (t.within) {
-        best = t;
-        good = mid;
-      } else {
-        bad = mid;
-      }
-    }
-    last_length_ = good - a.fix;
-    return best.end;
-  }
-
-  const FitInput& in_;
-  bool prefer_averaged_;
-  int last_length_ = 2;
-};
+// The rows of a walk from the first fix, each maneuver the longest from the last (fit_walk).
+std::vector<Knot> walk_rows(const FitInput& in, bool prefer_averaged) {
+  std::vector<Knot> knots{fit::start_knot(in)};
+  int length_hint = 2;
+  const int last = int(in.fixes.size()) - 1;
+  while (knots.back().fix < last) knots.push_back(fit::longest_maneuver(in, knots.back(), prefer_averaged, length_hint));
+  return knots;
+}
 
 }  // namespace
 
@@ -129,11 +55,23 @@ FlightPlan fit_local_track(const std::vector<LocalFix>& fixes, const FitToleranc
   fit::SmoothedVelocity motion = fit::smooth_velocity(fixes);
   fit::hold_ground_courses(fixes, motion);
   const FitInput in(fixes, motion, tolerance);
-  // Two walks, each preferring one way of taking a row's values (the local motion follows
-  // changes closely, the average takes out a long leg's noise): the one with fewer rows.
-  const std::vector<Knot> local = Fitter(in, false).fit();
-  const std::vector<Knot> averaged = Fitter(in, true).fit();
-  return fit::plan_of(averaged.size() < local.size() ? averaged : local);
+  // The search, and (where it does worse) the two walks of the fit before it, each preferring
+  // one way of taking a row's values: the table with the fewest rows.
+  std::vector<Knot> rows = fit::search_rows(in, false);
+  const std::size_t searched = rows.size();
+  std::vector<Knot> fitted = fit::search_rows(in, true);
+  const std::size_t searched_fitted = fitted.size();
+  if (fitted.size() < rows.size()) rows = std::move(fitted);
+  std::size_t walks[2] = {0, 0};
+  for (const bool prefer_averaged : {false, true}) {
+    std::vector<Knot> walk = walk_rows(in, prefer_averaged);
+    walks[prefer_averaged] = walk.size();
+    if (walk.size() < rows.size()) rows = std::move(walk);
+  }
+  if (std::getenv("GYROPANEL_FIT_COMPARE"))
+    std::fprintf(stderr, "search %zu %zu, walks %zu %zu\n", searched - 1, searched_fitted - 1, walks[0] - 1,
+                 walks[1] - 1);
+  return fit::plan_of(rows);
 }
 
 TrackFit fit_track(const std::vector<Fix>& fixes, const FitTolerance& tolerance) {

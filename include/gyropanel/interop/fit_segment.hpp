@@ -38,10 +38,12 @@ struct FitInput {
 };
 
 // How the end row's values are taken from the motion: as they are, corrected a little towards
-// the track (bounded: a part of the error, a few degrees and m/s), or corrected nearly freely
-// (for a maneuver to the next fix that cannot get back within the tolerance otherwise), and
-// nearly freely to its own fixes only, with no look-ahead (when even that does not).
-enum class Correction { None, Damped, Free, FreeOwnFixes };
+// the track (bounded: a part of the error, a few degrees and m/s), fitted to the track within
+// the same bounds (a weak pull towards the motion: for the search, which weighs a row by where
+// it leaves the next one), or corrected nearly freely (for a maneuver to the next fix that
+// cannot get back within the tolerance otherwise), and nearly freely to its own fixes only,
+// with no look-ahead (when even that does not).
+enum class Correction { None, Damped, Fitted, Free, FreeOwnFixes };
 
 // The row at fix j after row a: the motion at j, corrected (least squares, pulled towards the
 // motion) so that the path from a passes near the track, then limited: turn rate, ground bank.
@@ -62,5 +64,9 @@ double max_turn_rad(double v_a_mps, double v_b_mps, double duration_s, Ground gr
 // True when the path of s from row a passes within the tolerance of fixes a+1 .. j, and
 // between fixes more than 2 s apart stays within the vertical tolerance of the two.
 bool within_tolerance(const FitInput& in, const Knot& a, int j, const Segment& s);
+
+// The fixes a+1 .. j of within_tolerance, only every stride-th one (counted back from j, which
+// is always checked) and not the path between them: false only where within_tolerance is false.
+bool within_tolerance_sampled(const FitInput& in, const Knot& a, int j, const Segment& s, int stride);
 
 }  // namespace gyropanel::interop::fit
