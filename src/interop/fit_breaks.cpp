@@ -11,7 +11,8 @@ namespace gyropanel::interop::fit {
 namespace {
 
 // The simplification starts from pieces of at most this many fixes, so that a noisy track,
-// split at nearly every fix, costs at most this many times its length.
+// split at nearly every fix, costs at most this many times its length (the pieces' ends are
+// candidates too).
 constexpr int kMaxPieceFixes = 512;
 // Fixes this far (s) either side of a break are candidates too.
 constexpr double kNeighbourOffsetsS[] = {-4.0, -2.0, 2.0, 4.0};
@@ -31,8 +32,8 @@ std::pair<int, double> farthest(const FitInput& in, const Thresholds& th, int lo
     const auto off = [&](const std::vector<double>& v) {
       return std::abs(v[std::size_t(k)] - (v[std::size_t(lo)] + u * (v[std::size_t(hi)] - v[std::size_t(lo)])));
     };
-    const double e = std::max({off(m.course_rad) / th.course_rad, off(m.v_hor_mps) / th.speed_mps,
-                               off(m.v_vert_mps) / th.climb_mps});
+    const double e = std::max(
+        {off(m.course_rad) / th.course_rad, off(m.v_hor_mps) / th.speed_mps, off(m.v_vert_mps) / th.climb_mps});
     if (e > worst.second) worst = {k, e};
   }
   return worst;

@@ -9,11 +9,13 @@
 #include "gyropanel/interop/fit_search.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <tuple>
 
 #include "gyropanel/interop/fit_breaks.hpp"
 #include "gyropanel/interop/fit_walk.hpp"
+#include "gyropanel/model/units.hpp"
 
 namespace gyropanel::interop::fit {
 namespace {
@@ -21,6 +23,8 @@ namespace {
 // After this many searches that chose a maneuver its full check refused, every maneuver is
 // checked in full.
 constexpr int kMaxSampledSearches = 8;
+// A row's state is weighed by where it is and by where its values take it in this time (s).
+constexpr double kScoreHorizonS = 10.0;
 
 struct Node {
   Knot knot;
@@ -44,13 +48,19 @@ using Edge = std::tuple<int, int, int>;  // from, to, way
 
 class Search {
  public:
-  Search(const FitInput& in, bool fitted) : in_(in), candidates_(break_candidates(in)), ways_(fitted ? 3 : 2) {}
+  Search(const FitInput& in, bool fitted)
+      : in_(in),
+        candidates_(break_candidates(in)),
+        budget_(kAttemptsPerCandidate * long(candidates_.size())),
+        ways_(fitted ? 3 : 2) {}
 
   std::vector<Knot> run() {
+    if (in_.fixes.size() > kMaxSearchFixes) return {};
     for (int search = 0;; ++search) {
       sampled_ = search < kMaxSampledSearches;
       walk();
       std::vector<int> path = backtrack();
+      if (attempts_ > budget_) return {};
       if (all_hold(path)) {
         std::vector<Knot> knots;
         for (const int f : path) knots.push_back(nodes_[std::size_t(f)].knot);
@@ -65,7 +75,7 @@ class Search {
     Node& start = nodes_[0];
     start.knot = start_knot(in_);
     start.rows = 0;
-    for (int i = 0; i + 1 < int(in_.fixes.size()); ++i)
+    for (int i = 0; i + 1 < int(in_.fixes.size()) && attempts_ <= budget_; ++i)
       if (nodes_[std::size_t(i)].rows >= 0) expand(i);
   }
 
@@ -83,6 +93,7 @@ class Search {
         const Way& way = kWays[w];
         if (barred_.count(Edge{i, j, way.index})) continue;
         const Attempt t = attempt_to(in_, a, j, way.correction, way.averaged, stride);
+        ++attempts_;
         if (!t.within) continue;
         hit = true;
         offer(i, t.end, stride == 1, way.index);
@@ -104,11 +115,19 @@ class Search {
     to = Node{end, rows, from, s, checked, way};
   }
 
-  // How far the row's state is from the motion at its fix, in tolerances (squared).
+  // How far the row's state is from the motion at its fix, in tolerances (squared): where it
+  // is, and where its speed, heading and climb rate take it in kScoreHorizonS against where
+  // the motion's do.
   double score(const Knot& k) const {
-    const Vec3 d = k.position_m - in_.motion.position_m[std::size_t(k.fix)];
-    const double h = in_.tolerance.horizontal_m, v = in_.tolerance.vertical_m;
-    return (d.x * d.x + d.y * d.y) / std::max(h * h, 1e-12) + d.z * d.z / std::max(v * v, 1e-12);
+    const std::size_t f = std::size_t(k.fix);
+    const Vec3 d = k.position_m - in_.motion.position_m[f];
+    const double heading_rad = units::deg_to_rad(k.values.heading_deg);
+    const double dn = k.values.v_hor_mps * std::cos(heading_rad) - in_.motion.v_north_mps[f];
+    const double de = k.values.v_hor_mps * std::sin(heading_rad) - in_.motion.v_east_mps[f];
+    const double dz = k.values.v_vert_mps - in_.motion.v_vert_mps[f];
+    const double h = std::max(in_.tolerance.horizontal_m, 1e-6), v = std::max(in_.tolerance.vertical_m, 1e-6);
+    const double t = kScoreHorizonS;
+    return (d.x * d.x + d.y * d.y + t * t * (dn * dn + de * de)) / (h * h) + (d.z * d.z + t * t * dz * dz) / (v * v);
   }
 
   std::vector<int> backtrack() const {
@@ -126,8 +145,7 @@ class Search {
       const Node& b = nodes_[std::size_t(path[k])];
       if (b.checked) continue;
       const Knot& a = nodes_[std::size_t(b.from)].knot;
-      if (within_tolerance(in_, a, b.knot.fix, segment_between(a.values, b.knot.values, b.knot.t_s - a.t_s)))
-        continue;
+      if (within_tolerance(in_, a, b.knot.fix, segment_between(a.values, b.knot.values, b.knot.t_s - a.t_s))) continue;
       barred_.insert(Edge{b.from, b.knot.fix, b.way});
       hold = false;
     }
@@ -137,6 +155,7 @@ class Search {
   const FitInput& in_;
   std::vector<int> candidates_;
   std::vector<Node> nodes_;
+  long attempts_ = 0, budget_;
   std::set<Edge> barred_;
   int ways_;  // of kWays
   bool sampled_ = true;

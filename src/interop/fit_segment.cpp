@@ -38,7 +38,7 @@ constexpr long kGapSamples = 3600;    // at most this many checks between two fi
 // A maneuver's end speed and climb are the motion averaged over this part of its length either
 // side of its end, up to kMaxMeanHalfS (s).
 constexpr double kMeanDivisor = 4.0;
-constexpr double kMaxMeanHalfS = 60.0;
+constexpr double kMaxMeanHalfS = 300.0;
 
 std::vector<int> fitted_fixes(int from, int to) {
   std::vector<int> idx;
@@ -146,7 +146,7 @@ Horizontal correct_horizontal(const FitInput& in, const Reach& r, Horizontal pri
 double correct_vertical(const FitInput& in, const Reach& r, double prior_mps, Correction correction) {
   const bool free = correction == Correction::Free || correction == Correction::FreeOwnFixes;
   const Knot& a = r.a;
-  const double factor = correction == Correction::FreeOwnFixes                ? kOwnFixesPriorFactor
+  const double factor = correction == Correction::FreeOwnFixes     ? kOwnFixesPriorFactor
                         : free || correction == Correction::Fitted ? kFreePriorFactor
                                                                    : kClimbPriorFactor;
   const double arm_m = factor * r.duration_s / 2.0;
@@ -206,6 +206,12 @@ double max_turn_rad(double v_a_mps, double v_b_mps, double duration_s, Ground gr
   return rate_rps * duration_s;
 }
 
+Ground ground_of(const FitInput& in, const Knot& a, int j) {
+  return a.wings_level && in.all_ground(a.fix, j) ? Ground::WingsLevel
+         : in.ground_between(a.fix, j)            ? Ground::Banked
+                                                  : Ground::None;
+}
+
 RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correction, bool averaged) {
   const std::size_t k = std::size_t(a.fix), e = std::size_t(j);
   const double duration_s = in.fixes[e].t_s - a.t_s;
@@ -229,9 +235,7 @@ RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correc
     vz_mps = correct_vertical(in, reach, vz_mps, correction);
   }
   RowValues end = rounded(h.speed_mps, vz_mps, h.heading_rad);
-  const Ground ground = a.wings_level && in.all_ground(a.fix, j) ? Ground::WingsLevel
-                        : in.ground_between(a.fix, j)            ? Ground::Banked
-                                                                 : Ground::None;
+  const Ground ground = ground_of(in, a, j);
   const double limit_deg = units::rad_to_deg(max_turn_rad(a.values.v_hor_mps, end.v_hor_mps, duration_s, ground));
   const double turn_deg = end.heading_deg - a.values.heading_deg;
   // Just inside the limit once rounded to the table's 0.001 degree.
@@ -264,8 +268,7 @@ bool fix_within(const FitTolerance& tol, const Knot& a, const Segment& s, const 
 // Between two fixes more than kSparseGapS apart the path stays within the vertical tolerance of
 // them: checked every second, but at most kGapSamples times (a gap of years, a mistyped date,
 // would otherwise be checked for ever).
-bool gap_within(const FitTolerance& tol, const Knot& a, const Segment& s, double t0_s, double z0_m,
-                const LocalFix& f) {
+bool gap_within(const FitTolerance& tol, const Knot& a, const Segment& s, double t0_s, double z0_m, const LocalFix& f) {
   const double lo_m = std::min(z0_m, f.position_m.z) - tol.vertical_m;
   const double hi_m = std::max(z0_m, f.position_m.z) + tol.vertical_m;
   const double gap_s = f.t_s - t0_s;

@@ -4,28 +4,31 @@
 //   - first estimates the aircraft's motion at every fix (track_smoothing: a local quadratic
 //     through the fixes about each one: position, speed, climb rate, course; the course held
 //     on the ground at walking pace);
-//   - then walks the track from its first fix and makes each maneuver as long as it can
-//     (doubling from the length of the one before, then bisection): a maneuver to fix j takes
-//     its end row from the motion at j, corrected a little towards the track (fit_segment),
-//     and is kept when the exact scheme's path, flown from the last row's simulated state
-//     with the values rounded as the table writes them, passes within the tolerance of every
-//     fix (and between sparse fixes stays within the vertical tolerance of them).
+//   - then chooses the rows globally (fit_search): the fewest maneuvers from the first fix to
+//     the last, each ending at a candidate fix (fit_breaks: where the motion's course, speed
+//     or climb rate changes its rate), each flown from the state the one before ends in; a
+//     maneuver to fix j takes its end row from the motion at j, corrected towards the track
+//     (fit_segment), and is kept when the exact scheme's path, flown from the last row's
+//     simulated state with the values rounded as the table writes them, passes within the
+//     tolerance of every fix (and between sparse fixes stays within the vertical tolerance);
+//   - also walks the track as the fit before did (fit_walk: each maneuver as long as it can
+//     be), which is all it does on tracks beyond the search's bounds;
+//   - merges rows the tolerance does not need (fit_merge), and keeps the table with the
+//     fewest rows.
 // The rows' values are the motion's, so a maneuver ends with the aircraft's own speed and
 // heading and the next starts from them: a straight leg is one row, a steady turn one row.
-// Drift cannot build up: every maneuver starts from where the simulation is, and its end row
-// is pulled towards the track.
+// Drift cannot build up: every maneuver starts from where the simulation is.
 #include "gyropanel/interop/track_fit.hpp"
 
 #include <algorithm>
 #include <cmath>
 
+#include "gyropanel/interop/fit_merge.hpp"
 #include "gyropanel/interop/fit_notes.hpp"
 #include "gyropanel/interop/fit_rows.hpp"
 #include "gyropanel/interop/fit_search.hpp"
 #include "gyropanel/interop/fit_segment.hpp"
 #include "gyropanel/interop/fit_walk.hpp"
-#include <cstdio>
-#include <cstdlib>
 #include "gyropanel/interop/local_frame.hpp"
 #include "gyropanel/interop/track_smoothing.hpp"
 #include "gyropanel/model/segment.hpp"
@@ -45,7 +48,8 @@ std::vector<Knot> walk_rows(const FitInput& in, bool prefer_averaged) {
   std::vector<Knot> knots{fit::start_knot(in)};
   int length_hint = 2;
   const int last = int(in.fixes.size()) - 1;
-  while (knots.back().fix < last) knots.push_back(fit::longest_maneuver(in, knots.back(), prefer_averaged, length_hint));
+  while (knots.back().fix < last)
+    knots.push_back(fit::longest_maneuver(in, knots.back(), prefer_averaged, length_hint));
   return knots;
 }
 
@@ -57,20 +61,15 @@ FlightPlan fit_local_track(const std::vector<LocalFix>& fixes, const FitToleranc
   const FitInput in(fixes, motion, tolerance);
   // The search, and (where it does worse) the two walks of the fit before it, each preferring
   // one way of taking a row's values: the table with the fewest rows.
-  std::vector<Knot> rows = fit::search_rows(in, false);
-  const std::size_t searched = rows.size();
-  std::vector<Knot> fitted = fit::search_rows(in, true);
-  const std::size_t searched_fitted = fitted.size();
-  if (fitted.size() < rows.size()) rows = std::move(fitted);
-  std::size_t walks[2] = {0, 0};
-  for (const bool prefer_averaged : {false, true}) {
-    std::vector<Knot> walk = walk_rows(in, prefer_averaged);
-    walks[prefer_averaged] = walk.size();
-    if (walk.size() < rows.size()) rows = std::move(walk);
-  }
-  if (std::getenv("GYROPANEL_FIT_COMPARE"))
-    std::fprintf(stderr, "search %zu %zu, walks %zu %zu\n", searched - 1, searched_fitted - 1, walks[0] - 1,
-                 walks[1] - 1);
+  std::vector<Knot> rows;
+  const auto keep_fewer = [&](std::vector<Knot> other) {
+    if (other.empty()) return;  // a search beyond its bounds
+    fit::merge_rows(in, other);
+    if (rows.empty() || other.size() < rows.size()) rows = std::move(other);
+  };
+  keep_fewer(fit::search_rows(in, false));
+  keep_fewer(fit::search_rows(in, true));
+  for (const bool prefer_averaged : {false, true}) keep_fewer(walk_rows(in, prefer_averaged));
   return fit::plan_of(rows);
 }
 

@@ -139,15 +139,15 @@ TrackFit fit_file(const std::string& path, TrackFormat format) {
 
 TEST(FitBounds, TheCessnaTrack) {
   const std::string path = source_path("tests/data/tracks/gpx_Cessna_T182T_G1000_KPVU_takeoff_2014-03-29.gpx");
-  // 19 rows, as many as before (not yet fewer): the taxi turns, wings level, take short rows.
-  expect_within_bounds(fit_file(path, TrackFormat::Gpx), FitTolerance{}, 19, 19);
+  // 18 rows, fewer than the 19 before.
+  expect_within_bounds(fit_file(path, TrackFormat::Gpx), FitTolerance{}, 19);
 }
 
 TEST(FitBounds, TheGliderTrack) {
   const std::string path = source_path("tests/data/tracks/igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc");
-  // 627 rows against 544 before (and 617, a quarter of the fixes): the wind drifts every
+  // 582 rows against 544 before (and 617, a quarter of the fixes): the wind drifts every
   // circle, and the climb rate changes within one, faster than a row follows.
-  expect_within_bounds(fit_file(path, TrackFormat::Igc), FitTolerance{}, 544, 627);
+  expect_within_bounds(fit_file(path, TrackFormat::Igc), FitTolerance{}, 544, 582);
 }
 
 class FitBoundsExported : public ::testing::TestWithParam<std::string> {};

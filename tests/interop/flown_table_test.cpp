@@ -60,10 +60,9 @@ void expect_replay_within_tolerance(const FlownTable& t, const FlownPath& path) 
   }
 }
 
-// The row count. Not met by today's fit: it takes 7 rows where this asks for 6 (the
-// straight after the roll-out is three rows), so the test is disabled until the fit's redesign
-// lands; run it with --gtest_also_run_disabled_tests. The path is within tolerance either way.
-TEST(FlownTable, DISABLED_ASteadyTurnIsOneRowWithOneForItsEntryAndOneForItsExit) {
+// The row count: at most one row per control change plus one per turn entry and exit
+// (6; the fit's search gives 5 when this was written, the walks of the fit before it 11).
+TEST(FlownTable, ASteadyTurnIsOneRowWithOneForItsEntryAndOneForItsExit) {
   const Flown f = flight(false);
   const FlownTable t = record_flown_table(f.path, {}, 0.0, kFlownTolerance, "flown.csv", "Flown.");
   ASSERT_TRUE(t.ok);
@@ -72,8 +71,8 @@ TEST(FlownTable, DISABLED_ASteadyTurnIsOneRowWithOneForItsEntryAndOneForItsExit)
   expect_replay_within_tolerance(t, f.path);
 }
 
-// With the climb (its pull-up and the steady climb) today's fit takes 9 rows where the issue's
-// count is 8 (docs/flying.md).
+// With the climb (its pull-up and the steady climb) the fit takes 7 rows, within the issue's
+// count of 8 (docs/flying.md).
 TEST(FlownTable, TheTableReplaysTheFlownPathWithinFiveAndThreeMetresAndKeepsTheSettings) {
   const Flown f = flight(true);
   FlightSettings settings;

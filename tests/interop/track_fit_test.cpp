@@ -152,24 +152,24 @@ TEST(TrackFit, AnAirlinerTrackComesBackAsAHandfulOfRowsThatTurnOneWay) {
   ASSERT_EQ(fixes.size(), 201u);
   const TrackFit fit = fit_track(fixes, FitTolerance{});
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
-  // 6 flown. 32 when this was written (the fit before this one: 199, turning 35-50 degrees
-  // left and right every 30 s): the straight legs are one row of 4 to 12 minutes each, but
-  // where the flown table changes its climb rate or starts a turn, the motion read off fixes
-  // 30 s apart rounds the corner, and the fit takes a row a fix until past it. The aim is 10.
-  EXPECT_LE(fit.plan.maneuver_count(), 32) << format_table_text(fit.plan, {});
+  // 6 flown. 21 when this was written (the greedy walks: 32; the fit before them: 199, turning
+  // 35-50 degrees left and right every 30 s): the turns and the climb's and descent's changes
+  // are one or two rows each, but the 53-minute cruise still takes rows of 3 to 8 minutes (the
+  // speed of each rings by a km/h about the flown 850). The issue's "handful" is not met yet.
+  EXPECT_LE(fit.plan.maneuver_count(), 21) << format_table_text(fit.plan, {});
   EXPECT_FALSE(turns_both_ways(fit.plan)) << format_table_text(fit.plan, {});
   EXPECT_LE(table_turn_deg(fit.plan), 1.25 * 110.0 + 180.0);
 }
 
 // A steady 3 deg/s turn sampled every 4 s (five circles, 2 minutes each): one or two rows a
-// circle with exact fixes (10 rows when this was written); with 3 m of noise 12 (the row
-// speeds swing a few km/h about the flown 200), never turning back.
+// circle, as the issue asks, with exact fixes (10 rows when this was written) and with 3 m of
+// noise (5), never turning back.
 TEST(TrackFit, ASteadyTurnIsOneOrTwoRowsACircle) {
   for (const double noise_m : {0.0, 3.0}) {
     const FlightPlan truth = plan_of({row(200, 0, 0, 0), row(200, 0, 1800, 10)});
     const TrackFit fit = fit_track(fixes_of(truth, 4.0, noise_m), FitTolerance{});
     EXPECT_EQ(fit.deviation.fixes_outside, 0) << noise_m;
-    EXPECT_LE(fit.plan.maneuver_count(), noise_m > 0 ? 12 : 10) << noise_m << "\n" << format_table_text(fit.plan, {});
+    EXPECT_LE(fit.plan.maneuver_count(), 2 * 5) << noise_m << "\n" << format_table_text(fit.plan, {});
     EXPECT_FALSE(turns_both_ways(fit.plan)) << noise_m;
     EXPECT_LE(table_turn_deg(fit.plan), 1800.0 + 10.0) << noise_m;
   }
@@ -202,9 +202,9 @@ TEST(TrackFitReal, TheThermallingGliderIsManyTurnsWithinTolerance) {
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
   EXPECT_LE(fit.deviation.max_horizontal_m, 25.0 + 1e-6);
   EXPECT_LE(fit.deviation.max_vertical_m, 12.0 + 1e-6);
-  // 627 when this was written, against 544 with the fit before this one (which turned faster
-  // than the aircraft may); far from one per fix (2 470).
-  EXPECT_LE(fit.plan.maneuver_count(), 627);
+  // 582 when this was written (the greedy walks: 627), against 544 with the fit before them
+  // (which turned faster than the aircraft may); far from one per fix (2 470).
+  EXPECT_LE(fit.plan.maneuver_count(), 582);
   double turned_deg = 0;
   for (std::size_t k = 1; k < fit.plan.maneuvers.size(); ++k)
     turned_deg += std::abs(fit.plan.maneuvers[k].heading_deg - fit.plan.maneuvers[k - 1].heading_deg);
@@ -218,7 +218,7 @@ TEST(TrackFitReal, TheCessnaTaxisSlowlyThenClimbs) {
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
   EXPECT_LE(fit.deviation.max_horizontal_m, 25.0 + 1e-6);
   EXPECT_LE(fit.deviation.max_vertical_m, 12.0 + 1e-6);
-  EXPECT_LE(fit.plan.maneuver_count(), 19);                             // 19 when this was written, for 442 fixes
+  EXPECT_LE(fit.plan.maneuver_count(), 18);                             // 18 when this was written, for 442 fixes
   EXPECT_LT(units::mps_to_kmh(fit.plan.maneuvers[1].v_hor_mps), 40.0);  // taxiing
   EXPECT_GT(units::mps_to_kmh(fit.plan.maneuvers.back().v_hor_mps), 120.0);
   EXPECT_NEAR(fit.plan.settings.environment.field_elevation_m, 1377.0, 1.0);

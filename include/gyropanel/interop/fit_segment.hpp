@@ -55,6 +55,7 @@ RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correc
 // Where a maneuver is: in the air; touching the ground (coordinated, banked at most
 // kMaxGroundBankDeg); or from a fix on the ground to another, wings level.
 enum class Ground { None, Banked, WingsLevel };
+Ground ground_of(const FitInput& in, const Knot& a, int j);
 
 // The heading change a maneuver of `duration_s` from a to b may have: kMaxTurnRateDps, and on
 // the ground the rate that banks kMaxGroundBankDeg, or wings level the rate that takes
