@@ -164,12 +164,10 @@ TEST_P(FitBoundsExported, EveryBundledFlight) {
     const ProcessResult e = run_gyropanel("export " + quoted(flight_path(std::string(flight) + ".csv")) + " --format " +
                                           format + " --out " + quoted(track));
     ASSERT_EQ(e.exit_status, 0) << e.err;
-    // Flight 1 from IGC (whole metres, whole seconds, thousandths of a minute) comes back as 17
-    // rows, against 13 before: 15 when flights without an origin flew at 0 N 0 E, 17 at today's
-    // default place (52 N), where a thousandth of a minute of longitude is 1.1 m, not 1.9 m.
+    // Flight 1 comes back as 7 rows from GPX and KML and 8 from IGC (whole metres, whole seconds,
+    // thousandths of a minute) when this was written, against 13 before.
     const bool flight1 = std::string(flight) == "flight1";
-    expect_within_bounds(fit_file(track, *parse_track_format(format)), FitTolerance{}, flight1 ? 13 : 0,
-                         flight1 && format == "igc" ? 17 : 0);
+    expect_within_bounds(fit_file(track, *parse_track_format(format)), FitTolerance{}, flight1 ? 13 : 0);
   }
 }
 
