@@ -217,6 +217,7 @@ void view_menu(Cockpit& app) {
     ImGui::MenuItem("Replay bar", nullptr, &app.prefs.settings.show_controls);
     ImGui::MenuItem("Editor and analysis pane", "E, Ctrl+E", &app.prefs.settings.show_side_pane);
     if (ImGui::MenuItem("Fullscreen", "F", app.display.fullscreen)) app.display.toggle_fullscreen();
+    if (ImGui::MenuItem("Gamepad...")) open_gamepad_prefs(app);
     ImGui::Separator();
     const bool real = app.editor_pane.editor->instrument_setup().mode == InstrumentMode::Real;
     if (ImGui::MenuItem("Real instruments", "I", real)) app.toggle_instrument_mode();

@@ -38,6 +38,10 @@ void FlyGamepad::open(int device_index) {
   if (joystick_) id_ = SDL_JoystickInstanceID(joystick_);
 }
 
+void FlyGamepad::update() const {
+  if (started_ && connected()) SDL_JoystickUpdate();
+}
+
 void FlyGamepad::close() {
   if (controller_) SDL_GameControllerClose(controller_);
   if (joystick_) SDL_JoystickClose(joystick_);
@@ -60,7 +64,22 @@ bool FlyGamepad::device_event(const SDL_Event& e) {
   }
 }
 
-std::optional<FlyControls> FlyGamepad::read(const GamepadPrefs& prefs) const {
+GamepadPrefs gamepad_prefs_of(const session::Settings& s) {
+  return {s.gamepad_aileron, s.gamepad_elevator, s.gamepad_throttle};
+}
+
+void set_gamepad_prefs(session::Settings& s, const GamepadPrefs& prefs) {
+  s.gamepad_aileron = prefs.aileron;
+  s.gamepad_elevator = prefs.elevator;
+  s.gamepad_throttle = prefs.throttle;
+}
+
+std::string FlyGamepad::name() const {
+  const char* n = controller_ ? SDL_GameControllerName(controller_) : joystick_ ? SDL_JoystickName(joystick_) : nullptr;
+  return n ? n : "";
+}
+
+std::optional<FlyControls> FlyGamepad::read_raw() const {
   double x = 0.0, y = 0.0, throttle = 0.0;
   if (controller_) {
     x = stick(SDL_GameControllerGetAxis(controller_, SDL_CONTROLLER_AXIS_LEFTX));
@@ -76,8 +95,14 @@ std::optional<FlyControls> FlyGamepad::read(const GamepadPrefs& prefs) const {
     return std::nullopt;
   }
   // SDL's y is + when the stick is pulled back; FlightGear's elevator is + forward.
-  return FlyControls{shape_axis(x, prefs.aileron), shape_axis(-y, prefs.elevator),
-                     std::clamp(shape_axis(throttle, prefs.throttle), 0.0, 1.0)};
+  return FlyControls{x, -y, throttle};
+}
+
+std::optional<FlyControls> FlyGamepad::read(const GamepadPrefs& prefs) const {
+  const std::optional<FlyControls> raw = read_raw();
+  if (!raw) return std::nullopt;
+  return FlyControls{shape_axis(raw->aileron, prefs.aileron), shape_axis(raw->elevator, prefs.elevator),
+                     std::clamp(shape_axis(raw->throttle, prefs.throttle), 0.0, 1.0)};
 }
 
 }  // namespace gyropanel::window

@@ -77,8 +77,6 @@ void start_flying(Cockpit& app, bool from_start) {
   const FlightSettings settings = app.replay.instruments.settings.applied_to(s.plan().settings);
   app.replay.clock.pause();
   app.fly.gamepad.start();
-  const session::Settings& prefs = app.prefs.settings;
-  app.fly.gamepad_prefs = {prefs.gamepad_aileron, prefs.gamepad_elevator, prefs.gamepad_throttle};
   app.fly.last_axes.reset();
   app.fly.session.emplace(
       session::fly_from_replay(*s.trajectory, settings, from_start ? 0.0 : app.replay.clock.time()));
@@ -123,7 +121,8 @@ bool fly_device_event(Cockpit& app, const SDL_Event& e) {
 void fly_frame(Cockpit& app, double frame_s) {
   if (!app.fly.active()) return;
   // The stick flies when it moves; at rest it leaves the keys' controls as they are.
-  if (const std::optional<FlyControls> axes = app.fly.gamepad.read(app.fly.gamepad_prefs)) {
+  app.fly.gamepad.update();
+  if (const std::optional<FlyControls> axes = app.fly.gamepad.read(gamepad_prefs_of(app.prefs.settings))) {
     const std::optional<FlyControls> last = app.fly.last_axes;
     app.fly.last_axes = axes;
     if (last) {

@@ -28,6 +28,7 @@ void flight_keys(Cockpit& app) {
 }  // namespace
 
 void draw_fly_ui(Cockpit& app) {
+  draw_gamepad_prefs(app);
   if (!app.fly.active()) return;
   const session::FlySession& f = *app.fly.session;
   const ImGuiViewport* vp = ImGui::GetMainViewport();

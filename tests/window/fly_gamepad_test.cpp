@@ -23,6 +23,26 @@ TEST(AxisShape, DeadZoneRescaleExpoAndInversion) {
   EXPECT_DOUBLE_EQ(shape_axis(-0.5, cubic), -0.125);
   const AxisShape inverted{0.0, true, 0.5};
   EXPECT_DOUBLE_EQ(shape_axis(0.5, inverted), -(0.25 + 0.0625));
+  // All three: |0.6| - 0.2 over 0.8 is 0.5; half linear, half cubic: 0.25 + 0.0625.
+  const AxisShape all{0.2, true, 0.5};
+  EXPECT_DOUBLE_EQ(shape_axis(-0.6, all), 0.3125);
+  EXPECT_DOUBLE_EQ(shape_axis(0.6, all), -0.3125);
+  EXPECT_EQ(shape_axis(0.2, all), 0.0);          // the dead zone's edge
+  EXPECT_DOUBLE_EQ(shape_axis(1.5, all), -1.0);  // beyond the stop: the stop
+}
+
+TEST(GamepadPrefs, TheDialogsHundredthsComeBackExactlyFromTheSettings) {
+  session::Settings s;
+  s.gamepad_aileron = {0.15, true, 0.35};
+  s.gamepad_elevator = {0.95, false, 1.0};
+  s.gamepad_throttle = {0.0, true, 0.01};
+  const std::string text = session::settings_to_text(s);
+  EXPECT_NE(text.find("gamepad_aileron=0.15,1,0.35\n"), std::string::npos);
+  const session::Settings back = session::settings_from_text(text);
+  EXPECT_EQ(back.gamepad_aileron, s.gamepad_aileron);
+  EXPECT_EQ(back.gamepad_elevator, s.gamepad_elevator);
+  EXPECT_EQ(back.gamepad_throttle, s.gamepad_throttle);
+  EXPECT_EQ(gamepad_prefs_of(back).aileron, s.gamepad_aileron);
 }
 
 TEST(GamepadPrefs, AreKeptInTheSettingsAndBadValuesAreSkipped) {

@@ -6,6 +6,7 @@
 #include <SDL.h>
 
 #include <optional>
+#include <string>
 
 #include "gyropanel/model/point_mass.hpp"
 #include "gyropanel/session/settings.hpp"
@@ -23,6 +24,9 @@ struct GamepadPrefs {
   AxisShape aileron, elevator;
   AxisShape throttle{0.0, false, 0.0};
 };
+// The shapes the preferences keep (settings.ini), and the defaults put back by Reset.
+GamepadPrefs gamepad_prefs_of(const session::Settings& s);
+void set_gamepad_prefs(session::Settings& s, const GamepadPrefs& prefs);
 
 class FlyGamepad {
  public:
@@ -36,8 +40,17 @@ class FlyGamepad {
   // SDL_CONTROLLERDEVICEADDED / REMOVED, SDL_JOYDEVICEADDED / REMOVED: true when it was one.
   bool device_event(const SDL_Event& e);
   bool connected() const { return controller_ || joystick_; }
+  // The devices' axes brought up to date (SDL_JoystickUpdate), before a frame reads them.
+  void update() const;
   // The controls the device's axes give (throttle 0 .. 1); nothing without a device.
   std::optional<FlyControls> read(const GamepadPrefs& prefs) const;
+  // The same axes before shaping (the stick's aileron and elevator in -1 .. 1, elevator + with
+  // the stick forward; the throttle 0 .. 1); nothing without a device.
+  std::optional<FlyControls> read_raw() const;
+  // The device's name ("" without one) and whether SDL has a GameController mapping for it
+  // (false: a raw joystick, read by its axis numbers).
+  std::string name() const;
+  bool is_game_controller() const { return controller_ != nullptr; }
   void close();
 
  private:

@@ -11,6 +11,7 @@
 #include "gyropanel/gauges/panel.hpp"
 #include "gyropanel/session/fly_session.hpp"
 #include "gyropanel/window/fly_gamepad.hpp"
+#include "gyropanel/window/fly_prefs.hpp"
 #include "gyropanel/window/keys.hpp"
 
 namespace gyropanel::window {
@@ -20,9 +21,9 @@ struct Cockpit;
 struct FlyMode {
   std::optional<session::FlySession> session;  // while flying
   bool show_keys = false;                      // F1 while flying: the flight keys
-  FlyGamepad gamepad;
-  GamepadPrefs gamepad_prefs;
-  std::optional<FlyControls> last_axes;  // the device's last reading: only a change flies
+  FlyGamepad gamepad;                          // shaped by the preferences of the moment (app.prefs.settings)
+  GamepadPrefsBox prefs;                       // View > Gamepad... (fly_prefs.hpp)
+  std::optional<FlyControls> last_axes;        // the device's last reading: only a change flies
   bool active() const { return session.has_value(); }
 };
 
@@ -47,7 +48,8 @@ bool stop_flying(Cockpit& app);
 void fly_frame(Cockpit& app, double frame_s);
 // The panel while flying: the real instruments on the flight, the clock at the flight time.
 gauges::PanelData fly_panel_data(const Cockpit& app);
-// The control positions, the STALL warning and (F1) the flight keys (fly_ui.cpp).
+// The control positions, the STALL warning and (F1) the flight keys (fly_ui.cpp), and the
+// gamepad preferences while they are open.
 void draw_fly_ui(Cockpit& app);
 
 const std::vector<ShortcutHelp>& flight_key_help();
