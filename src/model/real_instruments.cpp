@@ -1,7 +1,8 @@
 // The `real` instrument mode: fixed-step dynamics of the instruments over a kinematic flight,
 // with checkpoints for seeking (real_instruments.hpp). Each instrument is a model of its own
 // in instrument_models/ (a state, a step over plain inputs, a read); a step here takes the
-// flight's inputs at its end and runs them in this order:
+// flight's inputs at its end and runs them (step_instruments in instrument_step.cpp, the step the
+// fly mode's live_instruments.cpp takes too) in this order:
 //
 // - Pilot actions (cage, uncage, set the heading indicator, set the Kollsman window) that fall
 //   in (t_from, t_to] are applied first.
@@ -23,7 +24,7 @@
 #include "gyropanel/model/angles.hpp"
 #include "gyropanel/model/atmosphere.hpp"
 #include "gyropanel/model/instrument_models/frames.hpp"
-#include "gyropanel/model/instrument_models/vacuum.hpp"
+#include "gyropanel/model/instrument_step.hpp"
 #include "gyropanel/model/instruments.hpp"
 #include "gyropanel/model/magnetic_field.hpp"
 #include "gyropanel/model/turbulence.hpp"
@@ -39,16 +40,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 using Inputs = FlightInputs;
 
-bool failed(const Inputs& in, FailureKind kind) { return (in.failures & failure_bit(kind)) != 0; }
-
-FlightPathInputs flight_path(const Inputs& in, double bank_deg) {
-  return {in.fs.heading_deg,   in.fs.pitch_deg, bank_deg,      in.fs.v_hor_mps,
-          in.fs.turn_rate_dps, in.a_hor_mps2,   in.a_vert_mps2};
-}
-
-// The pitot sees the true airspeed plus the longitudinal gust.
-AirDataInputs air_data(const Inputs& in) { return {in.t_s, in.fs.tas_mps + in.gust.u_mps, in.air}; }
-
 // The take-off roll: a maneuver that starts below the stall speed (the wheels carry the
 // aircraft) and speeds up at the field's level (within a centimetre), neither climbing nor
 // descending. A pilot opens the throttle fully for it.
@@ -58,19 +49,6 @@ bool take_off_roll(const Inputs& in, const Trajectory& trajectory, const RealIns
   const double stall_mps =
       std::sqrt(2.0 * p.mass_kg * isa::kG0_mps2 / (in.air.density_kgm3 * p.wing_area_m2 * p.cl_max));
   return start_mps < stall_mps;
-}
-
-// The bank and pitch the gusts disturb (the table's, exactly, without turbulence).
-double gusted_bank_deg(const Inputs& in, double bank_deg) {
-  return in.gust.bank_deg == 0.0 ? bank_deg : bank_deg + in.gust.bank_deg;
-}
-double gusted_pitch_deg(const Inputs& in) {
-  return in.gust.pitch_deg == 0.0 ? in.fs.pitch_deg : in.fs.pitch_deg + in.gust.pitch_deg;
-}
-
-EngineInputs engine_inputs(const Inputs& in, const Frames& fr) {
-  return {in.fs.tas_mps,    in.air.density_kgm3, -fr.f_body_mps2.z, in.fs.v_hor_mps,
-          in.fs.v_vert_mps, in.a_hor_mps2,       in.a_vert_mps2,    in.take_off_roll};
 }
 
 }  // namespace
@@ -150,28 +128,13 @@ RealInstruments::Inputs RealInstruments::inputs_at(double t_s) const {
 
 RealInstruments::State RealInstruments::initial_state() const {
   const Inputs in = inputs_at(0.0);
-  const double bank_deg = in.fs.roll_deg;
-  const double magnetic_heading_deg = in.fs.heading_deg - in.variation_deg;
-  const Frames fr = frames_of(flight_path(in, bank_deg));
-  State s;
-  s.k = 0;
-  s.kollsman_hpa = effective_kollsman_hpa(env_);
-  s.roll_in.bank_deg = bank_deg;
-  s.ball = slip_ball_start(fr, params_);
-  s.turn.needle_dps = in.fs.turn_rate_dps;
-  s.attitude = attitude_gyro_start(params_, bank_deg, in.fs.pitch_deg);
   // Before the flight the compass has settled on the aircraft at rest and the heading
-  // indicator was set to it.
-  const Frames at_rest = frames_of({in.fs.heading_deg, in.fs.pitch_deg, bank_deg, 0.0, 0.0, 0.0, 0.0});
-  s.compass = compass_start(compass_target_deg(at_rest, in.variation_deg, in.dip_deg));
-  heading_gyro_set(s.heading, s.compass.card_deg, magnetic_heading_deg);
-  s.vsi = vsi_start(static_port_altitude_m(ports_, air_data(in)));
-  apply_actions(s, 0.0, in.fs.pitch_deg, magnetic_heading_deg);
-  // A roll that starts the flight has the throttle open from its first instant, though a
-  // zero-length "lined up" row may hold that instant at rest.
-  EngineInputs engine_in = engine_inputs(in, fr);
-  engine_in.take_off_roll = engine_in.take_off_roll || inputs_at(step_time(1)).take_off_roll;
-  s.engine = engine_start(params_, engine_, engine_in);
+  // indicator was set to it. A roll that starts the flight has the throttle open from its first
+  // instant, though a zero-length "lined up" row may hold that instant at rest.
+  const Frames at_rest = frames_of({in.fs.heading_deg, in.fs.pitch_deg, in.fs.roll_deg, 0.0, 0.0, 0.0, 0.0});
+  State s = start_instruments(constants(), in, at_rest, inputs_at(step_time(1)).take_off_roll);
+  s.kollsman_hpa = effective_kollsman_hpa(env_);
+  apply_actions(s, 0.0, in.fs.pitch_deg, in.fs.heading_deg - in.variation_deg);
   return s;
 }
 
@@ -194,32 +157,9 @@ void RealInstruments::apply_actions(State& s, double t_s, double pitch_deg, doub
 
 void RealInstruments::step(State& s, double t_from, double t_to, long long& steps) const {
   ++steps;
-  const RealInstrumentParams& p = params_;
-  const double dt = std::max(0.0, t_to - t_from);
   const Inputs in = inputs_at(t_to);
-  const double pitch = gusted_pitch_deg(in);
-  apply_actions(s, t_to, pitch, in.fs.heading_deg - in.variation_deg);
-
-  roll_in_step(s.roll_in, p, in.fs.roll_deg, dt);
-  const double bank = gusted_bank_deg(in, s.roll_in.bank_deg);
-  const Frames fr = frames_of(flight_path(in, bank));
-  slip_ball_step(s.ball, p, fr, dt);
-  const bool powered = !failed(in, FailureKind::Electrical);
-  const double roll_rate_dps =
-      in.gust.roll_rate_dps == 0.0 ? s.roll_in.roll_rate_dps : s.roll_in.roll_rate_dps + in.gust.roll_rate_dps;
-  turn_coordinator_step(s.turn, p, {in.fs.turn_rate_dps, roll_rate_dps, powered, dt});
-
-  engine_step(s.engine, p, engine_, engine_inputs(in, fr), t_from, dt);
-  // Without an engine there is no vacuum pump: a glider's gyros are electric (a vacuum
-  // failure still stops their drive, as an electrical one does).
-  const double suction = engine_.has_engine ? vacuum_suction(p, s.engine.rpm, failed(in, FailureKind::Vacuum))
-                         : (powered && !failed(in, FailureKind::Vacuum)) ? 1.0
-                                                                         : 0.0;
-  attitude_gyro_step(s.attitude, p, {bank, pitch, fr.f_body_mps2, suction, dt});
-  heading_gyro_step(s.heading, p, {suction, env_.origin_lat_deg, in.fs.turn_rate_dps, dt});
-
-  compass_step(s.compass, p, compass_target_deg(fr, in.variation_deg, in.dip_deg), dt);
-  vsi_step(s.vsi, p, static_port_altitude_m(ports_, air_data(in)), dt);
+  apply_actions(s, t_to, gusted_pitch_deg(in), in.fs.heading_deg - in.variation_deg);
+  step_instruments(s, constants(), in, t_from, std::max(0.0, t_to - t_from));
 }
 
 void RealInstruments::advance(State& s, long long k, long long& steps) const {
@@ -287,6 +227,14 @@ RealReadings RealInstruments::query(State& cursor, double t_s, long long& steps)
   return output(cursor, t);
 }
 
+InstrumentState RealInstruments::state_after_step(long long k) const {
+  const long long at = std::clamp<long long>(k, 0, total_steps_);
+  State s = checkpoints_.empty() ? initial_state() : checkpoints_[std::size_t(at / checkpoint_steps_)];
+  long long steps = 0;
+  advance(s, at, steps);
+  return s;
+}
+
 RealReadings RealInstruments::readings_at(double t_s) {
   last_query_steps_ = 0;
   if (mode_ == InstrumentMode::Ideal) return ideal_readings(*trajectory_, env_, t_s);
@@ -302,52 +250,11 @@ RealReadings RealInstruments::evaluate_at(double t_s) const {
 }
 
 RealReadings RealInstruments::output(const State& s, double t_s) const {
-  const RealInstrumentParams& p = params_;
-  const Inputs in = inputs_at(t_s);
-  const double magnetic_heading_deg = in.fs.heading_deg - in.variation_deg;
-  RealReadings r;
-  r.t_s = in.t_s;
-  r.maneuver = in.fs.maneuver;
+  return read_instruments(s, constants(), inputs_at(t_s));
+}
 
-  const AirDataReading air = air_data_read(ports_, p, air_data(in), s.kollsman_hpa);
-  r.ias_kt = air.ias_kt;
-  r.tas_kt = air.tas_kt;
-  r.kollsman_hpa = s.kollsman_hpa;
-  r.altimeter_ft = air.altimeter_ft;
-  r.vsi_ind_fpm = vsi_read_fpm(s.vsi, p, static_port_altitude_m(ports_, air_data(in)));
-  r.mach = air.mach;
-  r.oat_ind_c = air.oat_c;
-
-  r.compass_ind_deg = compass_read_deg(s.compass);
-  r.heading_ind_deg = heading_gyro_read_deg(s.heading, magnetic_heading_deg);
-  const double bank_deg = gusted_bank_deg(in, s.roll_in.bank_deg);
-  const AttitudeGyroReading ai = attitude_gyro_read(s.attitude, p, bank_deg, gusted_pitch_deg(in));
-  r.ai_roll_deg = ai.roll_deg;
-  r.ai_pitch_deg = ai.pitch_deg;
-  r.turn_ind_dps = turn_needle_read_dps(s.turn, p);
-  r.ball_ind = slip_ball_read(s.ball);
-
-  const EngineReading engine = engine_read(s.engine, engine_, trajectory_->profile());
-  r.rpm_ind = engine.rpm;
-  r.fuel_flow_kgph = engine.flow_kgph;
-  r.fuel_ind_kg = engine.fuel_kg;
-  r.tank_count = engine.tank_count;
-  r.tank_fuel_kg = engine.tank_fuel_kg;
-
-  r.failures = in.failures;
-  r.engine_stopped = s.engine.stopped;
-  r.fuel_exhausted_at_s = s.engine.exhausted_at_s;
-  r.ai_tumbled = s.attitude.tumbled;
-  r.ai_caged = s.attitude.caged;
-  r.turn_off_flag = failed(in, FailureKind::Electrical);
-
-  r.bank_deg = bank_deg;
-  r.static_pressure_hpa = units::pa_to_hpa(in.air.pressure_pa);
-  r.engine_power_kw = s.engine.power_w / 1000.0;
-  r.ai_spin = s.attitude.spin;
-  r.hi_spin = s.heading.spin;
-  r.tc_spin = s.turn.spin;
-  return r;
+instrument_models::InstrumentConstants RealInstruments::constants() const {
+  return {params_, engine_, ports_, trajectory_->profile(), env_.origin_lat_deg};
 }
 
 }  // namespace gyropanel

@@ -104,6 +104,23 @@ double counter_normal(std::uint64_t seed, std::uint64_t stream, std::uint64_t in
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * units::kPi * u2);
 }
 
+Gust gust_step(const Gust& previous, TurbulenceLevel level, std::uint64_t seed, double step_s, long long k,
+               double height_agl_m, double tas_mps) {
+  const DrydenParams p = dryden_params(level, height_agl_m);
+  const double v_mps = std::max(1.0, tas_mps);
+  const auto filter = [&](double before, double sigma, double tau_s, int axis) {
+    const double nu = counter_normal(seed, std::uint64_t(axis), std::uint64_t(k));
+    if (k == 0) return sigma * nu;
+    const double a = std::exp(-step_s / tau_s);
+    return a * before + sigma * std::sqrt(1.0 - a * a) * nu;
+  };
+  Gust g;
+  g.u_mps = filter(previous.u_mps, p.sigma_u_mps, p.length_u_m / v_mps, 0);
+  g.v_mps = filter(previous.v_mps, p.sigma_v_mps, p.length_v_m / (2.0 * v_mps), 1);
+  g.w_mps = filter(previous.w_mps, p.sigma_w_mps, p.length_w_m / (2.0 * v_mps), 2);
+  return g;
+}
+
 GustSeries::GustSeries(const Trajectory& trajectory, TurbulenceLevel level, std::uint64_t seed, double step_s)
     : step_s_(step_s) {
   if (level == TurbulenceLevel::None || !(step_s > 0.0)) return;
@@ -112,17 +129,7 @@ GustSeries::GustSeries(const Trajectory& trajectory, TurbulenceLevel level, std:
   Gust g;
   for (long long k = 0; k < steps; ++k) {
     const FlightState s = trajectory.state_at(double(k) * step_s);
-    const DrydenParams p = dryden_params(level, s.position.z);
-    const double v_mps = std::max(1.0, s.tas_mps);
-    const auto filter = [&](double previous, double sigma, double tau_s, int axis) {
-      const double nu = counter_normal(seed, std::uint64_t(axis), std::uint64_t(k));
-      if (k == 0) return sigma * nu;
-      const double a = std::exp(-step_s / tau_s);
-      return a * previous + sigma * std::sqrt(1.0 - a * a) * nu;
-    };
-    g.u_mps = filter(g.u_mps, p.sigma_u_mps, p.length_u_m / v_mps, 0);
-    g.v_mps = filter(g.v_mps, p.sigma_v_mps, p.length_v_m / (2.0 * v_mps), 1);
-    g.w_mps = filter(g.w_mps, p.sigma_w_mps, p.length_w_m / (2.0 * v_mps), 2);
+    g = gust_step(g, level, seed, step_s, k, s.position.z, s.tas_mps);
     gusts_.push_back(g);
   }
 }

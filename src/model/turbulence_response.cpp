@@ -13,24 +13,31 @@ GustResponseSeries::GustResponseSeries(const GustSeries& gusts) : GustResponseSe
 GustResponseSeries::GustResponseSeries(const GustSeries& gusts, const Trajectory& trajectory)
     : GustResponseSeries(gusts, &trajectory) {}
 
+GustResponse gust_response_step(const GustResponse& previous, const Gust& g, long long k, double step_s,
+                                bool on_ground) {
+  GustResponse r = previous;
+  r.u_mps = g.u_mps;
+  if (k == 0) return r;
+  const double a_h = std::exp(-step_s / kGustHeightTauS), a_r = std::exp(-step_s / kGustAttitudeTauS);
+  const double previous_bank_deg = r.bank_deg;
+  r.height_m = a_h * r.height_m + (1.0 - a_h) * (-kGustHeightTauS * g.w_mps);
+  r.bank_deg = a_r * r.bank_deg + (1.0 - a_r) * kGustBankDegPerMps * g.v_mps;
+  r.pitch_deg = a_r * r.pitch_deg + (1.0 - a_r) * kGustPitchDegPerMps * g.w_mps;
+  if (on_ground) r.height_m = r.bank_deg = r.pitch_deg = 0.0;  // the wheels hold it
+  r.roll_rate_dps = (r.bank_deg - previous_bank_deg) / step_s;
+  return r;
+}
+
 GustResponseSeries::GustResponseSeries(const GustSeries& gusts, const Trajectory* trajectory)
     : step_s_(gusts.step_s()) {
   if (gusts.calm()) return;
-  const double a_h = std::exp(-step_s_ / kGustHeightTauS), a_r = std::exp(-step_s_ / kGustAttitudeTauS);
   const std::vector<Gust>& g = gusts.steps();
   steps_.reserve(g.size());
   GustResponse r;
   for (std::size_t k = 0; k < g.size(); ++k) {
-    r.u_mps = g[k].u_mps;
-    if (k > 0) {
-      const double previous_bank_deg = r.bank_deg;
-      r.height_m = a_h * r.height_m + (1.0 - a_h) * (-kGustHeightTauS * g[k].w_mps);
-      r.bank_deg = a_r * r.bank_deg + (1.0 - a_r) * kGustBankDegPerMps * g[k].v_mps;
-      r.pitch_deg = a_r * r.pitch_deg + (1.0 - a_r) * kGustPitchDegPerMps * g[k].w_mps;
-      if (trajectory && trajectory->state_at(double(k) * step_s_).position.z < kGustGroundHeightM)
-        r.height_m = r.bank_deg = r.pitch_deg = 0.0;  // the wheels hold it
-      r.roll_rate_dps = (r.bank_deg - previous_bank_deg) / step_s_;
-    }
+    const bool on_ground =
+        k > 0 && trajectory && trajectory->state_at(double(k) * step_s_).position.z < kGustGroundHeightM;
+    r = gust_response_step(r, g[k], (long long)k, step_s_, on_ground);
     steps_.push_back(r);
   }
 }

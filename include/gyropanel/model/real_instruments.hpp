@@ -27,6 +27,7 @@
 #include "gyropanel/model/instrument_models/instrument_state.hpp"
 #include "gyropanel/model/instrument_models/pitot_static.hpp"
 #include "gyropanel/model/instrument_readings.hpp"
+#include "gyropanel/model/instrument_step.hpp"
 #include "gyropanel/model/magnetic_field_path.hpp"
 #include "gyropanel/model/real_air_data.hpp"
 #include "gyropanel/model/real_environment.hpp"
@@ -73,6 +74,13 @@ class RealInstruments {
   // The same readings, always from the checkpoint at or before t; const and thread-safe.
   RealReadings evaluate_at(double t_s) const;
 
+  // The flight's inputs to the instruments at flight time t (clamped to the flight): the
+  // trajectory's state, the day's air, the gusts' response, the failures and the field.
+  instrument_models::FlightInputs inputs_at(double t_s) const;
+  // The instruments' whole state after step k (t = k x params.step_s), real mode: what the
+  // fly mode's instruments (live_instruments.hpp) can carry on from.
+  instrument_models::InstrumentState state_after_step(long long k) const;
+
   // When the tanks ran dry (the engine stopped), if they did during the flight (real mode).
   std::optional<double> fuel_exhausted_at_s() const { return exhausted_at_s_; }
 
@@ -97,12 +105,12 @@ class RealInstruments {
  private:
   using State = instrument_models::InstrumentState;
   using Inputs = instrument_models::FlightInputs;
-  Inputs inputs_at(double t_s) const;
   State initial_state() const;
   void step(State& s, double t_from, double t_to, long long& steps) const;
   void apply_actions(State& s, double t_s, double pitch_deg, double magnetic_heading_deg) const;
   void advance(State& s, long long k, long long& steps) const;
   RealReadings output(const State& s, double t_s) const;
+  instrument_models::InstrumentConstants constants() const;
   RealReadings query(State& cursor, double t_s, long long& steps) const;
   void build_checkpoints(std::size_t from_index);
   double step_time(long long k) const { return double(k) * params_.step_s; }

@@ -40,6 +40,12 @@ struct Gust {
 // three, two uniforms, Box-Muller.
 double counter_normal(std::uint64_t seed, std::uint64_t stream, std::uint64_t index);
 
+// One step of those filters: the gust of step k from the one before it (not used at k = 0), at
+// the aircraft's height above the field and true airspeed at step k. GustSeries runs it over a
+// table's flight; the fly mode's instruments run it as the aircraft is flown.
+Gust gust_step(const Gust& previous, TurbulenceLevel level, std::uint64_t seed, double step_s, long long k,
+               double height_agl_m, double tas_mps);
+
 // The gusts of one flight at every instrument step k (t = k step_s):
 //   g_k = a_k g_{k-1} + sigma_k sqrt(1 - a_k^2) nu_k,  a_k = exp(-step / tau_k),
 // tau = L_u / V for u and L / (2 V) for v and w (the Dryden forms' first-order filters; the

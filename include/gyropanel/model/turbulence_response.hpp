@@ -38,6 +38,12 @@ struct GustResponse {
   bool operator==(const GustResponse&) const = default;
 };
 
+// One step of those responses: step k's from the one before it and the gust of step k (at k = 0
+// only u), held at 0 (but for u) when on_ground. GustResponseSeries runs it over a table's
+// flight; the fly mode's instruments run it as the aircraft is flown.
+GustResponse gust_response_step(const GustResponse& previous, const Gust& g, long long k, double step_s,
+                                bool on_ground);
+
 class GustResponseSeries {
  public:
   GustResponseSeries() = default;  // calm: every response 0

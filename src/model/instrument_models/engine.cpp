@@ -83,14 +83,18 @@ double prop_thrust_n(double n_rps, double v_mps, double sigma, double k_t, doubl
   return k_t * sigma * n_rps * (n_rps - b_t * std::max(0.0, v_mps));
 }
 
+double throttle_power_w(const RealInstrumentParams& p, const EngineConstants& c, double throttle, double density_kgm3) {
+  const double available = std::max(c.idle_power_w, power_available_w(p, density_kgm3));
+  const double open = std::isfinite(throttle) ? std::clamp(throttle, 0.0, 1.0) : 0.0;
+  return c.idle_power_w + open * (available - c.idle_power_w);
+}
+
 PropellerPoint propeller_at(const RealInstrumentParams& p, const EngineConstants& c, double throttle, double tas_mps,
                             double density_kgm3) {
   PropellerPoint out;
   if (!c.has_engine) return out;
   const double sigma = density_kgm3 / isa::kRho0_kgm3;
-  const double available = std::max(c.idle_power_w, power_available_w(p, density_kgm3));
-  const double open = std::isfinite(throttle) ? std::clamp(throttle, 0.0, 1.0) : 0.0;
-  out.power_w = c.idle_power_w + open * (available - c.idle_power_w);
+  out.power_w = throttle_power_w(p, c, throttle, density_kgm3);
   const double n = prop_speed_rps(out.power_w, tas_mps, sigma, c.prop_k, c.prop_b);
   out.rpm = 60.0 * n;
   out.thrust_n = prop_thrust_n(n, tas_mps, sigma, c.thrust_k, c.thrust_b);
@@ -110,7 +114,10 @@ EnginePoint engine_point(const RealInstrumentParams& p, const EngineConstants& c
   const double available_w = std::max(c.idle_power_w, power_available_w(p, rho));
   EnginePoint e;
   if (stopped || !c.has_engine) return e;
-  e.power_w = in.take_off_roll ? available_w : std::clamp(required_w, c.idle_power_w, available_w);
+  if (std::isfinite(in.throttle))
+    e.power_w = throttle_power_w(p, c, in.throttle, rho);  // flown: the pilot's throttle
+  else
+    e.power_w = in.take_off_roll ? available_w : std::clamp(required_w, c.idle_power_w, available_w);
   e.flow_kgph = p.bsfc_kg_per_kwh * e.power_w / 1000.0;
   return e;
 }

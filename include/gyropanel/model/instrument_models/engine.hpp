@@ -48,6 +48,9 @@ struct EngineInputs {
   double a_hor_mps2 = 0.0;
   double a_vert_mps2 = 0.0;
   bool take_off_roll = false;  // on the field, not climbing, speeding up: full throttle
+  // The pilot's throttle when it is known (a flight being flown): its power, whatever the path
+  // needs. NaN: the power the path needs (a table's flight).
+  double throttle = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The propeller at a throttle setting: the shaft power (idle at 0, the power available at 1),
@@ -78,6 +81,9 @@ struct EngineReading {
 EngineConstants engine_constants(const RealInstrumentParams& p, const AircraftProfile& profile);
 // The shaft power the engine can give in air of that density (Gagg-Ferrar).
 double power_available_w(const RealInstrumentParams& p, double density_kgm3);
+// The shaft power at throttle 0 .. 1 (clamped; NaN reads as 0): idle at 0, the power available
+// at 1, linear between.
+double throttle_power_w(const RealInstrumentParams& p, const EngineConstants& c, double throttle, double density_kgm3);
 // The steady propeller at throttle 0 .. 1 (clamped), TAS and density; nothing without an engine.
 // This is the thrust a flight model integrates; the engine's RPM at full throttle is its rpm.
 PropellerPoint propeller_at(const RealInstrumentParams& p, const EngineConstants& c, double throttle, double tas_mps,

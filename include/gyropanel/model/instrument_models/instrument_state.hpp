@@ -3,6 +3,7 @@
 // a struct of the models' states, so a checkpoint is a copy and a seek from it repeats the
 // same steps bit for bit.
 #include <cstddef>
+#include <limits>
 
 #include "gyropanel/model/instrument_models/attitude_gyro.hpp"
 #include "gyropanel/model/instrument_models/engine.hpp"
@@ -30,6 +31,9 @@ struct FlightInputs {
   double dip_deg = 0.0;
   bool take_off_roll = false;  // full throttle (real_instruments.cpp)
   GustResponse gust;           // the aircraft's answer to the turbulence (turbulence_response.hpp)
+  // The pilot's throttle (0 .. 1) while the aircraft is flown (live_instruments.hpp): the engine
+  // gives its power (engine.hpp's propeller_at). NaN for a table: the power the path needs.
+  double throttle = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct InstrumentState {
