@@ -52,6 +52,21 @@ foreach(target gyropanel_manpage gyropanel_changelog)
   endif()
 endforeach()
 
+# The test files of a program are compiled a few to one file (CMake's unity build: the
+# headers they share are parsed once per batch instead of once per file; docs/build.md has
+# the figures). A name a test file defines for itself is then seen by the files after it in
+# its batch, so tests/style/check_file_local_names.py runs before each program's compile and
+# names any name two of its files define (a shared constant goes to
+# tests/support/test_constants.hpp; a file's own helper gets a name that says what it does).
+# -DGYROPANEL_UNITY_TESTS=OFF compiles each test file on its own.
+option(GYROPANEL_UNITY_TESTS "Compile the test files of a program in batches (unity build)" ON)
+set(GYROPANEL_UNITY_BATCH_SIZE 8 CACHE STRING "Test files compiled together in one batch")
+# The generated path files differ from clone to clone: kept out of the batches, so that a
+# batch compiles to the same text in every clone and ccache serves it across clones.
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/generated/test_source_dir.cpp
+                            ${CMAKE_CURRENT_BINARY_DIR}/generated/test_exe_path.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 # One test program per layer; tests/<layer>/*_test.cpp mirror src/<layer>/, and the fixtures
 # and probes they share are in tests/support/.
 #   gyropanel_test_program(NAME LAYER [RUNS_EXE] LIBRARIES...)
@@ -74,6 +89,19 @@ function(gyropanel_test_program name folder)
   endif()
   target_compile_options(${name} PRIVATE ${GYROPANEL_TEST_CODE_OPT})
   target_precompile_headers(${name} REUSE_FROM gyropanel_test_pch)
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${GYROPANEL_UNITY_TESTS}
+                                           UNITY_BUILD_BATCH_SIZE ${GYROPANEL_UNITY_BATCH_SIZE})
+  # No two of the program's test files define the same name (see above); run again only when
+  # one of them changes.
+  set(names_stamp ${CMAKE_CURRENT_BINARY_DIR}/${name}_file_local_names.stamp)
+  set(names_check ${CMAKE_CURRENT_SOURCE_DIR}/style/check_file_local_names.py)
+  add_custom_command(OUTPUT ${names_stamp}
+                     COMMAND python3 ${names_check} --stamp ${names_stamp} ${sources}
+                     DEPENDS ${sources} ${names_check} ${CMAKE_CURRENT_SOURCE_DIR}/style/check_function_length.py
+                     COMMENT "No two test files of ${name} define the same name (they are compiled together)"
+                     VERBATIM)
+  add_custom_target(${name}_file_local_names DEPENDS ${names_stamp})
+  add_dependencies(${name} ${name}_file_local_names)
   add_dependencies(gyropanel_tests ${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${folder} DISCOVERY_TIMEOUT 60)
 endfunction()

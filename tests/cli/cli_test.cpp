@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "support/run_process.hpp"
+#include "support/test_support.hpp"
 
 namespace gyropanel::test {
 namespace {
@@ -31,13 +32,6 @@ double json_value(const std::string& json, const std::string& key) {
   EXPECT_NE(at, std::string::npos) << key;
   if (at == std::string::npos) return NAN;
   return std::stod(json.substr(at + key.size() + 4));
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
 }
 
 TEST(CliSimulate, PrintsTheTable2Line) {

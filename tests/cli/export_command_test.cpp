@@ -15,6 +15,7 @@
 #include "support/gpsbabel.hpp"
 #include "support/run_process.hpp"
 #include "support/temp_dir.hpp"
+#include "support/test_support.hpp"
 
 namespace gyropanel::test {
 namespace {
@@ -153,13 +154,6 @@ TEST_F(ExportCommand, AcmiReadBackHasThePositionsAttitudeAndBookmarks) {
   EXPECT_EQ(acmi.events[0].text, "Maneuver 1: straight & climbing");
   EXPECT_EQ(acmi.events[1].t_s, 60.0);
   EXPECT_EQ(acmi.events[1].text, "Maneuver 2: turn <right>, level off");
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
 }
 
 TEST_F(ExportCommand, CsvIsTheTraceWithLatitudeLongitudeAndAltitude) {

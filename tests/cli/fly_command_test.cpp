@@ -10,6 +10,7 @@
 
 #include "support/run_process.hpp"
 #include "support/temp_dir.hpp"
+#include "support/test_support.hpp"
 
 namespace gyropanel::test {
 namespace {
@@ -17,21 +18,12 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-void write_file(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
 constexpr const char* kControls =
     "t_s,aileron,elevator,throttle\n0,0,0,0.55\n20,1,0,0.6\n22,0,0,0.6\n82,-1,0,0.6\n84,0,0,0.55\n120,0,0,0.55\n";
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
 TEST(FlyCommand, WritesTheTableAndTheTraceAndSaysRowsAndDeviation) {
   TempDir dir("fly");
-  write_file(dir / "c.csv", kControls);
+  write_bytes(dir / "c.csv", kControls);
   const ProcessResult r = run_gyropanel("fly --controls " + quoted(dir / "c.csv") + " --out " + quoted(dir / "t.csv") +
                                         " --trace " + quoted(dir / "flown.csv"));
   ASSERT_EQ(r.exit_status, 0) << r.err;
@@ -53,7 +45,7 @@ TEST(FlyCommand, WritesTheTableAndTheTraceAndSaysRowsAndDeviation) {
 
 TEST(FlyCommand, TheSameControlsGiveTheSameBytes) {
   TempDir dir("fly-same");
-  write_file(dir / "c.csv", kControls);
+  write_bytes(dir / "c.csv", kControls);
   for (const char* n : {"1", "2"})
     ASSERT_EQ(run_gyropanel("fly --controls " + quoted(dir / "c.csv") + " --out " +
                             quoted(dir / ("t" + std::string(n))) + " --trace " + quoted(dir / ("f" + std::string(n))))
@@ -65,7 +57,7 @@ TEST(FlyCommand, TheSameControlsGiveTheSameBytes) {
 
 TEST(FlyCommand, StartsFromAReplaysMomentWithItsSettings) {
   TempDir dir("fly-from");
-  write_file(dir / "c.csv", "t_s,aileron,elevator,throttle\n0,0,0,0.6\n30,0,0,0.6\n");
+  write_bytes(dir / "c.csv", "t_s,aileron,elevator,throttle\n0,0,0,0.6\n30,0,0,0.6\n");
   const ProcessResult r = run_gyropanel("fly --controls " + quoted(dir / "c.csv") + " --out " + quoted(dir / "t.csv") +
                                         " --from " + quoted(flight_path("flight1.csv")) + " --at 6:00");
   ASSERT_EQ(r.exit_status, 0) << r.err;
@@ -81,8 +73,8 @@ TEST(FlyCommand, StartsFromAReplaysMomentWithItsSettings) {
 
 TEST(FlyCommand, ABadControlFileIsAnErrorAtItsLineAndNothingIsWritten) {
   TempDir dir("fly-bad");
-  write_file(dir / "c.csv", "t_s,aileron,elevator,throttle\n0,0,0,0.5\n5,1.5,0,0.5\n");
-  write_file(dir / "t.csv", "mine\n");
+  write_bytes(dir / "c.csv", "t_s,aileron,elevator,throttle\n0,0,0,0.5\n5,1.5,0,0.5\n");
+  write_bytes(dir / "t.csv", "mine\n");
   const ProcessResult r = run_gyropanel("fly --controls " + quoted(dir / "c.csv") + " --out " + quoted(dir / "t.csv") +
                                         " --trace " + quoted(dir / "f.csv"));
   EXPECT_EQ(r.exit_status, 1);
@@ -93,7 +85,7 @@ TEST(FlyCommand, ABadControlFileIsAnErrorAtItsLineAndNothingIsWritten) {
 
 TEST(FlyCommand, NeverWritesOverItsInputsAndRefusesBadOptions) {
   TempDir dir("fly-usage");
-  write_file(dir / "c.csv", kControls);
+  write_bytes(dir / "c.csv", kControls);
   const std::string controls = " --controls " + quoted(dir / "c.csv");
   EXPECT_EQ(run_gyropanel("fly" + controls + " --out " + quoted(dir / "c.csv")).exit_status, 2);
   EXPECT_EQ(read_bytes(dir / "c.csv"), kControls);

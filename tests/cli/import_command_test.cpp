@@ -20,8 +20,6 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 namespace fs = std::filesystem;
 
-void write_file(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
 struct Deviation {
   double max_h = 1e9, max_v = 1e9;
   int maneuvers = -1;
@@ -112,7 +110,7 @@ TEST(CliImport, SaysWhatWasDropped) {
     points += "<trkpt lat=\"" + std::to_string(lat) + "\" lon=\"8\"><ele>500</ele><time>2020-01-01T00:00:0" +
               std::to_string(seconds[i]) + "Z</time></trkpt>\n";
   }
-  write_file(gpx, "<gpx><trk><trkseg>\n" + points + "</trkseg></trk></gpx>\n");
+  write_bytes(gpx, "<gpx><trk><trkseg>\n" + points + "</trkseg></trk></gpx>\n");
   const ProcessResult r = run_gyropanel("import " + quoted(gpx) + " --out " + quoted(dir / "d.csv"));
   ASSERT_EQ(r.exit_status, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("8 fixes read (gpx, GPX <ele>), 3 dropped (1 duplicates, 1 with the time going "
@@ -151,7 +149,7 @@ TEST(CliImport, FormatFromTheOptionAndTolerance) {
   EXPECT_EQ(by_content.exit_status, 0) << by_content.err;
   EXPECT_THAT(by_content.out, HasSubstr("fixes read (kml, "));
   // Neither content nor name says what it is.
-  write_file(dir / "notes.txt", "a pilot's notes\n");
+  write_bytes(dir / "notes.txt", "a pilot's notes\n");
   const ProcessResult no_format =
       run_gyropanel("import " + quoted(dir / "notes.txt") + " --out " + quoted(dir / "t.csv"));
   EXPECT_EQ(no_format.exit_status, 2);
@@ -192,7 +190,7 @@ TEST(CliImport, RefusesToWriteTheTableOverATrack) {
   const ProcessResult same = run_gyropanel("import " + quoted(gpx) + " --out " + quoted(dir / "./flight.gpx"));
   EXPECT_THAT(same.err, HasSubstr("is the track being imported"));
   // An old table is replaced, as before.
-  write_file(dir / "table.csv", "the old table\n");
+  write_bytes(dir / "table.csv", "the old table\n");
   EXPECT_EQ(run_gyropanel("import " + quoted(gpx) + " --out " + quoted(dir / "table.csv")).exit_status, 0);
   EXPECT_THAT(read_bytes(dir / "table.csv"), HasSubstr("#! track = flight.gpx"));
 }
@@ -226,11 +224,11 @@ TEST(CliImport, BadInputIsExitOneAtItsLineAndWritesNothing) {
   };
   TempDir dir("import-bad");
   const std::string table = dir / "table.csv";
-  write_file(table, "the old table\n");
+  write_bytes(table, "the old table\n");
   for (const BadTrack& c : cases) {
     SCOPED_TRACE(c.name);
     const std::string track = dir / c.name;
-    write_file(track, c.text);
+    write_bytes(track, c.text);
     const ProcessResult r = run_gyropanel("import " + quoted(track) + " --out " + quoted(table));
     EXPECT_EQ(r.exit_status, 1);
     EXPECT_THAT(r.err, HasSubstr(track + std::string(c.located))) << r.err;

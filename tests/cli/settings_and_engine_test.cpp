@@ -17,7 +17,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-std::string write_temp(const std::string& name, const std::string& text) {
+std::string write_settings_test_file(const std::string& name, const std::string& text) {
   const auto path = std::filesystem::temp_directory_path() / ("gyropanel-settings-test-" + name);
   std::ofstream(path, std::ios::binary) << text;
   return path.string();
@@ -57,7 +57,7 @@ std::string trace_value(const std::string& out, const std::string& name, int row
 
 TEST(CliSettings, TraceFliesTheDayWrittenInTheFile) {
   const std::string flight1 = test::read_bytes(test::flight_path("flight1.csv"));
-  const std::string cold = write_temp("cold.csv", "#! isa_dev_c = -20\n#! qnh_hpa = 1000\n" + flight1);
+  const std::string cold = write_settings_test_file("cold.csv", "#! isa_dev_c = -20\n#! qnh_hpa = 1000\n" + flight1);
   const ProcessResult in_file = run_gyropanel("trace " + quoted(cold) + " --every 60");
   const ProcessResult by_options =
       run_gyropanel("trace " + quoted(test::flight_path("flight1.csv")) + " --every 60 --isa-dev -20 --qnh 1000");
@@ -72,7 +72,7 @@ TEST(CliSettings, TraceFliesTheDayWrittenInTheFile) {
 
 TEST(CliSettings, AnOptionOverridesTheFilesSetting) {
   const std::string flight1 = test::read_bytes(test::flight_path("flight1.csv"));
-  const std::string cold = write_temp("cold2.csv", "#! isa_dev_c = -20\n#! fail = vacuum@0\n" + flight1);
+  const std::string cold = write_settings_test_file("cold2.csv", "#! isa_dev_c = -20\n#! fail = vacuum@0\n" + flight1);
   const ProcessResult r = run_gyropanel("trace " + quoted(cold) + " --every 60 --isa-dev 0 --fail pitot@120");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   EXPECT_EQ(trace_value(r.out, "oat_ind_c", 0), "15.0000");
@@ -81,7 +81,7 @@ TEST(CliSettings, AnOptionOverridesTheFilesSetting) {
 }
 
 TEST(CliSettings, CheckReportsABadSettingAtItsLineAndColumn) {
-  const std::string bad = write_temp("bad.csv", "#! qnh_hpa = 700\n" + std::string(kLongCruise));
+  const std::string bad = write_settings_test_file("bad.csv", "#! qnh_hpa = 700\n" + std::string(kLongCruise));
   const ProcessResult r = run_gyropanel("check " + quoted(bad));
   EXPECT_EQ(r.exit_status, 1);
   EXPECT_THAT(r.err, HasSubstr(bad + ":1:14: error: QNH 700 hPa is outside 850 .. 1100 hPa"));
@@ -93,7 +93,7 @@ TEST(CliSettings, CheckReportsABadSettingAtItsLineAndColumn) {
 // The first maneuver starts at rest on the field and speeds up there: a take-off roll, flown at
 // full throttle for its 10 minutes.
 TEST(CliEngine, SimulateSaysWhenTheFuelIsExhausted) {
-  const std::string path = write_temp("long.csv", kLongCruise);
+  const std::string path = write_settings_test_file("long.csv", kLongCruise);
   const ProcessResult r = run_gyropanel("simulate " + quoted(path));
   ASSERT_EQ(r.exit_status, 0) << r.err;
   EXPECT_THAT(
@@ -114,7 +114,7 @@ TEST(CliEngine, SimulateOfAShortFlightSaysWhatIsLeft) {
 }
 
 TEST(CliEngine, TheTraceAgreesWithSimulatesTime) {
-  const std::string path = write_temp("long2.csv", kLongCruise);
+  const std::string path = write_settings_test_file("long2.csv", kLongCruise);
   const ProcessResult sim = run_gyropanel("simulate " + quoted(path) + " --json");
   const auto at = sim.out.find("\"fuel_exhausted_s\": ");
   ASSERT_NE(at, std::string::npos);
@@ -143,7 +143,7 @@ TEST(CliEngine, TheTraceAgreesWithSimulatesTime) {
 }
 
 TEST(CliEngine, CheckWarnsAndStillSucceeds) {
-  const std::string path = write_temp("long3.csv", kLongCruise);
+  const std::string path = write_settings_test_file("long3.csv", kLongCruise);
   const ProcessResult r = run_gyropanel("check " + quoted(path));
   EXPECT_EQ(r.exit_status, 0) << r.err;
   EXPECT_THAT(r.err,
@@ -218,7 +218,7 @@ TEST(CliAircraft, TraceOfTheGliderWritesNoRpmAndNoFuelFlow) {
 }
 
 TEST(CliAircraft, CheckGivesTheGliderNoFuelWarning) {
-  const std::string path = write_temp("long-glide.csv", kLongCruise);
+  const std::string path = write_settings_test_file("long-glide.csv", kLongCruise);
   const ProcessResult trainer = run_gyropanel("check " + quoted(path));
   EXPECT_THAT(trainer.err, HasSubstr("the fuel is exhausted"));
   const ProcessResult glider = run_gyropanel("check " + quoted(path) + " --aircraft glider");
@@ -227,7 +227,8 @@ TEST(CliAircraft, CheckGivesTheGliderNoFuelWarning) {
   EXPECT_THAT(glider.out, HasSubstr("glider: ok, aircraft \"Standard-class glider (15 m)\", no engine\n"));
   EXPECT_THAT(glider.out, HasSubstr(path + ": ok, 3 maneuvers"));
   // The table's own setting does the same.
-  const std::string in_file = write_temp("long-glide-setting.csv", "#! aircraft = glider\n" + std::string(kLongCruise));
+  const std::string in_file =
+      write_settings_test_file("long-glide-setting.csv", "#! aircraft = glider\n" + std::string(kLongCruise));
   const ProcessResult setting = run_gyropanel("check " + quoted(in_file));
   EXPECT_EQ(setting.exit_status, 0) << setting.err;
   EXPECT_THAT(setting.err, Not(HasSubstr("fuel")));
@@ -235,7 +236,7 @@ TEST(CliAircraft, CheckGivesTheGliderNoFuelWarning) {
 
 TEST(CliAircraft, TheOptionWinsOverTheTablesSetting) {
   const std::string flight1 = test::read_bytes(test::flight_path("flight1.csv"));
-  const std::string glider = write_temp("glider1.csv", "#! aircraft = glider\n" + flight1);
+  const std::string glider = write_settings_test_file("glider1.csv", "#! aircraft = glider\n" + flight1);
   EXPECT_THAT(run_gyropanel("simulate " + quoted(glider)).out, HasSubstr("engine           none"));
   const ProcessResult trainer = run_gyropanel("simulate " + quoted(glider) + " --aircraft trainer");
   EXPECT_THAT(trainer.out, HasSubstr("fuel used"));

@@ -19,10 +19,10 @@ constexpr const char* kTable =
     "0,0,0,0,0\n"
     "1,100,0,0,2.50\n";
 
-TableDocument doc_of(const std::string& text) { return TableDocument::from_text(text, "t.csv"); }
+TableDocument document_from_text(const std::string& text) { return TableDocument::from_text(text, "t.csv"); }
 
 TEST(TableDocumentSettings, ReadsTheSettingLinesAboveTheHeader) {
-  const FlightSettings s = doc_of(kTable).settings();
+  const FlightSettings s = document_from_text(kTable).settings();
   EXPECT_DOUBLE_EQ(s.environment.qnh_hpa, 1002.0);
   ASSERT_EQ(s.environment.failures.size(), 1u);
   EXPECT_EQ(s.environment.failures[0].kind, FailureKind::Vacuum);
@@ -30,7 +30,7 @@ TEST(TableDocumentSettings, ReadsTheSettingLinesAboveTheHeader) {
 }
 
 TEST(TableDocumentSettings, NewSettingsGoAfterTheirNeighboursAndEveryOtherLineStaysWhereItWas) {
-  TableDocument doc = doc_of(kTable);
+  TableDocument doc = document_from_text(kTable);
   FlightSettings s = doc.settings();
   s.environment.isa_dev_c = -15.0;
   s.environment.failures.push_back({FailureKind::Pitot, 900.0});
@@ -57,7 +57,7 @@ TEST(TableDocumentSettings, WindLayersAreAddedAfterTheLastAndRemovedAlone) {
       "# aloft\n"
       "#!  wind =  300@25@5000\n"
       "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n";
-  TableDocument doc = doc_of(text);
+  TableDocument doc = document_from_text(text);
   FlightSettings s = doc.settings();
   ASSERT_EQ(s.environment.wind.size(), 2u);
   s.environment.wind.erase(s.environment.wind.begin());
@@ -78,7 +78,7 @@ TEST(TableDocumentSettings, AChangedValueKeepsItsLinesSpacingAndTheUnchangedLine
       "#!qnh_hpa  =  1002,,,,\n"
       "#! fail = vacuum@600\n"
       "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n";
-  TableDocument doc = doc_of(text);
+  TableDocument doc = document_from_text(text);
   FlightSettings s = doc.settings();
   s.environment.qnh_hpa = 995.5;
   doc.set_settings(s);
@@ -96,7 +96,7 @@ TEST(TableDocumentSettings, AMalformedSettingLineStaysAsWrittenAndIsReportedAtIt
       "#! gust = 270@15\n"
       "#! isa_dev_c = cold\n"
       "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n";
-  TableDocument doc = doc_of(text);
+  TableDocument doc = document_from_text(text);
   FlightSettings s = doc.settings();
   s.environment.isa_dev_c = -5.0;
   s.environment.qnh_hpa = 1020.0;
@@ -126,7 +126,7 @@ TEST(TableDocumentSettings, ASpreadsheetsQuotedSettingLineIsReadAndRewrittenInTh
       "\"#! origin_lon_deg = 7,25\",,,\n"
       "\"#! qnh_hpa = 1002\",,,\n"
       "v_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n";
-  TableDocument doc = doc_of(text);
+  TableDocument doc = document_from_text(text);
   FlightSettings s = doc.settings();
   EXPECT_DOUBLE_EQ(s.environment.origin_lon_deg, 7.25);
   EXPECT_DOUBLE_EQ(s.environment.qnh_hpa, 1002.0);
@@ -141,7 +141,8 @@ TEST(TableDocumentSettings, ASpreadsheetsQuotedSettingLineIsReadAndRewrittenInTh
 }
 
 TEST(TableDocumentSettings, WithoutSettingsTheBlockGoesJustAboveTheHeader) {
-  TableDocument doc = doc_of("# notes\n\nv_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n");
+  TableDocument doc =
+      document_from_text("# notes\n\nv_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n");
   FlightSettings s;
   s.environment.qnh_hpa = 995.0;
   doc.set_settings(s);
@@ -151,13 +152,13 @@ TEST(TableDocumentSettings, WithoutSettingsTheBlockGoesJustAboveTheHeader) {
 
 TEST(TableDocumentSettings, TheSameSettingsChangeNothing) {
   const std::string text = "#!qnh_hpa=1002\nv_hor_kmh,v_vert_kmh,heading_deg,duration_min\n0,0,0,0\n1,0,0,1\n";
-  TableDocument doc = doc_of(text);
+  TableDocument doc = document_from_text(text);
   EXPECT_TRUE(doc.set_settings(doc.settings()).empty());
   EXPECT_EQ(doc.serialize(), text);
 }
 
 TEST(TableDocumentSettings, NoSettingsRemovesTheLinesAndUndoRestoresTheExactBytes) {
-  TableDocument doc = doc_of(kTable);
+  TableDocument doc = document_from_text(kTable);
   EditHistory history;
   history.record(doc.set_settings(FlightSettings{}));
   EXPECT_EQ(doc.serialize(),
@@ -177,7 +178,7 @@ TEST(TableDocumentSettings, ACrlfFileStaysCrlf) {
   const std::string text =
       "\xEF\xBB\xBF# top\r\n#! qnh_hpa = "
       "1002\r\nv_hor_kmh,v_vert_kmh,heading_deg,duration_min\r\n0,0,0,0\r\n1,0,0,1\r\n";
-  TableDocument doc = doc_of(text);
+  TableDocument doc = document_from_text(text);
   EXPECT_EQ(doc.serialize(), text);
   FlightSettings s = doc.settings();
   s.environment.kollsman_hpa = 1000.0;
@@ -191,7 +192,7 @@ TEST(TableDocumentSettings, ACrlfFileStaysCrlf) {
 
 TEST(TableDocumentSettings, ATableWithNoHeaderGetsTheLinesAtItsEnd) {
   const std::string text = "# only a comment";
-  TableDocument doc = doc_of(text);
+  TableDocument doc = document_from_text(text);
   ASSERT_FALSE(doc.has_header());
   FlightSettings s;
   s.environment.qnh_hpa = 1020.0;
@@ -203,7 +204,7 @@ TEST(TableDocumentSettings, ATableWithNoHeaderGetsTheLinesAtItsEnd) {
 }
 
 TEST(TableDocumentSettings, AnInvalidValueIsReportedAtItsPlaceInTheFile) {
-  TableDocument doc = doc_of(kTable);
+  TableDocument doc = document_from_text(kTable);
   FlightSettings s = doc.settings();
   s.environment.qnh_hpa = 5000.0;  // out of range
   doc.set_settings(s);

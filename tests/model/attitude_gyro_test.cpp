@@ -5,11 +5,12 @@
 
 #include <cmath>
 
+#include "support/test_constants.hpp"
+
 namespace gyropanel::instrument_models {
 namespace {
 
-constexpr double kG = 9.80665;
-constexpr double kPi = 3.14159265358979323846;
+using test::kG, test::kPi;
 const Vec3 kLevel1g{0.0, 0.0, -kG};  // straight and level: the specific force is 1 g up
 
 AttitudeGyroInputs level(double dt_s = 0.05) { return {0.0, 0.0, kLevel1g, 1.0, dt_s}; }

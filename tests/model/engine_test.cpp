@@ -6,18 +6,13 @@
 
 #include <cmath>
 
+#include "support/level_flight_oracle.hpp"
+#include "support/test_constants.hpp"
+
 namespace gyropanel::instrument_models {
 namespace {
 
-constexpr double kG = 9.80665;
-constexpr double kRho0 = 1.225;
-
-// Shaft power a level, unaccelerated flight at v needs: D V / eta, D from the drag polar.
-double level_power_w(const RealInstrumentParams& p, double v, double rho) {
-  const double qs = 0.5 * rho * v * v * p.wing_area_m2;
-  const double cl = p.mass_kg * kG / qs;
-  return qs * (p.cd0 + p.induced_drag_k * cl * cl) * v / p.prop_efficiency;
-}
+using test::kG, test::kRho0, test::level_power_w;
 
 EngineInputs level_at(double v, double rho = kRho0) { return {v, rho, kG, v, 0.0, 0.0, 0.0}; }
 

@@ -20,13 +20,14 @@
 #include "gyropanel/model/kinematics.hpp"
 #include "gyropanel/model/segment.hpp"
 #include "support/plan_builders.hpp"
+#include "support/test_constants.hpp"
 
 namespace gyropanel {
 namespace {
 
 using test::bundled_flight;
 
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
 constexpr double kTwoPi = 2.0 * kPi;
 
 // The brief's bar: agreement with the summed loop to 1e-9 of the path length.

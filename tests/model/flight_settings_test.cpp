@@ -18,16 +18,16 @@ constexpr const char* kTable =
     "0,0,0,0\n"
     "100,0,0,1\n";
 
-TableReadResult read(const std::string& text) { return read_table_text(text, "t.csv"); }
+TableReadResult read_settings_table(const std::string& text) { return read_table_text(text, "t.csv"); }
 
 std::string only_message(const std::string& text) {
-  const TableReadResult r = read(text);
+  const TableReadResult r = read_settings_table(text);
   EXPECT_EQ(r.diagnostics.size(), 1u);
   return r.diagnostics.empty() ? "" : format_diagnostic(r.diagnostics.front());
 }
 
 TEST(FlightSettings, ATableWithoutSettingsHasTheSeedsWorld) {
-  const TableReadResult r = read(kTable);
+  const TableReadResult r = read_settings_table(kTable);
   ASSERT_TRUE(r.plan);
   EXPECT_EQ(r.plan->settings, FlightSettings{});
   EXPECT_FALSE(r.plan->settings.start_time_unix_ms);
@@ -35,7 +35,7 @@ TEST(FlightSettings, ATableWithoutSettingsHasTheSeedsWorld) {
 }
 
 TEST(FlightSettings, EverySettingIsReadWithItsUnit) {
-  const TableReadResult r = read(
+  const TableReadResult r = read_settings_table(
       "# A day in Innsbruck\n"
       "#! origin_lat_deg = 47.2603\n"
       "#!origin_lon_deg=11.3439\n"
@@ -74,7 +74,7 @@ TEST(FlightSettings, TheAircraftIsABundledNameOrAFileNextToTheTable) {
   EXPECT_EQ(only_message("#! aircraft = gldier\n" + std::string(kTable)),
             "t.csv:1:15: error: unknown aircraft 'gldier' (the bundled ones are trainer, glider, fast-trainer; "
             "anything else is a profile file, and there is no such file); did you mean glider?");
-  EXPECT_FALSE(read("#! aircraft = gldier\n" + std::string(kTable)).plan);
+  EXPECT_FALSE(read_settings_table("#! aircraft = gldier\n" + std::string(kTable)).plan);
   // A path is taken from the table's folder.
   const std::string table = test::source_path("assets/aircraft/t.csv");
   const TableReadResult r = read_table_text("#! aircraft = fast-trainer.toml\n" + std::string(kTable), table);
@@ -85,8 +85,8 @@ TEST(FlightSettings, TheAircraftIsABundledNameOrAFileNextToTheTable) {
 }
 
 TEST(FlightSettings, AppliesAsTheManeuversDoNotChange) {
-  const TableReadResult plain = read(kTable);
-  const TableReadResult with = read("#! qnh_hpa = 990\n" + std::string(kTable));
+  const TableReadResult plain = read_settings_table(kTable);
+  const TableReadResult with = read_settings_table("#! qnh_hpa = 990\n" + std::string(kTable));
   ASSERT_TRUE(plain.plan && with.plan);
   ASSERT_EQ(plain.plan->maneuvers.size(), with.plan->maneuvers.size());
   EXPECT_EQ(with.plan->maneuvers[1].v_hor_mps, plain.plan->maneuvers[1].v_hor_mps);
@@ -94,13 +94,14 @@ TEST(FlightSettings, AppliesAsTheManeuversDoNotChange) {
 }
 
 TEST(FlightSettings, SpreadsheetPaddingIsAccepted) {
-  const TableReadResult r = read("#! qnh_hpa = 1002,,,\n" + std::string(kTable));
+  const TableReadResult r = read_settings_table("#! qnh_hpa = 1002,,,\n" + std::string(kTable));
   ASSERT_TRUE(r.plan);
   EXPECT_DOUBLE_EQ(r.plan->settings.environment.qnh_hpa, 1002);
 }
 
 TEST(FlightSettings, ALineASpreadsheetQuotedIsReadWithItsDecimalComma) {
-  const TableReadResult r = read("\"#! origin_lon_deg = 7,25\",,,\n\"#! fail = pitot@90\",,,\n" + std::string(kTable));
+  const TableReadResult r =
+      read_settings_table("\"#! origin_lon_deg = 7,25\",,,\n\"#! fail = pitot@90\",,,\n" + std::string(kTable));
   ASSERT_TRUE(r.plan) << (r.diagnostics.empty() ? "" : format_diagnostic(r.diagnostics.front()));
   EXPECT_TRUE(r.diagnostics.empty());
   EXPECT_DOUBLE_EQ(r.plan->settings.environment.origin_lon_deg, 7.25);
@@ -153,9 +154,9 @@ TEST(FlightSettings, ASettingBelowTheHeaderIsAnErrorSoThereIsOnePlace) {
 }
 
 TEST(FlightSettings, ErrorsMakeTheTableRefusedAndWarningsDoNot) {
-  EXPECT_FALSE(read("#! qnh_hpa = 700\n" + std::string(kTable)).plan);
+  EXPECT_FALSE(read_settings_table("#! qnh_hpa = 700\n" + std::string(kTable)).plan);
   // QNH outside the altimeter's window with no setting given: a warning, the flight flies.
-  const TableReadResult r = read("#! qnh_hpa = 1060\n" + std::string(kTable));
+  const TableReadResult r = read_settings_table("#! qnh_hpa = 1060\n" + std::string(kTable));
   ASSERT_TRUE(r.plan);
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].severity, Severity::Warning);
@@ -175,7 +176,7 @@ TEST(FlightSettings, FormattedLinesReadBackToTheSameSettings) {
   s.track = "sydney.igc";
   s.aircraft = "fast-trainer";
   const std::string lines = format_setting_lines(s);
-  const TableReadResult r = read(lines + kTable);
+  const TableReadResult r = read_settings_table(lines + kTable);
   ASSERT_TRUE(r.plan) << lines;
   EXPECT_EQ(r.plan->settings, s) << lines;
   EXPECT_EQ(format_setting_lines(FlightSettings{}), "");

@@ -6,13 +6,12 @@
 
 #include <cmath>
 
+#include "support/test_constants.hpp"
+
 namespace gyropanel::instrument_models {
 namespace {
 
-constexpr double kG = 9.80665;
-constexpr double kPi = 3.14159265358979323846;
-double rad(double d) { return d * kPi / 180.0; }
-double deg(double r) { return r * 180.0 / kPi; }
+using test::kG, test::kPi, test::rad, test::deg;
 
 TEST(Frames, LevelUnacceleratedFlightFeelsOneGUpwardOnEveryHeading) {
   for (double heading : {0.0, 45.0, 123.0, 270.0}) {

@@ -5,10 +5,12 @@
 
 #include <cmath>
 
+#include "support/test_constants.hpp"
+
 namespace gyropanel::instrument_models {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
 constexpr double kDt = 0.05;
 
 double drift_after(double hours, double latitude_deg, const RealInstrumentParams& p) {

@@ -7,11 +7,12 @@
 
 #include "gyropanel/model/atmosphere.hpp"
 #include "gyropanel/model/units.hpp"
+#include "support/test_constants.hpp"
 
 namespace gyropanel {
 namespace {
 
-constexpr double kG = 9.80665;
+using test::kG;
 
 // ---- wrap_360 and the compass ----
 

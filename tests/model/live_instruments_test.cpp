@@ -9,11 +9,12 @@
 
 #include "gyropanel/model/atmosphere.hpp"
 #include "gyropanel/model/fly_schedule.hpp"
+#include "support/test_constants.hpp"
 
 namespace gyropanel {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
 
 struct Flown {
   LiveInstruments instruments;
@@ -40,14 +41,14 @@ Flown fly_two(const FlyControls& first, double first_s, const FlyControls& contr
   return f;
 }
 
-Flown fly(const FlyControls& controls, double seconds, double bank_deg = 0.0) {
+Flown fly_held(const FlyControls& controls, double seconds, double bank_deg = 0.0) {
   return fly_two(controls, 0.0, controls, seconds, bank_deg);
 }
 
 TEST(LiveInstruments, LevelTrimmedFlightReadsSteady) {
   const PointMassAircraft a = point_mass_aircraft(default_aircraft_profile());
   const double throttle = point_mass_trim(a, Vec3{0, 0, 1000}, 55.0, 0.0, 0.0).throttle;
-  const Flown f = fly({0, 0, throttle}, 60.0);
+  const Flown f = fly_held({0, 0, throttle}, 60.0);
   const RealReadings r = f.instruments.readings();
   EXPECT_NEAR(r.altimeter_ft, 1000.0 / 0.3048, 5.0);  // standard day, Kollsman 1013.25
   EXPECT_NEAR(r.vsi_ind_fpm, 0.0, 5.0);
@@ -60,7 +61,7 @@ TEST(LiveInstruments, LevelTrimmedFlightReadsSteady) {
 }
 
 TEST(LiveInstruments, AHeldBankShowsOnTheAttitudeIndicatorAndTheTurnNeedle) {
-  const Flown f = fly({0, 0, 0.9}, 30.0, 30.0);
+  const Flown f = fly_held({0, 0, 0.9}, 30.0, 30.0);
   const RealReadings r = f.instruments.readings();
   const double rate_dps = 9.80665 * std::tan(30.0 * kPi / 180.0) / f.state.tas_mps * 180.0 / kPi;
   EXPECT_NEAR(r.turn_ind_dps, rate_dps, 0.05 * rate_dps);
@@ -74,11 +75,11 @@ TEST(LiveInstruments, AHeldBankShowsOnTheAttitudeIndicatorAndTheTurnNeedle) {
 }
 
 TEST(LiveInstruments, AClimbShowsOnTheVsiAndMoreThrottleOnTheRpm) {
-  const Flown f = fly({0, 0, 1.0}, 40.0);
+  const Flown f = fly_held({0, 0, 1.0}, 40.0);
   const RealReadings level_full = f.instruments.readings();
   const PointMassAircraft a = point_mass_aircraft(default_aircraft_profile());
   const double trim = point_mass_trim(a, Vec3{0, 0, 1000}, 55.0, 0.0, 0.0).throttle;
-  const RealReadings level_trim = fly({0, 0, trim}, 40.0).instruments.readings();
+  const RealReadings level_trim = fly_held({0, 0, trim}, 40.0).instruments.readings();
   EXPECT_GT(level_full.rpm_ind, level_trim.rpm_ind + 50.0);
   const Flown up = fly_two({0, -0.3, 1.0}, 1.0, {0, 0, 1.0}, 30.0);  // 3 degrees of climb in a second
   const double vs_fpm = up.state.tas_mps * std::sin(up.state.path_angle_rad) * 196.850394;

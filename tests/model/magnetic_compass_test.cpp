@@ -7,12 +7,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "support/test_constants.hpp"
+
 namespace gyropanel::instrument_models {
 namespace {
 
-constexpr double kG = 9.80665;
-constexpr double kPi = 3.14159265358979323846;
-double wrap180(double d) { return d - 360.0 * std::floor((d + 180.0) / 360.0); }
+using test::kG, test::kPi, test::wrap180;
 
 // A coordinated right turn at the standard rate and 55 m/s, on `heading_deg`.
 Frames right_turn(double heading_deg) {

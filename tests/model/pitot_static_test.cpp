@@ -5,11 +5,12 @@
 
 #include <cmath>
 
+#include "support/test_constants.hpp"
+
 namespace gyropanel::instrument_models {
 namespace {
 
-constexpr double kR = 287.05287, kGamma = 1.4, kT0 = 288.15, kP0 = 101325.0;
-constexpr double kKt = 1852.0 / 3600.0;
+using test::kR, test::kGamma, test::kT0, test::kP0, test::kKt;
 
 IsaState air_at(double pressure_pa, double temperature_k) {
   return {temperature_k, pressure_pa, pressure_pa / (kR * temperature_k), std::sqrt(kGamma * kR * temperature_k)};

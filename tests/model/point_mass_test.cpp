@@ -10,12 +10,12 @@
 
 #include "gyropanel/model/atmosphere.hpp"
 #include "gyropanel/model/fly_schedule.hpp"
+#include "support/test_constants.hpp"
 
 namespace gyropanel {
 namespace {
 
-constexpr double kG = 9.80665;
-constexpr double kPi = 3.14159265358979323846;
+using test::kG, test::kPi;
 constexpr double kStartHeightM = 1000.0;
 
 const AircraftProfile& trainer() { return default_aircraft_profile(); }

@@ -12,15 +12,14 @@
 #include "gyropanel/model/real_instruments.hpp"
 #include "gyropanel/model/table_reader.hpp"
 #include "support/plan_builders.hpp"
+#include "support/test_constants.hpp"
 
 namespace gyropanel {
 namespace {
 
 using namespace instrument_models;
 
-constexpr double kG = 9.80665;
-constexpr double kRho0 = 1.225;
-constexpr double kKt = 1852.0 / 3600.0;
+using test::kG, test::kRho0, test::kKt;
 
 struct Engine {
   RealInstrumentParams p;

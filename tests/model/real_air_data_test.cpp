@@ -6,16 +6,14 @@
 
 #include <cmath>
 
+#include "support/test_constants.hpp"
+
 namespace gyropanel {
 namespace {
 
 // The constants as the guide gives them (reference-facts.md, instrument-models.md).
-constexpr double kG = 9.80665, kR = 287.05287, kGamma = 1.4;
-constexpr double kT0 = 288.15, kP0 = 101325.0, kL = 0.0065;
-constexpr double kEarthR = 6356766.0;
-constexpr double kFt = 0.3048, kKt = 1852.0 / 3600.0;
-
-double geopotential(double z) { return kEarthR * z / (kEarthR + z); }
+using test::kG, test::kR, test::kGamma, test::kT0, test::kP0, test::kL, test::kEarthR, test::kFt, test::kKt,
+    test::geopotential;
 
 // Troposphere of a day with sea-level pressure qnh_pa and a constant deviation dev:
 // dp/p = -g dH / (R (T0 + dev - L H))  =>  p = qnh ((T0 + dev - L H) / (T0 + dev))^(g / (R L)).

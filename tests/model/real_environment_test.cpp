@@ -5,12 +5,12 @@
 
 #include <cmath>
 
+#include "support/test_constants.hpp"
+
 namespace gyropanel {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-double rad(double d) { return d * kPi / 180.0; }
-double deg(double r) { return r * 180.0 / kPi; }
+using test::kPi, test::rad, test::deg;
 
 TEST(RealEnvironment, DefaultIsTheSeedsWorld) {
   const FlightEnvironment env;

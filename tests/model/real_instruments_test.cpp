@@ -16,23 +16,17 @@
 
 #include "gyropanel/model/instruments.hpp"
 #include "gyropanel/model/table_reader.hpp"
+#include "support/level_flight_oracle.hpp"
 #include "support/plan_builders.hpp"
+#include "support/test_constants.hpp"
 
 namespace gyropanel {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kG = 9.80665, kR = 287.05287, kGamma = 1.4;
-constexpr double kT0 = 288.15, kP0 = 101325.0, kL = 0.0065;
-constexpr double kEarthR = 6356766.0;
-constexpr double kKt = 1852.0 / 3600.0, kFt = 0.3048;
-double rad(double d) { return d * kPi / 180.0; }
-double deg(double r) { return r * 180.0 / kPi; }
-double wrap360(double d) { return d - 360.0 * std::floor(d / 360.0); }
-double wrap180(double d) { return d - 360.0 * std::floor((d + 180.0) / 360.0); }
+using test::kPi, test::kG, test::kR, test::kGamma, test::kT0, test::kP0, test::kL, test::kEarthR, test::kKt, test::kFt,
+    test::rad, test::deg, test::wrap360, test::wrap180, test::geopotential, test::level_power_w;
 
 // ---- independent physics ----
-double geopotential(double z) { return kEarthR * z / (kEarthR + z); }
 double isa_pressure(double z_geometric) {
   return kP0 * std::pow(1.0 - kL * geopotential(z_geometric) / kT0, kG / (kR * kL));
 }
@@ -53,13 +47,6 @@ double fg_compass(double psi_deg, double phi_deg, double theta_deg, double dip_d
                    std::sin(phi) * std::sin(th) * std::cos(mu) * std::cos(psi);
   const double b = std::cos(th) * std::cos(psi) * std::cos(mu) - std::sin(th) * std::sin(mu);
   return wrap360(deg(std::atan2(a, b)));
-}
-
-// Shaft power a level, unaccelerated flight needs: (D V) / eta, D from the drag polar.
-double level_power_w(const RealInstrumentParams& p, double v, double rho) {
-  const double qs = 0.5 * rho * v * v * p.wing_area_m2;
-  const double cl = p.mass_kg * kG / qs;
-  return qs * (p.cd0 + p.induced_drag_k * cl * cl) * v / p.prop_efficiency;
 }
 
 // ---- flights ----

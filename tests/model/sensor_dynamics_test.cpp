@@ -8,10 +8,10 @@
 namespace gyropanel::instrument_models {
 namespace {
 
-constexpr double kDt = 0.05;
+constexpr double kStep_s = 0.05;
 
 double lag_for(double seconds, double x, double u, double tau) {
-  for (int i = 0; i < int(std::lround(seconds / kDt)); ++i) x = lag(x, u, kDt, tau);
+  for (int i = 0; i < int(std::lround(seconds / kStep_s)); ++i) x = lag(x, u, kStep_s, tau);
   return x;
 }
 
@@ -27,14 +27,14 @@ TEST(FirstOrderLag, IsExactForAConstantInputWhateverTheStep) {
 }
 
 TEST(FirstOrderLag, WithoutATimeConstantFollowsAtOnce) {
-  EXPECT_EQ(lag(1.0, 7.0, kDt, 0.0), 7.0);
-  EXPECT_EQ(lag(1.0, 7.0, kDt, -1.0), 7.0);
+  EXPECT_EQ(lag(1.0, 7.0, kStep_s, 0.0), 7.0);
+  EXPECT_EQ(lag(1.0, 7.0, kStep_s, -1.0), 7.0);
 }
 
 TEST(FirstOrderLag, AZeroLengthStepChangesNothing) { EXPECT_EQ(lag(1.0, 7.0, 0.0, 2.0), 1.0); }
 
 double spin_for(double seconds, double spin, double power, const RealInstrumentParams& p) {
-  for (int i = 0; i < int(std::lround(seconds / kDt)); ++i) spin = spin_toward(spin, power, kDt, p);
+  for (int i = 0; i < int(std::lround(seconds / kStep_s)); ++i) spin = spin_toward(spin, power, kStep_s, p);
   return spin;
 }
 

@@ -5,11 +5,12 @@
 
 #include <cmath>
 
+#include "support/test_constants.hpp"
+
 namespace gyropanel::instrument_models {
 namespace {
 
-constexpr double kG = 9.80665;
-constexpr double kPi = 3.14159265358979323846;
+using test::kG, test::kPi;
 
 Frames with_force(double lateral_mps2, double normal_mps2) {
   Frames f;

@@ -16,11 +16,12 @@
 #include "gyropanel/model/turbulence_response.hpp"
 #include "gyropanel/model/units.hpp"
 #include "support/plan_builders.hpp"
+#include "support/test_constants.hpp"
 
 namespace gyropanel {
 namespace {
 
-constexpr double kFt = 0.3048;
+using test::kFt;
 constexpr double kLevelFromS = 4.01 * 60;  // a four-minute climb, then ten minutes level
 constexpr double kStepS = 0.05;
 

@@ -11,11 +11,12 @@
 #include "gyropanel/model/trajectory.hpp"
 #include "gyropanel/model/units.hpp"
 #include "support/plan_builders.hpp"
+#include "support/test_constants.hpp"
 
 namespace gyropanel {
 namespace {
 
-constexpr double kFt = 0.3048;
+using test::kFt;
 
 TEST(Turbulence, TheLevelsReadByName) {
   EXPECT_EQ(parse_turbulence_level("light"), TurbulenceLevel::Light);

@@ -14,11 +14,12 @@
 #include "gyropanel/model/trajectory.hpp"
 #include "gyropanel/model/units.hpp"
 #include "support/plan_builders.hpp"
+#include "support/test_constants.hpp"
 
 namespace gyropanel {
 namespace {
 
-constexpr double kKt = 1852.0 / 3600.0;  // m/s in a knot, written out for the oracles
+using test::kKt;
 
 FlightPlan with_wind(FlightPlan plan, std::vector<WindLayer> wind) {
   plan.settings.environment.wind = std::move(wind);

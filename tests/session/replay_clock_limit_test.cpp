@@ -6,7 +6,7 @@
 namespace gyropanel::session {
 namespace {
 
-ReplayClock clock_over(double duration, int samples) {
+ReplayClock evenly_sampled_clock(double duration, int samples) {
   std::vector<double> grid;
   for (int i = 0; i <= samples; ++i) grid.push_back(duration * i / samples);
   ReplayClock c;
@@ -15,7 +15,7 @@ ReplayClock clock_over(double duration, int samples) {
 }
 
 TEST(ReplayClockLimit, PlayingStopsAndPausesAtTheLimit) {
-  auto c = clock_over(100, 100);
+  auto c = evenly_sampled_clock(100, 100);
   c.set_limit(30.0);
   c.set_speed(64);
   c.play();
@@ -32,7 +32,7 @@ TEST(ReplayClockLimit, PlayingStopsAndPausesAtTheLimit) {
 }
 
 TEST(ReplayClockLimit, SeekStepAndFastModeStopAtTheLimitButGoBackFreely) {
-  auto c = clock_over(100, 10);
+  auto c = evenly_sampled_clock(100, 10);
   c.set_limit(45.0);
   c.seek(90.0);
   EXPECT_DOUBLE_EQ(c.time(), 45.0);
@@ -51,7 +51,7 @@ TEST(ReplayClockLimit, SeekStepAndFastModeStopAtTheLimitButGoBackFreely) {
 }
 
 TEST(ReplayClockLimit, ALimitBehindTheReplayPullsItBackAndNoneFreesIt) {
-  auto c = clock_over(100, 100);
+  auto c = evenly_sampled_clock(100, 100);
   c.seek(60.0);
   c.set_limit(20.0);
   EXPECT_DOUBLE_EQ(c.time(), 20.0);

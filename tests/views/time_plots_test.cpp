@@ -17,7 +17,7 @@ using testing::bounds;
 using testing::ImGuiHarness;
 using testing::vertices_with;
 
-Trajectory flight(const std::string& name, int n_p) {
+Trajectory simulated_flight(const std::string& name, int n_p) {
   return Trajectory(test::bundled_flight(name), default_aircraft_profile(), SimOptions{n_p, Integrator::Euler});
 }
 
@@ -32,7 +32,7 @@ TimePlotInput input(const FlightSeries& fs, TimePlotKind kind, TimePlotArrangeme
 }
 
 TEST(FlightSeries, SpeedsAndDisplacementsPerAxisOnTheSampleGrid) {
-  const Trajectory t = flight("flight1.csv", 200);
+  const Trajectory t = simulated_flight("flight1.csv", 200);
   const FlightSeries fs = make_flight_series(t);
   const auto& samples = t.samples();
   ASSERT_EQ(fs.t_min->size(), samples.size());
@@ -67,13 +67,13 @@ TEST(FlightSeries, DistanceUnitFollowsTheExtents) {
   EXPECT_EQ(pick_distance_unit(small), DistanceUnit::Metres);
   small.x_max_m = 10000.0;
   EXPECT_EQ(pick_distance_unit(small), DistanceUnit::Kilometres);
-  const Trajectory t = flight("flight1.csv", 10);
+  const Trajectory t = simulated_flight("flight1.csv", 10);
   EXPECT_EQ(make_flight_series(t, DistanceUnit::Metres).distance_unit, DistanceUnit::Metres);
   EXPECT_STREQ(unit_symbol(DistanceUnit::Kilometres), "km");
 }
 
 TEST(TimePlotSpecs, CombinedAndStackedWithUnitsCursorAndMarkers) {
-  const FlightSeries fs = make_flight_series(flight("flight2.csv", 50));
+  const FlightSeries fs = make_flight_series(simulated_flight("flight2.csv", 50));
   TimePlotInput in = input(fs, TimePlotKind::Speed, TimePlotArrangement::Combined, 600.0);
   auto specs = time_plot_specs(in, {});
   ASSERT_EQ(specs.size(), 1u);
@@ -94,7 +94,7 @@ TEST(TimePlotSpecs, CombinedAndStackedWithUnitsCursorAndMarkers) {
 
 TEST(TimePlotDraw, CursorAtTheReplayTimeAndCurvesInsideTheirPlots) {
   ImGuiHarness h;
-  const FlightSeries fs = make_flight_series(flight("flight3.csv", 1000));
+  const FlightSeries fs = make_flight_series(simulated_flight("flight3.csv", 1000));
   for (auto arrangement : {TimePlotArrangement::Combined, TimePlotArrangement::Stacked}) {
     const TimePlotInput in = input(fs, TimePlotKind::Displacement, arrangement, 900.0);
     ImDrawList* dl = h.fresh_list();
@@ -119,7 +119,7 @@ TEST(TimePlotDraw, CursorAtTheReplayTimeAndCurvesInsideTheirPlots) {
 
 TEST(TimePlotPixels, SpeedViewShowsTheThreeAxesAndMarkers) {
   ImGuiHarness h;
-  const FlightSeries fs = make_flight_series(flight("flight1.csv", 10000));
+  const FlightSeries fs = make_flight_series(simulated_flight("flight1.csv", 10000));
   const TimePlotInput in = input(fs, TimePlotKind::Speed, TimePlotArrangement::Combined, 1200.0);
   ImDrawList* dl = h.fresh_list();
   draw_speed_view(dl, ImVec2(0, 0), ImVec2(1280, 800), in, {});
@@ -138,7 +138,7 @@ TEST(TimePlotPixels, SpeedViewShowsTheThreeAxesAndMarkers) {
 
 TEST(TimePlotInput, ClickSeeksWheelZoomsAboutThePointerDoubleClickResets) {
   ImGuiHarness h;
-  const FlightSeries fs = make_flight_series(flight("flight1.csv", 100));
+  const FlightSeries fs = make_flight_series(simulated_flight("flight1.csv", 100));
   const TimePlotInput in = input(fs, TimePlotKind::Speed, TimePlotArrangement::Combined, std::nullopt);
   TimePlotState st;
   auto layouts = layout_time_plots(ImVec2(0, 0), ImVec2(1000, 500), in, st);
