@@ -116,6 +116,8 @@ def defined_names(words, opens_body):
     """The names a namespace-scope statement defines; none for a declaration, a using-directive
     or an alias (repeating those is allowed, or fails with the compiler's own clear message)."""
     words = without_template_headers_and_attributes(words)
+    if len(words) > 1 and words[0] == "using" and words[1] != "namespace" and "=" not in words:
+        return using_declarations(words[1:]) if not opens_body else []
     if not words or words[0] in SKIPPED_STATEMENTS or words[0] == "typedef":
         return []
     if words[0] in GTEST_MACROS and len(words) >= 5:
@@ -137,6 +139,16 @@ def defined_names(words, opens_body):
     return [name_before(words, end)]
 
 
+def using_declarations(words):
+    """`using a::b, c::d;` as [("b", "a::b"), ("d", "c::d")]: the same entity brought in by two
+    files is no clash, a name one file defines and another brings in is."""
+    result = []
+    for part in " ".join(words).split(","):
+        target = part.replace(" ", "").removeprefix("::").removeprefix("gyropanel::")
+        result.append((target.split("::")[-1], target))
+    return result
+
+
 def declarators(words):
     """The names of `T a = 1, b = 2;`: each one before its `=`."""
     names, start = [], 0
@@ -150,7 +162,8 @@ def declarators(words):
 
 
 def namespace_scope_names(code):
-    """[(name, line)] of what the code defines at namespace scope."""
+    """[(name, what a using-declaration names or None, line)] of what the code defines or
+    brings in at namespace scope."""
     names, words, first_line = [], [], None
     scopes = []  # "namespace" or "body"; bodies are skipped
     for word, line in tokens_with_lines(code):
@@ -169,7 +182,10 @@ def namespace_scope_names(code):
             if opens and words and words[0] in ("namespace", "extern"):
                 scopes.append("namespace")
             else:
-                names += [(name, first_line) for name in defined_names(words, opens) if name]
+                for name in defined_names(words, opens):
+                    name, target = name if isinstance(name, tuple) else (name, None)
+                    if name:
+                        names.append((name, target, first_line))
                 if opens:
                     scopes.append("body")
             words = []
@@ -185,13 +201,13 @@ def clashes(paths):
     first_seen, messages = {}, []
     for path in sorted(paths):
         macros, code = macros_and_code(blank_literals(pathlib.Path(path).read_text()))
-        found = [(f"macro {name}", line) for name, line in macros.items()]
+        found = [(f"macro {name}", None, line) for name, line in macros.items()]
         found += namespace_scope_names(code)
-        for name, line in dict((n, l) for n, l in reversed(found)).items():
-            if name in first_seen and first_seen[name][0] != path:
-                other, other_line = first_seen[name]
+        for name, (target, line) in {n: (t, l) for n, t, l in reversed(found)}.items():
+            other, other_target, other_line = first_seen.get(name, (path, None, 0))
+            if other != path and (target is None or target != other_target):
                 messages.append(f"{path}:{line}: '{name}' is also defined in {other}:{other_line}")
-            first_seen.setdefault(name, (path, line))
+            first_seen.setdefault(name, (path, target, line))
     return messages
 
 
