@@ -19,6 +19,7 @@ import pathlib
 import re
 import sys
 
+sys.dont_write_bytecode = True  # it runs in the build: nothing written into the source tree
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from check_function_length import blank_literals  # noqa: E402
 
