@@ -9,11 +9,12 @@
 
 #include "gyropanel/model/atmosphere.hpp"
 #include "gyropanel/model/trajectory.hpp"
+#include "support/test_constants.hpp"
 
 namespace gyropanel::interop {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test::kPi;
 constexpr double kHeightM = 1000.0;
 
 // The throttle that holds v at load factor n on a path climbing at gamma.

@@ -13,12 +13,13 @@
 #include "gyropanel/interop/track_wind.hpp"
 #include "gyropanel/model/trajectory.hpp"
 #include "support/plan_builders.hpp"
+#include "support/test_constants.hpp"
 
 namespace gyropanel::interop {
 namespace {
 
-constexpr double kKt = 1852.0 / 3600.0;
-constexpr double kPi = 3.14159265358979323846;
+using test::kKt;
+using test::kPi;
 
 // Circles at `rate_dps` and `tas_kt` through the air, carried by the wind from `from_deg` at
 // `wind_kt`, a fix every `step_s`, with a deterministic jitter of `noise_m` on each fix.

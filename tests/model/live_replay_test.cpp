@@ -19,9 +19,9 @@
 namespace gyropanel {
 namespace {
 
-constexpr double kStepS = 0.05;
+constexpr double kLiveStepS = 0.05;
 
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+std::uint64_t bit_pattern(double v) { return std::bit_cast<std::uint64_t>(v); }
 
 // Every number and flag of two readings, bit for bit.
 void expect_same_bits(const RealReadings& a, const RealReadings& b, double t) {
@@ -53,7 +53,8 @@ void expect_same_bits(const RealReadings& a, const RealReadings& b, double t) {
                       r.tank_fuel_kg[0]};
   };
   const auto na = numbers(a), nb = numbers(b);
-  for (std::size_t i = 0; i < na.size(); ++i) ASSERT_EQ(bits(na[i]), bits(nb[i])) << "number " << i << " at " << t;
+  for (std::size_t i = 0; i < na.size(); ++i)
+    ASSERT_EQ(bit_pattern(na[i]), bit_pattern(nb[i])) << "number " << i << " at " << t;
   ASSERT_EQ(a.failures, b.failures) << t;
   ASSERT_EQ(a.engine_stopped, b.engine_stopped) << t;
   ASSERT_EQ(a.ai_tumbled, b.ai_tumbled) << t;
@@ -76,11 +77,11 @@ TEST(LiveInstrumentsAreTheReplays, OnTheSameInputsFromTheSameStateEveryReadingIs
   env.failures = {Failure{FailureKind::Vacuum, 200.0}};
   env.origin_lat_deg = 47.0;
   RealInstruments replay(t, env, t->profile().instrument_params);
-  ASSERT_EQ(replay.params().step_s, kStepS);
+  ASSERT_EQ(replay.params().step_s, kLiveStepS);
   for (const long long k0 : {0LL, 1800LL}) {  // from the start and from 1:30 of the flight
-    LiveInstruments live(t->profile(), env, replay.state_after_step(k0), replay.inputs_at(double(k0) * kStepS));
-    for (long long k = k0 + 1; double(k) * kStepS <= t->duration_s(); ++k) {
-      const double t_s = double(k) * kStepS;
+    LiveInstruments live(t->profile(), env, replay.state_after_step(k0), replay.inputs_at(double(k0) * kLiveStepS));
+    for (long long k = k0 + 1; double(k) * kLiveStepS <= t->duration_s(); ++k) {
+      const double t_s = double(k) * kLiveStepS;
       live.step(replay.inputs_at(t_s));
       expect_same_bits(live.readings(), replay.readings_at(t_s), t_s);
       if (testing::Test::HasFatalFailure()) return;
@@ -99,7 +100,7 @@ TEST(LiveInstrumentsAreTheReplays, FullThrottleOnTheRollTurnsThePropellersRpm) {
       instrument_models::propeller_at(a.engine_params, a.engine, 1.0, 8.0, rho);
   EXPECT_EQ(live.readings().rpm_ind, prop.rpm);
   for (int k = 1; k <= 40; ++k) {
-    s.t_s = k * kStepS;
+    s.t_s = k * kLiveStepS;
     live.step(s);
   }
   EXPECT_EQ(live.readings().rpm_ind, prop.rpm);

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 using lesson::QuestionKind;
 
 // A comment, odd spacing, an escape and no newline at the end: all kept as they are.
-constexpr const char* kLesson =
+constexpr const char* kAuthoredLesson =
     "# written by hand\n"
     "title   = \"Virages \\u00e0 cap\"\n"
     "flight = \"flight.csv\"\n\n"
@@ -34,7 +34,7 @@ class LessonAuthoringFile : public testing::Test {
  protected:
   void SetUp() override {
     fs::copy_file(test::flight_path("standard-rate-360.csv"), dir_ / "flight.csv");
-    write(kLesson);
+    write(kAuthoredLesson);
     std::vector<Diagnostic> out;
     const std::optional<LessonRun> run = LessonRun::open(path_, out);
     ASSERT_TRUE(run) << (out.empty() ? "" : format_diagnostic(out[0]));
@@ -47,7 +47,7 @@ class LessonAuthoringFile : public testing::Test {
   LessonRun added(const NewQuestion& q, const std::string& block) {
     AddedQuestion a = edits_.add_question(path_, q, duration_s_);
     EXPECT_TRUE(a.run) << (a.errors.empty() ? "" : a.errors[0]);
-    EXPECT_EQ(file(), std::string(kLesson) + "\n\n" + block);
+    EXPECT_EQ(file(), std::string(kAuthoredLesson) + "\n\n" + block);
     const lesson::LessonReadResult read = lesson::read_lesson_text(file(), path_);
     EXPECT_TRUE(read.lesson) << (read.diagnostics.empty() ? "" : format_diagnostic(read.diagnostics[0]));
     const lesson::AnswerKeyResult key = lesson::make_answer_key(*read.lesson);
@@ -190,7 +190,7 @@ TEST_F(LessonAuthoringFile, EachRefusalSaysWhyAndWritesNothing) {
     EXPECT_FALSE(a.run);
     ASSERT_EQ(a.errors.size(), 1u);
     EXPECT_EQ(a.errors[0], problem);
-    EXPECT_EQ(file(), kLesson);
+    EXPECT_EQ(file(), kAuthoredLesson);
   }
   EXPECT_FALSE(edits_.can_undo());
   EXPECT_EQ(question_problem(with(predict, [](NewQuestion& q) { q.when_s = 330.1; }), duration_s_), "");
@@ -201,7 +201,7 @@ TEST_F(LessonAuthoringFile, EachRefusalSaysWhyAndWritesNothing) {
 // "3" the new one gets from its place): the file is put back byte for byte and the error is
 // the one `lesson check` gives, at its line and column.
 TEST_F(LessonAuthoringFile, ALessonThatNoLongerChecksIsPutBackByteForByte) {
-  const std::string text = std::string(kLesson) + "\nid = \"3\"\n";
+  const std::string text = std::string(kAuthoredLesson) + "\nid = \"3\"\n";
   write(text);
   NewQuestion q;
   q.at_s = 100.0;
@@ -227,7 +227,7 @@ TEST_F(LessonAuthoringFile, UndoWritesEachEditsBytesBack) {
   ASSERT_TRUE(edits_.undo(path_, &error)) << error;
   EXPECT_EQ(file(), one);
   ASSERT_TRUE(edits_.undo(path_, &error)) << error;
-  EXPECT_EQ(file(), kLesson);
+  EXPECT_EQ(file(), kAuthoredLesson);
   EXPECT_FALSE(edits_.can_undo());
   EXPECT_FALSE(edits_.undo(path_, &error));
 }

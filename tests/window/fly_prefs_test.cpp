@@ -14,18 +14,12 @@
 #include "gyropanel/window/cockpit_window.hpp"
 #include "support/scoped_env.hpp"
 #include "support/temp_dir.hpp"
+#include "support/test_support.hpp"
 
 namespace gyropanel::window {
 namespace {
 
 using test::ScopedEnv;
-
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 class GamepadPrefsWindow : public testing::Test {
  protected:
@@ -98,7 +92,7 @@ TEST_F(GamepadPrefsWindow, ADeadZoneOrAnInversionSetChangesTheShapedValueAtOnceA
   frames(1);
   EXPECT_DOUBLE_EQ(shown(GamepadAxisId::Aileron).shaped, -(raw - 0.3) / 0.7);
   EXPECT_DOUBLE_EQ(shown(GamepadAxisId::Aileron).raw, raw);
-  EXPECT_NE(read_text(settings_file_).find("gamepad_aileron=0.3,1,0\n"), std::string::npos);
+  EXPECT_NE(test::read_bytes(settings_file_).find("gamepad_aileron=0.3,1,0\n"), std::string::npos);
   // Out of range is held to what settings.ini takes.
   set_gamepad_axis(app_, GamepadAxisId::Elevator, {2.0, false, -1.0});
   EXPECT_EQ(app_.prefs.settings.gamepad_elevator, (AxisShape{0.95, false, 0.0}));
