@@ -172,6 +172,20 @@ TrackFit fit_track_in_wind(const std::vector<Fix>& fixes, const FitTolerance& to
     TrackFit again = fit_moved(fixes, tolerance, own, w);
     if (again.deviation.fixes_outside < fit.deviation.fixes_outside) fit = std::move(again);
   }
+  // A wind found by auto that flies the table farther from the fixes than calm air does is not
+  // the track's (the glider that lands 6 m above its take-off stands in the model's wind): the
+  // import goes without it and says so. A given wind is the user's choice and is kept.
+  if (fit.deviation.fixes_outside > 0 && choice.kind == ImportWindChoice::Kind::Auto) {
+    TrackFit calm = fit_track(fixes, tolerance);
+    if (calm.deviation.fixes_outside < fit.deviation.fixes_outside) {
+      wind.how = "no wind: the circles give " + wind_text(*wind.wind) + ", but flown in it " +
+                 std::to_string(fit.deviation.fixes_outside) + " fixes are beyond the tolerance (" +
+                 std::to_string(calm.deviation.fixes_outside) + " in calm air); --wind " +
+                 number_text(wind.wind->from_deg) + "@" + number_text(wind.wind->speed_kt) + " imports it anyway";
+      wind.wind.reset();
+      return calm;
+    }
+  }
   fit.plan.settings.environment.wind = {*wind.wind};
   return fit;
 }

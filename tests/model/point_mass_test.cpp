@@ -167,7 +167,9 @@ TEST(PointMass, TheFieldHoldsTheAircraftUpUntilItFliesOff) {
   for (int k = 0; k < 6000 && !flew; ++k) {  // full throttle, the stick back a little once fast
     point_mass_step(s, a, FlyControls{0, s.tas_mps > 30.0 ? -0.2 : 0.0, 1.0}, 0.0);
     ASSERT_GE(s.position_m.z, 0.0);
-    if (s.position_m.z == 0.0) EXPECT_FALSE(s.stalled);
+    if (s.position_m.z == 0.0) {
+      EXPECT_FALSE(s.stalled);
+    }
     flew = s.position_m.z > 10.0;
   }
   EXPECT_TRUE(flew);

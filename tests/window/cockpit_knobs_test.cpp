@@ -92,7 +92,9 @@ class CockpitKnobs : public testing::Test {
   // Frames until the instruments recomputed after the knobs are on the panel.
   void settle() {
     while (app_.replay.recompute.pending() || !app_.replay.heading_turns.empty()) {
-      if (app_.replay.recompute.pending()) ASSERT_TRUE(app_.replay.recompute.wait(std::chrono::minutes(1)));
+      if (app_.replay.recompute.pending()) {
+        ASSERT_TRUE(app_.replay.recompute.wait(std::chrono::minutes(1)));
+      }
       frames(1);
     }
   }
