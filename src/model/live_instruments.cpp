@@ -41,6 +41,12 @@ LiveInstruments::LiveInstruments(const AircraftProfile& profile, FlightEnvironme
   last_inputs_ = in;
 }
 
+LiveInstruments::LiveInstruments(const AircraftProfile& profile, FlightEnvironment environment, double start_offset_s,
+                                 const PointMassState& start, const InstrumentState& carried)
+    : LiveInstruments(profile, std::move(environment), start_offset_s, start) {
+  state_ = carried;
+}
+
 LiveInstruments::LiveInstruments(const AircraftProfile& profile, FlightEnvironment environment,
                                  const InstrumentState& state, const FlightInputs& at)
     : profile_(profile),

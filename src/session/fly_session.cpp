@@ -9,18 +9,27 @@
 
 namespace gyropanel::session {
 
+namespace {
+
+LiveInstruments live_instruments(const AircraftProfile& profile, const FlightEnvironment& env, double start_offset_s,
+                                 PointMassState start,
+                                 const std::optional<instrument_models::InstrumentState>& carried) {
+  start.t_s = 0.0;
+  if (carried) return LiveInstruments(profile, env, start_offset_s, start, *carried);
+  return LiveInstruments(profile, env, start_offset_s, start);
+}
+
+}  // namespace
+
 FlySession::FlySession(const AircraftProfile& profile, FlightSettings settings, const PointMassState& start,
-                       double start_offset_s, double throttle)
+                       double start_offset_s, double throttle,
+                       const std::optional<instrument_models::InstrumentState>& carried)
     : profile_(profile),
       aircraft_(point_mass_aircraft(profile)),
       settings_(std::move(settings)),
       start_offset_s_(start_offset_s),
       state_(start),
-      instruments_(profile, settings_.environment, start_offset_s, [&] {
-        PointMassState at_zero = start;
-        at_zero.t_s = 0.0;
-        return at_zero;
-      }()) {
+      instruments_(live_instruments(profile, settings_.environment, start_offset_s, start, carried)) {
   steps_per_instrument_step_ = std::max(1LL, std::llround(instruments_.step_s() / kPointMassStepS));
   state_.t_s = 0.0;
   controls_.throttle = std::clamp(throttle, 0.0, 1.0);
@@ -100,7 +109,15 @@ void FlySession::stop() {
   schedule_.rows.push_back(ControlRow{t_s, controls_, 0});
 }
 
-FlySession fly_from_replay(const Trajectory& trajectory, const FlightSettings& settings, double t_s) {
+FlySession fly_from_replay(const Trajectory& trajectory, const FlightSettings& settings, double t_s,
+                           const RealInstruments* replay_instruments) {
+  std::optional<instrument_models::InstrumentState> carried;
+  const RealInstruments* r = replay_instruments;
+  if (r && r->mode() == InstrumentMode::Real && !r->fell_back_to_ideal() && r->params().step_s > 0.0) {
+    const long long k = (long long)std::floor(std::max(0.0, t_s) / r->params().step_s + 1e-9);
+    carried = r->state_after_step(k);
+    t_s = double(k) * r->params().step_s;
+  }
   const FlightState f = trajectory.state_at(t_s);
   const PointMassAircraft a = point_mass_aircraft(trajectory.profile());
   const double field_m = settings.environment.field_elevation_m;
@@ -112,7 +129,7 @@ FlySession fly_from_replay(const Trajectory& trajectory, const FlightSettings& s
   const double throttle = point_mass_throttle_for_thrust(a, needed_n, f.tas_mps, rho);
   const PointMassState start = point_mass_state(a, f.position, f.tas_mps, path_rad, units::deg_to_rad(f.heading_deg),
                                                 units::deg_to_rad(f.roll_deg), throttle, field_m);
-  return FlySession(trajectory.profile(), settings, start, f.t_s, throttle);
+  return FlySession(trajectory.profile(), settings, start, f.t_s, throttle, carried);
 }
 
 }  // namespace gyropanel::session

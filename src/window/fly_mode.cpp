@@ -78,8 +78,8 @@ void start_flying(Cockpit& app, bool from_start) {
   app.replay.clock.pause();
   app.fly.gamepad.start();
   app.fly.last_axes.reset();
-  app.fly.session.emplace(
-      session::fly_from_replay(*s.trajectory, settings, from_start ? 0.0 : app.replay.clock.time()));
+  app.fly.session.emplace(session::fly_from_replay(*s.trajectory, settings, from_start ? 0.0 : app.replay.clock.time(),
+                                                   s.instruments.get()));
   app.editor_pane.set_status(
       "Flying: arrows or keypad fly, PgUp/PgDn throttle, keypad 5 centres, F1 the keys, P stops");
 }

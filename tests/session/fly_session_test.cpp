@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "gyropanel/model/table_reader.hpp"
 
@@ -84,6 +85,25 @@ TEST(FlySession, FromAReplayStartsWhereTheReplayIs) {
   EXPECT_NEAR(s.state().bank_rad * 180.0 / 3.14159265358979323846, f.roll_deg, 1e-9);
   EXPECT_EQ(s.start_offset_s(), 360.0);
   EXPECT_GT(s.controls().throttle, 0.0);
+}
+
+// Taken over from a replay with its real instruments, the fly mode's instruments carry on from
+// theirs (the fuel burnt in 20 minutes, the heading indicator's drift) instead of starting
+// settled with full tanks.
+TEST(FlySession, FromAReplayTheInstrumentsCarryOnFromTheReplays) {
+  TableReadResult table = read_table_file(std::string(GYROPANEL_SOURCE_DIR) + "/flights/flight1.csv");
+  ASSERT_TRUE(table.plan);
+  const auto t = std::make_shared<const Trajectory>(*table.plan, default_aircraft_profile(), SimOptions{});
+  const RealInstruments replay(t, table.plan->settings.environment);
+  const double at_s = 1200.0;
+  const RealReadings then = replay.evaluate_at(at_s);
+  const FlySession carried = fly_from_replay(*t, table.plan->settings, at_s, &replay);
+  const FlySession fresh = fly_from_replay(*t, table.plan->settings, at_s);
+  EXPECT_EQ(carried.start_offset_s(), at_s);                        // on one of the instruments' steps
+  EXPECT_LT(then.fuel_ind_kg, fresh.readings().fuel_ind_kg - 1.0);  // the fresh start has full tanks
+  EXPECT_NEAR(carried.readings().fuel_ind_kg, then.fuel_ind_kg, 1e-9);
+  EXPECT_NEAR(carried.readings().heading_ind_deg, then.heading_ind_deg, 0.5);
+  EXPECT_EQ(carried.readings().kollsman_hpa, then.kollsman_hpa);
 }
 
 }  // namespace

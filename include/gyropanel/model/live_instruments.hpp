@@ -29,6 +29,10 @@ class LiveInstruments {
   // flight in `environment`: its failures keep their flight times).
   LiveInstruments(const AircraftProfile& profile, FlightEnvironment environment, double start_offset_s,
                   const PointMassState& start);
+  // The same aircraft, its instruments carrying on from `carried` (the replay's at that instant:
+  // the fuel burnt, the gyros' drift and precession, the knobs' settings).
+  LiveInstruments(const AircraftProfile& profile, FlightEnvironment environment, double start_offset_s,
+                  const PointMassState& start, const instrument_models::InstrumentState& carried);
   // The instruments in `state` at the instant `at` (the replay's, say: they carry on from it).
   LiveInstruments(const AircraftProfile& profile, FlightEnvironment environment,
                   const instrument_models::InstrumentState& state, const instrument_models::FlightInputs& at);

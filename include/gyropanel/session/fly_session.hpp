@@ -6,10 +6,13 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/flight_settings.hpp"
 #include "gyropanel/model/fly_schedule.hpp"
 #include "gyropanel/model/live_instruments.hpp"
+#include "gyropanel/model/real_instruments.hpp"
 #include "gyropanel/model/trajectory.hpp"
 
 namespace gyropanel::session {
@@ -31,8 +34,11 @@ class FlySession {
  public:
   // Starts at `start` (in the frame and with the settings of the flight it is in, at its flight
   // time start_offset_s) with the controls centred and `throttle`.
+  // With `carried`, the instruments carry on from that state (the replay's at start_offset_s)
+  // instead of starting settled with full tanks.
   FlySession(const AircraftProfile& profile, FlightSettings settings, const PointMassState& start,
-             double start_offset_s, double throttle);
+             double start_offset_s, double throttle,
+             const std::optional<instrument_models::InstrumentState>& carried = std::nullopt);
 
   void press(FlyKey key);
   // Axes (a gamepad): each given in its range, clamped.
@@ -79,7 +85,10 @@ class FlySession {
 };
 
 // A fly session from a replay at t_s: the trajectory's position, speed, flight path, heading and
-// bank then, at the throttle that holds that speed on that path (within 0 .. 1).
-FlySession fly_from_replay(const Trajectory& trajectory, const FlightSettings& settings, double t_s);
+// bank then, at the throttle that holds that speed on that path (within 0 .. 1). Given the
+// replay's real instruments, it starts at their step at or before t_s and they carry on from
+// their state there (the fuel burnt, a tumbled or drifted gyro, the altimeter's setting).
+FlySession fly_from_replay(const Trajectory& trajectory, const FlightSettings& settings, double t_s,
+                           const RealInstruments* replay_instruments = nullptr);
 
 }  // namespace gyropanel::session
