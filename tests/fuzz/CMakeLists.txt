@@ -73,6 +73,10 @@ add_executable(track_reader_fuzz
   ${CMAKE_SOURCE_DIR}/src/interop/track_fit.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/track_smoothing.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/fit_rows.cpp
+  ${CMAKE_SOURCE_DIR}/src/interop/fit_search.cpp
+  ${CMAKE_SOURCE_DIR}/src/interop/fit_breaks.cpp
+  ${CMAKE_SOURCE_DIR}/src/interop/fit_walk.cpp
+  ${CMAKE_SOURCE_DIR}/src/interop/fit_merge.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/fit_segment.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/fit_notes.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/fit_deviation.cpp
