@@ -153,7 +153,7 @@ class AcmiReader {
 
   std::string_view text_;
   ReaderDiagnostics issues_;
-  TrackReadResult r_{{}, {}, "ACMI altitude"};
+  TrackReadResult r_{{}, {}, "ACMI altitude", 0, {}};
   bool saw_type_ = false;
   std::optional<std::int64_t> reference_ms_;
   double ref_lon_ = 0.0, ref_lat_ = 0.0, frame_s_ = 0.0;
