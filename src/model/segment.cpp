@@ -11,39 +11,46 @@
 namespace gyropanel {
 namespace {
 
-// integral_0^1 cos(u s) ds and integral_0^1 sin(u s) ds
-void moment0(double u, double& c0, double& s0) {
+// integral_0^1 cos(u s) ds and integral_0^1 sin(u s) ds; sin_u is sin(u) when |u| >= 1e-4.
+void moment0(double u, double sin_u, double& c0, double& s0) {
   if (std::abs(u) < 1e-4) {
     const double u2 = u * u;
     c0 = 1.0 - u2 / 6.0 + u2 * u2 / 120.0;
     s0 = u / 2.0 - u * u2 / 24.0 + u * u2 * u2 / 720.0;
     return;
   }
-  c0 = std::sin(u) / u;
+  c0 = sin_u / u;
   const double half = std::sin(0.5 * u);
   s0 = 2.0 * half * half / u;  // (1 - cos u) / u without cancellation
 }
 
-// integral_0^1 s cos(u s) ds and integral_0^1 s sin(u s) ds
-void moment1(double u, double& c1, double& s1) {
+// True when adding `term` to `sum` leaves it as it is: |term| is below half the spacing of the
+// doubles about sum (2^-55 |sum| is below half of the smaller spacing, 2^-54 of sum's power of two).
+bool negligible(double term, double sum) { return std::abs(term) < std::abs(sum) * 0x1p-55; }
+
+// integral_0^1 s cos(u s) ds and integral_0^1 s sin(u s) ds; sin_u, cos_u are sin(u), cos(u)
+// when |u| >= 0.5.
+void moment1(double u, double sin_u, double cos_u, double& c1, double& s1) {
   if (std::abs(u) < 0.5) {
-    // Alternating series; terms fall faster than 0.25^k / (2k)!, 12 terms reach 1e-17.
+    // Alternating series; terms fall faster than 0.25^k / (2k)!, 12 terms reach 1e-17. The
+    // terms fall in size, so once both are negligible the later ones change nothing either.
     c1 = 0.0;
     s1 = 0.0;
     double pc = 1.0;  // u^(2k) / (2k)!
     double ps = u;    // u^(2k+1) / (2k+1)!
     for (int k = 0; k < 12; ++k) {
       const double sign = (k % 2 == 0) ? 1.0 : -1.0;
-      c1 += sign * pc / (2.0 * k + 2.0);
-      s1 += sign * ps / (2.0 * k + 3.0);
+      const double tc = sign * pc / (2.0 * k + 2.0), ts = sign * ps / (2.0 * k + 3.0);
+      if (k > 0 && negligible(tc, c1) && negligible(ts, s1)) return;
+      c1 += tc;
+      s1 += ts;
       pc *= u * u / ((2.0 * k + 1.0) * (2.0 * k + 2.0));
       ps *= u * u / ((2.0 * k + 2.0) * (2.0 * k + 3.0));
     }
     return;
   }
-  const double su = std::sin(u), cu = std::cos(u);
-  c1 = (cu + u * su - 1.0) / (u * u);
-  s1 = (su - u * cu) / (u * u);
+  c1 = (cos_u + u * sin_u - 1.0) / (u * u);
+  s1 = (sin_u - u * cos_u) / (u * u);
 }
 
 // integral_0^T sqrt(q(t)) dt for q = |p + r t|^2 with p, r in the (v_hor, v_vert) plane.
@@ -98,9 +105,12 @@ SegmentIntegral integrate_exact(const Segment& s) {
   const double a = s.v_hor0_mps, b = (s.v_hor1_mps - s.v_hor0_mps) / T;
   const double c = s.v_vert0_mps, d = (s.v_vert1_mps - s.v_vert0_mps) / T;
   const double u = s.heading1_rad - s.heading0_rad;
+  // sin u and cos u once for both moments (as std::sin and std::cos give them)
+  const double sin_u = std::abs(u) >= 1e-4 ? std::sin(u) : 0.0;
+  const double cos_u = std::abs(u) >= 0.5 ? std::cos(u) : 0.0;
   double c0, s0, c1, s1;
-  moment0(u, c0, s0);
-  moment1(u, c1, s1);
+  moment0(u, sin_u, c0, s0);
+  moment1(u, sin_u, cos_u, c1, s1);
   const double ch = std::cos(s.heading0_rad), sh = std::sin(s.heading0_rad);
   // cis(h0 + u s) = (ch cos - sh sin, sh cos + ch sin)(u s)
   const double ix0 = ch * c0 - sh * s0, iy0 = sh * c0 + ch * s0;
