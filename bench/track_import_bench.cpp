@@ -5,7 +5,8 @@
 // cleaned and fitted), and the whole import as the command does it (`import_track` with the
 // default tolerance and --wind auto: the wind estimate from circling, the fit in that wind, the
 // table written and read back, the deviations).
-// Run: build/bench/track_import_bench  (docs/interop.md has the figures and the whole command's)
+// Run: build/bench/track_import_bench  (docs/interop.md has the figures and the whole command's);
+// build/bench/track_import_bench --write_tracks=DIR writes the tracks, for timing the command.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -140,6 +141,23 @@ void import_100k(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kFixes);
 }
 
+// --write_tracks=DIR writes the tracks the import is timed on to DIR, for timing the whole
+// command on them: flight1-exact.gpx, flight1-noise3.gpx, thermals-exact.gpx, thermals-noise3.gpx.
+int write_tracks(const std::filesystem::path& dir) {
+  for (const Flight flight : {kFlight1, kThermals})
+    for (const int noise_m : {0, 3}) {
+      const std::string name = std::string(flight == kFlight1 ? "flight1" : "thermals") +
+                               (noise_m ? "-noise" + std::to_string(noise_m) : std::string("-exact")) + ".gpx";
+      std::ofstream out(dir / name, std::ios::binary);
+      out << flight_gpx(flight, noise_m);
+      if (!out) {
+        std::fprintf(stderr, "cannot write %s\n", (dir / name).c_str());
+        return 1;
+      }
+    }
+  return 0;
+}
+
 }  // namespace
 
 BENCHMARK(read_gpx_100k)->Unit(benchmark::kMillisecond);
@@ -151,4 +169,14 @@ BENCHMARK(import_100k)
     ->Args({kThermals, 3})
     ->ArgNames({"flight", "noise_m"})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_MAIN();
+
+int main(int argc, char** argv) {
+  const std::string flag = "--write_tracks=";
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]).rfind(flag, 0) == 0) return write_tracks(argv[i] + flag.size());
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
