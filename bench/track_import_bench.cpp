@@ -1,10 +1,10 @@
 // gyropanel import on 100 000 fixes. The tracks: flight 1 flown by the exact scheme and sampled
 // every 27.7 ms as GPX (with 3 m of noise on a second copy), and a glider's thermalling flight
-// in a wind from 250° at 12 kt (aero-tow, then 25 thermals of six 18 s circles each with a glide
-// between, drifting with the wind as the model flies it), sampled every 91 ms. The parts (read,
-// cleaned and fitted), and the whole import as the command does it (`import_track` with the
-// default tolerance and --wind auto: the wind estimate from circling, the fit in that wind, the
-// table written and read back, the deviations).
+// of 2 h 34 min in a wind from 250° at 12 kt (aero-tow, then 25 thermals of six 18 s circles
+// each with a glide between, drifting with the wind as the model flies it), sampled every 92 ms.
+// The parts (read, cleaned and fitted), and the whole import as the command does it
+// (`import_track` with the default tolerance and --wind auto: the wind estimate from circling,
+// the fit in that wind, the table written and read back, the deviations).
 // Run: build/bench/track_import_bench  (docs/interop.md has the figures and the whole command's);
 // build/bench/track_import_bench --write_tracks=DIR writes the tracks, for timing the command.
 #include <cmath>
