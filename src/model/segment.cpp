@@ -69,6 +69,17 @@ double speed_integral(double a, double b, double c, double d, double T) {
   return sqrtA * (F(T + t0) - F(t0));
 }
 
+// cos and sin of a heading. The parts of one maneuver integrated from its start (the track
+// fit's, at every fix) all start at its heading: the last one is kept, per thread.
+struct Cis {
+  double rad = 0.0, cos = 1.0, sin = 0.0;
+};
+Cis cis_of(double rad) {
+  thread_local Cis last;
+  if (rad != last.rad || std::signbit(rad) != std::signbit(last.rad)) last = Cis{rad, std::cos(rad), std::sin(rad)};
+  return last;
+}
+
 }  // namespace
 
 Segment segment_of(const FlightPlan& plan, int n) {
@@ -111,7 +122,8 @@ SegmentIntegral integrate_exact(const Segment& s) {
   double c0, s0, c1, s1;
   moment0(u, sin_u, c0, s0);
   moment1(u, sin_u, cos_u, c1, s1);
-  const double ch = std::cos(s.heading0_rad), sh = std::sin(s.heading0_rad);
+  const Cis h0 = cis_of(s.heading0_rad);
+  const double ch = h0.cos, sh = h0.sin;
   // cis(h0 + u s) = (ch cos - sh sin, sh cos + ch sin)(u s)
   const double ix0 = ch * c0 - sh * s0, iy0 = sh * c0 + ch * s0;
   const double ix1 = ch * c1 - sh * s1, iy1 = sh * c1 + ch * s1;
