@@ -111,10 +111,9 @@ Segment sub_segment(const Segment& s, double a_s, double b_s) {
                  b_s - a_s};
 }
 
-SegmentIntegral integrate_exact(const Segment& s) {
+Vec3 exact_displacement(const Segment& s) {
   const double T = s.duration_s;
   const double a = s.v_hor0_mps, b = (s.v_hor1_mps - s.v_hor0_mps) / T;
-  const double c = s.v_vert0_mps, d = (s.v_vert1_mps - s.v_vert0_mps) / T;
   const double u = s.heading1_rad - s.heading0_rad;
   // sin u and cos u once for both moments (as std::sin and std::cos give them)
   const double sin_u = std::abs(u) >= 1e-4 ? std::sin(u) : 0.0;
@@ -127,10 +126,15 @@ SegmentIntegral integrate_exact(const Segment& s) {
   // cis(h0 + u s) = (ch cos - sh sin, sh cos + ch sin)(u s)
   const double ix0 = ch * c0 - sh * s0, iy0 = sh * c0 + ch * s0;
   const double ix1 = ch * c1 - sh * s1, iy1 = sh * c1 + ch * s1;
+  return Vec3{T * a * ix0 + T * T * b * ix1, T * a * iy0 + T * T * b * iy1, 0.5 * (s.v_vert0_mps + s.v_vert1_mps) * T};
+}
+
+SegmentIntegral integrate_exact(const Segment& s) {
+  const double T = s.duration_s;
+  const double a = s.v_hor0_mps, b = (s.v_hor1_mps - s.v_hor0_mps) / T;
+  const double c = s.v_vert0_mps, d = (s.v_vert1_mps - s.v_vert0_mps) / T;
   SegmentIntegral r{};
-  r.displacement_m.x = T * a * ix0 + T * T * b * ix1;
-  r.displacement_m.y = T * a * iy0 + T * T * b * iy1;
-  r.displacement_m.z = 0.5 * (s.v_vert0_mps + s.v_vert1_mps) * T;
+  r.displacement_m = exact_displacement(s);
   r.path_m = speed_integral(a, b, c, d, T);
   // integral of (a + b t)^2 + (c + d t)^2
   r.tas_squared_integral = (a * a + c * c) * T + (a * b + c * d) * T * T + (b * b + d * d) * T * T * T / 3.0;

@@ -29,5 +29,7 @@ struct SegmentIntegral {
   double tas_squared_integral;  // integral of (v_hor^2 + v_vert^2) dt, for the fuel model
 };
 SegmentIntegral integrate_exact(const Segment& s);
+// Its displacement alone (the same bits), without the path length and the TAS integral.
+Vec3 exact_displacement(const Segment& s);
 
 }  // namespace gyropanel
