@@ -3,6 +3,8 @@
 #include "gyropanel/model/segment.hpp"
 
 #include <cmath>
+#include <iterator>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -107,6 +109,45 @@ TEST(SegmentExact, SeriesAndClosedFormAgreeAtTheSwitchOver) {
     const SegmentIntegral b = brute_force(Segment{20, 80, 0, 0, 0.3, 0.3 + u, 100}, 200000);
     EXPECT_NEAR(a.displacement_m.x, b.displacement_m.x, 1e-8 * b.path_m) << "u = " << u;
     EXPECT_NEAR(a.displacement_m.y, b.displacement_m.y, 1e-8 * b.path_m) << "u = " << u;
+  }
+}
+
+TEST(SegmentExact, TheSeriesAgreesWithBruteForceBelowTheSwitchOver) {
+  // The series of moment1 stops once its terms no longer change the sums.
+  for (double u : {1e-3, 1e-2, 0.05, 0.1, 0.2, 0.3, 0.45, -0.01, -0.3}) {
+    const SegmentIntegral a = integrate_exact(Segment{20, 80, 0, 0, 0.3, 0.3 + u, 100});
+    const SegmentIntegral b = brute_force(Segment{20, 80, 0, 0, 0.3, 0.3 + u, 100}, 200000);
+    EXPECT_NEAR(a.displacement_m.x, b.displacement_m.x, 1e-8 * b.path_m) << "u = " << u;
+    EXPECT_NEAR(a.displacement_m.y, b.displacement_m.y, 1e-8 * b.path_m) << "u = " << u;
+  }
+}
+
+// The segments of a plan, in turn and repeated: the closed form keeps the last start heading's
+// cosine and sine, which must not change any result.
+TEST(SegmentExact, ResultsDoNotDependOnTheSegmentBefore) {
+  const Segment cases[] = {
+      {27.8, 33.3, 0, 7.6, deg_to_rad(-5), deg_to_rad(-45), 141},
+      {33.3, 27.8, 7.6, 3.4, deg_to_rad(-45), deg_to_rad(-135), 195},
+      {40.0, 41.0, 0, 0, deg_to_rad(10), deg_to_rad(10.0001), 300},
+      {40.0, 41.0, 0, 0, 0.0, 0.2, 30},
+  };
+  std::vector<Vec3> forward, backward;
+  for (const Segment& s : cases) forward.push_back(integrate_exact(s).displacement_m);
+  for (auto s = std::rbegin(cases); s != std::rend(cases); ++s) backward.push_back(integrate_exact(*s).displacement_m);
+  for (std::size_t i = 0; i < forward.size(); ++i) {
+    const Vec3& b = backward[forward.size() - 1 - i];
+    EXPECT_EQ(forward[i].x, b.x) << i;
+    EXPECT_EQ(forward[i].y, b.y) << i;
+  }
+}
+
+TEST(SegmentExact, ExactDisplacementIsIntegrateExactsToTheBit) {
+  for (double u : {0.0, 1e-9, 0.99e-4, 1.01e-4, 0.01, 0.4999999, 0.5000001, 2.0, -3.0, 20.0}) {
+    const Segment s{20, 80, -2, 3, 0.3, 0.3 + u, 100};
+    const Vec3 d = exact_displacement(s), e = integrate_exact(s).displacement_m;
+    EXPECT_EQ(d.x, e.x) << "u = " << u;
+    EXPECT_EQ(d.y, e.y) << "u = " << u;
+    EXPECT_EQ(d.z, e.z) << "u = " << u;
   }
 }
 
