@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "gyropanel/interop/local_frame.hpp"
+#include "gyropanel/interop/track_smoothing.hpp"
 #include "gyropanel/interop/wind_estimate.hpp"
 #include "gyropanel/model/number_text.hpp"
 #include "gyropanel/model/segment.hpp"
@@ -13,9 +14,11 @@
 namespace gyropanel::interop {
 namespace {
 
-// Above the first fix by this much, a fix is taken as airborne before the fit (the fit's own
-// rule for the ground, track_smoothing's kGroundHeightM: GPS heights are that noisy).
-constexpr double kAirborneHeightM = 15.0;
+// The model's ground (on_ground, wind.hpp) is the fit's: the same height above the first fix.
+// The fits after the first, each with the airborne times of the table before it.
+constexpr int kRefits = 4;
+
+static_assert(kOnGroundHeightM == fit::kGroundHeightM, "the fit's ground and the model's differ");
 
 // The wind as the table writes it: whole degrees, tenths of a knot.
 WindLayer layer_of(const WindVector& w) {
@@ -27,16 +30,24 @@ std::string wind_text(const WindLayer& w) {
   return "wind " + number_text(w.from_deg) + "° at " + number_text(w.speed_kt) + " kt";
 }
 
-// Before the fit: the time airborne at each fix, a fix interval counting when either end is
-// above the first fix by kAirborneHeightM or moves through the air at the flying speed.
+// Before the fit: the time airborne at each fix, by the model's rule (on_ground) over each fix
+// interval, at the higher end's height above the first fix and the interval's climb rate. The
+// table's horizontal speed is the ground's while it is on the ground (the wheels carry it) and
+// the air's in the air, so an interval is on the ground while the one before was and its ground
+// speed is below the flying speed, and in the air while the one before was and its speed
+// through the air is not.
 std::vector<double> first_air_times_s(const std::vector<LocalFix>& f, const WindVector& w) {
   std::vector<double> tau(f.size(), 0.0);
+  bool airborne = false;
   for (std::size_t i = 1; i < f.size(); ++i) {
     const double dt = f[i].t_s - f[i - 1].t_s;
-    const double air_n = (f[i].position_m.x - f[i - 1].position_m.x) / dt - w.north_mps;
-    const double air_e = (f[i].position_m.y - f[i - 1].position_m.y) / dt - w.east_mps;
+    const double ground_n = (f[i].position_m.x - f[i - 1].position_m.x) / dt;
+    const double ground_e = (f[i].position_m.y - f[i - 1].position_m.y) / dt;
     const double high = std::max(f[i].position_m.z, f[i - 1].position_m.z) - f.front().position_m.z;
-    const bool airborne = high >= kAirborneHeightM || std::hypot(air_n, air_e) >= kFlyingSpeedMps;
+    const double climb_mps = (f[i].position_m.z - f[i - 1].position_m.z) / dt;
+    const double speed_mps =
+        airborne ? std::hypot(ground_n - w.north_mps, ground_e - w.east_mps) : std::hypot(ground_n, ground_e);
+    airborne = !on_ground(high, speed_mps, climb_mps);
     tau[i] = tau[i - 1] + (airborne ? dt : 0.0);
   }
   return tau;
@@ -167,10 +178,12 @@ TrackFit fit_track_in_wind(const std::vector<Fix>& fixes, const FitTolerance& to
   if (!wind.wind || wind.wind->speed_kt == 0.0) return fit_track(fixes, tolerance);
   const WindVector w = wind_vector(*wind.wind);
   TrackFit fit = fit_moved(fixes, tolerance, first_air_times_s(local_fixes(fixes), w), w);
-  if (fit.deviation.fixes_outside > 0) {  // once more, with the airborne times of the table fitted
-    const std::vector<double> own = air_times_s(fit.plan, times_of(fit.fixes));
-    TrackFit again = fit_moved(fixes, tolerance, own, w);
-    if (again.deviation.fixes_outside < fit.deviation.fixes_outside) fit = std::move(again);
+  // Again with the airborne times of the table fitted, while that brings fixes back within the
+  // tolerance (each table's lift-off is a little off the one before, by a fraction of a second).
+  for (int pass = 0; pass < kRefits && fit.deviation.fixes_outside > 0; ++pass) {
+    TrackFit again = fit_moved(fixes, tolerance, air_times_s(fit.plan, times_of(fit.fixes)), w);
+    if (again.deviation.fixes_outside >= fit.deviation.fixes_outside) break;
+    fit = std::move(again);
   }
   // A wind found by auto that flies the table farther from the fixes than calm air does is not
   // the track's (the glider that lands 6 m above its take-off stands in the model's wind): the

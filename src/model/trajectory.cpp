@@ -75,7 +75,7 @@ FlightSummary walk(const FlightPlan& plan, const AircraftProfile& profile, const
 // (on_ground) the wheels' along the heading, the wind blowing past.
 void set_ground_velocity(FlightState& s, const WindVector& wind) {
   const double h = units::deg_to_rad(s.heading_deg);
-  const bool carried = !on_ground(s.position.z, s.v_hor_mps);
+  const bool carried = !on_ground(s.position.z, s.v_hor_mps, s.v_vert_mps);
   s.wind = wind;
   s.ground_north_mps = s.v_hor_mps * std::cos(h) + (carried ? wind.north_mps : 0.0);
   s.ground_east_mps = s.v_hor_mps * std::sin(h) + (carried ? wind.east_mps : 0.0);

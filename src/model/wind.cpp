@@ -168,11 +168,14 @@ std::vector<AirSpan> spans_in_air(double z0_m, double v_vert_mps, double a_vert_
   std::vector<double> s{0.0, duration_s};
   add_crossings(s, z0_m, v_vert_mps, a_vert_mps2, kOnGroundHeightM, duration_s);
   add_crossings(s, v_hor_mps, a_hor_mps2, 0.0, kFlyingSpeedMps, duration_s);
+  for (const double level : {-kLevelMps, kLevelMps}) add_crossings(s, v_vert_mps, a_vert_mps2, 0.0, level, duration_s);
   std::sort(s.begin(), s.end());
   for (std::size_t j = 0; j + 1 < s.size(); ++j) {
     const double s1 = s[j], s2 = s[j + 1], mid = 0.5 * (s1 + s2);
     if (!(s2 > s1)) continue;
-    if (on_ground(z0_m + v_vert_mps * mid + 0.5 * a_vert_mps2 * mid * mid, v_hor_mps + a_hor_mps2 * mid)) continue;
+    if (on_ground(z0_m + v_vert_mps * mid + 0.5 * a_vert_mps2 * mid * mid, v_hor_mps + a_hor_mps2 * mid,
+                  v_vert_mps + a_vert_mps2 * mid))
+      continue;
     if (!out.empty() && out.back().end_s == s1)
       out.back().end_s = s2;
     else

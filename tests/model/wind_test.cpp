@@ -79,14 +79,15 @@ TEST(Wind, AWindFrom270BlowsTowardTheEast) {
   EXPECT_NEAR(wind_speed_kt(w), 10.0, 1e-12);
   EXPECT_NEAR(wind_from_deg(wind_vector(WindLayer{0, 10, std::nullopt})), 0.0, 1e-9);
 
-  // No horizontal airspeed once off the field (a vertical climb at 5 m/s, off the ground 0.1 s
-  // after the start): the aircraft drifts with the air, east, for the other 599.9 s.
+  // No horizontal airspeed once off the field (a vertical climb at 5 m/s, below the flying speed
+  // on the ground until kOnGroundHeightM, 15 m, 3 s after the start): the aircraft drifts with
+  // the air, east, for the other 597 s.
   const FlightPlan plan = with_wind(test::make_plan({{0, 18, 0, 0}, {0, 18, 0, 10}}), {{270, 10, std::nullopt}});
   for (Integrator scheme : {Integrator::Euler, Integrator::Rk4, Integrator::Exact}) {
     const Trajectory t(plan, AircraftProfile{}, SimOptions{6000, scheme});
     // Euler and RK4 may miss the lift-off by at most a step (0.1 s) of the wind's drift.
     const double tolerance_m = scheme == Integrator::Exact ? 1e-9 : 10 * kKt * 0.1 + 1e-9;
-    EXPECT_NEAR(t.summary().final_position.y, 10 * kKt * 599.9, tolerance_m);
+    EXPECT_NEAR(t.summary().final_position.y, 10 * kKt * 597.0, tolerance_m);
     EXPECT_NEAR(t.summary().final_position.x, 0.0, 1e-9);
   }
 }
@@ -143,6 +144,94 @@ TEST(Wind, TheFlyingSpeedIsTheSlowestBundledStallSpeed) {
   EXPECT_NEAR(units::mps_to_kt(stall_speed_mps(point_mass_aircraft(*bundled_aircraft_profile("glider")), rho0)),
               units::mps_to_kt(kFlyingSpeedMps), 1.0);
   EXPECT_GT(stall_speed_mps(point_mass_aircraft(*bundled_aircraft_profile("trainer")), rho0), kFlyingSpeedMps);
+}
+
+// Landing on a field 12 m above the take-off's (within kOnGroundHeightM) or 300 m above it
+// (level there), in a wind from 360 at 20 kt, across the track: flown east at 150 km/h, a climb
+// to the field's height, 30 s slowing to a stop, level, then 120 s standing. The wind carries it
+// until its speed falls below 35 kt and nowhere after, in every scheme.
+TEST(Wind, ASlowLevelAircraftStandsOnItsFieldWhateverItsHeight) {
+  const double w_mps = 20 * kKt, v_mps = 150 / 3.6, stop_s = 30.0 * (1.0 - 35 * kKt / v_mps);
+  struct Field {
+    FlightPlan plan;
+    double climb_s;
+  };
+  const Field fields[] = {
+      {test::make_plan({{150, 0, 90, 0}, {150, 3.6, 90, 0.2}, {150, 0, 90, 0.2}, {0, 0, 90, 0.5}, {0, 0, 90, 2}}),
+       24.0},
+      {test::make_plan({{150, 0, 90, 0}, {150, 36, 90, 0.5}, {150, 0, 90, 0.5}, {0, 0, 90, 0.5}, {0, 0, 90, 2}}),
+       60.0}};
+  for (const Field& f : fields) {
+    const FlightPlan plan = with_wind(f.plan, {{360, 20, std::nullopt}});
+    const double stands_s = f.climb_s + 30.0, air_s = f.climb_s + stop_s;
+    const FinalPosition exact = integrate_final(plan, SimOptions{1, Integrator::Exact});
+    EXPECT_NEAR(exact.position.x, -w_mps * air_s, 1e-6) << f.climb_s;
+    EXPECT_NEAR(exact.position.y, v_mps * (f.climb_s + 15.0), 1e-6) << f.climb_s;
+    for (Integrator scheme : {Integrator::Euler, Integrator::Rk4, Integrator::Exact}) {
+      const Trajectory t(plan, AircraftProfile{}, SimOptions{3000, scheme});
+      const Vec3 at_stop = t.state_at(stands_s).position;
+      for (double ts : {stands_s + 1.0, stands_s + 60.0, stands_s + 120.0}) {
+        EXPECT_EQ(distance_m(t.state_at(ts).position, at_stop), 0.0) << integrator_name(scheme) << " " << ts;
+        EXPECT_EQ(t.state_at(ts).ground_speed_mps(), 0.0) << integrator_name(scheme) << " " << ts;
+      }
+      EXPECT_NEAR(t.state_at(stands_s).position.z, f.climb_s == 24.0 ? 12.0 : 300.0, 1e-6);
+      // Off by at most one step's drift where the speed falls below 35 kt inside a step.
+      EXPECT_NEAR(t.summary().final_position.x, exact.position.x, w_mps * 30.0 / 3000 + 1e-6)
+          << integrator_name(scheme);
+    }
+  }
+}
+
+// Slow at height but climbing or descending, an aircraft is in the air (a stall, a vertical
+// figure): climbing at 10 m/s to 450 m, slowing to 30 km/h (below 35 kt) while the climb turns
+// into a 5 m/s descent, then descending at 30 km/h for 30 s. The wind carries it all 120 s.
+TEST(Wind, ASlowRowThatClimbsOrDescendsAtHeightIsInTheAir) {
+  const FlightPlan plan =
+      with_wind(test::make_plan(
+                    {{150, 0, 90, 0}, {150, 36, 90, 0.5}, {150, 36, 90, 0.5}, {30, -18, 90, 0.5}, {30, -18, 90, 0.5}}),
+                {{360, 20, std::nullopt}});
+  const double w_mps = 20 * kKt;
+  for (Integrator scheme : {Integrator::Euler, Integrator::Rk4, Integrator::Exact}) {
+    const Trajectory t(plan, AircraftProfile{}, SimOptions{1000, scheme});
+    EXPECT_NEAR(t.summary().final_position.x, -w_mps * 120.0, 1e-6) << integrator_name(scheme);
+    EXPECT_NEAR(integrate_final(plan, SimOptions{1000, scheme}).position.x, -w_mps * 120.0, 1e-6);
+    EXPECT_NEAR(t.state_at(110.0).ground_north_mps, -w_mps, 1e-9) << integrator_name(scheme);
+    if (scheme == Integrator::Exact) EXPECT_NEAR(t.state_at(110.0).position.z, 375.0 + 5.0 * 10.0, 1e-6);
+  }
+}
+
+// A take-off whose row climbs from the start (0 to 150 km/h and 0 to 2 m/s over 30 s) rolls on
+// its wheels until the flying speed, 12.96 s in and 5.6 m up, within kOnGroundHeightM.
+TEST(Wind, ATakeOffThatClimbsFromTheStartRollsUntilTheFlyingSpeed) {
+  const FlightPlan plan =
+      with_wind(test::make_plan({{0, 0, 90, 0}, {150, 7.2, 90, 0.5}, {150, 7.2, 90, 2}}), {{360, 20, std::nullopt}});
+  const double w_mps = 20 * kKt, lift_off_s = 30.0 * (35 * kKt) / (150 / 3.6);
+  ASSERT_LT(0.5 * (2.0 / 30.0) * lift_off_s * lift_off_s, kOnGroundHeightM);
+  for (Integrator scheme : {Integrator::Euler, Integrator::Rk4, Integrator::Exact}) {
+    const Trajectory t(plan, AircraftProfile{}, SimOptions{3000, scheme});
+    const double tolerance_m = scheme == Integrator::Exact ? 1e-6 : w_mps * 30.0 / 3000 + 1e-6;
+    EXPECT_NEAR(t.summary().final_position.x, -w_mps * (150.0 - lift_off_s), tolerance_m) << integrator_name(scheme);
+    EXPECT_NEAR(t.state_at(12.0).position.x, 0.0, 1e-9) << integrator_name(scheme);  // cos 90 deg, no wind
+  }
+}
+
+// The spans in the air, against their roots by hand: standing at 300 m none; a slow climb from
+// the field from 15 m on; a vertical figure at height (20 m/s up to 20 m/s down, no horizontal
+// speed) all but the 0.1 s its climb rate is within 0.1 m/s of level.
+TEST(Wind, TheSpansInTheAirAreTheRootsOfTheRule) {
+  EXPECT_TRUE(spans_in_air(300.0, 0.0, 0.0, 0.0, 0.0, 60.0).empty());
+  EXPECT_TRUE(spans_in_air(6.0, -0.5, 0.0, 10.0, 0.0, 10.0).empty());
+  const std::vector<AirSpan> climb = spans_in_air(0.0, 2.0, 0.0, 10.0, 0.0, 20.0);
+  ASSERT_EQ(climb.size(), 1u);
+  EXPECT_NEAR(climb[0].start_s, 7.5, 1e-12);
+  EXPECT_EQ(climb[0].end_s, 20.0);
+  const std::vector<AirSpan> pivot = spans_in_air(1000.0, 20.0, -2.0, 0.0, 0.0, 20.0);
+  ASSERT_EQ(pivot.size(), 2u);
+  EXPECT_EQ(pivot[0].start_s, 0.0);
+  EXPECT_NEAR(pivot[0].end_s, 9.95, 1e-12);
+  EXPECT_NEAR(pivot[1].start_s, 10.05, 1e-12);
+  EXPECT_EQ(pivot[1].end_s, 20.0);
+  EXPECT_EQ(spans_in_air(300.0, -5.0, 0.0, 10.0, 0.0, 30.0).size(), 1u);  // a stall's descent
 }
 
 TEST(Wind, LayersAreInterpolatedAsVectorsAndConstantOutside) {

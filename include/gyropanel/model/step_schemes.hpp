@@ -61,7 +61,7 @@ inline StepIncrement exact_step(const Segment& s, int k, int n) {
 // The wind carried over step k (1..n) of a segment, by the same scheme as the air's
 // increment, for dr/dt = v_air(t) + w(z(t)), dz/dt = v_vert(t): z_m is the scheme's height at
 // the start of the step and dz_m the step's vertical increment. On the ground (on_ground, at the
-// scheme's height and the table's horizontal speed) the wind carries nothing.
+// scheme's height and the table's horizontal and vertical speeds) the wind carries nothing.
 //   euler: w at the step's end height, times dt (the seed's end-of-step rule);
 //   rk4:   the classical stages, at z, z + v(t) dt/2, z + v(t + dt/2) dt/2, z + v(t + dt/2) dt;
 //   exact: the closed-form integral along the step's climb (WindField::drift_in_air).
@@ -69,7 +69,8 @@ inline WindDrift wind_step(Integrator scheme, const WindField& wind, const Segme
                            int n) {
   const double dt = s.duration_s / n;
   const auto carried = [&](double z, double fraction) {
-    return on_ground(z, point_at(s, fraction).v_hor_mps) ? WindVector{} : wind.at(z);
+    const SegmentPoint p = point_at(s, fraction);
+    return on_ground(z, p.v_hor_mps, p.v_vert_mps) ? WindVector{} : wind.at(z);
   };
   if (scheme == Integrator::Euler) {
     const WindVector w = carried(z_m + dz_m, double(k) / n);

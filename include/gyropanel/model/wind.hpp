@@ -3,6 +3,7 @@
 // or layers `#! wind = FROM_DEG@KT@ALT_FT` (height above mean sea level), interpolated as
 // vectors between layers and constant above the highest and below the lowest. The table's
 // rows are the air's; the ground path is the air path plus the wind carried along it.
+#include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -45,19 +46,29 @@ struct WindDrift {
 double wind_from_deg(const WindVector& w);  // [0, 360); 0 for a calm
 double wind_speed_kt(const WindVector& w);
 
-// On the ground the wheels carry the aircraft, not the air: while it is less than
-// kOnGroundHeightM above the field (the height below which the gusts' response holds it too,
-// turbulence_response.hpp) and its horizontal airspeed is below kFlyingSpeedMps, it moves along
-// its heading at the table's horizontal speed and the wind carries it nowhere. The flying speed
-// is one figure for every aircraft (the kinematics see no profile): 35 kt, the 1 g stall speed
-// at sea level of the slowest bundled profile, the glider (the trainer's is 49 kt).
-inline constexpr double kOnGroundHeightM = 0.5;
+// On the ground the wheels carry the aircraft, not the air: below its flying speed
+// (kFlyingSpeedMps, horizontal airspeed) an aircraft cannot hold its height in the air, so it is
+// on the ground when it is within kOnGroundHeightM of the field or, higher, neither climbs nor
+// descends (|v_vert| below kLevelMps: it stands or rolls on a field at another height). There it
+// moves along its heading at the table's horizontal speed and the wind carries it nowhere. A slow
+// row that climbs or descends above that height (a stall, a vertical figure) is in the air.
+// kOnGroundHeightM is the height of the fields that count as the field: a landing field a few
+// metres above or below the take-off's, and a recorded track's GPS heights, which are that noisy
+// (the import's ground, track_smoothing.hpp's kGroundHeightM, is the same 15 m). No aircraft
+// flies that low below its stall speed. The flying speed is one figure for every aircraft (the
+// kinematics see no profile): 35 kt, the 1 g stall speed at sea level of the slowest bundled
+// profile, the glider (the trainer's is 49 kt).
+inline constexpr double kOnGroundHeightM = 15.0;
 inline constexpr double kFlyingSpeedMps = 35.0 * 1852.0 / 3600.0;
-inline bool on_ground(double z_m, double v_hor_mps) { return z_m < kOnGroundHeightM && v_hor_mps < kFlyingSpeedMps; }
+inline constexpr double kLevelMps = 0.1;  // 20 ft/min: the VSI's needle shows less as level
+inline bool on_ground(double z_m, double v_hor_mps, double v_vert_mps) {
+  return v_hor_mps < kFlyingSpeedMps && (z_m < kOnGroundHeightM || std::abs(v_vert_mps) < kLevelMps);
+}
 
 // The spans of [0, duration] a maneuver is not on_ground, in order, its height z0 + v_vert s +
-// a_vert s^2 / 2 and its horizontal speed v_hor + a_hor s (exact: the bounds are the roots of
-// z(s) = kOnGroundHeightM and v_hor(s) = kFlyingSpeedMps).
+// a_vert s^2 / 2, its vertical speed v_vert + a_vert s and its horizontal speed v_hor + a_hor s
+// (exact: the bounds are the roots of z(s) = kOnGroundHeightM, v_vert(s) = +-kLevelMps and
+// v_hor(s) = kFlyingSpeedMps).
 struct AirSpan {
   double start_s = 0.0, end_s = 0.0;
 };
