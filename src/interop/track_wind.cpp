@@ -186,8 +186,9 @@ TrackFit fit_track_in_wind(const std::vector<Fix>& fixes, const FitTolerance& to
     fit = std::move(again);
   }
   // A wind found by auto that flies the table farther from the fixes than calm air does is not
-  // the track's (the glider that lands 6 m above its take-off stands in the model's wind): the
-  // import goes without it and says so. A given wind is the user's choice and is kept.
+  // the track's, or not one the model can fly it in (a run along the ground downwind just above
+  // the flying speed): the import goes without it and says so. A given wind is the user's
+  // choice and is kept.
   if (fit.deviation.fixes_outside > 0 && choice.kind == ImportWindChoice::Kind::Auto) {
     TrackFit calm = fit_track(fixes, tolerance);
     if (calm.deviation.fixes_outside < fit.deviation.fixes_outside) {

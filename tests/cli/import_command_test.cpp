@@ -78,19 +78,16 @@ TEST_P(ImportRoundTrip, EveryFlightComesBackWithinTolerance) {
 
 INSTANTIATE_TEST_SUITE_P(Formats, ImportRoundTrip, ::testing::Values("gpx", "igc", "kml", "acmi", "csv"));
 
-// --wind auto (the default) finds the glider's circling (and says why it is not used); a given
-// wind is used; a bad --wind is a usage error that
-// writes nothing.
+// --wind auto (the default) finds the glider's wind from its circling and uses it; a given
+// wind is used; a bad --wind is a usage error that writes nothing.
 TEST(CliImport, TheGlidersWindIsFoundFromItsCirclesAndBadWindsAreUsageErrors) {
   TempDir dir("import-glider-wind");
   const std::string table = dir / "glider.csv";
   const std::string track = quoted(source_path("tests/data/tracks/igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc"));
   const ProcessResult r = run_gyropanel("import " + track + " --out " + quoted(table));
   ASSERT_EQ(r.exit_status, 0) << r.err;
-  // Found, but not used: flown in it the table misses more fixes than in calm air
-  // (WindEstimate.AnAutoWindThatMissesMoreFixesThanCalmAirIsNotUsed).
-  EXPECT_THAT(r.out, HasSubstr(table + ": no wind: the circles give wind 203° at 12.3 kt, but flown in it "));
-  EXPECT_THAT(read_bytes(table), Not(HasSubstr("#! wind")));
+  EXPECT_THAT(r.out, HasSubstr(table + ": wind 203° at 12.3 kt, from 71 circles\n"));
+  EXPECT_THAT(read_bytes(table), HasSubstr("\n#! wind = 203@12.3\n"));
   const ProcessResult given = run_gyropanel("import " + track + " --out " + quoted(table) + " --wind 250@10");
   ASSERT_EQ(given.exit_status, 0) << given.err;
   EXPECT_THAT(given.out, HasSubstr(table + ": wind 250° at 10 kt, as given\n"));

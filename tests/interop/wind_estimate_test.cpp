@@ -154,27 +154,70 @@ TEST(WindEstimate, TheGlidersAirspeedIsSteadierInItsWind) {
   EXPECT_NEAR(ground_m, windy.deviation.max_horizontal_m, 0.5);
 }
 
-// Not met (docs/interop.md): flown in its wind, the glider's table misses 280 of the 2 470 fixes,
-// by up to 80 m, where the calm fit misses none. The glider lands 6 m above its take-off, and
-// the model's ground rule (within 0.5 m of the field, wind.hpp) has it carried by the wind while
-// it stands there; the fit's ground (15 m) does not. Run with --gtest_also_run_disabled_tests.
-TEST(WindEstimate, DISABLED_TheGlidersTableInItsWindIsWithinTheTolerance) {
-  const TrackImport windy = glider_import(kGlidersWind);
+// `--wind auto` finds the glider's wind in its circles and keeps it, and flown in that wind the
+// glider's table is within the tolerance of every fix: it lands 6 m above its take-off and
+// stands there on its wheels (the model's ground, wind.hpp, is the fit's 15 m). It needs fewer
+// rows than the 544 of the fit before this session's.
+TEST(WindEstimate, TheGlidersTableInItsWindIsWithinTheTolerance) {
+  const TrackImport windy = glider_import(ImportWindChoice{});
   ASSERT_TRUE(windy.ok());
+  ASSERT_TRUE(windy.wind.wind);
+  EXPECT_EQ(*windy.wind.wind, kGlidersWind.given);
+  EXPECT_EQ(windy.wind.how, "wind 203° at 12.3 kt, from 71 circles");
+  EXPECT_NE(windy.table_text.find("#! wind = 203@12.3"), std::string::npos);
   EXPECT_EQ(windy.deviation.fixes_outside, 0);
+  EXPECT_LT(windy.plan.maneuver_count(), 544);
+  std::printf("glider in its wind: %d rows, %d fixes beyond the tolerance\n", windy.plan.maneuver_count(),
+              windy.deviation.fixes_outside);
 }
 
-// Until then auto does not use a wind that flies the table farther from the fixes than calm air:
-// the glider is imported without it, and the report says what was found and why it was not used.
+// A track no table can fly in the wind its circles show: a run along the ground at 40 kt
+// downwind (a wind from 270 at 15 kt) for 2 min, a climb to 30 m, then three 3 deg/s circles at
+// 45 kt through the air. In the wind the run is 25 kt through the air, so the model has it on its
+// wheels at 25 kt over the ground (below the flying speed), or at 40 kt through the air and
+// 55 kt over the ground: neither is the run. Fixes every 2 s.
+std::vector<Fix> downwind_run_then_circles() {
+  std::vector<LocalFix> local;
+  const double run_mps = 40 * kKt;
+  for (int i = 0; 2.0 * i < 120.0; ++i) local.push_back(LocalFix{2.0 * i, Vec3{0.0, run_mps * 2.0 * i, 0.0}, 0});
+  for (int i = 0; 2.0 * i < 30.0; ++i) {  // 40 to 60 kt east over the ground, 1 m/s up
+    const double s = 2.0 * i, v0 = run_mps, a = (60 * kKt - run_mps) / 30.0;
+    local.push_back(LocalFix{120.0 + s, Vec3{0.0, run_mps * 120.0 + v0 * s + 0.5 * a * s * s, s}, 0});
+  }
+  const Vec3 at = Vec3{0.0, run_mps * 120.0 + (run_mps + 60 * kKt) / 2.0 * 30.0, 30.0};
+  for (LocalFix f : circles_in_wind(3.0, 45.0, 270.0, 15.0, 360.0, 2.0, 0.0, 90.0)) {
+    f.t_s += 150.0;
+    f.position_m = Vec3{at.x + f.position_m.x, at.y + f.position_m.y, 30.0};
+    local.push_back(f);
+  }
+  const LocalFrame frame(28.4, -81.8);
+  std::vector<Fix> fixes;
+  for (const LocalFix& f : local) {
+    const GeoPoint g = frame.to_geo(f.position_m.x, f.position_m.y);
+    fixes.push_back(Fix{1550000000000 + std::int64_t(std::llround(f.t_s * 1000.0)), g.lat_deg, g.lon_deg,
+                        100.0 + f.position_m.z, int(fixes.size()) + 1});
+  }
+  return fixes;
+}
+
+// `--wind auto` does not use a wind that flies the table farther from the fixes than calm air
+// does: the track is fitted without it, and the report says what was found and why it was not
+// used. A wind given on the command line is kept whatever it misses.
 TEST(WindEstimate, AnAutoWindThatMissesMoreFixesThanCalmAirIsNotUsed) {
-  const TrackImport calm = glider_import(ImportWindChoice{ImportWindChoice::Kind::None, {}});
-  const TrackImport automatic = glider_import(ImportWindChoice{});
-  ASSERT_TRUE(automatic.ok());
-  EXPECT_FALSE(automatic.wind.wind);
-  EXPECT_EQ(automatic.table_text.find("#! wind"), std::string::npos);
-  EXPECT_EQ(automatic.wind.how.rfind("no wind: the circles give wind 203° at 12.3 kt, but flown in it ", 0), 0u)
-      << automatic.wind.how;
-  EXPECT_NE(automatic.wind.how.find("--wind 203@12.3 imports it anyway"), std::string::npos) << automatic.wind.how;
+  const std::vector<Fix> fixes = downwind_run_then_circles();
+  ImportedWind calm_wind, auto_wind, given_wind;
+  const TrackFit calm = fit_track_in_wind(fixes, {}, ImportWindChoice{ImportWindChoice::Kind::None, {}}, calm_wind);
+  const TrackFit automatic = fit_track_in_wind(fixes, {}, ImportWindChoice{}, auto_wind);
+  const TrackFit given = fit_track_in_wind(
+      fixes, {}, ImportWindChoice{ImportWindChoice::Kind::Given, WindLayer{270, 15, std::nullopt}}, given_wind);
+  std::printf("downwind run: %s; %d fixes beyond in calm air, %d in the given wind\n", auto_wind.how.c_str(),
+              calm.deviation.fixes_outside, given.deviation.fixes_outside);
+  EXPECT_GT(given.deviation.fixes_outside, calm.deviation.fixes_outside);
+  ASSERT_TRUE(given_wind.wind);
+  EXPECT_FALSE(auto_wind.wind);
+  EXPECT_TRUE(automatic.plan.settings.environment.wind.empty());
+  EXPECT_EQ(auto_wind.how.rfind("no wind: the circles give wind 2", 0), 0u) << auto_wind.how;
+  EXPECT_NE(auto_wind.how.find("imports it anyway"), std::string::npos) << auto_wind.how;
   EXPECT_EQ(automatic.deviation.fixes_outside, calm.deviation.fixes_outside);
   EXPECT_EQ(automatic.plan.maneuver_count(), calm.plan.maneuver_count());
 }

@@ -38,9 +38,10 @@ std::vector<double> air_times_s(const FlightPlan& plan, const std::vector<double
 
 // fit_track, in the wind `choice` gives: the fixes less the wind's drift while airborne are
 // fitted (fit_track itself, on fixes moved in the local frame), their airborne time is taken
-// again from the fitted table and the fit done once more if that brings fixes back within the
-// tolerance. The result's `fixes` are the air-relative ones its deviation is measured from (the
-// same as the ground path's, flown in the wind, from the track's fixes).
+// again from the fitted table and the fit done again (up to 4 times) while that brings fixes
+// back within the tolerance; a wind found by auto whose table misses more fixes than the calm
+// fit's is not used (ImportedWind::how says so). The result's `fixes` are the air-relative ones its deviation is
+// measured from (the same as the ground path's, flown in the wind, from the track's fixes).
 TrackFit fit_track_in_wind(const std::vector<Fix>& fixes, const FitTolerance& tolerance, const ImportWindChoice& choice,
                            ImportedWind& wind);
 
