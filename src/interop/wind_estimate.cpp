@@ -11,12 +11,14 @@ namespace {
 
 constexpr double kMinCourseSpeedMps = 2.0;  // slower, the course between two fixes is noise
 constexpr double kMaxFixGapS = 10.0;        // a longer gap ends a circling phase
-
-// The course between two fixes, at the middle of their interval.
-struct Leg {
-  double t_mid_s = 0.0, course_deg = 0.0;
-  std::size_t from = 0;  // the first fix
-};
+// A fix's course is that of the chord between the fixes this long before and after it (on a
+// circle, the tangent at the arc's middle), so that GPS jitter of a few metres over a chord of
+// a hundred metres or more moves it by a degree or two, not by the tens of degrees it moves a
+// course between two fixes a second apart.
+constexpr double kCourseHalfSpanS = 4.0;
+// A fix is circling when its course turns one way at kMinCirclingRateDps or more over this span
+// about it.
+constexpr double kRateSpanS = 10.0;
 
 // A circle's time-mean position (the fixes joined by straight lines) and its middle instant.
 struct Centre {
@@ -42,40 +44,60 @@ Centre mean_position(const std::vector<LocalFix>& f, std::size_t from, double a,
   return c;
 }
 
-std::vector<Leg> legs_of(const std::vector<LocalFix>& f) {
-  std::vector<Leg> legs;
-  for (std::size_t i = 0; i + 1 < f.size(); ++i) {
-    const double dt = f[i + 1].t_s - f[i].t_s;
-    const double dn = f[i + 1].position_m.x - f[i].position_m.x, de = f[i + 1].position_m.y - f[i].position_m.y;
-    if (!(dt > 0.0) || std::hypot(dn, de) < kMinCourseSpeedMps * dt) {
-      legs.push_back(Leg{f[i].t_s + 0.5 * dt, std::nan(""), i});  // breaks a phase
-      continue;
-    }
-    legs.push_back(Leg{f[i].t_s + 0.5 * dt, units::rad_to_deg(std::atan2(de, dn)), i});
+// The course at each fix (kCourseHalfSpanS), unwrapped along runs of fixes without a gap of
+// more than kMaxFixGapS: NaN where the chord is slower than kMinCourseSpeedMps (it breaks a run).
+std::vector<double> courses_of(const std::vector<LocalFix>& f) {
+  std::vector<double> u(f.size(), NAN);
+  std::size_t run = 0, a = 0, b = 0;  // the run's first fix; the chord's ends
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (i > 0 && !(f[i].t_s - f[i - 1].t_s <= kMaxFixGapS)) run = a = i;
+    a = std::max(a, run);
+    while (f[a].t_s < f[i].t_s - kCourseHalfSpanS) ++a;
+    b = std::max(b, i);
+    while (b + 1 < f.size() && f[b + 1].t_s <= f[i].t_s + kCourseHalfSpanS && f[b + 1].t_s - f[b].t_s <= kMaxFixGapS)
+      ++b;
+    const double dt = f[b].t_s - f[a].t_s;
+    const double dn = f[b].position_m.x - f[a].position_m.x, de = f[b].position_m.y - f[a].position_m.y;
+    if (!(dt > 0.0) || std::hypot(dn, de) < kMinCourseSpeedMps * dt) continue;
+    const double c = units::rad_to_deg(std::atan2(de, dn));
+    u[i] = i > run && std::isfinite(u[i - 1]) ? u[i - 1] + wrap_180(c - u[i - 1]) : c;
   }
-  return legs;
+  return u;
 }
 
-// The full circles of one circling phase, legs [first, last]: the instants its unwrapped
-// course has turned through 360, 720, ... degrees.
-void add_circles(const std::vector<LocalFix>& f, const std::vector<Leg>& legs, std::size_t first, std::size_t last,
-                 std::vector<Centre>& out) {
-  std::vector<double> turned{0.0};  // at each leg's middle, unsigned
-  for (std::size_t j = first + 1; j <= last; ++j)
-    turned.push_back(turned.back() + std::abs(wrap_180(legs[j].course_deg - legs[j - 1].course_deg)));
-  const auto time_at = [&](double deg) -> double {  // the instant `turned` reaches deg
-    for (std::size_t k = 1; k < turned.size(); ++k)
-      if (turned[k] >= deg) {
-        const double t0 = legs[first + k - 1].t_mid_s, t1 = legs[first + k].t_mid_s;
-        return t0 + (t1 - t0) * (deg - turned[k - 1]) / (turned[k] - turned[k - 1]);
-      }
-    return NAN;
-  };
-  for (int k = 0;; ++k) {
-    const double a = time_at(360.0 * k), b = time_at(360.0 * (k + 1));
-    if (!std::isfinite(b)) break;
-    if (b - a <= kMaxCircleS) out.push_back(mean_position(f, legs[first].from, a, b));
+// The full circles of one circling phase, fixes [first, last] turning the way `sign` says: the
+// instants its course has turned through another 360 degrees from its first fix's.
+void add_circles(const std::vector<LocalFix>& f, const std::vector<double>& u, std::size_t first, std::size_t last,
+                 int sign, std::vector<Centre>& out) {
+  std::vector<double> ends{f[first].t_s};
+  for (std::size_t i = first + 1; i <= last; ++i) {
+    const double before = sign * (u[i - 1] - u[first]), turned = sign * (u[i] - u[first]);
+    const double next = 360.0 * double(ends.size());
+    if (turned >= next && before < next)
+      ends.push_back(f[i - 1].t_s + (f[i].t_s - f[i - 1].t_s) * (next - before) / (turned - before));
   }
+  for (std::size_t k = 0; k + 1 < ends.size(); ++k)
+    if (ends[k + 1] - ends[k] <= kMaxCircleS) out.push_back(mean_position(f, first, ends[k], ends[k + 1]));
+}
+
+// The way each fix turns: +1 right, -1 left, at kMinCirclingRateDps or more over kRateSpanS
+// about it (within its run of courses), else 0.
+std::vector<int> turn_signs(const std::vector<LocalFix>& f, const std::vector<double>& u) {
+  std::vector<int> sign(f.size(), 0);
+  std::size_t first = 0;  // the run's first fix
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (!std::isfinite(u[i])) continue;
+    if (i == 0 || !std::isfinite(u[i - 1]) || !(f[i].t_s - f[i - 1].t_s <= kMaxFixGapS)) first = i;
+    std::size_t a = i, b = i;
+    while (a > first && f[a - 1].t_s >= f[i].t_s - 0.5 * kRateSpanS) --a;
+    while (b + 1 < f.size() && std::isfinite(u[b + 1]) && f[b + 1].t_s - f[b].t_s <= kMaxFixGapS &&
+           f[b + 1].t_s <= f[i].t_s + 0.5 * kRateSpanS)
+      ++b;
+    if (!(f[b].t_s > f[a].t_s)) continue;
+    const double rate_dps = (u[b] - u[a]) / (f[b].t_s - f[a].t_s);
+    sign[i] = rate_dps >= kMinCirclingRateDps ? 1 : (rate_dps <= -kMinCirclingRateDps ? -1 : 0);
+  }
+  return sign;
 }
 
 // Sums of the centres' drift within each phase, about the phase's mean (pooled least squares).
@@ -99,27 +121,20 @@ struct DriftSums {
 }  // namespace
 
 CirclingWind estimate_wind_from_circling(const std::vector<LocalFix>& fixes) {
-  const std::vector<Leg> legs = legs_of(fixes);
+  const std::vector<double> u = courses_of(fixes);
+  const std::vector<int> sign = turn_signs(fixes, u);
   DriftSums sums;
-  std::size_t first = 0;
-  int sign = 0;
-  for (std::size_t j = 1; j <= legs.size(); ++j) {
-    bool goes_on = j < legs.size() && std::isfinite(legs[j].course_deg) && std::isfinite(legs[j - 1].course_deg);
-    if (goes_on) {
-      const double dt = legs[j].t_mid_s - legs[j - 1].t_mid_s;
-      const double turn = wrap_180(legs[j].course_deg - legs[j - 1].course_deg);
-      const int s = turn > 0.0 ? 1 : -1;
-      goes_on = dt <= kMaxFixGapS && std::abs(turn) >= kMinCirclingRateDps * dt && (sign == 0 || s == sign);
-      if (goes_on) sign = s;
-    }
-    if (goes_on) continue;
-    if (j - 1 > first) {
+  for (std::size_t first = 0; first < fixes.size();) {
+    std::size_t last = first;
+    while (sign[first] != 0 && last + 1 < fixes.size() && sign[last + 1] == sign[first] &&
+           fixes[last + 1].t_s - fixes[last].t_s <= kMaxFixGapS)
+      ++last;
+    if (last > first) {
       std::vector<Centre> circles;
-      add_circles(fixes, legs, first, j - 1, circles);
+      add_circles(fixes, u, first, last, sign[first], circles);
       sums.add(circles);
     }
-    first = j;
-    sign = 0;
+    first = last + 1;
   }
   CirclingWind out;
   if (sums.circles < 2 || !(sums.tt > 0.0)) return out;

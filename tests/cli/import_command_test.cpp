@@ -86,8 +86,8 @@ TEST(CliImport, TheGlidersWindIsFoundFromItsCirclesAndBadWindsAreUsageErrors) {
   const std::string track = quoted(source_path("tests/data/tracks/igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc"));
   const ProcessResult r = run_gyropanel("import " + track + " --out " + quoted(table));
   ASSERT_EQ(r.exit_status, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr(table + ": wind 203° at 12.3 kt, from 71 circles\n"));
-  EXPECT_THAT(read_bytes(table), HasSubstr("\n#! wind = 203@12.3\n"));
+  EXPECT_THAT(r.out, HasSubstr(table + ": wind 202° at 12.2 kt, from 73 circles\n"));
+  EXPECT_THAT(read_bytes(table), HasSubstr("\n#! wind = 202@12.2\n"));
   const ProcessResult given = run_gyropanel("import " + track + " --out " + quoted(table) + " --wind 250@10");
   ASSERT_EQ(given.exit_status, 0) << given.err;
   EXPECT_THAT(given.out, HasSubstr(table + ": wind 250° at 10 kt, as given\n"));

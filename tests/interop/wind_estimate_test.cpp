@@ -55,6 +55,30 @@ TEST(WindEstimate, TheDriftOfCirclesIsTheWind) {
   EXPECT_NEAR(wind_speed_kt(*left.wind), 12.0, 1.0);
 }
 
+// GPS jitter of 3 m on every fix, at turn rates from a slow 3 deg/s to a glider's 20 deg/s and a
+// fix every 1, 2 or 4 s: five circles at 45 kt TAS in a wind from 270 at 15 kt give the wind
+// from four circles or more. (A course between two fixes a second apart, 23 m, moves by up to
+// 15 degrees with such jitter, more than a slow circle turns between them; the course of a
+// chord 8 s long moves by a degree or two.)
+TEST(WindEstimate, CirclesWithGpsJitterGiveTheWindAtEveryTurnRate) {
+  for (double rate_dps : {3.0, 6.0, 10.0, 20.0})
+    for (double step_s : {1.0, 2.0, 4.0}) {
+      const double span_s = 5 * 360.0 / rate_dps + 5.0;
+      const CirclingWind w =
+          estimate_wind_from_circling(circles_in_wind(rate_dps, 45.0, 270.0, 15.0, span_s, step_s, 3.0));
+      ASSERT_TRUE(w.wind) << rate_dps << " deg/s, a fix every " << step_s << " s";
+      EXPECT_GE(w.circles, 4) << rate_dps << " " << step_s;
+      EXPECT_NEAR(wind_from_deg(*w.wind), 270.0, 2.0) << rate_dps << " " << step_s;
+      EXPECT_NEAR(wind_speed_kt(*w.wind), 15.0, 0.5) << rate_dps << " " << step_s;
+      // Left-hand circles too.
+      const CirclingWind left =
+          estimate_wind_from_circling(circles_in_wind(-rate_dps, 45.0, 270.0, 15.0, span_s, step_s, 3.0));
+      ASSERT_TRUE(left.wind) << -rate_dps << " " << step_s;
+      EXPECT_NEAR(wind_from_deg(*left.wind), 270.0, 2.0) << -rate_dps << " " << step_s;
+      EXPECT_NEAR(wind_speed_kt(*left.wind), 15.0, 0.5) << -rate_dps << " " << step_s;
+    }
+}
+
 TEST(WindEstimate, FewerThanTwoCirclesOrAStraightLineGiveNone) {
   EXPECT_FALSE(estimate_wind_from_circling(circles_in_wind(3.0, 45.0, 270.0, 15.0, 200.0, 2.0, 0.0)).wind);
   std::vector<LocalFix> straight;
@@ -126,7 +150,7 @@ double max_ground_deviation_m(const FlightPlan& plan) {
 }
 
 // The wind the glider's circles give (the auto estimate's, given here).
-const ImportWindChoice kGlidersWind{ImportWindChoice::Kind::Given, WindLayer{203, 12.3, std::nullopt}};
+const ImportWindChoice kGlidersWind{ImportWindChoice::Kind::Given, WindLayer{202, 12.2, std::nullopt}};
 
 TrackImport glider_import(const ImportWindChoice& wind) {
   return import_track(glider_track(), TrackFormat::Igc, {}, "g.igc", "g.csv", "a test", {}, std::nullopt, wind);
@@ -139,7 +163,7 @@ TEST(WindEstimate, TheGlidersAirspeedIsSteadierInItsWind) {
   ASSERT_TRUE(windy.ok());
   EXPECT_EQ(calm.table_text.find("#! wind"), std::string::npos);
   ASSERT_TRUE(windy.wind.wind);
-  EXPECT_NE(windy.table_text.find("#! wind = 203@12.3"), std::string::npos);
+  EXPECT_NE(windy.table_text.find("#! wind = 202@12.2"), std::string::npos);
   const double calm_swing_kt = median_airspeed_swing_kt(calm.plan),
                windy_swing_kt = median_airspeed_swing_kt(windy.plan);
   std::printf(
@@ -163,8 +187,8 @@ TEST(WindEstimate, TheGlidersTableInItsWindIsWithinTheTolerance) {
   ASSERT_TRUE(windy.ok());
   ASSERT_TRUE(windy.wind.wind);
   EXPECT_EQ(*windy.wind.wind, kGlidersWind.given);
-  EXPECT_EQ(windy.wind.how, "wind 203° at 12.3 kt, from 71 circles");
-  EXPECT_NE(windy.table_text.find("#! wind = 203@12.3"), std::string::npos);
+  EXPECT_EQ(windy.wind.how, "wind 202° at 12.2 kt, from 73 circles");
+  EXPECT_NE(windy.table_text.find("#! wind = 202@12.2"), std::string::npos);
   EXPECT_EQ(windy.deviation.fixes_outside, 0);
   EXPECT_LT(windy.plan.maneuver_count(), 544);
   std::printf("glider in its wind: %d rows, %d fixes beyond the tolerance\n", windy.plan.maneuver_count(),

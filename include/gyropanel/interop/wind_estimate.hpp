@@ -12,7 +12,8 @@
 
 namespace gyropanel::interop {
 
-// A circling phase turns one way at least this fast (the ground course's rate between fixes);
+// A circling phase turns one way at least this fast (the ground course's rate over 10 s, each
+// fix's course that of the chord between the fixes 4 s either side of it, wind_estimate.cpp);
 // a full circle takes at most kMaxCircleS.
 inline constexpr double kMinCirclingRateDps = 1.5;
 inline constexpr double kMaxCircleS = 200.0;
