@@ -84,15 +84,17 @@ void add_circles(const std::vector<LocalFix>& f, const std::vector<double>& u, s
 // about it (within its run of courses), else 0.
 std::vector<int> turn_signs(const std::vector<LocalFix>& f, const std::vector<double>& u) {
   std::vector<int> sign(f.size(), 0);
-  std::size_t first = 0;  // the run's first fix
+  std::size_t first = 0, a = 0, b = 0;      // the run's first fix; the span's ends
+  const auto joined = [&](std::size_t j) {  // fix j + 1 goes on the run of fix j
+    return std::isfinite(u[j + 1]) && f[j + 1].t_s - f[j].t_s <= kMaxFixGapS;
+  };
   for (std::size_t i = 0; i < f.size(); ++i) {
     if (!std::isfinite(u[i])) continue;
-    if (i == 0 || !std::isfinite(u[i - 1]) || !(f[i].t_s - f[i - 1].t_s <= kMaxFixGapS)) first = i;
-    std::size_t a = i, b = i;
-    while (a > first && f[a - 1].t_s >= f[i].t_s - 0.5 * kRateSpanS) --a;
-    while (b + 1 < f.size() && std::isfinite(u[b + 1]) && f[b + 1].t_s - f[b].t_s <= kMaxFixGapS &&
-           f[b + 1].t_s <= f[i].t_s + 0.5 * kRateSpanS)
-      ++b;
+    if (i == 0 || !joined(i - 1)) first = i;
+    a = std::max(a, first);
+    while (f[a].t_s < f[i].t_s - 0.5 * kRateSpanS) ++a;
+    b = std::max(b, i);
+    while (b + 1 < f.size() && joined(b) && f[b + 1].t_s <= f[i].t_s + 0.5 * kRateSpanS) ++b;
     if (!(f[b].t_s > f[a].t_s)) continue;
     const double rate_dps = (u[b] - u[a]) / (f[b].t_s - f[a].t_s);
     sign[i] = rate_dps >= kMinCirclingRateDps ? 1 : (rate_dps <= -kMinCirclingRateDps ? -1 : 0);
