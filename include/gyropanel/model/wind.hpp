@@ -60,7 +60,7 @@ double wind_speed_kt(const WindVector& w);
 // profile, the glider (the trainer's is 49 kt).
 inline constexpr double kOnGroundHeightM = 15.0;
 inline constexpr double kFlyingSpeedMps = 35.0 * 1852.0 / 3600.0;
-inline constexpr double kLevelMps = 0.1;  // 20 ft/min: the VSI's needle shows less as level
+inline constexpr double kLevelMps = 0.1;  // 20 ft/min
 inline bool on_ground(double z_m, double v_hor_mps, double v_vert_mps) {
   return v_hor_mps < kFlyingSpeedMps && (z_m < kOnGroundHeightM || std::abs(v_vert_mps) < kLevelMps);
 }
