@@ -13,8 +13,8 @@ constexpr double kMinCourseSpeedMps = 2.0;  // slower, the course between two fi
 constexpr double kMaxFixGapS = 10.0;        // a longer gap ends a circling phase
 // A fix's course is that of the chord between the fixes this long before and after it (on a
 // circle, the tangent at the arc's middle), so that GPS jitter of a few metres over a chord of
-// a hundred metres or more moves it by a degree or two, not by the tens of degrees it moves a
-// course between two fixes a second apart.
+// a hundred metres or more moves it by a degree or two, not by the up to 20 degrees 3 m of it
+// moves a course between two fixes a second apart at 45 kt (23 m).
 constexpr double kCourseHalfSpanS = 4.0;
 // A fix is circling when its course turns one way at kMinCirclingRateDps or more over this span
 // about it.

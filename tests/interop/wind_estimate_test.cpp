@@ -58,7 +58,7 @@ TEST(WindEstimate, TheDriftOfCirclesIsTheWind) {
 // GPS jitter of 3 m on every fix, at turn rates from a slow 3 deg/s to a glider's 20 deg/s and a
 // fix every 1, 2 or 4 s: five circles at 45 kt TAS in a wind from 270 at 15 kt give the wind
 // from four circles or more. (A course between two fixes a second apart, 23 m, moves by up to
-// 15 degrees with such jitter, more than a slow circle turns between them; the course of a
+// 20 degrees with such jitter, more than a slow circle turns between them; the course of a
 // chord 8 s long moves by a degree or two.)
 TEST(WindEstimate, CirclesWithGpsJitterGiveTheWindAtEveryTurnRate) {
   for (double rate_dps : {3.0, 6.0, 10.0, 20.0})
