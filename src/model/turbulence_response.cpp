@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "gyropanel/model/trajectory.hpp"
+#include "gyropanel/model/wind.hpp"
 
 namespace gyropanel {
 
@@ -35,8 +36,11 @@ GustResponseSeries::GustResponseSeries(const GustSeries& gusts, const Trajectory
   steps_.reserve(g.size());
   GustResponse r;
   for (std::size_t k = 0; k < g.size(); ++k) {
-    const bool on_ground =
-        k > 0 && trajectory && trajectory->state_at(double(k) * step_s_).position.z < kGustGroundHeightM;
+    bool on_ground = false;
+    if (k > 0 && trajectory) {
+      const FlightState s = trajectory->state_at(double(k) * step_s_);
+      on_ground = s.position.z < kGustGroundHeightM || gyropanel::on_ground(s.position.z, s.v_hor_mps, s.v_vert_mps);
+    }
     r = gust_response_step(r, g[k], (long long)k, step_s_, on_ground);
     steps_.push_back(r);
   }

@@ -170,5 +170,22 @@ TEST(TurbulenceInstruments, OnTheGroundTheWheelsHoldTheAircraft) {
   EXPECT_GT(ias_spread_kt, 0.5);
 }
 
+// Standing on a field 12 m above the take-off's (risen there at no speed, 1 m/s at most, then
+// two minutes still), the wheels hold it too: the wind's ground (wind.hpp) is the gusts'.
+TEST(TurbulenceInstruments, StandingOnAFieldAboveTheTakeOffsTheWheelsHoldIt) {
+  const FlightPlan plan = test::make_plan({{0, 0, 90, 0}, {0, 3.6, 90, 0.2}, {0, 0, 90, 0.2}, {0, 0, 90, 2}});
+  const auto t =
+      std::make_shared<const Trajectory>(plan, default_aircraft_profile(), SimOptions{1000, Integrator::Exact});
+  RealInstruments calm(t, FlightEnvironment{}), rough(t, turbulent("severe", 7));
+  for (double t_s = 30.0; t_s <= 140.0; t_s += 5.0) {
+    ASSERT_NEAR(t->state_at(t_s).position.z, 12.0, 1e-9);
+    const RealReadings c = calm.readings_at(t_s), r = rough.readings_at(t_s);
+    EXPECT_EQ(r.altimeter_ft, c.altimeter_ft) << t_s;
+    EXPECT_EQ(r.vsi_ind_fpm, c.vsi_ind_fpm) << t_s;
+    EXPECT_EQ(r.ai_roll_deg, c.ai_roll_deg) << t_s;
+    EXPECT_EQ(r.ai_pitch_deg, c.ai_pitch_deg) << t_s;
+  }
+}
+
 }  // namespace
 }  // namespace gyropanel

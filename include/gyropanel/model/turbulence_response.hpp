@@ -13,8 +13,10 @@
 //   pitch (deg):     p_k = a_r p_{k-1} + (1 - a_r) K_pitch w_k     K_pitch = 0.5 deg per m/s
 //   roll rate (deg/s): (b_k - b_{k-1}) / T.
 // The airspeed is the true airspeed plus the longitudinal gust u (the pitot sees it directly).
-// On the ground (the flight's height above the field below kGustGroundHeightM) the wheels hold
-// the aircraft: height, bank and pitch responses are 0 there (the pitot still feels u).
+// On the ground (the flight's height above the field below kGustGroundHeightM, at any speed, or
+// on_ground by the wind's rule, wind.hpp: slow within 15 m of the field or level higher) the
+// wheels hold the aircraft: height, bank and pitch responses are 0 there (the pitot still feels
+// u). The live point-mass flight (live_instruments.cpp) holds it below kGustGroundHeightM.
 #include <vector>
 
 #include "gyropanel/model/turbulence.hpp"
