@@ -49,24 +49,6 @@ bool solve_through(const Knot& a, double t_mid_s, const Knot* c, const Vec3& tar
   return true;
 }
 
-bool turn_allowed(const FitInput& in, const Knot& a, const Knot& b) {
-  const double limit_deg =
-      units::rad_to_deg(max_turn_rad(a.values.v_hor_mps, b.values.v_hor_mps, b.t_s - a.t_s, ground_of(in, a, b.fix)));
-  return std::abs(b.values.heading_deg - a.values.heading_deg) <= limit_deg;
-}
-
-// Positions flown again from row `from` on; true when each maneuver from there holds (the
-// positions are left half done where one does not).
-bool fly_from(const FitInput& in, std::vector<Knot>& knots, std::size_t from) {
-  for (std::size_t k = from + 1; k < knots.size(); ++k) {
-    const Knot& a = knots[k - 1];
-    const Segment s = segment_between(a.values, knots[k].values, knots[k].t_s - a.t_s);
-    knots[k].position_m = a.position_m + integrate_exact(s).displacement_m;
-    if (!within_tolerance(in, a, knots[k].fix, s)) return false;
-  }
-  return true;
-}
-
 // Takes out row k (0 < k < size - 1) when that holds; true when it did.
 bool try_merge(const FitInput& in, std::vector<Knot>& knots, std::size_t k) {
   const Knot& a = knots[k - 1];
@@ -84,6 +66,24 @@ bool try_merge(const FitInput& in, std::vector<Knot>& knots, std::size_t k) {
 }
 
 }  // namespace
+
+bool turn_allowed(const FitInput& in, const Knot& a, const Knot& b) {
+  const double limit_deg =
+      units::rad_to_deg(max_turn_rad(a.values.v_hor_mps, b.values.v_hor_mps, b.t_s - a.t_s, ground_of(in, a, b.fix)));
+  return std::abs(b.values.heading_deg - a.values.heading_deg) <= limit_deg;
+}
+
+// Positions flown again from row `from` on; true when each maneuver from there holds (the
+// positions are left half done where one does not).
+bool fly_from(const FitInput& in, std::vector<Knot>& knots, std::size_t from) {
+  for (std::size_t k = from + 1; k < knots.size(); ++k) {
+    const Knot& a = knots[k - 1];
+    const Segment s = segment_between(a.values, knots[k].values, knots[k].t_s - a.t_s);
+    knots[k].position_m = a.position_m + integrate_exact(s).displacement_m;
+    if (!within_tolerance(in, a, knots[k].fix, s)) return false;
+  }
+  return true;
+}
 
 void merge_rows(const FitInput& in, std::vector<Knot>& knots) {
   if (in.fixes.size() > kMaxMergeFixes) return;

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gyropanel/interop/fit_adjust.hpp"
 #include "gyropanel/interop/fit_merge.hpp"
 #include "gyropanel/interop/fit_notes.hpp"
 #include "gyropanel/interop/fit_rows.hpp"
@@ -70,6 +71,7 @@ FlightPlan fit_local_track(const std::vector<LocalFix>& fixes, const FitToleranc
   keep_fewer(fit::search_rows(in, false));
   keep_fewer(fit::search_rows(in, true));
   for (const bool prefer_averaged : {false, true}) keep_fewer(walk_rows(in, prefer_averaged));
+  fit::adjust_rows(in, rows);
   return fit::plan_of(rows);
 }
 

@@ -17,6 +17,13 @@ inline constexpr int kMergePasses = 3;
 // merged (it would cost rows times fixes; such dense tracks come from a simulation, not a GPS).
 inline constexpr std::size_t kMaxMergeFixes = 20000;
 
+// True when the maneuver from row a to row b turns no more than max_turn_rad allows.
+bool turn_allowed(const FitInput& in, const Knot& a, const Knot& b);
+
+// The positions of knots[from + 1 ..] flown again from knots[from]; true when each maneuver from
+// there holds (within_tolerance; the positions are left half done where one does not).
+bool fly_from(const FitInput& in, std::vector<Knot>& knots, std::size_t from);
+
 // `knots` as the search gives them (the first at the first fix, the last at the last).
 void merge_rows(const FitInput& in, std::vector<Knot>& knots);
 

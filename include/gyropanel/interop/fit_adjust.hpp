@@ -1,0 +1,30 @@
+#pragma once
+// The track fit's final adjustment (track_fit): the rows' values chosen jointly by least squares
+// against the fixes, and rows taken out where their neighbours, so adjusted, hold the tolerance
+// without them. The search (fit_search) takes a row's values from the motion at one instant,
+// which over a long leg is not precise enough: an airliner's 50-minute cruise at 850 km/h, held
+// within 25 m over 750 km, needs its speed right to 3e-5 and its heading to 0.002 degrees, and
+// a row's values are also the start of the maneuver after it.
+#include <cstddef>
+#include <vector>
+
+#include "gyropanel/interop/fit_rows.hpp"
+#include "gyropanel/interop/fit_segment.hpp"
+
+namespace gyropanel::interop::fit {
+
+// Each try adjusts this many rows about the row taken out (fewer at the table's ends): two
+// either side of it.
+inline constexpr int kAdjustedRowsEachSide = 2;
+// At most this many passes over the rows.
+inline constexpr int kAdjustPasses = 3;
+
+// Takes out the rows of `knots` (as the search and the merge leave them: the first at the first
+// fix, the last at the last) that the adjustment makes unneeded: row k goes when rows
+// k - 2 .. k + 2 (but k), their values fitted by Levenberg-Marquardt to the fixes of their
+// maneuvers (the path flown by the exact scheme from row k - 3, to reach row k + 3 where it
+// was), then rounded as the table writes them, fly every maneuver from there within the
+// tolerance and the turn limits. Tracks of more than kMaxMergeFixes fixes are left as they are.
+void adjust_rows(const FitInput& in, std::vector<Knot>& knots);
+
+}  // namespace gyropanel::interop::fit
