@@ -145,9 +145,9 @@ TEST(FitBounds, TheCessnaTrack) {
 
 TEST(FitBounds, TheGliderTrack) {
   const std::string path = source_path("tests/data/tracks/igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc");
-  // 582 rows against 544 before (and 617, a quarter of the fixes): the wind drifts every
-  // circle, and the climb rate changes within one, faster than a row follows.
-  expect_within_bounds(fit_file(path, TrackFormat::Igc), FitTolerance{}, 544, 582);
+  // 465 rows when this was written (the search alone: 582), fewer than the 544 before, and
+  // than 617, a quarter of the fixes.
+  expect_within_bounds(fit_file(path, TrackFormat::Igc), FitTolerance{}, 544);
 }
 
 class FitBoundsExported : public ::testing::TestWithParam<std::string> {};

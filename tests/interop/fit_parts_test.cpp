@@ -1,9 +1,11 @@
 // The parts of the track fit on their own: the rows' rounding, the notes, the smoothing of the
-// track and the deviation measure.
+// track, the final adjustment and the deviation measure.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "gyropanel/interop/fit_adjust.hpp"
+#include "gyropanel/interop/fit_merge.hpp"
 #include "gyropanel/interop/fit_notes.hpp"
 #include "gyropanel/interop/fit_rows.hpp"
 #include "gyropanel/interop/track_fit.hpp"
@@ -64,6 +66,39 @@ TEST(TrackSmoothing, AStraightLineHasItsSpeedClimbAndCourseAtEveryFix) {
     EXPECT_NEAR(v.v_vert_mps[i], 2.0, 1e-9);
     EXPECT_NEAR(v.course_rad[i], std::atan2(40.0, -30.0), 1e-12);
   }
+}
+
+// A cruise of 40 minutes at 850 km/h on 150 degrees (fixes every 30 s, 7 000 m up), cut into
+// rows of 5 minutes whose values ring about the flown ones (0.1 km/h, 0.002 degrees: within the
+// tolerance), comes back as one row with the flown speed and heading: the adjustment takes out
+// every row between the first and the last.
+TEST(FitAdjust, ACruiseCutIntoRowsThatRingComesBackAsOneRowWithItsSpeedAndHeading) {
+  const double v_mps = units::kmh_to_mps(850.0), heading_rad = units::deg_to_rad(150.0);
+  std::vector<LocalFix> fixes;
+  for (int k = 0; k <= 80; ++k) {
+    const double t_s = 30.0 * k;
+    fixes.push_back(
+        LocalFix{t_s, Vec3{v_mps * t_s * std::cos(heading_rad), v_mps * t_s * std::sin(heading_rad), 7000.0}, k + 1});
+  }
+  SmoothedVelocity motion = smooth_velocity(fixes);
+  hold_ground_courses(fixes, motion);
+  const FitInput in(fixes, motion, FitTolerance{});
+  std::vector<Knot> knots;
+  for (int k = 0; k <= 8; ++k) {
+    const double ring = k % 2 == 0 ? 1.0 : -1.0;
+    Knot row = knot(300.0 * k, fixes[0].position_m, 850.0 + 0.1 * ring, 150.0 + 0.002 * ring);
+    row.fix = 10 * k;
+    knots.push_back(row);
+  }
+  ASSERT_TRUE(fly_from(in, knots, 0));  // within the tolerance as they are
+  adjust_rows(in, knots);
+  ASSERT_EQ(knots.size(), 2u);
+  EXPECT_NEAR(units::mps_to_kmh(knots[0].values.v_hor_mps), 850.0, 0.002);
+  EXPECT_NEAR(units::mps_to_kmh(knots[1].values.v_hor_mps), 850.0, 0.002);
+  EXPECT_NEAR(knots[0].values.heading_deg, 150.0, 0.001);
+  EXPECT_NEAR(knots[1].values.heading_deg, 150.0, 0.001);
+  EXPECT_NEAR(knots[1].values.v_vert_mps, 0.0, 1e-3);
+  EXPECT_TRUE(fly_from(in, knots, 0));
 }
 
 TEST(FitDeviation, MeasuresTheFixFarthestFromThePlan) {

@@ -152,11 +152,12 @@ TEST(TrackFit, AnAirlinerTrackComesBackAsAHandfulOfRowsThatTurnOneWay) {
   ASSERT_EQ(fixes.size(), 201u);
   const TrackFit fit = fit_track(fixes, FitTolerance{});
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
-  // 6 flown. 21 when this was written (the greedy walks: 32; the fit before them: 199, turning
-  // 35-50 degrees left and right every 30 s): the turns and the climb's and descent's changes
-  // are one or two rows each, but the 53-minute cruise still takes rows of 3 to 8 minutes (the
-  // speed of each rings by a km/h about the flown 850). The "handful" is not met yet.
-  EXPECT_LE(fit.plan.maneuver_count(), 21) << format_table_text(fit.plan, {});
+  // 6 flown. 8 when this was written (the search before the final adjustment: 21, the greedy
+  // walks: 32; the fit before them: 199, turning 35-50 degrees left and right every 30 s): the
+  // 53.5-minute cruise is one row (850.017 km/h, 149.999 degrees), each turn one row, and the
+  // end of the climb, flown as one maneuver from 25 to 28 min, three (the rows' times are the
+  // search's, at 24, 25.5, 26.5 and 28 min).
+  EXPECT_LE(fit.plan.maneuver_count(), 8) << format_table_text(fit.plan, {});
   EXPECT_FALSE(turns_both_ways(fit.plan)) << format_table_text(fit.plan, {});
   EXPECT_LE(table_turn_deg(fit.plan), 1.25 * 110.0 + 180.0);
 }
@@ -202,9 +203,9 @@ TEST(TrackFitReal, TheThermallingGliderIsManyTurnsWithinTolerance) {
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
   EXPECT_LE(fit.deviation.max_horizontal_m, 25.0 + 1e-6);
   EXPECT_LE(fit.deviation.max_vertical_m, 12.0 + 1e-6);
-  // 582 when this was written (the greedy walks: 627), against 544 with the fit before them
-  // (which turned faster than the aircraft may); far from one per fix (2 470).
-  EXPECT_LE(fit.plan.maneuver_count(), 582);
+  // 465 when this was written (the search before the final adjustment: 582, the greedy walks:
+  // 627), against 544 with the fit before them (which turned faster than the aircraft may).
+  EXPECT_LE(fit.plan.maneuver_count(), 465);
   double turned_deg = 0;
   for (std::size_t k = 1; k < fit.plan.maneuvers.size(); ++k)
     turned_deg += std::abs(fit.plan.maneuvers[k].heading_deg - fit.plan.maneuvers[k - 1].heading_deg);

@@ -13,16 +13,16 @@
 
 namespace gyropanel::interop::fit {
 
-// Each try adjusts this many rows about the row taken out (fewer at the table's ends): two
-// either side of it.
-inline constexpr int kAdjustedRowsEachSide = 2;
+// Each try adjusts this many rows about the row taken out (fewer at the table's ends):
+// three either side of it.
+inline constexpr int kAdjustedRowsEachSide = 3;
 // At most this many passes over the rows.
 inline constexpr int kAdjustPasses = 3;
 
 // Takes out the rows of `knots` (as the search and the merge leave them: the first at the first
 // fix, the last at the last) that the adjustment makes unneeded: row k goes when rows
-// k - 2 .. k + 2 (but k), their values fitted by Levenberg-Marquardt to the fixes of their
-// maneuvers (the path flown by the exact scheme from row k - 3, to reach row k + 3 where it
+// k - 3 .. k + 3 (but k), their values fitted by Levenberg-Marquardt to the fixes of their
+// maneuvers (the path flown by the exact scheme from row k - 4, to reach row k + 4 where it
 // was), then rounded as the table writes them, fly every maneuver from there within the
 // tolerance and the turn limits. Tracks of more than kMaxMergeFixes fixes are left as they are.
 void adjust_rows(const FitInput& in, std::vector<Knot>& knots);
