@@ -29,6 +29,9 @@ constexpr double kPriorSpeedMps = 3.0;
 // A row is not taken out where the table would then turn more than this (deg) further: where
 // the fixes hardly fix a heading (standing still), the adjustment may turn it.
 constexpr double kTurningSlackDeg = 10.0;
+// Rows about one taken out are moved only where, not moved, the path came this near the fixes
+// (in tolerances): moving a row by a few fixes does not take back more.
+constexpr double kMoveWithin = 3.0;
 // Forward differences: speed (m/s), heading (rad), climb rate (m/s).
 constexpr double kSteps[3] = {1e-4, 1e-7, 1e-4};
 
@@ -206,9 +209,9 @@ void normal_equations(const FitInput& in, Window& w, const std::vector<double>& 
   }
 }
 
-// Levenberg-Marquardt from the window's values; the window left with the best found. False when
-// even that is beyond the tolerance at a fitted fix.
-bool fit_window(const FitInput& in, Window& w) {
+// Levenberg-Marquardt from the window's values; the window left with the best found. Gives how
+// far that is from the fitted fixes, at the farthest, in tolerances.
+double fit_window(const FitInput& in, Window& w) {
   std::vector<double> x = params_of(w), r, jtj, g, trial_r;
   Flight flight = residuals(in, w, x, r);
   double cost = sum_of_squares(r), lambda = 1e-3;
@@ -234,10 +237,11 @@ bool fit_window(const FitInput& in, Window& w) {
     if (!better) break;
   }
   set_params(w, x);
-  const FitTolerance& tol = in.tolerance;
-  return std::all_of(flight.off_m.begin(), flight.off_m.end(), [&](const Vec3& d) {
-    return std::hypot(d.x, d.y) <= tol.horizontal_m && std::abs(d.z) <= tol.vertical_m;
-  });
+  double farthest = 0;
+  for (const Vec3& d : flight.off_m)
+    farthest = std::max({farthest, std::hypot(d.x, d.y) / std::max(in.tolerance.horizontal_m, 1e-6),
+                         std::abs(d.z) / std::max(in.tolerance.vertical_m, 1e-6)});
+  return farthest;
 }
 
 // The window's free rows, rounded as the table writes them, put in `knots` (a copy), flown
@@ -263,30 +267,63 @@ double turning_deg(const std::vector<Knot>& knots) {
 }
 
 // Takes out row k (0 < k < size - 1) when the rows about it, adjusted, do without it.
-bool try_take_out(const FitInput& in, std::vector<Knot>& knots, std::size_t k) {
-  std::vector<Knot> fewer(knots.begin(), knots.begin() + std::ptrdiff_t(k));
-  fewer.insert(fewer.end(), knots.begin() + std::ptrdiff_t(k + 1), knots.end());
+// `fewer` (the rows with row k of `knots` taken out, its neighbours maybe moved) adjusted about
+// k; true when it holds and turns no further than `knots` did. `farthest`: how far the adjusted
+// path is from the fitted fixes, in tolerances.
+bool adjusted(const FitInput& in, const std::vector<Knot>& knots, std::vector<Knot>& fewer, std::size_t k,
+              double& farthest) {
   const std::size_t side = std::size_t(kAdjustedRowsEachSide);
   const std::size_t first = k > side ? k - side : 0, last = std::min(k + side - 1, fewer.size() - 1);
   Window w = window_of(fewer, first, last);
-  if (!fit_window(in, w) || !apply(in, w, fewer, first)) return false;
-  if (turning_deg(fewer) > turning_deg(knots) + kTurningSlackDeg) return false;
-  knots = std::move(fewer);
-  return true;
+  farthest = fit_window(in, w);
+  if (farthest > 1.0 || !apply(in, w, fewer, first)) return false;
+  return turning_deg(fewer) <= turning_deg(knots) + kTurningSlackDeg;
+}
+
+// Takes out row k (0 < k < size - 1) when the rows about it, adjusted, do without it; with
+// `move`, also with the row before it moved later (towards k), or the row after it earlier, by
+// a third or two of the way (the search's rows are at its candidates, not where the aircraft
+// changed what it did).
+bool try_take_out(const FitInput& in, std::vector<Knot>& knots, std::size_t k, bool move) {
+  std::vector<Knot> fewer(knots.begin(), knots.begin() + std::ptrdiff_t(k));
+  fewer.insert(fewer.end(), knots.begin() + std::ptrdiff_t(k + 1), knots.end());
+  std::vector<Knot> tried = fewer;
+  double farthest = 0;
+  if (adjusted(in, knots, tried, k, farthest)) return knots = std::move(tried), true;
+  if (!move || farthest > kMoveWithin) return false;
+  // Row `row` of `fewer` moved into (fix a, fix b) of `knots`, not onto them.
+  const auto moved = [&](std::size_t row, int a, int b) {
+    for (const int part : {1, 2}) {
+      const int fix = a + (b - a) * part / 3;
+      if (fix <= a || fix >= b || (part == 2 && fix == a + (b - a) / 3)) continue;
+      tried = fewer;
+      tried[row].fix = fix;
+      tried[row].t_s = in.fixes[std::size_t(fix)].t_s;
+      tried[row].wings_level = in.on_ground(fix);
+      if (adjusted(in, knots, tried, k, farthest)) return knots = std::move(tried), true;
+    }
+    return false;
+  };
+  return (k > 1 && moved(k - 1, knots[k - 1].fix, knots[k].fix)) ||
+         (k + 2 < knots.size() && moved(k, knots[k].fix, knots[k + 1].fix));
 }
 
 }  // namespace
 
 void adjust_rows(const FitInput& in, std::vector<Knot>& knots) {
   if (in.fixes.size() > kMaxMergeFixes) return;
-  for (int pass = 0; pass < kAdjustPasses; ++pass) {
-    bool merged = false;
-    for (std::size_t k = 1; k + 1 < knots.size();)
-      if (try_take_out(in, knots, k))
-        merged = true;
-      else
-        ++k;
-    if (!merged) return;
+  // Passes that take rows out as they are, then passes that also move their neighbours.
+  for (const bool move : {false, true}) {
+    if (move && knots.size() > kMaxMoveRows) return;
+    for (int pass = 0; pass < (move ? kMovePasses : kAdjustPasses); ++pass) {
+      bool merged = false;
+      for (std::size_t k = 1; k + 1 < knots.size();)
+        if (try_take_out(in, knots, k, move))
+          merged = true;
+        else
+          ++k;
+      if (!merged) break;
+    }
   }
 }
 

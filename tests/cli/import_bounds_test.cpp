@@ -139,7 +139,7 @@ TrackFit fit_file(const std::string& path, TrackFormat format) {
 
 TEST(FitBounds, TheCessnaTrack) {
   const std::string path = source_path("tests/data/tracks/gpx_Cessna_T182T_G1000_KPVU_takeoff_2014-03-29.gpx");
-  // 18 rows, fewer than the 19 before.
+  // 16 rows when this was written, fewer than the 19 before.
   expect_within_bounds(fit_file(path, TrackFormat::Gpx), FitTolerance{}, 19);
 }
 

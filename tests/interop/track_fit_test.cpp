@@ -152,14 +152,20 @@ TEST(TrackFit, AnAirlinerTrackComesBackAsAHandfulOfRowsThatTurnOneWay) {
   ASSERT_EQ(fixes.size(), 201u);
   const TrackFit fit = fit_track(fixes, FitTolerance{});
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
-  // 6 flown. 8 when this was written (the search before the final adjustment: 21, the greedy
-  // walks: 32; the fit before them: 199, turning 35-50 degrees left and right every 30 s): the
-  // 53.5-minute cruise is one row (850.017 km/h, 149.999 degrees), each turn one row, and the
-  // end of the climb, flown as one maneuver from 25 to 28 min, three (the rows' times are the
-  // search's, at 24, 25.5, 26.5 and 28 min).
-  EXPECT_LE(fit.plan.maneuver_count(), 8) << format_table_text(fit.plan, {});
+  // 6 flown, and 6 when this was written, each within 0.1 km/h and 0.01 degree of the flown
+  // row (the search before the final adjustment: 21, the greedy walks: 32; the fit before them:
+  // 199, turning 35-50 degrees left and right every 30 s): the 53.5-minute cruise is one row
+  // (850.017 km/h, 149.999 degrees), each turn one row.
+  ASSERT_EQ(fit.plan.maneuver_count(), 6) << format_table_text(fit.plan, {});
   EXPECT_FALSE(turns_both_ways(fit.plan)) << format_table_text(fit.plan, {});
   EXPECT_LE(table_turn_deg(fit.plan), 1.25 * 110.0 + 180.0);
+  for (std::size_t k = 0; k < truth.maneuvers.size(); ++k) {
+    const Maneuver &flown = truth.maneuvers[k], &fitted = fit.plan.maneuvers[k];
+    EXPECT_NEAR(units::mps_to_kmh(fitted.v_hor_mps), units::mps_to_kmh(flown.v_hor_mps), 0.2) << k;
+    EXPECT_NEAR(units::mps_to_kmh(fitted.v_vert_mps), units::mps_to_kmh(flown.v_vert_mps), 0.1) << k;
+    EXPECT_NEAR(fitted.heading_deg, flown.heading_deg, 0.01) << k;
+    EXPECT_NEAR(fitted.duration_s, flown.duration_s, 1e-6) << k;
+  }
 }
 
 // A steady 3 deg/s turn sampled every 4 s (five circles, 2 minutes each): one or two rows a
@@ -219,7 +225,7 @@ TEST(TrackFitReal, TheCessnaTaxisSlowlyThenClimbs) {
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
   EXPECT_LE(fit.deviation.max_horizontal_m, 25.0 + 1e-6);
   EXPECT_LE(fit.deviation.max_vertical_m, 12.0 + 1e-6);
-  EXPECT_LE(fit.plan.maneuver_count(), 18);                             // 18 when this was written, for 442 fixes
+  EXPECT_LE(fit.plan.maneuver_count(), 16);                             // 16 when this was written, for 442 fixes
   EXPECT_LT(units::mps_to_kmh(fit.plan.maneuvers[1].v_hor_mps), 40.0);  // taxiing
   EXPECT_GT(units::mps_to_kmh(fit.plan.maneuvers.back().v_hor_mps), 120.0);
   EXPECT_NEAR(fit.plan.settings.environment.field_elevation_m, 1377.0, 1.0);

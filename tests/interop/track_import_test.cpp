@@ -21,7 +21,7 @@ TEST(TrackImport, FitsTheCessnaTrackAndNamesTheTrackInTheTable) {
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r.fixes_read, 442u);
   EXPECT_EQ(r.fixes_kept, 442u);
-  EXPECT_EQ(r.plan.maneuver_count(), 18);
+  EXPECT_EQ(r.plan.maneuver_count(), 16);
   EXPECT_EQ(r.plan.settings.track, "/abs/cessna.gpx");
   EXPECT_EQ(r.table_text.rfind("# Imported by a test from gpx_Cessna", 0), 0u);
   EXPECT_LE(r.deviation.max_horizontal_m, 25.0);
@@ -39,7 +39,7 @@ TEST(TrackImport, TheCessnaTableIsTidyAndReadsBackWithoutAWarning) {
   ASSERT_TRUE(back.plan);
   EXPECT_TRUE(back.diagnostics.empty()) << format_diagnostic(back.diagnostics.front());
   const csv::Document doc = csv::parse(r.table_text);
-  ASSERT_EQ(doc.records.size(), 20u);  // the header, the start and 18 maneuvers
+  ASSERT_EQ(doc.records.size(), 18u);  // the header, the start and 16 maneuvers
   for (std::size_t k = 1; k < doc.records.size(); ++k) {
     const std::string& duration = doc.records[k].fields[4].text;
     const std::size_t dot = duration.find('.');

@@ -16,15 +16,22 @@ namespace gyropanel::interop::fit {
 // Each try adjusts this many rows about the row taken out (fewer at the table's ends):
 // three either side of it.
 inline constexpr int kAdjustedRowsEachSide = 3;
-// At most this many passes over the rows.
+// At most this many passes over the rows, then this many that move rows too (each take-out
+// tried up to five times: on tables of at most kMaxMoveRows rows).
 inline constexpr int kAdjustPasses = 3;
+inline constexpr int kMovePasses = 1;
+inline constexpr std::size_t kMaxMoveRows = 100;
 
 // Takes out the rows of `knots` (as the search and the merge leave them: the first at the first
 // fix, the last at the last) that the adjustment makes unneeded: row k goes when rows
 // k - 3 .. k + 3 (but k), their values fitted by Levenberg-Marquardt to the fixes of their
 // maneuvers (the path flown by the exact scheme from row k - 4, to reach row k + 4 where it
 // was), then rounded as the table writes them, fly every maneuver from there within the
-// tolerance and the turn limits. Tracks of more than kMaxMergeFixes fixes are left as they are.
+// tolerance and the turn limits; then, on smaller tables, also with the row before k moved
+// later or the row after it earlier, by a third or two of the way to k (the search puts rows at
+// its candidate fixes, which may be a fix or two from where the aircraft changed what it did:
+// 30 s on an airliner's ADS-B track). Tracks of more than kMaxMergeFixes fixes are left as
+// they are.
 void adjust_rows(const FitInput& in, std::vector<Knot>& knots);
 
 }  // namespace gyropanel::interop::fit
