@@ -14,7 +14,9 @@
 //   - also walks the track as the fit before did (fit_walk: each maneuver as long as it can
 //     be), which is all it does on tracks beyond the search's bounds;
 //   - merges rows the tolerance does not need (fit_merge), and keeps the table with the
-//     fewest rows.
+//     fewest rows;
+//   - adjusts that table's rows (fit_adjust): takes out each row whose neighbours, their values
+//     fitted together to the fixes by least squares, hold the tolerance without it.
 // The rows' values are the motion's, so a maneuver ends with the aircraft's own speed and
 // heading and the next starts from them: a straight leg is one row, a steady turn one row.
 // Drift cannot build up: every maneuver starts from where the simulation is.

@@ -168,15 +168,16 @@ TEST(TrackFit, AnAirlinerTrackComesBackAsAHandfulOfRowsThatTurnOneWay) {
   }
 }
 
-// A steady 3 deg/s turn sampled every 4 s (five circles, 2 minutes each): one or two rows a
-// circle, as the issue asks, with exact fixes (10 rows when this was written) and with 3 m of
-// noise (5), never turning back.
+// A steady 3 deg/s turn sampled every 4 s (five circles, 2 minutes each): at most one or two
+// rows a circle, as the issue asks; the turn flown is one row, and so is the fit, with exact
+// fixes and with 3 m of noise, when this was written (before the final adjustment: 10 and 5),
+// never turning back.
 TEST(TrackFit, ASteadyTurnIsOneOrTwoRowsACircle) {
   for (const double noise_m : {0.0, 3.0}) {
     const FlightPlan truth = plan_of({row(200, 0, 0, 0), row(200, 0, 1800, 10)});
     const TrackFit fit = fit_track(fixes_of(truth, 4.0, noise_m), FitTolerance{});
     EXPECT_EQ(fit.deviation.fixes_outside, 0) << noise_m;
-    EXPECT_LE(fit.plan.maneuver_count(), 2 * 5) << noise_m << "\n" << format_table_text(fit.plan, {});
+    EXPECT_LE(fit.plan.maneuver_count(), 1) << noise_m << "\n" << format_table_text(fit.plan, {});
     EXPECT_FALSE(turns_both_ways(fit.plan)) << noise_m;
     EXPECT_LE(table_turn_deg(fit.plan), 1800.0 + 10.0) << noise_m;
   }

@@ -29,7 +29,7 @@ TEST(TrackImport, FitsTheCessnaTrackAndNamesTheTrackInTheTable) {
 }
 
 // The table as written: durations to 5 decimals of a minute, and the fixes' noise about the
-// field (the fitted path dips 1.3 m below it at 1:50) not reported as a descent.
+// field (the fitted path dips 0.4 m below it at 2:00) not reported as a descent.
 TEST(TrackImport, TheCessnaTableIsTidyAndReadsBackWithoutAWarning) {
   std::string track = GYROPANEL_SOURCE_DIR;
   track.append("/tests/data/tracks/gpx_Cessna_T182T_G1000_KPVU_takeoff_2014-03-29.gpx");
