@@ -78,6 +78,7 @@ add_executable(track_reader_fuzz
   ${CMAKE_SOURCE_DIR}/src/interop/fit_walk.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/fit_merge.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/fit_adjust.cpp
+  ${CMAKE_SOURCE_DIR}/src/interop/fit_window.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/fit_segment.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/fit_notes.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/fit_deviation.cpp
