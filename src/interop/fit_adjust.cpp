@@ -41,6 +41,18 @@ double turning_deg(const std::vector<Knot>& knots) {
   return sum;
 }
 
+// True when the rows a take-out of row k flies (the window and the rows either side of it) hold
+// fixes both on the ground and in the air. Those are left as the search gave them: in a wind,
+// the instant the table leaves the ground (the model's rule, below 0.5 m and 35 kt) decides how
+// long the air carries it, and the fit in a wind (track_wind) moves the fixes by that time; an
+// adjusted climb rate by the runway moves that instant, and every fix after it (measured: the
+// glider in its wind, 940 fixes beyond the tolerance instead of 280).
+bool about_take_off_or_landing(const FitInput& in, const std::vector<Knot>& knots, std::size_t k) {
+  const std::size_t reach = std::size_t(kAdjustedRowsEachSide) + 1;
+  const int a = knots[k > reach ? k - reach : 0].fix, b = knots[std::min(knots.size() - 1, k + reach)].fix;
+  return in.ground_between(a, b) && !in.all_ground(a, b);
+}
+
 // `fewer` (the rows with row k of `knots` taken out, its neighbours maybe moved) adjusted about
 // k; true when it holds and turns no further than `knots` did. `farthest`: how far the adjusted
 // path is from the fitted fixes, in tolerances.
@@ -59,6 +71,7 @@ bool adjusted(const FitInput& in, const std::vector<Knot>& knots, std::vector<Kn
 // a third or two of the way (the search's rows are at its candidates, not where the aircraft
 // changed what it did).
 bool try_take_out(const FitInput& in, std::vector<Knot>& knots, std::size_t k, bool move) {
+  if (about_take_off_or_landing(in, knots, k)) return false;
   std::vector<Knot> fewer(knots.begin(), knots.begin() + std::ptrdiff_t(k));
   fewer.insert(fewer.end(), knots.begin() + std::ptrdiff_t(k + 1), knots.end());
   std::vector<Knot> tried = fewer;

@@ -145,7 +145,7 @@ TEST(FitBounds, TheCessnaTrack) {
 
 TEST(FitBounds, TheGliderTrack) {
   const std::string path = source_path("tests/data/tracks/igc_glider_Discus2c_C-GCFP_Florida_2019-02-17.igc");
-  // 465 rows when this was written (the search alone: 582), fewer than the 544 before, and
+  // 466 rows when this was written (the search alone: 582), fewer than the 544 before, and
   // than 617, a quarter of the fixes.
   expect_within_bounds(fit_file(path, TrackFormat::Igc), FitTolerance{}, 544);
 }

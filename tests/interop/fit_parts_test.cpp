@@ -101,6 +101,40 @@ TEST(FitAdjust, ACruiseCutIntoRowsThatRingComesBackAsOneRowWithItsSpeedAndHeadin
   EXPECT_TRUE(fly_from(in, knots, 0));
 }
 
+// A take-off: a ground roll at 30 m/s for a minute, then a straight climb at 3 m/s (a fix a
+// second), in rows every 30 s. The rows from the ground into the air keep the values the search
+// gave them (in a wind, when the table leaves the ground decides where the air carries it); the
+// straight climb after them comes out.
+TEST(FitAdjust, LeavesTheRowsAboutATakeOffAsTheyAre) {
+  std::vector<LocalFix> fixes;
+  for (int t = 0; t <= 600; ++t)
+    fixes.push_back(LocalFix{double(t), Vec3{30.0 * t, 0.0, t > 60 ? 3.0 * (t - 60) : 0.0}, t + 1});
+  SmoothedVelocity motion = smooth_velocity(fixes);
+  hold_ground_courses(fixes, motion);
+  const FitInput in(fixes, motion, FitTolerance{});
+  std::vector<Knot> knots;
+  for (const int t :
+       {0, 30, 60, 61, 90, 120, 150, 180, 210, 240, 270, 300, 330, 360, 390, 420, 450, 480, 510, 540, 570, 600}) {
+    Knot row = knot(t, fixes[0].position_m, units::mps_to_kmh(30.0), 0.0);
+    row.fix = t;
+    row.values.v_vert_mps = t > 60 ? 3.0 : 0.0;
+    row.wings_level = in.on_ground(t);
+    knots.push_back(row);
+  }
+  ASSERT_TRUE(fly_from(in, knots, 0));
+  const std::vector<Knot> before = knots;
+  adjust_rows(in, knots);
+  EXPECT_LT(knots.size(), before.size() - 10);
+  ASSERT_GE(knots.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) {  // to the first row in the air (at 90 s)
+    EXPECT_EQ(knots[k].fix, before[k].fix) << k;
+    EXPECT_EQ(knots[k].values.v_hor_mps, before[k].values.v_hor_mps) << k;
+    EXPECT_EQ(knots[k].values.v_vert_mps, before[k].values.v_vert_mps) << k;
+    EXPECT_EQ(knots[k].values.heading_deg, before[k].values.heading_deg) << k;
+  }
+  EXPECT_TRUE(fly_from(in, knots, 0));
+}
+
 TEST(FitDeviation, MeasuresTheFixFarthestFromThePlan) {
   FlightPlan plan;
   plan.maneuvers.resize(2);
