@@ -30,8 +30,9 @@ inline constexpr std::size_t kMaxMoveRows = 100;
 // tolerance and the turn limits; then, on smaller tables, also with the row before k moved
 // later or the row after it earlier, by a third or two of the way to k (the search puts rows at
 // its candidate fixes, which may be a fix or two from where the aircraft changed what it did:
-// 30 s on an airliner's ADS-B track). Tracks of more than kMaxMergeFixes fixes are left as
-// they are.
+// 30 s on an airliner's ADS-B track). Rows about a take-off or a landing stay as they are (in a
+// wind, when the table leaves the ground moves every fix after it). Tracks of more than
+// kMaxMergeFixes fixes are left as they are.
 void adjust_rows(const FitInput& in, std::vector<Knot>& knots);
 
 }  // namespace gyropanel::interop::fit
