@@ -98,7 +98,7 @@ bool try_take_out(const FitInput& in, std::vector<Knot>& knots, std::size_t k, b
 }  // namespace
 
 void adjust_rows(const FitInput& in, std::vector<Knot>& knots) {
-  if (in.fixes.size() > kMaxMergeFixes) return;
+  if (in.fixes.size() > kMaxMergeFixes || double(knots.size()) * double(in.fixes.size()) > kMaxAdjustWork) return;
   // Passes that take rows out as they are, then passes that also move their neighbours.
   for (const bool move : {false, true}) {
     if (move && knots.size() > kMaxMoveRows) return;

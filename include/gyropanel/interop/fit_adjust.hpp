@@ -21,6 +21,10 @@ inline constexpr int kAdjustedRowsEachSide = 3;
 inline constexpr int kAdjustPasses = 3;
 inline constexpr int kMovePasses = 1;
 inline constexpr std::size_t kMaxMoveRows = 100;
+// Each take-out tried flies the rest of the track again, so a table whose rows times the
+// track's fixes pass this is not adjusted (the glider's, 582 rows of 2 470 fixes, costs about
+// 2 s; eight glider flights one after another, 19 760 fixes in 11 708 rows, cost 16 s).
+inline constexpr double kMaxAdjustWork = 4e6;
 
 // Takes out the rows of `knots` (as the search and the merge leave them: the first at the first
 // fix, the last at the last) that the adjustment makes unneeded: row k goes when rows
@@ -32,7 +36,7 @@ inline constexpr std::size_t kMaxMoveRows = 100;
 // its candidate fixes, which may be a fix or two from where the aircraft changed what it did:
 // 30 s on an airliner's ADS-B track). Rows about a take-off or a landing stay as they are (in a
 // wind, when the table leaves the ground moves every fix after it). Tracks of more than
-// kMaxMergeFixes fixes are left as they are.
+// kMaxMergeFixes fixes, and tables beyond kMaxAdjustWork, are left as they are.
 void adjust_rows(const FitInput& in, std::vector<Knot>& knots);
 
 }  // namespace gyropanel::interop::fit
