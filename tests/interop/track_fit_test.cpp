@@ -104,6 +104,15 @@ TEST(TrackFit, DoesNotTurnNoiseIntoManeuvers) {
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
 }
 
+// A synthetic track at the field's level throughout (all altitudes the same) flown at 200 km/h:
+// faster than the ground's 35 m/s, so in the air; no row is a wings-level ground row.
+TEST(TrackFit, AFastTrackAtFieldLevelIsNotOnTheGround) {
+  const FlightPlan truth = plan_of({row(200, 0, 90, 0), row(200, 0, 90, 5), row(200, 0, 180, 1), row(200, 0, 180, 5)});
+  const TrackFit fit = fit_track(fixes_of(truth, 1.0), FitTolerance{});
+  EXPECT_EQ(fit.deviation.fixes_outside, 0);
+  for (const Maneuver& m : fit.plan.maneuvers) EXPECT_FALSE(m.roll_deg.has_value()) << format_table_text(fit.plan, {});
+}
+
 TEST(TrackFit, KeepsGroundTimeAsSlowManeuversOnTheMedianField) {
   const FlightPlan truth = plan_of({row(0, 0, 0, 0), row(0, 0, 0, 2), row(20, 0, 90, 1), row(20, 0, 90, 1),
                                     row(200, 0, 90, 0.5), row(200, 20, 90, 2), row(200, 20, 90, 3)});
