@@ -14,7 +14,9 @@
 //   - also walks the track as the fit before did (fit_walk: each maneuver as long as it can
 //     be), which is all it does on tracks beyond the search's bounds;
 //   - merges rows the tolerance does not need (fit_merge), and keeps the table with the
-//     fewest rows.
+//     fewest rows;
+//   - adjusts that table's rows (fit_adjust): takes out each row whose neighbours, their values
+//     fitted together to the fixes by least squares, hold the tolerance without it.
 // The rows' values are the motion's, so a maneuver ends with the aircraft's own speed and
 // heading and the next starts from them: a straight leg is one row, a steady turn one row.
 // Drift cannot build up: every maneuver starts from where the simulation is.
@@ -23,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gyropanel/interop/fit_adjust.hpp"
 #include "gyropanel/interop/fit_merge.hpp"
 #include "gyropanel/interop/fit_notes.hpp"
 #include "gyropanel/interop/fit_rows.hpp"
@@ -70,6 +73,7 @@ FlightPlan fit_local_track(const std::vector<LocalFix>& fixes, const FitToleranc
   keep_fewer(fit::search_rows(in, false));
   keep_fewer(fit::search_rows(in, true));
   for (const bool prefer_averaged : {false, true}) keep_fewer(walk_rows(in, prefer_averaged));
+  fit::adjust_rows(in, rows);
   return fit::plan_of(rows);
 }
 

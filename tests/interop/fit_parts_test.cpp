@@ -1,9 +1,11 @@
 // The parts of the track fit on their own: the rows' rounding, the notes, the smoothing of the
-// track and the deviation measure.
+// track, the final adjustment and the deviation measure.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "gyropanel/interop/fit_adjust.hpp"
+#include "gyropanel/interop/fit_merge.hpp"
 #include "gyropanel/interop/fit_notes.hpp"
 #include "gyropanel/interop/fit_rows.hpp"
 #include "gyropanel/interop/track_fit.hpp"
@@ -64,6 +66,73 @@ TEST(TrackSmoothing, AStraightLineHasItsSpeedClimbAndCourseAtEveryFix) {
     EXPECT_NEAR(v.v_vert_mps[i], 2.0, 1e-9);
     EXPECT_NEAR(v.course_rad[i], std::atan2(40.0, -30.0), 1e-12);
   }
+}
+
+// A cruise of 40 minutes at 850 km/h on 150 degrees (fixes every 30 s, 7 000 m up), cut into
+// rows of 5 minutes whose values ring about the flown ones (0.1 km/h, 0.002 degrees: within the
+// tolerance), comes back as one row with the flown speed and heading: the adjustment takes out
+// every row between the first and the last.
+TEST(FitAdjust, ACruiseCutIntoRowsThatRingComesBackAsOneRowWithItsSpeedAndHeading) {
+  const double v_mps = units::kmh_to_mps(850.0), heading_rad = units::deg_to_rad(150.0);
+  std::vector<LocalFix> fixes;
+  for (int k = 0; k <= 80; ++k) {
+    const double t_s = 30.0 * k;
+    fixes.push_back(
+        LocalFix{t_s, Vec3{v_mps * t_s * std::cos(heading_rad), v_mps * t_s * std::sin(heading_rad), 7000.0}, k + 1});
+  }
+  SmoothedVelocity motion = smooth_velocity(fixes);
+  hold_ground_courses(fixes, motion);
+  const FitInput in(fixes, motion, FitTolerance{});
+  std::vector<Knot> knots;
+  for (int k = 0; k <= 8; ++k) {
+    const double ring = k % 2 == 0 ? 1.0 : -1.0;
+    Knot row = knot(300.0 * k, fixes[0].position_m, 850.0 + 0.1 * ring, 150.0 + 0.002 * ring);
+    row.fix = 10 * k;
+    knots.push_back(row);
+  }
+  ASSERT_TRUE(fly_from(in, knots, 0));  // within the tolerance as they are
+  adjust_rows(in, knots);
+  ASSERT_EQ(knots.size(), 2u);
+  EXPECT_NEAR(units::mps_to_kmh(knots[0].values.v_hor_mps), 850.0, 0.002);
+  EXPECT_NEAR(units::mps_to_kmh(knots[1].values.v_hor_mps), 850.0, 0.002);
+  EXPECT_NEAR(knots[0].values.heading_deg, 150.0, 0.001);
+  EXPECT_NEAR(knots[1].values.heading_deg, 150.0, 0.001);
+  EXPECT_NEAR(knots[1].values.v_vert_mps, 0.0, 1e-3);
+  EXPECT_TRUE(fly_from(in, knots, 0));
+}
+
+// A take-off: a ground roll at 30 m/s for a minute, then a straight climb at 3 m/s (a fix a
+// second), in rows every 30 s. The rows from the ground into the air keep the values the search
+// gave them (in a wind, when the table leaves the ground decides where the air carries it); the
+// straight climb after them comes out.
+TEST(FitAdjust, LeavesTheRowsAboutATakeOffAsTheyAre) {
+  std::vector<LocalFix> fixes;
+  for (int t = 0; t <= 600; ++t)
+    fixes.push_back(LocalFix{double(t), Vec3{30.0 * t, 0.0, t > 60 ? 3.0 * (t - 60) : 0.0}, t + 1});
+  SmoothedVelocity motion = smooth_velocity(fixes);
+  hold_ground_courses(fixes, motion);
+  const FitInput in(fixes, motion, FitTolerance{});
+  std::vector<Knot> knots;
+  for (const int t :
+       {0, 30, 60, 61, 90, 120, 150, 180, 210, 240, 270, 300, 330, 360, 390, 420, 450, 480, 510, 540, 570, 600}) {
+    Knot row = knot(t, fixes[0].position_m, units::mps_to_kmh(30.0), 0.0);
+    row.fix = t;
+    row.values.v_vert_mps = t > 60 ? 3.0 : 0.0;
+    row.wings_level = in.on_ground(t);
+    knots.push_back(row);
+  }
+  ASSERT_TRUE(fly_from(in, knots, 0));
+  const std::vector<Knot> before = knots;
+  adjust_rows(in, knots);
+  EXPECT_LT(knots.size(), before.size() - 10);
+  ASSERT_GE(knots.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) {  // to the first row in the air (at 90 s)
+    EXPECT_EQ(knots[k].fix, before[k].fix) << k;
+    EXPECT_EQ(knots[k].values.v_hor_mps, before[k].values.v_hor_mps) << k;
+    EXPECT_EQ(knots[k].values.v_vert_mps, before[k].values.v_vert_mps) << k;
+    EXPECT_EQ(knots[k].values.heading_deg, before[k].values.heading_deg) << k;
+  }
+  EXPECT_TRUE(fly_from(in, knots, 0));
 }
 
 TEST(FitDeviation, MeasuresTheFixFarthestFromThePlan) {

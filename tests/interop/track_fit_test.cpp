@@ -104,6 +104,15 @@ TEST(TrackFit, DoesNotTurnNoiseIntoManeuvers) {
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
 }
 
+// A synthetic track at the field's level throughout (all altitudes the same) flown at 200 km/h:
+// faster than the ground's 35 m/s, so in the air; no row is a wings-level ground row.
+TEST(TrackFit, AFastTrackAtFieldLevelIsNotOnTheGround) {
+  const FlightPlan truth = plan_of({row(200, 0, 90, 0), row(200, 0, 90, 5), row(200, 0, 180, 1), row(200, 0, 180, 5)});
+  const TrackFit fit = fit_track(fixes_of(truth, 1.0), FitTolerance{});
+  EXPECT_EQ(fit.deviation.fixes_outside, 0);
+  for (const Maneuver& m : fit.plan.maneuvers) EXPECT_FALSE(m.roll_deg.has_value()) << format_table_text(fit.plan, {});
+}
+
 TEST(TrackFit, KeepsGroundTimeAsSlowManeuversOnTheMedianField) {
   const FlightPlan truth = plan_of({row(0, 0, 0, 0), row(0, 0, 0, 2), row(20, 0, 90, 1), row(20, 0, 90, 1),
                                     row(200, 0, 90, 0.5), row(200, 20, 90, 2), row(200, 20, 90, 3)});
@@ -152,24 +161,32 @@ TEST(TrackFit, AnAirlinerTrackComesBackAsAHandfulOfRowsThatTurnOneWay) {
   ASSERT_EQ(fixes.size(), 201u);
   const TrackFit fit = fit_track(fixes, FitTolerance{});
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
-  // 6 flown. 21 when this was written (the greedy walks: 32; the fit before them: 199, turning
-  // 35-50 degrees left and right every 30 s): the turns and the climb's and descent's changes
-  // are one or two rows each, but the 53-minute cruise still takes rows of 3 to 8 minutes (the
-  // speed of each rings by a km/h about the flown 850). The issue's "handful" is not met yet.
-  EXPECT_LE(fit.plan.maneuver_count(), 21) << format_table_text(fit.plan, {});
+  // 6 flown, and 6 when this was written, each within 0.1 km/h and 0.01 degree of the flown
+  // row (the search before the final adjustment: 21, the greedy walks: 32; the fit before them:
+  // 199, turning 35-50 degrees left and right every 30 s): the 53.5-minute cruise is one row
+  // (850.017 km/h, 149.999 degrees), each turn one row.
+  ASSERT_EQ(fit.plan.maneuver_count(), 6) << format_table_text(fit.plan, {});
   EXPECT_FALSE(turns_both_ways(fit.plan)) << format_table_text(fit.plan, {});
   EXPECT_LE(table_turn_deg(fit.plan), 1.25 * 110.0 + 180.0);
+  for (std::size_t k = 0; k < truth.maneuvers.size(); ++k) {
+    const Maneuver &flown = truth.maneuvers[k], &fitted = fit.plan.maneuvers[k];
+    EXPECT_NEAR(units::mps_to_kmh(fitted.v_hor_mps), units::mps_to_kmh(flown.v_hor_mps), 0.2) << k;
+    EXPECT_NEAR(units::mps_to_kmh(fitted.v_vert_mps), units::mps_to_kmh(flown.v_vert_mps), 0.1) << k;
+    EXPECT_NEAR(fitted.heading_deg, flown.heading_deg, 0.01) << k;
+    EXPECT_NEAR(fitted.duration_s, flown.duration_s, 1e-6) << k;
+  }
 }
 
-// A steady 3 deg/s turn sampled every 4 s (five circles, 2 minutes each): one or two rows a
-// circle, as the issue asks, with exact fixes (10 rows when this was written) and with 3 m of
-// noise (5), never turning back.
+// A steady 3 deg/s turn sampled every 4 s (five circles, 2 minutes each): at most one or two
+// rows a circle, as the issue asks; the turn flown is one row, and so is the fit, with exact
+// fixes and with 3 m of noise, when this was written (before the final adjustment: 10 and 5),
+// never turning back.
 TEST(TrackFit, ASteadyTurnIsOneOrTwoRowsACircle) {
   for (const double noise_m : {0.0, 3.0}) {
     const FlightPlan truth = plan_of({row(200, 0, 0, 0), row(200, 0, 1800, 10)});
     const TrackFit fit = fit_track(fixes_of(truth, 4.0, noise_m), FitTolerance{});
     EXPECT_EQ(fit.deviation.fixes_outside, 0) << noise_m;
-    EXPECT_LE(fit.plan.maneuver_count(), 2 * 5) << noise_m << "\n" << format_table_text(fit.plan, {});
+    EXPECT_LE(fit.plan.maneuver_count(), 1) << noise_m << "\n" << format_table_text(fit.plan, {});
     EXPECT_FALSE(turns_both_ways(fit.plan)) << noise_m;
     EXPECT_LE(table_turn_deg(fit.plan), 1800.0 + 10.0) << noise_m;
   }
@@ -202,9 +219,9 @@ TEST(TrackFitReal, TheThermallingGliderIsManyTurnsWithinTolerance) {
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
   EXPECT_LE(fit.deviation.max_horizontal_m, 25.0 + 1e-6);
   EXPECT_LE(fit.deviation.max_vertical_m, 12.0 + 1e-6);
-  // 582 when this was written (the greedy walks: 627), against 544 with the fit before them
-  // (which turned faster than the aircraft may); far from one per fix (2 470).
-  EXPECT_LE(fit.plan.maneuver_count(), 582);
+  // 466 when this was written (the search before the final adjustment: 582, the greedy walks:
+  // 627), against 544 with the fit before them (which turned faster than the aircraft may).
+  EXPECT_LE(fit.plan.maneuver_count(), 466);
   double turned_deg = 0;
   for (std::size_t k = 1; k < fit.plan.maneuvers.size(); ++k)
     turned_deg += std::abs(fit.plan.maneuvers[k].heading_deg - fit.plan.maneuvers[k - 1].heading_deg);
@@ -218,7 +235,7 @@ TEST(TrackFitReal, TheCessnaTaxisSlowlyThenClimbs) {
   EXPECT_EQ(fit.deviation.fixes_outside, 0);
   EXPECT_LE(fit.deviation.max_horizontal_m, 25.0 + 1e-6);
   EXPECT_LE(fit.deviation.max_vertical_m, 12.0 + 1e-6);
-  EXPECT_LE(fit.plan.maneuver_count(), 18);                             // 18 when this was written, for 442 fixes
+  EXPECT_LE(fit.plan.maneuver_count(), 16);                             // 16 when this was written, for 442 fixes
   EXPECT_LT(units::mps_to_kmh(fit.plan.maneuvers[1].v_hor_mps), 40.0);  // taxiing
   EXPECT_GT(units::mps_to_kmh(fit.plan.maneuvers.back().v_hor_mps), 120.0);
   EXPECT_NEAR(fit.plan.settings.environment.field_elevation_m, 1377.0, 1.0);
