@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "gyropanel/cli/commands.hpp"
+#include "gyropanel/cli/output.hpp"
 #include "gyropanel/model/edit_distance.hpp"
 #include "gyropanel/model/table_reader.hpp"
 
@@ -16,10 +17,6 @@ std::vector<CommandRegistrar> all_commands(const Frontends& frontends) {
                                          check_command(),    import_command(),   lesson_command(), fly_command()};
   if (frontends.render) commands.push_back(render_command(frontends.render));
   return commands;
-}
-
-void print_diagnostics(const std::vector<Diagnostic>& diagnostics) {
-  for (const Diagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
 }
 
 // True when argv[1] names a headless subcommand (or is --help / --version).

@@ -55,10 +55,6 @@ struct FlyStart {
   double offset_s = 0.0;  // the flight time it starts at
 };
 
-void print_diagnostics(const std::vector<Diagnostic>& diagnostics) {
-  for (const Diagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
-}
-
 // The start from the table's replay at `at_s` (the seed's scheme, as the cockpit replays it).
 std::optional<FlyStart> start_from_table(const FlyArgs& a, double at_s, double throttle, int& status) {
   std::optional<LoadedInputs> in = load_inputs(a.from, a.aircraft);

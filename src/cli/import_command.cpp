@@ -57,10 +57,6 @@ std::optional<FitTolerance> parse_tolerance(const std::string& text) {
   return t;
 }
 
-void print_diagnostics(const std::vector<Diagnostic>& diagnostics) {
-  for (const Diagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
-}
-
 // The track's path as the table's `track` setting: relative to the table's folder.
 std::string track_relative_to(const std::string& track, const std::string& table) {
   std::error_code ec;

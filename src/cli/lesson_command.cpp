@@ -19,10 +19,6 @@ namespace {
 
 using namespace gyropanel::lesson;
 
-void print_diagnostics(const std::vector<Diagnostic>& diagnostics) {
-  for (const Diagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
-}
-
 std::string expected_text(const Question& q, const Answer& a) {
   switch (q.kind) {
     case QuestionKind::Reading:

@@ -18,4 +18,8 @@ std::string clock_text(double t_s) {
   return buf;
 }
 
+void print_diagnostics(const std::vector<Diagnostic>& diagnostics) {
+  for (const Diagnostic& d : diagnostics) std::fprintf(stderr, "%s\n", format_diagnostic(d).c_str());
+}
+
 }  // namespace gyropanel::cli

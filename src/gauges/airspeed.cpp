@@ -7,7 +7,7 @@
 namespace gyropanel::gauges {
 
 namespace {
-constexpr float kA0 = 20.0f, kA1 = 340.0f;
+constexpr float kAirspeedA0_deg = 20.0f, kAirspeedA1_deg = 340.0f;
 constexpr double kKmhPerKt = 1.852;
 
 double dial_max(const GaugeStyle& style) {
@@ -32,8 +32,8 @@ void draw_airspeed_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& sty
   const float fr = face_radius(r);
   // Arcs first, so the graduations are drawn over them. The white (flap) arc sits inside.
   for (const SpeedArc& arc : style.dial().airspeed_arcs) {
-    const float a0 = value_angle(to_dial(style, arc.from_kt), 0, max, kA0, kA1);
-    const float a1 = value_angle(to_dial(style, arc.to_kt), 0, max, kA0, kA1);
+    const float a0 = value_angle(to_dial(style, arc.from_kt), 0, max, kAirspeedA0_deg, kAirspeedA1_deg);
+    const float a1 = value_angle(to_dial(style, arc.to_kt), 0, max, kAirspeedA0_deg, kAirspeedA1_deg);
     if (arc.colour == SpeedArc::Colour::White)
       arc_band(dl, c, fr - 0.16f * r, fr - 0.11f * r, a0, a1, arc_colour(arc.colour));
     else if (arc.colour == SpeedArc::Colour::Red && arc.to_kt - arc.from_kt < 0.03 * style.dial().airspeed_max_kt)
@@ -42,16 +42,21 @@ void draw_airspeed_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& sty
       arc_band(dl, c, fr - 0.07f * r, fr, a0, a1, arc_colour(arc.colour));
   }
   const double major = nice_step(max, 9);
-  draw_round_scale(
-      dl, c, r,
-      {.v0 = 0.0, .v1 = max, .a0 = kA0, .a1 = kA1, .major = major, .minor = major / 4.0, .skip_first_label = true},
-      style);
+  draw_round_scale(dl, c, r,
+                   {.v0 = 0.0,
+                    .v1 = max,
+                    .a0 = kAirspeedA0_deg,
+                    .a1 = kAirspeedA1_deg,
+                    .major = major,
+                    .minor = major / 4.0,
+                    .skip_first_label = true},
+                   style);
 }
 
 void draw_airspeed_indicators(ImDrawList* dl, ImVec2 c, float r, double airspeed_kt, const GaugeStyle& style) {
   const double v = to_dial(style, airspeed_kt);
-  pointer(dl, c, r * 0.80f, r * 0.12f, std::max(1.5f, r * 0.035f), value_angle(v, 0.0, dial_max(style), kA0, kA1),
-          colour::kNeedle);
+  pointer(dl, c, r * 0.80f, r * 0.12f, std::max(1.5f, r * 0.035f),
+          value_angle(v, 0.0, dial_max(style), kAirspeedA0_deg, kAirspeedA1_deg), colour::kNeedle);
   hub(dl, c, r * 0.07f);
   // Over the pointer: the labels and the read-out.
   label_plate(dl, style, r * 0.11f, ImVec2(c.x, c.y - r * 0.30f), colour::kMark, "AIRSPEED");

@@ -7,7 +7,7 @@
 namespace gyropanel::gauges {
 
 namespace {
-constexpr float kA0 = -70.0f, kA1 = 70.0f;
+constexpr float kFuelA0_deg = -70.0f, kFuelA1_deg = 70.0f;
 }
 
 void draw_fuel_face(ImDrawList* dl, ImVec2 c, float r, const std::string& tank_name, const GaugeStyle& style) {
@@ -15,15 +15,15 @@ void draw_fuel_face(ImDrawList* dl, ImVec2 c, float r, const std::string& tank_n
   dial_case(dl, c, r);
   const float fr = face_radius(r);
   const float lw = line_width(r);
-  arc_band(dl, c, fr - 0.07f * r, fr, kA0, kA0 + (kA1 - kA0) * 0.1f, colour::kArcRed);
+  arc_band(dl, c, fr - 0.07f * r, fr, kFuelA0_deg, kFuelA0_deg + (kFuelA1_deg - kFuelA0_deg) * 0.1f, colour::kArcRed);
   for (int i = 0; i <= 8; ++i) {
     const bool main = i % 2 == 0;
-    tick(dl, c, fr - (main ? 0.16f : 0.09f) * r, fr, kA0 + (kA1 - kA0) * float(i) / 8.0f, colour::kMark,
-         main ? lw * 1.5f : lw * 0.9f);
+    tick(dl, c, fr - (main ? 0.16f : 0.09f) * r, fr, kFuelA0_deg + (kFuelA1_deg - kFuelA0_deg) * float(i) / 8.0f,
+         colour::kMark, main ? lw * 1.5f : lw * 0.9f);
   }
   const float ts = r * 0.20f;
-  text_centred(dl, style, ts, polar(c, r * 0.62f, kA0 - 28.0f), colour::kMark, "E");
-  text_centred(dl, style, ts, polar(c, r * 0.62f, kA1 + 28.0f), colour::kMark, "F");
+  text_centred(dl, style, ts, polar(c, r * 0.62f, kFuelA0_deg - 28.0f), colour::kMark, "E");
+  text_centred(dl, style, ts, polar(c, r * 0.62f, kFuelA1_deg + 28.0f), colour::kMark, "F");
   text_centred(dl, style, r * 0.13f, polar(c, fr - 0.32f * r, 0.0f), colour::kMarkDim, "1/2");
   // FUEL and the tank's name sit below the hub, where the pointer (upper arc) never goes.
   text_centred(dl, style, r * 0.15f, ImVec2(c.x, c.y + r * 0.18f), colour::kMark, "FUEL");
@@ -35,7 +35,8 @@ void draw_fuel_indicators(ImDrawList* dl, ImVec2 c, float r, double fuel_kg, dou
                           const GaugeStyle& style) {
   if (!style.dial().has_engine) return;
   const double f = capacity_kg > 0.0 ? std::clamp(fuel_kg / capacity_kg, 0.0, 1.0) : 0.0;
-  pointer(dl, c, r * 0.80f, r * 0.10f, std::max(1.5f, r * 0.045f), value_angle(f, 0.0, 1.0, kA0, kA1), colour::kNeedle);
+  pointer(dl, c, r * 0.80f, r * 0.10f, std::max(1.5f, r * 0.045f), value_angle(f, 0.0, 1.0, kFuelA0_deg, kFuelA1_deg),
+          colour::kNeedle);
   hub(dl, c, r * 0.09f);
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f kg", fuel_kg);

@@ -6,7 +6,7 @@
 namespace gyropanel::gauges {
 
 namespace {
-constexpr float kA0 = -135.0f, kA1 = 135.0f;
+constexpr float kMachA0_deg = -135.0f, kMachA1_deg = 135.0f;
 }
 
 void draw_mach_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
@@ -16,8 +16,8 @@ void draw_mach_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) 
   draw_round_scale(dl, c, r,
                    {.v0 = 0.0,
                     .v1 = max,
-                    .a0 = kA0,
-                    .a1 = kA1,
+                    .a0 = kMachA0_deg,
+                    .a1 = kMachA1_deg,
                     .major = major,
                     .minor = major / 5.0,
                     .label_decimals = major < 0.1 ? 2 : 1},
@@ -26,7 +26,7 @@ void draw_mach_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) 
 
 void draw_mach_indicators(ImDrawList* dl, ImVec2 c, float r, double mach, const GaugeStyle& style) {
   pointer(dl, c, r * 0.80f, r * 0.12f, std::max(1.5f, r * 0.035f),
-          value_angle(mach, 0.0, style.dial().mach_max, kA0, kA1), colour::kNeedle);
+          value_angle(mach, 0.0, style.dial().mach_max, kMachA0_deg, kMachA1_deg), colour::kNeedle);
   hub(dl, c, r * 0.07f);
   label_plate(dl, style, r * 0.14f, ImVec2(c.x, c.y - r * 0.30f), colour::kMark, "MACH");
   char buf[32];

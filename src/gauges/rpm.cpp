@@ -7,7 +7,7 @@
 namespace gyropanel::gauges {
 
 namespace {
-constexpr float kA0 = -135.0f, kA1 = 135.0f;
+constexpr float kRpmA0_deg = -135.0f, kRpmA1_deg = 135.0f;
 }
 
 void draw_blank_plate(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style, const char* label) {
@@ -26,22 +26,28 @@ void draw_rpm_face(ImDrawList* dl, ImVec2 c, float r, const GaugeStyle& style) {
   if (!style.dial().has_engine) return draw_blank_plate(dl, c, r, style, "NO ENGINE");
   dial_case(dl, c, r);
   const double max = style.dial().rpm_max_dial;
-  draw_round_scale(
-      dl, c, r,
-      {.v0 = 0.0, .v1 = max, .a0 = kA0, .a1 = kA1, .major = max / 5.0, .minor = max / 25.0, .label_divisor = 100.0},
-      style);
+  draw_round_scale(dl, c, r,
+                   {.v0 = 0.0,
+                    .v1 = max,
+                    .a0 = kRpmA0_deg,
+                    .a1 = kRpmA1_deg,
+                    .major = max / 5.0,
+                    .minor = max / 25.0,
+                    .label_divisor = 100.0},
+                   style);
   // The engine's normal band, idle to maximum.
   const float fr = face_radius(r);
   const AircraftProfile& p = style.dial();
-  arc_band(dl, c, fr - 0.035f * r, fr, value_angle(p.rpm_idle, 0, max, kA0, kA1),
-           value_angle(p.rpm_max, 0, max, kA0, kA1), colour::kArcGreen);
-  tick(dl, c, fr - 0.14f * r, fr, value_angle(p.rpm_max, 0, max, kA0, kA1), colour::kArcRed, line_width(r) * 1.6f);
+  arc_band(dl, c, fr - 0.035f * r, fr, value_angle(p.rpm_idle, 0, max, kRpmA0_deg, kRpmA1_deg),
+           value_angle(p.rpm_max, 0, max, kRpmA0_deg, kRpmA1_deg), colour::kArcGreen);
+  tick(dl, c, fr - 0.14f * r, fr, value_angle(p.rpm_max, 0, max, kRpmA0_deg, kRpmA1_deg), colour::kArcRed,
+       line_width(r) * 1.6f);
 }
 
 void draw_rpm_indicators(ImDrawList* dl, ImVec2 c, float r, double rpm, const GaugeStyle& style) {
   if (!style.dial().has_engine) return;
   const double max = style.dial().rpm_max_dial;
-  pointer(dl, c, r * 0.78f, r * 0.12f, std::max(1.5f, r * 0.035f), value_angle(rpm, 0.0, max, kA0, kA1),
+  pointer(dl, c, r * 0.78f, r * 0.12f, std::max(1.5f, r * 0.035f), value_angle(rpm, 0.0, max, kRpmA0_deg, kRpmA1_deg),
           colour::kNeedle);
   hub(dl, c, r * 0.07f);
   label_plate(dl, style, r * 0.13f, ImVec2(c.x, c.y + r * 0.24f), colour::kMark, "RPM");

@@ -26,8 +26,6 @@ namespace gyropanel::window {
 
 namespace {
 
-const ImVec4 kErrorText(1.0f, 0.42f, 0.38f, 1.0f);
-const ImVec4 kWarnText(1.0f, 0.8f, 0.3f, 1.0f);
 // As the table's bad cells.
 constexpr ImU32 kBadBox = IM_COL32(140, 32, 32, 255);
 constexpr ImU32 kBadBoxHovered = IM_COL32(170, 45, 45, 255);

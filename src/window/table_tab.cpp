@@ -22,8 +22,6 @@ namespace {
 constexpr ImU32 kBadCell = IM_COL32(140, 32, 32, 255);
 constexpr ImU32 kBadCellHovered = IM_COL32(170, 45, 45, 255);
 constexpr ImU32 kWarnCell = IM_COL32(120, 95, 20, 255);
-const ImVec4 kErrorText(1.0f, 0.42f, 0.38f, 1.0f);
-const ImVec4 kWarnText(1.0f, 0.8f, 0.3f, 1.0f);
 constexpr ImU32 kCurrentRow = IM_COL32(255, 170, 30, 48);
 
 // Something the table asked for while it was being drawn, done after it.

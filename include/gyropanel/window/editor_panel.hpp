@@ -12,6 +12,10 @@
 
 namespace gyropanel::window {
 
+// The text colours of an error and of a warning in the side pane's tabs.
+inline const ImVec4 kErrorText(1.0f, 0.42f, 0.38f, 1.0f);
+inline const ImVec4 kWarnText(1.0f, 0.8f, 0.3f, 1.0f);
+
 // Draws the pane into the rectangle [min, max] of the main viewport.
 void draw_side_pane(Cockpit& app, ImVec2 min, ImVec2 max);
 // The splitter on the pane's left edge: dragging it changes the pane's width.
