@@ -71,4 +71,16 @@ function(gyropanel_library_batches target)
   set_source_files_properties(${batched} TARGET_DIRECTORY ${target} PROPERTIES HEADER_FILE_ONLY ON)
   target_sources(${target} PRIVATE ${batches})
   set_source_files_properties(${batches} TARGET_DIRECTORY ${target} PROPERTIES INCLUDE_DIRECTORIES ${src_root})
+  # A name a file defines for itself (anonymous namespace, static) is seen by the files after it
+  # in its batch: no two of the library's batched files define the same one. Run before the
+  # library's compile, and again only when one of its files changes.
+  set(stamp ${binary_dir}/${target}_file_local_names.stamp)
+  set(check ${CMAKE_SOURCE_DIR}/tests/style/check_file_local_names.py)
+  add_custom_command(OUTPUT ${stamp}
+                     COMMAND python3 ${check} --internal-only --stamp ${stamp} ${batched}
+                     DEPENDS ${batched} ${check} ${CMAKE_SOURCE_DIR}/tests/style/check_function_length.py
+                     COMMENT "No two batched files of ${target} define the same file-local name"
+                     VERBATIM)
+  add_custom_target(${target}_file_local_names DEPENDS ${stamp})
+  add_dependencies(${target} ${target}_file_local_names)
 endfunction()

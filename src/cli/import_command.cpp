@@ -66,7 +66,7 @@ std::string track_relative_to(const std::string& track, const std::string& table
   return rel.empty() ? track_abs.generic_string() : rel.generic_string();
 }
 
-void print_report(const ImportArgs& args, TrackFormat format, const TrackImport& r, const FitTolerance& tol) {
+void print_import_report(const ImportArgs& args, TrackFormat format, const TrackImport& r, const FitTolerance& tol) {
   const FlightPlan& plan = r.plan;
   const FitDeviation& d = r.deviation;
   std::printf("%s: %zu fixes read (%s, %s), %s\n", args.track.c_str(), r.fixes_read, track_format_name(format),
@@ -154,7 +154,7 @@ int run_import(const ImportArgs& args) {
                  std::strerror(saved.error_number));
     return kExitBadInput;
   }
-  print_report(args, *format, r, *tolerance);
+  print_import_report(args, *format, r, *tolerance);
   return kExitOk;
 }
 

@@ -48,7 +48,7 @@ const char* method(const Run& t) {
   return closed ? "summed in closed form" : "stepped through";
 }
 
-void print_text(const std::string& flight, const Run& t) {
+void print_simulation_text(const std::string& flight, const Run& t) {
   const FlightSummary& s = t.summary;
   const Extents& e = s.extents;
   std::printf("%s: %s, n_p = %d (%lld steps), duration %.1f s (%s)\n", flight.c_str(), integrator_name(s.integrator),
@@ -71,7 +71,7 @@ void print_text(const std::string& flight, const Run& t) {
   }
 }
 
-void print_json(const std::string& flight, const Run& t) {
+void print_simulation_json(const std::string& flight, const Run& t) {
   const FlightSummary& s = t.summary;
   const Extents& e = s.extents;
   std::string out = "{";
@@ -141,7 +141,7 @@ CommandRegistrar simulate_command() {
               run.dip_deg = effective_dip_deg(settings->environment, year);
               if (instrument_mode_for(args->environment.mode(), *read) == InstrumentMode::Real)
                 run.engine = run_engine(inputs->plan, inputs->profile, options, settings->environment);
-              args->json ? print_json(args->flight, run) : print_text(args->flight, run);
+              args->json ? print_simulation_json(args->flight, run) : print_simulation_text(args->flight, run);
               return kExitOk;
             });
           }};

@@ -16,7 +16,7 @@ namespace {
 const std::string kEmpty;
 
 std::size_t cell_bytes(const Cell& c) { return sizeof(Cell) + c.text.capacity() + c.raw.capacity(); }
-std::size_t record_bytes(const TableRecord& r) {
+std::size_t record_size_bytes(const TableRecord& r) {
   std::size_t n = sizeof(TableRecord) + r.leading.capacity() + r.terminator.capacity();
   for (const Cell& c : r.cells) n += cell_bytes(c);
   return n;
@@ -38,7 +38,7 @@ std::size_t Change::memory_bytes() const {
           else if constexpr (std::is_same_v<T, table_edit::SetLeading>)
             n += step.text.capacity();
           else if constexpr (std::is_same_v<T, table_edit::InsertRow>)
-            n += record_bytes(step.row);
+            n += record_size_bytes(step.row);
           else if constexpr (std::is_same_v<T, table_edit::InsertColumn>) {
             n += cell_bytes(step.header);
             for (const auto& c : step.cells) n += c ? cell_bytes(*c) : sizeof(c);

@@ -10,7 +10,7 @@
 namespace gyropanel::interop::fit {
 namespace {
 
-constexpr double kTwoPi = 2.0 * units::kPi;
+constexpr double kSmoothingTwoPi = 2.0 * units::kPi;
 // fit_segment's limit on the ground, wings level (kMaxTurnRateDps, kMaxTaxiLateralMps2),
 // which the motion keeps to there.
 constexpr double kGroundCourseMaxRateDps = 30.0;
@@ -88,7 +88,7 @@ void unwrap_course(SmoothedVelocity& s, double hold_below_mps, const std::vector
     if (moving(i)) first_moving = i;
   double course = first_moving < n ? std::atan2(s.v_east_mps[first_moving], s.v_north_mps[first_moving]) : 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (moving(i)) course += std::remainder(std::atan2(s.v_east_mps[i], s.v_north_mps[i]) - course, kTwoPi);
+    if (moving(i)) course += std::remainder(std::atan2(s.v_east_mps[i], s.v_north_mps[i]) - course, kSmoothingTwoPi);
     s.course_rad[i] = course;
   }
 }

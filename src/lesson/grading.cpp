@@ -14,7 +14,7 @@
 namespace gyropanel::lesson {
 namespace {
 
-Diagnostic error_at(const std::string& file, int line, int column, std::string message) {
+Diagnostic answers_error_at(const std::string& file, int line, int column, std::string message) {
   return {file, line, column, Severity::Error, std::move(message)};
 }
 
@@ -22,13 +22,14 @@ std::optional<GivenAnswer> given_of(const json::Value& entry, std::size_t index,
                                     std::vector<Diagnostic>& out) {
   const std::string which = "answers[" + std::to_string(index) + "]";
   if (entry.type != json::Value::Type::Object) {
-    out.push_back(error_at(file, entry.line, entry.column, which + " must be an object {\"id\": ..., \"value\": ...}"));
+    out.push_back(
+        answers_error_at(file, entry.line, entry.column, which + " must be an object {\"id\": ..., \"value\": ...}"));
     return std::nullopt;
   }
   for (const auto& [key, v] : entry.members)
     if (key != "id" && key != "value")
-      out.push_back(
-          error_at(file, v.line, v.column, "unknown key \"" + key + "\" in " + which + " (expected id and value)"));
+      out.push_back(answers_error_at(file, v.line, v.column,
+                                     "unknown key \"" + key + "\" in " + which + " (expected id and value)"));
   const json::Value* id = entry.member("id");
   const json::Value* value = entry.member("value");
   GivenAnswer g;
@@ -37,10 +38,10 @@ std::optional<GivenAnswer> given_of(const json::Value& entry, std::size_t index,
   else if (id && id->type == json::Value::Type::Number && id->is_integer)
     g.id = number_text(id->number);
   else
-    out.push_back(
-        error_at(file, (id ? id : &entry)->line, (id ? id : &entry)->column, which + " needs an \"id\" (a string)"));
+    out.push_back(answers_error_at(file, (id ? id : &entry)->line, (id ? id : &entry)->column,
+                                   which + " needs an \"id\" (a string)"));
   if (!value) {
-    out.push_back(error_at(file, entry.line, entry.column, which + " needs a \"value\""));
+    out.push_back(answers_error_at(file, entry.line, entry.column, which + " needs a \"value\""));
     return std::nullopt;
   }
   g.place = {value->line, value->column};
@@ -55,8 +56,8 @@ std::optional<GivenAnswer> given_of(const json::Value& entry, std::size_t index,
     g.type = GivenAnswer::Type::Words;
     for (const json::Value& w : value->items) g.words.push_back(w.string);
   } else {
-    out.push_back(
-        error_at(file, value->line, value->column, which + "'s value must be a number, a string or a list of strings"));
+    out.push_back(answers_error_at(file, value->line, value->column,
+                                   which + "'s value must be a number, a string or a list of strings"));
     return std::nullopt;
   }
   return g;
@@ -139,13 +140,13 @@ AnswersReadResult read_answers_text(std::string_view text, const std::string& fi
   json::ParseError e;
   const std::optional<json::Value> doc = json::parse(text, e);
   if (!doc) {
-    result.diagnostics.push_back(error_at(file_name, e.line, e.column, "JSON syntax error: " + e.message));
+    result.diagnostics.push_back(answers_error_at(file_name, e.line, e.column, "JSON syntax error: " + e.message));
     return result;
   }
   const json::Value* list = doc->type == json::Value::Type::Object ? doc->member("answers") : nullptr;
   if (!list || list->type != json::Value::Type::Array) {
-    result.diagnostics.push_back(error_at(file_name, (list ? list : &*doc)->line, (list ? list : &*doc)->column,
-                                          "expected {\"answers\": [{\"id\": \"1\", \"value\": ...}, ...]}"));
+    result.diagnostics.push_back(answers_error_at(file_name, (list ? list : &*doc)->line, (list ? list : &*doc)->column,
+                                                  "expected {\"answers\": [{\"id\": \"1\", \"value\": ...}, ...]}"));
     return result;
   }
   std::vector<GivenAnswer> answers;
@@ -160,7 +161,7 @@ AnswersReadResult read_answers_file(const std::string& path) {
   const std::string text = read_small_file(path, kMaxAnswersFileBytes, error);
   if (!error.empty()) {
     AnswersReadResult result;
-    result.diagnostics.push_back(error_at(path, 0, 0, error));
+    result.diagnostics.push_back(answers_error_at(path, 0, 0, error));
     return result;
   }
   return read_answers_text(text, path);
@@ -177,14 +178,14 @@ GradeResult grade_answers(const Lesson& lesson, const AnswerKey& key, const std:
     const std::size_t i = std::size_t(q - lesson.questions.begin());
     if (q == lesson.questions.end())
       result.diagnostics.push_back(
-          error_at(answers_file, g.place.line, g.place.column, "the lesson has no question \"" + g.id + "\""));
+          answers_error_at(answers_file, g.place.line, g.place.column, "the lesson has no question \"" + g.id + "\""));
     else if (by_question[i])
       result.diagnostics.push_back(
-          error_at(answers_file, g.place.line, g.place.column, "question \"" + g.id + "\" is answered twice"));
+          answers_error_at(answers_file, g.place.line, g.place.column, "question \"" + g.id + "\" is answered twice"));
     else if (const std::string want = type_problem(*q, g); !want.empty())
-      result.diagnostics.push_back(
-          error_at(answers_file, g.place.line, g.place.column,
-                   "the answer to question \"" + g.id + "\" (" + question_kind_name(q->kind) + ") must be " + want));
+      result.diagnostics.push_back(answers_error_at(
+          answers_file, g.place.line, g.place.column,
+          "the answer to question \"" + g.id + "\" (" + question_kind_name(q->kind) + ") must be " + want));
     else
       by_question[i] = &g;
   }

@@ -46,7 +46,7 @@ PlotSpec base_spec(const TimePlotInput& in, const TimePlotState& state) {
   return spec;
 }
 
-std::vector<std::pair<ImVec2, ImVec2>> plot_rects(ImVec2 min, ImVec2 max, std::size_t count) {
+std::vector<std::pair<ImVec2, ImVec2>> time_plot_rects(ImVec2 min, ImVec2 max, std::size_t count) {
   std::vector<std::pair<ImVec2, ImVec2>> r;
   const float h = (max.y - min.y) / float(std::max<std::size_t>(count, 1));
   for (std::size_t i = 0; i < count; ++i)
@@ -84,7 +84,7 @@ std::vector<PlotSpec> time_plot_specs(const TimePlotInput& in, const TimePlotSta
 std::vector<PlotLayout> layout_time_plots(ImVec2 min, ImVec2 max, const TimePlotInput& in, const TimePlotState& state,
                                           const ViewStyle& style) {
   auto specs = time_plot_specs(in, state);
-  const auto rects = plot_rects(min, max, specs.size());
+  const auto rects = time_plot_rects(min, max, specs.size());
   align_left_margins(specs, rects, style);
   std::vector<PlotLayout> layouts;
   for (std::size_t i = 0; i < specs.size(); ++i)
@@ -101,7 +101,7 @@ void draw_time_plot_view(ImDrawList* dl, ImVec2 min, ImVec2 max, const TimePlotI
     return;
   }
   auto specs = time_plot_specs(in, state);
-  const auto rects = plot_rects(min, max, specs.size());
+  const auto rects = time_plot_rects(min, max, specs.size());
   align_left_margins(specs, rects, style);
   for (std::size_t i = 0; i < specs.size(); ++i)
     draw_plot(dl, rects[i].first, rects[i].second, specs[i], style, state.hover_min);

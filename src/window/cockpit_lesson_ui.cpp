@@ -264,7 +264,7 @@ void debrief_window(Cockpit& app) {
 constexpr const char* kSaveResultPopup = "Save the lesson's result";
 constexpr const char* kResultPopup = "Lesson result";
 
-void centre_next() {
+void centre_next_lesson_popup() {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.35f), ImGuiCond_Appearing,
                           ImVec2(0.5f, 0.5f));
@@ -278,7 +278,7 @@ void save_result_dialog(Cockpit& app) {
     box.completion = {};
     ImGui::OpenPopup(kSaveResultPopup);
   }
-  centre_next();
+  centre_next_lesson_popup();
   if (!ImGui::BeginPopupModal(kSaveResultPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   ImGui::PushTextWrapPos(ImGui::GetFontSize() * 36.0f);
   ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", box.error.c_str());
@@ -296,7 +296,7 @@ void save_result_dialog(Cockpit& app) {
 void result_dialog(Cockpit& app) {
   std::optional<session::RecentResult>& shown = app.lesson_pane.shown_result;
   if (shown && !ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) ImGui::OpenPopup(kResultPopup);
-  centre_next();
+  centre_next_lesson_popup();
   if (!ImGui::BeginPopupModal(kResultPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
   if (shown) {
     ImGui::TextUnformatted(shown->title.c_str());

@@ -11,9 +11,11 @@ file gets a name that says what it does.
 Reads the files as text: comments and strings are blanked (check_function_length.py), then every
 statement at namespace scope is read for the name it defines. Prints each name defined in more
 than one file as FILE:LINE: 'NAME' is also defined in FILE:LINE, and exits 1 if there is any.
-    check_file_local_names.py [--stamp FILE] TEST_FILE...
+    check_file_local_names.py [--stamp FILE] [--internal-only] FILE...
 The files given are one program's; with --stamp, FILE is touched when none clash (the build's
-check runs again only when a test file changes).
+check runs again only when a test file changes). With --internal-only (a library's files in
+src/, whose names in a named namespace are shared by design) only the names a file defines in
+an anonymous namespace or as `static` count, and the macros.
 """
 import pathlib
 import re
@@ -162,11 +164,12 @@ def declarators(words):
     return names
 
 
-def namespace_scope_names(code):
+def namespace_scope_names(code, internal_only=False):
     """[(name, what a using-declaration names or None, line)] of what the code defines or
-    brings in at namespace scope."""
+    brings in at namespace scope; with internal_only, only what it defines for itself (in an
+    anonymous namespace, or `static`)."""
     names, words, first_line = [], [], None
-    scopes = []  # "namespace" or "body"; bodies are skipped
+    scopes = []  # "namespace", "anonymous" or "body"; bodies are skipped
     for word, line in tokens_with_lines(code):
         if scopes and scopes[-1] == "body":
             if word == "{":
@@ -181,12 +184,16 @@ def namespace_scope_names(code):
         elif word in (";", "{"):
             opens = word == "{"
             if opens and words and words[0] in ("namespace", "extern"):
-                scopes.append("namespace")
+                scopes.append("anonymous" if words == ["namespace"] else "namespace " + "".join(words[1:]))
             else:
+                internal = "anonymous" in scopes or (words and words[0] == "static")
+                # In a library, the same name in two named namespaces is two names (one hides the
+                # other); in the tests' batches every file's names are compared.
+                where = "".join(s[10:] + "::" for s in scopes if s.startswith("namespace ") and internal_only)
                 for name in defined_names(words, opens):
                     name, target = name if isinstance(name, tuple) else (name, None)
-                    if name:
-                        names.append((name, target, first_line))
+                    if name and (internal or not internal_only) and not (internal_only and target):
+                        names.append((where + name, target, first_line))
                 if opens:
                     scopes.append("body")
             words = []
@@ -197,13 +204,13 @@ def namespace_scope_names(code):
     return names
 
 
-def clashes(paths):
+def clashes(paths, internal_only=False):
     """Lines 'FILE:LINE: NAME is also defined in FILE:LINE' for each name defined in two files."""
     first_seen, messages = {}, []
     for path in sorted(paths):
         macros, code = macros_and_code(blank_literals(pathlib.Path(path).read_text()))
         found = [(f"macro {name}", None, line) for name, line in macros.items()]
-        found += namespace_scope_names(code)
+        found += namespace_scope_names(code, internal_only)
         for name, (target, line) in {n: (t, l) for n, t, l in reversed(found)}.items():
             other, other_target, other_line = first_seen.get(name, (path, None, 0))
             if other != path and (target is None or target != other_target):
@@ -212,18 +219,27 @@ def clashes(paths):
     return messages
 
 
+LIBRARY_ADVICE = ("name(s) defined for itself by two source files of one library; they are compiled "
+                  "together (docs/build.md, 'Unity batches'): share one (in the layer's header), or "
+                  "give a file's own helper or constant a name that says what it is")
+TEST_ADVICE = ("name(s) defined by two test files of one program; they are compiled together "
+               "(docs/build.md, 'Unity batches'): move a shared constant to "
+               "tests/support/test_constants.hpp, or give a file's own helper a name that says what "
+               "it does")
+
+
 def main(argv):
-    stamp = None
-    if len(argv) >= 2 and argv[0] == "--stamp":
-        stamp, argv = argv[1], argv[2:]
-    messages = clashes(argv)
+    stamp, internal_only = None, False
+    while argv and argv[0] in ("--stamp", "--internal-only"):
+        if argv[0] == "--stamp" and len(argv) >= 2:
+            stamp, argv = argv[1], argv[2:]
+        else:
+            internal_only, argv = True, argv[1:]
+    messages = clashes(argv, internal_only)
     for message in messages:
         print(message)
     if messages:
-        print(f"{len(messages)} name(s) defined by two test files of one program; they are compiled "
-              "together (docs/build.md, 'Unity batches'): move a shared constant to "
-              "tests/support/test_constants.hpp, or give a file's own helper a name that says what "
-              "it does", file=sys.stderr)
+        print(f"{len(messages)} {LIBRARY_ADVICE if internal_only else TEST_ADVICE}", file=sys.stderr)
         return 1
     if stamp:
         pathlib.Path(stamp).touch()
