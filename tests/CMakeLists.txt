@@ -142,6 +142,11 @@ set_tests_properties(Layers.IncludesFollowTheArrows PROPERTIES LABELS layers)
 add_test(NAME Style.NoFunctionIsOverEightyLines
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/style/check_function_length.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(Style.NoFunctionIsOverEightyLines PROPERTIES LABELS style)
+# The check of the names that files compiled together define twice (docs/build.md, "Unity
+# batches"), on small files written for each case.
+add_test(NAME Style.FileLocalNamesCheck
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/style/check_file_local_names_test.py)
+set_tests_properties(Style.FileLocalNamesCheck PROPERTIES LABELS style)
 
 if(GYROPANEL_BUILD_FUZZ)
   add_subdirectory(fuzz)
