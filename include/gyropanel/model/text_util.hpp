@@ -54,6 +54,11 @@ inline std::size_t utf8_length(std::string_view s, std::size_t i) {
 // A cell's text as it appears inside a message: quoted, control characters and invalid
 // bytes escaped, long text cut, so a junk file cannot garble the terminal.
 std::string quoted(std::string_view s);
+// The same for a std::string and a C string, as exact matches: a std::string argument would
+// otherwise pick std::quoted (found through the argument's namespace) in a unity batch where
+// another file has brought in <iomanip> (GeographicLib's headers do; docs/build.md).
+inline std::string quoted(const std::string& s) { return quoted(std::string_view(s)); }
+inline std::string quoted(const char* s) { return quoted(std::string_view(s)); }
 
 // For flight_settings.cpp, which still spells these detail::trim, ...: outside this change.
 namespace detail {
