@@ -122,7 +122,7 @@ Flight flight_changed_at(const FitInput& in, const Window& w, const Flight& befo
 
 // The residuals, in tolerances: the flight's at the fitted fixes (weighed by the barrier), the
 // pull towards the rows' values before (x: the free rows'), and the pinned row's position.
-void residuals(const FitInput& in, const Window& w, const Flight& f, const std::vector<double>& x,
+void window_residuals(const FitInput& in, const Window& w, const Flight& f, const std::vector<double>& x,
                std::vector<double>& r) {
   r.clear();
   const double h = std::max(in.tolerance.horizontal_m, 1e-6), v = std::max(in.tolerance.vertical_m, 1e-6);
@@ -141,10 +141,10 @@ void residuals(const FitInput& in, const Window& w, const Flight& f, const std::
 }
 
 // The residuals with the free rows' values x (left in w.knots), and their flight.
-Flight residuals(const FitInput& in, Window& w, const std::vector<double>& x, std::vector<double>& r) {
+Flight window_residuals(const FitInput& in, Window& w, const std::vector<double>& x, std::vector<double>& r) {
   set_params(w, x);
   Flight f = flight_of(in, w);
-  residuals(in, w, f, x, r);
+  window_residuals(in, w, f, x, r);
   return f;
 }
 
@@ -186,7 +186,7 @@ void normal_equations(const FitInput& in, Window& w, const std::vector<double>& 
     std::vector<double> xp = x;
     xp[p] += kSteps[p % 3];
     set_params(w, xp);
-    residuals(in, w, flight_changed_at(in, w, flight, w.first_free + p / 3), xp, rp);
+    window_residuals(in, w, flight_changed_at(in, w, flight, w.first_free + p / 3), xp, rp);
     for (std::size_t e = 0; e < m; ++e) jac[p * m + e] = (rp[e] - r[e]) / kSteps[p % 3];
   }
   set_params(w, x);
@@ -206,7 +206,7 @@ void normal_equations(const FitInput& in, Window& w, const std::vector<double>& 
 // far that is from the fitted fixes, at the farthest, in tolerances.
 double fit_window(const FitInput& in, Window& w) {
   std::vector<double> x = params_of(w), r, jtj, g, trial_r;
-  Flight flight = residuals(in, w, x, r);
+  Flight flight = window_residuals(in, w, x, r);
   double cost = sum_of_squares(r), lambda = 1e-3;
   const std::size_t n = x.size();
   for (int it = 0; it < kIterations; ++it) {
@@ -218,7 +218,7 @@ double fit_window(const FitInput& in, Window& w) {
       if (!solve_spd(a, step, n)) continue;
       std::vector<double> trial = x;
       for (std::size_t p = 0; p < n; ++p) trial[p] += step[p];
-      Flight trial_flight = residuals(in, w, trial, trial_r);
+      Flight trial_flight = window_residuals(in, w, trial, trial_r);
       const double c = sum_of_squares(trial_r);
       if (!(c < cost)) continue;
       better = true;

@@ -20,7 +20,7 @@ constexpr std::size_t kMinSideFixes = 2;  // beyond this the turn is too fast fo
 
 // The fixes a local fit about fix i takes: those within half_s of it, and at least `side`
 // either side. lo and hi carry the time window from one fix to the next.
-struct Window {
+struct SmoothingWindow {
   double half_s;
   std::size_t side;
   std::pair<std::size_t, std::size_t> around(const std::vector<LocalFix>& f, std::size_t i, std::size_t& lo,
@@ -158,7 +158,7 @@ SmoothedVelocity smooth_velocity(const std::vector<LocalFix>& f) {
   s.v_east_mps.resize(n);
   s.on_ground.assign(n, 0);
   std::vector<std::pair<std::size_t, std::size_t>> span(n);
-  const Window horizontal{kMotionHalfWindowS, 1}, vertical{kClimbHalfWindowS, 3};
+  const SmoothingWindow horizontal{kMotionHalfWindowS, 1}, vertical{kClimbHalfWindowS, 3};
   std::size_t lo_h = 0, hi_h = 0, lo_v = 0, hi_v = 0;
   for (std::size_t i = 0; i < n; ++i) {
     span[i] = horizontal.around(f, i, lo_h, hi_h);
