@@ -123,7 +123,7 @@ Flight flight_changed_at(const FitInput& in, const Window& w, const Flight& befo
 // The residuals, in tolerances: the flight's at the fitted fixes (weighed by the barrier), the
 // pull towards the rows' values before (x: the free rows'), and the pinned row's position.
 void window_residuals(const FitInput& in, const Window& w, const Flight& f, const std::vector<double>& x,
-               std::vector<double>& r) {
+                      std::vector<double>& r) {
   r.clear();
   const double h = std::max(in.tolerance.horizontal_m, 1e-6), v = std::max(in.tolerance.vertical_m, 1e-6);
   for (const Vec3& d : f.off_m) {
