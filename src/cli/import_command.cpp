@@ -150,6 +150,7 @@ int run_import(const ImportArgs& args) {
     case TrackImport::Failure::NoReadBack:
       std::fprintf(stderr, "gyropanel import: internal error: the fitted table does not read back\n");
       return kExitBadInput;
+    case TrackImport::Failure::Cancelled: return kExitBadInput;  // never: the command gives no flag
   }
   // The document layer's save: a temporary file synced and renamed over TABLE, the folder synced.
   const SaveResult saved = save_file_atomically(args.out, r.table_text, {.keep_backup = false});

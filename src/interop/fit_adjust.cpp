@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gyropanel/interop/fit_cancel.hpp"
 #include "gyropanel/interop/fit_merge.hpp"
 #include "gyropanel/interop/fit_window.hpp"
 #include "gyropanel/model/units.hpp"
@@ -105,7 +106,7 @@ void adjust_rows(const FitInput& in, std::vector<Knot>& knots) {
     for (int pass = 0; pass < (move ? kMovePasses : kAdjustPasses); ++pass) {
       bool merged = false;
       for (std::size_t k = 1; k + 1 < knots.size();)
-        if (try_take_out(in, knots, k, move))
+        if (throw_if_cancelled(), try_take_out(in, knots, k, move))
           merged = true;
         else
           ++k;

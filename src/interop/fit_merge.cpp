@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gyropanel/interop/fit_cancel.hpp"
 #include "gyropanel/model/units.hpp"
 
 namespace gyropanel::interop::fit {
@@ -90,7 +91,7 @@ void merge_rows(const FitInput& in, std::vector<Knot>& knots) {
   for (int pass = 0; pass < kMergePasses; ++pass) {
     bool merged = false;
     for (std::size_t k = 1; k + 1 < knots.size();)
-      if (try_merge(in, knots, k))
+      if (throw_if_cancelled(), try_merge(in, knots, k))
         merged = true;
       else
         ++k;

@@ -14,6 +14,7 @@
 #include <tuple>
 
 #include "gyropanel/interop/fit_breaks.hpp"
+#include "gyropanel/interop/fit_cancel.hpp"
 #include "gyropanel/interop/fit_walk.hpp"
 #include "gyropanel/model/units.hpp"
 
@@ -76,7 +77,10 @@ class Search {
     start.knot = start_knot(in_);
     start.rows = 0;
     for (int i = 0; i + 1 < int(in_.fixes.size()) && attempts_ <= budget_; ++i)
-      if (nodes_[std::size_t(i)].rows >= 0) expand(i);
+      if (nodes_[std::size_t(i)].rows >= 0) {
+        throw_if_cancelled();  // the window's import stopped (fit_cancel.hpp)
+        expand(i);
+      }
   }
 
   void expand(int i) {

@@ -26,6 +26,7 @@
 #include <cmath>
 
 #include "gyropanel/interop/fit_adjust.hpp"
+#include "gyropanel/interop/fit_cancel.hpp"
 #include "gyropanel/interop/fit_merge.hpp"
 #include "gyropanel/interop/fit_notes.hpp"
 #include "gyropanel/interop/fit_rows.hpp"
@@ -51,8 +52,10 @@ std::vector<Knot> walk_rows(const FitInput& in, bool prefer_averaged) {
   std::vector<Knot> knots{fit::start_knot(in)};
   int length_hint = 2;
   const int last = int(in.fixes.size()) - 1;
-  while (knots.back().fix < last)
+  while (knots.back().fix < last) {
+    throw_if_cancelled();  // the window's import stopped (fit_cancel.hpp)
     knots.push_back(fit::longest_maneuver(in, knots.back(), prefer_averaged, length_hint));
+  }
   return knots;
 }
 

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "gyropanel/interop/fit_cancel.hpp"
 #include "gyropanel/interop/fit_turning.hpp"
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/table_reader.hpp"
@@ -12,8 +13,9 @@ namespace gyropanel::interop {
 TrackImport import_track(const std::string& track_path, TrackFormat format, const FitTolerance& tolerance,
                          const std::string& track_setting, const std::string& table_name, const std::string& importer,
                          const TrackReadOptions& options, const std::optional<std::string>& aircraft,
-                         const ImportWindChoice& wind) {
+                         const ImportWindChoice& wind, const std::atomic<bool>* cancel) {
   TrackImport r;
+  const CancelScope scope(cancel);
   TrackReadResult read = read_track_file(track_path, format, options);
   r.diagnostics = std::move(read.diagnostics);
   r.fixes_read = read.fixes.size();
@@ -30,7 +32,15 @@ TrackImport import_track(const std::string& track_path, TrackFormat format, cons
     r.failure = TrackImport::Failure::TooFewFixes;
     return r;
   }
-  TrackFit fit = fit_track_in_wind(clean.fixes, tolerance, wind, r.wind);
+  TrackFit fit;
+  try {
+    throw_if_cancelled();
+    fit = fit_track_in_wind(clean.fixes, tolerance, wind, r.wind);
+    throw_if_cancelled();
+  } catch (const ImportCancelled&) {
+    r.failure = TrackImport::Failure::Cancelled;
+    return r;
+  }
   fit.plan.settings.track = track_setting;
   const std::string flies = aircraft.value_or(default_import_aircraft(format));
   fit.plan.settings.aircraft = flies == kDefaultAircraftName ? std::string() : flies;

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <utility>
 
 #include "gyropanel/model/diagnostic.hpp"
 #include "gyropanel/window/cockpit.hpp"
@@ -82,10 +83,16 @@ void Cockpit::guarded(Pending p) {
 void Cockpit::run(const Pending& p) {
   switch (p.step) {
     case Step::None: break;
-    case Step::Quit: quit = true; break;
+    case Step::Quit:
+      quit = true;
+      stop_import();
+      break;
     case Step::Open: open_flight(p.path, p.remember); break;
     case Step::OpenBuiltin: open_flight(p.path, false, true); break;
     case Step::Import: import_track(p.path); break;
+    case Step::ApplyImport:
+      if (importing.ready) apply_import(*std::exchange(importing.ready, std::nullopt));
+      break;
     case Step::New:
       editor_pane.editor->new_from_template();
       editor_pane.table_ui.reset();
@@ -258,6 +265,7 @@ std::string doing(const Cockpit::Pending& p) {
     case Cockpit::Step::OpenBuiltin: return "before opening " + p.path;
     case Cockpit::Step::New: return "before starting a new flight";
     case Cockpit::Step::Import: return "before importing " + p.path;
+    case Cockpit::Step::ApplyImport: return "before opening the table imported from " + p.path;
     case Cockpit::Step::None: break;
   }
   return "";

@@ -80,20 +80,71 @@ bool Cockpit::import_track(const std::string& path) {
                        {"not a track file (GPX, IGC, KML, ACMI, or a CSV whose header names latitude and longitude)"});
     return false;
   }
+  if (importing.job.running()) {  // one at a time: the user drops the second again when it is done
+    editor_pane.set_status("Still importing " + base_name(importing.job.path()) + ": " + base_name(path) +
+                           " is not imported; open it again once this import is done");
+    return false;
+  }
   const std::string table_name = fs::path(table_path_beside(path)).filename().string();
-  const interop::TrackImport r = interop::import_track(path, *format, interop::FitTolerance{}, absolute_path(path),
-                                                       table_name, "the gyropanel window");
+  importing.ready.reset();
+  importing.revision = editor_pane.editor->doc().revision();
+  importing.shown_s = -1;
+  importing.job.start({path, *format, absolute_path(path), table_name});
+  update_import();  // the status line says it at once
+  return true;
+}
+
+void Cockpit::update_import() {
+  std::optional<TrackImportDone> done = importing.job.take();
+  if (!done) {
+    if (!importing.job.running()) return;
+    const long seconds = long(importing.job.elapsed_s());
+    if (seconds == importing.shown_s) return;  // a knob's answer stays until the next second
+    importing.shown_s = seconds;
+    editor_pane.set_status("Importing " + base_name(importing.job.path()) + "... " + std::to_string(seconds) +
+                           " s (the flight on show goes on)");
+    return;
+  }
+  if (done->cancelled()) {
+    editor_pane.set_status("The import of " + base_name(done->request.path) + " was stopped");
+    return;
+  }
+  // Edits made while the fit ran are not dropped without the question any open asks.
+  const EditorSession& ed = *editor_pane.editor;
+  if (done->result.ok() && ed.dirty() && ed.doc().revision() != importing.revision) {
+    const std::string path = done->request.path;
+    importing.ready = std::move(done);
+    guarded({Step::ApplyImport, path});
+    return;
+  }
+  apply_import(std::move(*done));
+}
+
+bool Cockpit::apply_import(TrackImportDone done) {
+  const std::string& path = done.request.path;
+  const interop::TrackImport& r = done.result;
   if (!r.ok()) {
     dialogs.show_error("Cannot import " + path, import_errors(path, r));
+    editor_pane.set_status("");
     return false;
   }
   editor_pane.editor->set_pilot_actions({});  // the knobs belong to the flight flown before
-  editor_pane.editor->new_from_text(r.table_text, table_name);
+  editor_pane.editor->new_from_text(r.table_text, done.request.table_name);
   editor_pane.table_ui.reset();
   prefs.settings.show_side_pane = true;
   pane_tab_request = "Path";  // the fitted path over the fixes
-  editor_pane.set_status("Imported " + base_name(path) + ": " + import_summary(r, *format) + " (Save As keeps it)");
+  editor_pane.set_status("Imported " + base_name(path) + ": " + import_summary(r, done.request.format) +
+                         " (Save As keeps it)");
   return true;
+}
+
+std::vector<std::string> track_read_errors(const std::string& path) {
+  const std::optional<interop::TrackFormat> format = interop::track_format_of_file(path);
+  if (!format) return {path + ": error: not a track file"};
+  const std::atomic<bool> stop_before_the_fit{true};
+  const interop::TrackImport r = interop::import_track(path, *format, interop::FitTolerance{}, path, path, "", {},
+                                                       std::nullopt, {}, &stop_before_the_fit);
+  return r.failure == interop::TrackImport::Failure::Cancelled ? std::vector<std::string>{} : import_errors(path, r);
 }
 
 bool Cockpit::export_flight(const std::string& path) {

@@ -132,9 +132,15 @@ int load_first_flight(Cockpit& app, const std::string& flight) {
   app.editor_pane.editor = std::make_unique<EditorSession>(std::move(config));
   const bool track = !flight.empty() && is_track_file(flight);            // imported, as when dropped
   const bool lesson = !flight.empty() && lesson::is_lesson_path(flight);  // the built-in flight under it
-  const bool opened = flight.empty() || lesson ? app.open_flight(kBuiltinFlight, false, true)
-                      : track                  ? app.import_track(flight)
-                                               : app.open_flight(flight, true);
+  // A track: flight 1 flies while it is fitted, once the window is open (as a drop); one that
+  // cannot be read stops here with its FILE:LINE errors.
+  if (track) app.dialogs.error.lines = track_read_errors(flight);
+  if (!app.dialogs.error.lines.empty()) {
+    for (const auto& l : app.dialogs.error.lines) std::fprintf(stderr, "gyropanel: %s\n", l.c_str());
+    return cli::kExitBadInput;
+  }
+  const bool opened =
+      flight.empty() || lesson || track ? app.open_flight(kBuiltinFlight, false, true) : app.open_flight(flight, true);
   if (!opened) {
     for (const auto& l : app.dialogs.error.lines) std::fprintf(stderr, "gyropanel: %s\n", l.c_str());
     return cli::kExitBadInput;
@@ -152,7 +158,8 @@ int load_first_flight(Cockpit& app, const std::string& flight) {
   app.replay.adopt(std::move(*first), app.editor_pane.editor->name());
   if (lesson && !open_first_lesson(app, flight)) return cli::kExitBadInput;
   app.dialogs.error.requested = false;
-  if (!track) app.editor_pane.status.clear();  // an import says what it fitted
+  app.editor_pane.status.clear();
+  if (track) app.import_track(flight);  // fitted on the worker while the window opens
   mark("flight loaded and simulated");
   return cli::kExitOk;
 }
@@ -319,6 +326,7 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
   const double dt = double(now - loop.last) / loop.freq;
   loop.last = now;
   app.update_editor();  // recovery file, the file on disk, new trajectories, the title
+  app.update_import();  // a track fitted on the worker: its table opened
   app.replay.clock.advance(dt);
   app.update_lesson();  // held at an unanswered question; the debrief at the end
   fly_frame(app, dt);
@@ -379,6 +387,7 @@ void run_frame(Cockpit& app, FrameLoop& loop) {
 }
 
 void close_window(Cockpit& app, FrameLoop& loop) {
+  app.stop_import();  // a fit still running stops at its next check; the worker joins with the app
   if (loop.trace_startup) {
     const double secs = double(SDL_GetPerformanceCounter()) / loop.freq - loop.loop_start;
     std::fprintf(stderr, "gyropanel: %lld frames in %.2f s (%.1f per second)\n", loop.frames, secs,

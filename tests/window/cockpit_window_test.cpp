@@ -264,9 +264,9 @@ TEST_F(CockpitWindow, ADroppedGpxBecomesANewUnsavedFlightWithItsFixesOnThePathTa
 TEST_F(CockpitWindow, ATrackGivenOnTheCommandLineIsImportedAsWhenDropped) {
   const std::string track = path("cessna.gpx");
   fs::copy_file(test::source_path(kCessnaTrack), track);
-  open(track);
-  frames(2);
-  EXPECT_TRUE(flying("cessna.csv"));
+  open(track);  // flight 1 flies while the track is fitted on the worker
+  ASSERT_TRUE(frames_until([&] { return flying("cessna.csv"); })) << app_.editor_pane.status;
+  frames(2);  // the pane brings the tab asked for to the front
   EXPECT_TRUE(app_.editor_pane.editor->dirty());
   EXPECT_NE(app_.editor_pane.status.find("442 fixes read"), std::string::npos) << app_.editor_pane.status;
   EXPECT_EQ(app_.prefs.settings.side_pane_tab, "Path");  // the fixes over the fitted path
@@ -283,6 +283,7 @@ TEST_F(CockpitWindow, ABrokenGpxChangesNothingAndShowsTheLine) {
   frames(2);
   std::ofstream(path("broken.gpx")) << "<gpx><trk><trkseg>\n<trkpt lat=\"40.2\" lon=\"x\"></trkpt>\n";
   drop(path("broken.gpx"));
+  ASSERT_TRUE(frames_until([&] { return !app_.dialogs.error.title.empty(); }));  // read on the worker
   frames(3);
   EXPECT_TRUE(flying("flight1.csv (built-in)"));
   EXPECT_TRUE(app_.editor_pane.editor->is_builtin());
@@ -374,7 +375,7 @@ TEST_F(CockpitWindow, AnImportIsSavedAsANewCsvBesideTheTrackNeverOverIt) {
   fs::copy_file(test::source_path(kCessnaTrack), track);
   const std::string recording = file_text(track);
   open(track);
-  frames(2);
+  ASSERT_TRUE(frames_until([&] { return flying("cessna.csv"); })) << app_.editor_pane.status;
   app_.save();  // no file yet: Save asks where, beside the track
   frames(3);
   EXPECT_EQ(app_.dialogs.save_as.path, path("cessna.csv"));

@@ -2,6 +2,7 @@
 // A recorded track turned into a maneuver table: read, cleaned, fitted, written as table text
 // and read back (what is reported is the table as it reads back). What `gyropanel import`
 // and a track dropped on the window both do (docs/interop.md).
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct TrackImport {
     ReadErrors,   // the reader's diagnostics hold errors (FILE:LINE: error: ...)
     TooFewFixes,  // fewer than two fixes once cleaned
     NoReadBack,   // the fitted table does not read back (diagnostics hold why)
+    Cancelled,    // *cancel was set before the import ended (fit_cancel.hpp)
   };
   Failure failure = Failure::None;
   std::vector<Diagnostic> diagnostics;  // the reader's (warnings too), or the read-back's
@@ -42,11 +44,13 @@ struct TrackImport {
 // Its `#! aircraft` setting is `aircraft` when given (a bundled name, or a profile path as the
 // table should name it), else default_import_aircraft(format); the trainer gets no line. The
 // fit is done in the wind `wind` gives (fit_track_in_wind; by default estimated from circling),
-// and the table gets its `#! wind` line when there is one.
+// and the table gets its `#! wind` line when there is one. Once `cancel` (when given) is set,
+// from any thread, the import stops at the fit's next check and reports Failure::Cancelled.
 TrackImport import_track(const std::string& track_path, TrackFormat format, const FitTolerance& tolerance,
                          const std::string& track_setting, const std::string& table_name, const std::string& importer,
                          const TrackReadOptions& options = {},
-                         const std::optional<std::string>& aircraft = std::nullopt, const ImportWindChoice& wind = {});
+                         const std::optional<std::string>& aircraft = std::nullopt, const ImportWindChoice& wind = {},
+                         const std::atomic<bool>* cancel = nullptr);
 
 // The aircraft an imported track flies unless told: "glider" for IGC (the format of gliding),
 // else "trainer".

@@ -26,6 +26,7 @@
 #include "gyropanel/window/keys.hpp"
 #include "gyropanel/window/layer_names.hpp"
 #include "gyropanel/window/pane_states.hpp"
+#include "gyropanel/window/track_import_job.hpp"
 
 struct SDL_Window;
 struct SDL_Renderer;
@@ -95,7 +96,9 @@ struct EditorPane {
 // The modal dialogs: what each one is asked with and waits for.
 struct Dialogs {
   // What waits for "Save / Discard / Cancel" when it would drop unsaved edits.
-  enum class Step { None, Quit, Open, OpenBuiltin, New, Import };
+  // ApplyImport: the table a finished import fitted (Cockpit::importing.ready), after edits
+  // made while it ran.
+  enum class Step { None, Quit, Open, OpenBuiltin, New, Import, ApplyImport };
   struct Pending {
     Pending() = default;
     Pending(Step s, std::string p = {}, bool r = true) : step(s), path(std::move(p)), remember(r) {}
@@ -210,6 +213,14 @@ struct Cockpit {
   LessonPane lesson_pane;
   FlyMode fly;                   // the fly mode (fly_mode.hpp)
   std::string pane_tab_request;  // a tab of the side pane to bring to the front
+  // A track import on its worker thread (cockpit_interop.cpp): one at a time, its table opened
+  // on the frame thread by update_import().
+  struct Importing {
+    TrackImportJob job;
+    std::optional<TrackImportDone> ready;  // done after new edits: waits for the unsaved question
+    std::uint64_t revision = 0;            // the table's revision when the import started
+    long shown_s = -1;                     // the seconds the status line says
+  } importing;
   bool quit = false;
   bool signalled = false;  // SIGTERM/SIGINT: quit without asking, edits to the recovery file
 
@@ -236,7 +247,17 @@ struct Cockpit {
   bool export_flight(const std::string& path);
   // A recorded track (GPX, IGC, KML, ACMI) fitted to a new, unsaved table whose `#! track`
   // is the track's absolute path; a track that cannot be read changes nothing and says why.
+  // The fit runs on a worker thread (importing.job) while frames go on: this starts it (false
+  // when the file is not a track, or another import runs: the status line says so) and
+  // update_import() opens the table when it is done.
   bool import_track(const std::string& path);
+  // Every frame: "Importing NAME… N s" while the import runs, then its table opened (asking
+  // first when the table was edited meanwhile), or its errors in the dialog.
+  void update_import();
+  // The table of a finished import opened as a new, unsaved flight, or its errors shown.
+  bool apply_import(TrackImportDone done);
+  // The window closes: the running import stops at its next check.
+  void stop_import() { importing.job.cancel(); }
   // The Path tab's dots: the flight's recorded track in its frame, read once per track and
   // origin; nullptr when it has none or it cannot be read (analysis.recorded_note says why).
   const std::vector<Vec3>* recorded_fixes();

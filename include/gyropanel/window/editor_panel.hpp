@@ -46,6 +46,9 @@ void export_dialog(Cockpit& app);
 // A recorded track, by its content (its first bytes) or else its name (.gpx, .igc, .kml,
 // .acmi): a .csv is a maneuver table unless its header names latitude and longitude.
 bool is_track_file(const std::string& path);
+// The FILE:LINE errors that stop path's import before its fit (it is read and cleaned, not
+// fitted: milliseconds), none when it can be fitted. For a track given on the command line.
+std::vector<std::string> track_read_errors(const std::string& path);
 // Why a table may not be saved to path: "cessna.gpx is a recorded track (GPX), not a maneuver
 // table: ..." when path is a track by its content or name; "" when it may.
 std::string refused_save_over_track(const std::string& path);
