@@ -128,6 +128,7 @@ bool Cockpit::apply_import(TrackImportDone done) {
     editor_pane.set_status("");
     return false;
   }
+  close_lesson();  // a lesson opened while the fit ran ends, as any other flight opened ends it
   editor_pane.editor->set_pilot_actions({});  // the knobs belong to the flight flown before
   editor_pane.editor->new_from_text(r.table_text, done.request.table_name);
   editor_pane.table_ui.reset();

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <fstream>
 
 #include "gyropanel/interop/export_build.hpp"
+#include "gyropanel/interop/fit_cancel.hpp"
 #include "gyropanel/model/csv.hpp"
 #include "gyropanel/model/table_reader.hpp"
 #include "support/temp_dir.hpp"
@@ -60,6 +62,41 @@ TEST(TrackImport, SaysWhyABadOrAOneFixTrackGivesNoTable) {
   ASSERT_FALSE(r.diagnostics.empty());
   EXPECT_EQ(r.diagnostics.front().line, 2);
   EXPECT_TRUE(r.table_text.empty());
+}
+
+// The window's import stops when its flag is set: read and cleaned, then Cancelled before the
+// fit (what the window's command-line check uses), and a flag left unset changes nothing.
+TEST(TrackImport, ACancelFlagSetStopsItBeforeTheFitAndOneUnsetChangesNothing) {
+  std::string track = GYROPANEL_SOURCE_DIR;
+  track.append("/tests/data/tracks/gpx_Cessna_T182T_G1000_KPVU_takeoff_2014-03-29.gpx");
+  const std::atomic<bool> set{true}, unset{false};
+  const TrackImport stopped =
+      import_track(track, TrackFormat::Gpx, {}, "/abs/cessna.gpx", "cessna.csv", "a test", {}, std::nullopt, {}, &set);
+  EXPECT_EQ(stopped.failure, TrackImport::Failure::Cancelled);
+  EXPECT_EQ(stopped.fixes_kept, 442u);
+  EXPECT_TRUE(stopped.table_text.empty());
+  const TrackImport whole = import_track(track, TrackFormat::Gpx, {}, "/abs/cessna.gpx", "cessna.csv", "a test", {},
+                                         std::nullopt, {}, &unset);
+  ASSERT_TRUE(whole.ok());
+  EXPECT_EQ(whole.table_text,
+            import_track(track, TrackFormat::Gpx, {}, "/abs/cessna.gpx", "cessna.csv", "a test").table_text);
+}
+
+TEST(CancelScope, ThrowsOnlyWhileItsFlagIsSetAndOnlyWithinIt) {
+  std::atomic<bool> flag{false};
+  EXPECT_NO_THROW(throw_if_cancelled());  // no scope: never
+  {
+    const CancelScope scope(&flag);
+    EXPECT_NO_THROW(throw_if_cancelled());
+    flag = true;
+    EXPECT_THROW(throw_if_cancelled(), ImportCancelled);
+    {
+      const CancelScope inner(nullptr);  // a nested import without a flag
+      EXPECT_NO_THROW(throw_if_cancelled());
+    }
+    EXPECT_THROW(throw_if_cancelled(), ImportCancelled);
+  }
+  EXPECT_NO_THROW(throw_if_cancelled());
 }
 
 TEST(ExportFormat, ComesFromTheExtensionInAnyCase) {
