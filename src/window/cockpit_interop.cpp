@@ -113,6 +113,9 @@ void Cockpit::update_import() {
   const EditorSession& ed = *editor_pane.editor;
   if (done->result.ok() && ed.dirty() && ed.doc().revision() != importing.revision) {
     const std::string path = done->request.path;
+    editor_pane.set_status(base_name(path) +
+                           " is fitted: its table opens once the edits made meanwhile are saved "
+                           "or discarded");
     importing.ready = std::move(done);
     guarded({Step::ApplyImport, path});
     return;

@@ -159,6 +159,7 @@ TEST_F(TrackImportWindow, AnEditMadeWhileTheImportRunsIsNotDroppedWithoutTheQues
   EXPECT_TRUE(app_.editor_pane.editor->dirty());
   EXPECT_EQ(app_.dialogs.unsaved.pending.step, Cockpit::Step::ApplyImport);
   EXPECT_EQ(app_.dialogs.unsaved.pending.path, path("glider.igc"));
+  EXPECT_EQ(status().rfind("glider.igc is fitted: its table opens once the edits", 0), 0u) << status();
   EXPECT_TRUE(ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId));
   app_.run(app_.dialogs.unsaved.pending);  // what Discard does
   ASSERT_TRUE(frames_until([&] { return flying("glider.csv"); })) << status();
