@@ -12,6 +12,9 @@ namespace gyropanel::render {
 namespace {
 // ASCII, the degree sign and the multiplication sign: all the panel writes.
 const ImWchar kLabelGlyphs[] = {0x0020, 0x007E, 0x00B0, 0x00B0, 0x00D7, 0x00D7, 0};
+// The interface writes what people type into tables and lessons: Latin-1 and Latin Extended-A,
+// typographic punctuation (quotes, dashes, the ellipsis), arrows and the common math signs.
+const ImWchar kInterfaceGlyphs[] = {0x0020, 0x00FF, 0x0100, 0x017F, 0x2000, 0x206F, 0x2190, 0x21FF, 0x2200, 0x22FF, 0};
 }  // namespace
 
 std::string find_label_font() {
@@ -52,7 +55,7 @@ bool FontManager::ensure(float ui_px, float lo_px, float hi_px, bool backend_rea
   cfg.OversampleV = 1;
   cfg.PixelSnapH = true;
   if (!path_.empty()) {
-    ui_ = io.Fonts->AddFontFromFileTTF(path_.c_str(), ui_px, &cfg, io.Fonts->GetGlyphRangesDefault());
+    ui_ = io.Fonts->AddFontFromFileTTF(path_.c_str(), ui_px, &cfg, kInterfaceGlyphs);
     if (ui_) {
       truetype_ = true;
       for (float px : gauges::FontSet::sizes_to_bake(lo_px_, hi_px_))
