@@ -16,13 +16,12 @@ class PlanCursor {
 
   Vec3 position_at(double t_s) {
     while (n_ < segments_.size() && t_s > start_s_ + segments_[n_].duration_s) {
-      start_m_ += integrate_exact(segments_[n_]).displacement_m;
+      start_m_ += exact_displacement(segments_[n_]);
       start_s_ += segments_[n_].duration_s;
       ++n_;
     }
     Vec3 p_m = start_m_;
-    if (n_ < segments_.size() && t_s > start_s_)
-      p_m += fit::displacement_after(segments_[n_], t_s - start_s_).displacement_m;
+    if (n_ < segments_.size() && t_s > start_s_) p_m += fit::displacement_after(segments_[n_], t_s - start_s_);
     return p_m;
   }
 

@@ -19,8 +19,8 @@ constexpr int kNewtonIterations = 8;
 // The horizontal displacement from row a through a row of values v at time t_mid to row c
 // (no row c: to t_mid only).
 Vec3 displacement_through(const Knot& a, const RowValues& v, double t_mid_s, const Knot* c) {
-  Vec3 d = integrate_exact(segment_between(a.values, v, t_mid_s - a.t_s)).displacement_m;
-  if (c) d += integrate_exact(segment_between(v, c->values, c->t_s - t_mid_s)).displacement_m;
+  Vec3 d = exact_displacement(segment_between(a.values, v, t_mid_s - a.t_s));
+  if (c) d += exact_displacement(segment_between(v, c->values, c->t_s - t_mid_s));
   return d;
 }
 
@@ -79,7 +79,7 @@ bool fly_from(const FitInput& in, std::vector<Knot>& knots, std::size_t from) {
   for (std::size_t k = from + 1; k < knots.size(); ++k) {
     const Knot& a = knots[k - 1];
     const Segment s = segment_between(a.values, knots[k].values, knots[k].t_s - a.t_s);
-    knots[k].position_m = a.position_m + integrate_exact(s).displacement_m;
+    knots[k].position_m = a.position_m + exact_displacement(s);
     if (!within_tolerance(in, a, knots[k].fix, s)) return false;
   }
   return true;

@@ -32,8 +32,8 @@ Segment segment_between(const RowValues& a, const RowValues& b, double duration_
                  duration_s};
 }
 
-SegmentIntegral displacement_after(const Segment& s, double tau_s) {
-  return integrate_exact(tau_s >= s.duration_s ? s : sub_segment(s, 0.0, tau_s));
+Vec3 displacement_after(const Segment& s, double tau_s) {
+  return exact_displacement(tau_s >= s.duration_s ? s : sub_segment(s, 0.0, tau_s));
 }
 
 }  // namespace gyropanel::interop::fit

@@ -95,13 +95,11 @@ void residuals(const FitInput& in, const Reach& r, const Horizontal& e, std::vec
     out[2 * n + 1] = p.y - r.target(in, i).y;
     ++n;
   };
-  for (const int i : r.idx)
-    add(i, a.position_m + displacement_after(s, in.fixes[std::size_t(i)].t_s - a.t_s).displacement_m);
+  for (const int i : r.idx) add(i, a.position_m + displacement_after(s, in.fixes[std::size_t(i)].t_s - a.t_s));
   if (r.ahead.empty()) return;
-  const Vec3 end_m = a.position_m + integrate_exact(s).displacement_m;
+  const Vec3 end_m = a.position_m + exact_displacement(s);
   const Segment next{e.speed_mps, r.horizon.speed_mps, 0.0, 0.0, e.heading_rad, r.horizon.heading_rad, r.ahead_s};
-  for (const int i : r.ahead)
-    add(i, end_m + displacement_after(next, in.fixes[std::size_t(i)].t_s - r.t_end_s).displacement_m);
+  for (const int i : r.ahead) add(i, end_m + displacement_after(next, in.fixes[std::size_t(i)].t_s - r.t_end_s));
 }
 
 // Gauss-Newton on the end speed and heading, each pulled towards the motion's.
@@ -260,7 +258,7 @@ FitTolerance maneuver_tolerance(const FitInput& in, const Knot& a) {
 }
 
 bool fix_within(const FitTolerance& tol, const Knot& a, const Segment& s, const LocalFix& f) {
-  const Vec3 at_m = a.position_m + displacement_after(s, f.t_s - a.t_s).displacement_m;
+  const Vec3 at_m = a.position_m + displacement_after(s, f.t_s - a.t_s);
   return std::abs(at_m.z - f.position_m.z) <= tol.vertical_m &&
          std::hypot(at_m.x - f.position_m.x, at_m.y - f.position_m.y) <= tol.horizontal_m;
 }
@@ -276,7 +274,7 @@ bool gap_within(const FitTolerance& tol, const Knot& a, const Segment& s, double
   const long samples = every_second ? long(std::ceil(gap_s)) - 1 : kGapSamples;
   for (long k = 1; k <= samples; ++k) {
     const double t = every_second ? t0_s + double(k) : t0_s + gap_s * double(k) / double(samples + 1);
-    const double z_m = a.position_m.z + displacement_after(s, t - a.t_s).displacement_m.z;
+    const double z_m = a.position_m.z + displacement_after(s, t - a.t_s).z;
     if (z_m < lo_m || z_m > hi_m) return false;
   }
   return true;

@@ -12,7 +12,7 @@ Attempt attempt_to(const FitInput& in, const Knot& a, int j, Correction correcti
   t.end.values = end_values(in, a, j, correction, averaged);
   t.end.wings_level = in.on_ground(j);
   const Segment s = segment_between(a.values, t.end.values, t.end.t_s - a.t_s);
-  t.end.position_m = a.position_m + integrate_exact(s).displacement_m;
+  t.end.position_m = a.position_m + exact_displacement(s);
   t.within = stride > 1 ? within_tolerance_sampled(in, a, j, s, stride) : within_tolerance(in, a, j, s);
   return t;
 }

@@ -94,9 +94,9 @@ void fly(const FitInput& in, const Window& w, std::size_t m0, std::size_t m1, Fl
     std::size_t n = w.first_fitted[m];
     for (const int i : w.fitted[m]) {
       const LocalFix& fix = in.fixes[std::size_t(i)];
-      f.off_m[n++] = f.at_m[m - 1] + displacement_after(s, fix.t_s - a.t_s).displacement_m - fix.position_m;
+      f.off_m[n++] = f.at_m[m - 1] + displacement_after(s, fix.t_s - a.t_s) - fix.position_m;
     }
-    f.at_m[m] = f.at_m[m - 1] + integrate_exact(s).displacement_m;
+    f.at_m[m] = f.at_m[m - 1] + exact_displacement(s);
   }
 }
 

@@ -165,7 +165,7 @@ std::vector<double> air_times_s(const FlightPlan& plan, const std::vector<double
       out.push_back(air_s + air_until(std::max(0.0, times_s[i] - start_s)));
     air_s += air_until(s.duration_s);
     start_s += s.duration_s;
-    z_m += integrate_exact(s).displacement_m.z;
+    z_m += exact_displacement(s).z;
   }
   for (; i < times_s.size(); ++i) out.push_back(air_s);
   return out;

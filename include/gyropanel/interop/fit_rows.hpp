@@ -29,7 +29,7 @@ struct Knot {
 
 Segment segment_between(const RowValues& a, const RowValues& b, double duration_s);
 
-// The displacement after tau seconds of segment s, by the exact scheme.
-SegmentIntegral displacement_after(const Segment& s, double tau_s);
+// The displacement after tau seconds of segment s, by the exact scheme (its closed form).
+Vec3 displacement_after(const Segment& s, double tau_s);
 
 }  // namespace gyropanel::interop::fit
