@@ -39,6 +39,9 @@ constexpr long kGapSamples = 3600;    // at most this many checks between two fi
 // side of its end, up to kMaxMeanHalfS (s).
 constexpr double kMeanDivisor = 4.0;
 constexpr double kMaxMeanHalfS = 300.0;
+// The steps of the numerical derivatives of the residuals.
+constexpr double kSpeedStepMps = 1e-4;
+constexpr double kHeadingStepRad = 1e-6;
 
 std::vector<int> fitted_fixes(int from, int to) {
   std::vector<int> idx;
@@ -84,22 +87,37 @@ Reach::Reach(const FitInput& in, const Knot& a_, int j, double branch_rad, bool 
   }
 }
 
-// Residuals (north, east) of the path from a with end values e against the motion's positions.
-void residuals(const FitInput& in, const Reach& r, const Horizontal& e, std::vector<double>& out) {
+// Residuals (north, east) of the path from a with end values e against the motion's positions,
+// and (into `faster`) those with the end speed faster by kSpeedStepMps: the same headings, so
+// the same angles' functions (displacements_after), the same bits as each on its own.
+void residuals(const FitInput& in, const Reach& r, const Horizontal& e, std::vector<double>& out,
+               std::vector<double>& faster) {
   const Knot& a = r.a;
-  const Segment s{a.values.v_hor_mps, e.speed_mps, 0.0, 0.0, units::deg_to_rad(a.values.heading_deg),
-                  e.heading_rad,      r.duration_s};
+  const double a_heading_rad = units::deg_to_rad(a.values.heading_deg);
+  const double v_mps = e.speed_mps + kSpeedStepMps;
+  const Segment s{a.values.v_hor_mps, e.speed_mps, 0.0, 0.0, a_heading_rad, e.heading_rad, r.duration_s};
+  const Segment sv{a.values.v_hor_mps, v_mps, 0.0, 0.0, a_heading_rad, e.heading_rad, r.duration_s};
   std::size_t n = 0;
-  const auto add = [&](int i, const Vec3& p) {
+  const auto add = [&](int i, const Vec3& p, const Vec3& pv) {
     out[2 * n] = p.x - r.target(in, i).x;
     out[2 * n + 1] = p.y - r.target(in, i).y;
+    faster[2 * n] = pv.x - r.target(in, i).x;
+    faster[2 * n + 1] = pv.y - r.target(in, i).y;
     ++n;
   };
-  for (const int i : r.idx) add(i, a.position_m + displacement_after(s, in.fixes[std::size_t(i)].t_s - a.t_s));
+  for (const int i : r.idx) {
+    const auto [d, dv] = displacements_after(s, sv, in.fixes[std::size_t(i)].t_s - a.t_s);
+    add(i, a.position_m + d, a.position_m + dv);
+  }
   if (r.ahead.empty()) return;
-  const Vec3 end_m = a.position_m + exact_displacement(s);
+  const auto [end, end_v] = exact_displacements(s, sv);
+  const Vec3 end_m = a.position_m + end, end_v_m = a.position_m + end_v;
   const Segment next{e.speed_mps, r.horizon.speed_mps, 0.0, 0.0, e.heading_rad, r.horizon.heading_rad, r.ahead_s};
-  for (const int i : r.ahead) add(i, end_m + displacement_after(next, in.fixes[std::size_t(i)].t_s - r.t_end_s));
+  const Segment next_v{v_mps, r.horizon.speed_mps, 0.0, 0.0, e.heading_rad, r.horizon.heading_rad, r.ahead_s};
+  for (const int i : r.ahead) {
+    const auto [d, dv] = displacements_after(next, next_v, in.fixes[std::size_t(i)].t_s - r.t_end_s);
+    add(i, end_m + d, end_v_m + dv);
+  }
 }
 
 // Gauss-Newton on the end speed and heading, each pulled towards the motion's.
@@ -109,15 +127,14 @@ Horizontal correct_horizontal(const FitInput& in, const Reach& r, Horizontal pri
   const double wv = arm_m * arm_m * double(count);
   const double wh = std::pow(arm_m * std::max(prior.speed_mps, 1.0), 2) * double(count);
   Horizontal p = prior;
-  std::vector<double> r0(2 * count), rv(r0.size()), rh(r0.size());
+  std::vector<double> r0(2 * count), rv(r0.size()), rh(r0.size()), unused(r0.size());
   for (int iteration = 0; iteration < 4; ++iteration) {
-    residuals(in, r, p, r0);
-    residuals(in, r, {p.speed_mps + 1e-4, p.heading_rad}, rv);
-    residuals(in, r, {p.speed_mps, p.heading_rad + 1e-6}, rh);
+    residuals(in, r, p, r0, rv);
+    residuals(in, r, {p.speed_mps, p.heading_rad + kHeadingStepRad}, rh, unused);
     double avv = wv, avh = 0, ahh = wh;
     double gv = wv * (p.speed_mps - prior.speed_mps), gh = wh * (p.heading_rad - prior.heading_rad);
     for (std::size_t n = 0; n < r0.size(); ++n) {
-      const double jv = (rv[n] - r0[n]) / 1e-4, jh = (rh[n] - r0[n]) / 1e-6;
+      const double jv = (rv[n] - r0[n]) / kSpeedStepMps, jh = (rh[n] - r0[n]) / kHeadingStepRad;
       avv += jv * jv;
       avh += jv * jh;
       ahh += jh * jh;

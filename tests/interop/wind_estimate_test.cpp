@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "gyropanel/interop/local_frame.hpp"
 #include "gyropanel/interop/track_import.hpp"
@@ -84,6 +85,34 @@ TEST(WindEstimate, FewerThanTwoCirclesOrAStraightLineGiveNone) {
   std::vector<LocalFix> straight;
   for (int i = 0; i < 600; ++i) straight.push_back(LocalFix{double(i), Vec3{50.0 * i, 3.0 * std::sin(i), 0}, i + 1});
   EXPECT_FALSE(estimate_wind_from_circling(straight).wind);
+}
+
+// A flight with no circle, recorded every 27.7 ms with 3 m of GPS noise on each fix (as the
+// benchmark's flight 1): straight legs at 60 m/s and turns of 90, 180 and 270 degrees at 3 deg/s
+// between them, each way. Between fixes 1.7 m apart the noise turns the course by tens of
+// degrees from fix to fix; no wind is found in it (it once gave 216 degrees at 13.8 kt).
+TEST(WindEstimate, ANoisyFlightAtAHighRateWithoutCirclesGivesNone) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise_m(0.0, 3.0);
+  const double step_s = 0.0277, v_mps = 60.0;
+  std::vector<LocalFix> fixes;
+  double t_s = 0.0, n_m = 0.0, e_m = 0.0, heading_rad = 0.0;
+  const auto fly = [&](double seconds, double rate_dps) {
+    for (double s = 0.0; s < seconds; s += step_s, t_s += step_s) {
+      heading_rad += rate_dps * kPi / 180.0 * step_s;
+      n_m += v_mps * std::cos(heading_rad) * step_s;
+      e_m += v_mps * std::sin(heading_rad) * step_s;
+      fixes.push_back(LocalFix{t_s, Vec3{n_m + noise_m(rng), e_m + noise_m(rng), 500.0 + noise_m(rng)}, 0});
+    }
+  };
+  for (const double turn_deg : {90.0, -180.0, 270.0, -270.0, 180.0}) {
+    fly(120.0, 0.0);
+    fly(std::abs(turn_deg) / 3.0, std::copysign(3.0, turn_deg));
+  }
+  fly(120.0, 0.0);
+  const CirclingWind w = estimate_wind_from_circling(fixes);
+  EXPECT_FALSE(w.wind) << fixes.size() << " fixes: " << w.circles << " circles, wind from "
+                       << (w.wind ? wind_from_deg(*w.wind) : 0.0) << " at " << (w.wind ? wind_speed_kt(*w.wind) : 0.0);
 }
 
 TEST(WindEstimate, TheImportsWindValues) {

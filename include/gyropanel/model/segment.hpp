@@ -1,6 +1,7 @@
 #pragma once
 // One maneuver as linear profiles over [0, T]: the shared input of every integration scheme,
 // and of the track fit (interop), which flies its candidate maneuvers with the closed form.
+#include <utility>
 #include <vector>
 
 #include "gyropanel/model/flight_plan.hpp"
@@ -31,5 +32,8 @@ struct SegmentIntegral {
 SegmentIntegral integrate_exact(const Segment& s);
 // Its displacement alone (the same bits), without the path length and the TAS integral.
 Vec3 exact_displacement(const Segment& s);
+// The displacements of two segments that differ in their speeds alone (the same headings and
+// duration), the same bits as exact_displacement of each: the headings' functions taken once.
+std::pair<Vec3, Vec3> exact_displacements(const Segment& s, const Segment& t);
 
 }  // namespace gyropanel
