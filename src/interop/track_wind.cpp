@@ -53,14 +53,16 @@ std::vector<double> first_air_times_s(const std::vector<LocalFix>& f, const Wind
   return tau;
 }
 
-// The track's fixes moved by -w tau (in the local frame about the first fix).
-std::vector<Fix> moved_fixes(const std::vector<Fix>& fixes, const std::vector<double>& tau, const WindVector& w) {
+// The track's fixes moved by -w tau (in the local frame about the first fix, where `local`
+// has them: local_fixes).
+std::vector<Fix> moved_fixes(const std::vector<Fix>& fixes, const std::vector<LocalFix>& local,
+                             const std::vector<double>& tau, const WindVector& w) {
   const LocalFrame frame(fixes.front().lat_deg, fixes.front().lon_deg);
   std::vector<Fix> out = fixes;
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (tau[i] == 0.0) continue;
-    const LocalPoint p = frame.to_local(fixes[i].lat_deg, fixes[i].lon_deg);
-    const GeoPoint g = frame.to_geo(p.x_north_m - w.north_mps * tau[i], p.y_east_m - w.east_mps * tau[i]);
+    const Vec3& p = local[i].position_m;
+    const GeoPoint g = frame.to_geo(p.x - w.north_mps * tau[i], p.y - w.east_mps * tau[i]);
     out[i].lat_deg = g.lat_deg;
     out[i].lon_deg = g.lon_deg;
   }
@@ -84,9 +86,9 @@ std::vector<double> times_of(const std::vector<LocalFix>& f) {
 }
 
 // The fit with the fixes moved by the airborne times `tau`, measured with the fitted table's own.
-TrackFit fit_moved(const std::vector<Fix>& fixes, const FitTolerance& tolerance, const std::vector<double>& tau,
-                   const WindVector& w) {
-  TrackFit fit = fit_track(moved_fixes(fixes, tau, w), tolerance);
+TrackFit fit_moved(const std::vector<Fix>& fixes, const std::vector<LocalFix>& local, const FitTolerance& tolerance,
+                   const std::vector<double>& tau, const WindVector& w) {
+  TrackFit fit = fit_track(moved_fixes(fixes, local, tau, w), tolerance);
   const std::vector<double> own = air_times_s(fit.plan, times_of(fit.fixes));
   fit.fixes = removed(std::move(fit.fixes), tau, own, w);
   fit.deviation = measure_deviation(fit.plan, fit.fixes, tolerance);
@@ -106,7 +108,8 @@ std::vector<LocalFix> local_fixes(const std::vector<Fix>& fixes) {
   return local;
 }
 
-std::optional<WindLayer> chosen_wind(const std::vector<Fix>& fixes, const ImportWindChoice& choice,
+// `local`: the track's local_fixes (empty with --wind none).
+std::optional<WindLayer> chosen_wind(const std::vector<LocalFix>& local, const ImportWindChoice& choice,
                                      ImportedWind& wind) {
   if (choice.kind == ImportWindChoice::Kind::None) {
     wind.how = "no wind (--wind none)";
@@ -116,7 +119,7 @@ std::optional<WindLayer> chosen_wind(const std::vector<Fix>& fixes, const Import
     wind.how = wind_text(choice.given) + ", as given";
     return choice.given;
   }
-  const CirclingWind c = estimate_wind_from_circling(local_fixes(fixes));
+  const CirclingWind c = estimate_wind_from_circling(local);
   if (!c.wind) {
     wind.how = "no wind: fewer than two full circles";
     return std::nullopt;
@@ -174,14 +177,17 @@ std::vector<double> air_times_s(const FlightPlan& plan, const std::vector<double
 TrackFit fit_track_in_wind(const std::vector<Fix>& fixes, const FitTolerance& tolerance, const ImportWindChoice& choice,
                            ImportedWind& wind) {
   wind = ImportedWind{};
-  wind.wind = chosen_wind(fixes, choice, wind);
+  // The fixes in the local frame once, for the estimate and for every fit in the wind.
+  const std::vector<LocalFix> local =
+      choice.kind == ImportWindChoice::Kind::None ? std::vector<LocalFix>{} : local_fixes(fixes);
+  wind.wind = chosen_wind(local, choice, wind);
   if (!wind.wind || wind.wind->speed_kt == 0.0) return fit_track(fixes, tolerance);
   const WindVector w = wind_vector(*wind.wind);
-  TrackFit fit = fit_moved(fixes, tolerance, first_air_times_s(local_fixes(fixes), w), w);
+  TrackFit fit = fit_moved(fixes, local, tolerance, first_air_times_s(local, w), w);
   // Again with the airborne times of the table fitted, while that brings fixes back within the
   // tolerance (each table's lift-off is a little off the one before, by a fraction of a second).
   for (int pass = 0; pass < kRefits && fit.deviation.fixes_outside > 0; ++pass) {
-    TrackFit again = fit_moved(fixes, tolerance, air_times_s(fit.plan, times_of(fit.fixes)), w);
+    TrackFit again = fit_moved(fixes, local, tolerance, air_times_s(fit.plan, times_of(fit.fixes)), w);
     if (again.deviation.fixes_outside >= fit.deviation.fixes_outside) break;
     fit = std::move(again);
   }
