@@ -87,16 +87,23 @@ struct Flight {
 };
 
 // Flies maneuvers m0 .. m1 of the window (from the path at row m0 - 1), as its rows' values are.
-void fly(const FitInput& in, const Window& w, std::size_t m0, std::size_t m1, Flight& f) {
+// With `heights_only` (a climb rate changed: the horizontal path is the same) only the heights.
+void fly(const FitInput& in, const Window& w, std::size_t m0, std::size_t m1, Flight& f, bool heights_only = false) {
   for (std::size_t m = m0; m <= m1; ++m) {
     const Knot& a = w.knots[m - 1];
     const Segment s = segment_between(a.values, w.knots[m].values, w.knots[m].t_s - a.t_s);
     std::size_t n = w.first_fitted[m];
     for (const int i : w.fitted[m]) {
       const LocalFix& fix = in.fixes[std::size_t(i)];
-      f.off_m[n++] = f.at_m[m - 1] + displacement_after(s, fix.t_s - a.t_s) - fix.position_m;
+      if (heights_only)
+        f.off_m[n++].z = f.at_m[m - 1].z + height_after(s, fix.t_s - a.t_s) - fix.position_m.z;
+      else
+        f.off_m[n++] = f.at_m[m - 1] + displacement_after(s, fix.t_s - a.t_s) - fix.position_m;
     }
-    f.at_m[m] = f.at_m[m - 1] + exact_displacement(s);
+    if (heights_only)
+      f.at_m[m].z = f.at_m[m - 1].z + height_after(s, s.duration_s);
+    else
+      f.at_m[m] = f.at_m[m - 1] + exact_displacement(s);
   }
 }
 
@@ -109,11 +116,11 @@ Flight flight_of(const FitInput& in, const Window& w) {
 
 // The flight with the free row k's values changed (in w.knots): the maneuvers to and from it
 // flown again, and those after it moved with where the second of them ends (their shapes are
-// the same).
-Flight flight_changed_at(const FitInput& in, const Window& w, const Flight& before, std::size_t k) {
+// the same). `climb_only`: only its climb rate changed.
+Flight flight_changed_at(const FitInput& in, const Window& w, const Flight& before, std::size_t k, bool climb_only) {
   Flight f = before;
   const std::size_t m0 = std::max<std::size_t>(k, 1), m1 = std::min(k + 1, w.knots.size() - 1);
-  fly(in, w, m0, m1, f);
+  fly(in, w, m0, m1, f, climb_only);
   const Vec3 moved_m = f.at_m[m1] - before.at_m[m1];
   for (std::size_t m = m1 + 1; m < w.knots.size(); ++m) f.at_m[m] += moved_m;
   for (std::size_t n = w.first_fitted[m1 + 1]; n < f.off_m.size(); ++n) f.off_m[n] += moved_m;
@@ -186,7 +193,7 @@ void normal_equations(const FitInput& in, Window& w, const std::vector<double>& 
     std::vector<double> xp = x;
     xp[p] += kSteps[p % 3];
     set_params(w, xp);
-    residuals(in, w, flight_changed_at(in, w, flight, w.first_free + p / 3), xp, rp);
+    residuals(in, w, flight_changed_at(in, w, flight, w.first_free + p / 3, p % 3 == 2), xp, rp);
     for (std::size_t e = 0; e < m; ++e) jac[p * m + e] = (rp[e] - r[e]) / kSteps[p % 3];
   }
   set_params(w, x);
