@@ -32,14 +32,9 @@ Segment segment_between(const RowValues& a, const RowValues& b, double duration_
                  duration_s};
 }
 
-Vec3 displacement_after(const Segment& s, double tau_s) {
-  return exact_displacement(tau_s >= s.duration_s ? s : sub_segment(s, 0.0, tau_s));
-}
+Vec3 displacement_after(const Segment& s, double tau_s) { return exact_displacement(first_part(s, tau_s)); }
 
-double height_after(const Segment& s, double tau_s) {
-  const Segment p = tau_s >= s.duration_s ? s : sub_segment(s, 0.0, tau_s);
-  return 0.5 * (p.v_vert0_mps + p.v_vert1_mps) * p.duration_s;  // as exact_displacement's
-}
+Segment first_part(const Segment& s, double tau_s) { return tau_s >= s.duration_s ? s : sub_segment(s, 0.0, tau_s); }
 
 std::pair<Vec3, Vec3> displacements_after(const Segment& s, const Segment& t, double tau_s) {
   if (tau_s >= s.duration_s) return exact_displacements(s, t);

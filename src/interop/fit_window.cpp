@@ -80,47 +80,58 @@ double barrier(double n_sq) {
   return std::sqrt(1.0 + u * u * u);
 }
 
-// Where the path of a window is: at each of its rows, and against each fitted fix (path - fix).
+// Where the path of a window is: at each of its rows, and against each fitted fix (path - fix),
+// with the moments of the headings it was flown with to each (model/segment.hpp).
 struct Flight {
   std::vector<Vec3> at_m;
-  std::vector<Vec3> off_m;  // maneuver by maneuver, from Window::first_fitted
+  std::vector<Vec3> off_m;                     // maneuver by maneuver, from Window::first_fitted
+  std::vector<HeadingMoments> moments, whole;  // to each fitted fix; of each maneuver
 };
 
+// What changed since the flight before: anything, a speed alone (the headings' moments are the
+// same), or a climb rate alone (the horizontal path is the same).
+enum class Change { Any, Speed, Climb };
+
 // Flies maneuvers m0 .. m1 of the window (from the path at row m0 - 1), as its rows' values are.
-// With `heights_only` (a climb rate changed: the horizontal path is the same) only the heights.
-void fly(const FitInput& in, const Window& w, std::size_t m0, std::size_t m1, Flight& f, bool heights_only = false) {
+void fly(const FitInput& in, const Window& w, std::size_t m0, std::size_t m1, Flight& f, Change change = Change::Any) {
   for (std::size_t m = m0; m <= m1; ++m) {
     const Knot& a = w.knots[m - 1];
     const Segment s = segment_between(a.values, w.knots[m].values, w.knots[m].t_s - a.t_s);
-    std::size_t n = w.first_fitted[m];
-    for (const int i : w.fitted[m]) {
-      const LocalFix& fix = in.fixes[std::size_t(i)];
-      if (heights_only)
-        f.off_m[n++].z = f.at_m[m - 1].z + height_after(s, fix.t_s - a.t_s) - fix.position_m.z;
+    for (std::size_t k = 0, n = w.first_fitted[m]; k < w.fitted[m].size(); ++k, ++n) {
+      const LocalFix& fix = in.fixes[std::size_t(w.fitted[m][k])];
+      const Segment part = first_part(s, fix.t_s - a.t_s);
+      if (change == Change::Any) f.moments[n] = heading_moments(part);
+      const Vec3 at_m = f.at_m[m - 1] + exact_displacement(part, f.moments[n]);
+      if (change == Change::Climb)
+        f.off_m[n].z = at_m.z - fix.position_m.z;
       else
-        f.off_m[n++] = f.at_m[m - 1] + displacement_after(s, fix.t_s - a.t_s) - fix.position_m;
+        f.off_m[n] = at_m - fix.position_m;
     }
-    if (heights_only)
-      f.at_m[m].z = f.at_m[m - 1].z + height_after(s, s.duration_s);
+    if (change == Change::Any) f.whole[m] = heading_moments(s);
+    const Vec3 end_m = f.at_m[m - 1] + exact_displacement(s, f.whole[m]);
+    if (change == Change::Climb)
+      f.at_m[m].z = end_m.z;
     else
-      f.at_m[m] = f.at_m[m - 1] + exact_displacement(s);
+      f.at_m[m] = end_m;
   }
 }
 
 Flight flight_of(const FitInput& in, const Window& w) {
-  Flight f{std::vector<Vec3>(w.knots.size()), std::vector<Vec3>(w.first_fitted.back())};
+  const std::size_t fitted = w.first_fitted.back();
+  Flight f{std::vector<Vec3>(w.knots.size()), std::vector<Vec3>(fitted), std::vector<HeadingMoments>(fitted),
+           std::vector<HeadingMoments>(w.knots.size())};
   f.at_m[0] = w.knots[0].position_m;
   if (w.knots.size() > 1) fly(in, w, 1, w.knots.size() - 1, f);
   return f;
 }
 
-// The flight with the free row k's values changed (in w.knots): the maneuvers to and from it
-// flown again, and those after it moved with where the second of them ends (their shapes are
-// the same). `climb_only`: only its climb rate changed.
-Flight flight_changed_at(const FitInput& in, const Window& w, const Flight& before, std::size_t k, bool climb_only) {
+// The flight with the free row k's values changed (in w.knots; `change` says which): the
+// maneuvers to and from it flown again, and those after it moved with where the second of them
+// ends (their shapes are the same).
+Flight flight_changed_at(const FitInput& in, const Window& w, const Flight& before, std::size_t k, Change change) {
   Flight f = before;
   const std::size_t m0 = std::max<std::size_t>(k, 1), m1 = std::min(k + 1, w.knots.size() - 1);
-  fly(in, w, m0, m1, f, climb_only);
+  fly(in, w, m0, m1, f, change);
   const Vec3 moved_m = f.at_m[m1] - before.at_m[m1];
   for (std::size_t m = m1 + 1; m < w.knots.size(); ++m) f.at_m[m] += moved_m;
   for (std::size_t n = w.first_fitted[m1 + 1]; n < f.off_m.size(); ++n) f.off_m[n] += moved_m;
@@ -193,7 +204,8 @@ void normal_equations(const FitInput& in, Window& w, const std::vector<double>& 
     std::vector<double> xp = x;
     xp[p] += kSteps[p % 3];
     set_params(w, xp);
-    residuals(in, w, flight_changed_at(in, w, flight, w.first_free + p / 3, p % 3 == 2), xp, rp);
+    const Change change = p % 3 == 0 ? Change::Speed : p % 3 == 2 ? Change::Climb : Change::Any;
+    residuals(in, w, flight_changed_at(in, w, flight, w.first_free + p / 3, change), xp, rp);
     for (std::size_t e = 0; e < m; ++e) jac[p * m + e] = (rp[e] - r[e]) / kSteps[p % 3];
   }
   set_params(w, x);

@@ -111,14 +111,6 @@ Segment sub_segment(const Segment& s, double a_s, double b_s) {
                  b_s - a_s};
 }
 
-namespace {
-
-// The parts of a segment's displacement that depend on its headings alone:
-// integral_0^1 cis(h0 + u s) ds (ix0, iy0) and integral_0^1 s cis(h0 + u s) ds (ix1, iy1).
-struct HeadingMoments {
-  double ix0, iy0, ix1, iy1;
-};
-
 HeadingMoments heading_moments(const Segment& s) {
   const double u = s.heading1_rad - s.heading0_rad;
   // sin u and cos u once for both moments (as std::sin and std::cos give them)
@@ -133,20 +125,18 @@ HeadingMoments heading_moments(const Segment& s) {
   return HeadingMoments{ch * c0 - sh * s0, sh * c0 + ch * s0, ch * c1 - sh * s1, sh * c1 + ch * s1};
 }
 
-Vec3 displacement_of(const Segment& s, const HeadingMoments& m) {
+Vec3 exact_displacement(const Segment& s, const HeadingMoments& m) {
   const double T = s.duration_s;
   const double a = s.v_hor0_mps, b = (s.v_hor1_mps - s.v_hor0_mps) / T;
   return Vec3{T * a * m.ix0 + T * T * b * m.ix1, T * a * m.iy0 + T * T * b * m.iy1,
               0.5 * (s.v_vert0_mps + s.v_vert1_mps) * T};
 }
 
-}  // namespace
-
-Vec3 exact_displacement(const Segment& s) { return displacement_of(s, heading_moments(s)); }
+Vec3 exact_displacement(const Segment& s) { return exact_displacement(s, heading_moments(s)); }
 
 std::pair<Vec3, Vec3> exact_displacements(const Segment& s, const Segment& t) {
   const HeadingMoments m = heading_moments(s);
-  return {displacement_of(s, m), displacement_of(t, m)};
+  return {exact_displacement(s, m), exact_displacement(t, m)};
 }
 
 SegmentIntegral integrate_exact(const Segment& s) {

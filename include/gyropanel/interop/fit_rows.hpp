@@ -31,8 +31,8 @@ Segment segment_between(const RowValues& a, const RowValues& b, double duration_
 
 // The displacement after tau seconds of segment s, by the exact scheme (its closed form).
 Vec3 displacement_after(const Segment& s, double tau_s);
-// Its height alone, the same bits (no angles' functions).
-double height_after(const Segment& s, double tau_s);
+// The part of s that displacement_after flies: its first tau seconds (all of it from T on).
+Segment first_part(const Segment& s, double tau_s);
 // The same of two segments that differ in their speeds alone (exact_displacements).
 std::pair<Vec3, Vec3> displacements_after(const Segment& s, const Segment& t, double tau_s);
 

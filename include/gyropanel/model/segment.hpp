@@ -32,6 +32,15 @@ struct SegmentIntegral {
 SegmentIntegral integrate_exact(const Segment& s);
 // Its displacement alone (the same bits), without the path length and the TAS integral.
 Vec3 exact_displacement(const Segment& s);
+// The parts of a segment's displacement that depend on its headings alone (and not on its
+// speeds): integral_0^1 cis(h0 + u s) ds (ix0, iy0) and integral_0^1 s cis(h0 + u s) ds (ix1, iy1).
+struct HeadingMoments {
+  double ix0, iy0, ix1, iy1;
+};
+HeadingMoments heading_moments(const Segment& s);
+// The displacement of s with the moments of its headings (or of a segment with the same
+// headings and duration): the same bits as exact_displacement(s).
+Vec3 exact_displacement(const Segment& s, const HeadingMoments& m);
 // The displacements of two segments that differ in their speeds alone (the same headings and
 // duration), the same bits as exact_displacement of each: the headings' functions taken once.
 std::pair<Vec3, Vec3> exact_displacements(const Segment& s, const Segment& t);
