@@ -209,15 +209,23 @@ void normal_equations(const FitInput& in, Window& w, const std::vector<double>& 
     for (std::size_t e = 0; e < m; ++e) jac[p * m + e] = (rp[e] - r[e]) / kSteps[p % 3];
   }
   set_params(w, x);
+  // A row's values change nothing before the maneuver to it: its column of the Jacobian is 0
+  // up to there, and the sums leave those terms out (adding 0 to them changes no bit, while
+  // every term is finite).
+  const bool finite = std::all_of(jac.begin(), jac.end(), [](double v) { return std::isfinite(v); }) &&
+                      std::all_of(r.begin(), r.end(), [](double v) { return std::isfinite(v); });
+  std::vector<std::size_t> lo(n, 0);
+  for (std::size_t p = 0; p < n && finite; ++p)
+    while (lo[p] < m && jac[p * m + lo[p]] == 0.0) ++lo[p];
   jtj.assign(n * n, 0.0);
   g.assign(n, 0.0);
   for (std::size_t p = 0; p < n; ++p) {
     for (std::size_t q = 0; q <= p; ++q) {
       double s = 0;
-      for (std::size_t e = 0; e < m; ++e) s += jac[p * m + e] * jac[q * m + e];
+      for (std::size_t e = std::max(lo[p], lo[q]); e < m; ++e) s += jac[p * m + e] * jac[q * m + e];
       jtj[p * n + q] = jtj[q * n + p] = s;
     }
-    for (std::size_t e = 0; e < m; ++e) g[p] -= jac[p * m + e] * r[e];
+    for (std::size_t e = lo[p]; e < m; ++e) g[p] -= jac[p * m + e] * r[e];
   }
 }
 
