@@ -274,10 +274,20 @@ FitTolerance maneuver_tolerance(const FitInput& in, const Knot& a) {
   return tol;
 }
 
+// hypot(dx, dy) <= limit_m, as std::hypot decides it: by the squares where they are clearly
+// either side (a part in 10^12 is thousands of times their rounding), by std::hypot near it.
+bool within_distance(double dx_m, double dy_m, double limit_m) {
+  if (!(limit_m > 0.0)) return std::hypot(dx_m, dy_m) <= limit_m;
+  const double sq = dx_m * dx_m + dy_m * dy_m, limit_sq = limit_m * limit_m;
+  if (sq < limit_sq * (1.0 - 1e-12)) return true;
+  if (sq > limit_sq * (1.0 + 1e-12)) return false;
+  return std::hypot(dx_m, dy_m) <= limit_m;
+}
+
 bool fix_within(const FitTolerance& tol, const Knot& a, const Segment& s, const LocalFix& f) {
   const Vec3 at_m = a.position_m + displacement_after(s, f.t_s - a.t_s);
   return std::abs(at_m.z - f.position_m.z) <= tol.vertical_m &&
-         std::hypot(at_m.x - f.position_m.x, at_m.y - f.position_m.y) <= tol.horizontal_m;
+         within_distance(at_m.x - f.position_m.x, at_m.y - f.position_m.y, tol.horizontal_m);
 }
 
 // Between two fixes more than kSparseGapS apart the path stays within the vertical tolerance of
