@@ -151,6 +151,28 @@ TEST(SegmentExact, ExactDisplacementIsIntegrateExactsToTheBit) {
   }
 }
 
+// The track fit flies segments that differ in their speeds alone with the headings' moments
+// taken once: the same bits as each flown on its own, across the series' switches.
+TEST(SegmentExact, SegmentsOfOtherSpeedsShareTheHeadingsMomentsToTheBit) {
+  for (double u : {0.0, 1e-9, 0.99e-4, 1.01e-4, 0.01, 0.4999999, 0.5000001, 2.0, -3.0, 20.0}) {
+    const Segment s{20, 80, -2, 3, 0.3, 0.3 + u, 100}, t{35.5, 12.25, 4, -1, 0.3, 0.3 + u, 100};
+    const auto [ds, dt] = exact_displacements(s, t);
+    const Vec3 alone = exact_displacement(t), with_s = exact_displacement(t, heading_moments(s));
+    EXPECT_EQ(ds.x, exact_displacement(s).x) << "u = " << u;
+    EXPECT_EQ(ds.y, exact_displacement(s).y) << "u = " << u;
+    for (const Vec3& d : {dt, with_s}) {
+      EXPECT_EQ(d.x, alone.x) << "u = " << u;
+      EXPECT_EQ(d.y, alone.y) << "u = " << u;
+      EXPECT_EQ(d.z, alone.z) << "u = " << u;
+    }
+  }
+  // Straight (u = 0): the mean speed times the duration along the heading, (35.5 + 12.25) / 2 * 100.
+  const Vec3 straight = exact_displacement(Segment{35.5, 12.25, 4, -1, 0.3, 0.3, 100});
+  EXPECT_NEAR(std::hypot(straight.x, straight.y), 2387.5, 1e-9);
+  EXPECT_NEAR(std::atan2(straight.y, straight.x), 0.3, 1e-12);
+  EXPECT_NEAR(straight.z, 150.0, 1e-12);
+}
+
 TEST(SegmentExact, SubSegmentsAddUpToTheWhole) {
   const Segment s{27.8, 33.3, 0, 7.6, deg_to_rad(-5), deg_to_rad(-45), 141};
   const SegmentIntegral whole = integrate_exact(s);
