@@ -311,6 +311,9 @@ bool gap_within(const FitTolerance& tol, const Knot& a, const Segment& s, double
 
 bool within_tolerance(const FitInput& in, const Knot& a, int j, const Segment& s) {
   const FitTolerance tol = maneuver_tolerance(in, a);
+  // The last fix first, where a path that drifts is furthest off: a miss there is found at once
+  // (the answer is the same: every fix must be within).
+  if (j > a.fix && !fix_within(tol, a, s, in.fixes[std::size_t(j)])) return false;
   double z_before_m = in.fixes[std::size_t(a.fix)].position_m.z;
   double t_before_s = a.t_s;
   for (int i = a.fix + 1; i <= j; ++i) {
