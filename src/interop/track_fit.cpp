@@ -89,7 +89,7 @@ TrackFit fit_track(const std::vector<Fix>& fixes, const FitTolerance& tolerance)
   }
   // Within the range a table's field_elevation_m may have: a track that starts higher (in
   // flight above 9 000 m) starts that much below its first fix.
-  const double still_elevation_m = fit::field_elevation_m(fixes, fit::smooth_velocity(fit.fixes), fit.fixes);
+  const double still_elevation_m = fit::field_elevation_m(fixes, fit.fixes);
   const double elevation_m =
       round_to_3_decimals(std::clamp(still_elevation_m, kMinFieldElevationM, kMaxFieldElevationM));
   // The fixes measured against the field elevation the table says.

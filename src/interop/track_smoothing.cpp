@@ -16,7 +16,9 @@ constexpr double kTwoPi = 2.0 * units::kPi;
 constexpr double kGroundCourseMaxRateDps = 30.0;
 constexpr double kMinTurnSpeedFactor = 0.5;
 constexpr std::size_t kMaxLocalFixes = 32;
-constexpr std::size_t kMinSideFixes = 2;  // beyond this the turn is too fast for the fixes
+constexpr double kStillStartS = 120.0;        // the field elevation is of a still start this long at most
+constexpr std::size_t kPrefixExtraFixes = 8;  // beyond the fixes a still start's motion looks at
+constexpr std::size_t kMinSideFixes = 2;      // beyond this the turn is too fast for the fixes
 
 // The fixes a local fit about fix i takes: those within half_s of it, and at least `side`
 // either side. lo and hi carry the time window from one fix to the next.
@@ -183,9 +185,16 @@ void hold_ground_courses(const std::vector<LocalFix>& fixes, SmoothedVelocity& s
   limit_ground_turns(fixes, s);
 }
 
-double field_elevation_m(const std::vector<Fix>& fixes, const SmoothedVelocity& v, const std::vector<LocalFix>& local) {
+double field_elevation_m(const std::vector<Fix>& fixes, const std::vector<LocalFix>& local) {
+  // The horizontal motion at a fix is that of the fixes within kMotionHalfWindowS of it (at the
+  // track's end, of the last few), not of their heights: that of the fixes to a little beyond
+  // the still start's end is the same, to the bit, as the whole track's.
+  std::size_t end = 0;
+  while (end < local.size() && local[end].t_s <= kStillStartS + kMotionHalfWindowS + 1.0) ++end;
+  end = std::min(local.size(), end + kPrefixExtraFixes);
+  const SmoothedVelocity v = smooth_velocity(std::vector<LocalFix>(local.begin(), local.begin() + std::ptrdiff_t(end)));
   std::vector<double> still;
-  for (std::size_t i = 0; i < fixes.size() && local[i].t_s <= 120.0 && v.v_hor_mps[i] < 2.0; ++i)
+  for (std::size_t i = 0; i < end && local[i].t_s <= kStillStartS && v.v_hor_mps[i] < 2.0; ++i)
     still.push_back(fixes[i].altitude_msl_m);
   if (still.size() < 2 || local[still.size() - 1].t_s < 10.0) return fixes.front().altitude_msl_m;
   std::nth_element(still.begin(), still.begin() + std::ptrdiff_t(still.size() / 2), still.end());

@@ -68,6 +68,27 @@ TEST(TrackSmoothing, AStraightLineHasItsSpeedClimbAndCourseAtEveryFix) {
   }
 }
 
+// The field elevation is taken from the motion of the track's first 2 minutes and a few seconds,
+// not of all of it: the horizontal motion there is the same to the bit either way (nor do the
+// heights change it), at a fix a second or ten a second, standing, taxiing and turning.
+TEST(TrackSmoothing, TheStartsHorizontalMotionIsTheWholeTracksToTheBit) {
+  for (const double step_s : {1.0, 0.1}) {
+    std::vector<LocalFix> fixes;
+    for (int k = 0; k * step_s <= 900.0; ++k) {
+      const double t = k * step_s, v = t < 100.0 ? 0.0 : std::min(30.0, 0.5 * (t - 100.0));
+      const double h = t < 140.0 ? 0.0 : 0.05 * (t - 140.0);  // turning from 140 s on
+      const double jitter = 0.7 * std::sin(12.9898 * k);
+      fixes.push_back(LocalFix{t, Vec3{v * t * std::cos(h) + jitter, v * t * std::sin(h) - jitter, 3.0 * jitter}, k});
+    }
+    std::size_t end = 0;
+    while (fixes[end].t_s <= 125.0) ++end;
+    const SmoothedVelocity whole = smooth_velocity(fixes);
+    const SmoothedVelocity start =
+        smooth_velocity(std::vector<LocalFix>(fixes.begin(), fixes.begin() + std::ptrdiff_t(end + 8)));
+    for (std::size_t i = 0; fixes[i].t_s <= 120.0; ++i) EXPECT_EQ(start.v_hor_mps[i], whole.v_hor_mps[i]) << i;
+  }
+}
+
 // A cruise of 40 minutes at 850 km/h on 150 degrees (fixes every 30 s, 7 000 m up), cut into
 // rows of 5 minutes whose values ring about the flown ones (0.1 km/h, 0.002 degrees: within the
 // tolerance), comes back as one row with the flown speed and heading: the adjustment takes out

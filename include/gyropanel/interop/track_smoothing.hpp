@@ -42,6 +42,6 @@ void hold_ground_courses(const std::vector<LocalFix>& fixes, SmoothedVelocity& m
 
 // The ground's altitude: the median while the track starts still (at least 10 s of it, at
 // most the first 2 minutes); else the first fix's altitude. `local` are `fixes` in the frame.
-double field_elevation_m(const std::vector<Fix>& fixes, const SmoothedVelocity& v, const std::vector<LocalFix>& local);
+double field_elevation_m(const std::vector<Fix>& fixes, const std::vector<LocalFix>& local);
 
 }  // namespace gyropanel::interop::fit
