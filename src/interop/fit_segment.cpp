@@ -227,6 +227,14 @@ Ground ground_of(const FitInput& in, const Knot& a, int j) {
                                                   : Ground::None;
 }
 
+namespace {
+double mean_half_s(double duration_s) { return std::min(kMaxMeanHalfS, duration_s / kMeanDivisor); }
+}  // namespace
+
+bool averaged_differs(const FitInput& in, const Knot& a, int j) {
+  return mean_half_s(in.fixes[std::size_t(j)].t_s - a.t_s) > kMotionHalfWindowS;
+}
+
 RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correction, bool averaged) {
   const std::size_t k = std::size_t(a.fix), e = std::size_t(j);
   const double duration_s = in.fixes[e].t_s - a.t_s;
@@ -236,9 +244,8 @@ RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correc
   Horizontal h{in.motion.v_hor_mps[e], in.motion.course_rad[e] + branch};
   double vz_mps = in.motion.v_vert_mps[e];
   // A long maneuver's end speed and climb from the motion averaged over a part of its length.
-  const double mean_half_s = std::min(kMaxMeanHalfS, duration_s / kMeanDivisor);
-  if (averaged && mean_half_s > kMotionHalfWindowS) {
-    const RowValues mean = in.mean_motion(j, mean_half_s);
+  if (averaged && averaged_differs(in, a, j)) {
+    const RowValues mean = in.mean_motion(j, mean_half_s(duration_s));
     h.speed_mps = mean.v_hor_mps;
     vz_mps = mean.v_vert_mps;
   }

@@ -19,7 +19,8 @@ Attempt attempt_to(const FitInput& in, const Knot& a, int j, Correction correcti
 
 Attempt attempt_either(const FitInput& in, const Knot& a, int j, bool prefer_averaged, Correction correction) {
   const Attempt first = attempt_to(in, a, j, correction, prefer_averaged);
-  if (first.within || correction != Correction::Damped) return first;
+  // The other way of taking the values, where it is another (else the same attempt again).
+  if (first.within || correction != Correction::Damped || !averaged_differs(in, a, j)) return first;
   const Attempt second = attempt_to(in, a, j, correction, !prefer_averaged);
   return second.within ? second : first;
 }

@@ -51,6 +51,8 @@ enum class Correction { None, Damped, Fitted, Free, FreeOwnFixes };
 // about j (FitInput::mean_motion), which takes out the noise of a long steady leg.
 RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correction = Correction::Damped,
                      bool averaged = false);
+// True when end_values' `averaged` changes them: the maneuver is long enough for its mean.
+bool averaged_differs(const FitInput& in, const Knot& a, int j);
 
 // Where a maneuver is: in the air; touching the ground (coordinated, banked at most
 // kMaxGroundBankDeg); or from a fix on the ground to another, wings level.
