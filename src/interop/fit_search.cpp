@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -89,10 +90,15 @@ class Search {
       const int j = candidates_[std::size_t(c)];
       const int stride = sampled_ ? std::max(1, (j - i) / kSampledFixes) : 1;
       bool hit = false;
+      // The averaged way's attempt is the first's where the maneuver is too short for a mean.
+      std::optional<Attempt> first_way;
+      const bool averaged_differs_here = averaged_differs(in_, a, j);
       for (int w = 0; w < ways_; ++w) {
         const Way& way = kWays[w];
         if (barred_.count(Edge{i, j, way.index})) continue;
-        const Attempt t = attempt_to(in_, a, j, way.correction, way.averaged, stride);
+        const bool same = way.averaged && !averaged_differs_here && first_way;
+        const Attempt t = same ? *first_way : attempt_to(in_, a, j, way.correction, way.averaged, stride);
+        if (w == 0) first_way = t;
         ++attempts_;
         if (!t.within) continue;
         hit = true;
