@@ -140,11 +140,15 @@ Flight flight_changed_at(const FitInput& in, const Window& w, const Flight& befo
 
 // The residuals, in tolerances: the flight's at the fitted fixes (weighed by the barrier), the
 // pull towards the rows' values before (x: the free rows'), and the pinned row's position.
+// `same` (when given): the residuals of a flight whose first `same_fixes` fitted fixes are where
+// they are in f, taken from it as they are.
 void residuals(const FitInput& in, const Window& w, const Flight& f, const std::vector<double>& x,
-               std::vector<double>& r) {
+               std::vector<double>& r, const std::vector<double>* same = nullptr, std::size_t same_fixes = 0) {
   r.clear();
+  if (same) r.assign(same->begin(), same->begin() + std::ptrdiff_t(3 * same_fixes));
   const double h = std::max(in.tolerance.horizontal_m, 1e-6), v = std::max(in.tolerance.vertical_m, 1e-6);
-  for (const Vec3& d : f.off_m) {
+  for (std::size_t n = same ? same_fixes : 0; n < f.off_m.size(); ++n) {
+    const Vec3& d = f.off_m[n];
     const double gh = barrier((d.x * d.x + d.y * d.y) / (h * h)), gv = barrier(d.z * d.z / (v * v));
     r.insert(r.end(), {gh * d.x / h, gh * d.y / h, gv * d.z / v});
   }
@@ -205,7 +209,9 @@ void normal_equations(const FitInput& in, Window& w, const std::vector<double>& 
     xp[p] += kSteps[p % 3];
     set_params(w, xp);
     const Change change = p % 3 == 0 ? Change::Speed : p % 3 == 2 ? Change::Climb : Change::Any;
-    residuals(in, w, flight_changed_at(in, w, flight, w.first_free + p / 3, change), xp, rp);
+    // The fixes before the maneuver to the row changed are where they were.
+    const std::size_t k = w.first_free + p / 3, unchanged = w.first_fitted[std::max<std::size_t>(k, 1)];
+    residuals(in, w, flight_changed_at(in, w, flight, k, change), xp, rp, &r, unchanged);
     for (std::size_t e = 0; e < m; ++e) jac[p * m + e] = (rp[e] - r[e]) / kSteps[p % 3];
   }
   set_params(w, x);
