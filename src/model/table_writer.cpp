@@ -14,6 +14,11 @@
 namespace gyropanel {
 
 double round_to_3_decimals(double v) {
+  // Away from a tie (and below 10^6) the nearest whole number of thousandths is the one "%.3f"
+  // writes (v * 1000 is off the exact product by less than 10^-7), and k / 1000 is the double
+  // nearest to it, as strtod reads it: the same bits without the text.
+  const double thousandths = v * 1000.0, k = std::nearbyint(thousandths);
+  if (std::abs(thousandths) < 1e9 && std::abs(thousandths - k) < 0.5 - 1e-6) return k / 1000.0;
   char text[64];
   std::snprintf(text, sizeof text, "%.3f", v);
   return std::strtod(text, nullptr);

@@ -5,6 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <vector>
 
 #include "gyropanel/model/aircraft_profile.hpp"
 #include "gyropanel/model/table_reader.hpp"
@@ -84,6 +88,30 @@ TEST(TableWriter, RoundsToThreeDecimalsAsTheTextReadsBack) {
   EXPECT_EQ(round_to_3_decimals(123.4564), 123.456);
   EXPECT_EQ(round_to_3_decimals(-0.0004), 0.0);
   EXPECT_EQ(round_to_3_decimals(2.0005), 2.001);  // 2.0005 is just above: the text rounds up
+}
+
+// The same bits as the text "%.3f" writes, read back by strtod, for values near and far from a
+// tie of thousandths, of either sign, small and large (and the sign of a zero).
+TEST(TableWriter, RoundsToThreeDecimalsToTheTextsBits) {
+  const auto by_text = [](double v) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.3f", v);
+    return std::strtod(text, nullptr);
+  };
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<double> values{0.0, -0.0, -0.0004, 0.0005, -0.0005, 2.0005, 0.0015, 1e6, 999999.9995, 1e300, -1e-300};
+  for (int k = 0; k < 200000; ++k) {
+    const double scale = std::pow(10.0, double(k % 12) - 3.0);
+    values.push_back(unit(rng) * scale);
+    values.push_back((std::round(unit(rng) * 1e6) + 0.5) / 1000.0);  // a tie, as near as a double is
+    values.push_back(std::nextafter(values.back(), 1e9));
+  }
+  for (const double v : values) {
+    const double a = round_to_3_decimals(v), b = by_text(v);
+    EXPECT_EQ(std::signbit(a), std::signbit(b)) << v;
+    ASSERT_EQ(a, b) << std::hexfloat << v;
+  }
 }
 
 TEST(TableWriter, DurationsAreWrittenToFiveDecimalsOfAMinute) {
