@@ -120,6 +120,24 @@ void residuals(const FitInput& in, const Reach& r, const Horizontal& e, std::vec
   }
 }
 
+// The residuals alone (for the heading's derivative).
+void residuals(const FitInput& in, const Reach& r, const Horizontal& e, std::vector<double>& out) {
+  const Knot& a = r.a;
+  const Segment s{a.values.v_hor_mps, e.speed_mps, 0.0, 0.0, units::deg_to_rad(a.values.heading_deg),
+                  e.heading_rad,      r.duration_s};
+  std::size_t n = 0;
+  const auto add = [&](int i, const Vec3& p) {
+    out[2 * n] = p.x - r.target(in, i).x;
+    out[2 * n + 1] = p.y - r.target(in, i).y;
+    ++n;
+  };
+  for (const int i : r.idx) add(i, a.position_m + displacement_after(s, in.fixes[std::size_t(i)].t_s - a.t_s));
+  if (r.ahead.empty()) return;
+  const Vec3 end_m = a.position_m + exact_displacement(s);
+  const Segment next{e.speed_mps, r.horizon.speed_mps, 0.0, 0.0, e.heading_rad, r.horizon.heading_rad, r.ahead_s};
+  for (const int i : r.ahead) add(i, end_m + displacement_after(next, in.fixes[std::size_t(i)].t_s - r.t_end_s));
+}
+
 // Gauss-Newton on the end speed and heading, each pulled towards the motion's.
 Horizontal correct_horizontal(const FitInput& in, const Reach& r, Horizontal prior, double prior_factor) {
   const std::size_t count = r.idx.size() + r.ahead.size();
@@ -127,10 +145,10 @@ Horizontal correct_horizontal(const FitInput& in, const Reach& r, Horizontal pri
   const double wv = arm_m * arm_m * double(count);
   const double wh = std::pow(arm_m * std::max(prior.speed_mps, 1.0), 2) * double(count);
   Horizontal p = prior;
-  std::vector<double> r0(2 * count), rv(r0.size()), rh(r0.size()), unused(r0.size());
+  std::vector<double> r0(2 * count), rv(r0.size()), rh(r0.size());
   for (int iteration = 0; iteration < 4; ++iteration) {
     residuals(in, r, p, r0, rv);
-    residuals(in, r, {p.speed_mps, p.heading_rad + kHeadingStepRad}, rh, unused);
+    residuals(in, r, {p.speed_mps, p.heading_rad + kHeadingStepRad}, rh);
     double avv = wv, avh = 0, ahh = wh;
     double gv = wv * (p.speed_mps - prior.speed_mps), gh = wh * (p.heading_rad - prior.heading_rad);
     for (std::size_t n = 0; n < r0.size(); ++n) {
