@@ -32,8 +32,13 @@ Segment segment_between(const RowValues& a, const RowValues& b, double duration_
                  duration_s};
 }
 
-SegmentIntegral displacement_after(const Segment& s, double tau_s) {
-  return integrate_exact(tau_s >= s.duration_s ? s : sub_segment(s, 0.0, tau_s));
+Vec3 displacement_after(const Segment& s, double tau_s) { return exact_displacement(first_part(s, tau_s)); }
+
+Segment first_part(const Segment& s, double tau_s) { return tau_s >= s.duration_s ? s : sub_segment(s, 0.0, tau_s); }
+
+std::pair<Vec3, Vec3> displacements_after(const Segment& s, const Segment& t, double tau_s) {
+  if (tau_s >= s.duration_s) return exact_displacements(s, t);
+  return exact_displacements(sub_segment(s, 0.0, tau_s), sub_segment(t, 0.0, tau_s));
 }
 
 }  // namespace gyropanel::interop::fit

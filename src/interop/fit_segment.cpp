@@ -39,6 +39,9 @@ constexpr long kGapSamples = 3600;    // at most this many checks between two fi
 // side of its end, up to kMaxMeanHalfS (s).
 constexpr double kMeanDivisor = 4.0;
 constexpr double kMaxMeanHalfS = 300.0;
+// The steps of the numerical derivatives of the residuals.
+constexpr double kSpeedStepMps = 1e-4;
+constexpr double kHeadingStepRad = 1e-6;
 
 std::vector<int> fitted_fixes(int from, int to) {
   std::vector<int> idx;
@@ -84,7 +87,40 @@ Reach::Reach(const FitInput& in, const Knot& a_, int j, double branch_rad, bool 
   }
 }
 
-// Residuals (north, east) of the path from a with end values e against the motion's positions.
+// Residuals (north, east) of the path from a with end values e against the motion's positions,
+// and (into `faster`) those with the end speed faster by kSpeedStepMps: the same headings, so
+// the same angles' functions (displacements_after), the same bits as each on its own.
+void residuals(const FitInput& in, const Reach& r, const Horizontal& e, std::vector<double>& out,
+               std::vector<double>& faster) {
+  const Knot& a = r.a;
+  const double a_heading_rad = units::deg_to_rad(a.values.heading_deg);
+  const double v_mps = e.speed_mps + kSpeedStepMps;
+  const Segment s{a.values.v_hor_mps, e.speed_mps, 0.0, 0.0, a_heading_rad, e.heading_rad, r.duration_s};
+  const Segment sv{a.values.v_hor_mps, v_mps, 0.0, 0.0, a_heading_rad, e.heading_rad, r.duration_s};
+  std::size_t n = 0;
+  const auto add = [&](int i, const Vec3& p, const Vec3& pv) {
+    out[2 * n] = p.x - r.target(in, i).x;
+    out[2 * n + 1] = p.y - r.target(in, i).y;
+    faster[2 * n] = pv.x - r.target(in, i).x;
+    faster[2 * n + 1] = pv.y - r.target(in, i).y;
+    ++n;
+  };
+  for (const int i : r.idx) {
+    const auto [d, dv] = displacements_after(s, sv, in.fixes[std::size_t(i)].t_s - a.t_s);
+    add(i, a.position_m + d, a.position_m + dv);
+  }
+  if (r.ahead.empty()) return;
+  const auto [end, end_v] = exact_displacements(s, sv);
+  const Vec3 end_m = a.position_m + end, end_v_m = a.position_m + end_v;
+  const Segment next{e.speed_mps, r.horizon.speed_mps, 0.0, 0.0, e.heading_rad, r.horizon.heading_rad, r.ahead_s};
+  const Segment next_v{v_mps, r.horizon.speed_mps, 0.0, 0.0, e.heading_rad, r.horizon.heading_rad, r.ahead_s};
+  for (const int i : r.ahead) {
+    const auto [d, dv] = displacements_after(next, next_v, in.fixes[std::size_t(i)].t_s - r.t_end_s);
+    add(i, end_m + d, end_v_m + dv);
+  }
+}
+
+// The residuals alone (for the heading's derivative).
 void residuals(const FitInput& in, const Reach& r, const Horizontal& e, std::vector<double>& out) {
   const Knot& a = r.a;
   const Segment s{a.values.v_hor_mps, e.speed_mps, 0.0, 0.0, units::deg_to_rad(a.values.heading_deg),
@@ -95,13 +131,11 @@ void residuals(const FitInput& in, const Reach& r, const Horizontal& e, std::vec
     out[2 * n + 1] = p.y - r.target(in, i).y;
     ++n;
   };
-  for (const int i : r.idx)
-    add(i, a.position_m + displacement_after(s, in.fixes[std::size_t(i)].t_s - a.t_s).displacement_m);
+  for (const int i : r.idx) add(i, a.position_m + displacement_after(s, in.fixes[std::size_t(i)].t_s - a.t_s));
   if (r.ahead.empty()) return;
-  const Vec3 end_m = a.position_m + integrate_exact(s).displacement_m;
+  const Vec3 end_m = a.position_m + exact_displacement(s);
   const Segment next{e.speed_mps, r.horizon.speed_mps, 0.0, 0.0, e.heading_rad, r.horizon.heading_rad, r.ahead_s};
-  for (const int i : r.ahead)
-    add(i, end_m + displacement_after(next, in.fixes[std::size_t(i)].t_s - r.t_end_s).displacement_m);
+  for (const int i : r.ahead) add(i, end_m + displacement_after(next, in.fixes[std::size_t(i)].t_s - r.t_end_s));
 }
 
 // Gauss-Newton on the end speed and heading, each pulled towards the motion's.
@@ -113,13 +147,12 @@ Horizontal correct_horizontal(const FitInput& in, const Reach& r, Horizontal pri
   Horizontal p = prior;
   std::vector<double> r0(2 * count), rv(r0.size()), rh(r0.size());
   for (int iteration = 0; iteration < 4; ++iteration) {
-    residuals(in, r, p, r0);
-    residuals(in, r, {p.speed_mps + 1e-4, p.heading_rad}, rv);
-    residuals(in, r, {p.speed_mps, p.heading_rad + 1e-6}, rh);
+    residuals(in, r, p, r0, rv);
+    residuals(in, r, {p.speed_mps, p.heading_rad + kHeadingStepRad}, rh);
     double avv = wv, avh = 0, ahh = wh;
     double gv = wv * (p.speed_mps - prior.speed_mps), gh = wh * (p.heading_rad - prior.heading_rad);
     for (std::size_t n = 0; n < r0.size(); ++n) {
-      const double jv = (rv[n] - r0[n]) / 1e-4, jh = (rh[n] - r0[n]) / 1e-6;
+      const double jv = (rv[n] - r0[n]) / kSpeedStepMps, jh = (rh[n] - r0[n]) / kHeadingStepRad;
       avv += jv * jv;
       avh += jv * jh;
       ahh += jh * jh;
@@ -212,6 +245,14 @@ Ground ground_of(const FitInput& in, const Knot& a, int j) {
                                                   : Ground::None;
 }
 
+namespace {
+double mean_half_s(double duration_s) { return std::min(kMaxMeanHalfS, duration_s / kMeanDivisor); }
+}  // namespace
+
+bool averaged_differs(const FitInput& in, const Knot& a, int j) {
+  return mean_half_s(in.fixes[std::size_t(j)].t_s - a.t_s) > kMotionHalfWindowS;
+}
+
 RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correction, bool averaged) {
   const std::size_t k = std::size_t(a.fix), e = std::size_t(j);
   const double duration_s = in.fixes[e].t_s - a.t_s;
@@ -221,9 +262,8 @@ RowValues end_values(const FitInput& in, const Knot& a, int j, Correction correc
   Horizontal h{in.motion.v_hor_mps[e], in.motion.course_rad[e] + branch};
   double vz_mps = in.motion.v_vert_mps[e];
   // A long maneuver's end speed and climb from the motion averaged over a part of its length.
-  const double mean_half_s = std::min(kMaxMeanHalfS, duration_s / kMeanDivisor);
-  if (averaged && mean_half_s > kMotionHalfWindowS) {
-    const RowValues mean = in.mean_motion(j, mean_half_s);
+  if (averaged && averaged_differs(in, a, j)) {
+    const RowValues mean = in.mean_motion(j, mean_half_s(duration_s));
     h.speed_mps = mean.v_hor_mps;
     vz_mps = mean.v_vert_mps;
   }
@@ -259,10 +299,20 @@ FitTolerance maneuver_tolerance(const FitInput& in, const Knot& a) {
   return tol;
 }
 
+// hypot(dx, dy) <= limit_m, as std::hypot decides it: by the squares where they are clearly
+// either side (a part in 10^12 is thousands of times their rounding), by std::hypot near it.
+bool within_distance(double dx_m, double dy_m, double limit_m) {
+  if (!(limit_m > 0.0)) return std::hypot(dx_m, dy_m) <= limit_m;
+  const double sq = dx_m * dx_m + dy_m * dy_m, limit_sq = limit_m * limit_m;
+  if (sq < limit_sq * (1.0 - 1e-12)) return true;
+  if (sq > limit_sq * (1.0 + 1e-12)) return false;
+  return std::hypot(dx_m, dy_m) <= limit_m;
+}
+
 bool fix_within(const FitTolerance& tol, const Knot& a, const Segment& s, const LocalFix& f) {
-  const Vec3 at_m = a.position_m + displacement_after(s, f.t_s - a.t_s).displacement_m;
+  const Vec3 at_m = a.position_m + displacement_after(s, f.t_s - a.t_s);
   return std::abs(at_m.z - f.position_m.z) <= tol.vertical_m &&
-         std::hypot(at_m.x - f.position_m.x, at_m.y - f.position_m.y) <= tol.horizontal_m;
+         within_distance(at_m.x - f.position_m.x, at_m.y - f.position_m.y, tol.horizontal_m);
 }
 
 // Between two fixes more than kSparseGapS apart the path stays within the vertical tolerance of
@@ -276,7 +326,7 @@ bool gap_within(const FitTolerance& tol, const Knot& a, const Segment& s, double
   const long samples = every_second ? long(std::ceil(gap_s)) - 1 : kGapSamples;
   for (long k = 1; k <= samples; ++k) {
     const double t = every_second ? t0_s + double(k) : t0_s + gap_s * double(k) / double(samples + 1);
-    const double z_m = a.position_m.z + displacement_after(s, t - a.t_s).displacement_m.z;
+    const double z_m = a.position_m.z + displacement_after(s, t - a.t_s).z;
     if (z_m < lo_m || z_m > hi_m) return false;
   }
   return true;
@@ -286,6 +336,9 @@ bool gap_within(const FitTolerance& tol, const Knot& a, const Segment& s, double
 
 bool within_tolerance(const FitInput& in, const Knot& a, int j, const Segment& s) {
   const FitTolerance tol = maneuver_tolerance(in, a);
+  // The last fix first, where a path that drifts is furthest off: a miss there is found at once
+  // (the answer is the same: every fix must be within).
+  if (j > a.fix && !fix_within(tol, a, s, in.fixes[std::size_t(j)])) return false;
   double z_before_m = in.fixes[std::size_t(a.fix)].position_m.z;
   double t_before_s = a.t_s;
   for (int i = a.fix + 1; i <= j; ++i) {

@@ -12,14 +12,15 @@ Attempt attempt_to(const FitInput& in, const Knot& a, int j, Correction correcti
   t.end.values = end_values(in, a, j, correction, averaged);
   t.end.wings_level = in.on_ground(j);
   const Segment s = segment_between(a.values, t.end.values, t.end.t_s - a.t_s);
-  t.end.position_m = a.position_m + integrate_exact(s).displacement_m;
+  t.end.position_m = a.position_m + exact_displacement(s);
   t.within = stride > 1 ? within_tolerance_sampled(in, a, j, s, stride) : within_tolerance(in, a, j, s);
   return t;
 }
 
 Attempt attempt_either(const FitInput& in, const Knot& a, int j, bool prefer_averaged, Correction correction) {
   const Attempt first = attempt_to(in, a, j, correction, prefer_averaged);
-  if (first.within || correction != Correction::Damped) return first;
+  // The other way of taking the values, where it is another (else the same attempt again).
+  if (first.within || correction != Correction::Damped || !averaged_differs(in, a, j)) return first;
   const Attempt second = attempt_to(in, a, j, correction, !prefer_averaged);
   return second.within ? second : first;
 }

@@ -80,40 +80,58 @@ double barrier(double n_sq) {
   return std::sqrt(1.0 + u * u * u);
 }
 
-// Where the path of a window is: at each of its rows, and against each fitted fix (path - fix).
+// Where the path of a window is: at each of its rows, and against each fitted fix (path - fix),
+// with the moments of the headings it was flown with to each (model/segment.hpp).
 struct Flight {
   std::vector<Vec3> at_m;
-  std::vector<Vec3> off_m;  // maneuver by maneuver, from Window::first_fitted
+  std::vector<Vec3> off_m;                     // maneuver by maneuver, from Window::first_fitted
+  std::vector<HeadingMoments> moments, whole;  // to each fitted fix; of each maneuver
 };
 
+// What changed since the flight before: anything, a speed alone (the headings' moments are the
+// same), or a climb rate alone (the horizontal path is the same).
+enum class Change { Any, Speed, Climb };
+
 // Flies maneuvers m0 .. m1 of the window (from the path at row m0 - 1), as its rows' values are.
-void fly(const FitInput& in, const Window& w, std::size_t m0, std::size_t m1, Flight& f) {
+void fly(const FitInput& in, const Window& w, std::size_t m0, std::size_t m1, Flight& f, Change change = Change::Any) {
   for (std::size_t m = m0; m <= m1; ++m) {
     const Knot& a = w.knots[m - 1];
     const Segment s = segment_between(a.values, w.knots[m].values, w.knots[m].t_s - a.t_s);
-    std::size_t n = w.first_fitted[m];
-    for (const int i : w.fitted[m]) {
-      const LocalFix& fix = in.fixes[std::size_t(i)];
-      f.off_m[n++] = f.at_m[m - 1] + displacement_after(s, fix.t_s - a.t_s).displacement_m - fix.position_m;
+    for (std::size_t k = 0, n = w.first_fitted[m]; k < w.fitted[m].size(); ++k, ++n) {
+      const LocalFix& fix = in.fixes[std::size_t(w.fitted[m][k])];
+      const Segment part = first_part(s, fix.t_s - a.t_s);
+      if (change == Change::Any) f.moments[n] = heading_moments(part);
+      const Vec3 at_m = f.at_m[m - 1] + exact_displacement(part, f.moments[n]);
+      if (change == Change::Climb)
+        f.off_m[n].z = at_m.z - fix.position_m.z;
+      else
+        f.off_m[n] = at_m - fix.position_m;
     }
-    f.at_m[m] = f.at_m[m - 1] + integrate_exact(s).displacement_m;
+    if (change == Change::Any) f.whole[m] = heading_moments(s);
+    const Vec3 end_m = f.at_m[m - 1] + exact_displacement(s, f.whole[m]);
+    if (change == Change::Climb)
+      f.at_m[m].z = end_m.z;
+    else
+      f.at_m[m] = end_m;
   }
 }
 
 Flight flight_of(const FitInput& in, const Window& w) {
-  Flight f{std::vector<Vec3>(w.knots.size()), std::vector<Vec3>(w.first_fitted.back())};
+  const std::size_t fitted = w.first_fitted.back();
+  Flight f{std::vector<Vec3>(w.knots.size()), std::vector<Vec3>(fitted), std::vector<HeadingMoments>(fitted),
+           std::vector<HeadingMoments>(w.knots.size())};
   f.at_m[0] = w.knots[0].position_m;
   if (w.knots.size() > 1) fly(in, w, 1, w.knots.size() - 1, f);
   return f;
 }
 
-// The flight with the free row k's values changed (in w.knots): the maneuvers to and from it
-// flown again, and those after it moved with where the second of them ends (their shapes are
-// the same).
-Flight flight_changed_at(const FitInput& in, const Window& w, const Flight& before, std::size_t k) {
+// The flight with the free row k's values changed (in w.knots; `change` says which): the
+// maneuvers to and from it flown again, and those after it moved with where the second of them
+// ends (their shapes are the same).
+Flight flight_changed_at(const FitInput& in, const Window& w, const Flight& before, std::size_t k, Change change) {
   Flight f = before;
   const std::size_t m0 = std::max<std::size_t>(k, 1), m1 = std::min(k + 1, w.knots.size() - 1);
-  fly(in, w, m0, m1, f);
+  fly(in, w, m0, m1, f, change);
   const Vec3 moved_m = f.at_m[m1] - before.at_m[m1];
   for (std::size_t m = m1 + 1; m < w.knots.size(); ++m) f.at_m[m] += moved_m;
   for (std::size_t n = w.first_fitted[m1 + 1]; n < f.off_m.size(); ++n) f.off_m[n] += moved_m;
@@ -122,11 +140,15 @@ Flight flight_changed_at(const FitInput& in, const Window& w, const Flight& befo
 
 // The residuals, in tolerances: the flight's at the fitted fixes (weighed by the barrier), the
 // pull towards the rows' values before (x: the free rows'), and the pinned row's position.
+// `same` (when given): the residuals of a flight whose first `same_fixes` fitted fixes are where
+// they are in f, taken from it as they are.
 void window_residuals(const FitInput& in, const Window& w, const Flight& f, const std::vector<double>& x,
-                      std::vector<double>& r) {
+                      std::vector<double>& r, const std::vector<double>* same = nullptr, std::size_t same_fixes = 0) {
   r.clear();
+  if (same) r.assign(same->begin(), same->begin() + std::ptrdiff_t(3 * same_fixes));
   const double h = std::max(in.tolerance.horizontal_m, 1e-6), v = std::max(in.tolerance.vertical_m, 1e-6);
-  for (const Vec3& d : f.off_m) {
+  for (std::size_t n = same ? same_fixes : 0; n < f.off_m.size(); ++n) {
+    const Vec3& d = f.off_m[n];
     const double gh = barrier((d.x * d.x + d.y * d.y) / (h * h)), gv = barrier(d.z * d.z / (v * v));
     r.insert(r.end(), {gh * d.x / h, gh * d.y / h, gv * d.z / v});
   }
@@ -186,19 +208,30 @@ void normal_equations(const FitInput& in, Window& w, const std::vector<double>& 
     std::vector<double> xp = x;
     xp[p] += kSteps[p % 3];
     set_params(w, xp);
-    window_residuals(in, w, flight_changed_at(in, w, flight, w.first_free + p / 3), xp, rp);
+    const Change change = p % 3 == 0 ? Change::Speed : p % 3 == 2 ? Change::Climb : Change::Any;
+    // The fixes before the maneuver to the row changed are where they were.
+    const std::size_t k = w.first_free + p / 3, unchanged = w.first_fitted[std::max<std::size_t>(k, 1)];
+    window_residuals(in, w, flight_changed_at(in, w, flight, k, change), xp, rp, &r, unchanged);
     for (std::size_t e = 0; e < m; ++e) jac[p * m + e] = (rp[e] - r[e]) / kSteps[p % 3];
   }
   set_params(w, x);
+  // A row's values change nothing before the maneuver to it: its column of the Jacobian is 0
+  // up to there, and the sums leave those terms out (adding 0 to them changes no bit, while
+  // every term is finite).
+  const bool finite = std::all_of(jac.begin(), jac.end(), [](double v) { return std::isfinite(v); }) &&
+                      std::all_of(r.begin(), r.end(), [](double v) { return std::isfinite(v); });
+  std::vector<std::size_t> lo(n, 0);
+  for (std::size_t p = 0; p < n && finite; ++p)
+    while (lo[p] < m && jac[p * m + lo[p]] == 0.0) ++lo[p];
   jtj.assign(n * n, 0.0);
   g.assign(n, 0.0);
   for (std::size_t p = 0; p < n; ++p) {
     for (std::size_t q = 0; q <= p; ++q) {
       double s = 0;
-      for (std::size_t e = 0; e < m; ++e) s += jac[p * m + e] * jac[q * m + e];
+      for (std::size_t e = std::max(lo[p], lo[q]); e < m; ++e) s += jac[p * m + e] * jac[q * m + e];
       jtj[p * n + q] = jtj[q * n + p] = s;
     }
-    for (std::size_t e = 0; e < m; ++e) g[p] -= jac[p * m + e] * r[e];
+    for (std::size_t e = lo[p]; e < m; ++e) g[p] -= jac[p * m + e] * r[e];
   }
 }
 

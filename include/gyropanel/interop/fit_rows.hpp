@@ -29,7 +29,11 @@ struct Knot {
 
 Segment segment_between(const RowValues& a, const RowValues& b, double duration_s);
 
-// The displacement after tau seconds of segment s, by the exact scheme.
-SegmentIntegral displacement_after(const Segment& s, double tau_s);
+// The displacement after tau seconds of segment s, by the exact scheme (its closed form).
+Vec3 displacement_after(const Segment& s, double tau_s);
+// The part of s that displacement_after flies: its first tau seconds (all of it from T on).
+Segment first_part(const Segment& s, double tau_s);
+// The same of two segments that differ in their speeds alone (exact_displacements).
+std::pair<Vec3, Vec3> displacements_after(const Segment& s, const Segment& t, double tau_s);
 
 }  // namespace gyropanel::interop::fit
