@@ -82,6 +82,7 @@ add_executable(track_reader_fuzz
   ${CMAKE_SOURCE_DIR}/src/interop/fit_segment.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/fit_notes.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/fit_deviation.cpp
+  ${CMAKE_SOURCE_DIR}/src/interop/fit_cancel.cpp
   ${CMAKE_SOURCE_DIR}/src/interop/local_frame.cpp
   ${CMAKE_SOURCE_DIR}/src/model/table_writer.cpp
   ${table_reader_sources})
